@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.25)
+project(swarmsim VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(SWARMSIM_BUILD_TESTS "Build the unit and integration tests" ON)
+option(SWARMSIM_BUILD_PYTHON "Build the Python bindings" OFF)
+option(SWARMSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(SwarmsimDependencies)
+include(SwarmsimHelpers)
+
+if(SWARMSIM_BUILD_TESTS)
+  enable_testing()
+endif()
+
+add_subdirectory(interface)
+add_subdirectory(netsim)
+add_subdirectory(engine)
+add_subdirectory(algorithms)
+add_subdirectory(cli)
+if(SWARMSIM_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+add_subdirectory(bench)

@@ -1,0 +1,1 @@
+# Swarm algorithm modules: each a library (include/ src/ test/) plus a main.

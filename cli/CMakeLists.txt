@@ -1,0 +1,1 @@
+# cli: see the component's README section in docs/.

@@ -1,0 +1,46 @@
+# Helpers that give every component the same shape.
+
+# Compile options shared by every swarmsim target.
+function(swarmsim_target_options target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+  if(SWARMSIM_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+endfunction()
+
+# swarmsim_add_library(<component> SOURCES ... [DEPS ...])
+# Defines target swarmsim_<component> with alias swarmsim::<component>; its
+# public headers are in <dir>/include.
+function(swarmsim_add_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(swarmsim_${name} STATIC ${ARG_SOURCES})
+  add_library(swarmsim::${name} ALIAS swarmsim_${name})
+  target_include_directories(swarmsim_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                              PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(swarmsim_${name} PUBLIC ${ARG_DEPS})
+  set_target_properties(swarmsim_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  swarmsim_target_options(swarmsim_${name})
+endfunction()
+
+# swarmsim_add_executable(<name> SOURCES ... [DEPS ...]): a program in build/bin.
+function(swarmsim_add_executable name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS})
+  swarmsim_target_options(${name})
+endfunction()
+
+# swarmsim_add_test(<name> SOURCES ... [DEPS ...]): a GoogleTest executable
+# registered with CTest test by test.
+function(swarmsim_add_test name)
+  if(NOT SWARMSIM_BUILD_TESTS)
+    return()
+  endif()
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  swarmsim_target_options(${name})
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 30)
+endfunction()

@@ -1,0 +1,1 @@
+# engine: see the component's README section in docs/.

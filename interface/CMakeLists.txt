@@ -1,0 +1,1 @@
+# interface: see the component's README section in docs/.

@@ -1,0 +1,1 @@
+# netsim: see the component's README section in docs/.
