@@ -1,0 +1,32 @@
+// Fault injection: drops a fixed fraction of received messages, to test that
+// no loss can hang a run or change its result.
+#pragma once
+
+#include <memory>
+#include <random>
+
+#include "swarmsim/cosim/transport.h"
+
+namespace swarmsim::cosim {
+
+/// Wraps another transport and drops each received message with probability `drop_fraction`.
+class LossyTransport final : public Transport {
+ public:
+  /// `inner` is owned; `seed` makes the drop pattern repeatable.
+  LossyTransport(std::unique_ptr<Transport> inner, double drop_fraction, std::uint64_t seed);
+
+  void Publish(std::string_view channel, std::span<const std::uint8_t> data) override;
+  void SetHandler(Handler handler) override;
+  int Poll(std::chrono::microseconds timeout) override;
+
+  /// Messages dropped so far.
+  std::int64_t dropped() const { return dropped_; }
+
+ private:
+  std::unique_ptr<Transport> inner_;
+  double drop_fraction_;
+  std::mt19937_64 rng_;
+  std::int64_t dropped_ = 0;
+};
+
+}  // namespace swarmsim::cosim

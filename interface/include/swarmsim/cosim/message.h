@@ -1,0 +1,41 @@
+// A received data message: its short channel, its envelope and its bytes.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "swarmsim/cosim_header_t.hpp"
+
+namespace swarmsim::cosim {
+
+/// One data message as it travels between participants.
+struct Message {
+  std::string channel;             ///< short channel name (without the run prefix)
+  cosim_header_t header;           ///< envelope decoded from the bytes
+  std::vector<std::uint8_t> bytes; ///< the whole LCM-encoded message (fingerprint first)
+
+  /// Decodes the message as LCM type T; throws std::runtime_error if it is not a T.
+  template <class T>
+  T Decode() const {
+    T value;
+    if (value.decode(bytes.data(), 0, static_cast<int>(bytes.size())) < 0) {
+      throw std::runtime_error("message on " + channel + " is not a " + T::getTypeName());
+    }
+    return value;
+  }
+};
+
+/// Reads the envelope of an encoded data message (every data type starts with a
+/// cosim_header_t right after the 8-byte fingerprint). False if too short.
+bool DecodeHeader(const std::uint8_t* data, std::size_t size, cosim_header_t* header);
+
+/// Orders messages as inputs are consumed: by (t_ns, sender, seq), never by arrival.
+inline bool InputOrder(const Message& a, const Message& b) {
+  if (a.header.t_ns != b.header.t_ns) return a.header.t_ns < b.header.t_ns;
+  if (a.header.sender != b.header.sender) return a.header.sender < b.header.sender;
+  return a.header.seq < b.header.seq;
+}
+
+}  // namespace swarmsim::cosim

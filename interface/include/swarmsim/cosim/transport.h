@@ -1,0 +1,34 @@
+// The bus under the co-simulation: publish bytes on a channel, receive every
+// message of the run. LCM in production (lcm_transport.h), an in-memory bus in
+// unit tests (memory_transport.h), a loss injector around either (lossy_transport.h).
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <string_view>
+
+namespace swarmsim::cosim {
+
+/// A message-oriented, possibly lossy, publish/subscribe bus.
+class Transport {
+ public:
+  /// Called for every received message: full channel name and the encoded bytes,
+  /// valid only during the call.
+  using Handler = std::function<void(std::string_view channel, std::span<const std::uint8_t> data)>;
+
+  virtual ~Transport() = default;
+
+  /// Publishes `data` on the full channel name `channel`. Delivery is best effort.
+  virtual void Publish(std::string_view channel, std::span<const std::uint8_t> data) = 0;
+
+  /// Sets the function that receives every message of this run (replaces any earlier one).
+  virtual void SetHandler(Handler handler) = 0;
+
+  /// Waits at most `timeout` for a message, then dispatches every pending one to the
+  /// handler. Returns the number dispatched (0 on timeout).
+  virtual int Poll(std::chrono::microseconds timeout) = 0;
+};
+
+}  // namespace swarmsim::cosim

@@ -1,0 +1,153 @@
+#include "swarmsim/cosim/participant.h"
+
+#include <unistd.h>
+
+#include "resend.h"
+#include "swarmsim/cosim_hello_t.hpp"
+#include "swarmsim/cosim_ready_t.hpp"
+#include "swarmsim/cosim_step_t.hpp"
+#include "swarmsim/interface/channels.h"
+#include "swarmsim/interface/version.h"
+#include "swarmsim/metrics_t.hpp"
+
+namespace swarmsim::cosim {
+
+using Clock = std::chrono::steady_clock;
+
+struct Participant::PendingStep {
+  cosim_step_t message;
+};
+
+Participant::Participant(ParticipantOptions options, Transport& transport)
+    : options_(std::move(options)),
+      transport_(transport),
+      prefix_(channels::Prefix(options_.run_id)),
+      inbox_(options_.id),
+      outbox_(transport, options_.run_id, options_.id) {
+  transport_.SetHandler(
+      [this](std::string_view channel, std::span<const std::uint8_t> data) { OnMessage(channel, data); });
+}
+
+void Participant::OnMessage(std::string_view channel, std::span<const std::uint8_t> data) {
+  if (!channel.starts_with(prefix_)) return;
+  std::string_view name = channel.substr(prefix_.size());
+  if (name == channels::kStep) {
+    PendingStep pending;
+    if (!DecodeAs(data, &pending.message)) return;
+    last_heard_ = Clock::now();
+    for (const PendingStep& queued : steps_) {
+      if (queued.message.step == pending.message.step &&
+          queued.message.command == pending.message.command) {
+        return;  // a retry of a STEP already queued
+      }
+    }
+    steps_.push_back(std::move(pending));
+  } else if (name == channels::kResend) {
+    cosim_resend_t request;
+    if (!DecodeAs(data, &request) || request.sender != options_.id) return;
+    outbox_.Resend(request.step, request.channel, request.seqs);
+  } else if (name != channels::kHello && name != channels::kReady) {
+    Message message{std::string(name), {}, {}};
+    if (!DecodeHeader(data.data(), data.size(), &message.header)) return;
+    if (!inbox_.Watches(message.channel)) return;
+    message.bytes.assign(data.begin(), data.end());
+    inbox_.Add(std::move(message));
+  }
+}
+
+void Participant::Run(Model& model) {
+  for (const std::string& channel : model.Subscriptions()) inbox_.Watch(channel);
+  last_heard_ = Clock::now();
+  bool started = false;
+  auto next_hello = Clock::now();
+  while (!stop_) {
+    if (!started && Clock::now() >= next_hello) {
+      PublishHello();
+      next_hello = Clock::now() + 10 * options_.retry_interval;
+    }
+    transport_.Poll(options_.retry_interval);
+    while (!steps_.empty() && !stop_) {
+      PendingStep pending = std::move(steps_.front());
+      steps_.erase(steps_.begin());
+      started = true;
+      const cosim_step_t& step = pending.message;
+      if (step.command == cosim_step_t::STOP) {
+        stop_ = true;
+      } else if (step.step == completed_ && !last_ready_.empty()) {
+        transport_.Publish(prefix_ + std::string(channels::kReady), last_ready_);
+      } else if (step.step == completed_ + 1) {
+        GatherInputs(pending);
+        Advance(model, pending);
+      } else if (step.step > completed_ + 1) {
+        throw ParticipantError(options_.name + ": STEP " + std::to_string(step.step) +
+                               " arrived before step " + std::to_string(completed_ + 1) +
+                               " was done (two coordinators on one run id?)");
+      }
+    }
+    if (Clock::now() - last_heard_ > options_.coordinator_timeout) {
+      throw ParticipantError(options_.name + ": the coordinator has been silent for " +
+                             std::to_string(options_.coordinator_timeout.count() / 1000.0) + " s");
+    }
+  }
+}
+
+void Participant::GatherInputs(const PendingStep& pending) {
+  const cosim_step_t& step = pending.message;
+  if (step.step == 0) return;
+  auto since = Clock::now();
+  while (true) {
+    std::vector<Missing> missing = inbox_.MissingFor(step.step - 1, step.counts);
+    if (missing.empty()) return;
+    if (Clock::now() - since > options_.coordinator_timeout) {
+      throw ParticipantError(options_.name + ": messages of participant " +
+                             std::to_string(missing.front().sender) + " on " +
+                             missing.front().channel + " in step " +
+                             std::to_string(step.step - 1) + " never arrived");
+    }
+    RequestResend(transport_, prefix_, options_.id, step.step - 1, missing);
+    transport_.Poll(options_.retry_interval);
+  }
+}
+
+void Participant::Advance(Model& model, const PendingStep& pending) {
+  const cosim_step_t& step = pending.message;
+  Window window{step.step, step.t_begin_ns, step.t_end_ns, step.command == cosim_step_t::FINISH};
+  Inputs inputs = inbox_.Take(step.step - 1);
+  auto busy_start = Clock::now();
+  outbox_.BeginStep(step.step);
+  model.Step(window, inputs, outbox_);
+  if (window.final) {
+    metrics_t metrics;
+    metrics.name = options_.name;
+    metrics.json = model.Metrics().dump();
+    outbox_.Publish(channels::kMetrics, window.t_end_ns, metrics);
+  }
+  cosim_ready_t ready;
+  ready.sender = options_.id;
+  ready.step = step.step;
+  ready.done = model.Done();
+  ready.busy_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - busy_start).count();
+  for (const auto& [channel, count] : outbox_.counts()) {
+    ready.channels.push_back(channel);
+    ready.counts.push_back(count);
+  }
+  ready.n_channels = static_cast<std::int32_t>(ready.channels.size());
+  last_ready_ = Encode(ready);
+  completed_ = step.step;
+  PublishReady();
+}
+
+void Participant::PublishReady() {
+  transport_.Publish(prefix_ + std::string(channels::kReady), last_ready_);
+}
+
+void Participant::PublishHello() {
+  cosim_hello_t hello;
+  hello.sender = options_.id;
+  hello.name = options_.name;
+  hello.pid = ::getpid();
+  hello.version = kVersion;
+  transport_.Publish(prefix_ + std::string(channels::kHello), Encode(hello));
+}
+
+}  // namespace swarmsim::cosim

@@ -1,0 +1,44 @@
+// Asking publishers for data messages that a manifest announced and that did not arrive.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "swarmsim/cosim/inbox.h"
+#include "swarmsim/cosim/transport.h"
+#include "swarmsim/cosim_resend_t.hpp"
+
+namespace swarmsim::cosim {
+
+/// Publishes one RESEND per entry of `missing` (messages of `step`), as `requester`.
+inline void RequestResend(Transport& transport, const std::string& prefix, std::int32_t requester,
+                          std::int64_t step, const std::vector<Missing>& missing) {
+  for (const Missing& m : missing) {
+    cosim_resend_t request;
+    request.requester = requester;
+    request.sender = m.sender;
+    request.step = step;
+    request.channel = m.channel;
+    request.n_seqs = static_cast<std::int32_t>(m.seqs.size());
+    request.seqs = m.seqs;
+    std::vector<std::uint8_t> bytes(static_cast<std::size_t>(request.getEncodedSize()));
+    request.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+    transport.Publish(prefix + "RESEND", bytes);
+  }
+}
+
+/// Decodes LCM type T from raw bytes; false if they are not a T.
+template <class T>
+bool DecodeAs(std::span<const std::uint8_t> data, T* value) {
+  return value->decode(data.data(), 0, static_cast<int>(data.size())) >= 0;
+}
+
+/// Encodes LCM value `value` to bytes.
+template <class T>
+std::vector<std::uint8_t> Encode(const T& value) {
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(value.getEncodedSize()));
+  value.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+  return bytes;
+}
+
+}  // namespace swarmsim::cosim
