@@ -28,10 +28,11 @@ add_custom_target(swarmsim_lcmtypes DEPENDS ${GEN_CPP_HEADERS} ${GEN_PY_FILES})
 add_library(swarmsim_interface INTERFACE)
 add_library(swarmsim::interface ALIAS swarmsim_interface)
 add_dependencies(swarmsim_interface swarmsim_lcmtypes)
-target_include_directories(swarmsim_interface INTERFACE ${GEN_DIR}/cpp ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(swarmsim_interface SYSTEM INTERFACE ${GEN_DIR}/cpp)
+target_include_directories(swarmsim_interface INTERFACE ${GEN_DIR}/version ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(swarmsim_interface INTERFACE PkgConfig::LCM)
 
-configure_file(src/version.h.in ${GEN_DIR}/cpp/swarmsim/interface/version.h @ONLY)
+configure_file(src/version.h.in ${GEN_DIR}/version/swarmsim/interface/version.h @ONLY)
 
 swarmsim_add_library(cosim
   SOURCES

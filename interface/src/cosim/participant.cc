@@ -5,7 +5,6 @@
 #include "resend.h"
 #include "swarmsim/cosim_hello_t.hpp"
 #include "swarmsim/cosim_ready_t.hpp"
-#include "swarmsim/cosim_step_t.hpp"
 #include "swarmsim/interface/channels.h"
 #include "swarmsim/interface/version.h"
 #include "swarmsim/metrics_t.hpp"
@@ -13,10 +12,6 @@
 namespace swarmsim::cosim {
 
 using Clock = std::chrono::steady_clock;
-
-struct Participant::PendingStep {
-  cosim_step_t message;
-};
 
 Participant::Participant(ParticipantOptions options, Transport& transport)
     : options_(std::move(options)),
@@ -32,16 +27,13 @@ void Participant::OnMessage(std::string_view channel, std::span<const std::uint8
   if (!channel.starts_with(prefix_)) return;
   std::string_view name = channel.substr(prefix_.size());
   if (name == channels::kStep) {
-    PendingStep pending;
-    if (!DecodeAs(data, &pending.message)) return;
+    cosim_step_t step;
+    if (!DecodeAs(data, &step)) return;
     last_heard_ = Clock::now();
-    for (const PendingStep& queued : steps_) {
-      if (queued.message.step == pending.message.step &&
-          queued.message.command == pending.message.command) {
-        return;  // a retry of a STEP already queued
-      }
+    for (const cosim_step_t& queued : steps_) {
+      if (queued.step == step.step && queued.command == step.command) return;  // a retry
     }
-    steps_.push_back(std::move(pending));
+    steps_.push_back(std::move(step));
   } else if (name == channels::kResend) {
     cosim_resend_t request;
     if (!DecodeAs(data, &request) || request.sender != options_.id) return;
@@ -67,17 +59,16 @@ void Participant::Run(Model& model) {
     }
     transport_.Poll(options_.retry_interval);
     while (!steps_.empty() && !stop_) {
-      PendingStep pending = std::move(steps_.front());
+      cosim_step_t step = std::move(steps_.front());
       steps_.erase(steps_.begin());
       started = true;
-      const cosim_step_t& step = pending.message;
       if (step.command == cosim_step_t::STOP) {
         stop_ = true;
       } else if (step.step == completed_ && !last_ready_.empty()) {
         transport_.Publish(prefix_ + std::string(channels::kReady), last_ready_);
       } else if (step.step == completed_ + 1) {
-        GatherInputs(pending);
-        Advance(model, pending);
+        GatherInputs(step);
+        Advance(model, step);
       } else if (step.step > completed_ + 1) {
         throw ParticipantError(options_.name + ": STEP " + std::to_string(step.step) +
                                " arrived before step " + std::to_string(completed_ + 1) +
@@ -91,8 +82,7 @@ void Participant::Run(Model& model) {
   }
 }
 
-void Participant::GatherInputs(const PendingStep& pending) {
-  const cosim_step_t& step = pending.message;
+void Participant::GatherInputs(const cosim_step_t& step) {
   if (step.step == 0) return;
   auto since = Clock::now();
   while (true) {
@@ -109,8 +99,7 @@ void Participant::GatherInputs(const PendingStep& pending) {
   }
 }
 
-void Participant::Advance(Model& model, const PendingStep& pending) {
-  const cosim_step_t& step = pending.message;
+void Participant::Advance(Model& model, const cosim_step_t& step) {
   Window window{step.step, step.t_begin_ns, step.t_end_ns, step.command == cosim_step_t::FINISH};
   Inputs inputs = inbox_.Take(step.step - 1);
   auto busy_start = Clock::now();

@@ -45,8 +45,8 @@ struct CoordinatorOptions {
 /// The run cannot go on; `participant` names who is to blame ("" if nobody).
 class RunFailure : public std::runtime_error {
  public:
-  RunFailure(std::string participant, const std::string& reason)
-      : std::runtime_error(reason), participant(std::move(participant)) {}
+  RunFailure(std::string who, const std::string& reason)
+      : std::runtime_error(reason), participant(std::move(who)) {}
   std::string participant;  ///< name of the failed participant, or ""
 };
 

@@ -19,6 +19,7 @@
 #include "swarmsim/cosim/inbox.h"
 #include "swarmsim/cosim/outbox.h"
 #include "swarmsim/cosim/transport.h"
+#include "swarmsim/cosim_step_t.hpp"
 
 namespace swarmsim::cosim {
 
@@ -71,10 +72,9 @@ class Participant {
   void Run(Model& model);
 
  private:
-  struct PendingStep;
   void OnMessage(std::string_view channel, std::span<const std::uint8_t> data);
-  void GatherInputs(const PendingStep& pending);
-  void Advance(Model& model, const PendingStep& pending);
+  void GatherInputs(const cosim_step_t& step);
+  void Advance(Model& model, const cosim_step_t& step);
   void PublishHello();
   void PublishReady();
 
@@ -86,7 +86,7 @@ class Participant {
   std::int64_t completed_ = -1;  // last step answered with READY
   bool stop_ = false;
   std::vector<std::uint8_t> last_ready_;  // encoded READY of `completed_`, for re-publishing
-  std::vector<PendingStep> steps_;        // STEPs received and not yet handled
+  std::vector<cosim_step_t> steps_;       // STEPs received and not yet handled
   std::chrono::steady_clock::time_point last_heard_;
 };
 

@@ -1,0 +1,93 @@
+#include "swarmsim/scenario/scenario.h"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace swarmsim::scenario {
+
+namespace {
+
+// Cross-key checks that a per-key schema cannot express.
+void CheckConsistency(const YAML::Node& root, const Scenario& s, std::vector<std::string>& errors) {
+  const YAML::Node& modules = s.resolved["modules"];
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < modules.size(); ++i) {
+    const std::string name = modules[i]["name"].as<std::string>();
+    if (name == "engine" || name == "netsim" || !names.insert(name).second) {
+      const YAML::Node written = root["modules"][i];
+      const YAML::Node at = written["name"] ? written["name"] : written;
+      errors.push_back(s.path + ":" + std::to_string(at.Mark().line + 1) + ": modules[" +
+                       std::to_string(i) + "].name: '" + name +
+                       "' is already taken; give each module a unique name");
+    }
+  }
+}
+
+Scenario Resolve(const YAML::Node& root, const std::string& path) {
+  std::vector<std::string> errors;
+  Scenario s{path, ScenarioSchema().Resolve(root, {path, ""}, errors)};
+  if (errors.empty()) CheckConsistency(root, s, errors);
+  if (!errors.empty()) throw ScenarioError(std::move(errors));
+  return s;
+}
+
+std::string SyntaxError(const std::string& path, const YAML::Exception& e) {
+  return path + ":" + std::to_string(e.mark.line + 1) + ": (syntax): " + e.msg;
+}
+
+}  // namespace
+
+std::int64_t Scenario::duration_ns() const {
+  return std::llround(resolved["duration_s"].as<double>() * 1e9);
+}
+
+std::int64_t Scenario::step_ns() const {
+  return std::llround(resolved["cosim"]["step_ms"].as<double>() * 1e6);
+}
+
+Scenario Load(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ScenarioError({path + ": cannot open the scenario file"});
+  std::stringstream text;
+  text << in.rdbuf();
+  return LoadFromString(text.str(), path);
+}
+
+Scenario LoadFromString(const std::string& text, const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError({SyntaxError(path, e)});
+  }
+  return Resolve(root, path);
+}
+
+std::string ToYaml(const Scenario& scenario) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << scenario.resolved;
+  return std::string(out.c_str()) + "\n";
+}
+
+std::vector<std::array<double, 3>> InitialPositions(const Scenario& scenario) {
+  const YAML::Node& uavs = scenario.resolved["uavs"];
+  const int n = uavs["count"].as<int>();
+  const double d = uavs["spacing_m"].as<double>();
+  const auto center = uavs["center_m"].as<std::array<double, 3>>();
+  const bool line = uavs["layout"].as<std::string>() == "line";
+  const int columns = line ? n : static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
+  const int rows = (n + columns - 1) / columns;
+  std::vector<std::array<double, 3>> positions;
+  positions.reserve(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const int row = i / columns, col = i % columns;
+    positions.push_back({center[0] + d * (col - 0.5 * (columns - 1)),
+                         center[1] + d * (row - 0.5 * (rows - 1)), center[2]});
+  }
+  return positions;
+}
+
+}  // namespace swarmsim::scenario

@@ -1,0 +1,291 @@
+#include "swarmsim/scenario/schema.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace swarmsim::scenario {
+
+namespace {
+
+std::string Join(const std::vector<std::string>& lines) {
+  std::string text;
+  for (const std::string& line : lines) text += (text.empty() ? "" : "\n") + line;
+  return text;
+}
+
+std::string Location(const Where& where, const YAML::Node& node) {
+  int line = node.Mark().line;
+  return where.file + ":" + (line >= 0 ? std::to_string(line + 1) : std::string("?"));
+}
+
+std::string Child(const std::string& parent, const std::string& key) {
+  return parent.empty() ? key : parent + "." + key;
+}
+
+std::string FormatNumber(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+std::string Range(const Field& field) {
+  return "[" + FormatNumber(*field.min) + ", " + FormatNumber(*field.max) + "]";
+}
+
+class Checker {
+ public:
+  Checker(const Where& where, std::vector<std::string>& errors) : where_(where), errors_(errors) {}
+
+  void Error(const YAML::Node& at, const std::string& key, const std::string& problem) {
+    errors_.push_back(Location(where_, at) + ": " + key + ": " + problem);
+  }
+
+  YAML::Node Scalar(const Field& field, const YAML::Node& value, const std::string& key) {
+    if (!value.IsScalar()) {
+      Error(value, key, "expected " + KindName(field) + ", got a " + ShapeName(value));
+      return {};
+    }
+    const std::string text = value.Scalar();
+    switch (field.kind) {
+      case Kind::kBool: {
+        bool b;
+        if (!YAML::convert<bool>::decode(value, b)) {
+          Error(value, key, "expected true or false, got '" + text + "'");
+          return {};
+        }
+        return YAML::Node(b);
+      }
+      case Kind::kInt: {
+        long long v;
+        if (!YAML::convert<long long>::decode(value, v)) {
+          Error(value, key, "expected an integer, got '" + text + "'");
+          return {};
+        }
+        if (!InRange(field, static_cast<double>(v), value, key)) return {};
+        return YAML::Node(v);
+      }
+      case Kind::kDouble: {
+        double v;
+        if (!YAML::convert<double>::decode(value, v) || !std::isfinite(v)) {
+          Error(value, key, "expected a number, got '" + text + "'");
+          return {};
+        }
+        if (!InRange(field, v, value, key)) return {};
+        return YAML::Node(v);
+      }
+      case Kind::kString:
+        return YAML::Node(text);
+      case Kind::kEnum: {
+        for (const std::string& choice : field.choices) {
+          if (choice == text) return YAML::Node(text);
+        }
+        std::string allowed;
+        for (const std::string& choice : field.choices) allowed += (allowed.empty() ? "" : ", ") + choice;
+        Error(value, key, "'" + text + "' is not one of: " + allowed);
+        return {};
+      }
+      default:
+        return {};
+    }
+  }
+
+  bool InRange(const Field& field, double v, const YAML::Node& value, const std::string& key) {
+    if ((field.min && v < *field.min) || (field.max && v > *field.max)) {
+      Error(value, key, FormatNumber(v) + " is out of range " + Range(field));
+      return false;
+    }
+    return true;
+  }
+
+  YAML::Node Vec3(const YAML::Node& value, const std::string& key) {
+    if (!value.IsSequence() || value.size() != 3) {
+      Error(value, key, "expected a list of 3 numbers [x, y, z]");
+      return {};
+    }
+    YAML::Node out(YAML::NodeType::Sequence);
+    out.SetStyle(YAML::EmitterStyle::Flow);
+    for (const YAML::Node& item : value) {
+      double v;
+      if (!item.IsScalar() || !YAML::convert<double>::decode(item, v) || !std::isfinite(v)) {
+        Error(item, key, "expected a number, got '" + (item.IsScalar() ? item.Scalar() : "a list") + "'");
+        return {};
+      }
+      out.push_back(v);
+    }
+    return out;
+  }
+
+  static std::string KindName(const Field& field) {
+    switch (field.kind) {
+      case Kind::kBool: return "true or false";
+      case Kind::kInt: return "an integer";
+      case Kind::kDouble: return "a number";
+      case Kind::kString: return "a string";
+      case Kind::kEnum: return "one of a fixed set of names";
+      case Kind::kVec3: return "a list of 3 numbers";
+      case Kind::kMap: return "a map";
+      case Kind::kList: return "a list";
+      case Kind::kAny: return "a value";
+    }
+    return "a value";
+  }
+
+  static std::string ShapeName(const YAML::Node& node) {
+    if (node.IsMap()) return "map";
+    if (node.IsSequence()) return "list";
+    if (node.IsNull()) return "null";
+    return "scalar";
+  }
+
+  const Where& where_;
+  std::vector<std::string>& errors_;
+};
+
+}  // namespace
+
+ScenarioError::ScenarioError(std::vector<std::string> errors)
+    : std::runtime_error(Join(errors)), errors_(std::move(errors)) {}
+
+Field MakeField(std::string key, Kind kind, std::string doc) {
+  Field f;
+  f.key = std::move(key);
+  f.kind = kind;
+  f.doc = std::move(doc);
+  return f;
+}
+
+Schema& Schema::Add(Field field) {
+  fields_.push_back(std::move(field));
+  return *this;
+}
+
+Schema& Schema::Bool(std::string key, bool def, std::string doc) {
+  Field f = MakeField(std::move(key), Kind::kBool, std::move(doc));
+  f.default_value = YAML::Node(def);
+  return Add(std::move(f));
+}
+
+Schema& Schema::Int(std::string key, std::optional<long long> def, double min, double max,
+                    std::string doc) {
+  Field f = MakeField(std::move(key), Kind::kInt, std::move(doc));
+  if (def) f.default_value = YAML::Node(*def);
+  f.min = min;
+  f.max = max;
+  return Add(std::move(f));
+}
+
+Schema& Schema::Double(std::string key, std::optional<double> def, double min, double max,
+                       std::string doc) {
+  Field f = MakeField(std::move(key), Kind::kDouble, std::move(doc));
+  if (def) f.default_value = YAML::Node(*def);
+  f.min = min;
+  f.max = max;
+  return Add(std::move(f));
+}
+
+Schema& Schema::String(std::string key, std::optional<std::string> def, std::string doc) {
+  Field f = MakeField(std::move(key), Kind::kString, std::move(doc));
+  if (def) f.default_value = YAML::Node(*def);
+  return Add(std::move(f));
+}
+
+Schema& Schema::Enum(std::string key, std::optional<std::string> def,
+                     std::vector<std::string> choices, std::string doc) {
+  Field f = MakeField(std::move(key), Kind::kEnum, std::move(doc));
+  if (def) f.default_value = YAML::Node(*def);
+  f.choices = std::move(choices);
+  return Add(std::move(f));
+}
+
+Schema& Schema::Vec3(std::string key, std::optional<std::array<double, 3>> def, std::string doc) {
+  Field f = MakeField(std::move(key), Kind::kVec3, std::move(doc));
+  if (def) {
+    YAML::Node v(YAML::NodeType::Sequence);
+    v.SetStyle(YAML::EmitterStyle::Flow);
+    for (double x : *def) v.push_back(x);
+    f.default_value = v;
+  }
+  return Add(std::move(f));
+}
+
+Schema& Schema::Map(std::string key, std::shared_ptr<Schema> schema, std::string doc) {
+  Field f = MakeField(std::move(key), Kind::kMap, std::move(doc));
+  f.element = std::move(schema);
+  f.default_value = YAML::Node(YAML::NodeType::Map);
+  return Add(std::move(f));
+}
+
+Schema& Schema::List(std::string key, std::shared_ptr<Schema> element, std::string doc) {
+  Field f = MakeField(std::move(key), Kind::kList, std::move(doc));
+  f.element = std::move(element);
+  f.default_value = YAML::Node(YAML::NodeType::Sequence);
+  return Add(std::move(f));
+}
+
+YAML::Node Schema::Resolve(const YAML::Node& node, const Where& where,
+                           std::vector<std::string>& errors) const {
+  Checker check(where, errors);
+  YAML::Node out(YAML::NodeType::Map);
+  if (!node.IsMap() && !node.IsNull()) {
+    check.Error(node, where.key.empty() ? "(top level)" : where.key,
+                "expected a map, got a " + Checker::ShapeName(node));
+    return out;
+  }
+  if (node.IsMap()) {
+    for (const auto& entry : node) {
+      const std::string key = entry.first.Scalar();
+      bool known = false;
+      for (const Field& f : fields_) known = known || f.key == key;
+      if (!known) {
+        std::string allowed;
+        for (const Field& f : fields_) allowed += (allowed.empty() ? "" : ", ") + f.key;
+        check.Error(entry.first, Child(where.key, key), "unknown key (allowed: " + allowed + ")");
+      }
+    }
+  }
+  for (const Field& field : fields_) {
+    const std::string key = Child(where.key, field.key);
+    YAML::Node value;
+    if (node.IsMap() && node[field.key] && !node[field.key].IsNull()) {
+      value = node[field.key];
+    } else if (field.default_value) {
+      value = YAML::Clone(*field.default_value);
+    } else {
+      check.Error(node, key, "missing (required)");
+      continue;
+    }
+    switch (field.kind) {
+      case Kind::kMap: {
+        std::shared_ptr<Schema> schema = field.select ? field.select(value) : field.element;
+        if (schema) out[field.key] = schema->Resolve(value, {where.file, key}, errors);
+        break;
+      }
+      case Kind::kList: {
+        YAML::Node list(YAML::NodeType::Sequence);
+        if (!value.IsSequence()) {
+          check.Error(value, key, "expected a list, got a " + Checker::ShapeName(value));
+          break;
+        }
+        for (std::size_t i = 0; i < value.size(); ++i) {
+          Where item{where.file, key + "[" + std::to_string(i) + "]"};
+          std::shared_ptr<Schema> schema = field.select ? field.select(value[i]) : field.element;
+          if (schema) list.push_back(schema->Resolve(value[i], item, errors));
+        }
+        out[field.key] = list;
+        break;
+      }
+      case Kind::kVec3:
+        out[field.key] = check.Vec3(value, key);
+        break;
+      case Kind::kAny:
+        out[field.key] = YAML::Clone(value);
+        break;
+      default:
+        out[field.key] = check.Scalar(field, value, key);
+        break;
+    }
+  }
+  return out;
+}
+
+}  // namespace swarmsim::scenario

@@ -1,0 +1,90 @@
+#include "swarmsim/scenario/scenario.h"
+
+#include <gtest/gtest.h>
+
+namespace swarmsim::scenario {
+namespace {
+
+std::string ErrorOf(const std::string& text) {
+  try {
+    LoadFromString(text, "bad.yaml");
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(Scenario, EmptyFileResolvesToDefaults) {
+  Scenario s = LoadFromString("{}", "empty.yaml");
+  EXPECT_EQ(s.seed(), 1u);
+  EXPECT_EQ(s.step_ns(), 10'000'000);
+  EXPECT_EQ(s.duration_ns(), 60'000'000'000);
+  EXPECT_EQ(s.uav_count(), 10);
+  EXPECT_EQ(s.resolved["radio"]["model"].as<std::string>(), "ideal");
+  EXPECT_EQ(s.resolved["outputs"]["trajectory_rate_hz"].as<double>(), 10.0);
+}
+
+TEST(Scenario, ResolvedYamlRoundTripsExactly) {
+  Scenario s = LoadFromString("duration_s: 12.3456789012345\nuavs: {count: 3}\n", "a.yaml");
+  Scenario again = LoadFromString(ToYaml(s), "a.resolved.yaml");
+  EXPECT_EQ(ToYaml(s), ToYaml(again));
+  EXPECT_EQ(again.resolved["duration_s"].as<double>(), 12.3456789012345);
+}
+
+TEST(Scenario, UnknownKeyNamesFileLineAndAllowedKeys) {
+  EXPECT_EQ(ErrorOf("seed: 3\ncosim:\n  stepms: 5\n"),
+            "bad.yaml:3: cosim.stepms: unknown key (allowed: step_ms, timeout_s, "
+            "startup_timeout_s, end_when_done)");
+}
+
+TEST(Scenario, WrongTypeIsRejected) {
+  EXPECT_EQ(ErrorOf("uavs:\n  count: many\n"), "bad.yaml:2: uavs.count: expected an integer, got 'many'");
+  EXPECT_EQ(ErrorOf("duration_s: [1, 2]\n"), "bad.yaml:1: duration_s: expected a number, got a list");
+}
+
+TEST(Scenario, OutOfRangeIsRejected) {
+  EXPECT_EQ(ErrorOf("cosim: {step_ms: 0}\n"), "bad.yaml:1: cosim.step_ms: 0 is out of range [0.1, 1000]");
+}
+
+TEST(Scenario, BadEnumListsChoices) {
+  EXPECT_EQ(ErrorOf("\nradio:\n  model: telepathy\n"),
+            "bad.yaml:3: radio.model: 'telepathy' is not one of: ideal");
+}
+
+TEST(Scenario, EveryErrorIsReportedOnItsOwnLine) {
+  EXPECT_EQ(ErrorOf("seed: -1\nuavs: {count: 0}\n"),
+            "bad.yaml:1: seed: -1 is out of range [0, 9.2e+18]\n"
+            "bad.yaml:2: uavs.count: 0 is out of range [1, 100000]");
+}
+
+TEST(Scenario, ModulesAreCheckedAgainstTheirOwnParameters) {
+  EXPECT_EQ(ErrorOf("modules:\n  - module: heartbeat\n    params: {period: 5}\n"),
+            "bad.yaml:3: modules[0].params.period: unknown key (allowed: takeoff_altitude_m, "
+            "period_ms, payload_bytes, hover_s)");
+  EXPECT_EQ(ErrorOf("modules:\n  - module: dance\n"),
+            "bad.yaml:2: modules[0].module: 'dance' is not one of: heartbeat");
+  EXPECT_EQ(ErrorOf("modules:\n  - params: {}\n"), "bad.yaml:2: modules[0].module: missing (required)");
+}
+
+TEST(Scenario, DuplicateModuleNamesAreRejected) {
+  EXPECT_EQ(ErrorOf("modules:\n  - module: heartbeat\n  - module: heartbeat\n"),
+            "bad.yaml:3: modules[1].name: 'heartbeat' is already taken; give each module a unique name");
+}
+
+TEST(Scenario, SyntaxErrorHasALine) {
+  EXPECT_EQ(ErrorOf("seed: 1\ncosim: {step_ms: 10\n"),
+            "bad.yaml:3: (syntax): end of map flow not found");
+}
+
+TEST(Scenario, GridLayoutIsCentredWithTheRequestedSpacing) {
+  Scenario s = LoadFromString("uavs: {count: 4, spacing_m: 10, center_m: [100, 0, 0]}", "g.yaml");
+  auto p = InitialPositions(s);
+  ASSERT_EQ(p.size(), 4u);
+  EXPECT_DOUBLE_EQ(p[0][0], 95.0);
+  EXPECT_DOUBLE_EQ(p[0][1], -5.0);
+  EXPECT_DOUBLE_EQ(p[3][0], 105.0);
+  EXPECT_DOUBLE_EQ(p[3][1], 5.0);
+}
+
+}  // namespace
+}  // namespace swarmsim::scenario
