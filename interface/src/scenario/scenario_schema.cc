@@ -81,7 +81,14 @@ std::shared_ptr<Schema> ModuleSchema(const YAML::Node& entry) {
   std::string module;
   if (entry.IsMap() && entry["module"] && entry["module"].IsScalar()) module = entry["module"].Scalar();
   auto s = ModuleHeader(module);
-  if (module == "heartbeat") s->Map("params", HeartbeatParams(), "module parameters");
+  if (module == "heartbeat") {
+    s->Map("params", HeartbeatParams(), "module parameters");
+  } else {
+    // The module itself is wrong (reported); its parameters cannot be checked.
+    Field params = MakeField("params", Kind::kAny, "module parameters");
+    params.default_value = YAML::Node(YAML::NodeType::Map);
+    s->Add(std::move(params));
+  }
   return s;
 }
 
