@@ -52,6 +52,10 @@ swarmsim_add_library(scenario
     src/scenario/scenario.cc
   DEPS yaml-cpp nlohmann_json::nlohmann_json)
 
+swarmsim_add_library(participant_main
+  SOURCES src/cosim/participant_main.cc
+  DEPS swarmsim::cosim swarmsim::scenario CLI11::CLI11)
+
 swarmsim_add_test(cosim_test
   SOURCES test/inbox_test.cc test/participant_test.cc
   DEPS swarmsim::cosim)

@@ -1,0 +1,85 @@
+// One agent per UAV: what it may know and what it may do. An agent sees only
+// its own UAV's on-board estimate and what its radio received; it acts through
+// commands to its own autopilot, radio packets and log events. Agents never
+// share memory, even inside one process (AgentHost keeps them apart).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "swarmsim/uav_command_t.hpp"
+
+namespace swarmsim::agent {
+
+/// The on-board view of the agent's own UAV at the end of the previous window.
+struct OwnState {
+  std::int32_t id = 0;                        ///< UAV id
+  std::int64_t t_ns = -1;                     ///< time of this estimate [ns]; -1 = none yet
+  std::array<double, 3> position_m{};         ///< GNSS position estimate, ENU [m]
+  std::array<double, 3> velocity_mps{};       ///< velocity estimate, ENU [m/s]
+  double baro_altitude_m = 0;                 ///< barometric altitude [m]
+  double battery_soc = 1;                     ///< state of charge [0, 1]
+  std::int8_t mode = 0;                       ///< uav_state_t::MODE_*
+  bool gnss_valid = true;                     ///< GNSS fix present
+  bool owned = false;                         ///< this module commands the UAV now
+};
+
+/// A packet the agent's radio received.
+struct Received {
+  std::int32_t src;                 ///< sending UAV id
+  std::int64_t t_tx_ns;             ///< when the sender enqueued it [ns]
+  std::int64_t t_rx_ns;             ///< when its reception ended [ns]
+  std::vector<std::uint8_t> data;   ///< payload
+};
+
+/// What an agent does in one window; collected by the host.
+class Actions {
+ public:
+  /// Broadcasts `data` at time `t_ns` (inside the current window), or to `dst` if >= 0.
+  void Send(std::int64_t t_ns, std::vector<std::uint8_t> data, std::int32_t dst = -1);
+  /// Sends `command` (kind and targets filled in) to the agent's own autopilot at `t_ns`.
+  void Command(std::int64_t t_ns, uav_command_t command);
+  /// Logs event `kind` with fields `detail` (a JSON object) at `t_ns`.
+  void Event(std::int64_t t_ns, std::string kind, nlohmann::json detail = nlohmann::json::object());
+
+ private:
+  friend class AgentHost;
+  struct Packet {
+    std::int64_t t_ns;
+    std::int32_t dst;
+    std::vector<std::uint8_t> data;
+  };
+  struct LoggedEvent {
+    std::int64_t t_ns;
+    std::string kind;
+    nlohmann::json detail;
+  };
+  std::vector<Packet> packets_;
+  std::vector<uav_command_t> commands_;
+  std::vector<LoggedEvent> events_;
+};
+
+/// The window an agent advances through, and its inputs.
+struct Tick {
+  std::int64_t t_begin_ns;                ///< window start [ns]
+  std::int64_t t_end_ns;                  ///< window end, exclusive [ns]
+  const OwnState& own;                    ///< own UAV, as estimated at t_begin_ns
+  const std::vector<Received>& received;  ///< receptions since the last tick, by time
+};
+
+/// The behaviour of one UAV.
+class Agent {
+ public:
+  virtual ~Agent() = default;
+  /// Advances through `tick`; acts through `act`.
+  virtual void Step(const Tick& tick, Actions& act) = 0;
+  /// True once this agent has finished its part.
+  virtual bool Done() const = 0;
+  /// This agent's metrics (a JSON object), gathered into the module's metrics.
+  virtual nlohmann::json Metrics() const { return nlohmann::json::object(); }
+};
+
+}  // namespace swarmsim::agent

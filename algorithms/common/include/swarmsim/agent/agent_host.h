@@ -1,0 +1,39 @@
+// Hosts the agents of one module, one per UAV, as a single co-simulation
+// participant. It splits the swarm state (estimates only) and the receptions
+// by UAV, steps the agents in id order, and batches what they do.
+//
+// Subscribes: SWARM_STATE, RADIO_RX. Publishes: COMMANDS, RADIO_TX, EVENTS.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "swarmsim/agent/agent.h"
+#include "swarmsim/cosim/participant.h"
+
+namespace swarmsim::agent {
+
+/// A module's agents as a participant model.
+class AgentHost : public cosim::Model {
+ public:
+  /// `module` is the module's name (the command owner); `agents[i]` drives UAV i.
+  AgentHost(std::string module, std::vector<std::unique_ptr<Agent>> agents);
+
+  std::vector<std::string> Subscriptions() const override;
+  void Step(const cosim::Window& window, const cosim::Inputs& inputs, cosim::Outbox& out) override;
+  bool Done() const override;
+  /// {"agents": [per-agent metrics...]} plus what the module adds in Summarise().
+  nlohmann::json Metrics() const override;
+
+ protected:
+  /// Module-wide metrics computed from the agents' metrics (default: none).
+  virtual void Summarise(nlohmann::json& metrics) const { (void)metrics; }
+
+ private:
+  std::string module_;
+  std::vector<std::unique_ptr<Agent>> agents_;
+  std::vector<OwnState> own_;
+};
+
+}  // namespace swarmsim::agent

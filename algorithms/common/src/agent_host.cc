@@ -1,0 +1,120 @@
+#include "swarmsim/agent/agent_host.h"
+
+#include <algorithm>
+
+#include "swarmsim/interface/channels.h"
+#include "swarmsim/radio_rx_batch_t.hpp"
+#include "swarmsim/radio_tx_batch_t.hpp"
+#include "swarmsim/sim_event_batch_t.hpp"
+#include "swarmsim/swarm_state_t.hpp"
+#include "swarmsim/uav_command_batch_t.hpp"
+
+namespace swarmsim::agent {
+
+void Actions::Send(std::int64_t t_ns, std::vector<std::uint8_t> data, std::int32_t dst) {
+  packets_.push_back({t_ns, dst, std::move(data)});
+}
+
+void Actions::Command(std::int64_t t_ns, uav_command_t command) {
+  command.t_ns = t_ns;
+  commands_.push_back(std::move(command));
+}
+
+void Actions::Event(std::int64_t t_ns, std::string kind, nlohmann::json detail) {
+  events_.push_back({t_ns, std::move(kind), std::move(detail)});
+}
+
+AgentHost::AgentHost(std::string module, std::vector<std::unique_ptr<Agent>> agents)
+    : module_(std::move(module)), agents_(std::move(agents)), own_(agents_.size()) {
+  for (std::size_t i = 0; i < own_.size(); ++i) own_[i].id = static_cast<std::int32_t>(i);
+}
+
+std::vector<std::string> AgentHost::Subscriptions() const {
+  return {std::string(channels::kSwarmState), std::string(channels::kRadioRx)};
+}
+
+void AgentHost::Step(const cosim::Window& window, const cosim::Inputs& inputs, cosim::Outbox& out) {
+  // Only the estimate crosses into the agents' view.
+  for (const cosim::Message& m : inputs.On(std::string(channels::kSwarmState))) {
+    swarm_state_t state = m.Decode<swarm_state_t>();
+    for (const uav_state_t& uav : state.uavs) {
+      if (uav.id < 0 || static_cast<std::size_t>(uav.id) >= own_.size()) continue;
+      OwnState& own = own_[static_cast<std::size_t>(uav.id)];
+      own.t_ns = state.header.t_ns;
+      std::copy_n(uav.estimate.position_m, 3, own.position_m.begin());
+      std::copy_n(uav.estimate.velocity_mps, 3, own.velocity_mps.begin());
+      own.baro_altitude_m = uav.baro_altitude_m;
+      own.battery_soc = uav.battery_soc;
+      own.mode = uav.mode;
+      own.gnss_valid = uav.gnss_valid;
+      own.owned = uav.owner == module_;
+    }
+  }
+  std::vector<std::vector<Received>> received(agents_.size());
+  for (const cosim::Message& m : inputs.On(std::string(channels::kRadioRx))) {
+    radio_rx_batch_t batch = m.Decode<radio_rx_batch_t>();
+    for (radio_reception_t& rx : batch.receptions) {
+      if (rx.dst < 0 || static_cast<std::size_t>(rx.dst) >= agents_.size()) continue;
+      received[static_cast<std::size_t>(rx.dst)].push_back(
+          {rx.src, rx.t_tx_ns, rx.t_rx_ns, std::move(rx.data)});
+    }
+  }
+
+  radio_tx_batch_t tx;
+  uav_command_batch_t commands;
+  sim_event_batch_t events;
+  events.source = module_;
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    auto& inbox = received[i];
+    std::stable_sort(inbox.begin(), inbox.end(), [](const Received& a, const Received& b) {
+      return a.t_rx_ns != b.t_rx_ns ? a.t_rx_ns < b.t_rx_ns : a.src < b.src;
+    });
+    Actions act;
+    agents_[i]->Step(Tick{window.t_begin_ns, window.t_end_ns, own_[i], inbox}, act);
+    const auto uav = static_cast<std::int32_t>(i);
+    for (auto& p : act.packets_) {
+      radio_packet_t packet;
+      packet.t_ns = std::clamp(p.t_ns, window.t_begin_ns, window.t_end_ns - 1);
+      packet.src = uav;
+      packet.dst = p.dst;
+      packet.size = static_cast<std::int32_t>(p.data.size());
+      packet.data = std::move(p.data);
+      tx.packets.push_back(std::move(packet));
+    }
+    for (auto& c : act.commands_) {
+      c.uav = uav;
+      c.owner = module_;
+      commands.commands.push_back(std::move(c));
+    }
+    for (auto& e : act.events_) {
+      events.events.push_back(sim_event_t{e.t_ns, uav, e.kind, e.detail.dump()});
+    }
+  }
+  if (!tx.packets.empty()) {
+    tx.n_packets = static_cast<std::int32_t>(tx.packets.size());
+    out.Publish(channels::kRadioTx, window.t_begin_ns, tx);
+  }
+  if (!commands.commands.empty()) {
+    commands.n_commands = static_cast<std::int32_t>(commands.commands.size());
+    out.Publish(channels::kCommands, window.t_begin_ns, commands);
+  }
+  if (!events.events.empty()) {
+    events.n_events = static_cast<std::int32_t>(events.events.size());
+    out.Publish(channels::kEvents, window.t_begin_ns, events);
+  }
+}
+
+bool AgentHost::Done() const {
+  return std::all_of(agents_.begin(), agents_.end(), [](const auto& a) { return a->Done(); });
+}
+
+nlohmann::json AgentHost::Metrics() const {
+  nlohmann::json metrics = nlohmann::json::object();
+  nlohmann::json per_agent = nlohmann::json::array();
+  for (const auto& a : agents_) per_agent.push_back(a->Metrics());
+  metrics["agents"] = per_agent;
+  Summarise(metrics);
+  return metrics;
+}
+
+}  // namespace swarmsim::agent

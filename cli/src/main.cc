@@ -1,0 +1,36 @@
+// swarmsim: validate and run co-simulation scenarios.
+#include <CLI/CLI.hpp>
+
+#include "run_command.h"
+#include "swarmsim/interface/version.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"swarmsim: deterministic co-simulation of UAV swarms"};
+  app.set_version_flag("--version", swarmsim::kVersion);
+  app.require_subcommand(1);
+
+  swarmsim::cli::RunOptions run;
+  std::uint64_t seed = 0;
+  CLI::App* run_cmd = app.add_subcommand("run", "run a scenario and write its outputs");
+  run_cmd->add_option("scenario", run.scenario_path, "scenario YAML file")->required()->check(CLI::ExistingFile);
+  run_cmd->add_option("--out", run.out_dir, "output folder (default: runs/<scenario name>)");
+  CLI::Option* seed_opt = run_cmd->add_option("--seed", seed, "override the scenario's seed");
+  run_cmd->add_option("--realtime", run.realtime_factor, "hold sim time to wall time x FACTOR (default: as fast as possible)")
+      ->check(CLI::PositiveNumber);
+  run_cmd->add_option("--bus-loss", run.bus_loss, "testing: drop this fraction of bus messages in every process")
+      ->check(CLI::Range(0.0, 0.9));
+  run_cmd->add_flag("--quiet,-q", run.quiet, "no progress line and no summary");
+
+  std::string validate_path;
+  bool print_resolved = false;
+  CLI::App* validate_cmd = app.add_subcommand("validate", "check a scenario without running it");
+  validate_cmd->add_option("scenario", validate_path, "scenario YAML file")->required()->check(CLI::ExistingFile);
+  validate_cmd->add_flag("--resolved", print_resolved, "print the scenario with every default filled in");
+
+  CLI11_PARSE(app, argc, argv);
+  if (*run_cmd) {
+    if (*seed_opt) run.seed = seed;
+    return swarmsim::cli::RunScenario(run);
+  }
+  return swarmsim::cli::ValidateScenario(validate_path, print_resolved);
+}

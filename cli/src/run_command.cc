@@ -1,0 +1,295 @@
+#include "run_command.h"
+
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <random>
+
+#include "launcher.h"
+#include "progress.h"
+#include "run_outputs.h"
+#include "run_summary.h"
+#include "swarmsim/cosim/coordinator.h"
+#include "swarmsim/cosim/lcm_transport.h"
+#include "swarmsim/cosim/lossy_transport.h"
+#include "swarmsim/interface/channels.h"
+#include "swarmsim/scenario/scenario.h"
+
+namespace swarmsim::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::atomic<int> g_signal{0};
+
+void OnSignal(int sig) { g_signal = sig; }
+
+// A UDP port no socket on this host is bound to right now.
+int FreeUdpPort() {
+  int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_ANY);
+  addr.sin_port = 0;
+  socklen_t len = sizeof addr;
+  int port = 0;
+  if (fd >= 0 && ::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0 &&
+      ::getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len) == 0) {
+    port = ntohs(addr.sin_port);
+  }
+  if (fd >= 0) ::close(fd);
+  if (port == 0) throw std::runtime_error("cannot find a free UDP port for the bus");
+  return port;
+}
+
+std::string NewRunId() {
+  std::random_device device;
+  char id[16];
+  std::snprintf(id, sizeof id, "%08x", device());
+  return id;
+}
+
+struct Participant {
+  std::int32_t id;
+  std::string name;
+  std::string program;
+  int module_index;  // -1 for engine and netsim
+  bool finisher;
+};
+
+std::vector<Participant> ParticipantsOf(const scenario::Scenario& s) {
+  const std::string bin = ExecutableDir();
+  std::vector<Participant> list{{1, "engine", bin + "/swarmsim-engine", -1, false},
+                                {2, "netsim", bin + "/swarmsim-netsim", -1, false}};
+  const YAML::Node modules = s.resolved["modules"];
+  for (std::size_t i = 0; i < modules.size(); ++i) {
+    list.push_back({static_cast<std::int32_t>(3 + i), modules[i]["name"].as<std::string>(),
+                    bin + "/swarmsim-" + modules[i]["module"].as<std::string>(), static_cast<int>(i), true});
+  }
+  return list;
+}
+
+// Everything one run needs while it goes.
+class Run {
+ public:
+  Run(const RunOptions& options, scenario::Scenario scenario, std::string out_dir)
+      : options_(options), scenario_(std::move(scenario)), out_dir_(std::move(out_dir)) {}
+
+  int Execute();
+
+ private:
+  void Prepare();
+  void Launch();
+  void Drive();
+  void Shutdown(cosim::Coordinator* coordinator);
+  int Fail(const std::string& status, const std::string& who, const std::string& why);
+  void WriteSummary();
+
+  RunOptions options_;
+  scenario::Scenario scenario_;
+  std::string out_dir_;
+  std::string run_id_, url_;
+  std::vector<Participant> participants_;
+  Launcher launcher_;
+  std::unique_ptr<cosim::Transport> transport_;
+  std::unique_ptr<RunOutputs> outputs_;
+  RunReport report_;
+  Clock::time_point wall_start_;
+  bool stopping_ = false;
+};
+
+void Run::Prepare() {
+  fs::create_directories(out_dir_ + "/logs");
+  for (const char* stale : {"run.json", "events.jsonl", "trajectories.csv", "radio.csv", "lcm.log"}) {
+    fs::remove(out_dir_ + "/" + stale);
+  }
+  const std::string resolved_path = out_dir_ + "/scenario.resolved.yaml";
+  std::ofstream(resolved_path) << scenario::ToYaml(scenario_);
+  run_id_ = NewRunId();
+  url_ = "udpm://239.255.76.67:" + std::to_string(FreeUdpPort()) + "?ttl=0";
+  participants_ = ParticipantsOf(scenario_);
+  report_.scenario_path = options_.scenario_path;
+  report_.scenario_name = scenario_.resolved["name"].as<std::string>();
+  report_.run_id = run_id_;
+  report_.lcm_url = url_;
+  report_.seed = scenario_.seed();
+  report_.uav_count = scenario_.uav_count();
+  report_.step_s = static_cast<double>(scenario_.step_ns()) * 1e-9;
+  for (const Participant& p : participants_) report_.participants.push_back({p.id, p.name, p.program, 0});
+  WriteSummary();
+}
+
+void Run::Launch() {
+  transport_ = std::make_unique<cosim::LcmTransport>(url_, run_id_);
+  if (options_.bus_loss > 0) {
+    transport_ = std::make_unique<cosim::LossyTransport>(std::move(transport_), options_.bus_loss, 1);
+  }
+  const double timeout_s = scenario_.resolved["cosim"]["timeout_s"].as<double>();
+  for (const Participant& p : participants_) {
+    ChildSpec spec{p.name, p.program,
+                   {"--lcm-url", url_, "--run-id", run_id_, "--id", std::to_string(p.id), "--name", p.name,
+                    "--scenario", out_dir_ + "/scenario.resolved.yaml", "--out", out_dir_,
+                    "--coordinator-timeout", std::to_string(std::max(10.0, 2.5 * timeout_s))},
+                   out_dir_ + "/logs/" + p.name + ".log"};
+    if (p.module_index >= 0) {
+      spec.args.push_back("--module-index");
+      spec.args.push_back(std::to_string(p.module_index));
+    }
+    if (options_.bus_loss > 0) {
+      spec.args.push_back("--bus-loss");
+      spec.args.push_back(std::to_string(options_.bus_loss));
+    }
+    launcher_.Spawn(spec);
+  }
+}
+
+void Run::Drive() {
+  cosim::CoordinatorOptions co;
+  co.run_id = run_id_;
+  std::map<std::int32_t, std::string> names{{0, "swarmsim"}};
+  for (const Participant& p : participants_) {
+    co.participants.push_back({p.id, p.name, p.finisher});
+    names[p.id] = p.name;
+  }
+  const YAML::Node cosim = scenario_.resolved["cosim"];
+  co.step_ns = scenario_.step_ns();
+  co.end_ns = scenario_.duration_ns();
+  co.end_when_done = cosim["end_when_done"].as<bool>();
+  co.participant_timeout = std::chrono::milliseconds(std::llround(cosim["timeout_s"].as<double>() * 1000));
+  co.startup_timeout = std::chrono::milliseconds(std::llround(cosim["startup_timeout_s"].as<double>() * 1000));
+  co.realtime_factor = options_.realtime_factor;
+  const YAML::Node out = scenario_.resolved["outputs"];
+  const bool lcm_log = out["lcm_log"].as<bool>();
+  co.observe_all = lcm_log;
+  co.observe = {std::string(channels::kEvents), std::string(channels::kSwarmState),
+                std::string(channels::kMetrics)};
+  outputs_ = std::make_unique<RunOutputs>(out_dir_, out["trajectory_rate_hz"].as<double>(), lcm_log,
+                                          channels::Prefix(run_id_), names, co.step_ns);
+
+  cosim::Coordinator coordinator(co, *transport_);
+  Progress progress(co.end_ns, !options_.quiet && ::isatty(STDERR_FILENO));
+  coordinator.on_step = [&](const cosim::Window& window, const cosim::Inputs& inputs) {
+    outputs_->OnStep(window, inputs);
+    report_.steps = window.step + 1;
+    report_.sim_time_s = static_cast<double>(window.t_end_ns) * 1e-9;
+    progress.Update(window.t_end_ns);
+  };
+  coordinator.on_poll = [&] {
+    if (g_signal != 0) throw cosim::RunFailure("", std::string("interrupted by ") + strsignal(g_signal));
+    if (auto exit = launcher_.Reap()) {
+      throw cosim::RunFailure(exit->name, exit->name + " " + exit->how);
+    }
+  };
+  wall_start_ = Clock::now();
+  try {
+    cosim::RunResult result = coordinator.Run();
+    progress.Finish();
+    report_.ended_early = result.ended_early;
+    for (ParticipantReport& p : report_.participants) {
+      p.busy_s = static_cast<double>(result.busy_ns[p.id]) * 1e-9;
+    }
+  } catch (...) {
+    progress.Finish();
+    Shutdown(&coordinator);
+    throw;
+  }
+  Shutdown(&coordinator);
+}
+
+void Run::Shutdown(cosim::Coordinator* coordinator) {
+  if (stopping_) return;
+  stopping_ = true;
+  report_.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start_).count();
+  coordinator->Stop([&] { return launcher_.AllExited(); }, std::chrono::milliseconds(2000));
+  launcher_.TerminateAll(1000);
+  outputs_->Finish();
+  report_.events = outputs_->events_written();
+  report_.participant_metrics = outputs_->metrics();
+}
+
+void Run::WriteSummary() { WriteRunJson(out_dir_ + "/run.json", report_); }
+
+int Run::Fail(const std::string& status, const std::string& who, const std::string& why) {
+  report_.status = status;
+  report_.failed_participant = who;
+  report_.failure = why;
+  WriteSummary();
+  std::cerr << "swarmsim: run " << status << ": " << why << "\n";
+  if (!who.empty()) {
+    std::cerr << "swarmsim: last lines of " << out_dir_ << "/logs/" << who << ".log:\n" << launcher_.Tail(who, 15);
+  }
+  std::cerr << "swarmsim: what was written so far is in " << out_dir_ << "\n";
+  return status == "interrupted" ? 130 : 1;
+}
+
+int Run::Execute() {
+  try {
+    Prepare();
+    Launch();
+    Drive();
+  } catch (const cosim::RunFailure& failure) {
+    return Fail(g_signal != 0 ? "interrupted" : "failed", failure.participant, failure.what());
+  } catch (const std::exception& e) {
+    launcher_.TerminateAll(500);
+    if (outputs_) outputs_->Finish();
+    return Fail("failed", "", e.what());
+  }
+  report_.status = "completed";
+  WriteSummary();
+  if (!options_.quiet) {
+    const double rtf = report_.wall_time_s > 0 ? report_.sim_time_s / report_.wall_time_s : 0;
+    std::printf("swarmsim: %d UAVs, %.1f s simulated in %.2f s (%.1fx real time)%s\n", report_.uav_count,
+                report_.sim_time_s, report_.wall_time_s, rtf, report_.ended_early ? ", every module done" : "");
+    std::printf("swarmsim: outputs in %s/ (run.json, events.jsonl, trajectories.csv, radio.csv%s)\n",
+                out_dir_.c_str(), scenario_.resolved["outputs"]["lcm_log"].as<bool>() ? ", lcm.log" : "");
+  }
+  return 0;
+}
+
+}  // namespace
+
+int RunScenario(const RunOptions& options) {
+  scenario::Scenario s;
+  try {
+    s = scenario::Load(options.scenario_path);
+  } catch (const scenario::ScenarioError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  }
+  if (options.seed) s.resolved["seed"] = *options.seed;
+  std::string out = options.out_dir.empty() ? "runs/" + fs::path(options.scenario_path).stem().string()
+                                            : options.out_dir;
+  struct sigaction action {};
+  action.sa_handler = OnSignal;
+  ::sigaction(SIGINT, &action, nullptr);
+  ::sigaction(SIGTERM, &action, nullptr);
+  Run run(options, std::move(s), out);
+  return run.Execute();
+}
+
+int ValidateScenario(const std::string& scenario_path, bool print_resolved) {
+  try {
+    scenario::Scenario s = scenario::Load(scenario_path);
+    if (print_resolved) {
+      std::cout << scenario::ToYaml(s);
+    } else {
+      std::cout << scenario_path << ": valid (" << s.uav_count() << " UAVs, "
+                << s.resolved["duration_s"].as<double>() << " s, " << s.resolved["modules"].size() << " module(s))\n";
+    }
+    return 0;
+  } catch (const scenario::ScenarioError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace swarmsim::cli

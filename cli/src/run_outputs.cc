@@ -1,0 +1,124 @@
+#include "run_outputs.h"
+
+#include <algorithm>
+#include <cmath>
+#include <lcm/lcm-cpp.hpp>
+#include <nlohmann/json.hpp>
+
+#include "swarmsim/interface/channels.h"
+#include "swarmsim/metrics_t.hpp"
+#include "swarmsim/sim_event_batch_t.hpp"
+#include "swarmsim/swarm_state_t.hpp"
+
+namespace swarmsim::cli {
+
+namespace {
+
+constexpr const char* kTrajectoryHeader =
+    "t_s,uav,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,qw,qx,qy,qz,"
+    "est_x_m,est_y_m,est_z_m,est_vx_mps,est_vy_mps,est_vz_mps,mode,battery_soc,energy_wh\n";
+
+}  // namespace
+
+RunOutputs::RunOutputs(const std::string& out_dir, double trajectory_rate_hz, bool lcm_log, std::string run_prefix,
+                       std::map<std::int32_t, std::string> names, std::int64_t step_ns)
+    : events_(out_dir + "/events.jsonl"),
+      trajectories_(out_dir + "/trajectories.csv"),
+      run_prefix_(std::move(run_prefix)),
+      names_(std::move(names)),
+      step_ns_(step_ns),
+      sample_period_ns_(trajectory_rate_hz > 0 ? std::llround(1e9 / trajectory_rate_hz) : 0) {
+  trajectories_ << kTrajectoryHeader;
+  if (lcm_log) log_ = std::make_unique<lcm::LogFile>(out_dir + "/lcm.log", "w");
+}
+
+RunOutputs::~RunOutputs() = default;
+
+void RunOutputs::TakeEvents(const cosim::Message& message) {
+  sim_event_batch_t batch = message.Decode<sim_event_batch_t>();
+  std::int32_t index = 0;
+  for (const sim_event_t& e : batch.events) {
+    nlohmann::ordered_json line;
+    line["t_s"] = static_cast<double>(e.t_ns) * 1e-9;
+    line["t_ns"] = e.t_ns;
+    line["source"] = batch.source;
+    line["uav"] = e.uav;
+    line["kind"] = e.kind;
+    nlohmann::ordered_json detail = nlohmann::ordered_json::parse(e.detail, nullptr, false);
+    if (detail.is_object()) {
+      for (auto& [key, value] : detail.items()) line[key] = value;
+    }
+    pending_.push_back({e.t_ns, message.header.step, message.header.sender, message.header.seq, index++,
+                        line.dump()});
+  }
+}
+
+void RunOutputs::TakeState(const cosim::Message& message) {
+  if (sample_period_ns_ == 0) return;
+  swarm_state_t state = message.Decode<swarm_state_t>();
+  if (state.header.t_ns < next_sample_ns_) return;
+  next_sample_ns_ = (state.header.t_ns / sample_period_ns_ + 1) * sample_period_ns_;
+  char row[512];
+  for (const uav_state_t& u : state.uavs) {
+    const auto& p = u.truth.position_m;
+    const auto& v = u.truth.velocity_mps;
+    const auto& q = u.truth.attitude_wxyz;
+    const auto& ep = u.estimate.position_m;
+    const auto& ev = u.estimate.velocity_mps;
+    std::snprintf(row, sizeof row,
+                  "%.3f,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.6f,%.6f,%.6f,%.6f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%d,"
+                  "%.6f,%.6f\n",
+                  static_cast<double>(state.header.t_ns) * 1e-9, u.id, p[0], p[1], p[2], v[0], v[1], v[2], q[0],
+                  q[1], q[2], q[3], ep[0], ep[1], ep[2], ev[0], ev[1], ev[2], u.mode, u.battery_soc,
+                  u.energy_used_wh);
+    trajectories_ << row;
+  }
+}
+
+void RunOutputs::FlushEventsBefore(std::int64_t t_ns) {
+  auto order = [](const PendingEvent& a, const PendingEvent& b) {
+    return std::tie(a.t_ns, a.sender, a.step, a.seq, a.index) < std::tie(b.t_ns, b.sender, b.step, b.seq, b.index);
+  };
+  std::sort(pending_.begin(), pending_.end(), order);
+  auto end = std::find_if(pending_.begin(), pending_.end(), [&](const PendingEvent& e) { return e.t_ns >= t_ns; });
+  for (auto it = pending_.begin(); it != end; ++it) events_ << it->line << '\n';
+  events_written_ += end - pending_.begin();
+  pending_.erase(pending_.begin(), end);
+}
+
+void RunOutputs::OnStep(const cosim::Window& window, const cosim::Inputs& inputs) {
+  for (const auto& [channel, messages] : inputs.All()) {
+    for (const cosim::Message& m : messages) {
+      if (channel == channels::kEvents) TakeEvents(m);
+      if (channel == channels::kSwarmState) TakeState(m);
+      if (channel == channels::kMetrics) {
+        metrics_t metrics = m.Decode<metrics_t>();
+        metrics_[metrics.name] = metrics.json;
+      }
+      if (log_) {
+        lcm::LogEvent event;
+        event.eventnum = log_event_number_++;
+        event.timestamp = m.header.t_ns / 1000;
+        event.channel = run_prefix_ + channel;
+        event.datalen = static_cast<int32_t>(m.bytes.size());
+        event.data = const_cast<std::uint8_t*>(m.bytes.data());
+        log_->writeEvent(&event);
+      }
+    }
+  }
+  // Participants may stamp events up to one window in the past (netsim runs a window behind).
+  FlushEventsBefore(window.t_begin_ns - step_ns_);
+  if (window.step % 100 == 0) {
+    events_.flush();
+    trajectories_.flush();
+  }
+}
+
+void RunOutputs::Finish() {
+  FlushEventsBefore(INT64_MAX);
+  events_.flush();
+  trajectories_.flush();
+  log_.reset();
+}
+
+}  // namespace swarmsim::cli

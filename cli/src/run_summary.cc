@@ -1,0 +1,88 @@
+#include "run_summary.h"
+
+#include <lcm/lcm.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "swarmsim/camera_frame_t.hpp"
+#include "swarmsim/cosim_step_t.hpp"
+#include "swarmsim/fault_t.hpp"
+#include "swarmsim/interface/version.h"
+#include "swarmsim/metrics_t.hpp"
+#include "swarmsim/phase_t.hpp"
+#include "swarmsim/radio_rx_batch_t.hpp"
+#include "swarmsim/radio_tx_batch_t.hpp"
+#include "swarmsim/sim_event_batch_t.hpp"
+#include "swarmsim/swarm_state_t.hpp"
+#include "swarmsim/uav_command_batch_t.hpp"
+
+namespace swarmsim::cli {
+
+namespace {
+
+template <class T>
+void Fingerprint(nlohmann::ordered_json& out) {
+  char hex[20];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(T::getHash()));
+  out[T::getTypeName()] = hex;
+}
+
+// The fingerprint of each top-level type on the bus is the interface version.
+nlohmann::ordered_json InterfaceFingerprints() {
+  nlohmann::ordered_json out;
+  Fingerprint<cosim_step_t>(out);
+  Fingerprint<swarm_state_t>(out);
+  Fingerprint<uav_command_batch_t>(out);
+  Fingerprint<radio_tx_batch_t>(out);
+  Fingerprint<radio_rx_batch_t>(out);
+  Fingerprint<sim_event_batch_t>(out);
+  Fingerprint<fault_t>(out);
+  Fingerprint<phase_t>(out);
+  Fingerprint<camera_frame_t>(out);
+  Fingerprint<metrics_t>(out);
+  return out;
+}
+
+}  // namespace
+
+void WriteRunJson(const std::string& path, const RunReport& r) {
+  nlohmann::ordered_json j;
+  j["status"] = r.status;
+  if (!r.failure.empty()) j["failure"] = {{"participant", r.failed_participant}, {"reason", r.failure}};
+  j["scenario"] = r.scenario_path;
+  j["name"] = r.scenario_name;
+  j["seed"] = r.seed;
+  j["uav_count"] = r.uav_count;
+  j["sim_time_s"] = r.sim_time_s;
+  j["wall_time_s"] = r.wall_time_s;
+  j["real_time_factor"] = r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0;
+  j["steps"] = r.steps;
+  j["step_s"] = r.step_s;
+  j["ended_early"] = r.ended_early;
+  j["run_id"] = r.run_id;
+  j["lcm_url"] = r.lcm_url;
+  j["versions"] = {{"swarmsim", kVersion},
+                   {"lcm", std::to_string(LCM_MAJOR_VERSION) + "." + std::to_string(LCM_MINOR_VERSION) + "." +
+                               std::to_string(LCM_MICRO_VERSION)},
+                   {"interface", InterfaceFingerprints()}};
+  nlohmann::ordered_json participants = nlohmann::ordered_json::array();
+  for (const ParticipantReport& p : r.participants) {
+    participants.push_back({{"id", p.id}, {"name", p.name}, {"program", p.program}, {"busy_s", p.busy_s}});
+  }
+  j["participants"] = participants;
+  nlohmann::ordered_json metrics;
+  metrics["events"] = r.events;
+  for (const auto& [name, text] : r.participant_metrics) {
+    metrics[name] = nlohmann::ordered_json::parse(text, nullptr, false);
+  }
+  j["metrics"] = metrics;
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << j.dump(2) << '\n';
+  }
+  std::rename(tmp.c_str(), path.c_str());
+}
+
+}  // namespace swarmsim::cli
