@@ -82,6 +82,15 @@ bool Launcher::AllExited() {
   return true;
 }
 
+void Launcher::Kill(const std::string& name) {
+  for (Child& c : children_) {
+    if (!c.running || c.spec.name != name) continue;
+    ::kill(c.pid, SIGKILL);
+    ::waitpid(c.pid, nullptr, 0);
+    c.running = false;
+  }
+}
+
 void Launcher::TerminateAll(int grace_ms) {
   if (AllExited()) return;
   for (const Child& c : children_) {

@@ -42,6 +42,9 @@ class Launcher {
   /// True once every child has ended (reaping them).
   bool AllExited();
 
+  /// SIGKILL to child `name` if it still runs (no-op for "" or unknown names).
+  void Kill(const std::string& name);
+
   /// SIGTERM to every child still running, then SIGKILL after `grace_ms`.
   void TerminateAll(int grace_ms);
 

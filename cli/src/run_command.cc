@@ -115,7 +115,10 @@ void Run::Prepare() {
   const std::string resolved_path = out_dir_ + "/scenario.resolved.yaml";
   std::ofstream(resolved_path) << scenario::ToYaml(scenario_);
   run_id_ = NewRunId();
-  url_ = "udpm://239.255.76.67:" + std::to_string(FreeUdpPort()) + "?ttl=0";
+  // SWARMSIM_LCM_PORT pins the port (runs then share a multicast group; the run id keeps them apart).
+  const char* pinned = std::getenv("SWARMSIM_LCM_PORT");
+  const int port = pinned ? std::stoi(pinned) : FreeUdpPort();
+  url_ = "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0";
   participants_ = ParticipantsOf(scenario_);
   report_.scenario_path = options_.scenario_path;
   report_.scenario_name = scenario_.resolved["name"].as<std::string>();
@@ -172,8 +175,8 @@ void Run::Drive() {
   co.observe_all = lcm_log;
   co.observe = {std::string(channels::kEvents), std::string(channels::kSwarmState),
                 std::string(channels::kMetrics)};
-  outputs_ = std::make_unique<RunOutputs>(out_dir_, out["trajectory_rate_hz"].as<double>(), lcm_log,
-                                          channels::Prefix(run_id_), names, co.step_ns);
+  outputs_ = std::make_unique<RunOutputs>(out_dir_, out["trajectory_rate_hz"].as<double>(), lcm_log, names,
+                                          co.step_ns);
 
   cosim::Coordinator coordinator(co, *transport_);
   Progress progress(co.end_ns, !options_.quiet && ::isatty(STDERR_FILENO));
@@ -197,6 +200,11 @@ void Run::Drive() {
     for (ParticipantReport& p : report_.participants) {
       p.busy_s = static_cast<double>(result.busy_ns[p.id]) * 1e-9;
     }
+  } catch (const cosim::RunFailure& failure) {
+    progress.Finish();
+    launcher_.Kill(failure.participant);  // a hung participant would only delay the stop
+    Shutdown(&coordinator);
+    throw;
   } catch (...) {
     progress.Finish();
     Shutdown(&coordinator);
@@ -209,8 +217,8 @@ void Run::Shutdown(cosim::Coordinator* coordinator) {
   if (stopping_) return;
   stopping_ = true;
   report_.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start_).count();
-  coordinator->Stop([&] { return launcher_.AllExited(); }, std::chrono::milliseconds(2000));
-  launcher_.TerminateAll(1000);
+  coordinator->Stop([&] { return launcher_.AllExited(); }, std::chrono::milliseconds(1000));
+  launcher_.TerminateAll(500);
   outputs_->Finish();
   report_.events = outputs_->events_written();
   report_.participant_metrics = outputs_->metrics();

@@ -18,13 +18,16 @@ constexpr const char* kTrajectoryHeader =
     "t_s,uav,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,qw,qx,qy,qz,"
     "est_x_m,est_y_m,est_z_m,est_vx_mps,est_vy_mps,est_vz_mps,mode,battery_soc,energy_wh\n";
 
+// lcm.log names channels without the run id, so that two runs of one scenario and seed
+// give identical logs.
+constexpr const char* kLogChannelPrefix = "SWARMSIM/";
+
 }  // namespace
 
-RunOutputs::RunOutputs(const std::string& out_dir, double trajectory_rate_hz, bool lcm_log, std::string run_prefix,
+RunOutputs::RunOutputs(const std::string& out_dir, double trajectory_rate_hz, bool lcm_log,
                        std::map<std::int32_t, std::string> names, std::int64_t step_ns)
     : events_(out_dir + "/events.jsonl"),
       trajectories_(out_dir + "/trajectories.csv"),
-      run_prefix_(std::move(run_prefix)),
       names_(std::move(names)),
       step_ns_(step_ns),
       sample_period_ns_(trajectory_rate_hz > 0 ? std::llround(1e9 / trajectory_rate_hz) : 0) {
@@ -99,7 +102,7 @@ void RunOutputs::OnStep(const cosim::Window& window, const cosim::Inputs& inputs
         lcm::LogEvent event;
         event.eventnum = log_event_number_++;
         event.timestamp = m.header.t_ns / 1000;
-        event.channel = run_prefix_ + channel;
+        event.channel = std::string(kLogChannelPrefix) + channel;
         event.datalen = static_cast<int32_t>(m.bytes.size());
         event.data = const_cast<std::uint8_t*>(m.bytes.data());
         log_->writeEvent(&event);

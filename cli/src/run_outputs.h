@@ -22,7 +22,7 @@ namespace swarmsim::cli {
 class RunOutputs {
  public:
   /// `names` maps participant id to name (the "source" of events).
-  RunOutputs(const std::string& out_dir, double trajectory_rate_hz, bool lcm_log, std::string run_prefix,
+  RunOutputs(const std::string& out_dir, double trajectory_rate_hz, bool lcm_log,
              std::map<std::int32_t, std::string> names, std::int64_t step_ns);
   ~RunOutputs();
 
@@ -49,7 +49,6 @@ class RunOutputs {
   std::ofstream events_;
   std::ofstream trajectories_;
   std::unique_ptr<lcm::LogFile> log_;
-  std::string run_prefix_;
   std::map<std::int32_t, std::string> names_;
   std::int64_t step_ns_;
   std::int64_t sample_period_ns_;   // 0 = no trajectories

@@ -105,7 +105,7 @@ void Coordinator::WaitForReadies(const Window& window, std::int8_t command,
     }
     if (now >= next_retry) {
       PublishStep(window, command, manifest);
-      retry = std::min(2 * retry, std::chrono::milliseconds(500));
+      retry = std::min(2 * retry, std::chrono::microseconds(500'000));
       next_retry = now + retry;
     }
   }
@@ -113,6 +113,7 @@ void Coordinator::WaitForReadies(const Window& window, std::int8_t command,
 
 void Coordinator::WaitForData(std::int64_t step, const Manifest& manifest) {
   auto since = Clock::now();
+  auto wait = options_.retry_interval;
   while (true) {
     std::vector<Missing> missing = inbox_.MissingFor(step, manifest);
     if (missing.empty()) return;
@@ -122,7 +123,8 @@ void Coordinator::WaitForData(std::int64_t step, const Manifest& manifest) {
                                 " messages of step " + std::to_string(step));
     }
     RequestResend(transport_, prefix_, 0, step, missing);
-    PollOnce(options_.retry_interval);
+    PollOnce(wait);
+    wait = std::min(2 * wait, std::chrono::microseconds(100'000));
   }
 }
 

@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+
 #include "resend.h"
 #include "swarmsim/cosim_hello_t.hpp"
 #include "swarmsim/cosim_ready_t.hpp"
@@ -55,9 +57,9 @@ void Participant::Run(Model& model) {
   while (!stop_) {
     if (!started && Clock::now() >= next_hello) {
       PublishHello();
-      next_hello = Clock::now() + 10 * options_.retry_interval;
+      next_hello = Clock::now() + std::chrono::milliseconds(200);
     }
-    transport_.Poll(options_.retry_interval);
+    transport_.Poll(std::chrono::milliseconds(50));
     while (!steps_.empty() && !stop_) {
       cosim_step_t step = std::move(steps_.front());
       steps_.erase(steps_.begin());
@@ -85,6 +87,8 @@ void Participant::Run(Model& model) {
 void Participant::GatherInputs(const cosim_step_t& step) {
   if (step.step == 0) return;
   auto since = Clock::now();
+  auto wait = options_.retry_interval;
+  transport_.Poll(std::chrono::microseconds(0));
   while (true) {
     std::vector<Missing> missing = inbox_.MissingFor(step.step - 1, step.counts);
     if (missing.empty()) return;
@@ -95,7 +99,8 @@ void Participant::GatherInputs(const cosim_step_t& step) {
                              std::to_string(step.step - 1) + " never arrived");
     }
     RequestResend(transport_, prefix_, options_.id, step.step - 1, missing);
-    transport_.Poll(options_.retry_interval);
+    transport_.Poll(wait);
+    wait = std::min(2 * wait, std::chrono::microseconds(100'000));
   }
 }
 

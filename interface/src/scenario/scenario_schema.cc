@@ -11,7 +11,7 @@ namespace {
 std::shared_ptr<Schema> CosimSchema() {
   auto s = std::make_shared<Schema>();
   s->Double("step_ms", 10.0, 0.1, 1000.0, "exchange step of the lockstep [ms]")
-      .Double("timeout_s", 4.0, 0.1, 3600.0,
+      .Double("timeout_s", 3.0, 0.1, 3600.0,
               "a participant silent this long during a step fails the run [s]")
       .Double("startup_timeout_s", 30.0, 1.0, 3600.0, "time every participant has to join [s]")
       .Bool("end_when_done", true, "end the run early once every algorithm module is done");

@@ -34,9 +34,9 @@ struct CoordinatorOptions {
   std::int64_t step_ns = 10'000'000;          ///< exchange step [ns]
   std::int64_t end_ns = 0;                    ///< sim time at which the run ends [ns]
   bool end_when_done = true;                  ///< end early once every finisher is done
-  std::chrono::milliseconds participant_timeout{4000};  ///< silence that fails the run
+  std::chrono::milliseconds participant_timeout{3000};  ///< silence that fails the run
   std::chrono::milliseconds startup_timeout{30000};     ///< time to wait for every HELLO
-  std::chrono::milliseconds retry_interval{20};         ///< first re-publication delay
+  std::chrono::microseconds retry_interval{2000};       ///< first re-publication delay (doubles)
   double realtime_factor = 0;                 ///< >0: hold sim time to wall time x factor
   std::vector<std::string> observe;           ///< data channels handed to on_step
   bool observe_all = false;                   ///< hand every data channel to on_step

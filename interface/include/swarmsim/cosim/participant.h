@@ -52,8 +52,8 @@ struct ParticipantOptions {
   std::string run_id;          ///< run id carried by every channel name
   /// Silence of the coordinator after which the participant gives up.
   std::chrono::milliseconds coordinator_timeout{10000};
-  /// Interval between repeated HELLOs and resend requests.
-  std::chrono::milliseconds retry_interval{20};
+  /// First delay before a resend request is repeated (it doubles up to 100 ms).
+  std::chrono::microseconds retry_interval{2000};
 };
 
 /// Thrown when the run cannot go on (coordinator silent, data lost for good).

@@ -1,0 +1,121 @@
+// A whole run through real processes: its outputs, their determinism, and
+// their independence from bus loss and from other runs on the same host.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "run_helpers.h"
+
+namespace swarmsim::testing {
+namespace {
+
+const char* kOutputs[] = {"events.jsonl", "trajectories.csv", "radio.csv", "lcm.log"};
+
+std::string RunSmall(const std::string& name, const std::string& extra = "") {
+  std::string out = FreshDir(name);
+  CommandResult r = Swarmsim("run " + TestScenario("heartbeat_small.yaml") + " --quiet --out " + out + " " + extra);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  return out;
+}
+
+TEST(Run, SmallScenarioWritesEveryOutput) {
+  std::string out = RunSmall("small");
+  nlohmann::json run = nlohmann::json::parse(ReadFile(out + "/run.json"));
+  EXPECT_EQ(run["status"], "completed");
+  EXPECT_EQ(run["seed"], 7);
+  EXPECT_EQ(run["uav_count"], 10);
+  EXPECT_GT(run["real_time_factor"].get<double>(), 1.0);
+  EXPECT_TRUE(run["ended_early"].get<bool>());  // every UAV landed before 60 s
+  // Climb to 10 m at 2.5 m/s, 20 s of heartbeats, descend at 1.5 m/s: done in ~30 s.
+  EXPECT_GT(run["sim_time_s"].get<double>(), 28.0);
+  EXPECT_LT(run["sim_time_s"].get<double>(), 35.0);
+  EXPECT_EQ(run["participants"].size(), 3u);
+  const auto& hb = run["metrics"]["heartbeat"];
+  EXPECT_EQ(hb["agents"].size(), 10u);
+  for (const auto& agent : hb["agents"]) {
+    EXPECT_EQ(agent["peers_heard"], 9);
+    // Reception time minus send time: the ideal channel's 1 ms.
+    EXPECT_DOUBLE_EQ(agent["mean_latency_ms"].get<double>(), 1.0);
+  }
+  EXPECT_GT(hb["delivery_ratio"].get<double>(), 0.98);
+  EXPECT_GT(run["metrics"]["events"].get<int>(), 40);
+  // The resolved scenario holds every default and validates again.
+  CommandResult again = Swarmsim("validate " + out + "/scenario.resolved.yaml");
+  EXPECT_EQ(again.exit_code, 0) << again.output;
+  // Every event line is a JSON object with time, source and kind, in time order.
+  std::istringstream events(ReadFile(out + "/events.jsonl"));
+  double last_t = -1;
+  int takeoffs = 0, landings = 0;
+  for (std::string line; std::getline(events, line);) {
+    nlohmann::json e = nlohmann::json::parse(line);
+    EXPECT_GE(e["t_s"].get<double>(), last_t);
+    last_t = e["t_s"].get<double>();
+    takeoffs += e["kind"] == "takeoff_complete";
+    landings += e["kind"] == "landed";
+  }
+  EXPECT_EQ(takeoffs, 10);
+  EXPECT_EQ(landings, 10);
+  // trajectories.csv: a header, then 10 Hz x 10 UAVs.
+  std::istringstream rows(ReadFile(out + "/trajectories.csv"));
+  std::string header;
+  std::getline(rows, header);
+  EXPECT_EQ(header.rfind("t_s,uav,x_m,y_m,z_m,", 0), 0u);
+  int count = 0;
+  for (std::string line; std::getline(rows, line);) ++count;
+  EXPECT_NEAR(count, run["sim_time_s"].get<double>() * 10 * 10, 20);
+  // radio.csv: 90 directed links.
+  std::istringstream links(ReadFile(out + "/radio.csv"));
+  int link_rows = -1;
+  for (std::string line; std::getline(links, line);) ++link_rows;
+  EXPECT_EQ(link_rows, 90);
+  EXPECT_GT(ReadFile(out + "/lcm.log").size(), 10000u);
+}
+
+TEST(Run, SameScenarioAndSeedGiveIdenticalOutputs) {
+  std::string a = RunSmall("determinism_a");
+  std::string b = RunSmall("determinism_b");
+  for (const char* file : kOutputs) {
+    EXPECT_EQ(ReadFile(a + "/" + file), ReadFile(b + "/" + file)) << file << " differs";
+  }
+}
+
+TEST(Run, AnotherSeedIsAnotherRun) {
+  std::string a = RunSmall("seed_a");
+  std::string b = RunSmall("seed_b", "--seed 8");
+  nlohmann::json run = nlohmann::json::parse(ReadFile(b + "/run.json"));
+  EXPECT_EQ(run["seed"], 8);
+  EXPECT_NE(ReadFile(a + "/scenario.resolved.yaml"), ReadFile(b + "/scenario.resolved.yaml"));
+}
+
+TEST(Run, LossOnTheBusLeavesOutputsBitIdentical) {
+  std::string clean = RunSmall("lossless");
+  std::string lossy = RunSmall("lossy", "--bus-loss 0.05");
+  for (const char* file : kOutputs) {
+    EXPECT_EQ(ReadFile(clean + "/" + file), ReadFile(lossy + "/" + file)) << file << " differs";
+  }
+}
+
+TEST(Run, TwoRunsOnOneBusNeverHearEachOther) {
+  // Both runs share one namespace and one multicast port; only the run id in the
+  // channel names separates them. Each must equal a run made alone.
+  std::string alone = RunSmall("alone");
+  std::string a = FreshDir("together_a"), b = FreshDir("together_b");
+  std::string scenario = TestScenario("heartbeat_small.yaml");
+  CommandResult r = Shell("export SWARMSIM_LCM_PORT=7667; $SWARMSIM run " + scenario + " --quiet --out " + a +
+                          " & first=$!; $SWARMSIM run " + scenario + " --quiet --out " + b +
+                          " && wait $first");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* file : kOutputs) {
+    EXPECT_EQ(ReadFile(alone + "/" + file), ReadFile(a + "/" + file)) << file << " differs (a)";
+    EXPECT_EQ(ReadFile(alone + "/" + file), ReadFile(b + "/" + file)) << file << " differs (b)";
+  }
+  nlohmann::json run_a = nlohmann::json::parse(ReadFile(a + "/run.json"));
+  nlohmann::json run_b = nlohmann::json::parse(ReadFile(b + "/run.json"));
+  EXPECT_EQ(run_a["lcm_url"], run_b["lcm_url"]);
+  EXPECT_NE(run_a["run_id"], run_b["run_id"]);
+}
+
+}  // namespace
+}  // namespace swarmsim::testing

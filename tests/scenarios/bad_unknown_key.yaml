@@ -1,0 +1,4 @@
+name: bad
+uavs:
+  count: 4
+  colour: red
