@@ -1,1 +1,3 @@
-# bench: see the component's README section in docs/.
+# Benchmarks: executables, not tests. bench/run-all.sh runs them; their numbers
+# go into docs/performance.md with the command and the machine.
+add_subdirectory(cosim)

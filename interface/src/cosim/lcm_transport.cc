@@ -3,17 +3,37 @@
 #include <poll.h>
 
 #include <lcm/lcm-cpp.hpp>
+#include <regex>
 #include <stdexcept>
 
 #include "swarmsim/interface/channels.h"
 
 namespace swarmsim::cosim {
 
+namespace {
+
+// The URL of the coordinator's own bus: the same group on the next port.
+std::string UpstreamUrl(const std::string& url) {
+  static const std::regex kPort(R"(^(udpm://[^:/?]+:)(\d+)(.*)$)");
+  std::smatch m;
+  if (!std::regex_match(url, m, kPort)) {
+    throw std::runtime_error("LCM URL " + url + " is not of the form udpm://GROUP:PORT[?options]");
+  }
+  return m[1].str() + std::to_string(std::stoi(m[2].str()) + 1) + m[3].str();
+}
+
+bool IsUpstream(std::string_view channel) {
+  return channel.ends_with(channels::kReady) || channel.ends_with(channels::kHello);
+}
+
+}  // namespace
+
 struct LcmTransport::Impl {
-  lcm::LCM lcm;
+  lcm::LCM down;  // STEP, RESEND and data: everyone listens
+  lcm::LCM up;    // HELLO and READY: only the coordinator listens
   Handler handler;
 
-  explicit Impl(const std::string& url) : lcm(url) {}
+  Impl(const std::string& url, const std::string& up_url) : down(url), up(up_url) {}
 
   void OnMessage(const lcm::ReceiveBuffer* buffer, const std::string& channel) {
     if (!handler) return;
@@ -22,26 +42,33 @@ struct LcmTransport::Impl {
   }
 };
 
-LcmTransport::LcmTransport(const std::string& url, const std::string& run_id)
-    : impl_(std::make_unique<Impl>(url)) {
-  if (!impl_->lcm.good()) throw std::runtime_error("cannot open the LCM bus at " + url);
-  impl_->lcm.subscribe(channels::Prefix(run_id) + ".*", &Impl::OnMessage, impl_.get());
+LcmTransport::LcmTransport(const std::string& url, const std::string& run_id, Role role)
+    : impl_(std::make_unique<Impl>(url, UpstreamUrl(url))) {
+  if (!impl_->down.good() || !impl_->up.good()) throw std::runtime_error("cannot open the LCM bus at " + url);
+  const std::string pattern = channels::Prefix(run_id) + ".*";
+  impl_->down.subscribe(pattern, &Impl::OnMessage, impl_.get());
+  if (role == Role::kCoordinator) impl_->up.subscribe(pattern, &Impl::OnMessage, impl_.get());
 }
 
 LcmTransport::~LcmTransport() = default;
 
 void LcmTransport::Publish(std::string_view channel, std::span<const std::uint8_t> data) {
-  impl_->lcm.publish(std::string(channel), data.data(), static_cast<unsigned>(data.size()));
+  lcm::LCM& bus = IsUpstream(channel) ? impl_->up : impl_->down;
+  bus.publish(std::string(channel), data.data(), static_cast<unsigned>(data.size()));
 }
 
 void LcmTransport::SetHandler(Handler handler) { impl_->handler = std::move(handler); }
 
 int LcmTransport::Poll(std::chrono::microseconds timeout) {
-  pollfd fd{impl_->lcm.getFileno(), POLLIN, 0};
+  // The second bus has no receive socket unless subscribed; its fd then never fires.
+  pollfd fds[2] = {{impl_->down.getFileno(), POLLIN, 0}, {impl_->up.getFileno(), POLLIN, 0}};
   int timeout_ms = static_cast<int>((timeout.count() + 999) / 1000);
   int dispatched = 0;
-  while (::poll(&fd, 1, dispatched == 0 ? timeout_ms : 0) > 0 && (fd.revents & POLLIN)) {
-    if (impl_->lcm.handle() != 0) break;
+  while (::poll(fds, 2, dispatched == 0 ? timeout_ms : 0) > 0) {
+    bool any = false;
+    if (fds[0].revents & POLLIN) any = impl_->down.handle() == 0;
+    if (fds[1].revents & POLLIN) any = (impl_->up.handle() == 0) || any;
+    if (!any) break;
     ++dispatched;
   }
   return dispatched;

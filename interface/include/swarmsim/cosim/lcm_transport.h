@@ -9,11 +9,18 @@
 namespace swarmsim::cosim {
 
 /// LCM transport receiving only the channels of one run ("SWARMSIM/<run_id>/...").
+///
+/// Messages for the coordinator alone (HELLO, READY) travel on a second bus, the
+/// URL's port + 1, that only the coordinator listens to: participants never wake
+/// up for each other's READY, which halves the datagrams each step costs.
 class LcmTransport final : public Transport {
  public:
-  /// Opens `url` (e.g. "udpm://239.255.76.67:7667?ttl=0"). Throws std::runtime_error
-  /// with the URL in the message if LCM cannot start.
-  LcmTransport(const std::string& url, const std::string& run_id);
+  /// Who listens on the second bus.
+  enum class Role { kParticipant, kCoordinator };
+
+  /// Opens `url` (e.g. "udpm://239.255.76.67:7667?ttl=0") and its port + 1. Throws
+  /// std::runtime_error with the URL in the message if LCM cannot start.
+  LcmTransport(const std::string& url, const std::string& run_id, Role role = Role::kParticipant);
   ~LcmTransport() override;
 
   void Publish(std::string_view channel, std::span<const std::uint8_t> data) override;

@@ -1,0 +1,92 @@
+// Wall time per lockstep step over real LCM between real processes, against
+// the number of participants and the payload each publishes per step.
+//
+//   swarmsim-bench-cosim [--participants N] [--payload-bytes B] [--steps S]
+//
+// Run it inside a private network namespace: bench/run-all.sh does.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <random>
+
+#include "swarmsim/cosim/coordinator.h"
+#include "swarmsim/cosim/lcm_transport.h"
+#include "swarmsim/metrics_t.hpp"
+
+namespace {
+
+using namespace swarmsim;
+
+// Publishes `bytes` per step on DATA and reads everyone else's.
+class PayloadModel : public cosim::Model {
+ public:
+  explicit PayloadModel(int bytes) : payload_(static_cast<std::size_t>(bytes), 'x') {}
+  std::vector<std::string> Subscriptions() const override { return {"DATA"}; }
+  void Step(const cosim::Window& window, const cosim::Inputs& inputs, cosim::Outbox& out) override {
+    received_ += inputs.On("DATA").size();
+    if (payload_.empty()) return;
+    metrics_t m;
+    m.name = "payload";
+    m.json = payload_;
+    out.Publish("DATA", window.t_begin_ns, m);
+  }
+
+ private:
+  std::string payload_;
+  std::size_t received_ = 0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"lockstep cost per step over LCM"};
+  int participants = 4, payload = 10240, steps = 5000;
+  app.add_option("--participants", participants, "participant processes")->check(CLI::Range(1, 64));
+  app.add_option("--payload-bytes", payload, "bytes each participant publishes per step")->check(CLI::Range(0, 1 << 22));
+  app.add_option("--steps", steps, "steps to time")->check(CLI::Range(10, 10'000'000));
+  CLI11_PARSE(app, argc, argv);
+
+  char run_id[16];
+  std::snprintf(run_id, sizeof run_id, "b%07x", std::random_device{}() & 0xfffffff);
+  const std::string url = "udpm://239.255.76.67:7669?ttl=0";
+  std::vector<pid_t> children;
+  for (int i = 1; i <= participants; ++i) {
+    pid_t pid = ::fork();
+    if (pid == 0) {
+      cosim::LcmTransport transport(url, run_id);
+      PayloadModel model(payload);
+      cosim::Participant participant({"p" + std::to_string(i), i, run_id}, transport);
+      participant.Run(model);
+      ::_exit(0);
+    }
+    children.push_back(pid);
+  }
+  cosim::LcmTransport transport(url, run_id, cosim::LcmTransport::Role::kCoordinator);
+  cosim::CoordinatorOptions options;
+  options.run_id = run_id;
+  for (int i = 1; i <= participants; ++i) options.participants.push_back({i, "p" + std::to_string(i)});
+  options.step_ns = 10'000'000;
+  options.end_ns = static_cast<std::int64_t>(steps) * options.step_ns;
+  options.end_when_done = false;
+  cosim::Coordinator coordinator(options, transport);
+  std::chrono::steady_clock::time_point start;
+  coordinator.on_step = [&](const cosim::Window& window, const cosim::Inputs&) {
+    if (window.step == 0) start = std::chrono::steady_clock::now();  // exclude start-up
+  };
+  coordinator.Run();
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  coordinator.Stop(
+      [&] {
+        for (pid_t& pid : children) {
+          if (pid > 0 && ::waitpid(pid, nullptr, WNOHANG) == pid) pid = -1;
+        }
+        return std::all_of(children.begin(), children.end(), [](pid_t p) { return p < 0; });
+      },
+      std::chrono::seconds(5));
+  std::printf("participants=%d payload_bytes=%d steps=%d us_per_step=%.1f\n", participants, payload, steps,
+              wall_s / (steps - 1) * 1e6);
+  return 0;
+}

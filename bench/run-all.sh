@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Runs every benchmark and prints its lines. Usage: bench/run-all.sh (after make build).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bin=build/bin
+echo "# machine: $(lscpu | sed -n 's/^Model name: *//p') ($(nproc) cores)"
+echo "# lockstep cost per step (bench/cosim)"
+for n in 2 4 8; do
+  for bytes in 1024 10240 102400; do
+    tests/netns-exec.sh "$bin/swarmsim-bench-cosim" --participants "$n" --payload-bytes "$bytes" --steps 3000
+  done
+done
