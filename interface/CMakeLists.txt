@@ -50,6 +50,7 @@ swarmsim_add_library(scenario
     src/scenario/schema.cc
     src/scenario/scenario_schema.cc
     src/scenario/scenario.cc
+    src/scenario/schema_markdown.cc
   DEPS yaml-cpp nlohmann_json::nlohmann_json)
 
 swarmsim_add_library(participant_main

@@ -1,7 +1,10 @@
 // swarmsim: validate and run co-simulation scenarios.
 #include <CLI/CLI.hpp>
 
+#include <iostream>
+
 #include "run_command.h"
+#include "swarmsim/scenario/scenario.h"
 #include "swarmsim/interface/version.h"
 
 int main(int argc, char** argv) {
@@ -27,7 +30,13 @@ int main(int argc, char** argv) {
   validate_cmd->add_option("scenario", validate_path, "scenario YAML file")->required()->check(CLI::ExistingFile);
   validate_cmd->add_flag("--resolved", print_resolved, "print the scenario with every default filled in");
 
+  CLI::App* schema_cmd = app.add_subcommand("schema", "print every scenario key as Markdown (docs/scenario.md)");
+
   CLI11_PARSE(app, argc, argv);
+  if (*schema_cmd) {
+    std::cout << swarmsim::scenario::ScenarioMarkdown();
+    return 0;
+  }
   if (*run_cmd) {
     if (*seed_opt) run.seed = seed;
     return swarmsim::cli::RunScenario(run);

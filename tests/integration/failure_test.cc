@@ -100,6 +100,13 @@ TEST(BadInput, EveryWrongValueIsReported) {
                           ":7: modules[0].params.period_ms: -5 is out of range [1, 60000]\n");
 }
 
+TEST(Docs, ScenarioReferenceIsCurrent) {
+  CommandResult r = Swarmsim("schema");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.output, ReadFile(std::string(SWARMSIM_SOURCE_DIR) + "/docs/scenario.md"))
+      << "docs/scenario.md is stale: regenerate it with `build/bin/swarmsim schema > docs/scenario.md`";
+}
+
 TEST(BadInput, ValidScenarioIsSummarised) {
   CommandResult r = Swarmsim("validate " + std::string(SWARMSIM_SOURCE_DIR) + "/scenarios/quickstart.yaml");
   EXPECT_EQ(r.exit_code, 0);

@@ -1,5 +1,6 @@
 #include "swarmsim/scenario/schema.h"
 
+#include <charconv>
 #include <cmath>
 #include <sstream>
 
@@ -20,6 +21,13 @@ std::string Location(const Where& where, const YAML::Node& node) {
 
 std::string Child(const std::string& parent, const std::string& key) {
   return parent.empty() ? key : parent + "." + key;
+}
+
+// The shortest text that reads back as exactly `value` (so resolved files stay readable).
+std::string Shortest(double value) {
+  char text[32];
+  auto result = std::to_chars(text, text + sizeof text, value);
+  return std::string(text, result.ptr);
 }
 
 std::string FormatNumber(double value) {
@@ -71,7 +79,7 @@ class Checker {
           return {};
         }
         if (!InRange(field, v, value, key)) return {};
-        return YAML::Node(v);
+        return YAML::Node(Shortest(v));
       }
       case Kind::kString:
         return YAML::Node(text);
@@ -110,7 +118,7 @@ class Checker {
         Error(item, key, "expected a number, got '" + (item.IsScalar() ? item.Scalar() : "a list") + "'");
         return {};
       }
-      out.push_back(v);
+      out.push_back(Shortest(v));
     }
     return out;
   }

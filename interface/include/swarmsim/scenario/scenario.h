@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,12 @@ const Schema& ScenarioSchema();
 
 /// Names of the algorithm modules a scenario may list under `modules:`.
 std::vector<std::string> KnownModules();
+
+/// The schema of one `modules:` entry for `module` (one of KnownModules()).
+std::shared_ptr<Schema> ModuleEntrySchema(const std::string& module);
+
+/// Every key of a scenario as Markdown (docs/scenario.md is this text).
+std::string ScenarioMarkdown();
 
 /// A validated, resolved scenario.
 struct Scenario {

@@ -85,3 +85,10 @@ class Schema {
 };
 
 }  // namespace swarmsim::scenario
+
+namespace swarmsim::scenario {
+
+/// The schema as Markdown: one table for the map at `path` and one per nested map.
+std::string SchemaTables(const Schema& schema, const std::string& path);
+
+}  // namespace swarmsim::scenario
