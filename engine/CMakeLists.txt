@@ -1,1 +1,37 @@
-# engine: see the component's README section in docs/.
+# engine: the swarm physics library (ODE rigid bodies, autopilot, sensors,
+# wind, battery via SUNDIALS, terrain, buildings, faults). See docs/engine.md.
+swarmsim_add_library(engine
+  SOURCES
+    src/autopilot.cc
+    src/battery_bank.cc
+    src/names.cc
+    src/ode_world.cc
+    src/presets.cc
+    src/proximity.cc
+    src/random.cc
+    src/rotors.cc
+    src/swarm.cc
+    src/swarm_commands.cc
+    src/swarm_step.cc
+    src/terrain.cc
+    src/validation.cc
+  DEPS)
+target_link_libraries(swarmsim_engine PRIVATE PkgConfig::ODE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared)
+
+# Tests of internal pieces see the private headers in src/.
+# swarmsim_engine_test(foo) builds test/foo_test.cc as engine_foo_test.
+function(swarmsim_engine_test name)
+  swarmsim_add_test(engine_${name}_test SOURCES test/${name}_test.cc DEPS swarmsim::engine)
+  if(TARGET engine_${name}_test)
+    target_include_directories(engine_${name}_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  endif()
+endfunction()
+
+#swarmsim_engine_test(random)
+#swarmsim_engine_test(battery_bank)
+#swarmsim_engine_test(rotors)
+#swarmsim_engine_test(ode_world)
+#swarmsim_engine_test(autopilot)
+swarmsim_engine_test(swarm)
+#swarmsim_engine_test(faults)
+#swarmsim_engine_test(determinism)

@@ -1,0 +1,171 @@
+// Guidance and cascade control of one multirotor.
+#include "autopilot.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "math.h"
+
+namespace swarmsim::engine {
+
+AutopilotModel MakeAutopilotModel(const AutopilotParams& p, const VehicleParams& v, double dt_s,
+                                  double gravity_m_s2, double air_density_kg_m3) {
+  AutopilotModel m;
+  m.p = p;
+  m.dt_s = dt_s;
+  m.mass_kg = v.mass_kg;
+  m.gravity_m_s2 = gravity_m_s2;
+  m.inertia_kg_m2 = v.inertia_kg_m2;
+  const double n = static_cast<double>(v.rotors.size());
+  const double w_hover = std::sqrt(v.mass_kg * gravity_m_s2 / (n * v.thrust_coefficient_n_s2));
+  m.drag_quadratic_n_s2_m2 = 0.5 * air_density_kg_m3 * v.body_drag_area_m2;
+  m.drag_linear_n_s_m = v.rotor_drag_coefficient_n_s_m * n * w_hover;
+  m.max_thrust_n = n * v.thrust_coefficient_n_s2 * v.max_rotor_speed_rad_s * v.max_rotor_speed_rad_s;
+  return m;
+}
+
+void ResetCarrot(const NavState& nav, AutopilotState& s) {
+  s.sp = {nav.position_m, {}, {}};
+  s.kind = GuidanceKind::kVelocity;
+  s.v_target_m_s = {};
+}
+
+void StartPath(const AutopilotModel& m, Vec3 target, double speed, AutopilotState& s) {
+  const Vec3 d = target - s.sp.p_m;
+  const double len = Norm(d);
+  s.kind = GuidanceKind::kPath;
+  s.path_start_m = s.sp.p_m;
+  s.path_length_m = len;
+  s.path_s_m = 0.0;
+  s.path_dir = len > 1e-9 ? (1.0 / len) * d : Vec3{};
+  const double h = NormXy(s.path_dir), vz = s.path_dir.z;
+  double v = speed, a = 1e9;
+  if (h > 1e-9) {
+    v = std::min(v, m.p.max_horizontal_speed_m_s / h);
+    a = std::min(a, m.p.max_horizontal_accel_m_s2 / h);
+  }
+  if (vz > 1e-9) v = std::min(v, m.p.max_climb_rate_m_s / vz);
+  if (vz < -1e-9) v = std::min(v, m.p.max_descent_rate_m_s / -vz);
+  if (std::fabs(vz) > 1e-9) a = std::min(a, m.p.max_vertical_accel_m_s2 / std::fabs(vz));
+  s.path_speed_m_s = v;
+  s.path_accel_m_s2 = a;
+  s.path_sdot_m_s = std::clamp(Dot(s.sp.v_m_s, s.path_dir), 0.0, v);
+}
+
+void StartVelocity(Vec3 v_target, AutopilotState& s) {
+  s.kind = GuidanceKind::kVelocity;
+  s.v_target_m_s = v_target;
+}
+
+bool PathDone(const AutopilotState& s) {
+  return s.kind == GuidanceKind::kPath && s.path_s_m >= s.path_length_m;
+}
+
+void UpdateGuidance(const AutopilotModel& m, const NavState& nav, AutopilotState& s) {
+  const double dt = m.dt_s;
+  const Vec3 lead = s.sp.p_m - nav.position_m;
+  const bool beyond_leash = NormXy(lead) > m.p.leash_xy_m || std::fabs(lead.z) > m.p.leash_z_m;
+  if (s.kind == GuidanceKind::kPath) {
+    const double a = s.path_accel_m_s2;
+    const double rem = std::max(0.0, s.path_length_m - s.path_s_m);
+    const double sdot0 = s.path_sdot_m_s;
+    double sdot = std::min({sdot0 + a * dt, s.path_speed_m_s, std::sqrt(2.0 * a * rem)});
+    if (beyond_leash) sdot = std::min(sdot, std::max(0.0, sdot0 - a * dt));  // wait for the vehicle
+    double snew = s.path_s_m + 0.5 * (sdot0 + sdot) * dt;
+    if (snew >= s.path_length_m - 1e-4) {
+      snew = s.path_length_m;
+      sdot = 0.0;
+    }
+    const double acc = (sdot - sdot0) / dt;
+    s.path_s_m = snew;
+    s.path_sdot_m_s = sdot;
+    s.sp.p_m = s.path_start_m + snew * s.path_dir;
+    s.sp.v_m_s = sdot * s.path_dir;
+    s.sp.a_m_s2 = acc * s.path_dir;
+  } else {
+    Vec3 dv = s.v_target_m_s - s.sp.v_m_s;
+    dv = LimitXy(dv, m.p.max_horizontal_accel_m_s2 * dt);
+    dv.z = Clamp(dv.z, -m.p.max_vertical_accel_m_s2 * dt, m.p.max_vertical_accel_m_s2 * dt);
+    s.sp.a_m_s2 = (1.0 / dt) * dv;
+    s.sp.v_m_s += dv;
+    s.sp.p_m += dt * s.sp.v_m_s;
+    // Leash: the carrot never runs further ahead than the vehicle can follow.
+    Vec3 l = s.sp.p_m - nav.position_m;
+    l = LimitXy(l, m.p.leash_xy_m);
+    l.z = Clamp(l.z, -m.p.leash_z_m, m.p.leash_z_m);
+    s.sp.p_m = nav.position_m + l;
+  }
+  if (!nav.position_valid) {
+    s.sp.p_m.x = nav.position_m.x;
+    s.sp.p_m.y = nav.position_m.y;
+  }
+}
+
+ControlOutput UpdateController(const AutopilotModel& m, const NavState& nav, AutopilotState& s) {
+  const auto& p = m.p;
+  const double dt = m.dt_s;
+  if (nav.on_ground) {
+    s.vel_integrator_m_s2 = {};
+    s.rate_integrator_rad_s2 = {};
+  }
+  // Position -> velocity.
+  Vec3 ep = s.sp.p_m - nav.position_m;
+  if (!nav.position_valid) ep.x = ep.y = 0.0;
+  Vec3 vcmd = s.sp.v_m_s + Vec3{p.pos_xy_p_1_s * ep.x, p.pos_xy_p_1_s * ep.y, p.pos_z_p_1_s * ep.z};
+  vcmd = LimitXy(vcmd, p.max_horizontal_speed_m_s);
+  vcmd.z = Clamp(vcmd.z, -p.max_descent_rate_m_s, p.max_climb_rate_m_s);
+  // Velocity -> acceleration, with still-air drag feed-forward.
+  const Vec3 ev = vcmd - nav.velocity_m_s;
+  const Vec3 vs = s.sp.v_m_s;
+  const Vec3 drag = m.drag_quadratic_n_s2_m2 * Norm(vs) * vs + m.drag_linear_n_s_m * Vec3{vs.x, vs.y, 0.0};
+  Vec3 acc = s.sp.a_m_s2 + (p.drag_feedforward / m.mass_kg) * drag +
+             Vec3{p.vel_xy_p_1_s * ev.x, p.vel_xy_p_1_s * ev.y, p.vel_z_p_1_s * ev.z} +
+             s.vel_integrator_m_s2;
+  // Acceleration -> thrust vector, tilt-limited (vertical has priority).
+  Vec3 f = m.mass_kg * (acc + Vec3{0.0, 0.0, m.gravity_m_s2});
+  f.z = std::max(f.z, 0.1 * m.mass_kg * m.gravity_m_s2);
+  const double fxy_max = f.z * std::tan(p.max_tilt_rad);
+  const bool tilt_limited = NormXy(f) > fxy_max;
+  f = LimitXy(f, fxy_max);
+  if (!nav.on_ground) {
+    if (!tilt_limited) {
+      s.vel_integrator_m_s2.x += p.vel_xy_i_1_s2 * ev.x * dt;
+      s.vel_integrator_m_s2.y += p.vel_xy_i_1_s2 * ev.y * dt;
+      s.vel_integrator_m_s2 = LimitXy(s.vel_integrator_m_s2, p.vel_xy_i_max_m_s2);
+    }
+    s.vel_integrator_m_s2.z =
+        Clamp(s.vel_integrator_m_s2.z + p.vel_z_i_1_s2 * ev.z * dt, -p.vel_z_i_max_m_s2, p.vel_z_i_max_m_s2);
+  }
+  const double fn = Norm(f);
+  const Vec3 zb = (1.0 / fn) * f;
+  ControlOutput out;
+  out.thrust_n = Clamp(Dot(f, BodyZ(nav.attitude)), 0.0, m.max_thrust_n);
+  // Desired attitude from thrust direction and yaw.
+  const Vec3 xc{std::cos(s.yaw_sp_rad), std::sin(s.yaw_sp_rad), 0.0};
+  Vec3 yb = Cross(zb, xc);
+  yb = (1.0 / Norm(yb)) * yb;
+  const Vec3 xb = Cross(yb, zb);
+  const Quat qd = QuatFromAxes(xb, yb, zb);
+  Quat qe = Conjugate(nav.attitude) * qd;
+  if (qe.w < 0.0) qe = {-qe.w, -qe.x, -qe.y, -qe.z};
+  // Attitude -> body rates.
+  Vec3 wsp{p.angle_p_1_s * 2.0 * qe.x, p.angle_p_1_s * 2.0 * qe.y, p.yaw_angle_p_1_s * 2.0 * qe.z};
+  wsp.x = Clamp(wsp.x, -p.max_rate_rad_s, p.max_rate_rad_s);
+  wsp.y = Clamp(wsp.y, -p.max_rate_rad_s, p.max_rate_rad_s);
+  wsp.z = Clamp(wsp.z, -p.max_yaw_rate_rad_s, p.max_yaw_rate_rad_s);
+  // Rates -> angular acceleration -> torque.
+  const Vec3 w = nav.rate_body_rad_s;
+  const Vec3 ew = wsp - w;
+  if (!nav.on_ground) {
+    constexpr double kRateIMax = 5.0;  // rad/s^2
+    s.rate_integrator_rad_s2.x = Clamp(s.rate_integrator_rad_s2.x + p.rate_i_1_s2 * ew.x * dt, -kRateIMax, kRateIMax);
+    s.rate_integrator_rad_s2.y = Clamp(s.rate_integrator_rad_s2.y + p.rate_i_1_s2 * ew.y * dt, -kRateIMax, kRateIMax);
+  }
+  const Vec3 alpha{p.rate_p_1_s * ew.x + s.rate_integrator_rad_s2.x,
+                   p.rate_p_1_s * ew.y + s.rate_integrator_rad_s2.y, p.yaw_rate_p_1_s * ew.z};
+  const Vec3 iw = Hadamard(m.inertia_kg_m2, w);
+  out.torque_body_nm = Hadamard(m.inertia_kg_m2, alpha) + Cross(w, iw);
+  return out;
+}
+
+}  // namespace swarmsim::engine

@@ -1,0 +1,341 @@
+// ODE world, spaces, bodies, heightfield and building trimeshes.
+#include "ode_world.h"
+
+#include <ode/ode.h>
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <mutex>
+#include <stdexcept>
+
+namespace swarmsim::engine {
+namespace {
+
+constexpr int kMaxContactsPerPair = 4;
+
+// ODE's global initialisation, done once per process.
+void InitOdeOnce() {
+  static std::once_flag flag;
+  std::call_once(flag, [] {
+    dInitODE2(0);
+    dAllocateODEDataForThread(dAllocateMaskAll);
+  });
+}
+
+// What a geom is, stored as its user data.
+struct GeomTag {
+  ObstacleKind kind;  // kUav, kTerrain or kBuilding
+  int index;          // UAV/building index, -1 for terrain
+};
+
+// Static mesh storage that must outlive its geom.
+struct Mesh {
+  std::vector<double> vertices;
+  std::vector<dTriIndex> indices;
+  dTriMeshDataID data = nullptr;
+};
+
+struct RawContact {
+  int uav, kind, other;
+  int seq;
+  dBodyID b1, b2;
+  dContactGeom geom;
+};
+
+}  // namespace
+
+struct OdeWorld::Impl {
+  dWorldID world = nullptr;
+  dSpaceID uav_space = nullptr;
+  dSpaceID static_space = nullptr;
+  dJointGroupID contacts = nullptr;
+  ContactParams contact_params;
+  std::vector<dBodyID> bodies;
+  std::vector<dGeomID> geoms;
+  std::deque<GeomTag> tags;
+  std::deque<Mesh> meshes;
+  std::vector<dHeightfieldDataID> heightfields;
+  std::vector<RawContact> raw;
+  std::vector<Contact> sorted;
+  int seq = 0;
+
+  ~Impl() {
+    if (contacts) dJointGroupDestroy(contacts);
+    if (uav_space) dSpaceDestroy(uav_space);      // destroys its geoms
+    if (static_space) dSpaceDestroy(static_space);
+    for (auto& m : meshes) dGeomTriMeshDataDestroy(m.data);
+    for (auto h : heightfields) dGeomHeightfieldDataDestroy(h);
+    if (world) dWorldDestroy(world);
+  }
+
+  const GeomTag* Tag(dGeomID g) const { return static_cast<const GeomTag*>(dGeomGetData(g)); }
+
+  void Pair(dGeomID g1, dGeomID g2) {
+    const GeomTag* t1 = Tag(g1);
+    const GeomTag* t2 = Tag(g2);
+    if (t1->kind != ObstacleKind::kUav) {
+      std::swap(g1, g2);
+      std::swap(t1, t2);
+    }
+    if (t1->kind != ObstacleKind::kUav) return;  // static-static
+    dBodyID b1 = dGeomGetBody(g1);
+    dBodyID b2 = (t2->kind == ObstacleKind::kUav) ? dGeomGetBody(g2) : nullptr;
+    const bool e1 = dBodyIsEnabled(b1) != 0;
+    const bool e2 = b2 != nullptr && dBodyIsEnabled(b2) != 0;
+    if (!e1 && !e2) return;  // nothing moves
+    if (t2->kind == ObstacleKind::kUav && t2->index < t1->index) {
+      std::swap(g1, g2);
+      std::swap(t1, t2);
+      std::swap(b1, b2);
+    }
+    dContactGeom cg[kMaxContactsPerPair];
+    const int n = dCollide(g1, g2, kMaxContactsPerPair, cg, sizeof(dContactGeom));
+    for (int k = 0; k < n; ++k) {
+      // dCollide(g1, g2): moving g1 (the UAV) along the normal separates the pair.
+      raw.push_back({t1->index, static_cast<int>(t2->kind), t2->index, seq++, b1, b2, cg[k]});
+    }
+  }
+
+  static void Callback(void* data, dGeomID o1, dGeomID o2) {
+    auto* self = static_cast<Impl*>(data);
+    if (dGeomIsSpace(o1) || dGeomIsSpace(o2)) {
+      dSpaceCollide2(o1, o2, data, &Callback);
+      return;
+    }
+    self->Pair(o1, o2);
+  }
+};
+
+OdeWorld::OdeWorld(double gravity_m_s2, int iterations, ContactParams contact, int expected_bodies)
+    : impl_(std::make_unique<Impl>()) {
+  InitOdeOnce();
+  impl_->world = dWorldCreate();
+  dWorldSetGravity(impl_->world, 0, 0, -gravity_m_s2);
+  dWorldSetQuickStepNumIterations(impl_->world, iterations);
+  dWorldSetERP(impl_->world, 0.2);
+  dWorldSetCFM(impl_->world, 1e-5);
+  dWorldSetContactSurfaceLayer(impl_->world, 0.001);
+  dWorldSetAutoDisableFlag(impl_->world, 0);
+  impl_->uav_space = dHashSpaceCreate(nullptr);
+  dHashSpaceSetLevels(impl_->uav_space, -1, 3);
+  dSpaceSetCleanup(impl_->uav_space, 1);
+  impl_->static_space = dSimpleSpaceCreate(nullptr);
+  dSpaceSetCleanup(impl_->static_space, 1);
+  impl_->contacts = dJointGroupCreate(0);
+  impl_->contact_params = contact;
+  impl_->bodies.reserve(static_cast<std::size_t>(expected_bodies));
+  impl_->geoms.reserve(static_cast<std::size_t>(expected_bodies));
+}
+
+OdeWorld::~OdeWorld() = default;
+
+int OdeWorld::AddBody(double mass_kg, Vec3 inertia, double radius_m, Vec3 p, Quat q) {
+  const int index = static_cast<int>(impl_->bodies.size());
+  dBodyID b = dBodyCreate(impl_->world);
+  dMass m;
+  dMassSetZero(&m);
+  dMassSetParameters(&m, mass_kg, 0, 0, 0, inertia.x, inertia.y, inertia.z, 0, 0, 0);
+  dBodySetMass(b, &m);
+  dBodySetPosition(b, p.x, p.y, p.z);
+  const dQuaternion dq = {q.w, q.x, q.y, q.z};
+  dBodySetQuaternion(b, dq);
+  dBodySetGyroscopicMode(b, 1);
+  dGeomID g = dCreateSphere(impl_->uav_space, radius_m);
+  dGeomSetBody(g, b);
+  impl_->tags.push_back({ObstacleKind::kUav, index});
+  dGeomSetData(g, &impl_->tags.back());
+  impl_->bodies.push_back(b);
+  impl_->geoms.push_back(g);
+  return index;
+}
+
+void OdeWorld::AddGroundPlane(double height_m) {
+  dGeomID g = dCreatePlane(impl_->static_space, 0, 0, 1, height_m);
+  impl_->tags.push_back({ObstacleKind::kTerrain, -1});
+  dGeomSetData(g, &impl_->tags.back());
+}
+
+void OdeWorld::AddHeightfield(const DemGrid& dem) {
+  const double w = (dem.ncols - 1) * dem.cell_size_m;
+  const double d = (dem.nrows - 1) * dem.cell_size_m;
+  dHeightfieldDataID h = dGeomHeightfieldDataCreate();
+  // Row 0 of the grid (north) is local z = -d/2, which the rotation below maps to world +y.
+  double hmin = dem.heights_m[0], hmax = dem.heights_m[0];
+  for (double v : dem.heights_m) {
+    hmin = std::min(hmin, v);
+    hmax = std::max(hmax, v);
+  }
+  dGeomHeightfieldDataBuildDouble(h, dem.heights_m.data(), 1, w, d, dem.ncols, dem.nrows, 1.0, 0.0,
+                                  1.0, 0);
+  dGeomHeightfieldDataSetBounds(h, hmin - 1.0, hmax + 1.0);
+  impl_->heightfields.push_back(h);
+  dGeomID g = dCreateHeightfield(impl_->static_space, h, 1);
+  dGeomSetPosition(g, dem.xll_m + 0.5 * w, dem.yll_m + 0.5 * d, 0.0);
+  dMatrix3 r = {1, 0, 0, 0, 0, 0, -1, 0, 0, 1, 0, 0};  // local y -> world z, local z -> world -y
+  dGeomSetRotation(g, r);
+  impl_->tags.push_back({ObstacleKind::kTerrain, -1});
+  dGeomSetData(g, &impl_->tags.back());
+  AddGroundPlane(hmin);  // outside the grid the terrain continues at its minimum
+}
+
+void OdeWorld::AddBuilding(const Building& b, int index) {
+  auto poly = b.footprint_m;
+  double area2 = 0.0;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const auto& p = poly[i];
+    const auto& q = poly[(i + 1) % poly.size()];
+    area2 += p[0] * q[1] - q[0] * p[1];
+  }
+  if (area2 < 0.0) std::reverse(poly.begin(), poly.end());
+  const int n = static_cast<int>(poly.size());
+  impl_->meshes.emplace_back();
+  Mesh& m = impl_->meshes.back();
+  const double z0 = b.base_m, z1 = b.base_m + b.height_m;
+  for (int i = 0; i < n; ++i) m.vertices.insert(m.vertices.end(), {poly[i][0], poly[i][1], z0});
+  for (int i = 0; i < n; ++i) m.vertices.insert(m.vertices.end(), {poly[i][0], poly[i][1], z1});
+  auto tri = [&m](int a, int c, int d) {
+    m.indices.insert(m.indices.end(), {static_cast<dTriIndex>(a), static_cast<dTriIndex>(c),
+                                       static_cast<dTriIndex>(d)});
+  };
+  for (int i = 0; i < n; ++i) {  // walls, outward normals
+    const int j = (i + 1) % n;
+    tri(i, j, n + j);
+    tri(i, n + j, n + i);
+  }
+  const std::vector<int> roof = TriangulatePolygon(poly);
+  for (std::size_t k = 0; k < roof.size(); k += 3) {
+    tri(n + roof[k], n + roof[k + 1], n + roof[k + 2]);  // roof, normal +z
+    tri(roof[k], roof[k + 2], roof[k + 1]);              // floor, normal -z
+  }
+  m.data = dGeomTriMeshDataCreate();
+  dGeomTriMeshDataBuildDouble(m.data, m.vertices.data(), 3 * sizeof(double),
+                              static_cast<int>(m.vertices.size() / 3), m.indices.data(),
+                              static_cast<int>(m.indices.size()), 3 * sizeof(dTriIndex));
+  dGeomID g = dCreateTriMesh(impl_->static_space, m.data, nullptr, nullptr, nullptr);
+  impl_->tags.push_back({ObstacleKind::kBuilding, index});
+  dGeomSetData(g, &impl_->tags.back());
+}
+
+BodyState OdeWorld::State(int i) const {
+  dBodyID b = impl_->bodies[i];
+  const dReal* p = dBodyGetPosition(b);
+  const dReal* v = dBodyGetLinearVel(b);
+  const dReal* q = dBodyGetQuaternion(b);
+  const dReal* w = dBodyGetAngularVel(b);
+  return {{p[0], p[1], p[2]}, {v[0], v[1], v[2]}, {q[0], q[1], q[2], q[3]}, {w[0], w[1], w[2]}};
+}
+
+void OdeWorld::SetState(int i, const BodyState& s) {
+  dBodyID b = impl_->bodies[i];
+  dBodySetPosition(b, s.position_m.x, s.position_m.y, s.position_m.z);
+  dBodySetLinearVel(b, s.velocity_m_s.x, s.velocity_m_s.y, s.velocity_m_s.z);
+  const dQuaternion q = {s.attitude.w, s.attitude.x, s.attitude.y, s.attitude.z};
+  dBodySetQuaternion(b, q);
+  dBodySetAngularVel(b, s.angular_rate_rad_s.x, s.angular_rate_rad_s.y, s.angular_rate_rad_s.z);
+}
+
+void OdeWorld::AddForces(int i, Vec3 fb, Vec3 tb, Vec3 fw) {
+  dBodyID b = impl_->bodies[i];
+  dBodyAddRelForce(b, fb.x, fb.y, fb.z);
+  dBodyAddRelTorque(b, tb.x, tb.y, tb.z);
+  dBodyAddForce(b, fw.x, fw.y, fw.z);
+}
+
+void OdeWorld::SetEnabled(int i, bool enabled) {
+  dBodyID b = impl_->bodies[i];
+  if (enabled) {
+    dBodyEnable(b);
+  } else {
+    dBodySetLinearVel(b, 0, 0, 0);
+    dBodySetAngularVel(b, 0, 0, 0);
+    dBodySetForce(b, 0, 0, 0);
+    dBodySetTorque(b, 0, 0, 0);
+    dBodyDisable(b);
+  }
+}
+
+bool OdeWorld::Enabled(int i) const { return dBodyIsEnabled(impl_->bodies[i]) != 0; }
+
+const std::vector<Contact>& OdeWorld::Collide() {
+  auto& im = *impl_;
+  im.raw.clear();
+  im.sorted.clear();
+  im.seq = 0;
+  dSpaceCollide(im.uav_space, impl_.get(), &Impl::Callback);
+  dSpaceCollide2(reinterpret_cast<dGeomID>(im.uav_space), reinterpret_cast<dGeomID>(im.static_space),
+                 impl_.get(), &Impl::Callback);
+  // Contacts are created in (uav, kind, other, order found for that pair): a
+  // stable order independent of how the spaces enumerate pairs.
+  std::stable_sort(im.raw.begin(), im.raw.end(), [](const RawContact& a, const RawContact& b) {
+    if (a.uav != b.uav) return a.uav < b.uav;
+    if (a.kind != b.kind) return a.kind < b.kind;
+    return a.other < b.other;
+  });
+  for (const RawContact& r : im.raw) {
+    dContact c{};
+    c.surface.mode = dContactBounce | dContactSoftERP | dContactSoftCFM | dContactApprox1;
+    c.surface.mu = im.contact_params.friction;
+    c.surface.bounce = im.contact_params.bounce;
+    c.surface.bounce_vel = 0.1;
+    c.surface.soft_erp = 0.5;
+    c.surface.soft_cfm = 1e-4;
+    c.geom = r.geom;
+    dJointID j = dJointCreateContact(im.world, im.contacts, &c);
+    dJointAttach(j, r.b1, r.b2);
+    im.sorted.push_back({r.uav, static_cast<ObstacleKind>(r.kind), r.other,
+                         {r.geom.normal[0], r.geom.normal[1], r.geom.normal[2]},
+                         {r.geom.pos[0], r.geom.pos[1], r.geom.pos[2]}});
+  }
+  return im.sorted;
+}
+
+void OdeWorld::Step(double dt_s) {
+  dWorldQuickStep(impl_->world, dt_s);
+  dJointGroupEmpty(impl_->contacts);
+}
+
+std::vector<int> TriangulatePolygon(const std::vector<std::array<double, 2>>& in) {
+  std::vector<std::array<double, 2>> poly = in;
+  std::vector<int> idx(poly.size());
+  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = static_cast<int>(i);
+  double area2 = 0.0;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const auto& p = poly[i];
+    const auto& q = poly[(i + 1) % poly.size()];
+    area2 += p[0] * q[1] - q[0] * p[1];
+  }
+  if (area2 < 0.0) std::reverse(idx.begin(), idx.end());
+  auto cross = [&](int a, int b, int c) {
+    return (in[b][0] - in[a][0]) * (in[c][1] - in[a][1]) - (in[b][1] - in[a][1]) * (in[c][0] - in[a][0]);
+  };
+  auto inside = [&](int p, int a, int b, int c) {
+    return cross(a, b, p) >= 0 && cross(b, c, p) >= 0 && cross(c, a, p) >= 0;
+  };
+  std::vector<int> out;
+  while (idx.size() > 3) {
+    bool clipped = false;
+    const std::size_t n = idx.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const int a = idx[(i + n - 1) % n], b = idx[i], c = idx[(i + 1) % n];
+      if (cross(a, b, c) <= 0) continue;  // reflex
+      bool empty = true;
+      for (int p : idx) {
+        if (p != a && p != b && p != c && inside(p, a, b, c)) {
+          empty = false;
+          break;
+        }
+      }
+      if (!empty) continue;
+      out.insert(out.end(), {a, b, c});
+      idx.erase(idx.begin() + static_cast<long>(i));
+      clipped = true;
+      break;
+    }
+    if (!clipped) throw std::invalid_argument("building footprint is not a simple polygon");
+  }
+  if (idx.size() == 3) out.insert(out.end(), {idx[0], idx[1], idx[2]});
+  return out;
+}
+
+}  // namespace swarmsim::engine

@@ -1,0 +1,73 @@
+// Helpers shared by the engine tests: build a swarm, run it, find events.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <vector>
+
+#include "swarmsim/engine/swarm.h"
+
+namespace swarmsim::engine::testing {
+
+inline constexpr std::int64_t kExchangeNs = 10'000'000;  // 10 ms exchange step
+
+// Config with ideal sensors and no wind: controller performance in isolation.
+inline EngineConfig IdealConfig() {
+  EngineConfig c;
+  c.sensors.gnss_sigma_horizontal_m = 0.0;
+  c.sensors.gnss_sigma_vertical_m = 0.0;
+  c.sensors.baro_sigma_m = 0.0;
+  c.sensors.velocity_sigma_m_s = 0.0;
+  return c;
+}
+
+inline UavSpec Spec(Vec3 p, std::string owner = "test") {
+  UavSpec s;
+  s.position_m = p;
+  s.owner = std::move(owner);
+  return s;
+}
+
+inline Command Cmd(CommandType type, std::uint64_t id = 1) {
+  Command c;
+  c.type = type;
+  c.id = id;
+  return c;
+}
+
+inline Command Goto(Vec3 target, double speed, std::uint64_t id = 1) {
+  Command c = Cmd(CommandType::kGoto, id);
+  c.target_m = target;
+  c.speed_m_s = speed;
+  return c;
+}
+
+// Runs the swarm for `seconds` in exchange steps, calling `each` after every step.
+inline void Fly(Swarm& s, double seconds, const std::function<void()>& each = {}) {
+  const std::int64_t end = s.TimeNs() + static_cast<std::int64_t>(std::llround(seconds * 1e9));
+  std::int64_t t = s.TimeNs();
+  while (t < end) {
+    t = std::min(end, t + kExchangeNs);
+    s.Step(t);
+    if (each) each();
+  }
+}
+
+inline double Dist(Vec3 a, Vec3 b) {
+  return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z));
+}
+
+inline double Speed(Vec3 v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); }
+
+inline const Event* Find(const std::vector<Event>& ev, EventType type, int uav = -1) {
+  for (const auto& e : ev)
+    if (e.type == type && (uav < 0 || e.uav == uav)) return &e;
+  return nullptr;
+}
+
+inline int Count(const std::vector<Event>& ev, EventType type) {
+  return static_cast<int>(std::count_if(ev.begin(), ev.end(), [&](const Event& e) { return e.type == type; }));
+}
+
+}  // namespace swarmsim::engine::testing
