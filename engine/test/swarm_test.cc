@@ -53,5 +53,176 @@ TEST(SwarmGoto, HundredMetresAtTenMetresPerSecond) {
   EXPECT_GT(max_speed, 9.5);  // it did reach cruise speed
 }
 
+
+// Step response of one axis: 10-90 % rise time, overshoot, 2 % settling time.
+struct StepResponse {
+  double rise_s = -1, overshoot_m = 0, settle_s = -1;
+};
+
+StepResponse MeasureStep(Swarm& s, const Command& c, int axis, double from, double to, double seconds) {
+  EXPECT_TRUE(s.ApplyCommand("test", 0, c).accepted);
+  const double t0 = s.TimeNs() * 1e-9;
+  const double span = to - from, sign = span > 0 ? 1.0 : -1.0;
+  double t10 = -1, t90 = -1, last_outside = t0;
+  StepResponse r;
+  Fly(s, seconds, [&] {
+    const Vec3 p = s.Truth(0).position_m;
+    const double x = axis == 0 ? p.x : p.z;
+    const double t = s.TimeNs() * 1e-9;
+    const double frac = (x - from) / span;
+    if (t10 < 0 && frac >= 0.1) t10 = t;
+    if (t90 < 0 && frac >= 0.9) t90 = t;
+    r.overshoot_m = std::max(r.overshoot_m, sign * (x - to));
+    if (std::fabs(x - to) > 0.02 * std::fabs(span)) last_outside = t;
+  });
+  r.rise_s = t90 - t10;
+  r.settle_s = last_outside - t0;
+  return r;
+}
+
+TEST(SwarmStepResponse, AltitudeStepOfFiveMetres) {
+  Swarm s(IdealConfig(), {Spec({0, 0, 10})}, 1);
+  Fly(s, 1.0);
+  const StepResponse r = MeasureStep(s, Goto({0, 0, 15}, 15.0), 2, 10, 15, 15.0);
+  std::printf("altitude step 10->15 m: rise %.3f s, overshoot %.4f m, settle(2%%) %.3f s\n", r.rise_s,
+              r.overshoot_m, r.settle_s);
+  // Bounds stated in docs/engine.md: climb-rate limited (4 m / 2.5 m/s = 1.6 s).
+  EXPECT_GT(r.rise_s, 1.5);
+  EXPECT_LT(r.rise_s, 2.5);
+  EXPECT_LT(r.overshoot_m, 0.1);
+  EXPECT_LT(r.settle_s, 5.0);
+}
+
+TEST(SwarmStepResponse, HorizontalStepOfTenMetresAtFiveMetresPerSecond) {
+  Swarm s(IdealConfig(), {Spec({0, 0, 10})}, 1);
+  Fly(s, 1.0);
+  const StepResponse r = MeasureStep(s, Goto({10, 0, 10}, 5.0), 0, 0, 10, 15.0);
+  std::printf("position step 0->10 m @ 5 m/s: rise %.3f s, overshoot %.4f m, settle(2%%) %.3f s\n", r.rise_s,
+              r.overshoot_m, r.settle_s);
+  EXPECT_GT(r.rise_s, 1.5);
+  EXPECT_LT(r.rise_s, 3.0);
+  EXPECT_LT(r.overshoot_m, 0.2);
+  EXPECT_LT(r.settle_s, 6.0);
+}
+
+TEST(SwarmTakeoffLand, TakesOffLandsSoftlyAndDisarms) {
+  Swarm s(IdealConfig(), {Spec({5, 5, 0})}, 1);
+  EXPECT_TRUE(s.Truth(0).landed);
+  ASSERT_TRUE(s.ApplyCommand("test", 0, Cmd(CommandType::kArm, 1)).accepted);
+  Command to = Cmd(CommandType::kTakeoff, 2);
+  to.altitude_m = 12.0;
+  ASSERT_TRUE(s.ApplyCommand("test", 0, to).accepted);
+  std::vector<Event> ev;
+  Fly(s, 12.0, [&] { for (auto& e : s.DrainEvents()) ev.push_back(e); });
+  const Event* done = nullptr;
+  for (const auto& e : ev)
+    if (e.type == EventType::kCommandCompleted && e.command_id == 2) done = &e;
+  ASSERT_NE(done, nullptr) << "take-off never completed";
+  EXPECT_NEAR(s.Truth(0).position_m.z, 12.0, 0.3);
+  EXPECT_EQ(Count(ev, EventType::kCollision), 0);
+  ev.clear();
+  ASSERT_TRUE(s.ApplyCommand("test", 0, Cmd(CommandType::kLand, 3)).accepted);
+  Fly(s, 40.0, [&] { for (auto& e : s.DrainEvents()) ev.push_back(e); });
+  const Event* td = Find(ev, EventType::kTouchdown);
+  ASSERT_NE(td, nullptr);
+  std::printf("landing: touchdown speed %.4f m/s at t=%.2f s, final z %.4f m\n", td->speed_m_s, td->t_ns * 1e-9,
+              s.Truth(0).position_m.z);
+  EXPECT_LT(td->speed_m_s, 0.5);
+  EXPECT_EQ(Count(ev, EventType::kCrash), 0);
+  EXPECT_EQ(Count(ev, EventType::kCollision), 0);
+  EXPECT_NE(Find(ev, EventType::kDisarmed), nullptr);
+  bool land_done = false;
+  for (const auto& e : ev) land_done |= e.type == EventType::kCommandCompleted && e.command_id == 3;
+  EXPECT_TRUE(land_done);
+  const UavState t = s.Truth(0);
+  EXPECT_FALSE(t.armed);
+  EXPECT_TRUE(t.landed);
+  EXPECT_EQ(t.mode, FlightMode::kDisarmed);
+  EXPECT_NEAR(t.position_m.z, 0.25, 0.05);  // resting on its collision sphere
+  EXPECT_NEAR(t.position_m.x, 5.0, 0.3);
+}
+
+TEST(SwarmCommands, NonOwnerIsRejectedAndCounted) {
+  Swarm s(IdealConfig(), {Spec({0, 0, 0}, "takeoff")}, 1);
+  const CommandResult r = s.ApplyCommand("muscop", 0, Cmd(CommandType::kArm, 9));
+  EXPECT_FALSE(r.accepted);
+  EXPECT_EQ(r.reason, RejectReason::kNotOwner);
+  EXPECT_EQ(r.message, "module 'muscop' does not own uav 0 (owner 'takeoff')");
+  EXPECT_EQ(s.Metrics(0).rejected_not_owner, 1);
+  const auto ev = s.DrainEvents();
+  ASSERT_EQ(ev.size(), 1u);
+  EXPECT_EQ(ev[0].type, EventType::kCommandRejected);
+  EXPECT_EQ(ev[0].command_id, 9u);
+  EXPECT_FALSE(s.Truth(0).armed);
+  s.SetOwner(0, "muscop");
+  EXPECT_TRUE(s.ApplyCommand("muscop", 0, Cmd(CommandType::kArm, 10)).accepted);
+  EXPECT_FALSE(s.ApplyCommand("takeoff", 0, Cmd(CommandType::kDisarm, 11)).accepted);
+  EXPECT_EQ(s.Metrics(0).rejected_not_owner, 2);
+}
+
+TEST(SwarmCommands, InvalidRequestsAreRejectedWithReasons) {
+  Swarm s(IdealConfig(), {Spec({0, 0, 0})}, 1);
+  EXPECT_EQ(s.ApplyCommand("test", 0, Goto({1, 0, 5}, 5)).reason, RejectReason::kNotArmed);
+  Command to = Cmd(CommandType::kTakeoff);
+  to.altitude_m = 5;
+  EXPECT_EQ(s.ApplyCommand("test", 0, to).reason, RejectReason::kNotArmed);
+  ASSERT_TRUE(s.ApplyCommand("test", 0, Cmd(CommandType::kArm)).accepted);
+  EXPECT_EQ(s.ApplyCommand("test", 0, Goto({1, 0, 5}, 5)).reason, RejectReason::kNotAirborne);
+  ASSERT_TRUE(s.ApplyCommand("test", 0, to).accepted);
+  Fly(s, 1.0);
+  const CommandResult fast = s.ApplyCommand("test", 0, Goto({100, 0, 5}, 20));
+  EXPECT_EQ(fast.reason, RejectReason::kInvalidArgument);
+  EXPECT_EQ(fast.message, "goto: speed_m_s 20; allowed (0, 15]");
+  EXPECT_EQ(s.ApplyCommand("test", 0, Cmd(CommandType::kDisarm)).reason, RejectReason::kAirborne);
+  EXPECT_EQ(s.ApplyCommand("test", 7, Cmd(CommandType::kHold)).reason, RejectReason::kNoSuchUav);
+  EXPECT_EQ(s.Metrics(0).rejected_other, 5);
+  // A new command supersedes the take-off: aborted event.
+  ASSERT_TRUE(s.ApplyCommand("test", 0, Cmd(CommandType::kHold, 77)).accepted);
+  EXPECT_NE(Find(s.DrainEvents(), EventType::kCommandAborted), nullptr);
+}
+
+TEST(SwarmWorld, FlyingIntoABuildingIsACollisionAndACrash) {
+  EngineConfig c = IdealConfig();
+  Building b;
+  b.footprint_m = {{20, -10}, {30, -10}, {30, 10}, {20, 10}};
+  b.height_m = 30;
+  c.world.buildings = {b};
+  Swarm s(c, {Spec({0, 0, 10})}, 1);
+  ASSERT_TRUE(s.ApplyCommand("test", 0, Goto({50, 0, 10}, 8.0)).accepted);
+  std::vector<Event> ev;
+  Fly(s, 10.0, [&] { for (auto& e : s.DrainEvents()) ev.push_back(e); });
+  const Event* col = Find(ev, EventType::kCollision);
+  ASSERT_NE(col, nullptr);
+  EXPECT_EQ(col->obstacle, ObstacleKind::kBuilding);
+  EXPECT_EQ(col->obstacle_index, 0);
+  EXPECT_NEAR(col->position_m.x, 20.0 - 0.25, 0.2);
+  std::printf("building impact at %.2f m/s\n", col->speed_m_s);
+  EXPECT_NE(Find(ev, EventType::kCrash), nullptr);
+  EXPECT_LT(s.Truth(0).position_m.x, 20.0);  // did not pass through
+  EXPECT_EQ(s.Metrics(0).collisions, 1 + 0 * Count(ev, EventType::kCollision));
+  EXPECT_TRUE(s.Metrics(0).failed);
+}
+
+TEST(SwarmWorld, HeadOnUavsCollideAndNearMissesAreCounted) {
+  Swarm s(IdealConfig(), {Spec({0, 0, 10}), Spec({30, 0, 10}), Spec({0, 20, 10}), Spec({30, 23, 10})}, 1);
+  ASSERT_TRUE(s.ApplyCommand("test", 0, Goto({30, 0, 10}, 4.0)).accepted);
+  ASSERT_TRUE(s.ApplyCommand("test", 1, Goto({0, 0, 10}, 4.0)).accepted);
+  ASSERT_TRUE(s.ApplyCommand("test", 2, Goto({30, 20, 10}, 4.0)).accepted);  // passes 3 m from uav 3's path
+  ASSERT_TRUE(s.ApplyCommand("test", 3, Goto({0, 23, 10}, 4.0)).accepted);
+  std::vector<Event> ev;
+  Fly(s, 12.0, [&] { for (auto& e : s.DrainEvents()) ev.push_back(e); });
+  int uav_collisions = 0;
+  for (const auto& e : ev)
+    if (e.type == EventType::kCollision && e.obstacle == ObstacleKind::kUav) {
+      ++uav_collisions;
+      EXPECT_TRUE((e.uav == 0 && e.other_uav == 1) || (e.uav == 1 && e.other_uav == 0));
+    }
+  EXPECT_EQ(uav_collisions, 2);
+  EXPECT_GE(s.Metrics(2).near_misses, 1);
+  EXPECT_NEAR(s.Metrics(2).min_separation_m, 3.0, 0.2);
+  EXPECT_EQ(s.Metrics(2).collisions, 0);
+  EXPECT_LT(s.MinSeparationM(), 1.0);
+}
+
 }  // namespace
 }  // namespace swarmsim::engine
