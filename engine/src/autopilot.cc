@@ -8,11 +8,13 @@
 
 namespace swarmsim::engine {
 
-AutopilotModel MakeAutopilotModel(const AutopilotParams& p, const VehicleParams& v, double dt_s,
+AutopilotModel MakeAutopilotModel(const AutopilotParams& p, const VehicleParams& v, double dt_s, int outer_every_ticks,
                                   double gravity_m_s2, double air_density_kg_m3) {
   AutopilotModel m;
   m.p = p;
   m.dt_s = dt_s;
+  m.outer_every_ticks = outer_every_ticks;
+  m.outer_dt_s = dt_s * outer_every_ticks;
   m.mass_kg = v.mass_kg;
   m.gravity_m_s2 = gravity_m_s2;
   m.inertia_kg_m2 = v.inertia_kg_m2;
@@ -20,6 +22,7 @@ AutopilotModel MakeAutopilotModel(const AutopilotParams& p, const VehicleParams&
   const double w_hover = std::sqrt(v.mass_kg * gravity_m_s2 / (n * v.thrust_coefficient_n_s2));
   m.drag_quadratic_n_s2_m2 = 0.5 * air_density_kg_m3 * v.body_drag_area_m2;
   m.drag_linear_n_s_m = v.rotor_drag_coefficient_n_s_m * n * w_hover;
+  m.tan_max_tilt = std::tan(p.max_tilt_rad);
   m.max_thrust_n = n * v.thrust_coefficient_n_s2 * v.max_rotor_speed_rad_s * v.max_rotor_speed_rad_s;
   return m;
 }
@@ -28,6 +31,7 @@ void ResetCarrot(const NavState& nav, AutopilotState& s) {
   s.sp = {nav.position_m, {}, {}};
   s.kind = GuidanceKind::kVelocity;
   s.v_target_m_s = {};
+  s.outer_valid = false;
 }
 
 void StartPath(const AutopilotModel& m, Vec3 target, double speed, AutopilotState& s) {
@@ -50,9 +54,11 @@ void StartPath(const AutopilotModel& m, Vec3 target, double speed, AutopilotStat
   s.path_speed_m_s = v;
   s.path_accel_m_s2 = a;
   s.path_sdot_m_s = std::clamp(Dot(s.sp.v_m_s, s.path_dir), 0.0, v);
+  s.outer_valid = false;
 }
 
 void StartVelocity(Vec3 v_target, AutopilotState& s) {
+  if (s.kind != GuidanceKind::kVelocity) s.outer_valid = false;
   s.kind = GuidanceKind::kVelocity;
   s.v_target_m_s = v_target;
 }
@@ -62,7 +68,7 @@ bool PathDone(const AutopilotState& s) {
 }
 
 void UpdateGuidance(const AutopilotModel& m, const NavState& nav, AutopilotState& s) {
-  const double dt = m.dt_s;
+  const double dt = m.outer_dt_s;
   const Vec3 lead = s.sp.p_m - nav.position_m;
   const bool beyond_leash = NormXy(lead) > m.p.leash_xy_m || std::fabs(lead.z) > m.p.leash_z_m;
   if (s.kind == GuidanceKind::kPath) {
@@ -101,13 +107,10 @@ void UpdateGuidance(const AutopilotModel& m, const NavState& nav, AutopilotState
   }
 }
 
-ControlOutput UpdateController(const AutopilotModel& m, const NavState& nav, AutopilotState& s) {
+void UpdatePositionLoop(const AutopilotModel& m, const NavState& nav, AutopilotState& s) {
   const auto& p = m.p;
-  const double dt = m.dt_s;
-  if (nav.on_ground) {
-    s.vel_integrator_m_s2 = {};
-    s.rate_integrator_rad_s2 = {};
-  }
+  const double dt = m.outer_dt_s;
+  if (nav.on_ground) s.vel_integrator_m_s2 = {};
   // Position -> velocity.
   Vec3 ep = s.sp.p_m - nav.position_m;
   if (!nav.position_valid) ep.x = ep.y = 0.0;
@@ -124,7 +127,7 @@ ControlOutput UpdateController(const AutopilotModel& m, const NavState& nav, Aut
   // Acceleration -> thrust vector, tilt-limited (vertical has priority).
   Vec3 f = m.mass_kg * (acc + Vec3{0.0, 0.0, m.gravity_m_s2});
   f.z = std::max(f.z, 0.1 * m.mass_kg * m.gravity_m_s2);
-  const double fxy_max = f.z * std::tan(p.max_tilt_rad);
+  const double fxy_max = f.z * m.tan_max_tilt;
   const bool tilt_limited = NormXy(f) > fxy_max;
   f = LimitXy(f, fxy_max);
   if (!nav.on_ground) {
@@ -136,6 +139,15 @@ ControlOutput UpdateController(const AutopilotModel& m, const NavState& nav, Aut
     s.vel_integrator_m_s2.z =
         Clamp(s.vel_integrator_m_s2.z + p.vel_z_i_1_s2 * ev.z * dt, -p.vel_z_i_max_m_s2, p.vel_z_i_max_m_s2);
   }
+  s.thrust_vector_n = f;
+  s.outer_valid = true;
+}
+
+ControlOutput UpdateAttitudeLoop(const AutopilotModel& m, const NavState& nav, AutopilotState& s) {
+  const auto& p = m.p;
+  const double dt = m.dt_s;
+  if (nav.on_ground) s.rate_integrator_rad_s2 = {};
+  const Vec3 f = s.thrust_vector_n;
   const double fn = Norm(f);
   const Vec3 zb = (1.0 / fn) * f;
   ControlOutput out;

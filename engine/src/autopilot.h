@@ -15,16 +15,19 @@ namespace swarmsim::engine {
 
 struct AutopilotModel {
   AutopilotParams p;           // gains and limits
-  double dt_s = 0.004;         // physics step
+  double dt_s = 0.004;         // physics step (attitude and rate loops)
+  double outer_dt_s = 0.02;    // guidance and position/velocity loop step
+  int outer_every_ticks = 5;   // outer_dt_s / dt_s
   double mass_kg = 1.5;        // airframe mass
   double gravity_m_s2 = 9.80665;
   Vec3 inertia_kg_m2;          // principal inertia
   double drag_quadratic_n_s2_m2 = 0.0;  // 0.5 rho CdA (still-air model for feed-forward)
   double drag_linear_n_s_m = 0.0;       // c_rd * n * w_hover (rotor drag at hover)
   double max_thrust_n = 0.0;            // all rotors at w_max
+  double tan_max_tilt = 0.0;            // tan(p.max_tilt_rad)
 };
 
-AutopilotModel MakeAutopilotModel(const AutopilotParams& p, const VehicleParams& v, double dt_s,
+AutopilotModel MakeAutopilotModel(const AutopilotParams& p, const VehicleParams& v, double dt_s, int outer_every_ticks,
                                   double gravity_m_s2, double air_density_kg_m3);
 
 // What the controller knows about its own vehicle.
@@ -54,6 +57,8 @@ struct AutopilotState {
   double yaw_sp_rad = 0.0;                // heading set-point
   Vec3 vel_integrator_m_s2;               // velocity-loop integrator
   Vec3 rate_integrator_rad_s2;            // rate-loop integrator
+  Vec3 thrust_vector_n;                   // output of the position/velocity loop
+  bool outer_valid = false;               // thrust_vector_n computed for the current set-point
 };
 
 // Output of the controller.
@@ -71,8 +76,10 @@ void StartPath(const AutopilotModel& m, Vec3 target_m, double speed_m_s, Autopil
 void StartVelocity(Vec3 v_target_m_s, AutopilotState& s);
 // Advances the carrot by one step.
 void UpdateGuidance(const AutopilotModel& m, const NavState& nav, AutopilotState& s);
-// Computes thrust and torque for the current carrot.
-ControlOutput UpdateController(const AutopilotModel& m, const NavState& nav, AutopilotState& s);
+// Position/velocity loop (outer rate): carrot -> thrust vector (world, N).
+void UpdatePositionLoop(const AutopilotModel& m, const NavState& nav, AutopilotState& s);
+// Attitude and rate loops (every physics step): thrust vector -> thrust and torque.
+ControlOutput UpdateAttitudeLoop(const AutopilotModel& m, const NavState& nav, AutopilotState& s);
 // True when the path carrot has reached its end.
 bool PathDone(const AutopilotState& s);
 

@@ -117,8 +117,7 @@ OdeWorld::OdeWorld(double gravity_m_s2, int iterations, ContactParams contact, i
   dWorldSetCFM(impl_->world, 1e-5);
   dWorldSetContactSurfaceLayer(impl_->world, 0.001);
   dWorldSetAutoDisableFlag(impl_->world, 0);
-  impl_->uav_space = dHashSpaceCreate(nullptr);
-  dHashSpaceSetLevels(impl_->uav_space, -1, 3);
+  impl_->uav_space = dSweepAndPruneSpaceCreate(nullptr, dSAP_AXES_XYZ);
   dSpaceSetCleanup(impl_->uav_space, 1);
   impl_->static_space = dSimpleSpaceCreate(nullptr);
   dSpaceSetCleanup(impl_->static_space, 1);

@@ -32,12 +32,13 @@ void ProximityGrid::FindPairs(const std::vector<Vec3>& pts, const std::vector<st
     const std::int64_t cx = static_cast<std::int64_t>(key >> 42) - kBias;
     const std::int64_t cy = static_cast<std::int64_t>((key >> 21) & 0x1fffff) - kBias;
     const std::int64_t cz = static_cast<std::int64_t>(key & 0x1fffff) - kBias;
+    // Cells (x, y, z-1..z+1) are contiguous in key order: one search per (dx, dy).
     for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          const std::uint64_t k = Key(cx + dx, cy + dy, cz + dz);
-          auto it = std::lower_bound(cells_.begin(), cells_.end(), std::make_pair(k, -1));
-          for (; it != cells_.end() && it->first == k; ++it) {
+      for (int dy = -1; dy <= 1; ++dy) {
+          const std::uint64_t k_lo = Key(cx + dx, cy + dy, cz - 1);
+          const std::uint64_t k_hi = Key(cx + dx, cy + dy, cz + 1);
+          auto it = std::lower_bound(cells_.begin(), cells_.end(), std::make_pair(k_lo, -1));
+          for (; it != cells_.end() && it->first <= k_hi; ++it) {
             const int j = it->second;
             if (j <= i) continue;
             const double ex = pts[j].x - pts[i].x, ey = pts[j].y - pts[i].y, ez = pts[j].z - pts[i].z;

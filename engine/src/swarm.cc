@@ -21,9 +21,16 @@ Swarm::Impl::Impl(const EngineConfig& cfg, const std::vector<UavSpec>& specs, st
   dt_s = static_cast<double>(dt_ns) * 1e-9;
   proximity_every_ticks =
       std::max(1, static_cast<int>(std::lround(config.physics_rate_hz / config.world.proximity_rate_hz)));
+  auto every = [&](double rate_hz) {
+    return std::max(1, static_cast<int>(std::lround(config.physics_rate_hz / rate_hz)));
+  };
+  sensor_every_ticks = every(config.sensors.update_rate_hz);
+  wind_every_ticks = every(config.wind.update_rate_hz);
+  battery_every_ticks = every(config.battery.update_rate_hz);
+  wind_dt_s = wind_every_ticks * dt_s;
   for (const auto& v : config.vehicles)
     vehicles.push_back({v, MakeRotorModel(v, dt_s),
-                        MakeAutopilotModel(config.autopilot, v, dt_s, config.gravity_m_s2, config.air_density_kg_m3)});
+                        MakeAutopilotModel(config.autopilot, v, dt_s, every(config.autopilot.position_rate_hz), config.gravity_m_s2, config.air_density_kg_m3)});
   const int n = static_cast<int>(specs.size());
   ode = std::make_unique<OdeWorld>(config.gravity_m_s2, config.ode_iterations,
                                    ContactParams{config.world.contact_friction, config.world.contact_bounce}, n);
@@ -37,10 +44,11 @@ Swarm::Impl::Impl(const EngineConfig& cfg, const std::vector<UavSpec>& specs, st
     ode->AddBuilding(config.world.buildings[b], static_cast<int>(b));
 
   const auto& sp = config.sensors;
-  gm_gnss_h = MakeGaussMarkov(sp.gnss_sigma_horizontal_m, sp.gnss_time_constant_s, dt_s);
-  gm_gnss_v = MakeGaussMarkov(sp.gnss_sigma_vertical_m, sp.gnss_time_constant_s, dt_s);
-  gm_baro = MakeGaussMarkov(sp.baro_sigma_m, sp.baro_time_constant_s, dt_s);
-  gm_vel = MakeGaussMarkov(sp.velocity_sigma_m_s, sp.velocity_time_constant_s, dt_s);
+  const double sensor_dt_s = sensor_every_ticks * dt_s;
+  gm_gnss_h = MakeGaussMarkov(sp.gnss_sigma_horizontal_m, sp.gnss_time_constant_s, sensor_dt_s);
+  gm_gnss_v = MakeGaussMarkov(sp.gnss_sigma_vertical_m, sp.gnss_time_constant_s, sensor_dt_s);
+  gm_baro = MakeGaussMarkov(sp.baro_sigma_m, sp.baro_time_constant_s, sensor_dt_s);
+  gm_vel = MakeGaussMarkov(sp.velocity_sigma_m_s, sp.velocity_time_constant_s, sensor_dt_s);
   const auto& w = config.wind;
   mean_wind_m_s = {-w.mean_speed_m_s * std::sin(w.from_direction_rad),
                    -w.mean_speed_m_s * std::cos(w.from_direction_rad), 0.0};
@@ -60,11 +68,14 @@ Swarm::Impl::Impl(const EngineConfig& cfg, const std::vector<UavSpec>& specs, st
     u.baro_rng = Rng(StreamSeed(seed, StreamId::kBaro, ui));
     u.vel_rng = Rng(StreamSeed(seed, StreamId::kVelocity, ui));
     u.wind_rng = Rng(StreamSeed(seed, StreamId::kWind, ui));
-    u.gnss_error_m = {GaussMarkovInit(gm_gnss_h, u.gnss_rng), GaussMarkovInit(gm_gnss_h, u.gnss_rng),
-                      GaussMarkovInit(gm_gnss_v, u.gnss_rng)};
-    u.baro_error_m = GaussMarkovInit(gm_baro, u.baro_rng);
-    u.velocity_error_m_s = {GaussMarkovInit(gm_vel, u.vel_rng), GaussMarkovInit(gm_vel, u.vel_rng),
-                            GaussMarkovInit(gm_vel, u.vel_rng)};
+    u.gnss_next_m = {GaussMarkovInit(gm_gnss_h, u.gnss_rng), GaussMarkovInit(gm_gnss_h, u.gnss_rng),
+                     GaussMarkovInit(gm_gnss_v, u.gnss_rng)};
+    u.baro_next_m = GaussMarkovInit(gm_baro, u.baro_rng);
+    u.vel_next_m_s = {GaussMarkovInit(gm_vel, u.vel_rng), GaussMarkovInit(gm_vel, u.vel_rng),
+                      GaussMarkovInit(gm_vel, u.vel_rng)};
+    u.gnss_error_m = u.gnss_next_m;
+    u.baro_error_m = u.baro_next_m;
+    u.velocity_error_m_s = u.vel_next_m_s;
     u.gust_m_s = {turb_sigma_h * u.wind_rng.Normal(), turb_sigma_h * u.wind_rng.Normal(),
                   turb_sigma_v * u.wind_rng.Normal()};
     const double rest_z = terrain->HeightM(s.position_m.x, s.position_m.y) + vm.params.collision_radius_m;

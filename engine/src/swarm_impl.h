@@ -53,8 +53,11 @@ struct Uav {
   double electrical_power_w = 0.0;
   // Sensors and wind.
   Rng gnss_rng, baro_rng, vel_rng, wind_rng;
-  Vec3 gnss_error_m, velocity_error_m_s;
+  Vec3 gnss_error_m, velocity_error_m_s;  // interpolated errors used this tick
   double baro_error_m = 0.0;
+  Vec3 gnss_prev_m, gnss_next_m, vel_prev_m_s, vel_next_m_s;  // sensor-rate samples
+  double baro_prev_m = 0.0, baro_next_m = 0.0;
+  double energy_accum_j = 0.0;  // electrical energy since the last battery update
   bool gnss_fix = true;
   Vec3 last_fix_m;
   Vec3 gust_m_s;
@@ -78,6 +81,10 @@ struct Swarm::Impl {
   double dt_s = 0.0;
   std::int64_t tick = 0;
   int proximity_every_ticks = 1;
+  int sensor_every_ticks = 1;
+  int wind_every_ticks = 1;
+  int battery_every_ticks = 1;
+  double wind_dt_s = 0.0;
   std::vector<VehicleModel> vehicles;
   std::vector<Uav> uavs;
   std::unique_ptr<OdeWorld> ode;

@@ -36,29 +36,40 @@ void Swarm::Impl::Tick() {
   ode->Step(dt_s);
   t_ns += dt_ns;
   ++tick;
-  UpdateBatteries();
+  if (tick % battery_every_ticks == 0) UpdateBatteries();
   if (tick % proximity_every_ticks == 0) UpdateProximity();
 }
 
 void Swarm::Impl::UpdateSensorsAndWind(int /*i*/, Uav& u) {
   const Vec3 p = u.truth.position_m;
-  u.gnss_error_m.x = GaussMarkovStep(gm_gnss_h, u.gnss_error_m.x, u.gnss_rng);
-  u.gnss_error_m.y = GaussMarkovStep(gm_gnss_h, u.gnss_error_m.y, u.gnss_rng);
-  u.gnss_error_m.z = GaussMarkovStep(gm_gnss_v, u.gnss_error_m.z, u.gnss_rng);
-  u.baro_error_m = GaussMarkovStep(gm_baro, u.baro_error_m, u.baro_rng);
-  u.velocity_error_m_s.x = GaussMarkovStep(gm_vel, u.velocity_error_m_s.x, u.vel_rng);
-  u.velocity_error_m_s.y = GaussMarkovStep(gm_vel, u.velocity_error_m_s.y, u.vel_rng);
-  u.velocity_error_m_s.z = GaussMarkovStep(gm_vel, u.velocity_error_m_s.z, u.vel_rng);
+  // Sensor errors: Gauss-Markov samples at the sensor rate, interpolated per tick.
+  const int phase = static_cast<int>(tick % sensor_every_ticks);
+  if (phase == 0) {
+    u.gnss_prev_m = u.gnss_next_m;
+    u.baro_prev_m = u.baro_next_m;
+    u.vel_prev_m_s = u.vel_next_m_s;
+    u.gnss_next_m.x = GaussMarkovStep(gm_gnss_h, u.gnss_next_m.x, u.gnss_rng);
+    u.gnss_next_m.y = GaussMarkovStep(gm_gnss_h, u.gnss_next_m.y, u.gnss_rng);
+    u.gnss_next_m.z = GaussMarkovStep(gm_gnss_v, u.gnss_next_m.z, u.gnss_rng);
+    u.baro_next_m = GaussMarkovStep(gm_baro, u.baro_next_m, u.baro_rng);
+    u.vel_next_m_s.x = GaussMarkovStep(gm_vel, u.vel_next_m_s.x, u.vel_rng);
+    u.vel_next_m_s.y = GaussMarkovStep(gm_vel, u.vel_next_m_s.y, u.vel_rng);
+    u.vel_next_m_s.z = GaussMarkovStep(gm_vel, u.vel_next_m_s.z, u.vel_rng);
+  }
+  const double f = static_cast<double>(phase) / sensor_every_ticks;
+  u.gnss_error_m = u.gnss_prev_m + f * (u.gnss_next_m - u.gnss_prev_m);
+  u.baro_error_m = u.baro_prev_m + f * (u.baro_next_m - u.baro_prev_m);
+  u.velocity_error_m_s = u.vel_prev_m_s + f * (u.vel_next_m_s - u.vel_prev_m_s);
   if (u.gnss_fix) {
     u.last_fix_m = {p.x + u.gnss_error_m.x, p.y + u.gnss_error_m.y, p.z + u.gnss_error_m.z};
   }
   u.est_position_m = {u.last_fix_m.x, u.last_fix_m.y, p.z + u.baro_error_m};
   u.est_velocity_m_s = u.truth.velocity_m_s + u.velocity_error_m_s;
   // Turbulence: first-order Dryden form, correlation length L at airspeed V.
-  if (turb_sigma_h > 0.0 || turb_sigma_v > 0.0) {
+  if ((turb_sigma_h > 0.0 || turb_sigma_v > 0.0) && tick % wind_every_ticks == 0) {
     const double airspeed = std::max(1.0, Norm(u.truth.velocity_m_s - mean_wind_m_s));
-    const double ah = std::exp(-airspeed * dt_s / config.wind.length_horizontal_m);
-    const double av = std::exp(-airspeed * dt_s / config.wind.length_vertical_m);
+    const double ah = std::exp(-airspeed * wind_dt_s / config.wind.length_horizontal_m);
+    const double av = std::exp(-airspeed * wind_dt_s / config.wind.length_vertical_m);
     const double gh = turb_sigma_h * std::sqrt(1.0 - ah * ah);
     const double gv = turb_sigma_v * std::sqrt(1.0 - av * av);
     u.gust_m_s.x = ah * u.gust_m_s.x + gh * u.wind_rng.Normal();
@@ -76,8 +87,11 @@ void Swarm::Impl::ControlAndForces(int i, Uav& u) {
       for (int r = 0; r < rm.count; ++r) w_cmd[r] = rm.w_idle;
     } else {
       const NavState nav = Nav(u);
-      UpdateGuidance(vm.autopilot, nav, u.ap);
-      const ControlOutput out = UpdateController(vm.autopilot, nav, u.ap);
+      if (!u.ap.outer_valid || tick % vm.autopilot.outer_every_ticks == 0) {
+        UpdateGuidance(vm.autopilot, nav, u.ap);
+        UpdatePositionLoop(vm.autopilot, nav, u.ap);
+      }
+      const ControlOutput out = UpdateAttitudeLoop(vm.autopilot, nav, u.ap);
       Mix(rm, out.thrust_n, out.torque_body_nm, w_cmd);
     }
   }
@@ -92,7 +106,9 @@ void Swarm::Impl::ControlAndForces(int i, Uav& u) {
   } else {
     for (int r = 0; r < rm.count; ++r) shaft_w += rm.km * rm.kf * std::pow(u.rotor_state.w_rad_s[r], 3);
   }
-  u.electrical_power_w = shaft_w / vm.params.propulsion_efficiency + vm.params.avionics_power_w;
+  if (u.failed) shaft_w = 0.0;
+  u.electrical_power_w = u.failed ? 0.0 : shaft_w / vm.params.propulsion_efficiency + vm.params.avionics_power_w;
+  u.energy_accum_j += u.electrical_power_w * dt_s;
 }
 
 void Swarm::Impl::HandleContacts(const std::vector<Contact>& contacts) {
@@ -177,7 +193,12 @@ void Swarm::Impl::HandleContacts(const std::vector<Contact>& contacts) {
 
 void Swarm::Impl::UpdateBatteries() {
   const int n = static_cast<int>(uavs.size());
-  for (int i = 0; i < n; ++i) battery->SetLoadPowerW(i, uavs[i].failed ? 0.0 : uavs[i].electrical_power_w);
+  // Load: the mean electrical power since the last update (energy-conserving).
+  const double interval_s = battery_every_ticks * dt_s;
+  for (int i = 0; i < n; ++i) {
+    battery->SetLoadPowerW(i, uavs[i].energy_accum_j / interval_s);
+    uavs[i].energy_accum_j = 0.0;
+  }
   battery->Advance(static_cast<double>(t_ns) * 1e-9);
   const double cutoff = config.battery.cutoff_voltage_v;
   for (int i = 0; i < n; ++i) {
