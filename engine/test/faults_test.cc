@@ -1,0 +1,122 @@
+// Fault injection: motor failure, battery drain and cut-off, GNSS loss,
+// waypoint-proximity triggers.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "swarmsim/engine/swarm.h"
+#include "test_util.h"
+
+namespace swarmsim::engine {
+namespace {
+using namespace swarmsim::engine::testing;
+
+std::vector<Event> FlyCollect(Swarm& s, double seconds) {
+  std::vector<Event> ev;
+  Fly(s, seconds, [&] { for (auto& e : s.DrainEvents()) ev.push_back(e); });
+  return ev;
+}
+
+TEST(Faults, MotorFailureOfAllRotorsAtTwentyMetresEndsInACrash) {
+  EngineConfig c = IdealConfig();
+  Fault f;
+  f.type = FaultType::kMotorFailure;
+  f.motor = -1;
+  f.at_ns = 2 * kNsPerS;
+  c.faults = {f};
+  Swarm s(c, {Spec({0, 0, 20})}, 1);
+  const auto ev = FlyCollect(s, 10.0);
+  const Event* fault = Find(ev, EventType::kFault);
+  ASSERT_NE(fault, nullptr);
+  EXPECT_EQ(fault->t_ns, 2 * kNsPerS);
+  const Event* crash = Find(ev, EventType::kCrash);
+  ASSERT_NE(crash, nullptr);
+  std::printf("all-rotor failure at 20 m: crash at %.3f s, impact %.2f m/s\n", crash->t_ns * 1e-9, crash->speed_m_s);
+  EXPECT_EQ(crash->obstacle, ObstacleKind::kTerrain);
+  EXPECT_GT(crash->speed_m_s, 15.0);  // ~ free fall from 20 m
+  EXPECT_TRUE(s.Metrics(0).failed);
+  EXPECT_EQ(s.Truth(0).mode, FlightMode::kFailed);
+  EXPECT_EQ(s.ApplyCommand("test", 0, Cmd(CommandType::kHold)).reason, RejectReason::kFailed);
+}
+
+TEST(Faults, SingleRotorFailureOnAQuadEndsInACrash) {
+  Swarm s(IdealConfig(), {Spec({0, 0, 20})}, 1);
+  Fly(s, 1.0);
+  Fault f;
+  f.type = FaultType::kMotorFailure;
+  f.motor = 2;
+  f.at_ns = s.TimeNs();
+  s.InjectFault(f);
+  const auto ev = FlyCollect(s, 15.0);
+  ASSERT_NE(Find(ev, EventType::kFault), nullptr);
+  const Event* crash = Find(ev, EventType::kCrash);
+  ASSERT_NE(crash, nullptr);
+  std::printf("one-rotor failure at 20 m: crash at %.3f s, impact %.2f m/s\n", crash->t_ns * 1e-9, crash->speed_m_s);
+}
+
+TEST(Faults, BatteryDrainStopsTheMotors) {
+  Swarm s(IdealConfig(), {Spec({0, 0, 20})}, 1);
+  Fault f;
+  f.type = FaultType::kBatteryDrain;
+  f.at_ns = kNsPerS;
+  s.InjectFault(f);
+  const auto ev = FlyCollect(s, 8.0);
+  const Event* dep = Find(ev, EventType::kBatteryDepleted);
+  ASSERT_NE(dep, nullptr);
+  EXPECT_LE(dep->t_ns, kNsPerS + 100'000'000);  // next battery update
+  EXPECT_NE(Find(ev, EventType::kCrash), nullptr);
+}
+
+TEST(Faults, SmallBatteryReachesCutOffInHover) {
+  EngineConfig c = IdealConfig();
+  c.battery.capacity_ah = 0.2;  // ~ 40 s of hover
+  Swarm s(c, {Spec({0, 0, 20})}, 1);
+  const auto ev = FlyCollect(s, 120.0);
+  const Event* dep = Find(ev, EventType::kBatteryDepleted);
+  ASSERT_NE(dep, nullptr);
+  std::printf("0.2 Ah pack in hover: depleted at %.2f s (%s), energy %.3f Wh\n", dep->t_ns * 1e-9, dep->detail.c_str(),
+              s.Metrics(0).energy_wh);
+  EXPECT_GT(dep->t_ns, 20 * kNsPerS);
+  EXPECT_GT(s.Metrics(0).energy_wh, 1.0);
+}
+
+TEST(Faults, GnssLossTriggersAFailsafeLanding) {
+  EngineConfig c;  // default sensor noise
+  Swarm s(c, {Spec({0, 0, 15})}, 3);
+  Fly(s, 2.0);
+  Fault f;
+  f.type = FaultType::kGnssLoss;
+  f.at_ns = s.TimeNs();
+  s.InjectFault(f);
+  const auto ev = FlyCollect(s, 60.0);
+  ASSERT_NE(Find(ev, EventType::kFault), nullptr);
+  const Event* td = Find(ev, EventType::kTouchdown);
+  ASSERT_NE(td, nullptr);
+  EXPECT_LT(td->speed_m_s, 0.5);
+  EXPECT_FALSE(s.Estimate(0).gnss_fix);
+  EXPECT_FALSE(s.Truth(0).armed);
+  EXPECT_TRUE(s.Truth(0).landed);
+  EXPECT_LT(std::hypot(s.Truth(0).position_m.x, s.Truth(0).position_m.y), 3.0);  // no position hold, little drift
+}
+
+TEST(Faults, FiresWhenWithinDistanceOfTheWaypoint) {
+  Swarm s(IdealConfig(), {Spec({0, 0, 20})}, 1);
+  Fault f;
+  f.type = FaultType::kMotorFailure;
+  f.motor = -1;
+  f.trigger = FaultTrigger::kNearWaypoint;
+  f.distance_m = 15.0;
+  s.InjectFault(f);
+  ASSERT_TRUE(s.ApplyCommand("test", 0, Goto({100, 0, 20}, 10.0)).accepted);
+  const auto ev = FlyCollect(s, 20.0);
+  const Event* fault = Find(ev, EventType::kFault);
+  ASSERT_NE(fault, nullptr);
+  const double d = Dist(fault->position_m, {100, 0, 20});
+  EXPECT_LE(d, 15.0);
+  EXPECT_GT(d, 14.5);  // fired the first tick inside 15 m (10 m/s * 4 ms)
+  EXPECT_NE(Find(ev, EventType::kCrash), nullptr);
+  EXPECT_NE(Find(ev, EventType::kCommandAborted), nullptr);  // the go-to ends with the failure
+}
+
+}  // namespace
+}  // namespace swarmsim::engine
