@@ -59,6 +59,7 @@ struct OdeWorld::Impl {
   std::vector<RawContact> raw;
   std::vector<Contact> sorted;
   int seq = 0;
+  unsigned long ode_rand_seed = 0;  // this world's state of ODE's global dRand (QuickStep reorders constraints with it)
 
   ~Impl() {
     if (contacts) dJointGroupDestroy(contacts);
@@ -290,7 +291,11 @@ const std::vector<Contact>& OdeWorld::Collide() {
 }
 
 void OdeWorld::Step(double dt_s) {
+  // ODE's QuickStep shuffles constraints with a process-global generator; give
+  // every world its own sequence so results do not depend on other worlds.
+  dRandSetSeed(impl_->ode_rand_seed);
   dWorldQuickStep(impl_->world, dt_s);
+  impl_->ode_rand_seed = dRandGetSeed();
   dJointGroupEmpty(impl_->contacts);
 }
 

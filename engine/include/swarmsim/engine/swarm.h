@@ -6,8 +6,11 @@
 //   3. Truth()/Estimate() for every UAV, DrainEvents(), publish.
 // Deterministic: same config + specs + seed + call sequence => bit-identical
 // states and events. Physics ticks are at k * dt (dt = 1/physics_rate_hz); a
-// Step runs every tick with k*dt <= t_end_ns, so results do not depend on how
-// the time line is cut into exchange steps (commands take effect at the next tick).
+// Step runs every tick with k*dt <= t_end_ns. A command or fault applied
+// between Steps acts from TimeNs() (the last tick) on, so two runs that apply
+// the same inputs at the same TimeNs() are bit-identical however the time line
+// is cut into exchange steps (with 10 ms windows and 4 ms ticks, TimeNs() lags
+// the window boundary by 0 or 2 ms).
 #pragma once
 
 #include <cstdint>
