@@ -75,10 +75,15 @@ void UpdateGuidance(const AutopilotModel& m, const NavState& nav, AutopilotState
     const double a = s.path_accel_m_s2;
     const double rem = std::max(0.0, s.path_length_m - s.path_s_m);
     const double sdot0 = s.path_sdot_m_s;
-    double sdot = std::min({sdot0 + a * dt, s.path_speed_m_s, std::sqrt(2.0 * a * rem)});
+    // Largest speed after this step from which braking at `a` stops exactly at
+    // the end (trapezoidal integration): v^2/(2a) = rem - (sdot0 + v) dt / 2.
+    const double half = 0.5 * a * dt;
+    const double arg = rem - 0.5 * sdot0 * dt;
+    const double v_stop = arg > 0.0 ? std::sqrt(half * half + 2.0 * a * arg) - half : 0.0;
+    double sdot = std::min({sdot0 + a * dt, s.path_speed_m_s, v_stop});
     if (beyond_leash) sdot = std::min(sdot, std::max(0.0, sdot0 - a * dt));  // wait for the vehicle
     double snew = s.path_s_m + 0.5 * (sdot0 + sdot) * dt;
-    if (snew >= s.path_length_m - 1e-4) {
+    if (snew >= s.path_length_m - 1e-9 || (sdot == 0.0 && !beyond_leash)) {
       snew = s.path_length_m;
       sdot = 0.0;
     }

@@ -13,11 +13,32 @@ namespace {
 using namespace swarmsim::engine::testing;
 
 TEST(SwarmHover, HoldsWithinTwentyCentimetresWithoutWind) {
-  Swarm s(IdealConfig(), {Spec({0, 0, 10})}, 1);
+  // Take off from the ground (a real transient), then hold for 30 s.
+  Swarm s(IdealConfig(), {Spec({3, -2, 0})}, 1);
+  ASSERT_TRUE(s.ApplyCommand("test", 0, Cmd(CommandType::kArm)).accepted);
+  Command to = Cmd(CommandType::kTakeoff, 5);
+  to.altitude_m = 10.0;
+  ASSERT_TRUE(s.ApplyCommand("test", 0, to).accepted);
+  Fly(s, 8.0);
+  ASSERT_EQ(s.Truth(0).mode, FlightMode::kHold);
+  double max_dev = 0.0;
+  Fly(s, 30.0, [&] { max_dev = std::max(max_dev, Dist(s.Truth(0).position_m, {3, -2, 10})); });
+  std::printf("hover no wind (after take-off): max deviation %.4f m\n", max_dev);
+  EXPECT_LT(max_dev, 0.2);
+}
+
+TEST(SwarmHover, HexaPresetHoldsToo) {
+  EngineConfig c = IdealConfig();
+  c.vehicles.push_back(HexaXParams());
+  c.wind.mean_speed_m_s = 5.0;
+  UavSpec hexa = Spec({0, 0, 10});
+  hexa.vehicle = 1;
+  Swarm s(c, {hexa}, 3);
+  Fly(s, 10.0);
   double max_dev = 0.0;
   Fly(s, 30.0, [&] { max_dev = std::max(max_dev, Dist(s.Truth(0).position_m, {0, 0, 10})); });
-  std::printf("hover no wind: max deviation %.4f m\n", max_dev);
-  EXPECT_LT(max_dev, 0.2);
+  std::printf("hexa hover 5 m/s wind: max deviation %.4f m\n", max_dev);
+  EXPECT_LT(max_dev, 1.0);
 }
 
 TEST(SwarmHover, HoldsWithinOneMetreInFiveMetrePerSecondWindWithTurbulence) {
