@@ -111,10 +111,8 @@ CommandResult Swarm::Impl::Apply(std::string_view module, UavIndex i, const Comm
       ode->SetEnabled(i, true);
       u.landed = false;
       u.touched_down = false;
-      ResetCarrot(Nav(u), u.ap);
-      u.ap.sp.p_m = p;  // climb from where the UAV really is
+      ResetCarrot(Nav(u), u.ap);  // climb from where the UAV believes it is
       const Vec3 nav_p = Nav(u).position_m;
-      u.ap.sp.p_m = nav_p;
       const double target_z = nav_p.z - (p.z - terrain->HeightM(p.x, p.y)) + c.altitude_m;
       StartPath(vm.autopilot, {nav_p.x, nav_p.y, target_z}, ap.max_climb_rate_m_s, u.ap);
       u.goto_target_m = {nav_p.x, nav_p.y, target_z};
@@ -170,6 +168,7 @@ void Swarm::Impl::UpdateMode(int i, Uav& u) {
           Disarm(i, u, "auto-disarm after landing");
           u.landed = true;
           ode->SetEnabled(i, false);
+          u.truth = ode->State(i);
           if (u.has_command) CompleteCommand(i, u);
         }
         break;

@@ -186,6 +186,7 @@ void Swarm::Impl::HandleContacts(const std::vector<Contact>& contacts) {
     if (u.failed && u.in_terrain_contact && ode->Enabled(i) && Norm(u.truth.velocity_m_s) < 0.2 &&
         Norm(u.truth.angular_rate_rad_s) < 0.5) {
       ode->SetEnabled(i, false);
+      u.truth = ode->State(i);
       u.landed = true;
     }
   }
