@@ -138,6 +138,12 @@ const std::string& Swarm::Owner(UavIndex uav) const { return impl_->uavs.at(stat
 void Swarm::InjectFault(const Fault& fault) {
   if (fault.uav < 0 || fault.uav >= Size())
     throw std::out_of_range("InjectFault: uav " + std::to_string(fault.uav) + " out of range");
+  const int rotors = impl_->vehicles[impl_->uavs[fault.uav].vehicle].rotors.count;
+  if (fault.motor < -1 || fault.motor >= rotors)
+    throw std::invalid_argument("InjectFault: motor " + std::to_string(fault.motor) + " is invalid; allowed -1 (all) .. " +
+                                std::to_string(rotors - 1));
+  if (!(fault.distance_m >= 0.0))
+    throw std::invalid_argument("InjectFault: distance_m must be >= 0");
   impl_->faults.push_back({fault, false});
 }
 

@@ -245,5 +245,76 @@ TEST(SwarmWorld, HeadOnUavsCollideAndNearMissesAreCounted) {
   EXPECT_LT(s.MinSeparationM(), 1.0);
 }
 
+
+TEST(SwarmWorld, TakesOffFromAndLandsOnDemTerrain) {
+  EngineConfig c = IdealConfig();
+  DemGrid& dem = c.world.dem;
+  dem.ncols = dem.nrows = 41;
+  dem.xll_m = dem.yll_m = -100;
+  dem.cell_size_m = 5;
+  for (int r = 0; r < dem.nrows; ++r)
+    for (int col = 0; col < dem.ncols; ++col) {
+      const double x = dem.xll_m + col * 5.0, y = dem.yll_m + (dem.nrows - 1 - r) * 5.0;
+      dem.heights_m.push_back(20.0 + 0.1 * x + 0.05 * y);  // a hillside
+    }
+  Swarm s(c, {Spec({-50, 0, 0})}, 1);  // z below the ground: placed on it
+  EXPECT_NEAR(s.Truth(0).position_m.z, s.TerrainHeightM(-50, 0) + 0.25, 1e-9);
+  ASSERT_TRUE(s.ApplyCommand("test", 0, Cmd(CommandType::kArm)).accepted);
+  Command to = Cmd(CommandType::kTakeoff, 2);
+  to.altitude_m = 10;
+  ASSERT_TRUE(s.ApplyCommand("test", 0, to).accepted);
+  Fly(s, 8.0);
+  EXPECT_NEAR(s.Truth(0).position_m.z, s.TerrainHeightM(-50, 0) + 10.0, 0.3);  // above the ground, not the origin
+  ASSERT_TRUE(s.ApplyCommand("test", 0, Goto({50, 0, 35}, 8.0, 3)).accepted);  // terrain there is 25 m
+  Fly(s, 20.0);
+  ASSERT_TRUE(s.ApplyCommand("test", 0, Cmd(CommandType::kLand, 4)).accepted);
+  std::vector<Event> ev;
+  Fly(s, 30.0, [&] { for (auto& e : s.DrainEvents()) ev.push_back(e); });
+  const Event* td = Find(ev, EventType::kTouchdown);
+  ASSERT_NE(td, nullptr);
+  EXPECT_EQ(td->obstacle, ObstacleKind::kTerrain);
+  EXPECT_LT(td->speed_m_s, 0.5);
+  EXPECT_TRUE(s.Truth(0).landed);
+  EXPECT_NEAR(s.Truth(0).position_m.z - s.TerrainHeightM(s.Truth(0).position_m.x, 0), 0.25, 0.05);
+}
+
+TEST(SwarmWorld, LandingOnARoofIsATouchdownNotACollision) {
+  EngineConfig c = IdealConfig();
+  Building b;
+  b.footprint_m = {{-10, -10}, {10, -10}, {10, 10}, {-10, 10}};
+  b.height_m = 15;
+  c.world.buildings = {b};
+  Swarm s(c, {Spec({0, 0, 25})}, 1);
+  ASSERT_TRUE(s.ApplyCommand("test", 0, Cmd(CommandType::kLand)).accepted);
+  std::vector<Event> ev;
+  Fly(s, 40.0, [&] { for (auto& e : s.DrainEvents()) ev.push_back(e); });
+  const Event* td = Find(ev, EventType::kTouchdown);
+  ASSERT_NE(td, nullptr);
+  EXPECT_EQ(td->obstacle, ObstacleKind::kBuilding);
+  EXPECT_EQ(Count(ev, EventType::kCollision), 0);
+  EXPECT_NEAR(s.Truth(0).position_m.z, 15.25, 0.05);
+  EXPECT_FALSE(s.Truth(0).armed);
+}
+
+TEST(SwarmSensors, EstimateErrorsHaveTheConfiguredSigma) {
+  EngineConfig c;  // defaults: GNSS 1.5 m horizontal, 3 m vertical, baro 0.5 m
+  std::vector<UavSpec> specs;
+  for (int i = 0; i < 400; ++i) specs.push_back(Spec({10.0 * (i % 20), 10.0 * (i / 20), 0}));
+  Swarm s(c, specs, 99);
+  Fly(s, 1.0);
+  double ex = 0, ez = 0, eb = 0;
+  for (int i = 0; i < 400; ++i) {
+    const UavState t = s.Truth(i), e = s.Estimate(i);
+    ex += (e.position_m.x - t.position_m.x) * (e.position_m.x - t.position_m.x);
+    eb += (e.position_m.z - t.position_m.z) * (e.position_m.z - t.position_m.z);
+    ez += (e.gnss_altitude_m - t.position_m.z) * (e.gnss_altitude_m - t.position_m.z);
+  }
+  const double sx = std::sqrt(ex / 400), sb = std::sqrt(eb / 400), sz = std::sqrt(ez / 400);
+  std::printf("estimate error std over 400 UAVs: x %.3f m, baro %.3f m, gnss z %.3f m\n", sx, sb, sz);
+  EXPECT_NEAR(sx, 1.5, 0.15);
+  EXPECT_NEAR(sb, 0.5, 0.05);
+  EXPECT_NEAR(sz, 3.0, 0.3);
+}
+
 }  // namespace
 }  // namespace swarmsim::engine

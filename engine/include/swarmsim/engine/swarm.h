@@ -46,14 +46,16 @@ class Swarm {
   int Size() const;
 
   // Applies a command from `module` to `uav` at the current time; also emits
-  // kCommandAccepted or kCommandRejected. Non-owner commands are counted.
+  // kCommandAccepted or kCommandRejected (no event for a non-existent uav,
+  // reason kNoSuchUav). Non-owner commands are counted in the UAV's metrics.
   CommandResult ApplyCommand(std::string_view module, UavIndex uav, const Command& command);
   // Hands `uav` to `module` (phase change); throws std::out_of_range on a bad index.
   void SetOwner(UavIndex uav, std::string module);
   // The module that owns `uav`.
   const std::string& Owner(UavIndex uav) const;
 
-  // Schedules a fault (fires at the next tick if already due); emits kFault when it fires.
+  // Schedules a fault (fires at the next tick if already due); emits kFault when
+  // it fires. Throws std::out_of_range / std::invalid_argument on a bad uav/motor.
   void InjectFault(const Fault& fault);
 
   // Ground truth (for logs and metrics only).
