@@ -9,6 +9,8 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "math.h"
+
 namespace swarmsim::engine {
 namespace {
 
@@ -36,6 +38,51 @@ struct Mesh {
   dTriMeshDataID data = nullptr;
 };
 
+// Our mirror of one body. Bodies without contacts are integrated here (ODE's
+// per-island QuickStep overhead is ~0.24 us per body per step, more than a
+// third of the per-UAV budget); bodies with contacts are handed to ODE.
+struct BodyData {
+  Vec3 p, v;                 // world position, velocity
+  Quat q;                    // attitude
+  Vec3 w;                    // world angular velocity
+  Vec3 force_world;          // accumulated for the next step (gravity excluded)
+  Vec3 torque_body;          // accumulated for the next step
+  double mass = 1.0;
+  Vec3 inertia;              // principal, body axes
+  bool resting = false;      // disabled: not moved by anyone
+  bool contact = false;      // has contact joints this step: ODE integrates it
+};
+
+// Semi-implicit Euler of a free rigid body, as ODE's stepper: velocities
+// first (gyroscopic term implicit, one Newton step in body axes as ODE's
+// dBodySetGyroscopicMode), then position and quaternion (dq = w q dt / 2).
+void IntegrateFree(BodyData& b, double g, double h) {
+  b.v += h * ((1.0 / b.mass) * b.force_world + Vec3{0.0, 0.0, -g});
+  Vec3 wb = RotateInverse(b.q, b.w);
+  const Vec3 in = b.inertia;
+  const Vec3 l = Hadamard(in, wb);
+  // J = I + h (skew(wb) I - skew(L)); solve J d = -h (wb x L).
+  const double j[3][3] = {{in.x, h * (-wb.z * in.y + l.z), h * (wb.y * in.z - l.y)},
+                          {h * (wb.z * in.x - l.z), in.y, h * (-wb.x * in.z + l.x)},
+                          {h * (-wb.y * in.x + l.y), h * (wb.x * in.y - l.x), in.z}};
+  const Vec3 rhs = -h * Cross(wb, l);
+  const double det = j[0][0] * (j[1][1] * j[2][2] - j[1][2] * j[2][1]) -
+                     j[0][1] * (j[1][0] * j[2][2] - j[1][2] * j[2][0]) +
+                     j[0][2] * (j[1][0] * j[2][1] - j[1][1] * j[2][0]);
+  const double dx = (rhs.x * (j[1][1] * j[2][2] - j[1][2] * j[2][1]) - j[0][1] * (rhs.y * j[2][2] - j[1][2] * rhs.z) +
+                     j[0][2] * (rhs.y * j[2][1] - j[1][1] * rhs.z)) / det;
+  const double dy = (j[0][0] * (rhs.y * j[2][2] - j[1][2] * rhs.z) - rhs.x * (j[1][0] * j[2][2] - j[1][2] * j[2][0]) +
+                     j[0][2] * (j[1][0] * rhs.z - rhs.y * j[2][0])) / det;
+  const double dz = (j[0][0] * (j[1][1] * rhs.z - rhs.y * j[2][1]) - j[0][1] * (j[1][0] * rhs.z - rhs.y * j[2][0]) +
+                     rhs.x * (j[1][0] * j[2][1] - j[1][1] * j[2][0])) / det;
+  wb += Vec3{dx, dy, dz};
+  wb += h * Vec3{b.torque_body.x / in.x, b.torque_body.y / in.y, b.torque_body.z / in.z};
+  b.w = Rotate(b.q, wb);
+  b.p += h * b.v;
+  const Quat dq = Quat{0.0, b.w.x, b.w.y, b.w.z} * b.q;
+  b.q = Normalized({b.q.w + 0.5 * h * dq.w, b.q.x + 0.5 * h * dq.x, b.q.y + 0.5 * h * dq.y, b.q.z + 0.5 * h * dq.z});
+}
+
 struct RawContact {
   int uav, kind, other;
   int seq;
@@ -53,6 +100,8 @@ struct OdeWorld::Impl {
   ContactParams contact_params;
   std::vector<dBodyID> bodies;
   std::vector<dGeomID> geoms;
+  std::vector<BodyData> data;
+  double gravity = 9.80665;
   std::deque<GeomTag> tags;
   std::deque<Mesh> meshes;
   std::vector<dHeightfieldDataID> heightfields;
@@ -82,8 +131,8 @@ struct OdeWorld::Impl {
     if (t1->kind != ObstacleKind::kUav) return;  // static-static
     dBodyID b1 = dGeomGetBody(g1);
     dBodyID b2 = (t2->kind == ObstacleKind::kUav) ? dGeomGetBody(g2) : nullptr;
-    const bool e1 = dBodyIsEnabled(b1) != 0;
-    const bool e2 = b2 != nullptr && dBodyIsEnabled(b2) != 0;
+    const bool e1 = !data[t1->index].resting;
+    const bool e2 = t2->kind == ObstacleKind::kUav && !data[t2->index].resting;
     if (!e1 && !e2) return;  // nothing moves
     if (t2->kind == ObstacleKind::kUav && t2->index < t1->index) {
       std::swap(g1, g2);
@@ -92,6 +141,15 @@ struct OdeWorld::Impl {
     }
     dContactGeom cg[kMaxContactsPerPair];
     const int n = dCollide(g1, g2, kMaxContactsPerPair, cg, sizeof(dContactGeom));
+    if (n > 0) {
+      // Both parties are integrated by ODE this step; a resting partner wakes up.
+      data[t1->index].contact = true;
+      data[t1->index].resting = false;
+      if (t2->kind == ObstacleKind::kUav) {
+        data[t2->index].contact = true;
+        data[t2->index].resting = false;
+      }
+    }
     for (int k = 0; k < n; ++k) {
       // dCollide(g1, g2): moving g1 (the UAV) along the normal separates the pair.
       raw.push_back({t1->index, static_cast<int>(t2->kind), t2->index, seq++, b1, b2, cg[k]});
@@ -112,6 +170,7 @@ OdeWorld::OdeWorld(double gravity_m_s2, int iterations, ContactParams contact, i
     : impl_(std::make_unique<Impl>()) {
   InitOdeOnce();
   impl_->world = dWorldCreate();
+  impl_->gravity = gravity_m_s2;
   dWorldSetGravity(impl_->world, 0, 0, -gravity_m_s2);
   dWorldSetQuickStepNumIterations(impl_->world, iterations);
   dWorldSetERP(impl_->world, 0.2);
@@ -147,6 +206,13 @@ int OdeWorld::AddBody(double mass_kg, Vec3 inertia, double radius_m, Vec3 p, Qua
   dGeomSetData(g, &impl_->tags.back());
   impl_->bodies.push_back(b);
   impl_->geoms.push_back(g);
+  BodyData d;
+  d.p = p;
+  d.q = Normalized(q);
+  d.mass = mass_kg;
+  d.inertia = inertia;
+  impl_->data.push_back(d);
+  dBodyDisable(b);  // ODE steps a body only while it has contacts
   return index;
 }
 
@@ -218,50 +284,47 @@ void OdeWorld::AddBuilding(const Building& b, int index) {
 }
 
 BodyState OdeWorld::State(int i) const {
-  dBodyID b = impl_->bodies[i];
-  const dReal* p = dBodyGetPosition(b);
-  const dReal* v = dBodyGetLinearVel(b);
-  const dReal* q = dBodyGetQuaternion(b);
-  const dReal* w = dBodyGetAngularVel(b);
-  return {{p[0], p[1], p[2]}, {v[0], v[1], v[2]}, {q[0], q[1], q[2], q[3]}, {w[0], w[1], w[2]}};
+  const BodyData& d = impl_->data[i];
+  return {d.p, d.v, d.q, d.w};
 }
 
 void OdeWorld::SetState(int i, const BodyState& s) {
+  BodyData& d = impl_->data[i];
+  d.p = s.position_m;
+  d.v = s.velocity_m_s;
+  d.q = Normalized(s.attitude);
+  d.w = s.angular_rate_rad_s;
   dBodyID b = impl_->bodies[i];
-  dBodySetPosition(b, s.position_m.x, s.position_m.y, s.position_m.z);
-  dBodySetLinearVel(b, s.velocity_m_s.x, s.velocity_m_s.y, s.velocity_m_s.z);
-  const dQuaternion q = {s.attitude.w, s.attitude.x, s.attitude.y, s.attitude.z};
+  dBodySetPosition(b, d.p.x, d.p.y, d.p.z);
+  const dQuaternion q = {d.q.w, d.q.x, d.q.y, d.q.z};
   dBodySetQuaternion(b, q);
-  dBodySetAngularVel(b, s.angular_rate_rad_s.x, s.angular_rate_rad_s.y, s.angular_rate_rad_s.z);
 }
 
 void OdeWorld::AddForces(int i, Vec3 fb, Vec3 tb, Vec3 fw) {
-  dBodyID b = impl_->bodies[i];
-  dBodyAddRelForce(b, fb.x, fb.y, fb.z);
-  dBodyAddRelTorque(b, tb.x, tb.y, tb.z);
-  dBodyAddForce(b, fw.x, fw.y, fw.z);
+  BodyData& d = impl_->data[i];
+  d.force_world += Rotate(d.q, fb) + fw;
+  d.torque_body += tb;
 }
 
 void OdeWorld::SetEnabled(int i, bool enabled) {
-  dBodyID b = impl_->bodies[i];
-  if (enabled) {
-    dBodyEnable(b);
-  } else {
-    dBodySetLinearVel(b, 0, 0, 0);
-    dBodySetAngularVel(b, 0, 0, 0);
-    dBodySetForce(b, 0, 0, 0);
-    dBodySetTorque(b, 0, 0, 0);
-    dBodyDisable(b);
+  BodyData& d = impl_->data[i];
+  d.resting = !enabled;
+  if (!enabled) {
+    d.v = {};
+    d.w = {};
+    d.force_world = {};
+    d.torque_body = {};
   }
 }
 
-bool OdeWorld::Enabled(int i) const { return dBodyIsEnabled(impl_->bodies[i]) != 0; }
+bool OdeWorld::Enabled(int i) const { return !impl_->data[i].resting; }
 
 const std::vector<Contact>& OdeWorld::Collide() {
   auto& im = *impl_;
   im.raw.clear();
   im.sorted.clear();
   im.seq = 0;
+  for (BodyData& d : im.data) d.contact = false;
   dSpaceCollide(im.uav_space, impl_.get(), &Impl::Callback);
   dSpaceCollide2(reinterpret_cast<dGeomID>(im.uav_space), reinterpret_cast<dGeomID>(im.static_space),
                  impl_.get(), &Impl::Callback);
@@ -291,12 +354,56 @@ const std::vector<Contact>& OdeWorld::Collide() {
 }
 
 void OdeWorld::Step(double dt_s) {
-  // ODE's QuickStep shuffles constraints with a process-global generator; give
-  // every world its own sequence so results do not depend on other worlds.
-  dRandSetSeed(impl_->ode_rand_seed);
-  dWorldQuickStep(impl_->world, dt_s);
-  impl_->ode_rand_seed = dRandGetSeed();
-  dJointGroupEmpty(impl_->contacts);
+  auto& im = *impl_;
+  bool any_contact = false;
+  const std::size_t n = im.data.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    BodyData& d = im.data[i];
+    dBodyID b = im.bodies[i];
+    if (d.resting) continue;
+    if (d.contact) {
+      // Hand the body to ODE for this step: state in, forces in.
+      any_contact = true;
+      dBodyEnable(b);
+      dBodySetPosition(b, d.p.x, d.p.y, d.p.z);
+      const dQuaternion q = {d.q.w, d.q.x, d.q.y, d.q.z};
+      dBodySetQuaternion(b, q);
+      dBodySetLinearVel(b, d.v.x, d.v.y, d.v.z);
+      dBodySetAngularVel(b, d.w.x, d.w.y, d.w.z);
+      dBodySetForce(b, d.force_world.x, d.force_world.y, d.force_world.z);
+      dBodySetTorque(b, 0, 0, 0);
+      dBodyAddRelTorque(b, d.torque_body.x, d.torque_body.y, d.torque_body.z);
+    } else {
+      if (dBodyIsEnabled(b)) dBodyDisable(b);
+      IntegrateFree(d, im.gravity, dt_s);
+      dBodySetPosition(b, d.p.x, d.p.y, d.p.z);  // moves the geom for the next collision pass
+      const dQuaternion q = {d.q.w, d.q.x, d.q.y, d.q.z};
+      dBodySetQuaternion(b, q);
+    }
+    d.force_world = {};
+    d.torque_body = {};
+  }
+  if (any_contact) {
+    // ODE's QuickStep shuffles constraints with a process-global generator; give
+    // every world its own sequence so results do not depend on other worlds.
+    dRandSetSeed(im.ode_rand_seed);
+    dWorldQuickStep(im.world, dt_s);
+    im.ode_rand_seed = dRandGetSeed();
+    for (std::size_t i = 0; i < n; ++i) {
+      BodyData& d = im.data[i];
+      if (d.resting || !d.contact) continue;
+      dBodyID b = im.bodies[i];
+      const dReal* p = dBodyGetPosition(b);
+      const dReal* v = dBodyGetLinearVel(b);
+      const dReal* q = dBodyGetQuaternion(b);
+      const dReal* w = dBodyGetAngularVel(b);
+      d.p = {p[0], p[1], p[2]};
+      d.v = {v[0], v[1], v[2]};
+      d.q = {q[0], q[1], q[2], q[3]};
+      d.w = {w[0], w[1], w[2]};
+    }
+  }
+  dJointGroupEmpty(im.contacts);
 }
 
 std::vector<int> TriangulatePolygon(const std::vector<std::array<double, 2>>& in) {

@@ -3,6 +3,7 @@
 #include "ode_world.h"
 
 #include <gtest/gtest.h>
+#include <ode/ode.h>
 
 #include <cmath>
 #include <cstdio>
@@ -49,6 +50,58 @@ TEST(OdeWorld, FreeBodyConservesMomentumAndEnergyWithoutGravity) {
   EXPECT_NEAR(w.State(0).position_m.x, 10.0, 1e-9);
   EXPECT_LT(worst_l, 0.01);
   EXPECT_LT(worst_e, 0.02);
+}
+
+// Angular-velocity difference after 1 s between OdeWorld's own free-flight
+// integrator and ODE's dWorldQuickStep, same force, torque and initial spin.
+double OwnVersusOde(double dt, double* dp) {
+  OdeWorld ours(9.80665, 10, {}, 1);
+  ours.AddBody(1.5, kInertia, 0.25, {0, 0, 100}, {});
+  BodyState s0 = ours.State(0);
+  s0.velocity_m_s = {3, 1, -2};
+  s0.angular_rate_rad_s = {0.5, 1.5, -0.8};
+  ours.SetState(0, s0);
+  dWorldID w = dWorldCreate();
+  dWorldSetGravity(w, 0, 0, -9.80665);
+  dBodyID b = dBodyCreate(w);
+  dMass m;
+  dMassSetZero(&m);
+  dMassSetParameters(&m, 1.5, 0, 0, 0, kInertia.x, kInertia.y, kInertia.z, 0, 0, 0);
+  dBodySetMass(b, &m);
+  dBodySetPosition(b, 0, 0, 100);
+  dBodySetLinearVel(b, 3, 1, -2);
+  dBodySetAngularVel(b, 0.5, 1.5, -0.8);
+  const int steps = static_cast<int>(std::lround(1.0 / dt));
+  for (int k = 0; k < steps; ++k) {
+    ours.AddForces(0, {0, 0, 10}, {0.01, -0.02, 0.005}, {0.5, 0, 0});
+    dBodyAddRelForce(b, 0, 0, 10);
+    dBodyAddRelTorque(b, 0.01, -0.02, 0.005);
+    dBodyAddForce(b, 0.5, 0, 0);
+    ours.Step(dt);
+    dWorldQuickStep(w, dt);
+  }
+  const BodyState s = ours.State(0);
+  const dReal* p = dBodyGetPosition(b);
+  const dReal* av = dBodyGetAngularVel(b);
+  *dp = Norm(s.position_m - Vec3{p[0], p[1], p[2]});
+  const double dw = Norm(s.angular_rate_rad_s - Vec3{av[0], av[1], av[2]});
+  dWorldDestroy(w);
+  return dw;
+}
+
+TEST(OdeWorld, OwnFreeFlightIntegratorConvergesToOdeQuickStep) {
+  // Bodies without contacts are integrated by OdeWorld itself (cheaper than
+  // ODE's per-island step); both are first-order semi-implicit schemes, so they
+  // differ by O(dt) and the difference halves with the step.
+  double dp1, dp2;
+  const double dw1 = OwnVersusOde(kDt, &dp1);
+  const double dw2 = OwnVersusOde(kDt / 2, &dp2);
+  std::printf("own integrator vs ODE after 1 s: dt 4 ms: dp %.3g m dw %.3g rad/s; dt 2 ms: dp %.3g m dw %.3g rad/s\n",
+              dp1, dw1, dp2, dw2);
+  EXPECT_LT(dp1, 5e-3);
+  EXPECT_LT(dw1, 1e-2);
+  EXPECT_LT(dw2, 0.6 * dw1);
+  EXPECT_LT(dp2, 0.6 * dp1);
 }
 
 TEST(OdeWorld, FreeFallConservesEnergy) {
