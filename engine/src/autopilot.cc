@@ -145,6 +145,8 @@ void UpdatePositionLoop(const AutopilotModel& m, const NavState& nav, AutopilotS
         Clamp(s.vel_integrator_m_s2.z + p.vel_z_i_1_s2 * ev.z * dt, -p.vel_z_i_max_m_s2, p.vel_z_i_max_m_s2);
   }
   s.thrust_vector_n = f;
+  s.yaw_cos = std::cos(s.yaw_sp_rad);
+  s.yaw_sin = std::sin(s.yaw_sp_rad);
   s.outer_valid = true;
 }
 
@@ -154,19 +156,19 @@ ControlOutput UpdateAttitudeLoop(const AutopilotModel& m, const NavState& nav, A
   if (nav.on_ground) s.rate_integrator_rad_s2 = {};
   const Vec3 f = s.thrust_vector_n;
   const double fn = Norm(f);
-  const Vec3 zb = (1.0 / fn) * f;
+  const Vec3 zd = RotateInverse(nav.attitude, (1.0 / fn) * f);  // desired thrust axis, body frame
   ControlOutput out;
-  out.thrust_n = Clamp(Dot(f, BodyZ(nav.attitude)), 0.0, m.max_thrust_n);
-  // Desired attitude from thrust direction and yaw.
-  const Vec3 xc{std::cos(s.yaw_sp_rad), std::sin(s.yaw_sp_rad), 0.0};
-  Vec3 yb = Cross(zb, xc);
-  yb = (1.0 / Norm(yb)) * yb;
-  const Vec3 xb = Cross(yb, zb);
-  const Quat qd = QuatFromAxes(xb, yb, zb);
-  Quat qe = Conjugate(nav.attitude) * qd;
-  if (qe.w < 0.0) qe = {-qe.w, -qe.x, -qe.y, -qe.z};
+  out.thrust_n = Clamp(fn * zd.z, 0.0, m.max_thrust_n);  // = f . current body z
+  // Attitude error, tilt first (reduced attitude): rotation taking body z to zd.
+  const double sin_tilt = std::sqrt(zd.x * zd.x + zd.y * zd.y);
+  const double tilt = std::atan2(sin_tilt, zd.z);
+  const double k = sin_tilt > 1e-9 ? tilt / sin_tilt : 1.0;
+  const Vec3 e_tilt{-zd.y * k, zd.x * k, 0.0};
+  // Heading error: body x projected on the ground against the set-point.
+  const Vec3 xw = Rotate(nav.attitude, Vec3{1.0, 0.0, 0.0});
+  const double e_yaw = std::atan2(xw.x * s.yaw_sin - xw.y * s.yaw_cos, xw.x * s.yaw_cos + xw.y * s.yaw_sin);
   // Attitude -> body rates.
-  Vec3 wsp{p.angle_p_1_s * 2.0 * qe.x, p.angle_p_1_s * 2.0 * qe.y, p.yaw_angle_p_1_s * 2.0 * qe.z};
+  Vec3 wsp{p.angle_p_1_s * e_tilt.x, p.angle_p_1_s * e_tilt.y, p.yaw_angle_p_1_s * e_yaw};
   wsp.x = Clamp(wsp.x, -p.max_rate_rad_s, p.max_rate_rad_s);
   wsp.y = Clamp(wsp.y, -p.max_rate_rad_s, p.max_rate_rad_s);
   wsp.z = Clamp(wsp.z, -p.max_yaw_rate_rad_s, p.max_yaw_rate_rad_s);

@@ -58,6 +58,7 @@ struct AutopilotState {
   Vec3 vel_integrator_m_s2;               // velocity-loop integrator
   Vec3 rate_integrator_rad_s2;            // rate-loop integrator
   Vec3 thrust_vector_n;                   // output of the position/velocity loop
+  double yaw_cos = 1.0, yaw_sin = 0.0;    // heading set-point as a unit vector (outer rate)
   bool outer_valid = false;               // thrust_vector_n computed for the current set-point
 };
 

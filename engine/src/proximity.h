@@ -1,5 +1,5 @@
-// Close-pair search with a uniform spatial grid (sorted cell keys): O(N log N)
-// per evaluation, so near-miss checks scale to thousands of UAVs.
+// Close-pair search with a uniform spatial grid (sorted cell keys, hashed
+// columns): O(N log N) per evaluation (the sort), so near-miss checks scale to thousands of UAVs.
 #pragma once
 
 #include <cstdint>
@@ -22,7 +22,13 @@ class ProximityGrid {
                  double distance_m, std::vector<ClosePair>& out);
 
  private:
+  struct ColumnRange {
+    std::uint64_t column;  // (x, y) cell key
+    int begin, end;        // range in cells_
+  };
   std::vector<std::pair<std::uint64_t, int>> cells_;  // (cell key, point) sorted
+  std::vector<ColumnRange> columns_;                   // occupied columns in key order
+  std::vector<int> slots_;                             // open-addressing hash: column -> index in columns_
 };
 
 }  // namespace swarmsim::engine

@@ -316,5 +316,26 @@ TEST(SwarmSensors, EstimateErrorsHaveTheConfiguredSigma) {
   EXPECT_NEAR(sz, 3.0, 0.3);
 }
 
+
+double YawOf(const Quat& q) { return std::atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z)); }
+
+TEST(SwarmCommands, YawSetPointIsReachedWithoutLosingPosition) {
+  Swarm s(IdealConfig(), {Spec({0, 0, 10})}, 1);
+  Command h = Cmd(CommandType::kHold, 1);
+  h.yaw_rad = 1.5707963;
+  ASSERT_TRUE(s.ApplyCommand("test", 0, h).accepted);
+  double max_dev = 0;
+  Fly(s, 5.0, [&] { max_dev = std::max(max_dev, Dist(s.Truth(0).position_m, {0, 0, 10})); });
+  EXPECT_NEAR(YawOf(s.Truth(0).attitude), 1.5707963, 0.02);
+  Command g = Goto({0, 20, 10}, 5.0, 2);
+  g.yaw_rad = -3.0;  // almost a half turn, the short way through +-pi
+  ASSERT_TRUE(s.ApplyCommand("test", 0, g).accepted);
+  Fly(s, 12.0);
+  EXPECT_NEAR(YawOf(s.Truth(0).attitude), -3.0, 0.02);
+  EXPECT_LT(Dist(s.Truth(0).position_m, {0, 20, 10}), 0.3);
+  std::printf("yaw 90 deg in hold: max position deviation %.4f m\n", max_dev);
+  EXPECT_LT(max_dev, 0.3);
+}
+
 }  // namespace
 }  // namespace swarmsim::engine
