@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "math.h"
+#include "vec_math.h"
 
 namespace swarmsim::engine {
 

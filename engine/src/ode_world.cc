@@ -9,7 +9,7 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "math.h"
+#include "vec_math.h"
 
 namespace swarmsim::engine {
 namespace {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "math.h"
+#include "vec_math.h"
 #include "swarm_impl.h"
 
 namespace swarmsim::engine {

@@ -2,7 +2,7 @@
 #include <cmath>
 #include <string>
 
-#include "math.h"
+#include "vec_math.h"
 #include "swarm_impl.h"
 
 namespace swarmsim::engine {

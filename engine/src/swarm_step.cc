@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "math.h"
+#include "vec_math.h"
 #include "swarm_impl.h"
 
 namespace swarmsim::engine {
@@ -182,8 +182,8 @@ void Swarm::Impl::HandleContacts(const std::vector<Contact>& contacts) {
     u.in_terrain_contact = false;
     for (std::uint32_t key : u.contacts)
       if (IsStaticKey(key)) u.in_terrain_contact = true;
-    // Wreckage and unpowered bodies come to rest: freeze them.
-    if (u.failed && u.in_terrain_contact && ode->Enabled(i) && Norm(u.truth.velocity_m_s) < 0.2 &&
+    // Wreckage and unpowered parked bodies come to rest: freeze them.
+    if ((u.failed || (u.landed && !u.armed)) && u.in_terrain_contact && ode->Enabled(i) && Norm(u.truth.velocity_m_s) < 0.2 &&
         Norm(u.truth.angular_rate_rad_s) < 0.5) {
       ode->SetEnabled(i, false);
       u.truth = ode->State(i);

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "../src/math.h"
+#include "vec_math.h"
 #include "swarm_impl.h"
 #include "test_util.h"
 

@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <fstream>
 
-#include "../src/math.h"
+#include "vec_math.h"
 #include "terrain.h"
 
 namespace swarmsim::engine {
