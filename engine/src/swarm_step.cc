@@ -134,6 +134,10 @@ void Swarm::Impl::HandleContacts(const std::vector<Contact>& contacts) {
       const double speed = std::max(0.0, -Dot(v_rel, c.normal));
       const bool gentle = speed <= crash;
       if (!pair && ua.mode == FlightMode::kLand && !ua.failed && gentle) {
+        if (ua.touched_down) {  // a small bounce before the auto-disarm: same touchdown
+          k = end;
+          continue;
+        }
         Event e = MakeEvent(EventType::kTouchdown, a);
         e.obstacle = c.kind;
         e.obstacle_index = c.kind == ObstacleKind::kBuilding ? c.other : -1;

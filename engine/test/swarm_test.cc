@@ -337,5 +337,56 @@ TEST(SwarmCommands, YawSetPointIsReachedWithoutLosingPosition) {
   EXPECT_LT(max_dev, 0.3);
 }
 
+
+TEST(SwarmCommands, VelocitySetPointIsTrackedAndHoldBrakes) {
+  Swarm s(IdealConfig(), {Spec({0, 0, 10})}, 1);
+  Command v = Cmd(CommandType::kVelocity, 1);
+  v.velocity_m_s = {3.0, -2.0, 1.0};
+  ASSERT_TRUE(s.ApplyCommand("test", 0, v).accepted);
+  Fly(s, 8.0);
+  const Vec3 vel = s.Truth(0).velocity_m_s;
+  std::printf("velocity set-point (3,-2,1): flown (%.3f, %.3f, %.3f) m/s\n", vel.x, vel.y, vel.z);
+  EXPECT_NEAR(vel.x, 3.0, 0.1);
+  EXPECT_NEAR(vel.y, -2.0, 0.1);
+  EXPECT_NEAR(vel.z, 1.0, 0.1);
+  v.velocity_m_s = {0, 0, 3.0};  // above the 2.5 m/s climb limit
+  EXPECT_EQ(s.ApplyCommand("test", 0, v).reason, RejectReason::kInvalidArgument);
+  const Vec3 p0 = s.Truth(0).position_m;
+  ASSERT_TRUE(s.ApplyCommand("test", 0, Cmd(CommandType::kHold, 2)).accepted);
+  Fly(s, 10.0);
+  // Braking at 2.5 m/s^2 from 3.6 m/s horizontally takes ~2.6 m.
+  const Vec3 p1 = s.Truth(0).position_m;
+  const double stop = std::hypot(p1.x - p0.x, p1.y - p0.y);
+  std::printf("hold from 3.6 m/s: stopped after %.3f m, speed %.4f m/s\n", stop, Speed(s.Truth(0).velocity_m_s));
+  EXPECT_LT(Speed(s.Truth(0).velocity_m_s), 0.05);
+  EXPECT_GT(stop, 2.0);
+  EXPECT_LT(stop, 4.0);
+}
+
+TEST(SwarmScale, HundredUavsTakeOffAndLandWithoutCollisions) {
+  std::vector<UavSpec> specs;
+  for (int i = 0; i < 100; ++i) specs.push_back(Spec({10.0 * (i % 10), 10.0 * (i / 10), 0}));
+  Swarm s(IdealConfig(), specs, 11);
+  for (int i = 0; i < 100; ++i) {
+    ASSERT_TRUE(s.ApplyCommand("test", i, Cmd(CommandType::kArm)).accepted);
+    Command to = Cmd(CommandType::kTakeoff, 2);
+    to.altitude_m = 10.0 + 0.1 * i;
+    ASSERT_TRUE(s.ApplyCommand("test", i, to).accepted);
+  }
+  std::vector<Event> ev;
+  Fly(s, 10.0, [&] { for (auto& e : s.DrainEvents()) ev.push_back(e); });
+  for (int i = 0; i < 100; ++i) ASSERT_TRUE(s.ApplyCommand("test", i, Cmd(CommandType::kLand, 3)).accepted);
+  Fly(s, 40.0, [&] { for (auto& e : s.DrainEvents()) ev.push_back(e); });
+  EXPECT_EQ(Count(ev, EventType::kTouchdown), 100);
+  EXPECT_EQ(Count(ev, EventType::kCollision), 0);
+  EXPECT_EQ(Count(ev, EventType::kNearMiss), 0);  // 10 m apart
+  for (int i = 0; i < 100; ++i) {
+    EXPECT_TRUE(s.Truth(i).landed) << i;
+    EXPECT_FALSE(s.Truth(i).armed) << i;
+    EXPECT_GT(s.Metrics(i).energy_wh, 0.5) << i;
+    EXPECT_NEAR(s.Metrics(i).distance_flown_m, 2 * (10.0 + 0.1 * i - 0.25), 0.5) << i;
+  }
+}
+
 }  // namespace
 }  // namespace swarmsim::engine
