@@ -161,6 +161,14 @@ TEST(SwarmTakeoffLand, TakesOffLandsSoftlyAndDisarms) {
   EXPECT_EQ(t.mode, FlightMode::kDisarmed);
   EXPECT_NEAR(t.position_m.z, 0.25, 0.05);  // resting on its collision sphere
   EXPECT_NEAR(t.position_m.x, 5.0, 0.3);
+  EXPECT_EQ(Count(ev, EventType::kTouchdown), 1);
+  // And again: re-arm, take off, no spurious ground collision.
+  ev.clear();
+  ASSERT_TRUE(s.ApplyCommand("test", 0, Cmd(CommandType::kArm, 4)).accepted);
+  ASSERT_TRUE(s.ApplyCommand("test", 0, to).accepted);
+  Fly(s, 10.0, [&] { for (auto& e : s.DrainEvents()) ev.push_back(e); });
+  EXPECT_NEAR(s.Truth(0).position_m.z, 12.0, 0.3);
+  EXPECT_EQ(Count(ev, EventType::kCollision), 0);
 }
 
 TEST(SwarmCommands, NonOwnerIsRejectedAndCounted) {
