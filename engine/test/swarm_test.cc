@@ -101,6 +101,24 @@ StepResponse MeasureStep(Swarm& s, const Command& c, int axis, double from, doub
   return r;
 }
 
+TEST(SwarmGoto, HundredMetresInCrossAndHeadWindWithTurbulence) {
+  for (const double from_rad : {1.5708, 4.7124}) {  // wind from the east (head wind), from the west (tail)
+    EngineConfig c = IdealConfig();
+    c.wind.mean_speed_m_s = 5.0;
+    c.wind.from_direction_rad = from_rad;
+    Swarm s(c, {Spec({0, 0, 20})}, 5);
+    Fly(s, 10.0);
+    ASSERT_TRUE(s.ApplyCommand("test", 0, Goto({100, 0, 20}, 10.0)).accepted);
+    double max_speed = 0.0;
+    Fly(s, 25.0, [&] { max_speed = std::max(max_speed, std::hypot(s.Truth(0).velocity_m_s.x, s.Truth(0).velocity_m_s.y)); });
+    const double err = Dist(s.Truth(0).position_m, {100, 0, 20});
+    std::printf("goto 100 m @ 10 m/s, 5 m/s wind from %.2f rad: final error %.3f m, max speed %.3f m/s\n", from_rad, err,
+                max_speed);
+    EXPECT_LT(err, 0.5);
+    EXPECT_LT(max_speed, 10.5);
+  }
+}
+
 TEST(SwarmStepResponse, AltitudeStepOfFiveMetres) {
   Swarm s(IdealConfig(), {Spec({0, 0, 10})}, 1);
   Fly(s, 1.0);
