@@ -11,6 +11,10 @@
 // the same inputs at the same TimeNs() are bit-identical however the time line
 // is cut into exchange steps (with 10 ms windows and 4 ms ticks, TimeNs() lags
 // the window boundary by 0 or 2 ms).
+// Threading: a Swarm is used from one thread at a time; several Swarms may
+// live in one process (each keeps its own ODE random state), but ODE's global
+// initialisation means they must not be stepped concurrently.
+// Units and frames: see types.h; equations and defaults: docs/engine.md.
 #pragma once
 
 #include <cstdint>
