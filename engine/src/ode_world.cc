@@ -320,6 +320,13 @@ void OdeWorld::SetEnabled(int i, bool enabled) {
 bool OdeWorld::Enabled(int i) const { return !impl_->data[i].resting; }
 
 const std::vector<Contact>& OdeWorld::Collide() {
+  // ODE's colliders need per-thread data; a Swarm may be stepped from another
+  // thread than the one that built it (one thread at a time).
+  thread_local bool thread_data = false;
+  if (!thread_data) {
+    dAllocateODEDataForThread(dAllocateMaskAll);
+    thread_data = true;
+  }
   auto& im = *impl_;
   im.raw.clear();
   im.sorted.clear();
