@@ -1,0 +1,76 @@
+// Buildings as 3-D obstacles: a footprint polygon extruded from the ground
+// (z = 0) to a flat roof. A link is attenuated by
+//   wall_loss_db * walls + inside_loss_db_per_m * metres_inside
+// counted only for the part of the straight 3-D ray below the roof: a wall
+// counts when the ray crosses the footprint's boundary at a height below
+// the roof; leaving through the roof is not a wall. So two UAVs above a
+// roof lose nothing to it. A uniform grid over the footprints' bounding
+// boxes finds the candidate buildings of a ray.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "swarmsim/netsim/config.h"
+#include "swarmsim/netsim/vec3.h"
+
+namespace swarmsim::netsim {
+
+// A 2-D point in local ENU metres.
+struct Vec2 {
+  double x = 0;  // east, m
+  double y = 0;  // north, m
+};
+
+// One building.
+struct Building {
+  std::vector<Vec2> footprint;  // simple polygon, >= 3 vertices, either orientation, not closed
+  double height_m = 0;          // roof height above the ground, m
+};
+
+// What a ray crosses below the roofs.
+struct Obstruction {
+  int walls = 0;            // walls crossed below the roof
+  double inside_m = 0;      // metres of the 3-D ray inside buildings below the roof
+};
+
+// The building data set with its spatial index. Immutable after construction.
+class Buildings {
+ public:
+  // An empty set.
+  Buildings() = default;
+  // Indexes `buildings` with cells of `cell_m` metres; throws
+  // std::invalid_argument for a footprint with fewer than 3 vertices or a
+  // negative height.
+  explicit Buildings(std::vector<Building> buildings, double cell_m = 50.0);
+
+  // What the ray from a to b crosses.
+  Obstruction Trace(const Vec3& a, const Vec3& b) const;
+  // Attenuation of the ray from a to b in dB with `params`.
+  double LossDb(const Vec3& a, const Vec3& b, const BuildingParams& params) const;
+
+  // The buildings, in input order.
+  const std::vector<Building>& All() const { return buildings_; }
+  // True when there are none.
+  bool Empty() const { return buildings_.empty(); }
+
+ private:
+  struct Box {
+    double min_x, min_y, max_x, max_y;
+  };
+  void TraceOne(std::size_t i, const Vec3& a, const Vec3& b, double length_m,
+                Obstruction& out) const;
+
+  std::vector<Building> buildings_;
+  std::vector<Box> boxes_;
+  double max_height_m_ = 0;
+  double cell_m_ = 50.0;
+  double origin_x_ = 0, origin_y_ = 0;
+  int cells_x_ = 0, cells_y_ = 0;
+  std::vector<std::uint32_t> cell_start_;  // CSR index: cell -> building ids
+  std::vector<std::uint32_t> cell_items_;
+  mutable std::vector<std::uint32_t> stamp_;  // per building: last query id
+  mutable std::uint32_t query_ = 0;
+};
+
+}  // namespace swarmsim::netsim

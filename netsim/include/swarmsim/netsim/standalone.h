@@ -1,0 +1,76 @@
+// Standalone mode: drive a Network without the other processes, from fixed
+// (or piecewise-constant) positions and a traffic description, in the same
+// 10 ms windows the co-simulation uses. For channel studies and benchmarks.
+//
+// Traffic description (YAML):
+//   seed: 1                 # scenario seed
+//   duration_s: 10          # simulated time
+//   window_ms: 10           # SetPositions / AdvanceTo step
+//   radio: {...}            # ChannelConfig, see config_yaml.h
+//   buildings: city.geojson # optional, local ENU metres
+//   traffic:                # one or more flows
+//     - nodes: all          # "all" or a list of node indices
+//       bytes: 100          # payload per packet
+//       rate_hz: 5          # packets per second per node
+//       start_s: 0          # first packet at start_s + a random phase in [0, 1/rate)
+// Positions file (CSV, '#' comments): lines "node,x_m,y_m,z_m" (static) or
+// "t_s,node,x_m,y_m,z_m" (a node keeps a position until its next line).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "swarmsim/netsim/buildings.h"
+#include "swarmsim/netsim/config.h"
+#include "swarmsim/netsim/network.h"
+
+namespace swarmsim::netsim {
+
+// One periodic broadcast flow.
+struct TrafficFlow {
+  std::vector<int> nodes;       // senders; empty = every node
+  int bytes = 100;              // payload, bytes
+  double rate_hz = 5.0;         // packets per second per sender
+  TimeNs start_ns = 0;          // flows start at start_ns + phase
+};
+
+// Position of one node from a time on.
+struct PositionSample {
+  TimeNs t_ns = 0;              // from this time
+  int node = 0;                 // node index
+  Vec3 position_enu_m;          // local ENU metres
+};
+
+// Everything a standalone run needs.
+struct StandaloneScenario {
+  ChannelConfig config;                 // the channel
+  int node_count = 0;                   // radios
+  std::uint64_t seed = 1;               // scenario seed
+  TimeNs duration_ns = 10 * kSecondNs;  // simulated time
+  TimeNs window_ns = 10 * kMillisecondNs;  // co-simulation window
+  std::vector<PositionSample> positions;   // sorted by time; every node at t = 0
+  std::vector<TrafficFlow> traffic;        // flows
+  std::vector<Building> buildings;         // may be empty
+};
+
+// What a standalone run produced.
+struct StandaloneResult {
+  Statistics statistics;                // per node and per link
+  std::uint64_t deliveries = 0;         // frames delivered
+  std::uint64_t transmissions = 0;      // Transmit() calls
+  std::uint64_t events = 0;             // kernel events run
+  std::uint64_t delivery_hash = 0;      // FNV-1a over (t_rx, receiver, sender, seq)
+};
+
+// Runs `scenario` window by window. Throws std::invalid_argument on bad input.
+StandaloneResult RunStandalone(const StandaloneScenario& scenario);
+
+// Reads a positions file (format above); node_count is 1 + the largest node.
+std::vector<PositionSample> LoadPositionsCsv(const std::string& path, int* node_count);
+
+// Reads a traffic description file; positions come from LoadPositionsCsv.
+StandaloneScenario LoadStandaloneScenario(const std::string& traffic_yaml_path,
+                                          const std::string& positions_csv_path);
+
+}  // namespace swarmsim::netsim

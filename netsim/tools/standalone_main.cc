@@ -1,0 +1,42 @@
+// swarmsim-netsim-standalone: run the channel from a positions file and a
+// traffic description, print a summary and (optionally) the statistics CSV.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "swarmsim/netsim/standalone.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Run netsim alone from positions and a traffic description"};
+  std::string traffic, positions, csv;
+  app.add_option("traffic", traffic, "traffic description YAML")->required();
+  app.add_option("positions", positions, "positions CSV (node,x_m,y_m,z_m)")->required();
+  app.add_option("--csv", csv, "write per-node and per-link statistics CSV here ('-' = stdout)");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const auto scenario = swarmsim::netsim::LoadStandaloneScenario(traffic, positions);
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto r = swarmsim::netsim::RunStandalone(scenario);
+    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double sim_s = static_cast<double>(scenario.duration_ns) * 1e-9;
+    std::printf("nodes %d  sim %.3f s  wall %.3f s  real-time factor %.2f\n", scenario.node_count,
+                sim_s, wall_s, sim_s / wall_s);
+    std::printf("transmissions %llu  deliveries %llu  events %llu (%.0f /s)  hash %016llx\n",
+                static_cast<unsigned long long>(r.transmissions),
+                static_cast<unsigned long long>(r.deliveries),
+                static_cast<unsigned long long>(r.events), static_cast<double>(r.events) / wall_s,
+                static_cast<unsigned long long>(r.delivery_hash));
+    if (csv == "-") {
+      swarmsim::netsim::WriteStatisticsCsv(std::cout, r.statistics);
+    } else if (!csv.empty()) {
+      std::ofstream out(csv);
+      swarmsim::netsim::WriteStatisticsCsv(out, r.statistics);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "swarmsim-netsim-standalone: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
