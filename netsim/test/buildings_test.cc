@@ -1,0 +1,84 @@
+#include "swarmsim/netsim/buildings.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "swarmsim/netsim/network.h"
+#include "test_util.h"
+
+namespace swarmsim::netsim {
+namespace {
+
+Building Box(double x0, double y0, double x1, double y1, double h) {
+  return Building{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, h};
+}
+
+TEST(Buildings, BelowTheRoofCostsNineDbPerWallAndPointFourPerMetre) {
+  const Buildings b({Box(-10, -10, 10, 10, 20)});
+  const BuildingParams p;
+  const Obstruction o = b.Trace({-50, 0, 10}, {50, 0, 10});
+  EXPECT_EQ(o.walls, 2);
+  EXPECT_NEAR(o.inside_m, 20.0, 1e-9);
+  EXPECT_NEAR(b.LossDb({-50, 0, 10}, {50, 0, 10}, p), 2 * 9.0 + 20 * 0.4, 1e-9);
+  // Diagonal through the box: 20 * sqrt(2) m inside.
+  EXPECT_NEAR(b.LossDb({-50, -50, 5}, {50, 50, 5}, p), 18.0 + 0.4 * 20 * std::sqrt(2.0), 1e-9);
+}
+
+TEST(Buildings, AboveTheRoofLosesNothing) {
+  const Buildings b({Box(-10, -10, 10, 10, 20)});
+  EXPECT_EQ(b.LossDb({-50, 0, 30}, {50, 0, 30}, BuildingParams{}), 0.0);
+  EXPECT_EQ(b.LossDb({-50, 0, 20}, {50, 0, 20}, BuildingParams{}), 0.0);  // at roof height
+}
+
+TEST(Buildings, OnlyThePartOfARisingRayBelowTheRoofCounts) {
+  const Buildings b({Box(-10, -10, 10, 10, 20)});
+  // z rises 0 -> 40 over x -50 -> 50: enters at x = -10 (z = 16, a wall),
+  // reaches the roof at x = 0 (z = 20) and leaves through it (not a wall).
+  const Obstruction o = b.Trace({-50, 0, 0}, {50, 0, 40});
+  EXPECT_EQ(o.walls, 1);
+  EXPECT_NEAR(o.inside_m, 0.1 * std::hypot(100.0, 40.0), 1e-9);
+}
+
+TEST(Buildings, IndexFindsEveryBuildingOnALongRay) {
+  std::vector<Building> city;
+  for (int i = 0; i < 20; ++i) city.push_back(Box(100.0 * i, -5, 100.0 * i + 10, 5, 30));
+  for (double cell : {7.0, 50.0, 1000.0}) {
+    const Buildings b(city, cell);
+    const Obstruction o = b.Trace({-50, 0.5, 10}, {2050, -0.5, 10});
+    EXPECT_EQ(o.walls, 40) << "cell " << cell;
+    EXPECT_NEAR(o.inside_m, 200.0, 0.01) << "cell " << cell;
+  }
+}
+
+TEST(Buildings, NetworkLinkBudgetIncludesTheBuilding) {
+  ChannelConfig c = testing::DcfConfig();
+  const std::vector<Vec3> low = {{-50, 0, 10}, {50, 0, 10}};
+  const std::vector<Vec3> high = {{-50, 0, 30}, {50, 0, 30}};
+  Network open(c, 2, 1);
+  Network city(c, 2, 1, Buildings({Box(-10, -10, 10, 10, 20)}));
+  for (const auto& pos : {low, high}) {
+    open.SetPositions(open.Now(), pos);
+    city.SetPositions(city.Now(), pos);
+    open.AdvanceTo(open.Now() + 1);
+    city.AdvanceTo(city.Now() + 1);
+    const double expected = pos[0].z < 20 ? 26.0 : 0.0;
+    EXPECT_NEAR(open.MeanRxPowerDbm(0, 1) - city.MeanRxPowerDbm(0, 1), expected, 1e-9);
+  }
+  // 60 m apart, below the roof the 26 dB push the link (-74.0 dBm in the
+  // open) to -100 dBm, under the -82 dBm preamble detection but above the
+  // -101 dBm floor: nothing is delivered, each frame counts as below
+  // sensitivity. Above the roof everything arrives.
+  Network below(c, 2, 1, Buildings({Box(-10, -10, 10, 10, 20)}));
+  below.SetPositions(0, std::vector<Vec3>{{-30, 0, 10}, {30, 0, 10}});
+  Network above(c, 2, 1, Buildings({Box(-10, -10, 10, 10, 20)}));
+  above.SetPositions(0, std::vector<Vec3>{{-30, 0, 30}, {30, 0, 30}});
+  std::vector<testing::Tx> txs;
+  testing::Periodic(txs, 0, kMillisecondNs, 10 * kMillisecondNs, 100);
+  EXPECT_EQ(testing::Drive(below, txs, kSecondNs + kMillisecondNs).size(), 0u);
+  EXPECT_EQ(below.GetStatistics().nodes[1].rx.lost_range, 100u);
+  EXPECT_EQ(testing::Drive(above, txs, kSecondNs + kMillisecondNs).size(), 100u);
+}
+
+}  // namespace
+}  // namespace swarmsim::netsim
