@@ -1,1 +1,2 @@
 # bench: see the component's README section in docs/.
+add_subdirectory(netsim)

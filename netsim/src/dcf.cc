@@ -280,13 +280,12 @@ void Network::Impl::DcfRxEnd(TimeNs t, int r, std::uint32_t slot, std::vector<De
     const TimeNs s0 = node.synced_start_ns, e0 = node.synced_end_ns;
     const TimeNs header_start = s0 + timing_.preamble_ns;
     const TimeNs data_start = header_start + timing_.signal_ns;
-    TimeNs bounds_small[32];
-    std::vector<TimeNs> bounds;
-    int nb = 0;
+    std::vector<TimeNs>& bounds = scratch_bounds_;
+    bounds.clear();
+    bounds.push_back(s0);
+    bounds.push_back(e0);
     auto add = [&](TimeNs b) {
-      if (b > s0 && b < e0) {
-        if (nb < 32) bounds_small[nb++] = b; else bounds.push_back(b);
-      }
+      if (b > s0 && b < e0) bounds.push_back(b);
     };
     add(header_start);
     add(data_start);
@@ -295,9 +294,6 @@ void Network::Impl::DcfRxEnd(TimeNs t, int r, std::uint32_t slot, std::vector<De
       add(s.start_ns);
       add(s.end_ns);
     }
-    bounds.insert(bounds.end(), bounds_small, bounds_small + nb);
-    bounds.push_back(s0);
-    bounds.push_back(e0);
     std::sort(bounds.begin(), bounds.end());
     bounds.erase(std::unique(bounds.begin(), bounds.end()), bounds.end());
     double psr = 1.0;

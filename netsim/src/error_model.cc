@@ -10,25 +10,28 @@ namespace {
 // coefficients from Pei & Stanforth (tables 3.1.1, 3.1.2).
 double CodedPe(double p, CodeRate rate) {
   const double d = std::sqrt(4.0 * p * (1.0 - p));
-  const auto pw = [d](int n) { return std::pow(d, n); };
+  // Powers by multiplication (no pow): d^k for k = 0..26.
+  double pw[27];
+  pw[0] = 1.0;
+  for (int k = 1; k < 27; ++k) pw[k] = pw[k - 1] * d;
   double pe = 1.0;
   switch (rate) {
     case CodeRate::kHalf:
-      pe = 0.5 * (36.0 * pw(10) + 211.0 * pw(12) + 1404.0 * pw(14) + 11633.0 * pw(16) +
-                  77433.0 * pw(18) + 502690.0 * pw(20) + 3322763.0 * pw(22) +
-                  21292910.0 * pw(24) + 134365911.0 * pw(26));
+      pe = 0.5 * (36.0 * pw[10] + 211.0 * pw[12] + 1404.0 * pw[14] + 11633.0 * pw[16] +
+                  77433.0 * pw[18] + 502690.0 * pw[20] + 3322763.0 * pw[22] +
+                  21292910.0 * pw[24] + 134365911.0 * pw[26]);
       break;
     case CodeRate::kTwoThirds:
       pe = 1.0 / (2.0 * 2.0) *
-           (3.0 * pw(6) + 70.0 * pw(7) + 285.0 * pw(8) + 1276.0 * pw(9) + 6160.0 * pw(10) +
-            27128.0 * pw(11) + 117019.0 * pw(12) + 498860.0 * pw(13) + 2103891.0 * pw(14) +
-            8784123.0 * pw(15));
+           (3.0 * pw[6] + 70.0 * pw[7] + 285.0 * pw[8] + 1276.0 * pw[9] + 6160.0 * pw[10] +
+            27128.0 * pw[11] + 117019.0 * pw[12] + 498860.0 * pw[13] + 2103891.0 * pw[14] +
+            8784123.0 * pw[15]);
       break;
     case CodeRate::kThreeQuarters:
       pe = 1.0 / (2.0 * 3.0) *
-           (42.0 * pw(5) + 201.0 * pw(6) + 1492.0 * pw(7) + 10469.0 * pw(8) + 62935.0 * pw(9) +
-            379644.0 * pw(10) + 2253373.0 * pw(11) + 13073811.0 * pw(12) +
-            75152755.0 * pw(13) + 428005675.0 * pw(14));
+           (42.0 * pw[5] + 201.0 * pw[6] + 1492.0 * pw[7] + 10469.0 * pw[8] + 62935.0 * pw[9] +
+            379644.0 * pw[10] + 2253373.0 * pw[11] + 13073811.0 * pw[12] +
+            75152755.0 * pw[13] + 428005675.0 * pw[14]);
       break;
   }
   return std::min(pe, 1.0);
@@ -53,7 +56,10 @@ double UncodedBer(Modulation modulation, double sinr) {
 double ChunkSuccessRate(const OfdmMode& mode, double sinr, double bits) {
   if (bits <= 0.0) return 1.0;
   const double ber = UncodedBer(mode.modulation, std::max(sinr, 0.0));
-  if (ber == 0.0) return 1.0;
+  // Below this BER the union bound is < 1e-24 for every code rate, so
+  // 1 - pe rounds to exactly 1.0 and the full computation would return 1.0
+  // too: a shortcut that changes no result.
+  if (ber < 2.5e-11) return 1.0;
   const double pe = CodedPe(ber, mode.code_rate);
   return std::pow(1.0 - pe, bits);
 }

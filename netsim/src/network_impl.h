@@ -158,6 +158,7 @@ struct Network::Impl {
   std::vector<Vec3> radio_positions_;  // positions of the node_count_ radios
   std::unordered_map<std::uint64_t, RxCounters> links_;
   std::vector<std::uint32_t> active_tx_;  // ardusim: frames on the air
+  std::vector<TimeNs> scratch_bounds_;    // DcfRxEnd chunk boundaries
 
   // Derived constants
   PhyStandard standard_ = PhyStandard::k80211a;

@@ -1,0 +1,2 @@
+# netsim benchmark: events/s and real-time factor vs broadcasting nodes.
+swarmsim_add_executable(netsim_bench SOURCES netsim_bench.cc DEPS swarmsim::netsim CLI11::CLI11)
