@@ -21,7 +21,7 @@ swarmsim_add_executable(swarmsim-netsim-standalone
   SOURCES tools/standalone_main.cc
   DEPS swarmsim::netsim CLI11::CLI11)
 
-foreach(t random event_queue phy error_model network_dcf propagation buildings network_simple network_determinism geojson
+foreach(t random event_queue phy error_model network_dcf propagation buildings network_simple network_determinism geojson standalone
     )
-  swarmsim_add_test(netsim_${t}_test SOURCES test/${t}_test.cc DEPS swarmsim::netsim)
+  swarmsim_add_test(netsim_${t}_test SOURCES test/${t}_test.cc DEPS swarmsim::netsim yaml-cpp)
 endforeach()
