@@ -25,3 +25,25 @@ foreach(t random event_queue phy error_model network_dcf propagation buildings n
     )
   swarmsim_add_test(netsim_${t}_test SOURCES test/${t}_test.cc DEPS swarmsim::netsim yaml-cpp)
 endforeach()
+
+# OSM -> GeoJSON converter (libosmium, header-only, from Debian's libosmium2-dev).
+find_path(OSMIUM_INCLUDE_DIR osmium/version.hpp)
+find_package(ZLIB)
+find_package(BZip2)
+find_package(EXPAT)
+if(OSMIUM_INCLUDE_DIR AND ZLIB_FOUND AND BZIP2_FOUND AND EXPAT_FOUND)
+  swarmsim_add_executable(swarmsim-osm-to-geojson
+    SOURCES tools/osm_to_geojson.cc
+    DEPS nlohmann_json::nlohmann_json CLI11::CLI11 ZLIB::ZLIB BZip2::BZip2 EXPAT::EXPAT Threads::Threads)
+  target_include_directories(swarmsim-osm-to-geojson SYSTEM PRIVATE ${OSMIUM_INCLUDE_DIR})
+  # GCC 12 false positive inside libosmium's builder (inlined, so SYSTEM does not hide it).
+  target_compile_options(swarmsim-osm-to-geojson PRIVATE -Wno-stringop-overread)
+  swarmsim_add_test(netsim_osm_to_geojson_test SOURCES test/osm_to_geojson_test.cc DEPS swarmsim::netsim)
+  if(TARGET netsim_osm_to_geojson_test)
+    target_compile_definitions(netsim_osm_to_geojson_test PRIVATE
+      SWARMSIM_OSM_TOOL="$<TARGET_FILE:swarmsim-osm-to-geojson>")
+    add_dependencies(netsim_osm_to_geojson_test swarmsim-osm-to-geojson)
+  endif()
+else()
+  message(STATUS "libosmium not found: swarmsim-osm-to-geojson is not built (scripts/setup-deps.sh installs it)")
+endif()
