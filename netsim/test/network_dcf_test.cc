@@ -117,6 +117,55 @@ TEST(Dcf, NodesInCarrierSenseRangeDeferAndCollideOnlyOnEqualBackoff) {
   EXPECT_EQ(Count(ds, 1, 0), n);  // the trigger always gets through
 }
 
+// Start of R's transmission after A's frame, seen through C's reception:
+// with CWmin = 0 the only wait is the IFS, DIFS after a good frame and EIFS
+// after an errored one.
+TimeNs IfsAfterFrameFrom(double distance_ar_m) {
+  ChannelConfig c = DcfConfig(-101.0);  // R locks on weak frames too
+  c.dcf.cw_min = 0;
+  Network net(c, 3, 4);
+  const std::vector<Vec3> pos = {{distance_ar_m, 0, 30}, {0, 0, 30}, {0, 10, 30}};  // A, R, C
+  net.SetPositions(0, pos);
+  const auto ds = Drive(net, {Tx{kMillisecondNs, 0, 100}, Tx{kMillisecondNs + 100'000, 1, 100}},
+                        20 * kMillisecondNs);
+  const auto prop = [&](int a, int b) {
+    return static_cast<TimeNs>(std::llround(Distance(pos[a], pos[b]) / kSpeedOfLightMps * 1e9));
+  };
+  for (const Delivery& d : ds) {
+    if (d.sender == 1 && d.receiver == 2) {
+      const TimeNs a_end_at_r = kMillisecondNs + prop(0, 1) + 208'000;
+      const TimeNs r_start = d.t_rx_ns - 208'000 - prop(1, 2);
+      return r_start - a_end_at_r;
+    }
+  }
+  return -1;
+}
+
+TEST(Dcf, DeferDifsAfterAGoodFrameAndEifsAfterAnErroredOne) {
+  ChannelConfig c = DcfConfig(-101.0);
+  const double weak_m = testing::DistanceForDbm(c, testing::NoiseOf(c) + 0.5);  // PER ~ 1
+  EXPECT_EQ(IfsAfterFrameFrom(50.0), 34'000);
+  EXPECT_EQ(IfsAfterFrameFrom(weak_m), 94'000);
+}
+
+TEST(Dcf, CaptureSwitchesToAStrongerFrameOnlyWhenEnabled) {
+  for (bool capture : {false, true}) {
+    ChannelConfig c = DcfConfig();
+    c.dcf.capture = capture;
+    // A at 100 m from R (-80.7 dBm), B at 21.5 m (-60.7 dBm, 20 dB stronger)
+    // on the other side, starting 5 us later. A and B are 121.5 m apart:
+    // -83.2 dBm, under preamble detection and CCA, so B does not defer.
+    Network net(c, 3, 4);
+    net.SetPositions(0, std::vector<Vec3>{{-100, 0, 30}, {0, 0, 30}, {21.5, 0, 30}});
+    std::vector<Tx> txs;
+    Periodic(txs, 0, kMillisecondNs, 10 * kMillisecondNs, 100);
+    Periodic(txs, 2, kMillisecondNs + 5'000, 10 * kMillisecondNs, 100);
+    const auto ds = Drive(net, txs, kSecondNs + kMillisecondNs);
+    EXPECT_EQ(Count(ds, 0, 1), 0) << "capture " << capture;
+    EXPECT_EQ(Count(ds, 2, 1), capture ? 100 : 0) << "capture " << capture;
+  }
+}
+
 TEST(Dcf, QueueOverflowDropsAndCounts) {
   ChannelConfig c = DcfConfig();
   c.dcf.queue_packets = 10;
