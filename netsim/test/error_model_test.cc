@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 namespace swarmsim::netsim {
 namespace {
@@ -41,8 +42,11 @@ double SinrForTenPercentDb(const OfdmMode& mode) {
 }
 
 TEST(ErrorModel, TenPercentPerThresholds) {
-  EXPECT_NEAR(SinrForTenPercentDb(ModeOf(PhyStandard::k80211a, 6'000'000)), 3.3, 0.5);
-  EXPECT_NEAR(SinrForTenPercentDb(ModeOf(PhyStandard::k80211a, 12'000'000)), 6.3, 0.5);
+  const double bpsk = SinrForTenPercentDb(ModeOf(PhyStandard::k80211a, 6'000'000));
+  const double qpsk = SinrForTenPercentDb(ModeOf(PhyStandard::k80211a, 12'000'000));
+  std::printf("  10 %% PER of 136 B: BPSK 1/2 %.2f dB, QPSK 1/2 %.2f dB\n", bpsk, qpsk);
+  EXPECT_NEAR(bpsk, 3.3, 0.1);
+  EXPECT_NEAR(qpsk, 6.3, 0.1);
 }
 
 }  // namespace
