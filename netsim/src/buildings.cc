@@ -63,15 +63,23 @@ void Buildings::TraceOne(std::size_t i, const Vec3& a, const Vec3& b, double len
   const Building& bld = buildings_[i];
   const Box& box = boxes_[i];
   const double dx = b.x - a.x, dy = b.y - a.y, dz = b.z - a.z;
-  // Quick rejects: the segment's 2-D box misses the footprint's box, or the
-  // ray is above the roof over the whole footprint box.
-  if (std::max(a.x, b.x) < box.min_x || std::min(a.x, b.x) > box.max_x ||
-      std::max(a.y, b.y) < box.min_y || std::min(a.y, b.y) > box.max_y)
-    return;
-  if (std::min(a.z, b.z) >= bld.height_m) return;
+  // Clip the 2-D segment to the footprint's box (slab method): [t_lo, t_hi].
+  double t_lo = 0.0, t_hi = 1.0;
+  const auto clip = [&](double p0, double d, double lo, double hi) {
+    if (d == 0.0) return p0 >= lo && p0 <= hi;
+    double t0 = (lo - p0) / d, t1 = (hi - p0) / d;
+    if (t0 > t1) std::swap(t0, t1);
+    t_lo = std::max(t_lo, t0);
+    t_hi = std::min(t_hi, t1);
+    return t_lo <= t_hi;
+  };
+  if (!clip(a.x, dx, box.min_x, box.max_x) || !clip(a.y, dy, box.min_y, box.max_y)) return;
+  // The ray is above the roof wherever it is over the box.
+  if (std::min(a.z + t_lo * dz, a.z + t_hi * dz) >= bld.height_m) return;
   // Parameters t in [0, 1] where the 2-D segment crosses footprint edges.
-  double ts[64];
-  std::vector<double> heap_ts;
+  constexpr int kMaxInline = 64;
+  double inline_ts[kMaxInline];
+  std::vector<double> many;
   int n = 0;
   const std::size_t nv = bld.footprint.size();
   for (std::size_t k = 0; k < nv; ++k) {
@@ -84,11 +92,16 @@ void Buildings::TraceOne(std::size_t i, const Vec3& a, const Vec3& b, double len
     const double t = (wx * ey - wy * ex) / denom;
     const double s = (wx * dy - wy * dx) / denom;
     if (t < 0.0 || t > 1.0 || s < 0.0 || s >= 1.0) continue;
-    if (n < 64) ts[n++] = t; else heap_ts.push_back(t);
+    if (n < kMaxInline) {
+      inline_ts[n++] = t;
+    } else {
+      if (many.empty()) many.assign(inline_ts, inline_ts + kMaxInline);
+      many.push_back(t);
+    }
   }
-  std::vector<double> all(ts, ts + n);
-  all.insert(all.end(), heap_ts.begin(), heap_ts.end());
-  std::sort(all.begin(), all.end());
+  double* ts_begin = many.empty() ? inline_ts : many.data();
+  double* ts_end = many.empty() ? inline_ts + n : many.data() + many.size();
+  std::sort(ts_begin, ts_end);
   // Inside status at t = 0 by the even-odd rule on the start point.
   bool inside = false;
   for (std::size_t k = 0, j = nv - 1; k < nv; j = k++) {
@@ -110,7 +123,8 @@ void Buildings::TraceOne(std::size_t i, const Vec3& a, const Vec3& b, double len
     return hi > lo ? (hi - lo) * length_m : 0.0;
   };
   double prev = 0.0;
-  for (double t : all) {
+  for (const double* it = ts_begin; it != ts_end; ++it) {
+    const double t = *it;
     if (inside) out.inside_m += below_len(prev, t);
     if (below(t)) ++out.walls;
     inside = !inside;
@@ -128,35 +142,46 @@ Obstruction Buildings::Trace(const Vec3& a, const Vec3& b) const {
     std::fill(stamp_.begin(), stamp_.end(), 0);
     query_ = 1;
   }
-  // Walk the grid cells the 2-D segment passes (Amanatides & Woo), clipped
-  // to the grid.
+  // Visit exactly the grid cells the 2-D segment passes (Amanatides & Woo);
+  // a building the segment crosses overlaps one of them.
+  const auto visit = [&](int x, int y) {
+    if (x < 0 || y < 0 || x >= cells_x_ || y >= cells_y_) return;
+    const std::size_t c = static_cast<std::size_t>(y) * cells_x_ + x;
+    for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+      const std::uint32_t i = cell_items_[k];
+      if (stamp_[i] == query_) continue;
+      stamp_[i] = query_;
+      TraceOne(i, a, b, length_m, out);
+    }
+  };
   const double ax = (a.x - origin_x_) / cell_m_, ay = (a.y - origin_y_) / cell_m_;
   const double bx = (b.x - origin_x_) / cell_m_, by = (b.y - origin_y_) / cell_m_;
-  const double len2d = std::hypot(bx - ax, by - ay);
-  const int steps = static_cast<int>(std::ceil(len2d * 2.0)) + 1;
-  // Sample the segment every half cell and visit the 3x3 neighbourhood of
-  // each sample: conservative and simple.
-  int last_cx = -1000000, last_cy = -1000000;
-  for (int s = 0; s <= steps; ++s) {
-    const double t = static_cast<double>(s) / steps;
-    const int cx = static_cast<int>(std::floor(ax + t * (bx - ax)));
-    const int cy = static_cast<int>(std::floor(ay + t * (by - ay)));
-    if (cx == last_cx && cy == last_cy) continue;
-    last_cx = cx;
-    last_cy = cy;
-    for (int y = cy - 1; y <= cy + 1; ++y) {
-      if (y < 0 || y >= cells_y_) continue;
-      for (int x = cx - 1; x <= cx + 1; ++x) {
-        if (x < 0 || x >= cells_x_) continue;
-        const std::size_t c = static_cast<std::size_t>(y) * cells_x_ + x;
-        for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-          const std::uint32_t i = cell_items_[k];
-          if (stamp_[i] == query_) continue;
-          stamp_[i] = query_;
-          TraceOne(i, a, b, length_m, out);
-        }
-      }
+  int cx = static_cast<int>(std::floor(ax)), cy = static_cast<int>(std::floor(ay));
+  const int ex = static_cast<int>(std::floor(bx)), ey = static_cast<int>(std::floor(by));
+  const double ddx = bx - ax, ddy = by - ay;
+  const int sx = ddx > 0 ? 1 : -1, sy = ddy > 0 ? 1 : -1;
+  const double inv_x = ddx != 0 ? std::abs(1.0 / ddx) : INFINITY;
+  const double inv_y = ddy != 0 ? std::abs(1.0 / ddy) : INFINITY;
+  double t_max_x = ddx != 0 ? (ddx > 0 ? (cx + 1 - ax) : (ax - cx)) * inv_x : INFINITY;
+  double t_max_y = ddy != 0 ? (ddy > 0 ? (cy + 1 - ay) : (ay - cy)) * inv_y : INFINITY;
+  const int max_steps = std::abs(ex - cx) + std::abs(ey - cy) + 2;
+  visit(cx, cy);
+  for (int step = 0; step < max_steps && (cx != ex || cy != ey); ++step) {
+    if (t_max_x < t_max_y) {
+      cx += sx;
+      t_max_x += inv_x;
+    } else if (t_max_y < t_max_x) {
+      cy += sy;
+      t_max_y += inv_y;
+    } else {  // through a corner: visit both side cells too
+      visit(cx + sx, cy);
+      visit(cx, cy + sy);
+      cx += sx;
+      cy += sy;
+      t_max_x += inv_x;
+      t_max_y += inv_y;
     }
+    visit(cx, cy);
   }
   return out;
 }
