@@ -101,7 +101,7 @@ void Network::Impl::DcfStartTx(TimeNs t, int n, std::uint32_t slot) {
   node.tx_frame = slot;
   ++node.stats.sent;
   if (node.synced_uid != 0) {  // half duplex: abandon the reception
-    CountLost(frames_[node.synced_frame].sender, n, &RxCounters::lost_rx_busy_tx);
+    CountLost(node.synced_link, n, &RxCounters::lost_rx_busy_tx);
     node.synced_uid = 0;
   }
   UpdateCca(t, n);
@@ -142,7 +142,7 @@ void Network::Impl::DcfRadioOff(TimeNs t, int n) {
   node.backoff = -1;
   node.draw_on_busy = false;
   if (node.synced_uid != 0) {
-    CountLost(frames_[node.synced_frame].sender, n, &RxCounters::lost_radio_off);
+    CountLost(node.synced_link, n, &RxCounters::lost_radio_off);
     node.synced_uid = 0;
     UpdateCca(t, n);
   }
@@ -164,7 +164,8 @@ void Network::Impl::DcfRadiate(TimeNs t, std::uint32_t slot) {
   Frame& f = frames_[slot];
   const int s = f.sender;
   const PropagationParams& p = config_.propagation;
-  for (const Neighbour& nb : NeighboursOf(s)) {
+  const bool random_channel = p.shadowing_sigma_db > 0 || p.nakagami;
+  for (Neighbour& nb : NeighboursOf(s)) {
     double dbm = nb.mean_dbm;
     if (p.shadowing_sigma_db > 0) {
       const auto lo = static_cast<std::uint64_t>(std::min(s, nb.node));
@@ -181,15 +182,17 @@ void Network::Impl::DcfRadiate(TimeNs t, std::uint32_t slot) {
       dbm += 10.0 * std::log10(rng.Gamma(m) / m);
     }
     if (dbm < floor_dbm_) continue;
-    const double mw = DbmToMw(dbm);
+    const double mw = random_channel ? DbmToMw(dbm) : nb.mean_mw;
     const TimeNs start = t + nb.prop_ns;
     NodeState& r = nodes_[nb.node];
     if (r.signals.size() >= 16) PruneSignals(t, r);
     r.signals.push_back(Signal{f.uid, start, start + f.duration_ns, mw});
     if (dbm >= sync_dbm_) {
       f.refs += 2;
-      queue_.Schedule(start, EventData{EventKind::kRxStart, nb.node, slot, mw});
-      queue_.Schedule(start + f.duration_ns, EventData{EventKind::kRxEnd, nb.node, slot, mw});
+      if (nb.link == nullptr && !f.jammer) nb.link = &Link(s, nb.node);
+      RxCounters* link = f.jammer ? nullptr : nb.link;
+      queue_.Schedule(start, EventData{EventKind::kRxStart, nb.node, slot, mw, link});
+      queue_.Schedule(start + f.duration_ns, EventData{EventKind::kRxEnd, nb.node, slot, mw, link});
     } else if (!f.jammer) {
       ++r.stats.rx.lost_range;  // heard as interference only
     }
@@ -233,24 +236,25 @@ void Network::Impl::UpdateCca(TimeNs t, int n) {
   }
 }
 
-void Network::Impl::DcfRxStart(TimeNs t, int r, std::uint32_t slot, double power_mw) {
+void Network::Impl::DcfRxStart(TimeNs t, int r, std::uint32_t slot, double power_mw,
+                               RxCounters* link) {
   NodeState& node = nodes_[r];
   Frame& f = frames_[slot];
   node.strong.push_back(Signal{f.uid, t, t + f.duration_ns, power_mw});
   if (!f.jammer) {
     if (!node.radio_on) {
-      CountLost(f.sender, r, &RxCounters::lost_radio_off);
+      CountLost(link, r, &RxCounters::lost_radio_off);
     } else if (node.transmitting) {
-      CountLost(f.sender, r, &RxCounters::lost_rx_busy_tx);
+      CountLost(link, r, &RxCounters::lost_rx_busy_tx);
     } else if (node.synced_uid != 0) {
       const DcfParams& d = config_.dcf;
       const bool capture = d.capture && t - node.synced_start_ns <= d.capture_window_ns &&
                            MwToDbm(power_mw) >= MwToDbm(node.synced_power_mw) + d.capture_threshold_db;
       if (capture) {
-        CountLost(frames_[node.synced_frame].sender, r, &RxCounters::lost_sinr);
+        CountLost(node.synced_link, r, &RxCounters::lost_sinr);
         node.synced_uid = 0;
       } else {
-        CountLost(f.sender, r, &RxCounters::lost_sinr);  // collision
+        CountLost(link, r, &RxCounters::lost_sinr);  // collision
       }
     }
     if (node.radio_on && !node.transmitting && node.synced_uid == 0) {
@@ -259,6 +263,7 @@ void Network::Impl::DcfRxStart(TimeNs t, int r, std::uint32_t slot, double power
       node.synced_start_ns = t;
       node.synced_end_ns = t + f.duration_ns;
       node.synced_power_mw = power_mw;
+      node.synced_link = link;
     }
   }
   UpdateCca(t, r);
@@ -318,10 +323,10 @@ void Network::Impl::DcfRxEnd(TimeNs t, int r, std::uint32_t slot, std::vector<De
     if (rng.Uniform01() < psr) {
       node.use_eifs = false;
       Deliver(t, r, f, s0 - f.tx_start_ns, MwToDbm(node.synced_power_mw), 10.0 * std::log10(min_sinr),
-              out);
+              out, node.synced_link);
     } else {
       node.use_eifs = true;
-      CountLost(f.sender, r, &RxCounters::lost_sinr);
+      CountLost(node.synced_link, r, &RxCounters::lost_sinr);
     }
   }
   UpdateCca(t, r);

@@ -84,12 +84,19 @@ void Network::Impl::CountLost(int sender, int receiver, std::uint64_t RxCounters
   if (sender < node_count_) ++(Link(sender, receiver).*field);
 }
 
+void Network::Impl::CountLost(RxCounters* link, int receiver, std::uint64_t RxCounters::*field) {
+  ++(nodes_[receiver].stats.rx.*field);
+  if (link != nullptr) ++(link->*field);
+}
+
 void Network::Impl::Deliver(TimeNs t_rx, int receiver, const Frame& f, TimeNs prop_ns,
-                            double rx_dbm, double sinr_db, std::vector<Delivery>& out) {
+                            double rx_dbm, double sinr_db, std::vector<Delivery>& out,
+                            RxCounters* link) {
   out.push_back(Delivery{receiver, f.sender, t_rx, f.seq, f.payload, rx_dbm, sinr_db});
   const TimeNs queueing = f.head_ns - f.enqueue_ns;
   const TimeNs access = f.tx_start_ns - f.head_ns;
-  for (RxCounters* c : {&nodes_[receiver].stats.rx, &Link(f.sender, receiver)}) {
+  if (link == nullptr) link = &Link(f.sender, receiver);
+  for (RxCounters* c : {&nodes_[receiver].stats.rx, link}) {
     ++c->delivered;
     c->queueing_ns += queueing;
     c->access_ns += access;
@@ -130,7 +137,7 @@ double Network::Impl::MeanDbm(int sender, int receiver, double distance_m) const
   return tx_dbm + d.rx_gain_dbi - loss;
 }
 
-const std::vector<Neighbour>& Network::Impl::NeighboursOf(int sender) {
+std::vector<Neighbour>& Network::Impl::NeighboursOf(int sender) {
   NodeState& s = nodes_[sender];
   if (s.cache_epoch == position_epoch_) return s.neighbours;
   s.cache_epoch = position_epoch_;
@@ -140,7 +147,7 @@ const std::vector<Neighbour>& Network::Impl::NeighboursOf(int sender) {
     const double dist = Distance(s.pos, nodes_[r].pos);
     const double mean = MeanDbm(sender, r, dist);
     const auto prop = static_cast<TimeNs>(std::llround(dist / kSpeedOfLightMps * 1e9));
-    s.neighbours.push_back(Neighbour{r, mean, prop, dist});
+    s.neighbours.push_back(Neighbour{r, mean, prop, dist, DbmToMw(mean), nullptr});
   };
   if (config_.culling.enabled) {
     std::vector<int> candidates;
@@ -194,7 +201,7 @@ void Network::Impl::Dispatch(TimeNs t, const EventData& e, std::vector<Delivery>
       DcfTxEnd(t, e.node, e.frame);
       break;
     case EventKind::kRxStart:
-      DcfRxStart(t, e.node, e.frame, e.power_mw);
+      DcfRxStart(t, e.node, e.frame, e.power_mw, e.link);
       break;
     case EventKind::kRxEnd:
       DcfRxEnd(t, e.node, e.frame, out);
@@ -305,6 +312,8 @@ Statistics Network::GetStatistics() const {
     s.nodes.push_back(ns);
   }
   for (const auto& [key, counters] : impl_->links_) {
+    const RxCounters& k = counters;
+    if (k.delivered + k.lost_range + k.lost_sinr + k.lost_rx_busy_tx + k.lost_radio_off == 0) continue;
     s.links.push_back(LinkStats{static_cast<int>(key >> 32), static_cast<int>(key & 0xffffffffu),
                                 counters});
   }

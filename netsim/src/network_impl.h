@@ -35,6 +35,7 @@ struct EventData {
   std::int32_t node = 0;
   std::uint32_t frame = 0;    // slot in Impl::frames_
   double power_mw = 0;
+  RxCounters* link = nullptr;  // kRxStart/kRxEnd: statistics of the link
 };
 
 // One frame (or jammer burst) on the air or queued.
@@ -63,6 +64,8 @@ struct Neighbour {
   double mean_dbm;             // tx power + gains - path loss - buildings
   TimeNs prop_ns;              // propagation delay
   double distance_m;
+  double mean_mw;              // DbmToMw(mean_dbm)
+  RxCounters* link;            // links_ entry, looked up on first use
 };
 
 // Mutable state of one radio.
@@ -87,6 +90,7 @@ struct NodeState {
   std::uint32_t synced_frame = 0;
   TimeNs synced_start_ns = 0, synced_end_ns = 0;
   double synced_power_mw = 0;
+  RxCounters* synced_link = nullptr;  // link statistics of the synced frame
   bool busy = false;                 // CCA busy
   TimeNs busy_since_ns = 0;
   TimeNs idle_since_ns = -kSecondNs; // medium idle since
@@ -109,10 +113,11 @@ struct Network::Impl {
   void Release(std::uint32_t slot);
   RxCounters& Link(int sender, int receiver);
   void CountLost(int sender, int receiver, std::uint64_t RxCounters::*field);
+  void CountLost(RxCounters* link, int receiver, std::uint64_t RxCounters::*field);
   void Deliver(TimeNs t_rx, int receiver, const Frame& f, TimeNs prop_ns, double rx_dbm,
-               double sinr_db, std::vector<Delivery>& out);
+               double sinr_db, std::vector<Delivery>& out, RxCounters* link = nullptr);
   void ApplyPositions(const std::vector<Vec3>& positions);
-  const std::vector<Neighbour>& NeighboursOf(int sender);
+  std::vector<Neighbour>& NeighboursOf(int sender);
   double CullRangeOf(int sender) const;
   double MeanDbm(int sender, int receiver, double distance_m) const;
 
@@ -126,7 +131,7 @@ struct Network::Impl {
   void DcfStartTx(TimeNs t, int n, std::uint32_t slot);
   void DcfRadiate(TimeNs t, std::uint32_t slot);
   void DcfTxEnd(TimeNs t, int n, std::uint32_t slot);
-  void DcfRxStart(TimeNs t, int r, std::uint32_t slot, double power_mw);
+  void DcfRxStart(TimeNs t, int r, std::uint32_t slot, double power_mw, RxCounters* link);
   void DcfRxEnd(TimeNs t, int r, std::uint32_t slot, std::vector<Delivery>& out);
   void DcfJammerOn(TimeNs t, int jammer_node);
   void DcfRadioOff(TimeNs t, int n);
