@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 
 #include "swarmsim/netsim/standalone.h"
 
@@ -40,8 +41,8 @@ int main(int argc, char** argv) {
   app.add_option("--model", model, "channel model");
   CLI11_PARSE(app, argc, argv);
 
-  std::printf("| nodes | culling | buildings | sim s | wall s | RTF | events | events/s | frames sent | deliveries | busy frac |\n");
-  std::printf("|---:|:---:|:---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  std::printf("| nodes | culling | buildings | sim s | wall s | CPU s | RTF (wall) | RTF (CPU) | events | events/s (CPU) | frames sent | deliveries | busy frac |\n");
+  std::printf("|---:|:---:|:---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (int n : counts) {
     for (bool buildings : {false, true}) {
       for (bool culling : {true, false}) {
@@ -63,18 +64,24 @@ int main(int argc, char** argv) {
         }
         sc.traffic.push_back(TrafficFlow{{}, 100, 5.0, 0});
         if (buildings) sc.buildings = City(20.0 * side);
+        // Wall time and this process's CPU time: the machine is shared, so
+        // CPU time is the steadier measure of the work done.
+        timespec c0{}, c1{};
+        clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c0);
         const auto t0 = std::chrono::steady_clock::now();
         const StandaloneResult r = RunStandalone(sc);
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c1);
+        const double cpu = static_cast<double>(c1.tv_sec - c0.tv_sec) + 1e-9 * static_cast<double>(c1.tv_nsec - c0.tv_nsec);
         std::uint64_t sent = 0;
         double busy = 0;
         for (const auto& s : r.statistics.nodes) {
           sent += s.sent;
           busy += s.observed_ns ? static_cast<double>(s.busy_ns) / static_cast<double>(s.observed_ns) : 0.0;
         }
-        std::printf("| %d | %s | %s | %.0f | %.3f | %.1f | %llu | %.3g | %llu | %llu | %.3f |\n", n,
-                    culling ? "on" : "off", buildings ? "yes" : "no", d, wall, d / wall,
-                    static_cast<unsigned long long>(r.events), static_cast<double>(r.events) / wall,
+        std::printf("| %d | %s | %s | %.0f | %.3f | %.3f | %.1f | %.1f | %llu | %.3g | %llu | %llu | %.3f |\n", n,
+                    culling ? "on" : "off", buildings ? "yes" : "no", d, wall, cpu, d / wall, d / cpu,
+                    static_cast<unsigned long long>(r.events), static_cast<double>(r.events) / cpu,
                     static_cast<unsigned long long>(sent), static_cast<unsigned long long>(r.deliveries),
                     busy / n);
         std::fflush(stdout);

@@ -56,6 +56,9 @@ Buildings::Buildings(std::vector<Building> buildings, double cell_m)
     cell_start_.push_back(static_cast<std::uint32_t>(cell_items_.size()));
   }
   stamp_.assign(buildings_.size(), 0);
+  cell_max_height_.assign(cells.size(), 0.0);
+  for (std::size_t c = 0; c < cells.size(); ++c)
+    for (std::uint32_t i : cells[c]) cell_max_height_[c] = std::max(cell_max_height_[c], buildings_[i].height_m);
 }
 
 void Buildings::TraceOne(std::size_t i, const Vec3& a, const Vec3& b, double length_m,
@@ -89,9 +92,12 @@ void Buildings::TraceOne(std::size_t i, const Vec3& a, const Vec3& b, double len
     const double denom = dx * ey - dy * ex;
     if (denom == 0.0) continue;  // parallel: grazing contact is not a crossing
     const double wx = p.x - a.x, wy = p.y - a.y;
-    const double t = (wx * ey - wy * ex) / denom;
-    const double s = (wx * dy - wy * dx) / denom;
-    if (t < 0.0 || t > 1.0 || s < 0.0 || s >= 1.0) continue;
+    const double num_t = wx * ey - wy * ex, num_s = wx * dy - wy * dx;
+    // t = num_t / denom in [0, 1] and s = num_s / denom in [0, 1), without dividing.
+    if (denom > 0 ? (num_t < 0 || num_t > denom || num_s < 0 || num_s >= denom)
+                  : (num_t > 0 || num_t < denom || num_s > 0 || num_s <= denom))
+      continue;
+    const double t = num_t / denom;
     if (n < kMaxInline) {
       inline_ts[n++] = t;
     } else {
@@ -102,12 +108,17 @@ void Buildings::TraceOne(std::size_t i, const Vec3& a, const Vec3& b, double len
   double* ts_begin = many.empty() ? inline_ts : many.data();
   double* ts_end = many.empty() ? inline_ts + n : many.data() + many.size();
   std::sort(ts_begin, ts_end);
+  const bool start_in_box =
+      a.x >= box.min_x && a.x <= box.max_x && a.y >= box.min_y && a.y <= box.max_y;
+  if (ts_begin == ts_end && !start_in_box) return;  // no crossing, start outside: a miss
   // Inside status at t = 0 by the even-odd rule on the start point.
   bool inside = false;
-  for (std::size_t k = 0, j = nv - 1; k < nv; j = k++) {
-    const Vec2 p = bld.footprint[k], q = bld.footprint[j];
-    if ((p.y > a.y) != (q.y > a.y) && a.x < (q.x - p.x) * (a.y - p.y) / (q.y - p.y) + p.x)
-      inside = !inside;
+  if (start_in_box) {
+    for (std::size_t k = 0, j = nv - 1; k < nv; j = k++) {
+      const Vec2 p = bld.footprint[k], q = bld.footprint[j];
+      if ((p.y > a.y) != (q.y > a.y) && a.x < (q.x - p.x) * (a.y - p.y) / (q.y - p.y) + p.x)
+        inside = !inside;
+    }
   }
   const double h = bld.height_m;
   const auto below = [&](double t) { return a.z + t * dz < h; };
@@ -134,7 +145,13 @@ void Buildings::TraceOne(std::size_t i, const Vec3& a, const Vec3& b, double len
 }
 
 Obstruction Buildings::Trace(const Vec3& a, const Vec3& b) const {
+  return TraceUntil(a, b, nullptr, INFINITY);
+}
+
+Obstruction Buildings::TraceUntil(const Vec3& a, const Vec3& b, const BuildingParams* params,
+                                  double stop_db) const {
   Obstruction out;
+  bool stopped = false;
   if (buildings_.empty() || std::min(a.z, b.z) >= max_height_m_) return out;
   const double length_m = Distance(a, b);
   ++query_;
@@ -144,14 +161,22 @@ Obstruction Buildings::Trace(const Vec3& a, const Vec3& b) const {
   }
   // Visit exactly the grid cells the 2-D segment passes (Amanatides & Woo);
   // a building the segment crosses overlaps one of them.
-  const auto visit = [&](int x, int y) {
-    if (x < 0 || y < 0 || x >= cells_x_ || y >= cells_y_) return;
+  const double dz = b.z - a.z;
+  const auto visit = [&](int x, int y, double t0, double t1) {
+    if (stopped || x < 0 || y < 0 || x >= cells_x_ || y >= cells_y_) return;
     const std::size_t c = static_cast<std::size_t>(y) * cells_x_ + x;
+    // Skip a cell whose tallest building is below the ray over the cell.
+    if (std::min(a.z + t0 * dz, a.z + t1 * dz) >= cell_max_height_[c]) return;
     for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
       const std::uint32_t i = cell_items_[k];
       if (stamp_[i] == query_) continue;
       stamp_[i] = query_;
       TraceOne(i, a, b, length_m, out);
+      if (params != nullptr &&
+          params->wall_loss_db * out.walls + params->inside_loss_db_per_m * out.inside_m > stop_db) {
+        stopped = true;
+        return;
+      }
     }
   };
   const double ax = (a.x - origin_x_) / cell_m_, ay = (a.y - origin_y_) / cell_m_;
@@ -165,29 +190,38 @@ Obstruction Buildings::Trace(const Vec3& a, const Vec3& b) const {
   double t_max_x = ddx != 0 ? (ddx > 0 ? (cx + 1 - ax) : (ax - cx)) * inv_x : INFINITY;
   double t_max_y = ddy != 0 ? (ddy > 0 ? (cy + 1 - ay) : (ay - cy)) * inv_y : INFINITY;
   const int max_steps = std::abs(ex - cx) + std::abs(ey - cy) + 2;
-  visit(cx, cy);
-  for (int step = 0; step < max_steps && (cx != ex || cy != ey); ++step) {
+  // Cells are entered at t_in and left at min(t_max_x, t_max_y) (clamped to
+  // [0, 1]); the height test uses that parameter range, widened by a margin.
+  constexpr double kSlack = 1e-9;
+  double t_in = 0.0;
+  const auto exit_t = [&]() { return std::min(1.0, std::min(t_max_x, t_max_y)); };
+  visit(cx, cy, 0.0, std::min(1.0, exit_t() + kSlack));
+  for (int step = 0; step < max_steps && !stopped && (cx != ex || cy != ey); ++step) {
     if (t_max_x < t_max_y) {
+      t_in = t_max_x;
       cx += sx;
       t_max_x += inv_x;
     } else if (t_max_y < t_max_x) {
+      t_in = t_max_y;
       cy += sy;
       t_max_y += inv_y;
     } else {  // through a corner: visit both side cells too
-      visit(cx + sx, cy);
-      visit(cx, cy + sy);
+      t_in = t_max_x;
+      visit(cx + sx, cy, std::max(0.0, t_in - kSlack), std::min(1.0, t_in + kSlack));
+      visit(cx, cy + sy, std::max(0.0, t_in - kSlack), std::min(1.0, t_in + kSlack));
       cx += sx;
       cy += sy;
       t_max_x += inv_x;
       t_max_y += inv_y;
     }
-    visit(cx, cy);
+    visit(cx, cy, std::max(0.0, std::min(1.0, t_in) - kSlack), std::min(1.0, exit_t() + kSlack));
   }
   return out;
 }
 
-double Buildings::LossDb(const Vec3& a, const Vec3& b, const BuildingParams& params) const {
-  const Obstruction o = Trace(a, b);
+double Buildings::LossDb(const Vec3& a, const Vec3& b, const BuildingParams& params,
+                         double stop_db) const {
+  const Obstruction o = TraceUntil(a, b, std::isfinite(stop_db) ? &params : nullptr, stop_db);
   return params.wall_loss_db * o.walls + params.inside_loss_db_per_m * o.inside_m;
 }
 

@@ -123,7 +123,7 @@ double Network::Impl::CullRangeOf(int sender) const {
   return sender < node_count_ ? node_cull_range_m_ : jammer_cull_range_m_[sender - node_count_];
 }
 
-double Network::Impl::MeanDbm(int sender, int receiver, double distance_m) const {
+double Network::Impl::MeanDbm(int sender, int receiver, double distance_m, double min_dbm) const {
   const DcfParams& d = config_.dcf;
   const Vec3& a = nodes_[sender].pos;
   const Vec3& b = nodes_[receiver].pos;
@@ -133,8 +133,10 @@ double Network::Impl::MeanDbm(int sender, int receiver, double distance_m) const
                             : config_.jammers[sender - node_count_].tx_power_dbm;
   double loss = PathLossAtDistanceDb(p, distance_m, a.z + p.antenna_height_m,
                                      b.z + p.antenna_height_m);
-  if (!buildings_.Empty()) loss += buildings_.LossDb(a, b, config_.buildings);
-  return tx_dbm + d.rx_gain_dbi - loss;
+  const double open_dbm = tx_dbm + d.rx_gain_dbi - loss;
+  if (buildings_.Empty() || open_dbm < min_dbm) return open_dbm;
+  // The search may stop once the building loss pushes the power below min_dbm.
+  return open_dbm - buildings_.LossDb(a, b, config_.buildings, open_dbm - min_dbm);
 }
 
 std::vector<Neighbour>& Network::Impl::NeighboursOf(int sender) {
@@ -142,10 +144,14 @@ std::vector<Neighbour>& Network::Impl::NeighboursOf(int sender) {
   if (s.cache_epoch == position_epoch_) return s.neighbours;
   s.cache_epoch = position_epoch_;
   s.neighbours.clear();
+  // With culling, receivers whose mean power + margin is below the floor are
+  // dropped, so their building search may stop early; without culling every
+  // receiver gets its exact mean power.
+  const double min_dbm = config_.culling.enabled ? floor_dbm_ - margin_db_ : -INFINITY;
   const auto add = [&](int r) {
     if (r == sender) return;
     const double dist = Distance(s.pos, nodes_[r].pos);
-    const double mean = MeanDbm(sender, r, dist);
+    const double mean = MeanDbm(sender, r, dist, min_dbm);
     const auto prop = static_cast<TimeNs>(std::llround(dist / kSpeedOfLightMps * 1e9));
     s.neighbours.push_back(Neighbour{r, mean, prop, dist, DbmToMw(mean), nullptr});
   };

@@ -119,7 +119,9 @@ struct Network::Impl {
   void ApplyPositions(const std::vector<Vec3>& positions);
   std::vector<Neighbour>& NeighboursOf(int sender);
   double CullRangeOf(int sender) const;
-  double MeanDbm(int sender, int receiver, double distance_m) const;
+  // Deterministic received power, dBm; exact when >= min_dbm, otherwise
+  // some value < min_dbm (the building search stops early).
+  double MeanDbm(int sender, int receiver, double distance_m, double min_dbm = -INFINITY) const;
 
   // dcf_80211 (dcf.cc)
   void DcfEnqueue(TimeNs t, int n, std::uint32_t slot);

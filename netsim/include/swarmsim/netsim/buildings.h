@@ -8,6 +8,7 @@
 // boxes finds the candidate buildings of a ray.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -46,8 +47,11 @@ class Buildings {
 
   // What the ray from a to b crosses.
   Obstruction Trace(const Vec3& a, const Vec3& b) const;
-  // Attenuation of the ray from a to b in dB with `params`.
-  double LossDb(const Vec3& a, const Vec3& b, const BuildingParams& params) const;
+  // Attenuation of the ray from a to b in dB with `params`. With a finite
+  // `stop_db` the search may stop as soon as the loss exceeds it and return
+  // that partial loss (> stop_db); below stop_db the result is exact.
+  double LossDb(const Vec3& a, const Vec3& b, const BuildingParams& params,
+                double stop_db = INFINITY) const;
 
   // The buildings, in input order.
   const std::vector<Building>& All() const { return buildings_; }
@@ -58,6 +62,8 @@ class Buildings {
   struct Box {
     double min_x, min_y, max_x, max_y;
   };
+  Obstruction TraceUntil(const Vec3& a, const Vec3& b, const BuildingParams* params,
+                         double stop_db) const;
   void TraceOne(std::size_t i, const Vec3& a, const Vec3& b, double length_m,
                 Obstruction& out) const;
 
@@ -69,6 +75,7 @@ class Buildings {
   int cells_x_ = 0, cells_y_ = 0;
   std::vector<std::uint32_t> cell_start_;  // CSR index: cell -> building ids
   std::vector<std::uint32_t> cell_items_;
+  std::vector<double> cell_max_height_;    // tallest building overlapping each cell
   mutable std::vector<std::uint32_t> stamp_;  // per building: last query id
   mutable std::uint32_t query_ = 0;
 };
