@@ -166,6 +166,19 @@ TEST(Dcf, CaptureSwitchesToAStrongerFrameOnlyWhenEnabled) {
   }
 }
 
+TEST(Dcf, Ieee80211pTimingEndToEnd) {
+  ChannelConfig c = DcfConfig();
+  c.dcf.standard = PhyStandard::k80211p;
+  c.dcf.rate_bps = 6'000'000;
+  c.propagation.frequency_hz = 5.9e9;
+  Network net(c, 2, 1);
+  net.SetPositions(0, std::vector<Vec3>{{0, 0, 10}, {30, 0, 10}});
+  const auto ds = Drive(net, {Tx{5 * kMillisecondNs, 0, 100}}, 20 * kMillisecondNs);
+  ASSERT_EQ(ds.size(), 1u);
+  // Idle medium: sent at once; 40 us + 8 us * ceil(1110 / 48) = 232 us, + 100 ns for 30 m.
+  EXPECT_EQ(ds[0].t_rx_ns, 5 * kMillisecondNs + 232'000 + 100);
+}
+
 TEST(Dcf, QueueOverflowDropsAndCounts) {
   ChannelConfig c = DcfConfig();
   c.dcf.queue_packets = 10;

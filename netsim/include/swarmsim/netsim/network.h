@@ -38,7 +38,8 @@ struct Delivery {
   int receiver = 0;            // node index
   int sender = 0;              // node index
   TimeNs t_rx_ns = 0;          // end of the frame's reception at the receiver
-  std::uint64_t seq = 0;       // the sender's transmit sequence number (from 0 per sender)
+  std::uint64_t seq = 0;       // the sender's Transmit() count before this one (from 0; a
+                               // dropped frame also uses a number, so gaps mean drops)
   Payload payload;             // the bytes given to Transmit(), never null
   double rx_power_dbm = 0;     // received power (NaN for ideal/range)
   double sinr_db = 0;          // minimum SINR over the frame (NaN for ideal/range/ardusim)
