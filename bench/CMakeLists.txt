@@ -1,4 +1,5 @@
 # Benchmarks: executables, not tests. bench/run-all.sh runs them; their numbers
 # go into docs/performance.md with the command and the machine.
 add_subdirectory(cosim)
+add_subdirectory(netsim)
 swarmsim_add_executable(swarmsim_engine_bench SOURCES engine/swarm_step_bench.cc DEPS swarmsim::engine)

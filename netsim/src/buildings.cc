@@ -1,0 +1,228 @@
+#include "swarmsim/netsim/buildings.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace swarmsim::netsim {
+
+Buildings::Buildings(std::vector<Building> buildings, double cell_m)
+    : buildings_(std::move(buildings)), cell_m_(cell_m) {
+  if (!(cell_m > 0)) throw std::invalid_argument("buildings.grid_cell_m: must be > 0");
+  if (buildings_.empty()) return;
+  double min_x = 1e300, min_y = 1e300, max_x = -1e300, max_y = -1e300;
+  for (std::size_t i = 0; i < buildings_.size(); ++i) {
+    const Building& b = buildings_[i];
+    if (b.footprint.size() < 3) {
+      throw std::invalid_argument("buildings[" + std::to_string(i) +
+                                  "]: footprint has fewer than 3 vertices, needs >= 3");
+    }
+    if (!(b.height_m >= 0)) {
+      throw std::invalid_argument("buildings[" + std::to_string(i) + "]: height_m must be >= 0");
+    }
+    Box box{1e300, 1e300, -1e300, -1e300};
+    for (const Vec2& v : b.footprint) {
+      box.min_x = std::min(box.min_x, v.x);
+      box.min_y = std::min(box.min_y, v.y);
+      box.max_x = std::max(box.max_x, v.x);
+      box.max_y = std::max(box.max_y, v.y);
+    }
+    boxes_.push_back(box);
+    min_x = std::min(min_x, box.min_x);
+    min_y = std::min(min_y, box.min_y);
+    max_x = std::max(max_x, box.max_x);
+    max_y = std::max(max_y, box.max_y);
+    max_height_m_ = std::max(max_height_m_, b.height_m);
+  }
+  origin_x_ = min_x;
+  origin_y_ = min_y;
+  cells_x_ = std::max(1, static_cast<int>(std::ceil((max_x - min_x) / cell_m_)) + 1);
+  cells_y_ = std::max(1, static_cast<int>(std::ceil((max_y - min_y) / cell_m_)) + 1);
+  std::vector<std::vector<std::uint32_t>> cells(static_cast<std::size_t>(cells_x_) * cells_y_);
+  for (std::size_t i = 0; i < boxes_.size(); ++i) {
+    const Box& box = boxes_[i];
+    const int x0 = static_cast<int>((box.min_x - origin_x_) / cell_m_);
+    const int x1 = static_cast<int>((box.max_x - origin_x_) / cell_m_);
+    const int y0 = static_cast<int>((box.min_y - origin_y_) / cell_m_);
+    const int y1 = static_cast<int>((box.max_y - origin_y_) / cell_m_);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x)
+        cells[static_cast<std::size_t>(y) * cells_x_ + x].push_back(static_cast<std::uint32_t>(i));
+  }
+  cell_start_.push_back(0);
+  for (const auto& c : cells) {
+    cell_items_.insert(cell_items_.end(), c.begin(), c.end());
+    cell_start_.push_back(static_cast<std::uint32_t>(cell_items_.size()));
+  }
+  stamp_.assign(buildings_.size(), 0);
+  cell_max_height_.assign(cells.size(), 0.0);
+  for (std::size_t c = 0; c < cells.size(); ++c)
+    for (std::uint32_t i : cells[c]) cell_max_height_[c] = std::max(cell_max_height_[c], buildings_[i].height_m);
+}
+
+void Buildings::TraceOne(std::size_t i, const Vec3& a, const Vec3& b, double length_m,
+                         Obstruction& out) const {
+  const Building& bld = buildings_[i];
+  const Box& box = boxes_[i];
+  const double dx = b.x - a.x, dy = b.y - a.y, dz = b.z - a.z;
+  // Clip the 2-D segment to the footprint's box (slab method): [t_lo, t_hi].
+  double t_lo = 0.0, t_hi = 1.0;
+  const auto clip = [&](double p0, double d, double lo, double hi) {
+    if (d == 0.0) return p0 >= lo && p0 <= hi;
+    double t0 = (lo - p0) / d, t1 = (hi - p0) / d;
+    if (t0 > t1) std::swap(t0, t1);
+    t_lo = std::max(t_lo, t0);
+    t_hi = std::min(t_hi, t1);
+    return t_lo <= t_hi;
+  };
+  if (!clip(a.x, dx, box.min_x, box.max_x) || !clip(a.y, dy, box.min_y, box.max_y)) return;
+  // The ray is above the roof wherever it is over the box.
+  if (std::min(a.z + t_lo * dz, a.z + t_hi * dz) >= bld.height_m) return;
+  // Parameters t in [0, 1] where the 2-D segment crosses footprint edges.
+  constexpr int kMaxInline = 64;
+  double inline_ts[kMaxInline];
+  std::vector<double> many;
+  int n = 0;
+  const std::size_t nv = bld.footprint.size();
+  for (std::size_t k = 0; k < nv; ++k) {
+    const Vec2 p = bld.footprint[k];
+    const Vec2 q = bld.footprint[(k + 1) % nv];
+    const double ex = q.x - p.x, ey = q.y - p.y;
+    const double denom = dx * ey - dy * ex;
+    if (denom == 0.0) continue;  // parallel: grazing contact is not a crossing
+    const double wx = p.x - a.x, wy = p.y - a.y;
+    const double num_t = wx * ey - wy * ex, num_s = wx * dy - wy * dx;
+    // t = num_t / denom in [0, 1] and s = num_s / denom in [0, 1), without dividing.
+    if (denom > 0 ? (num_t < 0 || num_t > denom || num_s < 0 || num_s >= denom)
+                  : (num_t > 0 || num_t < denom || num_s > 0 || num_s <= denom))
+      continue;
+    const double t = num_t / denom;
+    if (n < kMaxInline) {
+      inline_ts[n++] = t;
+    } else {
+      if (many.empty()) many.assign(inline_ts, inline_ts + kMaxInline);
+      many.push_back(t);
+    }
+  }
+  double* ts_begin = many.empty() ? inline_ts : many.data();
+  double* ts_end = many.empty() ? inline_ts + n : many.data() + many.size();
+  std::sort(ts_begin, ts_end);
+  const bool start_in_box =
+      a.x >= box.min_x && a.x <= box.max_x && a.y >= box.min_y && a.y <= box.max_y;
+  if (ts_begin == ts_end && !start_in_box) return;  // no crossing, start outside: a miss
+  // Inside status at t = 0 by the even-odd rule on the start point.
+  bool inside = false;
+  if (start_in_box) {
+    for (std::size_t k = 0, j = nv - 1; k < nv; j = k++) {
+      const Vec2 p = bld.footprint[k], q = bld.footprint[j];
+      if ((p.y > a.y) != (q.y > a.y) && a.x < (q.x - p.x) * (a.y - p.y) / (q.y - p.y) + p.x)
+        inside = !inside;
+    }
+  }
+  const double h = bld.height_m;
+  const auto below = [&](double t) { return a.z + t * dz < h; };
+  // Length of [t0, t1] where the ray is below the roof.
+  const auto below_len = [&](double t0, double t1) {
+    double lo = t0, hi = t1;
+    if (dz == 0.0) {
+      if (a.z >= h) return 0.0;
+    } else {
+      const double t_roof = (h - a.z) / dz;  // where z(t) = h
+      if (dz > 0) hi = std::min(hi, t_roof); else lo = std::max(lo, t_roof);
+    }
+    return hi > lo ? (hi - lo) * length_m : 0.0;
+  };
+  double prev = 0.0;
+  for (const double* it = ts_begin; it != ts_end; ++it) {
+    const double t = *it;
+    if (inside) out.inside_m += below_len(prev, t);
+    if (below(t)) ++out.walls;
+    inside = !inside;
+    prev = t;
+  }
+  if (inside) out.inside_m += below_len(prev, 1.0);
+}
+
+Obstruction Buildings::Trace(const Vec3& a, const Vec3& b) const {
+  return TraceUntil(a, b, nullptr, INFINITY);
+}
+
+Obstruction Buildings::TraceUntil(const Vec3& a, const Vec3& b, const BuildingParams* params,
+                                  double stop_db) const {
+  Obstruction out;
+  bool stopped = false;
+  if (buildings_.empty() || std::min(a.z, b.z) >= max_height_m_) return out;
+  const double length_m = Distance(a, b);
+  ++query_;
+  if (query_ == 0) {
+    std::fill(stamp_.begin(), stamp_.end(), 0);
+    query_ = 1;
+  }
+  // Visit exactly the grid cells the 2-D segment passes (Amanatides & Woo);
+  // a building the segment crosses overlaps one of them.
+  const double dz = b.z - a.z;
+  const auto visit = [&](int x, int y, double t0, double t1) {
+    if (stopped || x < 0 || y < 0 || x >= cells_x_ || y >= cells_y_) return;
+    const std::size_t c = static_cast<std::size_t>(y) * cells_x_ + x;
+    // Skip a cell whose tallest building is below the ray over the cell.
+    if (std::min(a.z + t0 * dz, a.z + t1 * dz) >= cell_max_height_[c]) return;
+    for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+      const std::uint32_t i = cell_items_[k];
+      if (stamp_[i] == query_) continue;
+      stamp_[i] = query_;
+      TraceOne(i, a, b, length_m, out);
+      if (params != nullptr &&
+          params->wall_loss_db * out.walls + params->inside_loss_db_per_m * out.inside_m > stop_db) {
+        stopped = true;
+        return;
+      }
+    }
+  };
+  const double ax = (a.x - origin_x_) / cell_m_, ay = (a.y - origin_y_) / cell_m_;
+  const double bx = (b.x - origin_x_) / cell_m_, by = (b.y - origin_y_) / cell_m_;
+  int cx = static_cast<int>(std::floor(ax)), cy = static_cast<int>(std::floor(ay));
+  const int ex = static_cast<int>(std::floor(bx)), ey = static_cast<int>(std::floor(by));
+  const double ddx = bx - ax, ddy = by - ay;
+  const int sx = ddx > 0 ? 1 : -1, sy = ddy > 0 ? 1 : -1;
+  const double inv_x = ddx != 0 ? std::abs(1.0 / ddx) : INFINITY;
+  const double inv_y = ddy != 0 ? std::abs(1.0 / ddy) : INFINITY;
+  double t_max_x = ddx != 0 ? (ddx > 0 ? (cx + 1 - ax) : (ax - cx)) * inv_x : INFINITY;
+  double t_max_y = ddy != 0 ? (ddy > 0 ? (cy + 1 - ay) : (ay - cy)) * inv_y : INFINITY;
+  const int max_steps = std::abs(ex - cx) + std::abs(ey - cy) + 2;
+  // Cells are entered at t_in and left at min(t_max_x, t_max_y) (clamped to
+  // [0, 1]); the height test uses that parameter range, widened by a margin.
+  constexpr double kSlack = 1e-9;
+  double t_in = 0.0;
+  const auto exit_t = [&]() { return std::min(1.0, std::min(t_max_x, t_max_y)); };
+  visit(cx, cy, 0.0, std::min(1.0, exit_t() + kSlack));
+  for (int step = 0; step < max_steps && !stopped && (cx != ex || cy != ey); ++step) {
+    if (t_max_x < t_max_y) {
+      t_in = t_max_x;
+      cx += sx;
+      t_max_x += inv_x;
+    } else if (t_max_y < t_max_x) {
+      t_in = t_max_y;
+      cy += sy;
+      t_max_y += inv_y;
+    } else {  // through a corner: visit both side cells too
+      t_in = t_max_x;
+      visit(cx + sx, cy, std::max(0.0, t_in - kSlack), std::min(1.0, t_in + kSlack));
+      visit(cx, cy + sy, std::max(0.0, t_in - kSlack), std::min(1.0, t_in + kSlack));
+      cx += sx;
+      cy += sy;
+      t_max_x += inv_x;
+      t_max_y += inv_y;
+    }
+    visit(cx, cy, std::max(0.0, std::min(1.0, t_in) - kSlack), std::min(1.0, exit_t() + kSlack));
+  }
+  return out;
+}
+
+double Buildings::LossDb(const Vec3& a, const Vec3& b, const BuildingParams& params,
+                         double stop_db) const {
+  const Obstruction o = TraceUntil(a, b, std::isfinite(stop_db) ? &params : nullptr, stop_db);
+  return params.wall_loss_db * o.walls + params.inside_loss_db_per_m * o.inside_m;
+}
+
+}  // namespace swarmsim::netsim
