@@ -1,1 +1,6 @@
 # Swarm algorithm modules: each a library (include/ src/ test/) plus a main.
+# geometry: points, random streams and segment distances shared by the planners.
+add_subdirectory(geometry)
+add_subdirectory(formation)
+add_subdirectory(assignment)
+add_subdirectory(takeoff)

@@ -1,0 +1,60 @@
+#include "swarmsim/formation/formation.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "offsets.h"
+
+namespace swarmsim::formation {
+
+std::vector<Vec3> FormationOffsets(Shape shape, int count, double min_distance_m,
+                                   std::uint64_t seed) {
+  if (count < 1) {
+    throw std::invalid_argument("formation: count: " + std::to_string(count) +
+                                " is not allowed, need at least 1 UAV");
+  }
+  if (!(min_distance_m > 0.0) || !std::isfinite(min_distance_m)) {
+    throw std::invalid_argument("formation: min_distance_m: " + std::to_string(min_distance_m) +
+                                " is not allowed, need a finite distance > 0 m");
+  }
+  switch (shape) {
+    case Shape::kLinear: return detail::LinearOffsets(count, min_distance_m);
+    case Shape::kCircle: return detail::CircleOffsets(count, min_distance_m);
+    case Shape::kMatrix: return detail::MatrixOffsets(count, min_distance_m);
+    case Shape::kMesh: return detail::MeshOffsets(count, min_distance_m);
+    case Shape::kRandom: return detail::RandomOffsets(count, min_distance_m, seed);
+  }
+  throw std::invalid_argument("formation: unknown shape");
+}
+
+std::vector<Vec3> MakeFormation(const FormationParams& p) {
+  std::vector<Vec3> out = FormationOffsets(p.shape, p.count, p.min_distance_m, p.seed);
+  const double c = std::cos(p.heading_rad);
+  const double s = std::sin(p.heading_rad);
+  for (Vec3& v : out) {
+    v = {p.centre.x + c * v.x - s * v.y, p.centre.y + s * v.x + c * v.y, p.altitude_m};
+  }
+  return out;
+}
+
+std::string_view ShapeName(Shape shape) {
+  switch (shape) {
+    case Shape::kLinear: return "linear";
+    case Shape::kCircle: return "circle";
+    case Shape::kMatrix: return "matrix";
+    case Shape::kMesh: return "mesh";
+    case Shape::kRandom: return "random";
+  }
+  return "unknown";
+}
+
+Shape ParseShape(std::string_view name) {
+  for (Shape s : {Shape::kLinear, Shape::kCircle, Shape::kMatrix, Shape::kMesh, Shape::kRandom}) {
+    if (ShapeName(s) == name) return s;
+  }
+  throw std::invalid_argument("formation: shape: '" + std::string(name) +
+                              "' is unknown, allowed: linear, circle, matrix, mesh, random");
+}
+
+}  // namespace swarmsim::formation
