@@ -1,0 +1,112 @@
+#include "swarmsim/assignment/assignment.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "methods.h"
+#include "swarmsim/assignment/lap.h"
+#include "swarmsim/geometry/close_pairs.h"
+
+namespace swarmsim::assignment {
+namespace {
+
+bool Finite(const Vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
+
+void Validate(std::span<const Vec3> ground, std::span<const Vec3> air) {
+  if (ground.size() != air.size()) {
+    throw std::invalid_argument("assignment: " + std::to_string(ground.size()) +
+                                " ground positions but " + std::to_string(air.size()) +
+                                " air slots; the counts must be equal");
+  }
+  for (std::size_t i = 0; i < ground.size(); ++i) {
+    if (!Finite(ground[i]) || !Finite(air[i])) {
+      throw std::invalid_argument("assignment: position " + std::to_string(i) +
+                                  " has a coordinate that is not finite");
+    }
+  }
+}
+
+}  // namespace
+
+AssignmentReport Evaluate(std::span<const Vec3> ground, std::span<const Vec3> air,
+                          std::span<const int> slot_of_uav, double collision_distance_m,
+                          bool count_collisions) {
+  Validate(ground, air);
+  const std::size_t n = ground.size();
+  if (slot_of_uav.size() != n) {
+    throw std::invalid_argument("assignment: slot_of_uav has " + std::to_string(slot_of_uav.size()) +
+                                " entries, need " + std::to_string(n));
+  }
+  std::vector<char> used(n, 0);
+  for (int s : slot_of_uav) {
+    if (s < 0 || static_cast<std::size_t>(s) >= n || used[s]) {
+      throw std::invalid_argument("assignment: slot_of_uav is not a permutation of 0.." +
+                                  std::to_string(n) + "-1 (slot " + std::to_string(s) + ")");
+    }
+    used[s] = 1;
+  }
+  AssignmentReport report;
+  std::vector<Vec3> paths;
+  paths.reserve(2 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    report.total_distance_m += geometry::Distance(ground[i], air[slot_of_uav[i]]);
+    paths.push_back(ground[i]);
+    paths.push_back(air[slot_of_uav[i]]);
+  }
+  report.potential_collisions =
+      count_collisions
+          ? static_cast<int>(geometry::ClosePathPairs(paths, 2, collision_distance_m).size())
+          : -1;
+  return report;
+}
+
+AssignmentResult Assign(std::span<const Vec3> ground, std::span<const Vec3> air,
+                        const AssignmentParams& params) {
+  Validate(ground, air);
+  const int n = static_cast<int>(ground.size());
+  AssignmentResult result;
+  switch (params.method) {
+    case Method::kBruteForce:
+      if (n > kBruteForceMaxUavs) {
+        throw std::invalid_argument(
+            "assignment: brute_force accepts at most " + std::to_string(kBruteForceMaxUavs) +
+            " UAVs (it tries all n! permutations), got " + std::to_string(n) +
+            "; use kuhn_munkres for an exact assignment of more UAVs");
+      }
+      result.slot_of_uav = detail::BruteForce(n, DistanceMatrix(ground, air));
+      break;
+    case Method::kHeuristic:
+      result.slot_of_uav = detail::Heuristic(ground, air);
+      break;
+    case Method::kKuhnMunkres:
+      SolveLap(n, DistanceMatrix(ground, air), result.slot_of_uav);
+      break;
+    case Method::kRandom:
+      result.slot_of_uav = detail::RandomPermutation(n, params.seed);
+      break;
+  }
+  result.report = Evaluate(ground, air, result.slot_of_uav, params.collision_distance_m,
+                           params.count_collisions);
+  return result;
+}
+
+std::string_view MethodName(Method method) {
+  switch (method) {
+    case Method::kBruteForce: return "brute_force";
+    case Method::kHeuristic: return "heuristic";
+    case Method::kKuhnMunkres: return "kuhn_munkres";
+    case Method::kRandom: return "random";
+  }
+  return "unknown";
+}
+
+Method ParseMethod(std::string_view name) {
+  for (Method m : {Method::kBruteForce, Method::kHeuristic, Method::kKuhnMunkres, Method::kRandom}) {
+    if (MethodName(m) == name) return m;
+  }
+  throw std::invalid_argument("assignment: method: '" + std::string(name) +
+                              "' is unknown, allowed: brute_force, heuristic, kuhn_munkres, random");
+}
+
+}  // namespace swarmsim::assignment

@@ -1,0 +1,241 @@
+#include "swarmsim/assignment/lap.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+
+namespace swarmsim::assignment {
+
+std::vector<double> DistanceMatrix(std::span<const geometry::Vec3> ground,
+                                   std::span<const geometry::Vec3> air) {
+  const std::size_t n = ground.size();
+  if (air.size() != n) {
+    std::fprintf(stderr, "DistanceMatrix: %zu ground vs %zu air positions\n", n, air.size());
+    std::abort();
+  }
+  // Slots as structure of arrays so that each row is one vectorisable loop.
+  std::vector<double> ax(n), ay(n), az(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    ax[j] = air[j].x;
+    ay[j] = air[j].y;
+    az[j] = air[j].z;
+  }
+  std::vector<double> cost(n * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double gx = ground[i].x, gy = ground[i].y, gz = ground[i].z;
+    double* row = cost.data() + i * n;
+    for (std::size_t j = 0; j < n; ++j) {
+      const double dx = ax[j] - gx, dy = ay[j] - gy, dz = az[j] - gz;
+      row[j] = std::sqrt(dx * dx + dy * dy + dz * dz);
+    }
+  }
+  return cost;
+}
+
+// Jonker & Volgenant, "A shortest augmenting path algorithm for dense and
+// sparse linear assignment problems", Computing 38 (1987). Rows are UAVs,
+// columns slots, v the column prices; the reduced cost of (i, j) is
+// c[i][j] − v[j]. Written from the paper's description.
+double SolveLap(int n, std::span<const double> cost, std::vector<int>& col_of_row) {
+  col_of_row.assign(n, -1);
+  if (n == 0) return 0.0;
+  if (cost.size() != static_cast<std::size_t>(n) * n) {
+    std::fprintf(stderr, "SolveLap: cost has %zu entries, need %d²\n", cost.size(), n);
+    std::abort();
+  }
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const double* c = cost.data();
+  std::vector<int>& x = col_of_row;       // column of each row
+  std::vector<int> y(n, -1);              // row of each column
+  std::vector<double> v(n);               // column prices
+  std::vector<int> matches(n, 0);         // columns whose minimum is in this row
+  std::vector<int> free_rows;             // unassigned rows
+  free_rows.reserve(n);
+
+  // 1. Column reduction, columns in reverse order: each column goes to the
+  // row of its minimum if that row has none cheaper yet.
+  for (int j = n - 1; j >= 0; --j) {
+    double best = c[j];
+    int imin = 0;
+    for (int i = 1; i < n; ++i) {
+      const double h = c[static_cast<std::size_t>(i) * n + j];
+      if (h < best) {
+        best = h;
+        imin = i;
+      }
+    }
+    v[j] = best;
+    if (++matches[imin] == 1) {
+      x[imin] = j;
+      y[j] = imin;
+    } else if (v[j] < v[x[imin]]) {
+      const int j1 = x[imin];
+      x[imin] = j;
+      y[j] = imin;
+      y[j1] = -1;
+    } else {
+      y[j] = -1;
+    }
+  }
+
+  // 2. Reduction transfer from rows that won exactly one column.
+  for (int i = 0; i < n; ++i) {
+    if (matches[i] == 0) {
+      free_rows.push_back(i);
+    } else if (matches[i] == 1) {
+      const int j1 = x[i];
+      const double* row = c + static_cast<std::size_t>(i) * n;
+      double best = kInf;
+      for (int j = 0; j < n; ++j) {
+        if (j != j1) best = std::min(best, row[j] - v[j]);
+      }
+      if (best < kInf) v[j1] -= best;
+    }
+  }
+
+  // 3. Augmenting row reduction, two rounds. A guard on the number of
+  // re-queues keeps floating-point near-ties from cycling; rows left over go
+  // to the exact augmentation below.
+  long long budget = 8LL * n + 1000;
+  for (int round = 0; round < 2; ++round) {
+    std::size_t k = 0;
+    const std::size_t previous = free_rows.size();
+    std::size_t kept = 0;
+    while (k < previous) {
+      const int i = free_rows[k++];
+      const double* row = c + static_cast<std::size_t>(i) * n;
+      double umin = row[0] - v[0];
+      double usub = kInf;
+      int j1 = 0;
+      int j2 = -1;
+      for (int j = 1; j < n; ++j) {
+        const double h = row[j] - v[j];
+        if (h < usub) {
+          if (h >= umin) {
+            usub = h;
+            j2 = j;
+          } else {
+            usub = umin;
+            umin = h;
+            j2 = j1;
+            j1 = j;
+          }
+        }
+      }
+      int i0 = y[j1];
+      const bool strict = umin < usub;
+      if (strict) {
+        v[j1] -= usub - umin;
+      } else if (i0 >= 0 && j2 >= 0) {
+        j1 = j2;
+        i0 = y[j2];
+      }
+      x[i] = j1;
+      y[j1] = i;
+      if (i0 >= 0) {
+        x[i0] = -1;
+        if (strict && --budget > 0) {
+          free_rows[--k] = i0;  // try the displaced row again at once
+        } else {
+          free_rows[kept++] = i0;
+        }
+      }
+    }
+    free_rows.resize(kept);
+  }
+
+  // 4. Shortest augmenting path (Dijkstra on reduced costs) for each row
+  // still free.
+  std::vector<double> d(n);
+  std::vector<int> pred(n);
+  std::vector<int> cols(n);
+  for (const int start : free_rows) {
+    const double* srow = c + static_cast<std::size_t>(start) * n;
+    for (int j = 0; j < n; ++j) {
+      d[j] = srow[j] - v[j];
+      pred[j] = start;
+      cols[j] = j;
+    }
+    // cols[0, low) scanned, cols[low, up) at the current minimum (to scan),
+    // cols[up, n) not yet reached.
+    int low = 0;
+    int up = 0;
+    int last = 0;
+    int end = -1;
+    double dmin = 0.0;
+    while (end < 0) {
+      if (up == low) {
+        last = low - 1;
+        dmin = d[cols[up++]];
+        for (int k = up; k < n; ++k) {
+          const int j = cols[k];
+          const double h = d[j];
+          if (h <= dmin) {
+            if (h < dmin) {
+              up = low;
+              dmin = h;
+            }
+            cols[k] = cols[up];
+            cols[up++] = j;
+          }
+        }
+        for (int k = low; k < up; ++k) {
+          if (y[cols[k]] < 0) {
+            end = cols[k];
+            break;
+          }
+        }
+      }
+      if (end < 0) {
+        const int j1 = cols[low++];
+        const int i = y[j1];
+        const double* row = c + static_cast<std::size_t>(i) * n;
+        const double h = row[j1] - v[j1] - dmin;
+        for (int k = up; k < n; ++k) {
+          const int j = cols[k];
+          const double v2 = row[j] - v[j] - h;
+          if (v2 < d[j]) {
+            pred[j] = i;
+            if (v2 == dmin) {
+              if (y[j] < 0) {
+                end = j;
+                break;
+              }
+              cols[k] = cols[up];
+              cols[up++] = j;
+            }
+            d[j] = v2;
+          }
+        }
+      }
+    }
+    // Update the prices of the scanned columns.
+    for (int k = 0; k <= last; ++k) {
+      const int j1 = cols[k];
+      v[j1] += d[j1] - dmin;
+    }
+    // Augment along the predecessor chain.
+    int j = end;
+    while (true) {
+      const int i = pred[j];
+      y[j] = i;
+      const int next = x[i];
+      x[i] = j;
+      if (i == start) break;
+      j = next;
+    }
+  }
+
+  double total = 0.0;
+  for (int i = 0; i < n; ++i) {
+    if (x[i] < 0) {
+      std::fprintf(stderr, "SolveLap: row %d left unassigned (internal error)\n", i);
+      std::abort();
+    }
+    total += c[static_cast<std::size_t>(i) * n + x[i]];
+  }
+  return total;
+}
+
+}  // namespace swarmsim::assignment

@@ -1,0 +1,115 @@
+#include "swarmsim/assignment/lap.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <limits>
+#include <numeric>
+
+#include "swarmsim/geometry/random_stream.h"
+
+namespace swarmsim::assignment {
+namespace {
+
+// Independent reference: the textbook O(n³) Hungarian algorithm with
+// potentials (one row added at a time, Dijkstra over columns).
+double ReferenceHungarian(int n, const std::vector<double>& c) {
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> u(n + 1, 0), v(n + 1, 0);
+  std::vector<int> p(n + 1, 0), way(n + 1, 0);
+  for (int i = 1; i <= n; ++i) {
+    p[0] = i;
+    int j0 = 0;
+    std::vector<double> minv(n + 1, inf);
+    std::vector<char> used(n + 1, 0);
+    do {
+      used[j0] = 1;
+      const int i0 = p[j0];
+      double delta = inf;
+      int j1 = 0;
+      for (int j = 1; j <= n; ++j) {
+        if (used[j]) continue;
+        const double cur = c[(i0 - 1) * n + (j - 1)] - u[i0] - v[j];
+        if (cur < minv[j]) {
+          minv[j] = cur;
+          way[j] = j0;
+        }
+        if (minv[j] < delta) {
+          delta = minv[j];
+          j1 = j;
+        }
+      }
+      for (int j = 0; j <= n; ++j) {
+        if (used[j]) {
+          u[p[j]] += delta;
+          v[j] -= delta;
+        } else {
+          minv[j] -= delta;
+        }
+      }
+      j0 = j1;
+    } while (p[j0] != 0);
+    do {
+      const int j1 = way[j0];
+      p[j0] = p[j1];
+      j0 = j1;
+    } while (j0);
+  }
+  double total = 0;
+  for (int j = 1; j <= n; ++j) total += c[(p[j] - 1) * n + (j - 1)];
+  return total;
+}
+
+void ExpectPermutation(const std::vector<int>& x) {
+  std::vector<int> s = x;
+  std::sort(s.begin(), s.end());
+  for (std::size_t i = 0; i < s.size(); ++i) ASSERT_EQ(s[i], static_cast<int>(i));
+}
+
+TEST(Lap, SmallKnownMatrix) {
+  // Optimum 5 = c[0][1] + c[1][0] + c[2][2] = 1 + 2 + 2.
+  const std::vector<double> c{4, 1, 3, 2, 0, 5, 3, 2, 2};
+  std::vector<int> x;
+  EXPECT_DOUBLE_EQ(SolveLap(3, c, x), 5.0);
+  EXPECT_EQ(x, (std::vector<int>{1, 0, 2}));
+}
+
+TEST(Lap, TrivialSizes) {
+  std::vector<int> x;
+  EXPECT_EQ(SolveLap(0, {}, x), 0.0);
+  EXPECT_TRUE(x.empty());
+  EXPECT_EQ(SolveLap(1, std::vector<double>{7.5}, x), 7.5);
+  EXPECT_EQ(x, std::vector<int>{0});
+}
+
+TEST(Lap, MatchesReferenceOnRandomAndTiedMatrices) {
+  geometry::RandomStream rng(11);
+  for (int trial = 0; trial < 60; ++trial) {
+    const int n = 1 + static_cast<int>(rng.Below(150));
+    const bool ties = trial % 2 == 0;  // small integer costs: many ties
+    std::vector<double> c(static_cast<std::size_t>(n) * n);
+    for (double& e : c) e = ties ? static_cast<double>(rng.Below(5)) : rng.Uniform(0, 1000);
+    std::vector<int> x;
+    const double ours = SolveLap(n, c, x);
+    ExpectPermutation(x);
+    EXPECT_NEAR(ours, ReferenceHungarian(n, c), 1e-9 * std::max(1.0, ours)) << "n=" << n;
+  }
+}
+
+TEST(Lap, MatchesReferenceOnGeometricInstances) {
+  geometry::RandomStream rng(12);
+  for (int trial = 0; trial < 6; ++trial) {
+    const int n = 300;
+    std::vector<geometry::Vec3> g(n), a(n);
+    for (auto& p : g) p = {rng.Uniform(0, 200), rng.Uniform(0, 200), 0};
+    for (int i = 0; i < n; ++i) a[i] = {20.0 * (i % 17), 20.0 * (i / 17), 30};
+    const std::vector<double> c = DistanceMatrix(g, a);
+    std::vector<int> x;
+    const double ours = SolveLap(n, c, x);
+    ExpectPermutation(x);
+    EXPECT_NEAR(ours, ReferenceHungarian(n, c), 1e-9 * ours);
+  }
+}
+
+}  // namespace
+}  // namespace swarmsim::assignment
