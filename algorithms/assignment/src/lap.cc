@@ -146,74 +146,73 @@ double SolveLap(int n, std::span<const double> cost, std::vector<int>& col_of_ro
   }
 
   // 4. Shortest augmenting path (Dijkstra on reduced costs) for each row
-  // still free.
+  // still free. One pass per scanned row both relaxes the distances of the
+  // columns not yet reached and finds the next closest one (as in Crouse,
+  // IEEE TAES 2016), over a compact list of those columns.
   std::vector<double> d(n);
   std::vector<int> pred(n);
-  std::vector<int> cols(n);
+  std::vector<int> todo(n);     // columns not yet scanned: todo[0, remaining)
+  std::vector<int> scanned(n);  // columns scanned, in order
   for (const int start : free_rows) {
     const double* srow = c + static_cast<std::size_t>(start) * n;
     for (int j = 0; j < n; ++j) {
       d[j] = srow[j] - v[j];
       pred[j] = start;
-      cols[j] = j;
+      todo[j] = j;
     }
-    // cols[0, low) scanned, cols[low, up) at the current minimum (to scan),
-    // cols[up, n) not yet reached.
-    int low = 0;
-    int up = 0;
-    int last = 0;
+    int remaining = n;
+    int nscanned = 0;
     int end = -1;
     double dmin = 0.0;
-    while (end < 0) {
-      if (up == low) {
-        last = low - 1;
-        dmin = d[cols[up++]];
-        for (int k = up; k < n; ++k) {
-          const int j = cols[k];
-          const double h = d[j];
-          if (h <= dmin) {
-            if (h < dmin) {
-              up = low;
-              dmin = h;
-            }
-            cols[k] = cols[up];
-            cols[up++] = j;
-          }
-        }
-        for (int k = low; k < up; ++k) {
-          if (y[cols[k]] < 0) {
-            end = cols[k];
-            break;
-          }
+    // Closest column among the initial distances.
+    int kbest = 0;
+    {
+      double best = kInf;
+      for (int k = 0; k < remaining; ++k) {
+        const int j = todo[k];
+        if (d[j] < best || (d[j] == best && y[j] < 0)) {
+          best = d[j];
+          kbest = k;
         }
       }
-      if (end < 0) {
-        const int j1 = cols[low++];
-        const int i = y[j1];
-        const double* row = c + static_cast<std::size_t>(i) * n;
-        const double h = row[j1] - v[j1] - dmin;
-        for (int k = up; k < n; ++k) {
-          const int j = cols[k];
-          const double v2 = row[j] - v[j] - h;
-          if (v2 < d[j]) {
-            pred[j] = i;
-            if (v2 == dmin) {
-              if (y[j] < 0) {
-                end = j;
-                break;
-              }
-              cols[k] = cols[up];
-              cols[up++] = j;
-            }
-            d[j] = v2;
-          }
+    }
+    while (true) {
+      const int j1 = todo[kbest];
+      dmin = d[j1];
+      todo[kbest] = todo[--remaining];
+      if (y[j1] < 0) {
+        end = j1;
+        break;
+      }
+      scanned[nscanned++] = j1;
+      const int i = y[j1];
+      const double* row = c + static_cast<std::size_t>(i) * n;
+      const double h = row[j1] - v[j1] - dmin;
+      double best = kInf;
+      kbest = -1;
+      for (int k = 0; k < remaining; ++k) {
+        const int j = todo[k];
+        const double r = row[j] - v[j] - h;
+        double dj = d[j];
+        if (r < dj) {
+          dj = r;
+          d[j] = r;
+          pred[j] = i;
         }
+        if (dj < best || (dj == best && y[j] < 0)) {
+          best = dj;
+          kbest = k;
+        }
+      }
+      if (kbest < 0) {
+        std::fprintf(stderr, "SolveLap: no augmenting path (non-finite costs?)\n");
+        std::abort();
       }
     }
     // Update the prices of the scanned columns.
-    for (int k = 0; k <= last; ++k) {
-      const int j1 = cols[k];
-      v[j1] += d[j1] - dmin;
+    for (int k = 0; k < nscanned; ++k) {
+      const int j = scanned[k];
+      v[j] += d[j] - dmin;
     }
     // Augment along the predecessor chain.
     int j = end;

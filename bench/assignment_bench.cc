@@ -1,0 +1,67 @@
+// Exact assignment benchmark: reads instances written by
+// bench/assignment_vs_scipy.py, times the cost matrix and the
+// Jonker–Volgenant solve, prints one JSON line per instance.
+//
+// Instance file: int32 n, then n ground points and n air points, each three
+// little-endian float64 (x, y, z) in metres.
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <vector>
+
+#include "swarmsim/assignment/lap.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using swarmsim::geometry::Vec3;
+
+double Ms(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+bool Read(const char* path, std::vector<Vec3>& ground, std::vector<Vec3>& air) {
+  std::ifstream in(path, std::ios::binary);
+  std::int32_t n = 0;
+  if (!in.read(reinterpret_cast<char*>(&n), sizeof n) || n < 0) return false;
+  ground.resize(n);
+  air.resize(n);
+  in.read(reinterpret_cast<char*>(ground.data()), static_cast<std::streamsize>(n * sizeof(Vec3)));
+  in.read(reinterpret_cast<char*>(air.data()), static_cast<std::streamsize>(n * sizeof(Vec3)));
+  return static_cast<bool>(in);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 3) {
+    std::fprintf(stderr, "usage: assignment_bench REPEATS INSTANCE.bin...\n");
+    return 2;
+  }
+  const int repeats = std::max(1, std::atoi(argv[1]));
+  for (int a = 2; a < argc; ++a) {
+    std::vector<Vec3> ground, air;
+    if (!Read(argv[a], ground, air)) {
+      std::fprintf(stderr, "assignment_bench: %s: cannot read instance\n", argv[a]);
+      return 1;
+    }
+    const int n = static_cast<int>(ground.size());
+    double best_build = 1e300, best_solve = 1e300, total = 0.0;
+    for (int r = 0; r < repeats; ++r) {
+      const auto t0 = Clock::now();
+      const std::vector<double> cost = swarmsim::assignment::DistanceMatrix(ground, air);
+      const auto t1 = Clock::now();
+      std::vector<int> col;
+      total = swarmsim::assignment::SolveLap(n, cost, col);
+      const auto t2 = Clock::now();
+      best_build = std::min(best_build, Ms(t0, t1));
+      best_solve = std::min(best_solve, Ms(t1, t2));
+    }
+    std::printf("{\"file\": \"%s\", \"n\": %d, \"build_ms\": %.3f, \"solve_ms\": %.3f, "
+                "\"total_m\": %.10f}\n",
+                argv[a], n, best_build, best_solve, total);
+  }
+  return 0;
+}
