@@ -1,0 +1,91 @@
+#include "swarmsim/takeoff/conflicts.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "csth.h"
+#include "swarmsim/geometry/close_pairs.h"
+
+namespace swarmsim::takeoff {
+
+std::vector<Vec3> SamplePath(const FlightPath& path, double granularity_m, bool with_vertices) {
+  std::vector<Vec3> out;
+  if (with_vertices) {
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 a = path.vertex[k], b = path.vertex[k + 1];
+      const double len = geometry::Distance(a, b);
+      out.push_back(a);
+      for (long long j = 1; static_cast<double>(j) * granularity_m < len; ++j) {
+        out.push_back(a + (static_cast<double>(j) * granularity_m / len) * (b - a));
+      }
+    }
+    out.push_back(path.vertex[3]);
+    return out;
+  }
+  const double len = PathLength(path);
+  for (long long k = 1; static_cast<double>(k) * granularity_m < len; ++k) {
+    out.push_back(PointAt(path, static_cast<double>(k) * granularity_m));
+  }
+  return out;
+}
+
+double PathDistance(const FlightPath& a, const FlightPath& b) {
+  return geometry::PolylineDistance(a.vertex.data(), b.vertex.data(), 4);
+}
+
+std::vector<UavPair> DetectConflicts(std::span<const FlightPath> paths, const DetectorParams& p) {
+  if (!(p.safety_m > 0.0) || !std::isfinite(p.safety_m)) {
+    throw std::invalid_argument("takeoff: safety_m: " + std::to_string(p.safety_m) +
+                                " is not allowed, need a finite distance > 0 m");
+  }
+  if (p.detector != Detector::kEdCst) {
+    if (!(p.granularity_m > 0.0) || !std::isfinite(p.granularity_m)) {
+      throw std::invalid_argument("takeoff: granularity_m: " + std::to_string(p.granularity_m) +
+                                  " is not allowed, need a finite step > 0 m");
+    }
+    if (!(p.search_range_m >= 0.0) || !std::isfinite(p.search_range_m)) {
+      throw std::invalid_argument("takeoff: search_range_m: " + std::to_string(p.search_range_m) +
+                                  " is not allowed, need a finite range >= 0 m");
+    }
+  }
+  switch (p.detector) {
+    case Detector::kCsth: return detail::Csth(paths, p, false, false);
+    case Detector::kCsthRsr: return detail::Csth(paths, p, true, false);
+    case Detector::kCsthDtd: return detail::Csth(paths, p, false, true);
+    case Detector::kCsthRsrDtd: return detail::Csth(paths, p, true, true);
+    case Detector::kEdCst: break;
+  }
+  // ED-CST: exact segment distances over all pairs, with a bounding-box sweep
+  // that only skips pairs provably ≥ safety apart.
+  std::vector<Vec3> vertices;
+  vertices.reserve(4 * paths.size());
+  for (const FlightPath& f : paths) vertices.insert(vertices.end(), f.vertex.begin(), f.vertex.end());
+  std::vector<UavPair> out;
+  for (const geometry::PathPair& q : geometry::ClosePathPairs(vertices, 4, p.safety_m)) {
+    out.push_back({q.a, q.b});
+  }
+  return out;
+}
+
+std::string_view DetectorName(Detector d) {
+  switch (d) {
+    case Detector::kCsth: return "csth";
+    case Detector::kCsthRsr: return "csth_rsr";
+    case Detector::kCsthDtd: return "csth_dtd";
+    case Detector::kCsthRsrDtd: return "csth_rsr_dtd";
+    case Detector::kEdCst: return "ed_cst";
+  }
+  return "unknown";
+}
+
+Detector ParseDetector(std::string_view name) {
+  for (Detector d : {Detector::kCsth, Detector::kCsthRsr, Detector::kCsthDtd, Detector::kCsthRsrDtd,
+                     Detector::kEdCst}) {
+    if (DetectorName(d) == name) return d;
+  }
+  throw std::invalid_argument("takeoff: detector: '" + std::string(name) +
+                              "' is unknown, allowed: csth, csth_rsr, csth_dtd, csth_rsr_dtd, ed_cst");
+}
+
+}  // namespace swarmsim::takeoff
