@@ -1,3 +1,8 @@
 # Swarm algorithm modules: each a library (include/ src/ test/) plus a main.
 add_subdirectory(common)
+# geometry: points, random streams and segment distances shared by the planners.
+add_subdirectory(geometry)
+add_subdirectory(formation)
+add_subdirectory(assignment)
+add_subdirectory(takeoff)
 add_subdirectory(heartbeat)

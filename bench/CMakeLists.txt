@@ -3,3 +3,4 @@
 add_subdirectory(cosim)
 add_subdirectory(netsim)
 swarmsim_add_executable(swarmsim_engine_bench SOURCES engine/swarm_step_bench.cc DEPS swarmsim::engine)
+swarmsim_add_executable(assignment_bench SOURCES assignment_bench.cc DEPS swarmsim::assignment)
