@@ -38,6 +38,7 @@ swarmsim_engine_test(swarm)
 swarmsim_engine_test(faults)
 swarmsim_engine_test(determinism)
 
+# The participant process: the library on the bus.
 swarmsim_add_executable(swarmsim-engine
-  SOURCES point_mass/point_mass_engine.cc point_mass/main.cc
-  DEPS swarmsim::participant_main)
+  SOURCES main/engine_participant.cc main/engine_config_from_scenario.cc main/main.cc
+  DEPS swarmsim::engine swarmsim::netsim swarmsim::participant_main)

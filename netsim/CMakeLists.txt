@@ -48,7 +48,10 @@ else()
   message(STATUS "libosmium not found: swarmsim-osm-to-geojson is not built (scripts/setup-deps.sh installs it)")
 endif()
 
-# swarmsim-netsim. The ideal channel stands in until the 802.11 netsim lands.
+# The participant process: the library on the bus.
 swarmsim_add_executable(swarmsim-netsim
-  SOURCES ideal/ideal_netsim.cc ideal/main.cc
-  DEPS swarmsim::participant_main)
+  SOURCES main/netsim_participant.cc main/main.cc
+  DEPS swarmsim::netsim swarmsim::participant_main)
+
+swarmsim_add_test(netsim_scenario_radio_test SOURCES test/scenario_radio_test.cc
+                  DEPS swarmsim::netsim swarmsim::scenario)

@@ -2,19 +2,18 @@
 # Run it with `make run`, or `build/bin/swarmsim run scenarios/quickstart.yaml`.
 name: quickstart
 seed: 42
-duration_s: 90
+duration_s: 120
 uavs:
   count: 10
   layout: grid
   spacing_m: 10
 radio:
-  model: ideal
-  latency_ms: 1
+  model: dcf_80211        # 802.11a broadcast, 6 Mb/s, log-distance path loss
 modules:
   - module: heartbeat
     params:
       takeoff_altitude_m: 20
       period_ms: 200
-      hover_s: 45
+      hover_s: 30
 outputs:
   trajectory_rate_hz: 10

@@ -20,7 +20,7 @@ TEST(Scenario, EmptyFileResolvesToDefaults) {
   EXPECT_EQ(s.step_ns(), 10'000'000);
   EXPECT_EQ(s.duration_ns(), 60'000'000'000);
   EXPECT_EQ(s.uav_count(), 10);
-  EXPECT_EQ(s.resolved["radio"]["model"].as<std::string>(), "ideal");
+  EXPECT_EQ(s.resolved["radio"]["model"].as<std::string>(), "dcf_80211");
   EXPECT_EQ(s.resolved["outputs"]["trajectory_rate_hz"].as<double>(), 10.0);
 }
 
@@ -48,7 +48,7 @@ TEST(Scenario, OutOfRangeIsRejected) {
 
 TEST(Scenario, BadEnumListsChoices) {
   EXPECT_EQ(ErrorOf("\nradio:\n  model: telepathy\n"),
-            "bad.yaml:3: radio.model: 'telepathy' is not one of: ideal");
+            "bad.yaml:3: radio.model: 'telepathy' is not one of: ideal, range, ardusim_80211a, dcf_80211");
 }
 
 TEST(Scenario, EveryErrorIsReportedOnItsOwnLine) {
@@ -69,6 +69,24 @@ TEST(Scenario, ModulesAreCheckedAgainstTheirOwnParameters) {
 TEST(Scenario, DuplicateModuleNamesAreRejected) {
   EXPECT_EQ(ErrorOf("modules:\n  - module: heartbeat\n  - module: heartbeat\n"),
             "bad.yaml:3: modules[1].name: 'heartbeat' is already taken; give each module a unique name");
+}
+
+TEST(Scenario, FaultsNeedAnExistingUavAndOneTrigger) {
+  EXPECT_EQ(ErrorOf("uavs: {count: 2}\nfaults:\n  - {uav: 2, kind: gnss_loss, at_s: 5}\n"),
+            "bad.yaml:3: faults[0].uav: no UAV 2 (uavs.count is 2)");
+  EXPECT_EQ(ErrorOf("faults:\n  - uav: 0\n    kind: motor_failure\n"),
+            "bad.yaml:2: faults[0].at_s: give exactly one of at_s and near_waypoint_m");
+  EXPECT_EQ(ErrorOf("faults:\n  - {uav: 0, kind: radio_off, near_waypoint_m: 15}\n"),
+            "bad.yaml:2: faults[0].near_waypoint_m: radio faults take at_s only");
+}
+
+TEST(Scenario, DataFilesMustExistAndBecomeAbsolute) {
+  EXPECT_EQ(ErrorOf("world: {dem: nowhere.asc}\n"),
+            "bad.yaml:1: world.dem: no such file 'nowhere.asc' (relative paths start at the scenario's folder)");
+  Scenario s = LoadFromString("world: {buildings: scenario_test.cc}\n", "interface/test/x.yaml");
+  const std::string path = s.resolved["world"]["buildings"].as<std::string>();
+  EXPECT_EQ(path.front(), '/');
+  EXPECT_TRUE(path.ends_with("interface/test/scenario_test.cc")) << path;
 }
 
 TEST(Scenario, SyntaxErrorHasALine) {

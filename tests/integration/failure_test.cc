@@ -110,7 +110,7 @@ TEST(Docs, ScenarioReferenceIsCurrent) {
 TEST(BadInput, ValidScenarioIsSummarised) {
   CommandResult r = Swarmsim("validate " + std::string(SWARMSIM_SOURCE_DIR) + "/scenarios/quickstart.yaml");
   EXPECT_EQ(r.exit_code, 0);
-  EXPECT_NE(r.output.find("valid (10 UAVs, 90 s, 1 module(s))"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("valid (10 UAVs, 120 s, 1 module(s))"), std::string::npos) << r.output;
 }
 
 }  // namespace

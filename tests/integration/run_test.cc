@@ -27,17 +27,19 @@ TEST(Run, SmallScenarioWritesEveryOutput) {
   EXPECT_EQ(run["seed"], 7);
   EXPECT_EQ(run["uav_count"], 10);
   EXPECT_GT(run["real_time_factor"].get<double>(), 1.0);
-  EXPECT_TRUE(run["ended_early"].get<bool>());  // every UAV landed before 60 s
-  // Climb to 10 m at 2.5 m/s, 20 s of heartbeats, descend at 1.5 m/s: done in ~30 s.
-  EXPECT_GT(run["sim_time_s"].get<double>(), 28.0);
-  EXPECT_LT(run["sim_time_s"].get<double>(), 35.0);
+  EXPECT_TRUE(run["ended_early"].get<bool>());  // every UAV landed before 90 s
+  // Climb to 10 m at 2.5 m/s, 20 s of heartbeats, land (slow final descent below 10 m).
+  EXPECT_GT(run["sim_time_s"].get<double>(), 40.0);
+  EXPECT_LT(run["sim_time_s"].get<double>(), 75.0);
   EXPECT_EQ(run["participants"].size(), 3u);
   const auto& hb = run["metrics"]["heartbeat"];
   EXPECT_EQ(hb["agents"].size(), 10u);
   for (const auto& agent : hb["agents"]) {
     EXPECT_EQ(agent["peers_heard"], 9);
-    // Reception time minus send time: the ideal channel's 1 ms.
-    EXPECT_DOUBLE_EQ(agent["mean_latency_ms"].get<double>(), 1.0);
+    // Reception end minus enqueue: the 160 us airtime of 64 B (+36 B MAC) at 6 Mb/s, plus
+    // an occasional deferral.
+    EXPECT_GT(agent["mean_latency_ms"].get<double>(), 0.160);
+    EXPECT_LT(agent["mean_latency_ms"].get<double>(), 0.2);
   }
   EXPECT_GT(hb["delivery_ratio"].get<double>(), 0.98);
   EXPECT_GT(run["metrics"]["events"].get<int>(), 40);
@@ -52,11 +54,13 @@ TEST(Run, SmallScenarioWritesEveryOutput) {
     nlohmann::json e = nlohmann::json::parse(line);
     EXPECT_GE(e["t_s"].get<double>(), last_t);
     last_t = e["t_s"].get<double>();
-    takeoffs += e["kind"] == "takeoff_complete";
-    landings += e["kind"] == "landed";
+    takeoffs += e["kind"] == "command_completed" && e["command"] == "takeoff";
+    landings += e["kind"] == "touchdown";
   }
   EXPECT_EQ(takeoffs, 10);
   EXPECT_EQ(landings, 10);
+  EXPECT_EQ(run["metrics"]["engine"]["crashes"], 0);
+  EXPECT_EQ(run["metrics"]["netsim"]["model"], "dcf_80211");
   // trajectories.csv: a header, then 10 Hz x 10 UAVs.
   std::istringstream rows(ReadFile(out + "/trajectories.csv"));
   std::string header;
@@ -65,10 +69,14 @@ TEST(Run, SmallScenarioWritesEveryOutput) {
   int count = 0;
   for (std::string line; std::getline(rows, line);) ++count;
   EXPECT_NEAR(count, run["sim_time_s"].get<double>() * 10 * 10, 20);
-  // radio.csv: 90 directed links.
+  // radio.csv: 10 node rows and 90 directed links.
   std::istringstream links(ReadFile(out + "/radio.csv"));
-  int link_rows = -1;
-  for (std::string line; std::getline(links, line);) ++link_rows;
+  int node_rows = 0, link_rows = 0;
+  for (std::string line; std::getline(links, line);) {
+    node_rows += line.rfind("node,", 0) == 0;
+    link_rows += line.rfind("link,", 0) == 0;
+  }
+  EXPECT_EQ(node_rows, 10);
   EXPECT_EQ(link_rows, 90);
   EXPECT_GT(ReadFile(out + "/lcm.log").size(), 10000u);
 }

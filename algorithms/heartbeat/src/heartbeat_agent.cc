@@ -1,5 +1,6 @@
 #include "swarmsim/heartbeat/heartbeat_agent.h"
 
+#include <algorithm>
 #include <cstring>
 
 #include "swarmsim/uav_state_t.hpp"
@@ -52,7 +53,9 @@ void HeartbeatAgent::Step(const agent::Tick& tick, agent::Actions& act) {
     case Phase::kClimbing:
       if (own.mode == uav_state_t::MODE_HOLD) {
         phase_ = Phase::kBeating;
-        next_beat_ns_ = tick.t_begin_ns;
+        // Spread the swarm over the period: UAVs that beat at the same instant would all
+        // transmit at once on an idle medium and lose every frame (half duplex).
+        next_beat_ns_ = tick.t_begin_ns + params_.period_ns * own.id / std::max(1, params_.uav_count);
         land_at_ns_ = tick.t_begin_ns + params_.hover_ns;
         act.Event(tick.t_begin_ns, "heartbeat_start", {{"altitude_m", own.position_m[2]}});
       }

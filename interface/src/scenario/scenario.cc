@@ -25,10 +25,34 @@ void CheckConsistency(const YAML::Node& root, const Scenario& s, std::vector<std
   }
 }
 
+// Faults name existing UAVs and exactly one trigger; radio faults fire at a time.
+void CheckFaults(const YAML::Node& root, const Scenario& s, std::vector<std::string>& errors) {
+  const YAML::Node& faults = s.resolved["faults"];
+  for (std::size_t i = 0; i < faults.size(); ++i) {
+    const YAML::Node& f = faults[i];
+    const YAML::Node written = root["faults"][i];
+    auto fail = [&](const std::string& key, const std::string& problem) {
+      const YAML::Node at = written[key] ? written[key] : written;
+      errors.push_back(s.path + ":" + std::to_string(at.Mark().line + 1) + ": faults[" + std::to_string(i) +
+                       "]." + key + ": " + problem);
+    };
+    if (f["uav"].as<int>() >= s.uav_count()) {
+      fail("uav", "no UAV " + f["uav"].as<std::string>() + " (uavs.count is " + std::to_string(s.uav_count()) + ")");
+    }
+    const bool timed = f["at_s"].as<double>() >= 0, near = f["near_waypoint_m"].as<double>() >= 0;
+    if (timed == near) fail("at_s", "give exactly one of at_s and near_waypoint_m");
+    const std::string kind = f["kind"].as<std::string>();
+    if (near && (kind == "radio_off" || kind == "radio_on")) {
+      fail("near_waypoint_m", "radio faults take at_s only");
+    }
+  }
+}
+
 Scenario Resolve(const YAML::Node& root, const std::string& path) {
   std::vector<std::string> errors;
   Scenario s{path, ScenarioSchema().Resolve(root, {path, ""}, errors)};
   if (errors.empty()) CheckConsistency(root, s, errors);
+  if (errors.empty()) CheckFaults(root, s, errors);
   if (!errors.empty()) throw ScenarioError(std::move(errors));
   return s;
 }

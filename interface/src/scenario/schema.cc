@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 namespace swarmsim::scenario {
@@ -83,6 +84,17 @@ class Checker {
       }
       case Kind::kString:
         return YAML::Node(text);
+      case Kind::kPath: {
+        if (text.empty()) return YAML::Node(text);
+        std::filesystem::path path(text);
+        if (path.is_relative()) path = std::filesystem::path(where_.file).parent_path() / path;
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(path, ec)) {
+          Error(value, key, "no such file '" + text + "' (relative paths start at the scenario's folder)");
+          return {};
+        }
+        return YAML::Node(std::filesystem::absolute(path).lexically_normal().string());
+      }
       case Kind::kEnum: {
         for (const std::string& choice : field.choices) {
           if (choice == text) return YAML::Node(text);
@@ -134,6 +146,7 @@ class Checker {
       case Kind::kMap: return "a map";
       case Kind::kList: return "a list";
       case Kind::kAny: return "a value";
+      case Kind::kPath: return "a file path";
     }
     return "a value";
   }
@@ -213,6 +226,12 @@ Schema& Schema::Vec3(std::string key, std::optional<std::array<double, 3>> def, 
     for (double x : *def) v.push_back(x);
     f.default_value = v;
   }
+  return Add(std::move(f));
+}
+
+Schema& Schema::Path(std::string key, std::string doc) {
+  Field f = MakeField(std::move(key), Kind::kPath, std::move(doc));
+  f.default_value = YAML::Node(std::string());
   return Add(std::move(f));
 }
 

@@ -42,6 +42,7 @@ std::string Allowed(const Field& f) {
   switch (f.kind) {
     case Kind::kBool: return "true, false";
     case Kind::kString: return "text";
+    case Kind::kPath: return "file path, or \"\"";
     case Kind::kVec3: return "[x, y, z]";
     case Kind::kMap: return "map, below";
     case Kind::kList: return "list, below";

@@ -35,7 +35,7 @@ struct Where {
 };
 
 /// The kind of value a key holds.
-enum class Kind { kBool, kInt, kDouble, kString, kEnum, kVec3, kMap, kList, kAny };
+enum class Kind { kBool, kInt, kDouble, kString, kEnum, kVec3, kMap, kList, kAny, kPath };
 
 /// One key of a map schema.
 struct Field {
@@ -68,6 +68,9 @@ class Schema {
   Schema& Enum(std::string key, std::optional<std::string> def, std::vector<std::string> choices,
                std::string doc);
   Schema& Vec3(std::string key, std::optional<std::array<double, 3>> def, std::string doc);
+  /// A file that must exist, relative to the scenario's folder; "" = none. Resolved to
+  /// an absolute path, so that the resolved scenario works from any folder.
+  Schema& Path(std::string key, std::string doc);
   /// A nested map, always present in the resolved scenario.
   Schema& Map(std::string key, std::shared_ptr<Schema> schema, std::string doc);
   /// A list of maps, each checked against `element`; absent means empty.

@@ -1,0 +1,204 @@
+#include "engine_participant.h"
+
+#include <cmath>
+
+#include "swarmsim/fault_t.hpp"
+#include "swarmsim/interface/channels.h"
+#include "swarmsim/phase_t.hpp"
+#include "swarmsim/sim_event_batch_t.hpp"
+#include "swarmsim/swarm_state_t.hpp"
+#include "swarmsim/uav_command_batch_t.hpp"
+
+namespace swarmsim::engine {
+
+namespace {
+
+std::int8_t ModeOf(FlightMode mode) {
+  switch (mode) {
+    case FlightMode::kDisarmed: return uav_state_t::MODE_DISARMED;
+    case FlightMode::kIdle: return uav_state_t::MODE_ARMED;
+    case FlightMode::kTakeoff: return uav_state_t::MODE_TAKEOFF;
+    case FlightMode::kGoto: return uav_state_t::MODE_GOTO;
+    case FlightMode::kVelocity: return uav_state_t::MODE_VELOCITY;
+    case FlightMode::kHold: return uav_state_t::MODE_HOLD;
+    case FlightMode::kLand: return uav_state_t::MODE_LAND;
+    case FlightMode::kFailed: return uav_state_t::MODE_FAILED;
+  }
+  return uav_state_t::MODE_FAILED;
+}
+
+Command CommandOf(const uav_command_t& c) {
+  static constexpr CommandType kTypes[] = {CommandType::kArm,      CommandType::kTakeoff, CommandType::kGoto,
+                                           CommandType::kVelocity, CommandType::kHold,    CommandType::kLand,
+                                           CommandType::kDisarm};
+  Command command;
+  command.type = kTypes[c.kind];
+  command.id = static_cast<std::uint64_t>(c.command_id);
+  command.altitude_m = c.altitude_m;
+  command.target_m = Vec3{c.target_m[0], c.target_m[1], c.target_m[2]};
+  command.speed_m_s = c.speed_mps;
+  command.velocity_m_s = Vec3{c.velocity_mps[0], c.velocity_mps[1], c.velocity_mps[2]};
+  return command;
+}
+
+void Fill(const UavState& s, uav_kinematics_t& k) {
+  k.position_m[0] = s.position_m.x;
+  k.position_m[1] = s.position_m.y;
+  k.position_m[2] = s.position_m.z;
+  k.velocity_mps[0] = s.velocity_m_s.x;
+  k.velocity_mps[1] = s.velocity_m_s.y;
+  k.velocity_mps[2] = s.velocity_m_s.z;
+  k.attitude_wxyz[0] = s.attitude.w;
+  k.attitude_wxyz[1] = s.attitude.x;
+  k.attitude_wxyz[2] = s.attitude.y;
+  k.attitude_wxyz[3] = s.attitude.z;
+  k.angular_rate_rps[0] = s.angular_rate_rad_s.x;
+  k.angular_rate_rps[1] = s.angular_rate_rad_s.y;
+  k.angular_rate_rps[2] = s.angular_rate_rad_s.z;
+}
+
+nlohmann::json Detail(const Event& e) {
+  nlohmann::json d = nlohmann::json::object();
+  switch (e.type) {
+    case EventType::kCommandAccepted:
+    case EventType::kCommandCompleted:
+    case EventType::kCommandAborted:
+      d["command"] = CommandTypeName(e.command);
+      d["command_id"] = e.command_id;
+      break;
+    case EventType::kCommandRejected:
+      d["command"] = CommandTypeName(e.command);
+      d["command_id"] = e.command_id;
+      d["reason"] = RejectReasonName(e.reason);
+      break;
+    case EventType::kCollision:
+    case EventType::kCrash:
+      d["with"] = ObstacleKindName(e.obstacle);
+      if (e.other_uav >= 0) d["other_uav"] = e.other_uav;
+      if (e.obstacle_index >= 0) d["building"] = e.obstacle_index;
+      d["speed_mps"] = e.speed_m_s;
+      break;
+    case EventType::kTouchdown:
+      d["speed_mps"] = e.speed_m_s;
+      break;
+    case EventType::kFault:
+      d["fault"] = FaultTypeName(e.fault);
+      break;
+    case EventType::kNearMiss:
+      d["other_uav"] = e.other_uav;
+      break;
+    default:
+      break;
+  }
+  d["x_m"] = e.position_m.x;
+  d["y_m"] = e.position_m.y;
+  d["z_m"] = e.position_m.z;
+  if (!e.detail.empty()) d["detail"] = e.detail;
+  return d;
+}
+
+}  // namespace
+
+EngineParticipant::EngineParticipant(std::unique_ptr<Swarm> swarm) : swarm_(std::move(swarm)) {}
+
+std::vector<std::string> EngineParticipant::Subscriptions() const {
+  return {std::string(channels::kCommands), std::string(channels::kFaults), std::string(channels::kPhase)};
+}
+
+void EngineParticipant::Step(const cosim::Window& window, const cosim::Inputs& inputs, cosim::Outbox& out) {
+  sim_event_batch_t events;
+  events.source = "engine";
+  for (const cosim::Message& m : inputs.On(std::string(channels::kPhase))) {
+    phase_t phase = m.Decode<phase_t>();
+    if (phase.uav >= 0 && phase.uav < swarm_->Size()) swarm_->SetOwner(phase.uav, phase.to_module);
+  }
+  for (const cosim::Message& m : inputs.On(std::string(channels::kCommands))) {
+    for (const uav_command_t& c : m.Decode<uav_command_batch_t>().commands) {
+      if (c.kind < uav_command_t::ARM || c.kind > uav_command_t::DISARM) {
+        events.events.push_back(sim_event_t{window.t_begin_ns, c.uav, "command_rejected",
+                                            R"({"reason":"unknown_command_kind"})"});
+        continue;
+      }
+      swarm_->ApplyCommand(c.owner, c.uav, CommandOf(c));
+    }
+  }
+  for (const cosim::Message& m : inputs.On(std::string(channels::kFaults))) {
+    fault_t f = m.Decode<fault_t>();
+    Fault fault;
+    fault.uav = f.uav;
+    fault.at_ns = f.at_ns;
+    if (f.kind == "motor_failure") {
+      fault.type = FaultType::kMotorFailure;
+      fault.motor = -1;
+    } else if (f.kind == "battery_depleted") {
+      fault.type = FaultType::kBatteryDrain;
+    } else if (f.kind == "gnss_loss") {
+      fault.type = FaultType::kGnssLoss;
+    } else {
+      continue;  // radio faults are netsim's
+    }
+    if (f.uav < 0 || f.uav >= swarm_->Size()) {
+      ++bad_faults_;
+      continue;
+    }
+    swarm_->InjectFault(fault);
+  }
+
+  swarm_->Step(window.t_end_ns);
+
+  swarm_state_t state;
+  state.n_uavs = swarm_->Size();
+  state.uavs.resize(static_cast<std::size_t>(state.n_uavs));
+  for (int i = 0; i < state.n_uavs; ++i) {
+    const UavState truth = swarm_->Truth(i);
+    const UavState estimate = swarm_->Estimate(i);
+    uav_state_t& s = state.uavs[static_cast<std::size_t>(i)];
+    s.id = i;
+    Fill(truth, s.truth);
+    Fill(estimate, s.estimate);
+    s.baro_altitude_m = estimate.position_m.z;
+    s.battery_v = truth.battery_voltage_v;
+    s.battery_soc = truth.battery_soc;
+    s.energy_used_wh = truth.energy_used_wh;
+    s.mode = ModeOf(truth.mode);
+    s.gnss_valid = estimate.gnss_fix;
+    s.owner = swarm_->Owner(i);
+  }
+  out.Publish(channels::kSwarmState, window.t_end_ns, state);
+
+  for (const Event& e : swarm_->DrainEvents()) {
+    events.events.push_back(sim_event_t{e.t_ns, e.uav, EventTypeName(e.type), Detail(e).dump()});
+  }
+  if (!events.events.empty()) {
+    events.n_events = static_cast<std::int32_t>(events.events.size());
+    out.Publish(channels::kEvents, window.t_begin_ns, events);
+  }
+}
+
+nlohmann::json EngineParticipant::Metrics() const {
+  nlohmann::json energy = nlohmann::json::array(), distance = nlohmann::json::array();
+  std::int64_t collisions = 0, crashes = 0, near_misses = 0, rejected_owner = 0, failed = 0;
+  for (int i = 0; i < swarm_->Size(); ++i) {
+    UavMetrics m = swarm_->Metrics(i);
+    energy.push_back(m.energy_wh);
+    distance.push_back(m.distance_flown_m);
+    collisions += m.collisions;
+    crashes += m.crashes;
+    near_misses += m.near_misses;
+    rejected_owner += m.rejected_not_owner;
+    failed += m.failed;
+  }
+  const double min_sep = swarm_->MinSeparationM();
+  return {{"model", "ode_rigid_body"},
+          {"energy_wh", energy},
+          {"distance_flown_m", distance},
+          {"collisions", collisions},
+          {"crashes", crashes},
+          {"near_misses", near_misses},
+          {"min_separation_m", std::isfinite(min_sep) ? nlohmann::json(min_sep) : nlohmann::json(nullptr)},
+          {"commands_rejected_not_owner", rejected_owner},
+          {"failed_uavs", failed},
+          {"bad_fault_messages", bad_faults_}};
+}
+
+}  // namespace swarmsim::engine
