@@ -66,11 +66,13 @@ int main(int argc, char** argv) {
   std::vector<int> ns;
   for (int i = 2; i < argc; ++i) ns.push_back(std::atoi(argv[i]));
   if (ns.empty()) ns = {1, 10, 100, 1000};
-  std::printf("%6s %7s %14s %13s %18s\n", "N", "sim_s", "wall_rt_factor", "cpu_rt_factor", "cpu_us_per_uav_step");
+  std::printf("%6s %7s %14s %13s %18s\n", "N", "sim_s", "wall_rt_factor", "cpu_rt_factor",
+              "cpu_us_per_uav_step");
   for (int n : ns) {
     const double sim = n >= 1000 ? std::min(sim_s, 5.0) : sim_s;
     const Result r = RunOnce(n, sim);
-    std::printf("%6d %7.1f %14.1f %13.1f %18.3f\n", n, sim, r.wall_rtf, r.cpu_rtf, 1e6 / (r.cpu_rtf * 250.0 * n));
+    std::printf("%6d %7.1f %14.1f %13.1f %18.3f\n", n, sim, r.wall_rtf, r.cpu_rtf,
+                1e6 / (r.cpu_rtf * 250.0 * n));
     std::fflush(stdout);
   }
   return 0;

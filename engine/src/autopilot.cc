@@ -8,8 +8,9 @@
 
 namespace swarmsim::engine {
 
-AutopilotModel MakeAutopilotModel(const AutopilotParams& p, const VehicleParams& v, double dt_s, int outer_every_ticks,
-                                  double gravity_m_s2, double air_density_kg_m3) {
+AutopilotModel MakeAutopilotModel(const AutopilotParams& p, const VehicleParams& v, double dt_s,
+                                  int outer_every_ticks, double gravity_m_s2,
+                                  double air_density_kg_m3) {
   AutopilotModel m;
   m.p = p;
   m.dt_s = dt_s;
@@ -23,7 +24,8 @@ AutopilotModel MakeAutopilotModel(const AutopilotParams& p, const VehicleParams&
   m.drag_quadratic_n_s2_m2 = 0.5 * air_density_kg_m3 * v.body_drag_area_m2;
   m.drag_linear_n_s_m = v.rotor_drag_coefficient_n_s_m * n * w_hover;
   m.tan_max_tilt = std::tan(p.max_tilt_rad);
-  m.max_thrust_n = n * v.thrust_coefficient_n_s2 * v.max_rotor_speed_rad_s * v.max_rotor_speed_rad_s;
+  m.max_thrust_n =
+      n * v.thrust_coefficient_n_s2 * v.max_rotor_speed_rad_s * v.max_rotor_speed_rad_s;
   return m;
 }
 
@@ -125,7 +127,8 @@ void UpdatePositionLoop(const AutopilotModel& m, const NavState& nav, AutopilotS
   // Velocity -> acceleration, with still-air drag feed-forward.
   const Vec3 ev = vcmd - nav.velocity_m_s;
   const Vec3 vs = s.sp.v_m_s;
-  const Vec3 drag = m.drag_quadratic_n_s2_m2 * Norm(vs) * vs + m.drag_linear_n_s_m * Vec3{vs.x, vs.y, 0.0};
+  const Vec3 drag =
+      m.drag_quadratic_n_s2_m2 * Norm(vs) * vs + m.drag_linear_n_s_m * Vec3{vs.x, vs.y, 0.0};
   Vec3 acc = s.sp.a_m_s2 + (p.drag_feedforward / m.mass_kg) * drag +
              Vec3{p.vel_xy_p_1_s * ev.x, p.vel_xy_p_1_s * ev.y, p.vel_z_p_1_s * ev.z} +
              s.vel_integrator_m_s2;
@@ -141,8 +144,8 @@ void UpdatePositionLoop(const AutopilotModel& m, const NavState& nav, AutopilotS
       s.vel_integrator_m_s2.y += p.vel_xy_i_1_s2 * ev.y * dt;
       s.vel_integrator_m_s2 = LimitXy(s.vel_integrator_m_s2, p.vel_xy_i_max_m_s2);
     }
-    s.vel_integrator_m_s2.z =
-        Clamp(s.vel_integrator_m_s2.z + p.vel_z_i_1_s2 * ev.z * dt, -p.vel_z_i_max_m_s2, p.vel_z_i_max_m_s2);
+    s.vel_integrator_m_s2.z = Clamp(s.vel_integrator_m_s2.z + p.vel_z_i_1_s2 * ev.z * dt,
+                                    -p.vel_z_i_max_m_s2, p.vel_z_i_max_m_s2);
   }
   s.thrust_vector_n = f;
   s.yaw_cos = std::cos(s.yaw_sp_rad);
@@ -166,7 +169,8 @@ ControlOutput UpdateAttitudeLoop(const AutopilotModel& m, const NavState& nav, A
   const Vec3 e_tilt{-zd.y * k, zd.x * k, 0.0};
   // Heading error: body x projected on the ground against the set-point.
   const Vec3 xw = Rotate(nav.attitude, Vec3{1.0, 0.0, 0.0});
-  const double e_yaw = std::atan2(xw.x * s.yaw_sin - xw.y * s.yaw_cos, xw.x * s.yaw_cos + xw.y * s.yaw_sin);
+  const double e_yaw =
+      std::atan2(xw.x * s.yaw_sin - xw.y * s.yaw_cos, xw.x * s.yaw_cos + xw.y * s.yaw_sin);
   // Attitude -> body rates.
   Vec3 wsp{p.angle_p_1_s * e_tilt.x, p.angle_p_1_s * e_tilt.y, p.yaw_angle_p_1_s * e_yaw};
   wsp.x = Clamp(wsp.x, -p.max_rate_rad_s, p.max_rate_rad_s);
@@ -177,8 +181,10 @@ ControlOutput UpdateAttitudeLoop(const AutopilotModel& m, const NavState& nav, A
   const Vec3 ew = wsp - w;
   if (!nav.on_ground) {
     constexpr double kRateIMax = 5.0;  // rad/s^2
-    s.rate_integrator_rad_s2.x = Clamp(s.rate_integrator_rad_s2.x + p.rate_i_1_s2 * ew.x * dt, -kRateIMax, kRateIMax);
-    s.rate_integrator_rad_s2.y = Clamp(s.rate_integrator_rad_s2.y + p.rate_i_1_s2 * ew.y * dt, -kRateIMax, kRateIMax);
+    s.rate_integrator_rad_s2.x =
+        Clamp(s.rate_integrator_rad_s2.x + p.rate_i_1_s2 * ew.x * dt, -kRateIMax, kRateIMax);
+    s.rate_integrator_rad_s2.y =
+        Clamp(s.rate_integrator_rad_s2.y + p.rate_i_1_s2 * ew.y * dt, -kRateIMax, kRateIMax);
   }
   const Vec3 alpha{p.rate_p_1_s * ew.x + s.rate_integrator_rad_s2.x,
                    p.rate_p_1_s * ew.y + s.rate_integrator_rad_s2.y, p.yaw_rate_p_1_s * ew.z};

@@ -14,28 +14,29 @@
 namespace swarmsim::engine {
 
 struct AutopilotModel {
-  AutopilotParams p;           // gains and limits
-  double dt_s = 0.004;         // physics step (attitude and rate loops)
-  double outer_dt_s = 0.02;    // guidance and position/velocity loop step
-  int outer_every_ticks = 5;   // outer_dt_s / dt_s
-  double mass_kg = 1.5;        // airframe mass
+  AutopilotParams p;          // gains and limits
+  double dt_s = 0.004;        // physics step (attitude and rate loops)
+  double outer_dt_s = 0.02;   // guidance and position/velocity loop step
+  int outer_every_ticks = 5;  // outer_dt_s / dt_s
+  double mass_kg = 1.5;       // airframe mass
   double gravity_m_s2 = 9.80665;
-  Vec3 inertia_kg_m2;          // principal inertia
+  Vec3 inertia_kg_m2;                   // principal inertia
   double drag_quadratic_n_s2_m2 = 0.0;  // 0.5 rho CdA (still-air model for feed-forward)
   double drag_linear_n_s_m = 0.0;       // c_rd * n * w_hover (rotor drag at hover)
   double max_thrust_n = 0.0;            // all rotors at w_max
   double tan_max_tilt = 0.0;            // tan(p.max_tilt_rad)
 };
 
-AutopilotModel MakeAutopilotModel(const AutopilotParams& p, const VehicleParams& v, double dt_s, int outer_every_ticks,
-                                  double gravity_m_s2, double air_density_kg_m3);
+AutopilotModel MakeAutopilotModel(const AutopilotParams& p, const VehicleParams& v, double dt_s,
+                                  int outer_every_ticks, double gravity_m_s2,
+                                  double air_density_kg_m3);
 
 // What the controller knows about its own vehicle.
 struct NavState {
-  Vec3 position_m;          // ENU (estimate or truth)
-  Vec3 velocity_m_s;        // ENU
-  Quat attitude;            // body -> world
-  Vec3 rate_body_rad_s;     // body rates
+  Vec3 position_m;             // ENU (estimate or truth)
+  Vec3 velocity_m_s;           // ENU
+  Quat attitude;               // body -> world
+  Vec3 rate_body_rad_s;        // body rates
   bool position_valid = true;  // false after GNSS loss: no horizontal position feedback
   bool on_ground = false;      // resting on something: integrators are held at zero
 };
@@ -48,18 +49,18 @@ struct Carrot {
 enum class GuidanceKind { kPath, kVelocity };
 
 struct AutopilotState {
-  Carrot sp;                              // current set-point
+  Carrot sp;  // current set-point
   GuidanceKind kind = GuidanceKind::kVelocity;
-  Vec3 path_start_m, path_dir;            // straight path
+  Vec3 path_start_m, path_dir;  // straight path
   double path_length_m = 0.0, path_s_m = 0.0, path_sdot_m_s = 0.0;
   double path_speed_m_s = 0.0, path_accel_m_s2 = 0.0;
-  Vec3 v_target_m_s;                      // kVelocity target
-  double yaw_sp_rad = 0.0;                // heading set-point
-  Vec3 vel_integrator_m_s2;               // velocity-loop integrator
-  Vec3 rate_integrator_rad_s2;            // rate-loop integrator
-  Vec3 thrust_vector_n;                   // output of the position/velocity loop
-  double yaw_cos = 1.0, yaw_sin = 0.0;    // heading set-point as a unit vector (outer rate)
-  bool outer_valid = false;               // thrust_vector_n computed for the current set-point
+  Vec3 v_target_m_s;                    // kVelocity target
+  double yaw_sp_rad = 0.0;              // heading set-point
+  Vec3 vel_integrator_m_s2;             // velocity-loop integrator
+  Vec3 rate_integrator_rad_s2;          // rate-loop integrator
+  Vec3 thrust_vector_n;                 // output of the position/velocity loop
+  double yaw_cos = 1.0, yaw_sin = 0.0;  // heading set-point as a unit vector (outer rate)
+  bool outer_valid = false;             // thrust_vector_n computed for the current set-point
 };
 
 // Output of the controller.

@@ -16,7 +16,9 @@ namespace {
 constexpr int kStates = 3;  // SoC, V1, energy (Wh)
 
 void Check(int flag, const char* what) {
-  if (flag < 0) throw std::runtime_error(std::string("battery: CVODE ") + what + " failed, flag " + std::to_string(flag));
+  if (flag < 0)
+    throw std::runtime_error(std::string("battery: CVODE ") + what + " failed, flag " +
+                             std::to_string(flag));
 }
 }  // namespace
 
@@ -56,7 +58,10 @@ int Rhs(sunrealtype /*t*/, N_Vector y, N_Vector ydot, void* user) {
 }  // namespace
 
 BatteryBank::BatteryBank(const BatteryParams& params, int n)
-    : params_(params), n_(n), loads_(static_cast<std::size_t>(n)), cvode_(std::make_unique<Cvode>()) {
+    : params_(params),
+      n_(n),
+      loads_(static_cast<std::size_t>(n)),
+      cvode_(std::make_unique<Cvode>()) {
   if (params_.ocv_table_v_per_cell.empty()) params_.ocv_table_v_per_cell = DefaultLipoOcvTable();
   if (n_ <= 0) throw std::invalid_argument("battery: need at least one pack");
   Check(SUNContext_Create(nullptr, &cvode_->ctx), "SUNContext_Create");
@@ -80,7 +85,9 @@ BatteryBank::BatteryBank(const BatteryParams& params, int n)
 
 BatteryBank::~BatteryBank() = default;
 
-void BatteryBank::SetLoadPowerW(int i, double power_w) { loads_[i] = {std::max(0.0, power_w), false}; }
+void BatteryBank::SetLoadPowerW(int i, double power_w) {
+  loads_[i] = {std::max(0.0, power_w), false};
+}
 void BatteryBank::SetLoadCurrentA(int i, double current_a) { loads_[i] = {current_a, true}; }
 
 double BatteryBank::Ocv(double soc) const {

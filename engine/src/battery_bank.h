@@ -32,18 +32,18 @@ class BatteryBank {
   // Overwrites the SoC of pack i (fault: drain to empty) and restarts the integrator.
   void SetSoc(int i, double soc);
 
-  double Soc(int i) const;                // state of charge, 0..1 (may go below 0)
-  double V1(int i) const;                 // RC-pair voltage, V
-  double EnergyWh(int i) const;           // energy delivered so far, Wh
-  double Current(int i) const;            // load current at the current state, A
-  double TerminalVoltage(int i) const;    // OCV - V1 - R0*I, V
-  double Ocv(double soc) const;           // pack open-circuit voltage at soc, V (clamped table)
-  double TimeS() const { return t_s_; }   // integrator time, s
+  double Soc(int i) const;               // state of charge, 0..1 (may go below 0)
+  double V1(int i) const;                // RC-pair voltage, V
+  double EnergyWh(int i) const;          // energy delivered so far, Wh
+  double Current(int i) const;           // load current at the current state, A
+  double TerminalVoltage(int i) const;   // OCV - V1 - R0*I, V
+  double Ocv(double soc) const;          // pack open-circuit voltage at soc, V (clamped table)
+  double TimeS() const { return t_s_; }  // integrator time, s
   const BatteryParams& params() const { return params_; }
 
-  struct Load {  // public for the CVODE right-hand side
-    double value = 0.0;        // W or A
-    bool is_current = false;   // true: value is a current
+  struct Load {               // public for the CVODE right-hand side
+    double value = 0.0;       // W or A
+    bool is_current = false;  // true: value is a current
   };
   // Load of pack i.
   const Load& load(int i) const { return loads_[i]; }

@@ -42,15 +42,15 @@ struct Mesh {
 // per-island QuickStep overhead is ~0.24 us per body per step, more than a
 // third of the per-UAV budget); bodies with contacts are handed to ODE.
 struct BodyData {
-  Vec3 p, v;                 // world position, velocity
-  Quat q;                    // attitude
-  Vec3 w;                    // world angular velocity
-  Vec3 force_world;          // accumulated for the next step (gravity excluded)
-  Vec3 torque_body;          // accumulated for the next step
+  Vec3 p, v;         // world position, velocity
+  Quat q;            // attitude
+  Vec3 w;            // world angular velocity
+  Vec3 force_world;  // accumulated for the next step (gravity excluded)
+  Vec3 torque_body;  // accumulated for the next step
   double mass = 1.0;
-  Vec3 inertia;              // principal, body axes
-  bool resting = false;      // disabled: not moved by anyone
-  bool contact = false;      // has contact joints this step: ODE integrates it
+  Vec3 inertia;          // principal, body axes
+  bool resting = false;  // disabled: not moved by anyone
+  bool contact = false;  // has contact joints this step: ODE integrates it
 };
 
 // Semi-implicit Euler of a free rigid body, as ODE's stepper: velocities
@@ -69,18 +69,25 @@ void IntegrateFree(BodyData& b, double g, double h) {
   const double det = j[0][0] * (j[1][1] * j[2][2] - j[1][2] * j[2][1]) -
                      j[0][1] * (j[1][0] * j[2][2] - j[1][2] * j[2][0]) +
                      j[0][2] * (j[1][0] * j[2][1] - j[1][1] * j[2][0]);
-  const double dx = (rhs.x * (j[1][1] * j[2][2] - j[1][2] * j[2][1]) - j[0][1] * (rhs.y * j[2][2] - j[1][2] * rhs.z) +
-                     j[0][2] * (rhs.y * j[2][1] - j[1][1] * rhs.z)) / det;
-  const double dy = (j[0][0] * (rhs.y * j[2][2] - j[1][2] * rhs.z) - rhs.x * (j[1][0] * j[2][2] - j[1][2] * j[2][0]) +
-                     j[0][2] * (j[1][0] * rhs.z - rhs.y * j[2][0])) / det;
-  const double dz = (j[0][0] * (j[1][1] * rhs.z - rhs.y * j[2][1]) - j[0][1] * (j[1][0] * rhs.z - rhs.y * j[2][0]) +
-                     rhs.x * (j[1][0] * j[2][1] - j[1][1] * j[2][0])) / det;
+  const double dx = (rhs.x * (j[1][1] * j[2][2] - j[1][2] * j[2][1]) -
+                     j[0][1] * (rhs.y * j[2][2] - j[1][2] * rhs.z) +
+                     j[0][2] * (rhs.y * j[2][1] - j[1][1] * rhs.z)) /
+                    det;
+  const double dy = (j[0][0] * (rhs.y * j[2][2] - j[1][2] * rhs.z) -
+                     rhs.x * (j[1][0] * j[2][2] - j[1][2] * j[2][0]) +
+                     j[0][2] * (j[1][0] * rhs.z - rhs.y * j[2][0])) /
+                    det;
+  const double dz = (j[0][0] * (j[1][1] * rhs.z - rhs.y * j[2][1]) -
+                     j[0][1] * (j[1][0] * rhs.z - rhs.y * j[2][0]) +
+                     rhs.x * (j[1][0] * j[2][1] - j[1][1] * j[2][0])) /
+                    det;
   wb += Vec3{dx, dy, dz};
   wb += h * Vec3{b.torque_body.x / in.x, b.torque_body.y / in.y, b.torque_body.z / in.z};
   b.w = Rotate(b.q, wb);
   b.p += h * b.v;
   const Quat dq = Quat{0.0, b.w.x, b.w.y, b.w.z} * b.q;
-  b.q = Normalized({b.q.w + 0.5 * h * dq.w, b.q.x + 0.5 * h * dq.x, b.q.y + 0.5 * h * dq.y, b.q.z + 0.5 * h * dq.z});
+  b.q = Normalized({b.q.w + 0.5 * h * dq.w, b.q.x + 0.5 * h * dq.x, b.q.y + 0.5 * h * dq.y,
+                    b.q.z + 0.5 * h * dq.z});
 }
 
 struct RawContact {
@@ -108,11 +115,12 @@ struct OdeWorld::Impl {
   std::vector<RawContact> raw;
   std::vector<Contact> sorted;
   int seq = 0;
-  unsigned long ode_rand_seed = 0;  // this world's state of ODE's global dRand (QuickStep reorders constraints with it)
+  unsigned long ode_rand_seed =
+      0;  // this world's state of ODE's global dRand (QuickStep reorders constraints with it)
 
   ~Impl() {
     if (contacts) dJointGroupDestroy(contacts);
-    if (uav_space) dSpaceDestroy(uav_space);      // destroys its geoms
+    if (uav_space) dSpaceDestroy(uav_space);  // destroys its geoms
     if (static_space) dSpaceDestroy(static_space);
     for (auto& m : meshes) dGeomTriMeshDataDestroy(m.data);
     for (auto h : heightfields) dGeomHeightfieldDataDestroy(h);
@@ -333,8 +341,8 @@ const std::vector<Contact>& OdeWorld::Collide() {
   im.seq = 0;
   for (BodyData& d : im.data) d.contact = false;
   dSpaceCollide(im.uav_space, impl_.get(), &Impl::Callback);
-  dSpaceCollide2(reinterpret_cast<dGeomID>(im.uav_space), reinterpret_cast<dGeomID>(im.static_space),
-                 impl_.get(), &Impl::Callback);
+  dSpaceCollide2(reinterpret_cast<dGeomID>(im.uav_space),
+                 reinterpret_cast<dGeomID>(im.static_space), impl_.get(), &Impl::Callback);
   // Contacts are created in (uav, kind, other, order found for that pair): a
   // stable order independent of how the spaces enumerate pairs.
   std::stable_sort(im.raw.begin(), im.raw.end(), [](const RawContact& a, const RawContact& b) {
@@ -353,7 +361,9 @@ const std::vector<Contact>& OdeWorld::Collide() {
     c.geom = r.geom;
     dJointID j = dJointCreateContact(im.world, im.contacts, &c);
     dJointAttach(j, r.b1, r.b2);
-    im.sorted.push_back({r.uav, static_cast<ObstacleKind>(r.kind), r.other,
+    im.sorted.push_back({r.uav,
+                         static_cast<ObstacleKind>(r.kind),
+                         r.other,
                          {r.geom.normal[0], r.geom.normal[1], r.geom.normal[2]},
                          {r.geom.pos[0], r.geom.pos[1], r.geom.pos[2]}});
   }
@@ -425,7 +435,8 @@ std::vector<int> TriangulatePolygon(const std::vector<std::array<double, 2>>& in
   }
   if (area2 < 0.0) std::reverse(idx.begin(), idx.end());
   auto cross = [&](int a, int b, int c) {
-    return (in[b][0] - in[a][0]) * (in[c][1] - in[a][1]) - (in[b][1] - in[a][1]) * (in[c][0] - in[a][0]);
+    return (in[b][0] - in[a][0]) * (in[c][1] - in[a][1]) -
+           (in[b][1] - in[a][1]) * (in[c][0] - in[a][0]);
   };
   auto inside = [&](int p, int a, int b, int c) {
     return cross(a, b, p) >= 0 && cross(b, c, p) >= 0 && cross(c, a, p) >= 0;

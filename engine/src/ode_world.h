@@ -14,19 +14,19 @@ namespace swarmsim::engine {
 
 // Position, velocity and rates of one body, as ODE holds them.
 struct BodyState {
-  Vec3 position_m;        // ENU, m
-  Vec3 velocity_m_s;      // ENU, m/s
-  Quat attitude;          // body -> world
+  Vec3 position_m;          // ENU, m
+  Vec3 velocity_m_s;        // ENU, m/s
+  Quat attitude;            // body -> world
   Vec3 angular_rate_rad_s;  // world frame, rad/s
 };
 
 // One UAV contact found by the collision pass (UAV always the first party).
 struct Contact {
-  int uav = 0;                               // UAV index
+  int uav = 0;                                 // UAV index
   ObstacleKind kind = ObstacleKind::kTerrain;  // partner kind
-  int other = -1;                            // partner UAV or building index, -1 for terrain
-  Vec3 normal;                               // unit normal, direction that separates the UAV
-  Vec3 position_m;                           // contact point
+  int other = -1;                              // partner UAV or building index, -1 for terrain
+  Vec3 normal;                                 // unit normal, direction that separates the UAV
+  Vec3 position_m;                             // contact point
 };
 
 // Contact surface parameters.

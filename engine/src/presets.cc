@@ -7,7 +7,7 @@
 namespace swarmsim::engine {
 
 VehicleParams IrisQuadXParams() {
-  VehicleParams p;  // defaults are the Iris values
+  VehicleParams p;             // defaults are the Iris values
   const double arm_m = 0.255;  // Iris motor arm (RotorS iris.xacro arm_length 0.255)
   const double h = arm_m / std::sqrt(2.0);
   // ArduCopter quad-X order: 1 front-right CCW, 2 rear-left CCW, 3 front-left CW, 4 rear-right CW.

@@ -10,8 +10,8 @@ namespace {
 constexpr std::int64_t kBias = 1 << 20;  // cell coordinates are biased to be positive, 21 bits each
 
 std::uint64_t Key(std::int64_t x, std::int64_t y, std::int64_t z) {
-  return (static_cast<std::uint64_t>(x + kBias) << 42) | (static_cast<std::uint64_t>(y + kBias) << 21) |
-         static_cast<std::uint64_t>(z + kBias);
+  return (static_cast<std::uint64_t>(x + kBias) << 42) |
+         (static_cast<std::uint64_t>(y + kBias) << 21) | static_cast<std::uint64_t>(z + kBias);
 }
 std::uint64_t Column(std::uint64_t key) { return key >> 21; }
 std::uint64_t HashColumn(std::uint64_t c) { return (c * 0x9e3779b97f4a7c15ULL) >> 20; }
@@ -34,7 +34,8 @@ void ProximityGrid::FindPairs(const std::vector<Vec3>& pts, const std::vector<st
   columns_.clear();
   for (std::size_t k = 0; k < cells_.size(); ++k) {
     const std::uint64_t c = Column(cells_[k].first);
-    if (columns_.empty() || columns_.back().column != c) columns_.push_back({c, static_cast<int>(k), 0});
+    if (columns_.empty() || columns_.back().column != c)
+      columns_.push_back({c, static_cast<int>(k), 0});
     columns_.back().end = static_cast<int>(k) + 1;
   }
   std::size_t cap = 16;

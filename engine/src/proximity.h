@@ -10,8 +10,8 @@
 namespace swarmsim::engine {
 
 struct ClosePair {
-  int a = 0, b = 0;          // UAV indices, a < b
-  double distance_m = 0.0;   // centre distance
+  int a = 0, b = 0;         // UAV indices, a < b
+  double distance_m = 0.0;  // centre distance
 };
 
 // Finds every pair (a < b) of active points closer than `distance_m`, sorted
@@ -27,8 +27,8 @@ class ProximityGrid {
     int begin, end;        // range in cells_
   };
   std::vector<std::pair<std::uint64_t, int>> cells_;  // (cell key, point) sorted
-  std::vector<ColumnRange> columns_;                   // occupied columns in key order
-  std::vector<int> slots_;                             // open-addressing hash: column -> index in columns_
+  std::vector<ColumnRange> columns_;                  // occupied columns in key order
+  std::vector<int> slots_;  // open-addressing hash: column -> index in columns_
 };
 
 }  // namespace swarmsim::engine

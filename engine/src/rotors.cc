@@ -69,7 +69,8 @@ RotorModel MakeRotorModel(const VehicleParams& p, double dt_s) {
     for (int c = 0; c < 4; ++c)
       for (int i = 0; i < m.count; ++i) aat[r][c] += a[r][i] * a[c][i];
   if (!Invert4(aat, inv))
-    throw std::invalid_argument("vehicle.rotors: layout cannot produce independent roll, pitch, yaw");
+    throw std::invalid_argument(
+        "vehicle.rotors: layout cannot produce independent roll, pitch, yaw");
   for (int i = 0; i < m.count; ++i)
     for (int c = 0; c < 4; ++c) {
       double s = 0.0;

@@ -19,14 +19,14 @@ namespace swarmsim::engine {
 inline constexpr int kMaxRotors = 8;  // largest supported rotor count
 
 struct RotorModel {
-  int count = 0;                                // rotors
-  std::array<double, kMaxRotors> x_m{}, y_m{};  // hub positions, body FLU
-  std::array<double, kMaxRotors> spin{};        // +1 CCW, -1 CW
-  double kf = 0.0, km = 0.0;                    // thrust coefficient, moment constant
-  double w_max = 0.0, w_idle = 0.0;             // rad/s
-  double alpha_up = 0.0, alpha_down = 0.0;      // 1 - exp(-dt/tau)
-  double rotor_drag = 0.0;                      // c_rd, N s/m per rad/s
-  double thrust_min_n = 0.0, thrust_max_n = 0.0;  // per rotor at idle / max speed
+  int count = 0;                                        // rotors
+  std::array<double, kMaxRotors> x_m{}, y_m{};          // hub positions, body FLU
+  std::array<double, kMaxRotors> spin{};                // +1 CCW, -1 CW
+  double kf = 0.0, km = 0.0;                            // thrust coefficient, moment constant
+  double w_max = 0.0, w_idle = 0.0;                     // rad/s
+  double alpha_up = 0.0, alpha_down = 0.0;              // 1 - exp(-dt/tau)
+  double rotor_drag = 0.0;                              // c_rd, N s/m per rad/s
+  double thrust_min_n = 0.0, thrust_max_n = 0.0;        // per rotor at idle / max speed
   std::array<std::array<double, 4>, kMaxRotors> mix{};  // pseudo-inverse of the allocation matrix
 };
 
@@ -49,7 +49,8 @@ struct RotorWrench {
 void StepMotors(const RotorModel& model, const double* w_cmd_rad_s, RotorState& state);
 
 // Wrench of the current rotor speeds for an air velocity in body axes.
-RotorWrench ComputeRotorWrench(const RotorModel& model, const RotorState& state, Vec3 v_air_body_m_s);
+RotorWrench ComputeRotorWrench(const RotorModel& model, const RotorState& state,
+                               Vec3 v_air_body_m_s);
 
 // Mixer with saturation handling (attitude before thrust; yaw gives way first):
 // converts total thrust (N) and body torque (N m) to rotor speed commands.

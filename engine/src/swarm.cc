@@ -4,8 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "vec_math.h"
 #include "swarm_impl.h"
+#include "vec_math.h"
 
 namespace swarmsim::engine {
 
@@ -16,11 +16,12 @@ constexpr std::uint32_t kTerrainKey = (static_cast<std::uint32_t>(ObstacleKind::
 Swarm::Impl::Impl(const EngineConfig& cfg, const std::vector<UavSpec>& specs, std::uint64_t seed_in)
     : config(cfg), seed(seed_in), min_separation_m(std::numeric_limits<double>::infinity()) {
   ValidateConfig(config, specs);
-  if (config.battery.ocv_table_v_per_cell.empty()) config.battery.ocv_table_v_per_cell = DefaultLipoOcvTable();
+  if (config.battery.ocv_table_v_per_cell.empty())
+    config.battery.ocv_table_v_per_cell = DefaultLipoOcvTable();
   dt_ns = static_cast<std::int64_t>(std::llround(1e9 / config.physics_rate_hz));
   dt_s = static_cast<double>(dt_ns) * 1e-9;
-  proximity_every_ticks =
-      std::max(1, static_cast<int>(std::lround(config.physics_rate_hz / config.world.proximity_rate_hz)));
+  proximity_every_ticks = std::max(
+      1, static_cast<int>(std::lround(config.physics_rate_hz / config.world.proximity_rate_hz)));
   auto every = [&](double rate_hz) {
     return std::max(1, static_cast<int>(std::lround(config.physics_rate_hz / rate_hz)));
   };
@@ -29,11 +30,14 @@ Swarm::Impl::Impl(const EngineConfig& cfg, const std::vector<UavSpec>& specs, st
   battery_every_ticks = every(config.battery.update_rate_hz);
   wind_dt_s = wind_every_ticks * dt_s;
   for (const auto& v : config.vehicles)
-    vehicles.push_back({v, MakeRotorModel(v, dt_s),
-                        MakeAutopilotModel(config.autopilot, v, dt_s, every(config.autopilot.position_rate_hz), config.gravity_m_s2, config.air_density_kg_m3)});
+    vehicles.push_back(
+        {v, MakeRotorModel(v, dt_s),
+         MakeAutopilotModel(config.autopilot, v, dt_s, every(config.autopilot.position_rate_hz),
+                            config.gravity_m_s2, config.air_density_kg_m3)});
   const int n = static_cast<int>(specs.size());
-  ode = std::make_unique<OdeWorld>(config.gravity_m_s2, config.ode_iterations,
-                                   ContactParams{config.world.contact_friction, config.world.contact_bounce}, n);
+  ode = std::make_unique<OdeWorld>(
+      config.gravity_m_s2, config.ode_iterations,
+      ContactParams{config.world.contact_friction, config.world.contact_bounce}, n);
   terrain = std::make_unique<Terrain>(config.world);
   if (config.world.dem.ncols > 0) {
     ode->AddHeightfield(config.world.dem);
@@ -52,9 +56,11 @@ Swarm::Impl::Impl(const EngineConfig& cfg, const std::vector<UavSpec>& specs, st
   const auto& w = config.wind;
   mean_wind_m_s = {-w.mean_speed_m_s * std::sin(w.from_direction_rad),
                    -w.mean_speed_m_s * std::cos(w.from_direction_rad), 0.0};
-  turb_sigma_h = w.turbulence_sigma_horizontal_m_s >= 0.0 ? w.turbulence_sigma_horizontal_m_s
-                                                          : 0.1 * w.mean_speed_m_s / std::pow(0.204, 0.4);
-  turb_sigma_v = w.turbulence_sigma_vertical_m_s >= 0.0 ? w.turbulence_sigma_vertical_m_s : 0.1 * w.mean_speed_m_s;
+  turb_sigma_h = w.turbulence_sigma_horizontal_m_s >= 0.0
+                     ? w.turbulence_sigma_horizontal_m_s
+                     : 0.1 * w.mean_speed_m_s / std::pow(0.204, 0.4);
+  turb_sigma_v = w.turbulence_sigma_vertical_m_s >= 0.0 ? w.turbulence_sigma_vertical_m_s
+                                                        : 0.1 * w.mean_speed_m_s;
 
   uavs.resize(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
@@ -78,7 +84,8 @@ Swarm::Impl::Impl(const EngineConfig& cfg, const std::vector<UavSpec>& specs, st
     u.velocity_error_m_s = u.vel_next_m_s;
     u.gust_m_s = {turb_sigma_h * u.wind_rng.Normal(), turb_sigma_h * u.wind_rng.Normal(),
                   turb_sigma_v * u.wind_rng.Normal()};
-    const double rest_z = terrain->HeightM(s.position_m.x, s.position_m.y) + vm.params.collision_radius_m;
+    const double rest_z =
+        terrain->HeightM(s.position_m.x, s.position_m.y) + vm.params.collision_radius_m;
     Vec3 p = s.position_m;
     const bool on_ground = p.z <= rest_z + 0.05;
     if (on_ground) p.z = rest_z;
@@ -98,8 +105,8 @@ Swarm::Impl::Impl(const EngineConfig& cfg, const std::vector<UavSpec>& specs, st
       u.landed = false;
       u.armed = true;
       u.mode = FlightMode::kHold;
-      const double w_hover = std::sqrt(vm.params.mass_kg * config.gravity_m_s2 /
-                                       (vm.rotors.count * vm.rotors.kf));
+      const double w_hover =
+          std::sqrt(vm.params.mass_kg * config.gravity_m_s2 / (vm.rotors.count * vm.rotors.kf));
       for (int r = 0; r < vm.rotors.count; ++r) u.rotor_state.w_rad_s[r] = w_hover;
     }
     u.est_position_m = p;
@@ -133,27 +140,31 @@ void Swarm::SetOwner(UavIndex uav, std::string module) {
   impl_->uavs.at(static_cast<std::size_t>(uav)).owner = std::move(module);
 }
 
-const std::string& Swarm::Owner(UavIndex uav) const { return impl_->uavs.at(static_cast<std::size_t>(uav)).owner; }
+const std::string& Swarm::Owner(UavIndex uav) const {
+  return impl_->uavs.at(static_cast<std::size_t>(uav)).owner;
+}
 
 void Swarm::InjectFault(const Fault& fault) {
   if (fault.uav < 0 || fault.uav >= Size())
     throw std::out_of_range("InjectFault: uav " + std::to_string(fault.uav) + " out of range");
   const int rotors = impl_->vehicles[impl_->uavs[fault.uav].vehicle].rotors.count;
   if (fault.motor < -1 || fault.motor >= rotors)
-    throw std::invalid_argument("InjectFault: motor " + std::to_string(fault.motor) + " is invalid; allowed -1 (all) .. " +
-                                std::to_string(rotors - 1));
+    throw std::invalid_argument("InjectFault: motor " + std::to_string(fault.motor) +
+                                " is invalid; allowed -1 (all) .. " + std::to_string(rotors - 1));
   if (!(fault.distance_m >= 0.0))
     throw std::invalid_argument("InjectFault: distance_m must be >= 0");
   impl_->faults.push_back({fault, false});
 }
 
 UavState Swarm::Truth(UavIndex uav) const {
-  if (uav < 0 || uav >= Size()) throw std::out_of_range("Truth: uav " + std::to_string(uav) + " out of range");
+  if (uav < 0 || uav >= Size())
+    throw std::out_of_range("Truth: uav " + std::to_string(uav) + " out of range");
   return impl_->MakeTruth(uav);
 }
 
 UavState Swarm::Estimate(UavIndex uav) const {
-  if (uav < 0 || uav >= Size()) throw std::out_of_range("Estimate: uav " + std::to_string(uav) + " out of range");
+  if (uav < 0 || uav >= Size())
+    throw std::out_of_range("Estimate: uav " + std::to_string(uav) + " out of range");
   return impl_->MakeEstimate(uav);
 }
 
@@ -171,7 +182,9 @@ UavMetrics Swarm::Metrics(UavIndex uav) const {
 
 double Swarm::MinSeparationM() const { return impl_->min_separation_m; }
 
-double Swarm::TerrainHeightM(double x_m, double y_m) const { return impl_->terrain->HeightM(x_m, y_m); }
+double Swarm::TerrainHeightM(double x_m, double y_m) const {
+  return impl_->terrain->HeightM(x_m, y_m);
+}
 
 UavState Swarm::Impl::MakeTruth(int i) const {
   const Uav& u = uavs[i];

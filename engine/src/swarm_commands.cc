@@ -2,8 +2,8 @@
 #include <cmath>
 #include <string>
 
-#include "vec_math.h"
 #include "swarm_impl.h"
+#include "vec_math.h"
 
 namespace swarmsim::engine {
 
@@ -25,7 +25,10 @@ CommandResult Swarm::Impl::Apply(std::string_view module, UavIndex i, const Comm
     r.message = std::move(msg);
     if (i >= 0 && i < static_cast<int>(uavs.size())) {
       Uav& u = uavs[i];
-      if (reason == RejectReason::kNotOwner) ++u.metrics.rejected_not_owner; else ++u.metrics.rejected_other;
+      if (reason == RejectReason::kNotOwner)
+        ++u.metrics.rejected_not_owner;
+      else
+        ++u.metrics.rejected_other;
       Event e = MakeEvent(EventType::kCommandRejected, i);
       e.command = c.type;
       e.command_id = c.id;
@@ -36,12 +39,14 @@ CommandResult Swarm::Impl::Apply(std::string_view module, UavIndex i, const Comm
     return r;
   };
   if (i < 0 || i >= static_cast<int>(uavs.size()))
-    return reject(RejectReason::kNoSuchUav, "uav " + std::to_string(i) + " does not exist; allowed 0.." +
+    return reject(RejectReason::kNoSuchUav, "uav " + std::to_string(i) +
+                                                " does not exist; allowed 0.." +
                                                 std::to_string(static_cast<int>(uavs.size()) - 1));
   Uav& u = uavs[i];
   if (module != u.owner)
-    return reject(RejectReason::kNotOwner, "module '" + std::string(module) + "' does not own uav " +
-                                               std::to_string(i) + " (owner '" + u.owner + "')");
+    return reject(RejectReason::kNotOwner, "module '" + std::string(module) +
+                                               "' does not own uav " + std::to_string(i) +
+                                               " (owner '" + u.owner + "')");
   if (u.failed) return reject(RejectReason::kFailed, "uav " + std::to_string(i) + " has failed");
   const AutopilotParams& ap = config.autopilot;
   const VehicleModel& vm = vehicles[u.vehicle];
@@ -59,29 +64,39 @@ CommandResult Swarm::Impl::Apply(std::string_view module, UavIndex i, const Comm
       if (!u.armed) return reject(RejectReason::kNotArmed, "takeoff: arm first");
       if (airborne) return reject(RejectReason::kAirborne, "takeoff: already airborne");
       if (!(c.altitude_m > 0.0) || !std::isfinite(c.altitude_m))
-        return reject(RejectReason::kInvalidArgument, "takeoff: altitude_m " + Num(c.altitude_m) + " must be > 0");
+        return reject(RejectReason::kInvalidArgument,
+                      "takeoff: altitude_m " + Num(c.altitude_m) + " must be > 0");
       break;
     case CommandType::kGoto:
       if (!u.armed) return reject(RejectReason::kNotArmed, "goto: not armed");
-      if (!airborne) return reject(RejectReason::kNotAirborne, "goto: on the ground; take off first");
-      if (!Finite(c.target_m)) return reject(RejectReason::kInvalidArgument, "goto: target_m must be finite");
+      if (!airborne)
+        return reject(RejectReason::kNotAirborne, "goto: on the ground; take off first");
+      if (!Finite(c.target_m))
+        return reject(RejectReason::kInvalidArgument, "goto: target_m must be finite");
       if (!(c.speed_m_s > 0.0) || c.speed_m_s > ap.max_horizontal_speed_m_s)
-        return reject(RejectReason::kInvalidArgument, "goto: speed_m_s " + Num(c.speed_m_s) + "; allowed (0, " +
+        return reject(RejectReason::kInvalidArgument, "goto: speed_m_s " + Num(c.speed_m_s) +
+                                                          "; allowed (0, " +
                                                           Num(ap.max_horizontal_speed_m_s) + "]");
       break;
     case CommandType::kVelocity:
       if (!u.armed) return reject(RejectReason::kNotArmed, "velocity: not armed");
-      if (!airborne) return reject(RejectReason::kNotAirborne, "velocity: on the ground; take off first");
+      if (!airborne)
+        return reject(RejectReason::kNotAirborne, "velocity: on the ground; take off first");
       if (!Finite(c.velocity_m_s) || NormXy(c.velocity_m_s) > ap.max_horizontal_speed_m_s ||
           c.velocity_m_s.z > ap.max_climb_rate_m_s || -c.velocity_m_s.z > ap.max_descent_rate_m_s)
         return reject(RejectReason::kInvalidArgument,
                       "velocity: allowed |v_xy| <= " + Num(ap.max_horizontal_speed_m_s) + ", -" +
-                          Num(ap.max_descent_rate_m_s) + " <= v_z <= " + Num(ap.max_climb_rate_m_s) + " m/s");
+                          Num(ap.max_descent_rate_m_s) +
+                          " <= v_z <= " + Num(ap.max_climb_rate_m_s) + " m/s");
       break;
     case CommandType::kHold:
     case CommandType::kLand:
-      if (!u.armed) return reject(RejectReason::kNotArmed, std::string(CommandTypeName(c.type)) + ": not armed");
-      if (!airborne) return reject(RejectReason::kNotAirborne, std::string(CommandTypeName(c.type)) + ": on the ground");
+      if (!u.armed)
+        return reject(RejectReason::kNotArmed,
+                      std::string(CommandTypeName(c.type)) + ": not armed");
+      if (!airborne)
+        return reject(RejectReason::kNotAirborne,
+                      std::string(CommandTypeName(c.type)) + ": on the ground");
       break;
   }
   // Accepted.
@@ -150,7 +165,8 @@ void Swarm::Impl::UpdateMode(int i, Uav& u) {
   const NavState nav = Nav(u);
   switch (u.mode) {
     case FlightMode::kTakeoff:
-      if (PathDone(u.ap) && std::fabs(nav.position_m.z - u.goto_target_m.z) < ap.takeoff_tolerance_m) {
+      if (PathDone(u.ap) &&
+          std::fabs(nav.position_m.z - u.goto_target_m.z) < ap.takeoff_tolerance_m) {
         u.mode = FlightMode::kHold;
         if (u.has_command) CompleteCommand(i, u);
       }
@@ -174,9 +190,11 @@ void Swarm::Impl::UpdateMode(int i, Uav& u) {
         break;
       }
       const VehicleModel& vm = vehicles[u.vehicle];
-      const double agl = u.truth.position_m.z - vm.params.collision_radius_m -
-                         terrain->HeightM(u.truth.position_m.x, u.truth.position_m.y);  // rangefinder
-      const double vz = agl > ap.land_final_altitude_m ? -ap.max_descent_rate_m_s : -ap.land_final_speed_m_s;
+      const double agl =
+          u.truth.position_m.z - vm.params.collision_radius_m -
+          terrain->HeightM(u.truth.position_m.x, u.truth.position_m.y);  // rangefinder
+      const double vz =
+          agl > ap.land_final_altitude_m ? -ap.max_descent_rate_m_s : -ap.land_final_speed_m_s;
       StartVelocity({0.0, 0.0, vz}, u.ap);
       break;
     }
@@ -253,7 +271,8 @@ void Swarm::Impl::FireFault(const Fault& f) {
   Event e = MakeEvent(EventType::kFault, f.uav);
   e.fault = f.type;
   e.detail = FaultTypeName(f.type);
-  if (f.type == FaultType::kMotorFailure) e.detail += f.motor < 0 ? " (all rotors)" : " (rotor " + std::to_string(f.motor) + ")";
+  if (f.type == FaultType::kMotorFailure)
+    e.detail += f.motor < 0 ? " (all rotors)" : " (rotor " + std::to_string(f.motor) + ")";
   Emit(e);
   switch (f.type) {
     case FaultType::kMotorFailure:

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "vec_math.h"
 #include "swarm_impl.h"
+#include "vec_math.h"
 
 namespace swarmsim::engine {
 
@@ -99,15 +99,18 @@ void Swarm::Impl::ControlAndForces(int i, Uav& u) {
   double shaft_w = 0.0;
   if (ode->Enabled(i)) {
     const Vec3 v_air = u.truth.velocity_m_s - (mean_wind_m_s + u.gust_m_s);
-    const RotorWrench wr = ComputeRotorWrench(rm, u.rotor_state, RotateInverse(u.truth.attitude, v_air));
+    const RotorWrench wr =
+        ComputeRotorWrench(rm, u.rotor_state, RotateInverse(u.truth.attitude, v_air));
     const Vec3 drag = (-vm.autopilot.drag_quadratic_n_s2_m2 * Norm(v_air)) * v_air;
     ode->AddForces(i, wr.force_body_n, wr.torque_body_nm, drag);
     shaft_w = wr.shaft_power_w;
   } else {
-    for (int r = 0; r < rm.count; ++r) shaft_w += rm.km * rm.kf * std::pow(u.rotor_state.w_rad_s[r], 3);
+    for (int r = 0; r < rm.count; ++r)
+      shaft_w += rm.km * rm.kf * std::pow(u.rotor_state.w_rad_s[r], 3);
   }
   if (u.failed) shaft_w = 0.0;
-  u.electrical_power_w = u.failed ? 0.0 : shaft_w / vm.params.propulsion_efficiency + vm.params.avionics_power_w;
+  u.electrical_power_w =
+      u.failed ? 0.0 : shaft_w / vm.params.propulsion_efficiency + vm.params.avionics_power_w;
   u.energy_accum_j += u.electrical_power_w * dt_s;
 }
 
@@ -161,7 +164,8 @@ void Swarm::Impl::HandleContacts(const std::vector<Contact>& contacts) {
           if (!gentle) {
             Event x = e;
             x.type = EventType::kCrash;
-            x.detail = "impact " + std::to_string(speed) + " m/s > crash_speed_m_s " + std::to_string(crash);
+            x.detail = "impact " + std::to_string(speed) + " m/s > crash_speed_m_s " +
+                       std::to_string(crash);
             Emit(x);
             ++u.metrics.crashes;
             u.crashed = true;
@@ -181,14 +185,15 @@ void Swarm::Impl::HandleContacts(const std::vector<Contact>& contacts) {
         if (IsStaticKey(key)) u.new_contacts.push_back(key);
     }
     std::sort(u.new_contacts.begin(), u.new_contacts.end());
-    u.new_contacts.erase(std::unique(u.new_contacts.begin(), u.new_contacts.end()), u.new_contacts.end());
+    u.new_contacts.erase(std::unique(u.new_contacts.begin(), u.new_contacts.end()),
+                         u.new_contacts.end());
     u.contacts.swap(u.new_contacts);
     u.in_terrain_contact = false;
     for (std::uint32_t key : u.contacts)
       if (IsStaticKey(key)) u.in_terrain_contact = true;
     // Wreckage and unpowered parked bodies come to rest: freeze them.
-    if ((u.failed || (u.landed && !u.armed)) && u.in_terrain_contact && ode->Enabled(i) && Norm(u.truth.velocity_m_s) < 0.2 &&
-        Norm(u.truth.angular_rate_rad_s) < 0.5) {
+    if ((u.failed || (u.landed && !u.armed)) && u.in_terrain_contact && ode->Enabled(i) &&
+        Norm(u.truth.velocity_m_s) < 0.2 && Norm(u.truth.angular_rate_rad_s) < 0.5) {
       ode->SetEnabled(i, false);
       u.truth = ode->State(i);
       u.landed = true;
@@ -241,7 +246,8 @@ void Swarm::Impl::UpdateProximity() {
     while (j < close_prev.size() &&
            (close_prev[j].a < p.a || (close_prev[j].a == p.a && close_prev[j].b < p.b)))
       ++j;
-    const bool was_close = j < close_prev.size() && close_prev[j].a == p.a && close_prev[j].b == p.b;
+    const bool was_close =
+        j < close_prev.size() && close_prev[j].a == p.a && close_prev[j].b == p.b;
     if (!was_close) {
       ++a.metrics.near_misses;
       ++b.metrics.near_misses;

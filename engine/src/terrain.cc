@@ -20,7 +20,9 @@ DemGrid LoadEsriAsciiGrid(const std::string& path) {
   int line_no = 0;
   std::string line;
   int header = 0;
-  auto fail = [&](const std::string& what) { throw std::runtime_error(path + ":" + std::to_string(line_no) + ": " + what); };
+  auto fail = [&](const std::string& what) {
+    throw std::runtime_error(path + ":" + std::to_string(line_no) + ": " + what);
+  };
   std::streampos data_start;
   while (header < 6) {
     data_start = in.tellg();
@@ -30,18 +32,32 @@ DemGrid LoadEsriAsciiGrid(const std::string& path) {
     std::string key;
     double value;
     if (!(ls >> key)) continue;
-    std::transform(key.begin(), key.end(), key.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::transform(key.begin(), key.end(), key.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
     if (!(ls >> value)) fail(key + ": expected a number");
-    if (key == "ncols") g.ncols = static_cast<int>(value);
-    else if (key == "nrows") g.nrows = static_cast<int>(value);
-    else if (key == "xllcorner" || key == "xllcenter") { g.xll_m = value; center = key == "xllcenter"; }
-    else if (key == "yllcorner" || key == "yllcenter") g.yll_m = value;
-    else if (key == "cellsize") g.cell_size_m = value;
-    else if (key == "nodata_value") nodata = value;
+    if (key == "ncols")
+      g.ncols = static_cast<int>(value);
+    else if (key == "nrows")
+      g.nrows = static_cast<int>(value);
+    else if (key == "xllcorner" || key == "xllcenter") {
+      g.xll_m = value;
+      center = key == "xllcenter";
+    } else if (key == "yllcorner" || key == "yllcenter")
+      g.yll_m = value;
+    else if (key == "cellsize")
+      g.cell_size_m = value;
+    else if (key == "nodata_value")
+      nodata = value;
     else {
       // Header without NODATA_value: this line is data.
-      if (header == 5) { in.seekg(data_start); --line_no; header = 6; break; }
-      fail("unknown header key '" + key + "', allowed ncols, nrows, xllcorner, yllcorner, cellsize, NODATA_value");
+      if (header == 5) {
+        in.seekg(data_start);
+        --line_no;
+        header = 6;
+        break;
+      }
+      fail("unknown header key '" + key +
+           "', allowed ncols, nrows, xllcorner, yllcorner, cellsize, NODATA_value");
     }
     ++header;
   }
@@ -61,7 +77,8 @@ DemGrid LoadEsriAsciiGrid(const std::string& path) {
     if (!ls.eof()) fail("expected a number");
   }
   if (g.heights_m.size() != static_cast<std::size_t>(g.ncols) * g.nrows)
-    fail("expected " + std::to_string(g.ncols * g.nrows) + " samples, found " + std::to_string(g.heights_m.size()));
+    fail("expected " + std::to_string(g.ncols * g.nrows) + " samples, found " +
+         std::to_string(g.heights_m.size()));
   for (double& h : g.heights_m)
     if (h == nodata) h = vmin;
   return g;
@@ -80,7 +97,8 @@ double Terrain::HeightM(double x, double y) const {
   const int js = std::min(static_cast<int>(fy), dem_.nrows - 2);
   const double tx = fx - i, ty = fy - js;
   auto at = [&](int col, int row_from_south) {
-    return dem_.heights_m[static_cast<std::size_t>(dem_.nrows - 1 - row_from_south) * dem_.ncols + col];
+    return dem_
+        .heights_m[static_cast<std::size_t>(dem_.nrows - 1 - row_from_south) * dem_.ncols + col];
   };
   const double h00 = at(i, js), h10 = at(i + 1, js), h01 = at(i, js + 1), h11 = at(i + 1, js + 1);
   return (1 - ty) * ((1 - tx) * h00 + tx * h10) + ty * ((1 - tx) * h01 + tx * h11);

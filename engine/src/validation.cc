@@ -42,7 +42,8 @@ void ValidateConfig(const EngineConfig& c, const std::vector<UavSpec>& specs) {
   k.Positive("engine.gravity_m_s2", c.gravity_m_s2);
   k.NonNegative("engine.air_density_kg_m3", c.air_density_kg_m3);
   k.Range("engine.ode_iterations", c.ode_iterations, 1, 1000);
-  if (c.vehicles.empty()) throw std::invalid_argument("engine.vehicles: empty; need at least one airframe");
+  if (c.vehicles.empty())
+    throw std::invalid_argument("engine.vehicles: empty; need at least one airframe");
   for (std::size_t i = 0; i < c.vehicles.size(); ++i) {
     const auto& v = c.vehicles[i];
     const std::string p = "engine.vehicles[" + std::to_string(i) + "].";
@@ -54,7 +55,8 @@ void ValidateConfig(const EngineConfig& c, const std::vector<UavSpec>& specs) {
     k.Positive(p + "thrust_coefficient_n_s2", v.thrust_coefficient_n_s2);
     k.Positive(p + "moment_constant_m", v.moment_constant_m);
     k.Positive(p + "max_rotor_speed_rad_s", v.max_rotor_speed_rad_s);
-    k.Range(p + "idle_rotor_speed_rad_s", v.idle_rotor_speed_rad_s, 0.0, 0.5 * v.max_rotor_speed_rad_s);
+    k.Range(p + "idle_rotor_speed_rad_s", v.idle_rotor_speed_rad_s, 0.0,
+            0.5 * v.max_rotor_speed_rad_s);
     k.Positive(p + "motor_time_constant_up_s", v.motor_time_constant_up_s);
     k.Positive(p + "motor_time_constant_down_s", v.motor_time_constant_down_s);
     k.NonNegative(p + "rotor_drag_coefficient_n_s_m", v.rotor_drag_coefficient_n_s_m);
@@ -62,9 +64,11 @@ void ValidateConfig(const EngineConfig& c, const std::vector<UavSpec>& specs) {
     k.Positive(p + "collision_radius_m", v.collision_radius_m);
     k.Range(p + "propulsion_efficiency", v.propulsion_efficiency, 0.01, 1.0);
     k.NonNegative(p + "avionics_power_w", v.avionics_power_w);
-    const double hover_w = std::sqrt(v.mass_kg * c.gravity_m_s2 / (v.rotors.size() * v.thrust_coefficient_n_s2));
+    const double hover_w =
+        std::sqrt(v.mass_kg * c.gravity_m_s2 / (v.rotors.size() * v.thrust_coefficient_n_s2));
     if (hover_w > 0.9 * v.max_rotor_speed_rad_s)
-      k.Fail(p + "max_rotor_speed_rad_s", v.max_rotor_speed_rad_s, "must exceed hover speed / 0.9 = " + std::to_string(hover_w / 0.9));
+      k.Fail(p + "max_rotor_speed_rad_s", v.max_rotor_speed_rad_s,
+             "must exceed hover speed / 0.9 = " + std::to_string(hover_w / 0.9));
   }
   const auto& a = c.autopilot;
   k.Range("engine.autopilot.max_horizontal_speed_m_s", a.max_horizontal_speed_m_s, 0.1, 30.0);
@@ -97,7 +101,8 @@ void ValidateConfig(const EngineConfig& c, const std::vector<UavSpec>& specs) {
   k.Range("engine.battery.initial_soc", b.initial_soc, 0.0, 1.0);
   k.NonNegative("engine.battery.cutoff_voltage_v", b.cutoff_voltage_v);
   if (!b.ocv_table_v_per_cell.empty() && b.ocv_table_v_per_cell.size() < 2)
-    throw std::invalid_argument("engine.battery.ocv_table_v_per_cell: 1 entry; allowed empty (default) or >= 2");
+    throw std::invalid_argument(
+        "engine.battery.ocv_table_v_per_cell: 1 entry; allowed empty (default) or >= 2");
   const auto& w = c.world;
   k.Positive("engine.world.crash_speed_m_s", w.crash_speed_m_s);
   k.Positive("engine.world.near_miss_distance_m", w.near_miss_distance_m);
@@ -107,12 +112,14 @@ void ValidateConfig(const EngineConfig& c, const std::vector<UavSpec>& specs) {
   if (w.dem.ncols != 0) {
     if (w.dem.ncols < 2 || w.dem.nrows < 2 ||
         w.dem.heights_m.size() != static_cast<std::size_t>(w.dem.ncols) * w.dem.nrows)
-      throw std::invalid_argument("engine.world.dem: heights must hold ncols*nrows samples, ncols, nrows >= 2");
+      throw std::invalid_argument(
+          "engine.world.dem: heights must hold ncols*nrows samples, ncols, nrows >= 2");
     k.Positive("engine.world.dem.cell_size_m", w.dem.cell_size_m);
   }
   for (std::size_t i = 0; i < w.buildings.size(); ++i) {
     const std::string p = "engine.world.buildings[" + std::to_string(i) + "].";
-    k.Range(p + "footprint_m (vertices)", static_cast<double>(w.buildings[i].footprint_m.size()), 3, 1e6);
+    k.Range(p + "footprint_m (vertices)", static_cast<double>(w.buildings[i].footprint_m.size()), 3,
+            1e6);
     k.Positive(p + "height_m", w.buildings[i].height_m);
   }
   for (std::size_t i = 0; i < specs.size(); ++i) {

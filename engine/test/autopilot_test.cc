@@ -5,9 +5,9 @@
 
 #include <cmath>
 
-#include "vec_math.h"
 #include "swarm_impl.h"
 #include "test_util.h"
+#include "vec_math.h"
 
 namespace swarmsim::engine {
 namespace {

@@ -26,8 +26,9 @@ TEST(BatteryBank, ConstantCurrentMatchesAnalyticSolutionWithinHalfAPercent) {
     worst_v = std::max(worst_v, std::fabs(bank.TerminalVoltage(0) - v) / v);
     worst_soc = std::max(worst_soc, std::fabs(bank.Soc(0) - soc) / soc);
   }
-  std::printf("constant 15 A, 900 s: worst relative error V %.3g, SoC %.3g; final V %.4f, SoC %.4f\n", worst_v,
-              worst_soc, bank.TerminalVoltage(0), bank.Soc(0));
+  std::printf(
+      "constant 15 A, 900 s: worst relative error V %.3g, SoC %.3g; final V %.4f, SoC %.4f\n",
+      worst_v, worst_soc, bank.TerminalVoltage(0), bank.Soc(0));
   EXPECT_LT(worst_v, 0.005);
   EXPECT_LT(worst_soc, 0.005);
   EXPECT_DOUBLE_EQ(bank.Soc(1), 1.0);  // an idle pack stays full

@@ -20,12 +20,19 @@ struct Hash {
     for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ULL;
   }
   void Double(double v) { Bytes(&v, sizeof v); }
-  void Vec(Vec3 v) { Double(v.x); Double(v.y); Double(v.z); }
+  void Vec(Vec3 v) {
+    Double(v.x);
+    Double(v.y);
+    Double(v.z);
+  }
   void State(const UavState& s) {
     Bytes(&s.t_ns, sizeof s.t_ns);
     Vec(s.position_m);
     Vec(s.velocity_m_s);
-    Double(s.attitude.w); Double(s.attitude.x); Double(s.attitude.y); Double(s.attitude.z);
+    Double(s.attitude.w);
+    Double(s.attitude.x);
+    Double(s.attitude.y);
+    Double(s.attitude.z);
     Vec(s.angular_rate_rad_s);
     Double(s.battery_voltage_v);
     Double(s.energy_used_wh);
@@ -50,7 +57,8 @@ std::uint64_t RunScenario(std::uint64_t seed, std::int64_t exchange_ns) {
   bool sent = false;
   std::vector<Event> events;
   for (std::int64_t t = exchange_ns; t <= end; t += exchange_ns) {
-    if (!sent && t - exchange_ns >= 20 * kNsPerS) {  // window start 20 s: TimeNs() == 20 s for both cuts
+    if (!sent &&
+        t - exchange_ns >= 20 * kNsPerS) {  // window start 20 s: TimeNs() == 20 s for both cuts
       for (int i = 0; i < 6; ++i) s.ApplyCommand("test", i, Goto({8.0 * i + 60, 40, 15}, 8.0, 3));
       sent = true;
     }

@@ -13,7 +13,9 @@ using namespace swarmsim::engine::testing;
 
 std::vector<Event> FlyCollect(Swarm& s, double seconds) {
   std::vector<Event> ev;
-  Fly(s, seconds, [&] { for (auto& e : s.DrainEvents()) ev.push_back(e); });
+  Fly(s, seconds, [&] {
+    for (auto& e : s.DrainEvents()) ev.push_back(e);
+  });
   return ev;
 }
 
@@ -31,7 +33,8 @@ TEST(Faults, MotorFailureOfAllRotorsAtTwentyMetresEndsInACrash) {
   EXPECT_EQ(fault->t_ns, 2 * kNsPerS);
   const Event* crash = Find(ev, EventType::kCrash);
   ASSERT_NE(crash, nullptr);
-  std::printf("all-rotor failure at 20 m: crash at %.3f s, impact %.2f m/s\n", crash->t_ns * 1e-9, crash->speed_m_s);
+  std::printf("all-rotor failure at 20 m: crash at %.3f s, impact %.2f m/s\n", crash->t_ns * 1e-9,
+              crash->speed_m_s);
   EXPECT_EQ(crash->obstacle, ObstacleKind::kTerrain);
   EXPECT_GT(crash->speed_m_s, 15.0);  // ~ free fall from 20 m
   EXPECT_TRUE(s.Metrics(0).failed);
@@ -51,7 +54,8 @@ TEST(Faults, SingleRotorFailureOnAQuadEndsInACrash) {
   ASSERT_NE(Find(ev, EventType::kFault), nullptr);
   const Event* crash = Find(ev, EventType::kCrash);
   ASSERT_NE(crash, nullptr);
-  std::printf("one-rotor failure at 20 m: crash at %.3f s, impact %.2f m/s\n", crash->t_ns * 1e-9, crash->speed_m_s);
+  std::printf("one-rotor failure at 20 m: crash at %.3f s, impact %.2f m/s\n", crash->t_ns * 1e-9,
+              crash->speed_m_s);
 }
 
 TEST(Faults, BatteryDrainStopsTheMotors) {
@@ -74,8 +78,8 @@ TEST(Faults, SmallBatteryReachesCutOffInHover) {
   const auto ev = FlyCollect(s, 120.0);
   const Event* dep = Find(ev, EventType::kBatteryDepleted);
   ASSERT_NE(dep, nullptr);
-  std::printf("0.2 Ah pack in hover: depleted at %.2f s (%s), energy %.3f Wh\n", dep->t_ns * 1e-9, dep->detail.c_str(),
-              s.Metrics(0).energy_wh);
+  std::printf("0.2 Ah pack in hover: depleted at %.2f s (%s), energy %.3f Wh\n", dep->t_ns * 1e-9,
+              dep->detail.c_str(), s.Metrics(0).energy_wh);
   EXPECT_GT(dep->t_ns, 20 * kNsPerS);
   EXPECT_GT(s.Metrics(0).energy_wh, 1.0);
 }
@@ -96,7 +100,8 @@ TEST(Faults, GnssLossTriggersAFailsafeLanding) {
   EXPECT_FALSE(s.Estimate(0).gnss_fix);
   EXPECT_FALSE(s.Truth(0).armed);
   EXPECT_TRUE(s.Truth(0).landed);
-  EXPECT_LT(std::hypot(s.Truth(0).position_m.x, s.Truth(0).position_m.y), 3.0);  // no position hold, little drift
+  EXPECT_LT(std::hypot(s.Truth(0).position_m.x, s.Truth(0).position_m.y),
+            3.0);  // no position hold, little drift
 }
 
 TEST(Faults, FiresWhenWithinDistanceOfTheWaypoint) {

@@ -9,8 +9,8 @@
 #include <cstdio>
 #include <fstream>
 
-#include "vec_math.h"
 #include "terrain.h"
+#include "vec_math.h"
 
 namespace swarmsim::engine {
 namespace {
@@ -96,8 +96,10 @@ TEST(OdeWorld, OwnFreeFlightIntegratorConvergesToOdeQuickStep) {
   double dp1, dp2;
   const double dw1 = OwnVersusOde(kDt, &dp1);
   const double dw2 = OwnVersusOde(kDt / 2, &dp2);
-  std::printf("own integrator vs ODE after 1 s: dt 4 ms: dp %.3g m dw %.3g rad/s; dt 2 ms: dp %.3g m dw %.3g rad/s\n",
-              dp1, dw1, dp2, dw2);
+  std::printf(
+      "own integrator vs ODE after 1 s: dt 4 ms: dp %.3g m dw %.3g rad/s; dt 2 ms: dp %.3g m dw "
+      "%.3g rad/s\n",
+      dp1, dw1, dp2, dw2);
   EXPECT_LT(dp1, 5e-3);
   EXPECT_LT(dw1, 1e-2);
   EXPECT_LT(dw2, 0.6 * dw1);
@@ -116,8 +118,8 @@ TEST(OdeWorld, FreeFallConservesEnergy) {
     e = ke + g * (b.position_m.z - 1000.0);
     ASSERT_NEAR(b.velocity_m_s.z, -g * k * kDt, 1e-9);
   }
-  std::printf("free fall 3 s: energy error / KE %.4g (semi-implicit Euler theory dt/t = %.4g)\n", std::fabs(e) / ke,
-              kDt / 3.0);
+  std::printf("free fall 3 s: energy error / KE %.4g (semi-implicit Euler theory dt/t = %.4g)\n",
+              std::fabs(e) / ke, kDt / 3.0);
   EXPECT_LT(std::fabs(e) / ke, 0.005);
   EXPECT_NEAR(std::fabs(e) / ke, kDt / 3.0, 1e-4);  // the integrator is the one we think it is
 }
@@ -131,7 +133,8 @@ TEST(OdeWorld, BodyRestsOnASlopedHeightfieldWhereTheTerrainSaysItIs) {
   dem.cell_size_m = 10;
   for (int r = 0; r < dem.nrows; ++r)
     for (int c = 0; c < dem.ncols; ++c) {
-      const double x = dem.xll_m + c * dem.cell_size_m, y = dem.yll_m + (dem.nrows - 1 - r) * dem.cell_size_m;
+      const double x = dem.xll_m + c * dem.cell_size_m,
+                   y = dem.yll_m + (dem.nrows - 1 - r) * dem.cell_size_m;
       dem.heights_m.push_back(0.05 * x + 0.1 * (y - 100));  // rises to the east and to the north
     }
   WorldParams wp;
@@ -149,7 +152,8 @@ TEST(OdeWorld, BodyRestsOnASlopedHeightfieldWhereTheTerrainSaysItIs) {
   const double slope_norm_z = 1.0 / std::sqrt(1 + 0.05 * 0.05 + 0.1 * 0.1);
   std::printf("sphere on DEM at (%.2f, %.2f, %.3f), terrain %.3f\n", b.position_m.x, b.position_m.y,
               b.position_m.z, terrain.HeightM(b.position_m.x, b.position_m.y));
-  EXPECT_NEAR(b.position_m.z - terrain.HeightM(b.position_m.x, b.position_m.y), 0.25 / slope_norm_z, 0.05);
+  EXPECT_NEAR(b.position_m.z - terrain.HeightM(b.position_m.x, b.position_m.y), 0.25 / slope_norm_z,
+              0.05);
 }
 
 TEST(OdeWorld, BuildingMeshStopsABody) {
@@ -188,7 +192,8 @@ TEST(Dem, LoadsEsriAsciiGridAndReportsErrorsWithLine) {
   const std::string path = ::testing::TempDir() + "/dem_test.asc";
   {
     std::ofstream f(path);
-    f << "ncols 3\nnrows 2\nxllcorner 10\nyllcorner 20\ncellsize 5\nNODATA_value -9999\n1 2 3\n4 -9999 6\n";
+    f << "ncols 3\nnrows 2\nxllcorner 10\nyllcorner 20\ncellsize 5\nNODATA_value -9999\n1 2 3\n4 "
+         "-9999 6\n";
   }
   const DemGrid g = LoadEsriAsciiGrid(path);
   EXPECT_EQ(g.ncols, 3);
@@ -200,7 +205,8 @@ TEST(Dem, LoadsEsriAsciiGridAndReportsErrorsWithLine) {
   EXPECT_DOUBLE_EQ(Terrain(wp).HeightM(20, 25), 3.0);  // north-east
   {
     std::ofstream f(path);
-    f << "ncols 3\nnrows 2\nxllcorner 10\nyllcorner 20\ncellsize 5\nNODATA_value -9999\n1 2 3\n4 x 6\n";
+    f << "ncols 3\nnrows 2\nxllcorner 10\nyllcorner 20\ncellsize 5\nNODATA_value -9999\n1 2 3\n4 x "
+         "6\n";
   }
   try {
     LoadEsriAsciiGrid(path);

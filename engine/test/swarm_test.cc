@@ -61,26 +61,29 @@ TEST(SwarmGoto, HundredMetresAtTenMetresPerSecond) {
   double max_speed = 0.0;
   std::int64_t done_ns = -1;
   Fly(s, 25.0, [&] {
-    max_speed = std::max(max_speed, std::hypot(s.Truth(0).velocity_m_s.x, s.Truth(0).velocity_m_s.y));
+    max_speed =
+        std::max(max_speed, std::hypot(s.Truth(0).velocity_m_s.x, s.Truth(0).velocity_m_s.y));
     for (const auto& e : s.DrainEvents())
       if (e.type == EventType::kCommandCompleted && e.command_id == 42) done_ns = e.t_ns;
   });
   const double err = Dist(s.Truth(0).position_m, {100, 0, 20});
-  std::printf("goto 100 m @ 10 m/s: final error %.4f m, max speed %.4f m/s (overshoot %.2f %%), done at %.2f s\n",
-              err, max_speed, 100.0 * (max_speed - 10.0) / 10.0, done_ns * 1e-9);
+  std::printf(
+      "goto 100 m @ 10 m/s: final error %.4f m, max speed %.4f m/s (overshoot %.2f %%), done at "
+      "%.2f s\n",
+      err, max_speed, 100.0 * (max_speed - 10.0) / 10.0, done_ns * 1e-9);
   EXPECT_GT(done_ns, 0);
   EXPECT_LT(err, 0.5);
   EXPECT_LT(max_speed, 10.5);
   EXPECT_GT(max_speed, 9.5);  // it did reach cruise speed
 }
 
-
 // Step response of one axis: 10-90 % rise time, overshoot, 2 % settling time.
 struct StepResponse {
   double rise_s = -1, overshoot_m = 0, settle_s = -1;
 };
 
-StepResponse MeasureStep(Swarm& s, const Command& c, int axis, double from, double to, double seconds) {
+StepResponse MeasureStep(Swarm& s, const Command& c, int axis, double from, double to,
+                         double seconds) {
   EXPECT_TRUE(s.ApplyCommand("test", 0, c).accepted);
   const double t0 = s.TimeNs() * 1e-9;
   const double span = to - from, sign = span > 0 ? 1.0 : -1.0;
@@ -102,7 +105,8 @@ StepResponse MeasureStep(Swarm& s, const Command& c, int axis, double from, doub
 }
 
 TEST(SwarmGoto, HundredMetresInCrossAndHeadWindWithTurbulence) {
-  for (const double from_rad : {1.5708, 4.7124}) {  // wind from the east (head wind), from the west (tail)
+  for (const double from_rad :
+       {1.5708, 4.7124}) {  // wind from the east (head wind), from the west (tail)
     EngineConfig c = IdealConfig();
     c.wind.mean_speed_m_s = 5.0;
     c.wind.from_direction_rad = from_rad;
@@ -110,10 +114,14 @@ TEST(SwarmGoto, HundredMetresInCrossAndHeadWindWithTurbulence) {
     Fly(s, 10.0);
     ASSERT_TRUE(s.ApplyCommand("test", 0, Goto({100, 0, 20}, 10.0)).accepted);
     double max_speed = 0.0;
-    Fly(s, 25.0, [&] { max_speed = std::max(max_speed, std::hypot(s.Truth(0).velocity_m_s.x, s.Truth(0).velocity_m_s.y)); });
+    Fly(s, 25.0, [&] {
+      max_speed =
+          std::max(max_speed, std::hypot(s.Truth(0).velocity_m_s.x, s.Truth(0).velocity_m_s.y));
+    });
     const double err = Dist(s.Truth(0).position_m, {100, 0, 20});
-    std::printf("goto 100 m @ 10 m/s, 5 m/s wind from %.2f rad: final error %.3f m, max speed %.3f m/s\n", from_rad, err,
-                max_speed);
+    std::printf(
+        "goto 100 m @ 10 m/s, 5 m/s wind from %.2f rad: final error %.3f m, max speed %.3f m/s\n",
+        from_rad, err, max_speed);
     EXPECT_LT(err, 0.5);
     EXPECT_LT(max_speed, 10.5);
   }
@@ -123,8 +131,8 @@ TEST(SwarmStepResponse, AltitudeStepOfFiveMetres) {
   Swarm s(IdealConfig(), {Spec({0, 0, 10})}, 1);
   Fly(s, 1.0);
   const StepResponse r = MeasureStep(s, Goto({0, 0, 15}, 15.0), 2, 10, 15, 15.0);
-  std::printf("altitude step 10->15 m: rise %.3f s, overshoot %.4f m, settle(2%%) %.3f s\n", r.rise_s,
-              r.overshoot_m, r.settle_s);
+  std::printf("altitude step 10->15 m: rise %.3f s, overshoot %.4f m, settle(2%%) %.3f s\n",
+              r.rise_s, r.overshoot_m, r.settle_s);
   // Bounds stated in docs/engine.md: climb-rate limited (4 m / 2.5 m/s = 1.6 s).
   EXPECT_GT(r.rise_s, 1.5);
   EXPECT_LT(r.rise_s, 2.5);
@@ -136,8 +144,8 @@ TEST(SwarmStepResponse, HorizontalStepOfTenMetresAtFiveMetresPerSecond) {
   Swarm s(IdealConfig(), {Spec({0, 0, 10})}, 1);
   Fly(s, 1.0);
   const StepResponse r = MeasureStep(s, Goto({10, 0, 10}, 5.0), 0, 0, 10, 15.0);
-  std::printf("position step 0->10 m @ 5 m/s: rise %.3f s, overshoot %.4f m, settle(2%%) %.3f s\n", r.rise_s,
-              r.overshoot_m, r.settle_s);
+  std::printf("position step 0->10 m @ 5 m/s: rise %.3f s, overshoot %.4f m, settle(2%%) %.3f s\n",
+              r.rise_s, r.overshoot_m, r.settle_s);
   EXPECT_GT(r.rise_s, 1.5);
   EXPECT_LT(r.rise_s, 3.0);
   EXPECT_LT(r.overshoot_m, 0.2);
@@ -152,7 +160,9 @@ TEST(SwarmTakeoffLand, TakesOffLandsSoftlyAndDisarms) {
   to.altitude_m = 12.0;
   ASSERT_TRUE(s.ApplyCommand("test", 0, to).accepted);
   std::vector<Event> ev;
-  Fly(s, 12.0, [&] { for (auto& e : s.DrainEvents()) ev.push_back(e); });
+  Fly(s, 12.0, [&] {
+    for (auto& e : s.DrainEvents()) ev.push_back(e);
+  });
   const Event* done = nullptr;
   for (const auto& e : ev)
     if (e.type == EventType::kCommandCompleted && e.command_id == 2) done = &e;
@@ -161,11 +171,13 @@ TEST(SwarmTakeoffLand, TakesOffLandsSoftlyAndDisarms) {
   EXPECT_EQ(Count(ev, EventType::kCollision), 0);
   ev.clear();
   ASSERT_TRUE(s.ApplyCommand("test", 0, Cmd(CommandType::kLand, 3)).accepted);
-  Fly(s, 40.0, [&] { for (auto& e : s.DrainEvents()) ev.push_back(e); });
+  Fly(s, 40.0, [&] {
+    for (auto& e : s.DrainEvents()) ev.push_back(e);
+  });
   const Event* td = Find(ev, EventType::kTouchdown);
   ASSERT_NE(td, nullptr);
-  std::printf("landing: touchdown speed %.4f m/s at t=%.2f s, final z %.4f m\n", td->speed_m_s, td->t_ns * 1e-9,
-              s.Truth(0).position_m.z);
+  std::printf("landing: touchdown speed %.4f m/s at t=%.2f s, final z %.4f m\n", td->speed_m_s,
+              td->t_ns * 1e-9, s.Truth(0).position_m.z);
   EXPECT_LT(td->speed_m_s, 0.5);
   EXPECT_EQ(Count(ev, EventType::kCrash), 0);
   EXPECT_EQ(Count(ev, EventType::kCollision), 0);
@@ -184,7 +196,9 @@ TEST(SwarmTakeoffLand, TakesOffLandsSoftlyAndDisarms) {
   ev.clear();
   ASSERT_TRUE(s.ApplyCommand("test", 0, Cmd(CommandType::kArm, 4)).accepted);
   ASSERT_TRUE(s.ApplyCommand("test", 0, to).accepted);
-  Fly(s, 10.0, [&] { for (auto& e : s.DrainEvents()) ev.push_back(e); });
+  Fly(s, 10.0, [&] {
+    for (auto& e : s.DrainEvents()) ev.push_back(e);
+  });
   EXPECT_NEAR(s.Truth(0).position_m.z, 12.0, 0.3);
   EXPECT_EQ(Count(ev, EventType::kCollision), 0);
 }
@@ -237,7 +251,9 @@ TEST(SwarmWorld, FlyingIntoABuildingIsACollisionAndACrash) {
   Swarm s(c, {Spec({0, 0, 10})}, 1);
   ASSERT_TRUE(s.ApplyCommand("test", 0, Goto({50, 0, 10}, 8.0)).accepted);
   std::vector<Event> ev;
-  Fly(s, 10.0, [&] { for (auto& e : s.DrainEvents()) ev.push_back(e); });
+  Fly(s, 10.0, [&] {
+    for (auto& e : s.DrainEvents()) ev.push_back(e);
+  });
   const Event* col = Find(ev, EventType::kCollision);
   ASSERT_NE(col, nullptr);
   EXPECT_EQ(col->obstacle, ObstacleKind::kBuilding);
@@ -251,13 +267,17 @@ TEST(SwarmWorld, FlyingIntoABuildingIsACollisionAndACrash) {
 }
 
 TEST(SwarmWorld, HeadOnUavsCollideAndNearMissesAreCounted) {
-  Swarm s(IdealConfig(), {Spec({0, 0, 10}), Spec({30, 0, 10}), Spec({0, 20, 10}), Spec({30, 23, 10})}, 1);
+  Swarm s(IdealConfig(),
+          {Spec({0, 0, 10}), Spec({30, 0, 10}), Spec({0, 20, 10}), Spec({30, 23, 10})}, 1);
   ASSERT_TRUE(s.ApplyCommand("test", 0, Goto({30, 0, 10}, 4.0)).accepted);
   ASSERT_TRUE(s.ApplyCommand("test", 1, Goto({0, 0, 10}, 4.0)).accepted);
-  ASSERT_TRUE(s.ApplyCommand("test", 2, Goto({30, 20, 10}, 4.0)).accepted);  // passes 3 m from uav 3's path
+  ASSERT_TRUE(
+      s.ApplyCommand("test", 2, Goto({30, 20, 10}, 4.0)).accepted);  // passes 3 m from uav 3's path
   ASSERT_TRUE(s.ApplyCommand("test", 3, Goto({0, 23, 10}, 4.0)).accepted);
   std::vector<Event> ev;
-  Fly(s, 12.0, [&] { for (auto& e : s.DrainEvents()) ev.push_back(e); });
+  Fly(s, 12.0, [&] {
+    for (auto& e : s.DrainEvents()) ev.push_back(e);
+  });
   int uav_collisions = 0;
   for (const auto& e : ev)
     if (e.type == EventType::kCollision && e.obstacle == ObstacleKind::kUav) {
@@ -270,7 +290,6 @@ TEST(SwarmWorld, HeadOnUavsCollideAndNearMissesAreCounted) {
   EXPECT_EQ(s.Metrics(2).collisions, 0);
   EXPECT_LT(s.MinSeparationM(), 1.0);
 }
-
 
 TEST(SwarmWorld, TakesOffFromAndLandsOnDemTerrain) {
   EngineConfig c = IdealConfig();
@@ -290,12 +309,16 @@ TEST(SwarmWorld, TakesOffFromAndLandsOnDemTerrain) {
   to.altitude_m = 10;
   ASSERT_TRUE(s.ApplyCommand("test", 0, to).accepted);
   Fly(s, 8.0);
-  EXPECT_NEAR(s.Truth(0).position_m.z, s.TerrainHeightM(-50, 0) + 10.0, 0.3);  // above the ground, not the origin
-  ASSERT_TRUE(s.ApplyCommand("test", 0, Goto({50, 0, 35}, 8.0, 3)).accepted);  // terrain there is 25 m
+  EXPECT_NEAR(s.Truth(0).position_m.z, s.TerrainHeightM(-50, 0) + 10.0,
+              0.3);  // above the ground, not the origin
+  ASSERT_TRUE(
+      s.ApplyCommand("test", 0, Goto({50, 0, 35}, 8.0, 3)).accepted);  // terrain there is 25 m
   Fly(s, 20.0);
   ASSERT_TRUE(s.ApplyCommand("test", 0, Cmd(CommandType::kLand, 4)).accepted);
   std::vector<Event> ev;
-  Fly(s, 30.0, [&] { for (auto& e : s.DrainEvents()) ev.push_back(e); });
+  Fly(s, 30.0, [&] {
+    for (auto& e : s.DrainEvents()) ev.push_back(e);
+  });
   const Event* td = Find(ev, EventType::kTouchdown);
   ASSERT_NE(td, nullptr);
   EXPECT_EQ(td->obstacle, ObstacleKind::kTerrain);
@@ -313,7 +336,9 @@ TEST(SwarmWorld, LandingOnARoofIsATouchdownNotACollision) {
   Swarm s(c, {Spec({0, 0, 25})}, 1);
   ASSERT_TRUE(s.ApplyCommand("test", 0, Cmd(CommandType::kLand)).accepted);
   std::vector<Event> ev;
-  Fly(s, 40.0, [&] { for (auto& e : s.DrainEvents()) ev.push_back(e); });
+  Fly(s, 40.0, [&] {
+    for (auto& e : s.DrainEvents()) ev.push_back(e);
+  });
   const Event* td = Find(ev, EventType::kTouchdown);
   ASSERT_NE(td, nullptr);
   EXPECT_EQ(td->obstacle, ObstacleKind::kBuilding);
@@ -336,14 +361,16 @@ TEST(SwarmSensors, EstimateErrorsHaveTheConfiguredSigma) {
     ez += (e.gnss_altitude_m - t.position_m.z) * (e.gnss_altitude_m - t.position_m.z);
   }
   const double sx = std::sqrt(ex / 400), sb = std::sqrt(eb / 400), sz = std::sqrt(ez / 400);
-  std::printf("estimate error std over 400 UAVs: x %.3f m, baro %.3f m, gnss z %.3f m\n", sx, sb, sz);
+  std::printf("estimate error std over 400 UAVs: x %.3f m, baro %.3f m, gnss z %.3f m\n", sx, sb,
+              sz);
   EXPECT_NEAR(sx, 1.5, 0.15);
   EXPECT_NEAR(sb, 0.5, 0.05);
   EXPECT_NEAR(sz, 3.0, 0.3);
 }
 
-
-double YawOf(const Quat& q) { return std::atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z)); }
+double YawOf(const Quat& q) {
+  return std::atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z));
+}
 
 TEST(SwarmCommands, YawSetPointIsReachedWithoutLosingPosition) {
   Swarm s(IdealConfig(), {Spec({0, 0, 10})}, 1);
@@ -362,7 +389,6 @@ TEST(SwarmCommands, YawSetPointIsReachedWithoutLosingPosition) {
   std::printf("yaw 90 deg in hold: max position deviation %.4f m\n", max_dev);
   EXPECT_LT(max_dev, 0.3);
 }
-
 
 TEST(SwarmCommands, VelocitySetPointIsTrackedAndHoldBrakes) {
   Swarm s(IdealConfig(), {Spec({0, 0, 10})}, 1);
@@ -383,7 +409,8 @@ TEST(SwarmCommands, VelocitySetPointIsTrackedAndHoldBrakes) {
   // Braking at 2.5 m/s^2 from 3.6 m/s horizontally takes ~2.6 m.
   const Vec3 p1 = s.Truth(0).position_m;
   const double stop = std::hypot(p1.x - p0.x, p1.y - p0.y);
-  std::printf("hold from 3.6 m/s: stopped after %.3f m, speed %.4f m/s\n", stop, Speed(s.Truth(0).velocity_m_s));
+  std::printf("hold from 3.6 m/s: stopped after %.3f m, speed %.4f m/s\n", stop,
+              Speed(s.Truth(0).velocity_m_s));
   EXPECT_LT(Speed(s.Truth(0).velocity_m_s), 0.05);
   EXPECT_GT(stop, 2.0);
   EXPECT_LT(stop, 4.0);
@@ -400,9 +427,14 @@ TEST(SwarmScale, HundredUavsTakeOffAndLandWithoutCollisions) {
     ASSERT_TRUE(s.ApplyCommand("test", i, to).accepted);
   }
   std::vector<Event> ev;
-  Fly(s, 10.0, [&] { for (auto& e : s.DrainEvents()) ev.push_back(e); });
-  for (int i = 0; i < 100; ++i) ASSERT_TRUE(s.ApplyCommand("test", i, Cmd(CommandType::kLand, 3)).accepted);
-  Fly(s, 40.0, [&] { for (auto& e : s.DrainEvents()) ev.push_back(e); });
+  Fly(s, 10.0, [&] {
+    for (auto& e : s.DrainEvents()) ev.push_back(e);
+  });
+  for (int i = 0; i < 100; ++i)
+    ASSERT_TRUE(s.ApplyCommand("test", i, Cmd(CommandType::kLand, 3)).accepted);
+  Fly(s, 40.0, [&] {
+    for (auto& e : s.DrainEvents()) ev.push_back(e);
+  });
   EXPECT_EQ(Count(ev, EventType::kTouchdown), 100);
   EXPECT_EQ(Count(ev, EventType::kCollision), 0);
   EXPECT_EQ(Count(ev, EventType::kNearMiss), 0);  // 10 m apart

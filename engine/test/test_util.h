@@ -55,7 +55,8 @@ inline void Fly(Swarm& s, double seconds, const std::function<void()>& each = {}
 }
 
 inline double Dist(Vec3 a, Vec3 b) {
-  return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z));
+  return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) +
+                   (a.z - b.z) * (a.z - b.z));
 }
 
 inline double Speed(Vec3 v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); }
@@ -67,7 +68,8 @@ inline const Event* Find(const std::vector<Event>& ev, EventType type, int uav =
 }
 
 inline int Count(const std::vector<Event>& ev, EventType type) {
-  return static_cast<int>(std::count_if(ev.begin(), ev.end(), [&](const Event& e) { return e.type == type; }));
+  return static_cast<int>(
+      std::count_if(ev.begin(), ev.end(), [&](const Event& e) { return e.type == type; }));
 }
 
 }  // namespace swarmsim::engine::testing

@@ -14,10 +14,10 @@ struct BatteryParams {
   double r1_ohm = 0.015;                     // RC-pair resistance (estimate)
   double c1_farad = 2000.0;                  // RC-pair capacitance (tau = 30 s, estimate)
   double initial_soc = 1.0;                  // state of charge at t = 0, 0..1
-  double cutoff_voltage_v = 9.0;             // terminal voltage below which motors stop (3.0 V/cell)
-  double update_rate_hz = 10.0;              // battery integration rate; load = mean power over the interval
-  double relative_tolerance = 1e-6;          // CVODE rtol
-  double absolute_tolerance = 1e-8;          // CVODE atol
+  double cutoff_voltage_v = 9.0;  // terminal voltage below which motors stop (3.0 V/cell)
+  double update_rate_hz = 10.0;   // battery integration rate; load = mean power over the interval
+  double relative_tolerance = 1e-6;  // CVODE rtol
+  double absolute_tolerance = 1e-8;  // CVODE atol
 };
 
 // The default per-cell LiPo OCV curve (21 points, SoC 0..1 in 5 % steps).

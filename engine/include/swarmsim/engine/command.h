@@ -28,27 +28,28 @@ struct Command {
   Vec3 target_m;                          // kGoto: ENU target position, m
   double speed_m_s = 0.0;                 // kGoto: cruise speed, 0 < s <= limit
   Vec3 velocity_m_s;                      // kVelocity: ENU velocity set-point
-  double yaw_rad = std::numeric_limits<double>::quiet_NaN();  // heading (ENU, from +x CCW); NaN = keep
+  double yaw_rad =
+      std::numeric_limits<double>::quiet_NaN();  // heading (ENU, from +x CCW); NaN = keep
 };
 
 // Why a command was rejected.
 enum class RejectReason : std::uint8_t {
-  kNone,          // accepted
-  kNotOwner,      // module does not own the UAV (counted)
-  kNoSuchUav,     // index out of range
-  kFailed,        // UAV has crashed or failed
-  kNotArmed,      // needs armed motors
-  kAlreadyArmed,  // arm while armed
-  kAirborne,      // arm/disarm/takeoff while flying
-  kNotAirborne,   // goto/velocity/hold/land on the ground
+  kNone,             // accepted
+  kNotOwner,         // module does not own the UAV (counted)
+  kNoSuchUav,        // index out of range
+  kFailed,           // UAV has crashed or failed
+  kNotArmed,         // needs armed motors
+  kAlreadyArmed,     // arm while armed
+  kAirborne,         // arm/disarm/takeoff while flying
+  kNotAirborne,      // goto/velocity/hold/land on the ground
   kInvalidArgument,  // a value out of its allowed range
 };
 
 // The immediate answer of ApplyCommand.
 struct CommandResult {
-  bool accepted = false;             // true if the command was taken
+  bool accepted = false;                      // true if the command was taken
   RejectReason reason = RejectReason::kNone;  // why not, if rejected
-  std::string message;               // human-readable reason, empty if accepted
+  std::string message;                        // human-readable reason, empty if accepted
 };
 
 // Short lower-case names, for logs ("arm", "goto", "not_owner", ...).

@@ -36,19 +36,19 @@ enum class ObstacleKind : std::uint8_t {
 
 // One event.
 struct Event {
-  std::int64_t t_ns = 0;                      // sim time of the physics tick, ns
-  EventType type = EventType::kFault;         // what happened
-  UavIndex uav = 0;                           // the UAV concerned
-  UavIndex other_uav = -1;                    // the other UAV, or -1
+  std::int64_t t_ns = 0;                        // sim time of the physics tick, ns
+  EventType type = EventType::kFault;           // what happened
+  UavIndex uav = 0;                             // the UAV concerned
+  UavIndex other_uav = -1;                      // the other UAV, or -1
   ObstacleKind obstacle = ObstacleKind::kNone;  // collision partner kind
-  std::int32_t obstacle_index = -1;           // building index, or -1
-  std::uint64_t command_id = 0;               // command events: the command's id
-  CommandType command = CommandType::kHold;   // command events: its type
-  RejectReason reason = RejectReason::kNone;  // kCommandRejected: why
-  FaultType fault = FaultType::kMotorFailure; // kFault: which
-  double speed_m_s = 0.0;                     // impact / touchdown speed, m/s
-  Vec3 position_m;                            // truth position at the event, ENU m
-  std::string detail;                         // human-readable detail, may be empty
+  std::int32_t obstacle_index = -1;             // building index, or -1
+  std::uint64_t command_id = 0;                 // command events: the command's id
+  CommandType command = CommandType::kHold;     // command events: its type
+  RejectReason reason = RejectReason::kNone;    // kCommandRejected: why
+  FaultType fault = FaultType::kMotorFailure;   // kFault: which
+  double speed_m_s = 0.0;                       // impact / touchdown speed, m/s
+  Vec3 position_m;                              // truth position at the event, ENU m
+  std::string detail;                           // human-readable detail, may be empty
 };
 
 // Lower-case names ("collision", "touchdown", ...).

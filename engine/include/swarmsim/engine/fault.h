@@ -16,20 +16,20 @@ enum class FaultType : std::uint8_t {
 
 // When it fails.
 enum class FaultTrigger : std::uint8_t {
-  kAtTime,          // at sim time at_ns (or the next physics tick)
-  kNearWaypoint,    // when within distance_m of the active go-to target (0 = on arrival)
-  kNearPosition,    // when within distance_m of position_m
+  kAtTime,        // at sim time at_ns (or the next physics tick)
+  kNearWaypoint,  // when within distance_m of the active go-to target (0 = on arrival)
+  kNearPosition,  // when within distance_m of position_m
 };
 
 // One fault for one UAV; fires once.
 struct Fault {
-  FaultType type = FaultType::kMotorFailure;  // what fails
+  FaultType type = FaultType::kMotorFailure;     // what fails
   FaultTrigger trigger = FaultTrigger::kAtTime;  // when
-  UavIndex uav = 0;                    // which UAV
-  int motor = 0;                       // kMotorFailure: rotor index, -1 = all rotors
-  std::int64_t at_ns = 0;              // kAtTime: sim time, ns
-  double distance_m = 0.0;             // kNearWaypoint / kNearPosition: trigger distance, m
-  Vec3 position_m;                     // kNearPosition: ENU point, m
+  UavIndex uav = 0;                              // which UAV
+  int motor = 0;                                 // kMotorFailure: rotor index, -1 = all rotors
+  std::int64_t at_ns = 0;                        // kAtTime: sim time, ns
+  double distance_m = 0.0;  // kNearWaypoint / kNearPosition: trigger distance, m
+  Vec3 position_m;          // kNearPosition: ENU point, m
 };
 
 // Lower-case names ("motor_failure", "battery_drain", "gnss_loss").

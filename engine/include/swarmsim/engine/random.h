@@ -42,9 +42,9 @@ class Rng {
   double Normal();
 
  private:
-  std::uint64_t s_[4];       // xoshiro256++ state
-  double spare_ = 0.0;       // second normal of the last polar pair
-  bool has_spare_ = false;   // whether spare_ is valid
+  std::uint64_t s_[4];      // xoshiro256++ state
+  double spare_ = 0.0;      // second normal of the last polar pair
+  bool has_spare_ = false;  // whether spare_ is valid
 };
 
 }  // namespace swarmsim::engine

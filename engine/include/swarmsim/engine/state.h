@@ -25,32 +25,34 @@ const char* FlightModeName(FlightMode mode);
 
 // Kinematics, battery and status of one UAV at one instant.
 struct UavState {
-  std::int64_t t_ns = 0;          // sim time of the state (last physics tick), ns
-  Vec3 position_m;                // ENU position (estimate: GNSS x,y and baro z), m
-  Vec3 velocity_m_s;              // ENU velocity, m/s
-  Quat attitude;                  // body FLU -> world ENU
-  Vec3 angular_rate_rad_s;        // body-frame angular rate, rad/s
-  double gnss_altitude_m = 0.0;   // estimate: GNSS altitude (z), m; truth: z
-  bool gnss_fix = true;           // estimate: false after a GNSS loss
-  double battery_voltage_v = 0.0; // terminal voltage, V
-  double battery_soc = 1.0;       // state of charge, 0..1
-  double energy_used_wh = 0.0;    // electrical energy drawn so far, Wh
-  bool armed = false;             // motors enabled
-  bool landed = true;             // resting on ground or a roof
+  std::int64_t t_ns = 0;                    // sim time of the state (last physics tick), ns
+  Vec3 position_m;                          // ENU position (estimate: GNSS x,y and baro z), m
+  Vec3 velocity_m_s;                        // ENU velocity, m/s
+  Quat attitude;                            // body FLU -> world ENU
+  Vec3 angular_rate_rad_s;                  // body-frame angular rate, rad/s
+  double gnss_altitude_m = 0.0;             // estimate: GNSS altitude (z), m; truth: z
+  bool gnss_fix = true;                     // estimate: false after a GNSS loss
+  double battery_voltage_v = 0.0;           // terminal voltage, V
+  double battery_soc = 1.0;                 // state of charge, 0..1
+  double energy_used_wh = 0.0;              // electrical energy drawn so far, Wh
+  bool armed = false;                       // motors enabled
+  bool landed = true;                       // resting on ground or a roof
   FlightMode mode = FlightMode::kDisarmed;  // autopilot mode
 };
 
 // Per-UAV run metrics (truth-based).
 struct UavMetrics {
-  double energy_wh = 0.0;          // electrical energy used, Wh
-  double distance_flown_m = 0.0;   // path length of the truth position, m
-  std::int32_t collisions = 0;     // new contacts with UAVs/terrain/buildings (touchdowns excluded)
-  std::int32_t crashes = 0;        // contacts above the crash speed (0 or 1)
-  std::int32_t near_misses = 0;    // pair encounters closer than near_miss_distance_m
-  double min_separation_m = std::numeric_limits<double>::infinity();  // closest UAV seen within near_miss_distance_m; inf if none
+  double energy_wh = 0.0;         // electrical energy used, Wh
+  double distance_flown_m = 0.0;  // path length of the truth position, m
+  std::int32_t collisions = 0;    // new contacts with UAVs/terrain/buildings (touchdowns excluded)
+  std::int32_t crashes = 0;       // contacts above the crash speed (0 or 1)
+  std::int32_t near_misses = 0;   // pair encounters closer than near_miss_distance_m
+  double min_separation_m =
+      std::numeric_limits<double>::infinity();  // closest UAV seen within near_miss_distance_m; inf
+                                                // if none
   std::int32_t rejected_not_owner = 0;  // commands refused because the sender did not own the UAV
   std::int32_t rejected_other = 0;      // commands refused for any other reason
-  bool failed = false;             // crashed, motor-failed or battery-depleted
+  bool failed = false;                  // crashed, motor-failed or battery-depleted
 };
 
 }  // namespace swarmsim::engine

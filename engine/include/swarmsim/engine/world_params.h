@@ -9,12 +9,12 @@ namespace swarmsim::engine {
 
 // A regular elevation grid (ESRI ASCII grid semantics, already in local ENU m).
 struct DemGrid {
-  int ncols = 0;                 // samples along x (east)
-  int nrows = 0;                 // samples along y (north)
-  double xll_m = 0.0;            // x of the lower-left (south-west) sample
-  double yll_m = 0.0;            // y of the lower-left (south-west) sample
-  double cell_size_m = 1.0;      // spacing between samples
-  std::vector<double> heights_m; // nrows*ncols, row 0 = northernmost (file order)
+  int ncols = 0;                  // samples along x (east)
+  int nrows = 0;                  // samples along y (north)
+  double xll_m = 0.0;             // x of the lower-left (south-west) sample
+  double yll_m = 0.0;             // y of the lower-left (south-west) sample
+  double cell_size_m = 1.0;       // spacing between samples
+  std::vector<double> heights_m;  // nrows*ncols, row 0 = northernmost (file order)
 };
 
 // Reads an ESRI ASCII grid (ncols/nrows/xllcorner|xllcenter/.../cellsize/
