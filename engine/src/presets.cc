@@ -7,11 +7,13 @@
 namespace swarmsim::engine {
 
 VehicleParams IrisQuadXParams() {
-  VehicleParams p;             // defaults are the Iris values
-  const double arm_m = 0.255;  // Iris motor arm (RotorS iris.xacro arm_length 0.255)
-  const double h = arm_m / std::sqrt(2.0);
-  // ArduCopter quad-X order: 1 front-right CCW, 2 rear-left CCW, 3 front-left CW, 4 rear-right CW.
-  p.rotors = {{{h, -h, 0.0}, 1}, {{-h, h, 0.0}, 1}, {{h, h, 0.0}, -1}, {{-h, -h, 0.0}, -1}};
+  VehicleParams p;  // defaults are the Iris values
+  // iris.sdf rotor poses (FLU) and spins: 0 front-right CCW, 1 rear-left CCW,
+  // 2 front-left CW, 3 rear-right CW (the ArduCopter quad-X motor order 1..4).
+  p.rotors = {{{0.13, -0.22, 0.0}, 1},
+              {{-0.13, 0.20, 0.0}, 1},
+              {{0.13, 0.22, 0.0}, -1},
+              {{-0.13, -0.20, 0.0}, -1}};
   return p;
 }
 

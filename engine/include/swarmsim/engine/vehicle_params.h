@@ -15,14 +15,16 @@ struct RotorParams {
 };
 
 // Rigid body, rotors, motors, drag and power of one airframe. Defaults are the
-// Iris quadcopter of PX4/RotorS (iris.sdf / rotors_simulator iris.xacro).
+// Iris quadcopter of PX4 SITL (sitl_gazebo models/iris/iris.sdf, RotorS motor
+// model); issue 3 quotes them rounded (0.029, 0.029, 0.055; 8.55e-6).
 struct VehicleParams {
-  std::string name = "iris_quad_x";           // preset name, for logs
-  double mass_kg = 1.5;                       // total mass (Iris: 1.5)
-  Vec3 inertia_kg_m2{0.029, 0.029, 0.055};    // principal inertia, body axes (Iris)
-  std::vector<RotorParams> rotors;            // rotor layout; empty = invalid
-  double thrust_coefficient_n_s2 = 8.55e-6;   // kf: thrust = kf * w^2, N/(rad/s)^2 (RotorS)
-  double moment_constant_m = 0.016;           // km: rotor drag torque = km * thrust, m (RotorS)
+  std::string name = "iris_quad_x";                  // preset name, for logs
+  double mass_kg = 1.5;                              // total mass (Iris: 1.5)
+  Vec3 inertia_kg_m2{0.029125, 0.029125, 0.055225};  // principal inertia, body axes (iris.sdf)
+  std::vector<RotorParams> rotors;                   // rotor layout; empty = invalid
+  double thrust_coefficient_n_s2 =
+      8.54858e-6;                    // kf: thrust = kf * w^2, N/(rad/s)^2 (iris.sdf motorConstant)
+  double moment_constant_m = 0.016;  // km: rotor drag torque = km * thrust, m (RotorS)
   double max_rotor_speed_rad_s = 1100.0;      // w_max (RotorS max_rot_velocity 838..1100)
   double idle_rotor_speed_rad_s = 100.0;      // armed spin (ArduCopter MOT_SPIN_ARM-like)
   double motor_time_constant_up_s = 0.0125;   // first-order lag when speeding up (RotorS)
