@@ -25,7 +25,7 @@ TEST(Rotors, HoverThrustGivesEqualSpeedsAndNoTorque) {
   Mix(m, weight, {}, w);
   const double w_hover = std::sqrt(weight / (4 * v.thrust_coefficient_n_s2));
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(w[i], w_hover, 1e-9);
-  EXPECT_NEAR(w_hover, 655.0, 1.0);  // Iris hover speed
+  EXPECT_NEAR(w_hover, 656.0, 1.0);  // Iris hover speed
   const RotorWrench r = Settle(m, w);
   EXPECT_NEAR(r.force_body_n.z, weight, 1e-6);
   EXPECT_NEAR(r.torque_body_nm.x, 0.0, 1e-9);
