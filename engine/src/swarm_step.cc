@@ -136,7 +136,9 @@ void Swarm::Impl::HandleContacts(const std::vector<Contact>& contacts) {
       if (pair) v_rel -= uavs[c.other].truth.velocity_m_s;
       const double speed = std::max(0.0, -Dot(v_rel, c.normal));
       const bool gentle = speed <= crash;
-      if (!pair && ua.mode == FlightMode::kLand && !ua.failed && gentle) {
+      // A touchdown is a gentle landing-mode contact with ground or a roof from above.
+      constexpr double kMinUpNormal = 0.7;  // contact normal within ~45 deg of vertical
+      if (!pair && ua.mode == FlightMode::kLand && !ua.failed && gentle && c.normal.z > kMinUpNormal) {
         if (ua.touched_down) {  // a small bounce before the auto-disarm: same touchdown
           k = end;
           continue;
