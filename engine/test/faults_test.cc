@@ -123,5 +123,29 @@ TEST(Faults, FiresWhenWithinDistanceOfTheWaypoint) {
   EXPECT_NE(Find(ev, EventType::kCommandAborted), nullptr);  // the go-to ends with the failure
 }
 
+TEST(Faults, AFallingUavDriftsDownwind) {
+  // Wind FROM the north (0 rad) blows towards -y; FROM the east (pi/2) towards -x.
+  for (const double from_rad : {0.0, 1.5707963}) {
+    EngineConfig c = IdealConfig();
+    c.wind.mean_speed_m_s = 10.0;
+    c.wind.from_direction_rad = from_rad;
+    Fault f;
+    f.type = FaultType::kMotorFailure;
+    f.motor = -1;
+    f.at_ns = 0;
+    c.faults = {f};
+    Swarm s(c, {Spec({0, 0, 50})}, 1);
+    const auto ev = FlyCollect(s, 10.0);
+    const Event* crash = Find(ev, EventType::kCrash);
+    ASSERT_NE(crash, nullptr);
+    std::printf("fall from 50 m in 10 m/s wind from %.2f rad: hit ground at (%.2f, %.2f)\n", from_rad,
+                crash->position_m.x, crash->position_m.y);
+    const double downwind = from_rad == 0.0 ? -crash->position_m.y : -crash->position_m.x;
+    const double cross = from_rad == 0.0 ? crash->position_m.x : crash->position_m.y;
+    EXPECT_GT(downwind, 2.0);
+    EXPECT_LT(std::fabs(cross), 0.5 * downwind);
+  }
+}
+
 }  // namespace
 }  // namespace swarmsim::engine
