@@ -84,8 +84,9 @@ Swarm::Impl::Impl(const EngineConfig& cfg, const std::vector<UavSpec>& specs, st
     u.velocity_error_m_s = u.vel_next_m_s;
     u.gust_m_s = {turb_sigma_h * u.wind_rng.Normal(), turb_sigma_h * u.wind_rng.Normal(),
                   turb_sigma_v * u.wind_rng.Normal()};
-    const double rest_z =
-        terrain->HeightM(s.position_m.x, s.position_m.y) + vm.params.collision_radius_m;
+    // On the ground or a roof if z is at most 5 cm above resting height there.
+    const double rest_z = terrain->SurfaceBelowM(s.position_m.x, s.position_m.y, s.position_m.z) +
+                          vm.params.collision_radius_m;
     Vec3 p = s.position_m;
     const bool on_ground = p.z <= rest_z + 0.05;
     if (on_ground) p.z = rest_z;

@@ -128,7 +128,8 @@ CommandResult Swarm::Impl::Apply(std::string_view module, UavIndex i, const Comm
       u.touched_down = false;
       ResetCarrot(Nav(u), u.ap);  // climb from where the UAV believes it is
       const Vec3 nav_p = Nav(u).position_m;
-      const double target_z = nav_p.z - (p.z - terrain->HeightM(p.x, p.y)) + c.altitude_m;
+      const double surface = terrain->SurfaceBelowM(p.x, p.y, p.z);  // ground or roof under it
+      const double target_z = nav_p.z - (p.z - surface) + c.altitude_m;
       StartPath(vm.autopilot, {nav_p.x, nav_p.y, target_z}, ap.max_climb_rate_m_s, u.ap);
       u.goto_target_m = {nav_p.x, nav_p.y, target_z};
       u.mode = FlightMode::kTakeoff;
@@ -190,9 +191,8 @@ void Swarm::Impl::UpdateMode(int i, Uav& u) {
         break;
       }
       const VehicleModel& vm = vehicles[u.vehicle];
-      const double agl =
-          u.truth.position_m.z - vm.params.collision_radius_m -
-          terrain->HeightM(u.truth.position_m.x, u.truth.position_m.y);  // rangefinder
+      const Vec3 p = u.truth.position_m;  // downward rangefinder: ground or roof
+      const double agl = p.z - vm.params.collision_radius_m - terrain->SurfaceBelowM(p.x, p.y, p.z);
       const double vz =
           agl > ap.land_final_altitude_m ? -ap.max_descent_rate_m_s : -ap.land_final_speed_m_s;
       StartVelocity({0.0, 0.0, vz}, u.ap);

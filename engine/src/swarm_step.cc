@@ -138,7 +138,8 @@ void Swarm::Impl::HandleContacts(const std::vector<Contact>& contacts) {
       const bool gentle = speed <= crash;
       // A touchdown is a gentle landing-mode contact with ground or a roof from above.
       constexpr double kMinUpNormal = 0.7;  // contact normal within ~45 deg of vertical
-      if (!pair && ua.mode == FlightMode::kLand && !ua.failed && gentle && c.normal.z > kMinUpNormal) {
+      if (!pair && ua.mode == FlightMode::kLand && !ua.failed && gentle &&
+          c.normal.z > kMinUpNormal) {
         if (ua.touched_down) {  // a small bounce before the auto-disarm: same touchdown
           k = end;
           continue;

@@ -138,8 +138,8 @@ TEST(Faults, AFallingUavDriftsDownwind) {
     const auto ev = FlyCollect(s, 10.0);
     const Event* crash = Find(ev, EventType::kCrash);
     ASSERT_NE(crash, nullptr);
-    std::printf("fall from 50 m in 10 m/s wind from %.2f rad: hit ground at (%.2f, %.2f)\n", from_rad,
-                crash->position_m.x, crash->position_m.y);
+    std::printf("fall from 50 m in 10 m/s wind from %.2f rad: hit ground at (%.2f, %.2f)\n",
+                from_rad, crash->position_m.x, crash->position_m.y);
     const double downwind = from_rad == 0.0 ? -crash->position_m.y : -crash->position_m.x;
     const double cross = from_rad == 0.0 ? crash->position_m.x : crash->position_m.y;
     EXPECT_GT(downwind, 2.0);

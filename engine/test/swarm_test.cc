@@ -342,9 +342,32 @@ TEST(SwarmWorld, LandingOnARoofIsATouchdownNotACollision) {
   const Event* td = Find(ev, EventType::kTouchdown);
   ASSERT_NE(td, nullptr);
   EXPECT_EQ(td->obstacle, ObstacleKind::kBuilding);
+  EXPECT_LT(td->speed_m_s, 0.5);  // the slow final descent starts 10 m above the roof
   EXPECT_EQ(Count(ev, EventType::kCollision), 0);
   EXPECT_NEAR(s.Truth(0).position_m.z, 15.25, 0.05);
   EXPECT_FALSE(s.Truth(0).armed);
+  // Take off again from the roof: the altitude is above the roof.
+  ASSERT_TRUE(s.ApplyCommand("test", 0, Cmd(CommandType::kArm, 7)).accepted);
+  Command to = Cmd(CommandType::kTakeoff, 8);
+  to.altitude_m = 5.0;
+  ASSERT_TRUE(s.ApplyCommand("test", 0, to).accepted);
+  Fly(s, 8.0);
+  EXPECT_NEAR(s.Truth(0).position_m.z, 20.0, 0.3);
+}
+
+TEST(SwarmWorld, UavsCanStartOnARoof) {
+  EngineConfig c = IdealConfig();
+  Building b;
+  b.footprint_m = {{0, 0}, {10, 0}, {10, 10}, {5, 10}, {5, 5}, {0, 5}};  // L-shaped
+  b.height_m = 12;
+  c.world.buildings = {b};
+  Swarm s(c, {Spec({2, 2, 12}), Spec({2, 8, 12})}, 1);  // (2, 8) is outside the L: in the air
+  EXPECT_TRUE(s.Truth(0).landed);
+  EXPECT_NEAR(s.Truth(0).position_m.z, 12.25, 1e-9);
+  EXPECT_FALSE(s.Truth(1).landed);
+  Fly(s, 2.0);
+  EXPECT_NEAR(s.Truth(0).position_m.z, 12.25, 0.01);
+  EXPECT_NEAR(s.Truth(1).position_m.z, 12.0, 0.05);  // hovering where it was put
 }
 
 TEST(SwarmSensors, EstimateErrorsHaveTheConfiguredSigma) {
