@@ -36,6 +36,7 @@ if(TARGET engine_ode_world_test)  # compares against raw ODE
 endif()
 swarmsim_engine_test(autopilot)
 swarmsim_engine_test(proximity)
+swarmsim_engine_test(gauss_markov)
 swarmsim_engine_test(swarm)
 swarmsim_engine_test(faults)
 swarmsim_engine_test(determinism)

@@ -49,9 +49,12 @@ Swarm::Impl::Impl(const EngineConfig& cfg, const std::vector<UavSpec>& specs, st
 
   const auto& sp = config.sensors;
   const double sensor_dt_s = sensor_every_ticks * dt_s;
-  gm_gnss_h = MakeGaussMarkov(sp.gnss_sigma_horizontal_m, sp.gnss_time_constant_s, sensor_dt_s);
-  gm_gnss_v = MakeGaussMarkov(sp.gnss_sigma_vertical_m, sp.gnss_time_constant_s, sensor_dt_s);
-  gm_baro = MakeGaussMarkov(sp.baro_sigma_m, sp.baro_time_constant_s, sensor_dt_s);
+  const double smooth_s = sp.smoothing_time_constant_s;
+  gm_gnss_h = MakeSmoothGaussMarkov(sp.gnss_sigma_horizontal_m, sp.gnss_time_constant_s, smooth_s,
+                                    sensor_dt_s);
+  gm_gnss_v = MakeSmoothGaussMarkov(sp.gnss_sigma_vertical_m, sp.gnss_time_constant_s, smooth_s,
+                                    sensor_dt_s);
+  gm_baro = MakeSmoothGaussMarkov(sp.baro_sigma_m, sp.baro_time_constant_s, smooth_s, sensor_dt_s);
   gm_vel = MakeGaussMarkov(sp.velocity_sigma_m_s, sp.velocity_time_constant_s, sensor_dt_s);
   const auto& w = config.wind;
   mean_wind_m_s = {-w.mean_speed_m_s * std::sin(w.from_direction_rad),
@@ -74,9 +77,12 @@ Swarm::Impl::Impl(const EngineConfig& cfg, const std::vector<UavSpec>& specs, st
     u.baro_rng = Rng(StreamSeed(seed, StreamId::kBaro, ui));
     u.vel_rng = Rng(StreamSeed(seed, StreamId::kVelocity, ui));
     u.wind_rng = Rng(StreamSeed(seed, StreamId::kWind, ui));
-    u.gnss_next_m = {GaussMarkovInit(gm_gnss_h, u.gnss_rng), GaussMarkovInit(gm_gnss_h, u.gnss_rng),
-                     GaussMarkovInit(gm_gnss_v, u.gnss_rng)};
-    u.baro_next_m = GaussMarkovInit(gm_baro, u.baro_rng);
+    SmoothGaussMarkovInit(gm_gnss_h, u.gnss_state[0], u.gnss_rng);
+    SmoothGaussMarkovInit(gm_gnss_h, u.gnss_state[1], u.gnss_rng);
+    SmoothGaussMarkovInit(gm_gnss_v, u.gnss_state[2], u.gnss_rng);
+    SmoothGaussMarkovInit(gm_baro, u.baro_state, u.baro_rng);
+    u.gnss_next_m = {u.gnss_state[0].e2, u.gnss_state[1].e2, u.gnss_state[2].e2};
+    u.baro_next_m = u.baro_state.e2;
     u.vel_next_m_s = {GaussMarkovInit(gm_vel, u.vel_rng), GaussMarkovInit(gm_vel, u.vel_rng),
                       GaussMarkovInit(gm_vel, u.vel_rng)};
     u.gnss_error_m = u.gnss_next_m;

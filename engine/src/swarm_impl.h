@@ -56,6 +56,7 @@ struct Uav {
   Vec3 gnss_error_m, velocity_error_m_s;  // interpolated errors used this tick
   double baro_error_m = 0.0;
   Vec3 gnss_prev_m, gnss_next_m, vel_prev_m_s, vel_next_m_s;  // sensor-rate samples
+  SmoothGaussMarkovState gnss_state[3], baro_state;           // smoothed GM states
   double baro_prev_m = 0.0, baro_next_m = 0.0;
   double energy_accum_j = 0.0;  // electrical energy since the last battery update
   bool gnss_fix = true;
@@ -90,7 +91,8 @@ struct Swarm::Impl {
   std::unique_ptr<OdeWorld> ode;
   std::unique_ptr<BatteryBank> battery;
   std::unique_ptr<Terrain> terrain;
-  GaussMarkovModel gm_gnss_h, gm_gnss_v, gm_baro, gm_vel;
+  SmoothGaussMarkovModel gm_gnss_h, gm_gnss_v, gm_baro;
+  GaussMarkovModel gm_vel;
   Vec3 mean_wind_m_s;
   double turb_sigma_h = 0.0, turb_sigma_v = 0.0;
   std::vector<PendingFault> faults;

@@ -48,10 +48,10 @@ void Swarm::Impl::UpdateSensorsAndWind(int /*i*/, Uav& u) {
     u.gnss_prev_m = u.gnss_next_m;
     u.baro_prev_m = u.baro_next_m;
     u.vel_prev_m_s = u.vel_next_m_s;
-    u.gnss_next_m.x = GaussMarkovStep(gm_gnss_h, u.gnss_next_m.x, u.gnss_rng);
-    u.gnss_next_m.y = GaussMarkovStep(gm_gnss_h, u.gnss_next_m.y, u.gnss_rng);
-    u.gnss_next_m.z = GaussMarkovStep(gm_gnss_v, u.gnss_next_m.z, u.gnss_rng);
-    u.baro_next_m = GaussMarkovStep(gm_baro, u.baro_next_m, u.baro_rng);
+    u.gnss_next_m.x = SmoothGaussMarkovStep(gm_gnss_h, u.gnss_state[0], u.gnss_rng);
+    u.gnss_next_m.y = SmoothGaussMarkovStep(gm_gnss_h, u.gnss_state[1], u.gnss_rng);
+    u.gnss_next_m.z = SmoothGaussMarkovStep(gm_gnss_v, u.gnss_state[2], u.gnss_rng);
+    u.baro_next_m = SmoothGaussMarkovStep(gm_baro, u.baro_state, u.baro_rng);
     u.vel_next_m_s.x = GaussMarkovStep(gm_vel, u.vel_next_m_s.x, u.vel_rng);
     u.vel_next_m_s.y = GaussMarkovStep(gm_vel, u.vel_next_m_s.y, u.vel_rng);
     u.vel_next_m_s.z = GaussMarkovStep(gm_vel, u.vel_next_m_s.z, u.vel_rng);

@@ -85,6 +85,7 @@ void ValidateConfig(const EngineConfig& c, const std::vector<UavSpec>& specs) {
   k.NonNegative("engine.sensors.gnss_sigma_vertical_m", s.gnss_sigma_vertical_m);
   k.Positive("engine.sensors.gnss_time_constant_s", s.gnss_time_constant_s);
   k.NonNegative("engine.sensors.baro_sigma_m", s.baro_sigma_m);
+  k.NonNegative("engine.sensors.smoothing_time_constant_s", s.smoothing_time_constant_s);
   k.Positive("engine.sensors.baro_time_constant_s", s.baro_time_constant_s);
   k.NonNegative("engine.sensors.velocity_sigma_m_s", s.velocity_sigma_m_s);
   k.Positive("engine.sensors.velocity_time_constant_s", s.velocity_time_constant_s);

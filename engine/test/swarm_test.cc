@@ -469,5 +469,41 @@ TEST(SwarmScale, HundredUavsTakeOffAndLandWithoutCollisions) {
   }
 }
 
+TEST(SwarmSensors, WithDefaultGnssNoiseAndWindTheMissionStillFliesWithinBounds) {
+  EngineConfig c;  // default GNSS / baro / velocity errors
+  c.wind.mean_speed_m_s = 5.0;
+  Swarm s(c, {Spec({0, 0, 0})}, 21);
+  ASSERT_TRUE(s.ApplyCommand("test", 0, Cmd(CommandType::kArm)).accepted);
+  Command to = Cmd(CommandType::kTakeoff, 2);
+  to.altitude_m = 20;
+  ASSERT_TRUE(s.ApplyCommand("test", 0, to).accepted);
+  Fly(s, 12.0);
+  ASSERT_TRUE(s.ApplyCommand("test", 0, Goto({100, 0, 20}, 10.0, 3)).accepted);
+  double max_speed = 0;
+  Fly(s, 25.0, [&] {
+    max_speed =
+        std::max(max_speed, std::hypot(s.Truth(0).velocity_m_s.x, s.Truth(0).velocity_m_s.y));
+  });
+  const double est_err = Dist(s.Estimate(0).position_m, {100, 0, 20});
+  const double truth_err = Dist(s.Truth(0).position_m, {100, 0, 20});
+  ASSERT_TRUE(s.ApplyCommand("test", 0, Cmd(CommandType::kLand, 4)).accepted);
+  std::vector<Event> ev;
+  Fly(s, 60.0, [&] {
+    for (auto& e : s.DrainEvents()) ev.push_back(e);
+  });
+  const Event* td = Find(ev, EventType::kTouchdown);
+  ASSERT_NE(td, nullptr);
+  std::printf(
+      "default noise + 5 m/s wind: goto estimate error %.3f m, truth error %.3f m (GNSS error), "
+      "max speed %.3f m/s, "
+      "touchdown %.3f m/s\n",
+      est_err, truth_err, max_speed, td->speed_m_s);
+  EXPECT_LT(est_err, 0.5);        // where the autopilot believes it is
+  EXPECT_LT(truth_err, 4 * 1.5);  // the truth is off by the GNSS error (sigma 1.5 m per axis)
+  EXPECT_LT(max_speed, 10.5);
+  EXPECT_LT(td->speed_m_s, 0.5);
+  EXPECT_FALSE(s.Truth(0).armed);
+}
+
 }  // namespace
 }  // namespace swarmsim::engine
