@@ -147,5 +147,31 @@ TEST(Faults, AFallingUavDriftsDownwind) {
   }
 }
 
+TEST(Faults, NearPositionTriggerAndInvalidFaults) {
+  Swarm s(IdealConfig(), {Spec({0, 0, 20})}, 1);
+  Fault f;
+  f.type = FaultType::kGnssLoss;
+  f.trigger = FaultTrigger::kNearPosition;
+  f.position_m = {50, 0, 20};
+  f.distance_m = 10.0;
+  s.InjectFault(f);
+  ASSERT_TRUE(s.ApplyCommand("test", 0, Goto({100, 0, 20}, 5.0, 9)).accepted);
+  const auto ev = FlyCollect(s, 15.0);
+  const Event* fault = Find(ev, EventType::kFault);
+  ASSERT_NE(fault, nullptr);
+  EXPECT_EQ(fault->fault, FaultType::kGnssLoss);
+  EXPECT_NEAR(fault->position_m.x, 40.0, 0.1);
+  const Event* aborted = Find(ev, EventType::kCommandAborted);
+  ASSERT_NE(aborted, nullptr);
+  EXPECT_EQ(aborted->command_id, 9u);
+  EXPECT_EQ(aborted->detail, "gnss lost: failsafe land");
+  Fault bad;
+  bad.motor = 4;  // a quad has rotors 0..3
+  EXPECT_THROW(s.InjectFault(bad), std::invalid_argument);
+  bad.motor = 0;
+  bad.uav = 3;
+  EXPECT_THROW(s.InjectFault(bad), std::out_of_range);
+}
+
 }  // namespace
 }  // namespace swarmsim::engine
