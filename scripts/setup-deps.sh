@@ -11,6 +11,7 @@ packages=(
   libsundials-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev iproute2 util-linux
   libosmium2-dev libexpat1-dev zlib1g-dev libbz2-dev
+  clang-format
 )
 
 missing=()

@@ -13,7 +13,9 @@ using namespace swarmsim::engine::testing;
 
 std::vector<Event> FlyCollect(Swarm& s, double seconds) {
   std::vector<Event> ev;
-  Fly(s, seconds, [&] { for (auto& e : s.DrainEvents()) ev.push_back(e); });
+  Fly(s, seconds, [&] {
+    for (auto& e : s.DrainEvents()) ev.push_back(e);
+  });
   return ev;
 }
 
@@ -31,7 +33,8 @@ TEST(Faults, MotorFailureOfAllRotorsAtTwentyMetresEndsInACrash) {
   EXPECT_EQ(fault->t_ns, 2 * kNsPerS);
   const Event* crash = Find(ev, EventType::kCrash);
   ASSERT_NE(crash, nullptr);
-  std::printf("all-rotor failure at 20 m: crash at %.3f s, impact %.2f m/s\n", crash->t_ns * 1e-9, crash->speed_m_s);
+  std::printf("all-rotor failure at 20 m: crash at %.3f s, impact %.2f m/s\n", crash->t_ns * 1e-9,
+              crash->speed_m_s);
   EXPECT_EQ(crash->obstacle, ObstacleKind::kTerrain);
   EXPECT_GT(crash->speed_m_s, 15.0);  // ~ free fall from 20 m
   EXPECT_TRUE(s.Metrics(0).failed);
@@ -51,7 +54,8 @@ TEST(Faults, SingleRotorFailureOnAQuadEndsInACrash) {
   ASSERT_NE(Find(ev, EventType::kFault), nullptr);
   const Event* crash = Find(ev, EventType::kCrash);
   ASSERT_NE(crash, nullptr);
-  std::printf("one-rotor failure at 20 m: crash at %.3f s, impact %.2f m/s\n", crash->t_ns * 1e-9, crash->speed_m_s);
+  std::printf("one-rotor failure at 20 m: crash at %.3f s, impact %.2f m/s\n", crash->t_ns * 1e-9,
+              crash->speed_m_s);
 }
 
 TEST(Faults, BatteryDrainStopsTheMotors) {
@@ -74,8 +78,8 @@ TEST(Faults, SmallBatteryReachesCutOffInHover) {
   const auto ev = FlyCollect(s, 120.0);
   const Event* dep = Find(ev, EventType::kBatteryDepleted);
   ASSERT_NE(dep, nullptr);
-  std::printf("0.2 Ah pack in hover: depleted at %.2f s (%s), energy %.3f Wh\n", dep->t_ns * 1e-9, dep->detail.c_str(),
-              s.Metrics(0).energy_wh);
+  std::printf("0.2 Ah pack in hover: depleted at %.2f s (%s), energy %.3f Wh\n", dep->t_ns * 1e-9,
+              dep->detail.c_str(), s.Metrics(0).energy_wh);
   EXPECT_GT(dep->t_ns, 20 * kNsPerS);
   EXPECT_GT(s.Metrics(0).energy_wh, 1.0);
 }
@@ -96,7 +100,8 @@ TEST(Faults, GnssLossTriggersAFailsafeLanding) {
   EXPECT_FALSE(s.Estimate(0).gnss_fix);
   EXPECT_FALSE(s.Truth(0).armed);
   EXPECT_TRUE(s.Truth(0).landed);
-  EXPECT_LT(std::hypot(s.Truth(0).position_m.x, s.Truth(0).position_m.y), 3.0);  // no position hold, little drift
+  EXPECT_LT(std::hypot(s.Truth(0).position_m.x, s.Truth(0).position_m.y),
+            3.0);  // no position hold, little drift
 }
 
 TEST(Faults, FiresWhenWithinDistanceOfTheWaypoint) {
@@ -116,6 +121,56 @@ TEST(Faults, FiresWhenWithinDistanceOfTheWaypoint) {
   EXPECT_GT(d, 14.5);  // fired the first tick inside 15 m (10 m/s * 4 ms)
   EXPECT_NE(Find(ev, EventType::kCrash), nullptr);
   EXPECT_NE(Find(ev, EventType::kCommandAborted), nullptr);  // the go-to ends with the failure
+}
+
+TEST(Faults, AFallingUavDriftsDownwind) {
+  // Wind FROM the north (0 rad) blows towards -y; FROM the east (pi/2) towards -x.
+  for (const double from_rad : {0.0, 1.5707963}) {
+    EngineConfig c = IdealConfig();
+    c.wind.mean_speed_m_s = 10.0;
+    c.wind.from_direction_rad = from_rad;
+    Fault f;
+    f.type = FaultType::kMotorFailure;
+    f.motor = -1;
+    f.at_ns = 0;
+    c.faults = {f};
+    Swarm s(c, {Spec({0, 0, 50})}, 1);
+    const auto ev = FlyCollect(s, 10.0);
+    const Event* crash = Find(ev, EventType::kCrash);
+    ASSERT_NE(crash, nullptr);
+    std::printf("fall from 50 m in 10 m/s wind from %.2f rad: hit ground at (%.2f, %.2f)\n",
+                from_rad, crash->position_m.x, crash->position_m.y);
+    const double downwind = from_rad == 0.0 ? -crash->position_m.y : -crash->position_m.x;
+    const double cross = from_rad == 0.0 ? crash->position_m.x : crash->position_m.y;
+    EXPECT_GT(downwind, 2.0);
+    EXPECT_LT(std::fabs(cross), 0.5 * downwind);
+  }
+}
+
+TEST(Faults, NearPositionTriggerAndInvalidFaults) {
+  Swarm s(IdealConfig(), {Spec({0, 0, 20})}, 1);
+  Fault f;
+  f.type = FaultType::kGnssLoss;
+  f.trigger = FaultTrigger::kNearPosition;
+  f.position_m = {50, 0, 20};
+  f.distance_m = 10.0;
+  s.InjectFault(f);
+  ASSERT_TRUE(s.ApplyCommand("test", 0, Goto({100, 0, 20}, 5.0, 9)).accepted);
+  const auto ev = FlyCollect(s, 15.0);
+  const Event* fault = Find(ev, EventType::kFault);
+  ASSERT_NE(fault, nullptr);
+  EXPECT_EQ(fault->fault, FaultType::kGnssLoss);
+  EXPECT_NEAR(fault->position_m.x, 40.0, 0.1);
+  const Event* aborted = Find(ev, EventType::kCommandAborted);
+  ASSERT_NE(aborted, nullptr);
+  EXPECT_EQ(aborted->command_id, 9u);
+  EXPECT_EQ(aborted->detail, "gnss lost: failsafe land");
+  Fault bad;
+  bad.motor = 4;  // a quad has rotors 0..3
+  EXPECT_THROW(s.InjectFault(bad), std::invalid_argument);
+  bad.motor = 0;
+  bad.uav = 3;
+  EXPECT_THROW(s.InjectFault(bad), std::out_of_range);
 }
 
 }  // namespace
