@@ -10,3 +10,10 @@ swarmsim_add_test(takeoff_batches_test SOURCES test/batches_test.cc
                   DEPS swarmsim::takeoff swarmsim::assignment swarmsim::formation)
 swarmsim_add_test(takeoff_plan_test SOURCES test/plan_test.cc
                   DEPS swarmsim::takeoff swarmsim::assignment swarmsim::formation)
+
+# The distributed take-off agents and their participant process.
+swarmsim_add_library(takeoff_agent
+  SOURCES main/takeoff_messages.cc main/takeoff_agent.cc
+  DEPS swarmsim::takeoff swarmsim::assignment swarmsim::formation swarmsim::agent)
+target_include_directories(swarmsim_takeoff_agent PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/main)
+swarmsim_add_executable(swarmsim-takeoff SOURCES main/main.cc DEPS swarmsim::takeoff_agent swarmsim::participant_main)

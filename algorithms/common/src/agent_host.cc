@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "swarmsim/interface/channels.h"
+#include "swarmsim/phase_t.hpp"
 #include "swarmsim/radio_rx_batch_t.hpp"
 #include "swarmsim/radio_tx_batch_t.hpp"
 #include "swarmsim/sim_event_batch_t.hpp"
@@ -24,13 +25,15 @@ void Actions::Event(std::int64_t t_ns, std::string kind, nlohmann::json detail) 
   events_.push_back({t_ns, std::move(kind), std::move(detail)});
 }
 
+void Actions::Hand(std::int64_t t_ns, HandOver hand_over) { hand_overs_.emplace_back(t_ns, std::move(hand_over)); }
+
 AgentHost::AgentHost(std::string module, std::vector<std::unique_ptr<Agent>> agents)
     : module_(std::move(module)), agents_(std::move(agents)), own_(agents_.size()) {
   for (std::size_t i = 0; i < own_.size(); ++i) own_[i].id = static_cast<std::int32_t>(i);
 }
 
 std::vector<std::string> AgentHost::Subscriptions() const {
-  return {std::string(channels::kSwarmState), std::string(channels::kRadioRx)};
+  return {std::string(channels::kSwarmState), std::string(channels::kRadioRx), std::string(channels::kPhase)};
 }
 
 void AgentHost::Step(const cosim::Window& window, const cosim::Inputs& inputs, cosim::Outbox& out) {
@@ -60,6 +63,15 @@ void AgentHost::Step(const cosim::Window& window, const cosim::Inputs& inputs, c
     }
   }
 
+  std::vector<std::vector<HandOver>> handed(agents_.size());
+  for (const cosim::Message& m : inputs.On(std::string(channels::kPhase))) {
+    phase_t phase = m.Decode<phase_t>();
+    if (phase.to_module != module_ || phase.uav < 0 || static_cast<std::size_t>(phase.uav) >= agents_.size()) continue;
+    HandOver h{phase.to_module, {phase.slot_m[0], phase.slot_m[1], phase.slot_m[2]}, phase.master_candidates,
+               nlohmann::json::parse(phase.detail, nullptr, false)};
+    handed[static_cast<std::size_t>(phase.uav)].push_back(std::move(h));
+  }
+
   radio_tx_batch_t tx;
   uav_command_batch_t commands;
   sim_event_batch_t events;
@@ -70,7 +82,7 @@ void AgentHost::Step(const cosim::Window& window, const cosim::Inputs& inputs, c
       return a.t_rx_ns != b.t_rx_ns ? a.t_rx_ns < b.t_rx_ns : a.src < b.src;
     });
     Actions act;
-    agents_[i]->Step(Tick{window.t_begin_ns, window.t_end_ns, own_[i], inbox}, act);
+    agents_[i]->Step(Tick{window.t_begin_ns, window.t_end_ns, own_[i], inbox, handed[i]}, act);
     const auto uav = static_cast<std::int32_t>(i);
     for (auto& p : act.packets_) {
       radio_packet_t packet;
@@ -88,6 +100,18 @@ void AgentHost::Step(const cosim::Window& window, const cosim::Inputs& inputs, c
     }
     for (auto& e : act.events_) {
       events.events.push_back(sim_event_t{e.t_ns, uav, e.kind, e.detail.dump()});
+    }
+    for (auto& [t_ns, h] : act.hand_overs_) {
+      phase_t phase;
+      phase.uav = uav;
+      phase.from_module = module_;
+      phase.to_module = h.to_module;
+      std::copy(h.slot_m.begin(), h.slot_m.end(), phase.slot_m);
+      phase.master_candidates = h.master_candidates;
+      phase.n_candidates = static_cast<std::int32_t>(h.master_candidates.size());
+      phase.detail = h.detail.dump();
+      out.Publish(channels::kPhase, t_ns, phase);
+      events.events.push_back(sim_event_t{t_ns, uav, "hand_over", nlohmann::json{{"to", h.to_module}}.dump()});
     }
   }
   if (!tx.packets.empty()) {

@@ -42,7 +42,9 @@ void HeartbeatAgent::Step(const agent::Tick& tick, agent::Actions& act) {
   const agent::OwnState& own = tick.own;
   switch (phase_) {
     case Phase::kGround:
-      if (own.t_ns >= 0 && own.owned) {
+      if (own.t_ns >= 0 && own.owned && own.mode == uav_state_t::MODE_HOLD) {
+        phase_ = Phase::kClimbing;  // handed over in the air by an earlier phase
+      } else if (own.t_ns >= 0 && own.owned) {
         uav_command_t takeoff = Command(uav_command_t::TAKEOFF);
         takeoff.altitude_m = params_.takeoff_altitude_m;
         act.Command(tick.t_begin_ns, Command(uav_command_t::ARM));

@@ -200,6 +200,32 @@ std::shared_ptr<Schema> HeartbeatParams() {
   return s;
 }
 
+std::shared_ptr<Schema> TakeoffParams() {
+  auto s = std::make_shared<Schema>();
+  s->Enum("air_shape", "matrix", {"linear", "circle", "matrix", "mesh", "random"},
+          "air formation (ArduSim's placement rules; docs/algorithms-planning.md)")
+      .Double("air_spacing_m", 20.0, 1.0, 1e4, "minimum distance between air slots [m]")
+      .Double("altitude_m", 30.0, 1.0, 1e4, "altitude of the air formation [m]")
+      .Double("heading_deg", 0.0, -360.0, 360.0, "formation axis, counter-clockwise from east [deg]")
+      .Enum("assignment", "kuhn_munkres", {"brute_force", "heuristic", "kuhn_munkres", "random"},
+            "which UAV takes which slot (thesis ch. 4)")
+      .Enum("procedure", "semi_simultaneous", {"sequential", "fast_sequential", "semi_simultaneous"},
+            "take-off procedure (thesis 5.1)")
+      .Enum("detector", "ed_cst", {"csth", "csth_rsr", "csth_dtd", "csth_rsr_dtd", "ed_cst"},
+            "conflict detection between flight paths (semi-simultaneous)")
+      .Enum("batching", "best", {"recursive", "dsatur", "best"}, "grouping of conflict-free UAVs into batches")
+      .Double("safety_m", 8.0, 0.1, 1000.0, "paths closer than this conflict [m] (thesis: 8 m)")
+      .Double("granularity_m", 2.0, 0.01, 100.0, "CSTH sampling step [m]")
+      .Double("search_range_m", 8.0, 0.0, 1000.0, "RSR altitude window [m]")
+      .Double("sa1_height_m", 10.0, 0.0, 1000.0, "first vertical climb, above the ground position [m]")
+      .Double("sa2_below_slot_m", 10.0, 0.0, 1000.0, "end of the diagonal, below the slot [m]")
+      .Double("speed_mps", 5.0, 0.1, 15.0, "speed of the diagonal and final legs [m/s]")
+      .Double("beacon_period_ms", 200.0, 10.0, 10000.0, "repetition period of every take-off message [ms]")
+      .Double("discovery_timeout_s", 20.0, 0.1, 1e5, "plan with the UAVs heard so far after this [s]")
+      .String("next_module", "", "module the UAVs are handed to in their slots (\"\" = stay)");
+  return s;
+}
+
 std::shared_ptr<Schema> ModuleHeader(const std::string& module) {
   auto s = std::make_shared<Schema>();
   s->Enum("module", std::nullopt, KnownModules(), "algorithm module (program swarmsim-<module>)")
@@ -213,6 +239,8 @@ std::shared_ptr<Schema> ModuleSchema(const YAML::Node& entry) {
   auto s = ModuleHeader(module);
   if (module == "heartbeat") {
     s->Map("params", HeartbeatParams(), "module parameters");
+  } else if (module == "takeoff") {
+    s->Map("params", TakeoffParams(), "module parameters");
   } else {
     // The module itself is wrong (reported); its parameters cannot be checked.
     Field params = MakeField("params", Kind::kAny, "module parameters");
@@ -244,7 +272,7 @@ Schema MakeScenarioSchema() {
 
 }  // namespace
 
-std::vector<std::string> KnownModules() { return {"heartbeat"}; }
+std::vector<std::string> KnownModules() { return {"heartbeat", "takeoff"}; }
 
 std::shared_ptr<Schema> ModuleEntrySchema(const std::string& module) {
   YAML::Node entry;

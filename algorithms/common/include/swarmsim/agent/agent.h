@@ -35,6 +35,14 @@ struct Received {
   std::vector<std::uint8_t> data;   ///< payload
 };
 
+/// Handing the UAV to the next phase's module (thesis: the take-off hands over to MUSCOP).
+struct HandOver {
+  std::string to_module;                        ///< module that commands the UAV from now on
+  std::array<double, 3> slot_m{};               ///< formation slot, offset from the formation centre, ENU [m]
+  std::vector<std::int32_t> master_candidates;  ///< UAV ids by distance to the formation centre
+  nlohmann::json detail = nlohmann::json::object();  ///< phase-specific data for the next module
+};
+
 /// What an agent does in one window; collected by the host.
 class Actions {
  public:
@@ -44,6 +52,8 @@ class Actions {
   void Command(std::int64_t t_ns, uav_command_t command);
   /// Logs event `kind` with fields `detail` (a JSON object) at `t_ns`.
   void Event(std::int64_t t_ns, std::string kind, nlohmann::json detail = nlohmann::json::object());
+  /// Hands the agent's UAV to another module at `t_ns` (the engine switches its owner).
+  void Hand(std::int64_t t_ns, HandOver hand_over);
 
  private:
   friend class AgentHost;
@@ -60,6 +70,7 @@ class Actions {
   std::vector<Packet> packets_;
   std::vector<uav_command_t> commands_;
   std::vector<LoggedEvent> events_;
+  std::vector<std::pair<std::int64_t, HandOver>> hand_overs_;
 };
 
 /// The window an agent advances through, and its inputs.
@@ -68,6 +79,7 @@ struct Tick {
   std::int64_t t_end_ns;                  ///< window end, exclusive [ns]
   const OwnState& own;                    ///< own UAV, as estimated at t_begin_ns
   const std::vector<Received>& received;  ///< receptions since the last tick, by time
+  const std::vector<HandOver>& handed_over;  ///< hand-overs of this UAV to this module since the last tick
 };
 
 /// The behaviour of one UAV.

@@ -2,7 +2,7 @@
 // participant. It splits the swarm state (estimates only) and the receptions
 // by UAV, steps the agents in id order, and batches what they do.
 //
-// Subscribes: SWARM_STATE, RADIO_RX. Publishes: COMMANDS, RADIO_TX, EVENTS.
+// Subscribes: SWARM_STATE, RADIO_RX, PHASE. Publishes: COMMANDS, RADIO_TX, EVENTS, PHASE.
 #pragma once
 
 #include <memory>

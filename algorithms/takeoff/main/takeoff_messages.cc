@@ -1,0 +1,103 @@
+#include "takeoff_messages.h"
+
+#include <cstring>
+
+namespace swarmsim::takeoff {
+
+namespace {
+
+class Writer {
+ public:
+  template <class T>
+  void Put(T value) {
+    const auto* p = reinterpret_cast<const std::uint8_t*>(&value);
+    bytes_.insert(bytes_.end(), p, p + sizeof value);
+  }
+  std::vector<std::uint8_t> Take() { return std::move(bytes_); }
+
+ private:
+  std::vector<std::uint8_t> bytes_;
+};
+
+class Reader {
+ public:
+  explicit Reader(const std::vector<std::uint8_t>& bytes) : bytes_(bytes) {}
+  template <class T>
+  bool Get(T* value) {
+    if (pos_ + sizeof(T) > bytes_.size()) return false;
+    std::memcpy(value, bytes_.data() + pos_, sizeof(T));
+    pos_ += sizeof(T);
+    return true;
+  }
+  bool AtEnd() const { return pos_ == bytes_.size(); }
+
+ private:
+  const std::vector<std::uint8_t>& bytes_;
+  std::size_t pos_ = 0;
+};
+
+}  // namespace
+
+std::vector<std::uint8_t> Encode(const Message& m) {
+  Writer w;
+  w.Put(static_cast<std::uint8_t>(m.type));
+  w.Put(m.sender);
+  switch (m.type) {
+    case MessageType::kHello:
+      for (double v : m.ground_m) w.Put(v);
+      break;
+    case MessageType::kPlan:
+      w.Put(m.chunk);
+      w.Put(m.chunks);
+      w.Put(m.release);
+      w.Put(m.steps);
+      w.Put(static_cast<std::uint16_t>(m.entries.size()));
+      for (const PlanEntry& e : m.entries) {
+        w.Put(e.uav);
+        w.Put(e.rank);
+        w.Put(e.step);
+        for (double v : e.slot_m) w.Put(v);
+      }
+      break;
+    case MessageType::kGo:
+      w.Put(m.released_step);
+      break;
+    default:
+      break;
+  }
+  return w.Take();
+}
+
+std::optional<Message> Decode(const std::vector<std::uint8_t>& data) {
+  Reader r(data);
+  Message m;
+  std::uint8_t type = 0;
+  if (!r.Get(&type) || type < 1 || type > 7 || !r.Get(&m.sender)) return std::nullopt;
+  m.type = static_cast<MessageType>(type);
+  bool ok = true;
+  switch (m.type) {
+    case MessageType::kHello:
+      for (double& v : m.ground_m) ok = ok && r.Get(&v);
+      break;
+    case MessageType::kPlan: {
+      std::uint16_t n = 0;
+      ok = r.Get(&m.chunk) && r.Get(&m.chunks) && r.Get(&m.release) && r.Get(&m.steps) && r.Get(&n);
+      for (std::uint16_t i = 0; ok && i < n; ++i) {
+        PlanEntry e;
+        ok = r.Get(&e.uav) && r.Get(&e.rank) && r.Get(&e.step);
+        for (double& v : e.slot_m) ok = ok && r.Get(&v);
+        m.entries.push_back(e);
+      }
+      break;
+    }
+    case MessageType::kGo:
+      ok = r.Get(&m.released_step);
+      break;
+    default:
+      break;
+  }
+  if (!ok || !r.AtEnd()) return std::nullopt;
+  return m;
+}
+
+}  // namespace swarmsim::takeoff
