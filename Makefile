@@ -1,8 +1,10 @@
 # The two commands of the quick start, and their parts.
 #   make run    install dependencies, build, run scenarios/quickstart.yaml
-#   make test   install dependencies, build, run every test
+#   make test   install dependencies, build, run every test (CTest, then pytest of
+#               bindings/python in .venv, inside a private network namespace)
 PRESET ?= release
 OUT ?= runs/quickstart
+BUILD_DIR = $(if $(filter debug,$(PRESET)),build-debug,build)
 
 .PHONY: setup build run test bench clean
 
@@ -18,6 +20,7 @@ run: build
 
 test: build
 	@ctest --preset $(PRESET)
+	@SWARMSIM_BIN=$(CURDIR)/$(BUILD_DIR)/bin/swarmsim tests/netns-exec.sh .venv/bin/python -m pytest -q -p no:cacheprovider bindings/python/tests
 
 bench: build
 	@bench/run-all.sh

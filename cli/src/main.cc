@@ -2,12 +2,17 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <string_view>
 
 #include "run_command.h"
 #include "swarmsim/scenario/scenario.h"
 #include "swarmsim/interface/version.h"
 
 int main(int argc, char** argv) {
+  // Sweeps and plots live in the Python package (bindings/python).
+  if (argc > 1 && (std::string_view(argv[1]) == "sweep" || std::string_view(argv[1]) == "plot")) {
+    return swarmsim::cli::DelegateToPython(argc, argv);
+  }
   CLI::App app{"swarmsim: deterministic co-simulation of UAV swarms"};
   app.set_version_flag("--version", swarmsim::kVersion);
   app.require_subcommand(1);

@@ -6,7 +6,9 @@
 
 #include <atomic>
 #include <chrono>
+#include <cerrno>
 #include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -64,7 +66,28 @@ struct Participant {
   std::string program;
   int module_index;  // -1 for engine and netsim
   bool finisher;
+  std::vector<std::string> leading_args = {};  // before the usual flags (python modules)
 };
+
+// The interpreter of `module: python`: $SWARMSIM_PYTHON, else the source tree's
+// .venv/bin/python (the tree holding the build folder holding bin/).
+std::string PythonInterpreter(const std::string& bin) {
+  if (const char* env = std::getenv("SWARMSIM_PYTHON"); env && *env) return env;
+  const fs::path venv = fs::path(bin) / ".." / ".." / ".venv" / "bin" / "python";
+  // Not canonical: a venv interpreter is a symlink that must be started through the venv.
+  if (fs::exists(venv)) return venv.lexically_normal().string();
+  throw std::runtime_error("module: python needs an interpreter with the swarmsim package: set SWARMSIM_PYTHON "
+                           "or run scripts/setup-deps.sh (creates " + venv.lexically_normal().string() + ")");
+}
+
+// `params.script` of a python module: a .py path relative to the scenario file, or a dotted module name.
+std::string PythonScript(const scenario::Scenario& s, const YAML::Node& module) {
+  const std::string script = module["params"]["script"].as<std::string>();
+  if (script.find('/') == std::string::npos && !script.ends_with(".py")) return script;
+  fs::path path(script);
+  if (path.is_relative()) path = fs::absolute(fs::path(s.path).parent_path()) / path;
+  return path.lexically_normal().string();
+}
 
 std::vector<Participant> ParticipantsOf(const scenario::Scenario& s) {
   const std::string bin = ExecutableDir();
@@ -72,8 +95,14 @@ std::vector<Participant> ParticipantsOf(const scenario::Scenario& s) {
                                 {2, "netsim", bin + "/swarmsim-netsim", -1, false}};
   const YAML::Node modules = s.resolved["modules"];
   for (std::size_t i = 0; i < modules.size(); ++i) {
-    list.push_back({static_cast<std::int32_t>(3 + i), modules[i]["name"].as<std::string>(),
-                    bin + "/swarmsim-" + modules[i]["module"].as<std::string>(), static_cast<int>(i), true});
+    const std::string module = modules[i]["module"].as<std::string>();
+    Participant p{static_cast<std::int32_t>(3 + i), modules[i]["name"].as<std::string>(),
+                  bin + "/swarmsim-" + module, static_cast<int>(i), true};
+    if (module == "python") {
+      p.program = PythonInterpreter(bin);
+      p.leading_args = {"-m", "swarmsim.module", PythonScript(s, modules[i])};
+    }
+    list.push_back(std::move(p));
   }
   return list;
 }
@@ -138,11 +167,11 @@ void Run::Launch() {
   }
   const double timeout_s = scenario_.resolved["cosim"]["timeout_s"].as<double>();
   for (const Participant& p : participants_) {
-    ChildSpec spec{p.name, p.program,
+    ChildSpec spec{p.name, p.program, p.leading_args, out_dir_ + "/logs/" + p.name + ".log"};
+    spec.args.insert(spec.args.end(),
                    {"--lcm-url", url_, "--run-id", run_id_, "--id", std::to_string(p.id), "--name", p.name,
                     "--scenario", out_dir_ + "/scenario.resolved.yaml", "--out", out_dir_,
-                    "--coordinator-timeout", std::to_string(std::max(10.0, 2.5 * timeout_s))},
-                   out_dir_ + "/logs/" + p.name + ".log"};
+                    "--coordinator-timeout", std::to_string(std::max(10.0, 2.5 * timeout_s))});
     if (p.module_index >= 0) {
       spec.args.push_back("--module-index");
       spec.args.push_back(std::to_string(p.module_index));
@@ -282,6 +311,22 @@ int RunScenario(const RunOptions& options) {
   ::sigaction(SIGTERM, &action, nullptr);
   Run run(options, std::move(s), out);
   return run.Execute();
+}
+
+int DelegateToPython(int argc, char** argv) {
+  try {
+    const std::string python = PythonInterpreter(ExecutableDir());
+    std::vector<std::string> args{python, "-m", "swarmsim"};
+    for (int i = 1; i < argc; ++i) args.emplace_back(argv[i]);
+    std::vector<char*> cargs;
+    for (std::string& a : args) cargs.push_back(a.data());
+    cargs.push_back(nullptr);
+    ::execv(python.c_str(), cargs.data());
+    std::cerr << "swarmsim: cannot start " << python << ": " << std::strerror(errno) << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "swarmsim: " << e.what() << "\n";
+  }
+  return 2;
 }
 
 int ValidateScenario(const std::string& scenario_path, bool print_resolved) {

@@ -22,6 +22,11 @@ struct RunOptions {
 /// 2 invalid scenario or options, 130 interrupted.
 int RunScenario(const RunOptions& options);
 
+/// `swarmsim sweep ...` and `swarmsim plot ...`: replaces this process with
+/// `<python> -m swarmsim <argv[1:]>` (interpreter: $SWARMSIM_PYTHON, else the
+/// source tree's .venv/bin/python). Returns 2 only if that cannot start.
+int DelegateToPython(int argc, char** argv);
+
 /// `swarmsim validate`: 0 if valid (prints a summary, or the resolved YAML if
 /// `print_resolved`), 2 with the errors on stderr otherwise.
 int ValidateScenario(const std::string& scenario_path, bool print_resolved);

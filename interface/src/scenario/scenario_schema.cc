@@ -70,6 +70,16 @@ std::shared_ptr<Schema> HeartbeatParams() {
   return s;
 }
 
+std::shared_ptr<Schema> PythonParams() {
+  auto s = std::make_shared<Schema>();
+  s->String("script", std::nullopt,
+            "the agent module: a .py file (relative to the scenario file) or a dotted module name");
+  Field args = MakeField("args", Kind::kAny, "free-form map handed to the script as `context.args`");
+  args.default_value = YAML::Node(YAML::NodeType::Map);
+  s->Add(std::move(args));
+  return s;
+}
+
 std::shared_ptr<Schema> ModuleHeader(const std::string& module) {
   auto s = std::make_shared<Schema>();
   s->Enum("module", std::nullopt, KnownModules(), "algorithm module (program swarmsim-<module>)")
@@ -83,6 +93,8 @@ std::shared_ptr<Schema> ModuleSchema(const YAML::Node& entry) {
   auto s = ModuleHeader(module);
   if (module == "heartbeat") {
     s->Map("params", HeartbeatParams(), "module parameters");
+  } else if (module == "python") {
+    s->Map("params", PythonParams(), "module parameters (run by `python -m swarmsim.module`)");
   } else {
     // The module itself is wrong (reported); its parameters cannot be checked.
     Field params = MakeField("params", Kind::kAny, "module parameters");
@@ -112,7 +124,7 @@ Schema MakeScenarioSchema() {
 
 }  // namespace
 
-std::vector<std::string> KnownModules() { return {"heartbeat"}; }
+std::vector<std::string> KnownModules() { return {"heartbeat", "python"}; }
 
 std::shared_ptr<Schema> ModuleEntrySchema(const std::string& module) {
   YAML::Node entry;

@@ -1,0 +1,168 @@
+"""Plots of a run's outputs (docs/outputs.md), with matplotlib's Agg backend.
+
+Each function takes a Result (or a run folder) and a path; the suffix picks
+the format (.png, .svg, .pdf). They only use the generic output columns, so
+they work for every module:
+
+- trajectories_xy: top-down truth tracks per UAV (start o, end x);
+- altitude: z over time per UAV;
+- delivery: delivery ratio per directed link against the links' mean distance;
+- delay: distribution of per-link mean delays (radio.csv);
+- timeline: events over time per UAV, one marker row per event kind.
+
+`plot_run(run_dir, out_dir)` writes all that the run's files allow and returns the paths.
+"""
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import List, Optional, Union
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+
+from swarmsim.runs import Result  # noqa: E402
+
+PathLike = Union[str, os.PathLike]
+
+
+def _result(run) -> Result:
+    return run if isinstance(run, Result) else Result(run)
+
+
+def _save(fig, path: PathLike) -> Path:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def _title(r: Result, what: str) -> str:
+    try:
+        rj = r.run_json
+        return f"{rj.get('name') or r.dir.name} (seed {rj.get('seed')}): {what}"
+    except (OSError, ValueError):
+        return what
+
+
+def trajectories_xy(run, path: PathLike) -> Path:
+    """Top-down view of every UAV's true track (x east, y north)."""
+    r = _result(run)
+    tr = r.trajectories
+    fig, ax = plt.subplots(figsize=(6, 6))
+    for uav, g in tr.groupby("uav"):
+        line, = ax.plot(g["x_m"], g["y_m"], lw=1, label=f"UAV {uav}")
+        ax.plot(g["x_m"].iloc[0], g["y_m"].iloc[0], "o", color=line.get_color(), ms=4)
+        ax.plot(g["x_m"].iloc[-1], g["y_m"].iloc[-1], "x", color=line.get_color(), ms=5)
+    ax.set_xlabel("x east [m]")
+    ax.set_ylabel("y north [m]")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.grid(alpha=0.3)
+    if tr["uav"].nunique() <= 12:
+        ax.legend(fontsize=7, loc="best")
+    ax.set_title(_title(r, "trajectories"), fontsize=9)
+    return _save(fig, path)
+
+
+def altitude(run, path: PathLike) -> Path:
+    """True altitude z over time per UAV."""
+    r = _result(run)
+    tr = r.trajectories
+    fig, ax = plt.subplots(figsize=(7, 3.5))
+    for uav, g in tr.groupby("uav"):
+        ax.plot(g["t_s"], g["z_m"], lw=1, label=f"UAV {uav}")
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("altitude z [m]")
+    ax.grid(alpha=0.3)
+    ax.set_title(_title(r, "altitude"), fontsize=9)
+    return _save(fig, path)
+
+
+def link_distances(r: Result) -> pd.DataFrame:
+    """radio.csv with `distance_m`: mean true distance between src and dst over the run."""
+    radio, tr = r.radio.copy(), r.trajectories
+    if radio.empty:
+        return radio
+    pos = {u: g.sort_values("t_s")[["x_m", "y_m", "z_m"]].to_numpy() for u, g in tr.groupby("uav")}
+    dist = []
+    for s, d in zip(radio["src"], radio["dst"]):
+        a, b = pos.get(s), pos.get(d)
+        if a is None or b is None:
+            dist.append(np.nan)
+            continue
+        n = min(len(a), len(b))
+        dist.append(float(np.linalg.norm(a[:n] - b[:n], axis=1).mean()))
+    radio["distance_m"] = dist
+    return radio
+
+
+def delivery(run, path: PathLike) -> Path:
+    """Delivery ratio of each directed link against its mean distance."""
+    r = _result(run)
+    radio = link_distances(r)
+    fig, ax = plt.subplots(figsize=(6, 4))
+    if not radio.empty:
+        ax.scatter(radio["distance_m"], radio["delivery_ratio"], s=12, alpha=0.7)
+    ax.set_xlabel("mean link distance [m]")
+    ax.set_ylabel("delivery ratio")
+    ax.set_ylim(-0.05, 1.05)
+    ax.grid(alpha=0.3)
+    ax.set_title(_title(r, "delivery ratio per link"), fontsize=9)
+    return _save(fig, path)
+
+
+def delay(run, path: PathLike) -> Path:
+    """Histogram of the per-link mean delays [ms]."""
+    r = _result(run)
+    radio = r.radio
+    fig, ax = plt.subplots(figsize=(6, 4))
+    if not radio.empty:
+        values = radio["mean_delay_ms"].dropna().to_numpy()
+        ax.hist(values, bins=min(30, max(5, len(values) // 3)), color="tab:blue", alpha=0.8)
+    ax.set_xlabel("mean delay per link [ms]")
+    ax.set_ylabel("links")
+    ax.grid(alpha=0.3)
+    ax.set_title(_title(r, "delay distribution"), fontsize=9)
+    return _save(fig, path)
+
+
+def timeline(run, path: PathLike, kinds: Optional[List[str]] = None) -> Path:
+    """Events over time: one row per UAV, one marker per event kind (take-off, waypoints, landing...)."""
+    r = _result(run)
+    ev = r.events
+    ev = ev[ev["uav"] >= 0] if not ev.empty else ev
+    if kinds is not None and not ev.empty:
+        ev = ev[ev["kind"].isin(kinds)]
+    fig, ax = plt.subplots(figsize=(8, 0.8 + 0.3 * max(4, ev["uav"].nunique() if not ev.empty else 4)))
+    markers = "o^sDv<>phX*"
+    for i, (kind, g) in enumerate(ev.groupby("kind") if not ev.empty else []):
+        ax.scatter(g["t_s"], g["uav"], marker=markers[i % len(markers)], s=18, label=kind)
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("UAV")
+    ax.grid(alpha=0.3)
+    if not ev.empty:
+        ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.0, 0.5))
+    ax.set_title(_title(r, "event timeline"), fontsize=9)
+    return _save(fig, path)
+
+
+def plot_run(run, out_dir: Optional[PathLike] = None, fmt: str = "png") -> List[Path]:
+    """Every plot the run's files allow, into `out_dir` (default `<run>/plots`)."""
+    r = _result(run)
+    out = Path(out_dir) if out_dir is not None else r.dir / "plots"
+    written = []
+    if not r.trajectories.empty:
+        written.append(trajectories_xy(r, out / f"trajectories.{fmt}"))
+        written.append(altitude(r, out / f"altitude.{fmt}"))
+    if not r.radio.empty:
+        written.append(delivery(r, out / f"delivery.{fmt}"))
+        written.append(delay(r, out / f"delay.{fmt}"))
+    if not r.events.empty:
+        written.append(timeline(r, out / f"timeline.{fmt}"))
+    return written

@@ -1,0 +1,319 @@
+"""Parameter sweeps: a base scenario, parameter grids over dotted keys, a seed list.
+
+    # sweep.yaml
+    base: ../scenarios/quickstart.yaml      # relative to this file
+    out: runs/period_sweep                  # default: runs/<file stem>, relative to the cwd
+    grid:                                   # cartesian product over dotted keys
+      modules.0.params.period_ms: [100, 200, 400]
+      uavs.count: [4, 8]
+    seeds: [1, 2, 3, 4]                     # or {from: 1, count: 4}
+    workers: 2                              # local parallel runs (default: CPU count)
+    scheduler: tcp://10.0.0.5:8786          # optional: run on this Dask cluster instead
+
+Every (grid point, seed) is one run in `<out>/runs/<index>-<hash>/`, started as
+`swarmsim run` with its own output folder (the CLI gives each run its own LCM
+port and run id, so runs never hear each other). A run whose run.json says
+`completed` is not redone, so an interrupted sweep resumes where it stopped.
+The table `<out>/results.csv` and `<out>/results.parquet` holds one row per
+run: `run`, `index`, `seed`, one column per grid key, `status`, `returncode`,
+`error`, `wall_time_s`, `sim_time_s`, and the run's metrics flattened as
+`metrics.<participant>.<key>`.
+"""
+from __future__ import annotations
+
+import concurrent.futures as cf
+import copy
+import hashlib
+import itertools
+import json
+import multiprocessing
+import os
+import subprocess
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Dict, List, Optional, Sequence, Union
+
+import pandas as pd
+import yaml
+
+from swarmsim.runs import find_cli, flatten
+
+PathLike = Union[str, os.PathLike]
+
+
+def set_dotted(tree: Any, key: str, value: Any) -> None:
+    """Sets `tree[a][b][0][c] = value` for key "a.b.0.c" (numeric parts index lists)."""
+    parts = key.split(".")
+    node = tree
+    for i, part in enumerate(parts):
+        last = i == len(parts) - 1
+        if isinstance(node, list):
+            idx = int(part)
+            if idx >= len(node):
+                raise KeyError(f"{key}: index {idx} is past the end of a list of {len(node)}")
+            if last:
+                node[idx] = value
+            else:
+                node = node[idx]
+        else:
+            if last:
+                node[part] = value
+            else:
+                if part not in node or node[part] is None:
+                    node[part] = {}
+                node = node[part]
+
+
+def _absolute_scripts(scenario: Dict[str, Any], base_dir: Path) -> None:
+    """`module: python` scripts are relative to the base scenario; derived scenarios live elsewhere."""
+    for m in scenario.get("modules") or []:
+        if isinstance(m, dict) and m.get("module") == "python":
+            script = (m.get("params") or {}).get("script")
+            if isinstance(script, str) and ("/" in script or script.endswith(".py")) and \
+                    not os.path.isabs(script):
+                m["params"]["script"] = str((base_dir / script).resolve())
+
+
+@dataclass
+class Sweep:
+    """A sweep: `base` scenario (path or dict), `grid` of dotted keys -> values, `seeds`."""
+    base: Union[PathLike, Dict[str, Any]]
+    grid: Dict[str, List[Any]] = field(default_factory=dict)
+    seeds: List[int] = field(default_factory=lambda: [1])
+    out: Optional[PathLike] = None
+    workers: Optional[int] = None
+    scheduler: Optional[str] = None
+    timeout_s: Optional[float] = None  # per run; None = no limit
+    base_dir: Optional[Path] = None    # folder relative paths of the base scenario refer to
+
+    @classmethod
+    def from_yaml(cls, path: PathLike) -> "Sweep":
+        path = Path(path)
+        with open(path) as f:
+            spec = yaml.safe_load(f) or {}
+        unknown = set(spec) - {"base", "grid", "seeds", "out", "workers", "scheduler", "timeout_s"}
+        if unknown:
+            raise ValueError(f"{path}: unknown keys {sorted(unknown)} (allowed: base, grid, seeds, out, "
+                             f"workers, scheduler, timeout_s)")
+        if "base" not in spec:
+            raise ValueError(f"{path}: base: required (the scenario to vary)")
+        base = spec["base"]
+        if isinstance(base, str) and not os.path.isabs(base):
+            base = str((path.parent / base).resolve())
+        seeds = spec.get("seeds", [1])
+        if isinstance(seeds, dict):
+            seeds = list(range(int(seeds.get("from", 1)), int(seeds.get("from", 1)) + int(seeds["count"])))
+        grid = spec.get("grid") or {}
+        for k, v in grid.items():
+            if not isinstance(v, list) or not v:
+                raise ValueError(f"{path}: grid.{k}: must be a non-empty list of values")
+        return cls(base=base, grid=grid, seeds=[int(s) for s in seeds],
+                   out=spec.get("out") or f"runs/{path.stem}", workers=spec.get("workers"),
+                   scheduler=spec.get("scheduler"), timeout_s=spec.get("timeout_s"))
+
+    def base_scenario(self) -> Dict[str, Any]:
+        if isinstance(self.base, dict):
+            return copy.deepcopy(self.base)
+        with open(self.base) as f:
+            return yaml.safe_load(f)
+
+    def points(self) -> List[Dict[str, Any]]:
+        """The grid points, in a fixed order (keys as written, values as listed)."""
+        keys = list(self.grid)
+        return [dict(zip(keys, values)) for values in itertools.product(*(self.grid[k] for k in keys))]
+
+    def tasks(self, out: Path) -> List[Dict[str, Any]]:
+        """One task per (grid point, seed), each with its scenario and its own run folder."""
+        base = self.base_scenario()
+        base_dir = self.base_dir or (Path(self.base).resolve().parent if not isinstance(self.base, dict)
+                                     else Path.cwd())
+        _absolute_scripts(base, base_dir)
+        tasks = []
+        index = 0
+        for point in self.points():
+            for seed in self.seeds:
+                scenario = copy.deepcopy(base)
+                for key, value in point.items():
+                    set_dotted(scenario, key, value)
+                ident = json.dumps({"params": point, "seed": seed}, sort_keys=True, default=str)
+                digest = hashlib.sha1(ident.encode()).hexdigest()[:8]
+                tasks.append({"index": index, "run": f"{index:04d}-{digest}", "seed": seed, "params": point,
+                              "scenario": scenario, "dir": str(out / "runs" / f"{index:04d}-{digest}"),
+                              "timeout_s": self.timeout_s})
+                index += 1
+        return tasks
+
+
+def _read_run_json(run_dir: Path) -> Optional[Dict[str, Any]]:
+    try:
+        with open(run_dir / "run.json") as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return None
+
+
+def _row(task: Dict[str, Any], run_json: Optional[Dict[str, Any]], returncode: Optional[int], error: str,
+         reused: bool) -> Dict[str, Any]:
+    row: Dict[str, Any] = {"run": task["run"], "index": task["index"], "seed": task["seed"]}
+    row.update(task["params"])
+    status = (run_json or {}).get("status", "missing")
+    row.update({"status": status, "returncode": returncode, "reused": reused, "error": error,
+                "wall_time_s": (run_json or {}).get("wall_time_s"), "sim_time_s": (run_json or {}).get("sim_time_s"),
+                "dir": task["dir"]})
+    if run_json and status == "completed":
+        for k, v in flatten(run_json.get("metrics", {})).items():
+            row[f"metrics.{k}"] = v
+    elif run_json and "failure" in run_json and not error:
+        row["error"] = str(run_json["failure"].get("reason", ""))
+    return row
+
+
+def is_finished(run_dir: PathLike) -> bool:
+    """A run folder whose run.json says `completed` (what resuming skips)."""
+    rj = _read_run_json(Path(run_dir))
+    return bool(rj) and rj.get("status") == "completed"
+
+
+def run_task(task: Dict[str, Any]) -> Dict[str, Any]:
+    """Runs one task of a sweep (in a worker process, or on a Dask worker) and returns its row."""
+    run_dir = Path(task["dir"])
+    if is_finished(run_dir):
+        return _row(task, _read_run_json(run_dir), 0, "", reused=True)
+    run_dir.mkdir(parents=True, exist_ok=True)
+    scenario_path = run_dir / "scenario.yaml"
+    with open(scenario_path, "w") as f:
+        yaml.safe_dump(task["scenario"], f, sort_keys=False)
+    cmd = [task.get("cli") or find_cli(), "run", str(scenario_path), "--out", str(run_dir),
+           "--seed", str(task["seed"]), "--quiet"]
+    env = dict(os.environ)
+    if task.get("python"):
+        env.setdefault("SWARMSIM_PYTHON", task["python"])
+    error = ""
+    try:
+        proc = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                              timeout=task.get("timeout_s"))
+        returncode = proc.returncode
+        if returncode != 0:
+            error = proc.stderr.strip().splitlines()[0] if proc.stderr.strip() else f"exit {returncode}"
+    except subprocess.TimeoutExpired:
+        returncode, error = None, f"timed out after {task.get('timeout_s')} s"
+    return _row(task, _read_run_json(run_dir), returncode, error, reused=False)
+
+
+class _Progress:
+    """One self-overwriting line on a TTY; nothing otherwise."""
+
+    def __init__(self, total: int, enabled: Optional[bool]):
+        self.total, self.done, self.failed, self.reused = total, 0, 0, 0
+        self.enabled = sys.stderr.isatty() if enabled is None else enabled
+        self.start = time.monotonic()
+
+    def update(self, row: Dict[str, Any]) -> None:
+        self.done += 1
+        self.failed += row["status"] != "completed"
+        self.reused += bool(row.get("reused"))
+        if not self.enabled:
+            return
+        width = 30
+        filled = int(width * self.done / max(1, self.total))
+        elapsed = time.monotonic() - self.start
+        sys.stderr.write(f"\rsweep [{'#' * filled}{'.' * (width - filled)}] {self.done}/{self.total}"
+                         f"  {self.failed} failed  {self.reused} reused  {elapsed:.0f} s ")
+        sys.stderr.flush()
+
+    def finish(self) -> None:
+        if self.enabled:
+            sys.stderr.write("\n")
+            sys.stderr.flush()
+
+
+def _table(rows: List[Dict[str, Any]], out: Path) -> pd.DataFrame:
+    df = pd.DataFrame(sorted(rows, key=lambda r: r["index"]))
+    out.mkdir(parents=True, exist_ok=True)
+    df.to_csv(out / "results.csv", index=False)
+    try:
+        df.to_parquet(out / "results.parquet", index=False)
+    except Exception:  # mixed-type object columns: store them as text
+        fixed = df.copy()
+        for c in fixed.columns:
+            if fixed[c].dtype == object:
+                fixed[c] = fixed[c].map(lambda v: None if v is None else str(v))
+        fixed.to_parquet(out / "results.parquet", index=False)
+    return df
+
+
+def run_sweep(sweep: Union[Sweep, PathLike], *, out: Optional[PathLike] = None, workers: Optional[int] = None,
+              scheduler: Optional[str] = None, progress: Optional[bool] = None,
+              limit: Optional[int] = None) -> pd.DataFrame:
+    """Runs every run of `sweep` (a Sweep or a sweep YAML path) not yet finished; returns the table.
+
+    Local by default, `workers` runs at a time in a process pool; on the Dask cluster at
+    `scheduler` (an address such as tcp://host:8786) when given. `limit` stops after that
+    many runs have been started (testing; the table then holds the runs that were done).
+    """
+    if not isinstance(sweep, Sweep):
+        sweep = Sweep.from_yaml(sweep)
+    out_dir = Path(out or sweep.out or "runs/sweep").resolve()
+    tasks = sweep.tasks(out_dir)
+    cli, python = find_cli(), os.environ.get("SWARMSIM_PYTHON", sys.executable)
+    for t in tasks:
+        t["cli"], t["python"] = cli, python
+    if limit is not None:
+        tasks = tasks[:limit]
+    out_dir.mkdir(parents=True, exist_ok=True)
+    with open(out_dir / "sweep.json", "w") as f:
+        json.dump({"grid": sweep.grid, "seeds": sweep.seeds, "runs": len(tasks),
+                   "base": sweep.base if not isinstance(sweep.base, dict) else "<dict>"}, f, indent=2, default=str)
+    bar = _Progress(len(tasks), progress)
+    rows: List[Dict[str, Any]] = []
+    # Finished runs are read here, not sent to a worker.
+    pending = []
+    for t in tasks:
+        if is_finished(t["dir"]):
+            rows.append(_row(t, _read_run_json(Path(t["dir"])), 0, "", reused=True))
+            bar.update(rows[-1])
+        else:
+            pending.append(t)
+    scheduler = scheduler or sweep.scheduler
+    try:
+        if scheduler:
+            _run_dask(pending, scheduler, rows, bar)
+        else:
+            _run_local(pending, workers or sweep.workers or os.cpu_count() or 1, rows, bar)
+    finally:
+        bar.finish()
+        table = _table(rows, out_dir)
+    return table
+
+
+def _run_local(tasks, workers: int, rows, bar) -> None:
+    if not tasks:
+        return
+    ctx = multiprocessing.get_context("spawn")  # no fork of a process that may hold threads
+    with cf.ProcessPoolExecutor(max_workers=min(workers, len(tasks)), mp_context=ctx) as pool:
+        futures = [pool.submit(run_task, t) for t in tasks]
+        try:
+            for fut in cf.as_completed(futures):
+                rows.append(fut.result())
+                bar.update(rows[-1])
+        except BaseException:
+            for f in futures:
+                f.cancel()
+            raise
+
+
+def _run_dask(tasks, scheduler: str, rows, bar) -> None:
+    if not tasks:
+        return
+    from dask.distributed import Client, as_completed
+    with Client(scheduler) as client:
+        futures = client.map(run_task, tasks, pure=False)
+        try:
+            for fut in as_completed(futures):
+                rows.append(fut.result())
+                bar.update(rows[-1])
+        except BaseException:
+            client.cancel(futures)
+            raise
