@@ -141,7 +141,9 @@ def main(argv=None) -> int:
         if a.bus_loss > 0:
             transport = cosim.LossyTransport(transport, a.bus_loss, a.id * 7919)
         options = cosim.ParticipantOptions(a.name, a.id, a.run_id, coordinator_timeout_s=a.coordinator_timeout)
-        cosim.Participant(options, transport).run(model)
+        participant = cosim.Participant(options, transport)
+        participant.run(model)
+        print(f"{prog}: STOP after {participant.steps_done} steps", file=sys.stderr, flush=True)
         return 0
     except Exception as e:  # reported like the C++ participants: "<program>: error: <what>"
         import traceback

@@ -1,0 +1,21 @@
+"""The Python LCM types are the C++ ones: same fingerprints (the interface version)."""
+from swarmsim import lcmtypes
+
+
+def test_fingerprints_match_the_cpp_build(waypoints_run):
+    interface = waypoints_run.run_json["versions"]["interface"]
+    assert len(interface) >= 10
+    for name, hex_hash in interface.items():
+        t = getattr(lcmtypes, name)
+        assert t._get_packed_fingerprint().hex() == hex_hash, name
+
+
+def test_python_encodings_are_decoded_by_cpp(waypoints_run):
+    # The Python agents' COMMANDS, RADIO_TX and EVENTS were decoded by the C++ engine,
+    # netsim and coordinator: every command accepted, every packet delivered to 3 peers.
+    m = waypoints_run.metrics
+    assert m["engine"]["commands_rejected"] == 0
+    accepted = waypoints_run.events.query("kind == 'command_accepted'")
+    assert len(accepted) >= 4 * 7  # arm, takeoff, 4 gotos, land per UAV
+    assert m["netsim"]["packets_sent"] > 0
+    assert m["netsim"]["receptions"] == 3 * m["netsim"]["packets_sent"]

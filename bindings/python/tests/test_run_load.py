@@ -1,0 +1,59 @@
+"""swarmsim.run() and swarmsim.load()."""
+import pandas as pd
+import pytest
+
+import swarmsim
+from conftest import DATA
+
+TRAJECTORY_COLUMNS = ("t_s,uav,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,qw,qx,qy,qz,est_x_m,est_y_m,est_z_m,"
+                      "est_vx_mps,est_vy_mps,est_vz_mps,mode,battery_soc,energy_wh").split(",")
+
+
+def test_run_returns_the_outputs_and_load_reads_them_back(tmp_path):
+    r = swarmsim.run(DATA / "heartbeat_tiny.yaml", seed=9, out=tmp_path / "run")
+    assert r.status == "completed"
+    assert r.run_json["seed"] == 9 and r.scenario["seed"] == 9
+    hb = r.metrics["heartbeat"]
+    assert hb["heartbeats_sent"] == 30 and hb["delivery_ratio"] == 1.0
+    assert r.metrics["events"] == len(r.events)
+    assert list(r.events.columns[:5]) == ["t_s", "t_ns", "source", "uav", "kind"]
+    assert set(r.events["kind"]) >= {"heartbeat_start", "land_sent", "landed"}
+    assert list(r.trajectories.columns) == TRAJECTORY_COLUMNS
+    assert sorted(r.trajectories["uav"].unique()) == [0, 1, 2]
+    assert list(r.radio.columns) == ["src", "dst", "sent", "delivered", "lost", "delivery_ratio", "mean_delay_ms"]
+    assert len(r.radio) == 6  # every directed link of 3 UAVs
+    assert r.flat_metrics()["heartbeat.agents.2.sent"] == 10
+
+    back = swarmsim.load(tmp_path / "run")
+    assert back.metrics == r.metrics
+    pd.testing.assert_frame_equal(back.events, r.events)
+    pd.testing.assert_frame_equal(back.trajectories, r.trajectories)
+
+
+def test_run_takes_a_scenario_dict(tmp_path):
+    scenario = {"name": "from_dict", "duration_s": 3, "uavs": {"count": 2},
+                "modules": [{"module": "heartbeat", "params": {"takeoff_altitude_m": 2, "hover_s": 0.5}}]}
+    r = swarmsim.run(scenario, seed=4, out=tmp_path / "d")
+    assert r.run_json["name"] == "from_dict" and r.run_json["uav_count"] == 2
+
+
+def test_invalid_scenario_raises_with_the_cli_message(tmp_path):
+    with pytest.raises(swarmsim.RunError) as err:
+        swarmsim.run({"uavs": {"count": 0}}, out=tmp_path / "bad")
+    assert err.value.returncode == 2
+    assert "uavs.count" in str(err.value)
+
+
+def test_python_module_needs_a_script(tmp_path):
+    with pytest.raises(swarmsim.RunError) as err:
+        swarmsim.run({"modules": [{"module": "python", "params": {"args": {"x": 1}}}]}, out=tmp_path / "bad")
+    assert "modules[0].params.script" in str(err.value)
+
+
+def test_load_refuses_a_folder_that_is_not_a_run(tmp_path):
+    with pytest.raises(FileNotFoundError):
+        swarmsim.load(tmp_path)
+
+
+def test_flatten():
+    assert swarmsim.flatten({"a": {"b": [1, {"c": 2}]}, "d": 3}) == {"a.b.0": 1, "a.b.1.c": 2, "d": 3}
