@@ -1,0 +1,36 @@
+"""Plots from a run's outputs."""
+import subprocess
+import sys
+
+import pytest
+
+import swarmsim
+from swarmsim import plot
+
+PNG = b"\x89PNG\r\n\x1a\n"
+
+
+def test_plot_run_writes_every_plot_as_png(waypoints_run, tmp_path):
+    paths = plot.plot_run(waypoints_run, tmp_path)
+    assert sorted(p.name for p in paths) == sorted(
+        ["trajectories.png", "altitude.png", "delivery.png", "delay.png", "timeline.png"])
+    for p in paths:
+        data = p.read_bytes()
+        assert data[:8] == PNG and len(data) > 10_000, p
+
+
+def test_svg_and_single_plots(waypoints_run, tmp_path):
+    svg = plot.trajectories_xy(waypoints_run, tmp_path / "t.svg").read_text()
+    assert svg.lstrip().startswith("<?xml") and svg.count("<path") > 4
+    tl = plot.timeline(waypoints_run, tmp_path / "tl.png", kinds=["takeoff_complete", "waypoint_reached", "landed"])
+    assert tl.stat().st_size > 5_000
+    d = plot.link_distances(waypoints_run)
+    assert len(d) == 12 and (d["distance_m"] > 0).all()  # 4 UAVs: 12 directed links
+
+
+def test_swarmsim_plot_command(waypoints_run, tmp_path):
+    # Through the C++ CLI's delegation to `python -m swarmsim plot`.
+    proc = subprocess.run([swarmsim.find_cli(), "plot", str(waypoints_run.dir), "--out", str(tmp_path),
+                           "--format", "svg"], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert len(list(tmp_path.glob("*.svg"))) == 5

@@ -1,0 +1,116 @@
+"""Sweeps: 20 runs locally, the same on a Dask LocalCluster, resuming after a kill."""
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pandas as pd
+import pytest
+import yaml
+
+import swarmsim
+from conftest import DATA, ROOT
+
+PERIODS = [50, 100, 200, 400]
+SEEDS = [1, 2, 3, 4, 5]
+
+
+def tiny_sweep(out) -> swarmsim.Sweep:
+    return swarmsim.Sweep(base=str(DATA / "heartbeat_tiny.yaml"), grid={"modules.0.params.period_ms": PERIODS},
+                          seeds=SEEDS, out=out, workers=2)
+
+
+@pytest.fixture(scope="module")
+def local_table(tmp_path_factory):
+    out = tmp_path_factory.mktemp("sweep") / "local"
+    return out, swarmsim.run_sweep(tiny_sweep(out), progress=False)
+
+
+def test_local_sweep_runs_every_point_and_seed(local_table):
+    out, table = local_table
+    assert len(table) == 20
+    assert (table["status"] == "completed").all(), table[["run", "status", "error"]]
+    assert sorted(zip(table["modules.0.params.period_ms"], table["seed"])) == \
+        sorted((p, s) for p in PERIODS for s in SEEDS)
+    # The metrics follow the parameter: 1 s of heartbeats from 3 UAVs at each period.
+    sent = table.groupby("modules.0.params.period_ms")["metrics.heartbeat.heartbeats_sent"].unique()
+    assert {p: list(v) for p, v in sent.items()} == {50: [60.0], 100: [30.0], 200: [15.0], 400: [9.0]}
+    assert (table["metrics.heartbeat.delivery_ratio"] == 1.0).all()
+    # Each run isolated: its own folder and its own run id.
+    run_ids = {json.loads((Path(d) / "run.json").read_text())["run_id"] for d in table["dir"]}
+    assert len(run_ids) == 20 and table["dir"].nunique() == 20
+    # The aggregated table, in both formats.
+    csv, parquet = pd.read_csv(out / "results.csv"), pd.read_parquet(out / "results.parquet")
+    assert len(csv) == len(parquet) == 20
+    assert list(parquet["metrics.heartbeat.heartbeats_sent"]) == list(table["metrics.heartbeat.heartbeats_sent"])
+    assert "metrics.engine.distance_flown_m.2" in parquet.columns
+
+
+def test_the_same_sweep_on_a_dask_local_cluster(local_table, tmp_path):
+    from dask.distributed import LocalCluster
+    _, local = local_table
+    # A real TCP scheduler address, on loopback only.
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=False, protocol="tcp", host="127.0.0.1",
+                      dashboard_address=None) as cluster:
+        assert cluster.scheduler_address.startswith("tcp://127.0.0.1:")
+        table = swarmsim.run_sweep(tiny_sweep(tmp_path / "dask"), scheduler=cluster.scheduler_address,
+                                   progress=False)
+    assert len(table) == 20 and (table["status"] == "completed").all()
+    assert not table["reused"].any()
+    metrics = [c for c in table.columns if c.startswith("metrics.")]
+    # Deterministic runs: the cluster's table holds exactly the local one's metrics.
+    pd.testing.assert_frame_equal(table[["run"] + metrics], local[["run"] + metrics])
+
+
+def test_an_interrupted_sweep_resumes_without_redoing_finished_runs(tmp_path):
+    spec = {"base": str(DATA / "heartbeat_tiny.yaml"), "grid": {"modules.0.params.hover_s": [15]},
+            "seeds": {"from": 1, "count": 8}, "out": str(tmp_path / "resume"), "workers": 2}
+    sweep_file = tmp_path / "resume.yaml"
+    sweep_file.write_text(yaml.safe_dump(spec))
+    runs = tmp_path / "resume" / "runs"
+
+    def finished():
+        return {p.parent.name: p.stat().st_mtime_ns for p in runs.glob("*/run.json")
+                if json.loads(p.read_text() or "{}").get("status") == "completed"}
+
+    # Through the C++ CLI's delegation: `swarmsim sweep` runs `python -m swarmsim sweep`.
+    proc = subprocess.Popen([swarmsim.find_cli(), "sweep", str(sweep_file), "--no-progress"],
+                            start_new_session=True, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    deadline = time.monotonic() + 60
+    while len(finished()) < 2 and time.monotonic() < deadline and proc.poll() is None:
+        time.sleep(0.05)
+    os.killpg(proc.pid, signal.SIGKILL)  # the sweep, its workers and their runs
+    proc.wait()
+    time.sleep(0.3)
+    done_before = finished()
+    assert 2 <= len(done_before) < 8, "the sweep was not interrupted midway"
+
+    table = swarmsim.run_sweep(sweep_file, progress=False)
+    assert len(table) == 8 and (table["status"] == "completed").all(), table[["run", "status", "error"]]
+    reused = set(table.loc[table["reused"], "run"])
+    assert reused == set(done_before)
+    after = finished()
+    assert all(after[name] == mtime for name, mtime in done_before.items())  # not redone
+
+    # A third pass redoes nothing at all.
+    again = swarmsim.run_sweep(sweep_file, progress=False)
+    assert again["reused"].all()
+
+
+def test_sweep_cli_and_errors(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("grid: {}\n")
+    with pytest.raises(ValueError, match="base: required"):
+        swarmsim.Sweep.from_yaml(bad)
+    spec = tmp_path / "two.yaml"
+    spec.write_text(yaml.safe_dump({"base": str(DATA / "heartbeat_tiny.yaml"), "seeds": [1, 2],
+                                    "grid": {"uavs.count": [2]}}))
+    proc = subprocess.run([sys.executable, "-m", "swarmsim", "sweep", str(spec), "--out", str(tmp_path / "o"),
+                           "--no-progress"], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert "2/2 runs completed" in proc.stdout
+    table = pd.read_csv(tmp_path / "o" / "results.csv")
+    assert list(table["uavs.count"]) == [2, 2] and list(table["seed"]) == [1, 2]
