@@ -62,8 +62,22 @@ TEST(Scenario, ModulesAreCheckedAgainstTheirOwnParameters) {
             "bad.yaml:3: modules[0].params.period: unknown key (allowed: takeoff_altitude_m, "
             "period_ms, payload_bytes, hover_s)");
   EXPECT_EQ(ErrorOf("modules:\n  - module: dance\n"),
-            "bad.yaml:2: modules[0].module: 'dance' is not one of: heartbeat");
+            "bad.yaml:2: modules[0].module: 'dance' is not one of: heartbeat, python");
   EXPECT_EQ(ErrorOf("modules:\n  - params: {}\n"), "bad.yaml:2: modules[0].module: missing (required)");
+}
+
+TEST(Scenario, PythonModulesNeedAScriptAndTakeAnyArgs) {
+  EXPECT_EQ(ErrorOf("modules:\n  - module: python\n    params: {args: {a: 1}}\n"),
+            "bad.yaml:3: modules[0].params.script: missing (required)");
+  Scenario s = LoadFromString(
+      "modules:\n  - module: python\n    params:\n      script: agents/w.py\n"
+      "      args: {speed_mps: 3, names: [a, b], nested: {k: v}}\n",
+      "ok.yaml");
+  const YAML::Node params = s.resolved["modules"][0]["params"];
+  EXPECT_EQ(params["script"].as<std::string>(), "agents/w.py");
+  EXPECT_EQ(params["args"]["names"][1].as<std::string>(), "b");
+  EXPECT_EQ(params["args"]["nested"]["k"].as<std::string>(), "v");
+  EXPECT_EQ(s.resolved["modules"][0]["name"].as<std::string>(), "python");
 }
 
 TEST(Scenario, DuplicateModuleNamesAreRejected) {
