@@ -1,11 +1,10 @@
 """A MUSCOP-like waypoint mission in Python: take off, fly a square in formation, land.
 
-UAV 0 is the master. Every UAV flies to its slot (its ground offset from the
-layout centre) around each waypoint and broadcasts AT w until it is told to
-go on; the master waits until it has heard AT w from everyone, then
-broadcasts GO w+1 (after the last waypoint: LAND) until everyone has moved
-on. Everything between UAVs crosses the simulated radio.
-Scenario args: altitude_m, side_m, speed_mps, period_ms.
+Each UAV flies to its slot (its ground offset) around each corner and
+broadcasts AT w until told to go on; the master (UAV 0), once it has heard AT w
+from everyone, broadcasts GO w+1 (after the last corner LAND) and keeps
+repeating where it is until all follow. Everything between UAVs crosses the
+simulated radio. Scenario args: altitude_m, side_m, speed_mps, period_ms.
 """
 import struct
 
@@ -16,16 +15,20 @@ AT, GO, LAND = 1, 2, 3
 
 class Agent(Base):
     def __init__(self, uav, ctx):
-        a, u = ctx.args, ctx.scenario["uavs"]
-        self.id, self.n, self.alt = uav, ctx.uav_count, float(a.get("altitude_m", 10))
-        side, self.speed = float(a.get("side_m", 20)), float(a.get("speed_mps", 8))
-        self.period = int(float(a.get("period_ms", 200)) * 1e6)
-        cx, cy, _ = u["center_m"]
+        a, (cx, cy, _) = ctx.args, ctx.scenario["uavs"]["center_m"]
+        self.id, self.n, self.alt = uav, ctx.uav_count, a.get("altitude_m", 10)
+        side, self.speed, self.period = a.get("side_m", 20), a.get("speed_mps", 8), int(a.get("period_ms", 200) * 1e6)
         self.square = [(cx + x, cy + y) for x, y in [(side, 0), (side, side), (0, side), (0, 0)]]
         self.state, self.wp, self.next_tx, self.heard, self.reached = "ground", -1, 0, set(), []
 
-    def slot(self, w):  # this UAV's place in the formation around waypoint w
-        return [self.square[w][0] + self.offset[0], self.square[w][1] + self.offset[1], self.alt]
+    def target(self, own):  # own slot around the current waypoint (or straight above the start)
+        if self.wp < 0:
+            return [own.position_m[0], own.position_m[1], self.alt]
+        return [self.square[self.wp][0] + self.offset[0], self.square[self.wp][1] + self.offset[1], self.alt]
+
+    def fly(self, w, t, own, act):
+        self.wp, self.state, self.heard = w, "flying", set()
+        act.goto(t, self.target(own), self.speed)
 
     def step(self, tick, act):
         own, t = tick.own, tick.t_begin_ns
@@ -37,13 +40,14 @@ class Agent(Base):
                 self.state = "landing"
                 act.land(t)
             elif src == 0 and w > self.wp and self.state == "at":  # GO, or the master already there
-                self.fly(w, t, act)
+                self.fly(w, t, own, act)
         if self.state == "ground" and own.owned:
             self.offset = (own.position_m[0] - self.square[3][0], own.position_m[1] - self.square[3][1])
             act.arm(t)
             act.takeoff(t, self.alt)
-            self.state = "climbing"
-        elif self.state in ("climbing", "flying") and own.mode == MODE_HOLD and self.close(own):
+            self.state = "flying"
+        elif self.state == "flying" and own.mode == MODE_HOLD and \
+                sum((p - q) ** 2 for p, q in zip(own.position_m, self.target(own))) < 1.0:
             self.state = "at"
             self.heard.add(self.id)
             if self.wp >= 0:
@@ -51,30 +55,21 @@ class Agent(Base):
                 act.event(t, "waypoint_reached", waypoint=self.wp)
         elif self.state == "landing" and own.mode == MODE_DISARMED:
             self.state, self.done = "done", True
-        if self.state == "landing" and self.id == 0 and t >= self.next_tx:  # until all heard it
+        if self.state in ("at", "landing") and t >= self.next_tx:
             self.next_tx = t + self.period
-            act.send(t, struct.pack("<BBh", LAND, 0, self.wp))
-        if self.state == "at" and t >= self.next_tx:
-            self.next_tx = t + self.period
-            everyone = len(self.heard) == self.n
-            if self.id == 0 and everyone:  # the master moves the formation on
+            if self.state == "landing":  # the master repeats LAND until it is down
+                if self.id == 0:
+                    act.send(t, struct.pack("<BBh", LAND, 0, self.wp))
+            elif self.id == 0 and len(self.heard) == self.n:  # everyone here: move on
                 last = self.wp == len(self.square) - 1
                 act.send(t, struct.pack("<BBh", LAND if last else GO, 0, self.wp + 1))
                 if last:
                     self.state = "landing"
                     act.land(t)
                 else:
-                    self.fly(self.wp + 1, t, act)
+                    self.fly(self.wp + 1, t, own, act)
             else:
                 act.send(t, struct.pack("<BBh", AT, self.id, self.wp))
-
-    def fly(self, w, t, act):
-        self.wp, self.state, self.heard = w, "flying", set()
-        act.goto(t, self.slot(w), self.speed)
-
-    def close(self, own):
-        target = self.slot(self.wp) if self.wp >= 0 else [*own.position_m[:2], self.alt]
-        return sum((p - q) ** 2 for p, q in zip(own.position_m, target)) < 1.0
 
     def metrics(self):
         return {"waypoints_reached": self.reached}

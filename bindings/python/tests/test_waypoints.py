@@ -13,7 +13,7 @@ SCENARIO = ROOT / "scenarios" / "python_waypoints.yaml"
 def test_example_is_about_fifty_lines():
     code = [l for l in (ROOT / "bindings/python/examples/waypoints.py").read_text().splitlines()
             if l.strip() and not l.strip().startswith("#")]
-    assert len(code) <= 75  # docstring included
+    assert len(code) <= 70  # docstring included
 
 
 def test_repeat_runs_are_byte_identical(waypoints_run, tmp_path):
