@@ -13,7 +13,9 @@ int main(int argc, char** argv) {
   if (argc > 1 && (std::string_view(argv[1]) == "sweep" || std::string_view(argv[1]) == "plot")) {
     return swarmsim::cli::DelegateToPython(argc, argv);
   }
-  CLI::App app{"swarmsim: deterministic co-simulation of UAV swarms"};
+  CLI::App app{"swarmsim: deterministic co-simulation of UAV swarms\n"
+               "(also `swarmsim sweep SWEEP.yaml` and `swarmsim plot RUN_DIR`, from the Python package: "
+               "docs/python.md)"};
   app.set_version_flag("--version", swarmsim::kVersion);
   app.require_subcommand(1);
 
