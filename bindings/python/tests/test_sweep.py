@@ -114,3 +114,25 @@ def test_sweep_cli_and_errors(tmp_path):
     assert "2/2 runs completed" in proc.stdout
     table = pd.read_csv(tmp_path / "o" / "results.csv")
     assert list(table["uavs.count"]) == [2, 2] and list(table["seed"]) == [1, 2]
+
+
+def test_ctrl_c_stops_a_sweep_with_a_full_table_and_status_130(tmp_path):
+    spec = {"base": str(DATA / "heartbeat_tiny.yaml"), "grid": {"modules.0.params.hover_s": [15]},
+            "seeds": {"from": 1, "count": 8}, "out": str(tmp_path / "int"), "workers": 2}
+    sweep_file = tmp_path / "int.yaml"
+    sweep_file.write_text(yaml.safe_dump(spec))
+    proc = subprocess.Popen([sys.executable, "-m", "swarmsim", "sweep", str(sweep_file), "--no-progress"],
+                            start_new_session=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 60
+    while not list((tmp_path / "int" / "runs").glob("*/run.json")) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    os.killpg(proc.pid, signal.SIGINT)  # what Ctrl-C does: the whole foreground group
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130, err
+    assert "interrupted" in err and "the same command resumes" in err
+    table = pd.read_csv(tmp_path / "int" / "results.csv")
+    assert len(table) == 8  # one row per run, done or not
+    assert (table["status"] != "completed").any()
+    again = swarmsim.run_sweep(sweep_file, progress=False)
+    assert (again["status"] == "completed").all()
+    assert set(again.loc[again["reused"], "run"]) == set(table.loc[table["status"] == "completed", "run"])

@@ -32,9 +32,14 @@ def main(argv=None) -> int:
     if a.command == "sweep":
         from swarmsim.sweep import run_sweep, Sweep
         sweep = Sweep.from_yaml(a.sweep)
-        table = run_sweep(sweep, out=a.out, workers=a.workers, scheduler=a.scheduler,
-                          progress=False if a.no_progress else None)
         out = a.out or sweep.out
+        try:
+            table = run_sweep(sweep, out=a.out, workers=a.workers, scheduler=a.scheduler,
+                              progress=False if a.no_progress else None)
+        except KeyboardInterrupt:
+            print(f"swarmsim sweep: interrupted; finished runs are kept in {out}/runs, and the same "
+                  f"command resumes", file=sys.stderr)
+            return 130
         ok = int((table["status"] == "completed").sum()) if len(table) else 0
         print(f"swarmsim sweep: {ok}/{len(table)} runs completed; table in {out}/results.csv and results.parquet")
         return 0 if ok == len(table) else 1

@@ -17,10 +17,12 @@ import subprocess
 import sys
 import tempfile
 from pathlib import Path
-from typing import Any, Dict, Optional, Union
+from typing import TYPE_CHECKING, Any, Dict, Optional, Union
 
-import pandas as pd
 import yaml
+
+if TYPE_CHECKING:
+    import pandas as pd  # imported where used: sweep workers start without it
 
 PathLike = Union[str, os.PathLike]
 
@@ -122,6 +124,7 @@ class Result:
     def events(self) -> pd.DataFrame:
         """events.jsonl: one row per event (t_s, t_ns, source, uav, kind, then the event's fields)."""
         if "events" not in self._cache:
+            import pandas as pd
             path = self.dir / "events.jsonl"
             rows = []
             if path.exists():
@@ -135,6 +138,7 @@ class Result:
 
     def _csv(self, name: str) -> pd.DataFrame:
         if name not in self._cache:
+            import pandas as pd
             path = self.dir / name
             self._cache[name] = pd.read_csv(path) if path.exists() and path.stat().st_size else pd.DataFrame()
         return self._cache[name]

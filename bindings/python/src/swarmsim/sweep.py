@@ -28,15 +28,18 @@ import itertools
 import json
 import multiprocessing
 import os
+import signal
 import subprocess
 import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Dict, List, Optional, Sequence, Union
+from typing import TYPE_CHECKING, Any, Dict, List, Optional, Sequence, Union
 
-import pandas as pd
 import yaml
+
+if TYPE_CHECKING:
+    import pandas as pd  # imported where used: sweep workers start without it
 
 from swarmsim.runs import find_cli, flatten
 
@@ -230,6 +233,7 @@ class _Progress:
 
 
 def _table(rows: List[Dict[str, Any]], out: Path) -> pd.DataFrame:
+    import pandas as pd
     df = pd.DataFrame(sorted(rows, key=lambda r: r["index"]))
     out.mkdir(parents=True, exist_ok=True)
     df.to_csv(out / "results.csv", index=False)
@@ -284,23 +288,40 @@ def run_sweep(sweep: Union[Sweep, PathLike], *, out: Optional[PathLike] = None, 
             _run_local(pending, workers or sweep.workers or os.cpu_count() or 1, rows, bar)
     finally:
         bar.finish()
+        # Every run has a row, also those an interruption left undone (status from their
+        # run.json: interrupted, running, ... or missing).
+        have = {r["index"] for r in rows}
+        for t in tasks:
+            if t["index"] not in have:
+                rj = _read_run_json(Path(t["dir"]))
+                rows.append(_row(t, rj, None, "" if rj else "not run", reused=False))
         table = _table(rows, out_dir)
     return table
+
+
+def _ignore_sigint() -> None:
+    # Ctrl-C reaches the runs themselves (same process group) and the sweep's main
+    # process, which stops handing out runs; the workers just report how their runs ended.
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
 def _run_local(tasks, workers: int, rows, bar) -> None:
     if not tasks:
         return
     ctx = multiprocessing.get_context("spawn")  # no fork of a process that may hold threads
-    with cf.ProcessPoolExecutor(max_workers=min(workers, len(tasks)), mp_context=ctx) as pool:
+    with cf.ProcessPoolExecutor(max_workers=min(workers, len(tasks)), mp_context=ctx,
+                                initializer=_ignore_sigint) as pool:
         futures = [pool.submit(run_task, t) for t in tasks]
         try:
             for fut in cf.as_completed(futures):
                 rows.append(fut.result())
                 bar.update(rows[-1])
         except BaseException:
-            for f in futures:
-                f.cancel()
+            pool.shutdown(wait=True, cancel_futures=True)  # the runs under way end by themselves
+            for fut in futures:
+                if fut.done() and not fut.cancelled() and fut.exception() is None and \
+                        fut.result()["index"] not in {r["index"] for r in rows}:
+                    rows.append(fut.result())
             raise
 
 
