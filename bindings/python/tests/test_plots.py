@@ -1,8 +1,6 @@
 """Plots from a run's outputs."""
 import subprocess
-import sys
 
-import pytest
 
 import swarmsim
 from swarmsim import plot

@@ -12,7 +12,7 @@ import pytest
 import yaml
 
 import swarmsim
-from conftest import DATA, ROOT
+from conftest import DATA
 
 PERIODS = [50, 100, 200, 400]
 SEEDS = [1, 2, 3, 4, 5]

@@ -2,7 +2,6 @@
 import filecmp
 
 import numpy as np
-import pytest
 
 import swarmsim
 from conftest import ROOT

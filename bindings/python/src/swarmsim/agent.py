@@ -16,8 +16,8 @@ Subscribes: SWARM_STATE, RADIO_RX. Publishes: COMMANDS, RADIO_TX, EVENTS.
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass, field
-from typing import Any, Dict, List, Optional, Sequence
+from dataclasses import dataclass
+from typing import Any, Dict, List, Sequence
 
 from swarmsim import cosim
 from swarmsim.lcmtypes import (radio_packet_t, radio_rx_batch_t, radio_tx_batch_t, sim_event_batch_t,

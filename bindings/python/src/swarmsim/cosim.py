@@ -26,7 +26,7 @@ import select
 import struct
 import time
 from collections import deque
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Callable, Dict, Iterable, List, Optional, Protocol, Sequence, Tuple
 
 from swarmsim.lcmtypes import (cosim_hello_t, cosim_ready_t, cosim_resend_t, cosim_step_t,
