@@ -105,6 +105,10 @@ def test_sweep_cli_and_errors(tmp_path):
     bad.write_text("grid: {}\n")
     with pytest.raises(ValueError, match="base: required"):
         swarmsim.Sweep.from_yaml(bad)
+    typo = swarmsim.Sweep(base=str(DATA / "heartbeat_tiny.yaml"), grid={"uavs.colour": ["red"]}, out=tmp_path / "t")
+    with pytest.raises(ValueError, match="uavs.colour: unknown key"):
+        swarmsim.run_sweep(typo, progress=False)
+    assert not (tmp_path / "t" / "runs").exists()  # nothing was started
     spec = tmp_path / "two.yaml"
     spec.write_text(yaml.safe_dump({"base": str(DATA / "heartbeat_tiny.yaml"), "seeds": [1, 2],
                                     "grid": {"uavs.count": [2]}}))

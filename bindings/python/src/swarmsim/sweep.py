@@ -270,6 +270,7 @@ def run_sweep(sweep: Union[Sweep, PathLike], *, out: Optional[PathLike] = None, 
     with open(out_dir / "sweep.json", "w") as f:
         json.dump({"grid": sweep.grid, "seeds": sweep.seeds, "runs": len(tasks),
                    "base": sweep.base if not isinstance(sweep.base, dict) else "<dict>"}, f, indent=2, default=str)
+    _validate_points(tasks, cli, out_dir)
     bar = _Progress(len(tasks), progress)
     rows: List[Dict[str, Any]] = []
     # Finished runs are read here, not sent to a worker.
@@ -297,6 +298,24 @@ def run_sweep(sweep: Union[Sweep, PathLike], *, out: Optional[PathLike] = None, 
                 rows.append(_row(t, rj, None, "" if rj else "not run", reused=False))
         table = _table(rows, out_dir)
     return table
+
+
+def _validate_points(tasks, cli: str, out_dir: Path) -> None:
+    """`swarmsim validate` on each grid point's scenario: a typo fails the sweep before any run."""
+    seen = set()
+    for t in tasks:
+        key = json.dumps(t["params"], sort_keys=True, default=str)
+        if key in seen:
+            continue
+        seen.add(key)
+        path = out_dir / ".validate.yaml"
+        with open(path, "w") as f:
+            yaml.safe_dump(t["scenario"], f, sort_keys=False)
+        proc = subprocess.run([cli, "validate", str(path)], capture_output=True, text=True)
+        path.unlink()
+        if proc.returncode != 0:
+            raise ValueError(f"sweep point {t['params']}: invalid scenario:\n"
+                             + proc.stderr.strip().replace(str(path), "scenario"))
 
 
 def _ignore_sigint() -> None:
