@@ -7,7 +7,10 @@ name: python_waypoints
 seed: 11
 duration_s: 120
 uavs: {count: 4, layout: grid, spacing_m: 5}
-radio: {model: ideal, latency_ms: 1}
+radio: {model: ideal, ideal: {latency_ms: 1}}
+engine:
+  # RTK-sized GNSS errors: the example checks the formation to 1.5 m.
+  sensors: {gnss_sigma_horizontal_m: 0.05, gnss_sigma_vertical_m: 0.1, baro_sigma_m: 0.05}
 modules:
   - module: python
     name: waypoints

@@ -14,8 +14,8 @@ def test_python_encodings_are_decoded_by_cpp(waypoints_run):
     # The Python agents' COMMANDS, RADIO_TX and EVENTS were decoded by the C++ engine,
     # netsim and coordinator: every command accepted, every packet delivered to 3 peers.
     m = waypoints_run.metrics
-    assert m["engine"]["commands_rejected"] == 0
+    assert m["engine"]["commands_rejected_not_owner"] == 0
     accepted = waypoints_run.events.query("kind == 'command_accepted'")
     assert len(accepted) >= 4 * 7  # arm, takeoff, 4 gotos, land per UAV
-    assert m["netsim"]["packets_sent"] > 0
-    assert m["netsim"]["receptions"] == 3 * m["netsim"]["packets_sent"]
+    assert m["netsim"]["frames_sent"] > 0
+    assert m["netsim"]["receptions"] == 3 * m["netsim"]["frames_sent"]

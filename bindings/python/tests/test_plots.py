@@ -20,7 +20,7 @@ def test_plot_run_writes_every_plot_as_png(waypoints_run, tmp_path):
 def test_svg_and_single_plots(waypoints_run, tmp_path):
     svg = plot.trajectories_xy(waypoints_run, tmp_path / "t.svg").read_text()
     assert svg.lstrip().startswith("<?xml") and svg.count("<path") > 4
-    tl = plot.timeline(waypoints_run, tmp_path / "tl.png", kinds=["takeoff_complete", "waypoint_reached", "landed"])
+    tl = plot.timeline(waypoints_run, tmp_path / "tl.png", kinds=["command_completed", "waypoint_reached", "touchdown"])
     assert tl.stat().st_size > 5_000
     d = plot.link_distances(waypoints_run)
     assert len(d) == 12 and (d["distance_m"] > 0).all()  # 4 UAVs: 12 directed links

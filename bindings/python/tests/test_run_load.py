@@ -17,11 +17,14 @@ def test_run_returns_the_outputs_and_load_reads_them_back(tmp_path):
     assert hb["heartbeats_sent"] == 30 and hb["delivery_ratio"] == 1.0
     assert r.metrics["events"] == len(r.events)
     assert list(r.events.columns[:5]) == ["t_s", "t_ns", "source", "uav", "kind"]
-    assert set(r.events["kind"]) >= {"heartbeat_start", "land_sent", "landed"}
+    assert set(r.events["kind"]) >= {"heartbeat_start", "land_sent", "touchdown"}
     assert list(r.trajectories.columns) == TRAJECTORY_COLUMNS
     assert sorted(r.trajectories["uav"].unique()) == [0, 1, 2]
-    assert list(r.radio.columns) == ["src", "dst", "sent", "delivered", "lost", "delivery_ratio", "mean_delay_ms"]
-    assert len(r.radio) == 6  # every directed link of 3 UAVs
+    assert list(r.radio.columns[:4]) == ["kind", "sender", "receiver", "enqueued"]
+    assert list(r.radio["kind"]).count("node") == 3
+    assert len(r.links) == 6  # every directed link of 3 UAVs
+    assert (r.links["delivery_ratio"] == 1.0).all()  # the ideal channel loses nothing
+    assert (r.links["mean_delay_ms"] == 1.0).all()  # its fixed 1 ms latency
     assert r.flat_metrics()["heartbeat.agents.2.sent"] == 10
 
     back = swarmsim.load(tmp_path / "run")

@@ -37,7 +37,8 @@ def test_local_sweep_runs_every_point_and_seed(local_table):
         sorted((p, s) for p in PERIODS for s in SEEDS)
     # The metrics follow the parameter: 1 s of heartbeats from 3 UAVs at each period.
     sent = table.groupby("modules.0.params.period_ms")["metrics.heartbeat.heartbeats_sent"].unique()
-    assert {p: list(v) for p, v in sent.items()} == {50: [60.0], 100: [30.0], 200: [15.0], 400: [9.0]}
+    # 3 UAVs beat for 1 s, their phases spread by period/3: at 400 ms they send 3 + 3 + 2.
+    assert {p: list(v) for p, v in sent.items()} == {50: [60.0], 100: [30.0], 200: [15.0], 400: [8.0]}
     assert (table["metrics.heartbeat.delivery_ratio"] == 1.0).all()
     # Each run isolated: its own folder and its own run id.
     run_ids = {json.loads((Path(d) / "run.json").read_text())["run_id"] for d in table["dir"]}

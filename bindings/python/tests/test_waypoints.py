@@ -50,7 +50,7 @@ def test_every_uav_reaches_every_waypoint_and_waits_for_the_others(waypoints_run
         for cx, cy in corners:
             slot = np.array([start.x_m + cx, start.y_m + cy, alt])
             assert np.linalg.norm(xyz - slot, axis=1).min() < 1.5, (uav, cx, cy)
-        assert g.iloc[-1].z_m < 0.1  # back on the ground
-    assert len(ev.query("kind == 'landed'")) == n
+        assert g.iloc[-1].z_m < 0.3  # back on the ground (the body rests 0.25 m above it)
+    assert len(ev.query("kind == 'touchdown'")) == n
     assert r.run_json["ended_early"] is True
     assert [a["waypoints_reached"] for a in r.metrics["waypoints"]["agents"]] == [[0, 1, 2, 3]] * n

@@ -85,8 +85,8 @@ def altitude(run, path: PathLike) -> Path:
 
 
 def link_distances(r: Result) -> pd.DataFrame:
-    """radio.csv with `distance_m`: mean true distance between src and dst over the run."""
-    radio, tr = r.radio.copy(), r.trajectories
+    """The links of radio.csv (Result.links) with `distance_m`: mean true distance between src and dst."""
+    radio, tr = r.links.copy(), r.trajectories
     if radio.empty:
         return radio
     pos = {u: g.sort_values("t_s")[["x_m", "y_m", "z_m"]].to_numpy() for u, g in tr.groupby("uav")}
@@ -120,7 +120,7 @@ def delivery(run, path: PathLike) -> Path:
 def delay(run, path: PathLike) -> Path:
     """Histogram of the per-link mean delays [ms]."""
     r = _result(run)
-    radio = r.radio
+    radio = r.links
     fig, ax = plt.subplots(figsize=(6, 4))
     if not radio.empty:
         values = radio["mean_delay_ms"].dropna().to_numpy()

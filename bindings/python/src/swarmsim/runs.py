@@ -150,8 +150,23 @@ class Result:
 
     @property
     def radio(self) -> pd.DataFrame:
-        """radio.csv: per directed link sent, delivered, lost, delivery_ratio, mean_delay_ms."""
+        """radio.csv as written (node and link rows; columns in docs/outputs.md)."""
         return self._csv("radio.csv")
+
+    @property
+    def links(self) -> pd.DataFrame:
+        """The link rows of radio.csv, with `src`, `dst`, `heard` (delivered + every loss at the
+        receiver), `delivery_ratio` and `mean_delay_ms` (queueing + access + airtime + propagation)."""
+        radio = self.radio
+        if radio.empty:
+            return radio
+        links = radio[radio["kind"] == "link"].rename(columns={"sender": "src", "receiver": "dst"}).copy()
+        losses = ["lost_range", "lost_sinr", "lost_rx_busy_tx", "lost_radio_off"]
+        links["heard"] = links["delivered"] + links[losses].sum(axis=1)
+        links["delivery_ratio"] = links["delivered"] / links["heard"].where(links["heard"] > 0)
+        parts = ["mean_queueing_us", "mean_access_us", "mean_airtime_us", "mean_propagation_us"]
+        links["mean_delay_ms"] = links[parts].sum(axis=1, min_count=len(parts)) / 1000.0
+        return links.reset_index(drop=True)
 
     def flat_metrics(self) -> Dict[str, Any]:
         """Metrics flattened to dotted keys ("heartbeat.delivery_ratio", "heartbeat.agents.0.sent")."""
