@@ -1,11 +1,14 @@
 // Exact assignment benchmark: reads instances written by
 // bench/assignment_vs_scipy.py, times the cost matrix and the
-// Jonker–Volgenant solve, prints one JSON line per instance.
+// exact solve (auction prices + Jonker–Volgenant shortest augmenting paths,
+// and the classic Jonker–Volgenant initialisation for comparison), prints one
+// JSON line per instance. Times are process CPU time (the machine is shared),
+// best of REPEATS.
 //
 // Instance file: int32 n, then n ground points and n air points, each three
 // little-endian float64 (x, y, z) in metres.
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
@@ -15,11 +18,13 @@
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 using swarmsim::geometry::Vec3;
 
-double Ms(Clock::time_point a, Clock::time_point b) {
-  return std::chrono::duration<double, std::milli>(b - a).count();
+// Process CPU time, ms.
+double CpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
 }
 
 bool Read(const char* path, std::vector<Vec3>& ground, std::vector<Vec3>& air) {
@@ -48,20 +53,24 @@ int main(int argc, char** argv) {
       return 1;
     }
     const int n = static_cast<int>(ground.size());
-    double best_build = 1e300, best_solve = 1e300, total = 0.0;
+    double best_build = 1e300, best_solve = 1e300, best_jv = 1e300, total = 0.0, total_jv = 0.0;
     for (int r = 0; r < repeats; ++r) {
-      const auto t0 = Clock::now();
+      const double t0 = CpuMs();
       const std::vector<double> cost = swarmsim::assignment::DistanceMatrix(ground, air);
-      const auto t1 = Clock::now();
+      const double t1 = CpuMs();
       std::vector<int> col;
       total = swarmsim::assignment::SolveLap(n, cost, col);
-      const auto t2 = Clock::now();
-      best_build = std::min(best_build, Ms(t0, t1));
-      best_solve = std::min(best_solve, Ms(t1, t2));
+      const double t2 = CpuMs();
+      total_jv = swarmsim::assignment::SolveLap(n, cost, col,
+                                                swarmsim::assignment::LapInit::kJonkerVolgenant);
+      const double t3 = CpuMs();
+      best_build = std::min(best_build, t1 - t0);
+      best_solve = std::min(best_solve, t2 - t1);
+      best_jv = std::min(best_jv, t3 - t2);
     }
     std::printf("{\"file\": \"%s\", \"n\": %d, \"build_ms\": %.3f, \"solve_ms\": %.3f, "
-                "\"total_m\": %.10f}\n",
-                argv[a], n, best_build, best_solve, total);
+                "\"solve_jv_init_ms\": %.3f, \"total_m\": %.10f, \"total_jv_init_m\": %.10f}\n",
+                argv[a], n, best_build, best_solve, best_jv, total, total_jv);
   }
   return 0;
 }

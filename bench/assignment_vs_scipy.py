@@ -9,6 +9,8 @@ Instances (thesis setup, ch. 4-5): ground positions random with >= 10 m
 spacing (jittered cells of 14 m), air slots of a matrix, circle or linear
 formation 20 m apart at 30 m altitude, centred on the ground layout. Both
 solvers get the same float64 arrays; the script checks that the totals agree.
+Times are process CPU time, best of --repeats (the build machine is shared,
+so wall time would measure the neighbours).
 """
 import argparse
 import json
@@ -86,25 +88,27 @@ def main():
     ours = [json.loads(line) for line in out.splitlines() if line.strip()]
 
     print(f"| formation | n | swarmsim matrix [ms] | swarmsim solve [ms] | swarmsim total [ms] "
-          f"| scipy cdist [ms] | scipy LSA [ms] | scipy total [ms] | speed-up | same total |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+          f"| (JV init solve [ms]) | scipy cdist [ms] | scipy LSA [ms] | scipy total [ms] "
+          f"| speed-up | same total |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     ok = True
     for (shape, n, ground, air, _), o in zip(cases, ours):
         best_b = best_s = math.inf
         for _ in range(args.repeats):
-            t0 = time.perf_counter()
+            t0 = time.process_time()
             cost = cdist(ground, air)
-            t1 = time.perf_counter()
+            t1 = time.process_time()
             r, c = linear_sum_assignment(cost)
-            t2 = time.perf_counter()
+            t2 = time.process_time()
             best_b, best_s = min(best_b, t1 - t0), min(best_s, t2 - t1)
         total = float(cost[r, c].sum())
-        same = abs(total - o["total_m"]) <= 1e-9 * max(1.0, total)
+        same = (abs(total - o["total_m"]) <= 1e-9 * max(1.0, total) and
+                abs(total - o["total_jv_init_m"]) <= 1e-9 * max(1.0, total))
         ok &= same
         ours_ms = o["build_ms"] + o["solve_ms"]
         sp_ms = 1e3 * (best_b + best_s)
         print(f"| {shape} | {n} | {o['build_ms']:.2f} | {o['solve_ms']:.2f} | {ours_ms:.2f} "
-              f"| {1e3 * best_b:.2f} | {1e3 * best_s:.2f} | {sp_ms:.2f} | {sp_ms / ours_ms:.1f}x "
+              f"| ({o['solve_jv_init_ms']:.2f}) | {1e3 * best_b:.2f} | {1e3 * best_s:.2f} | {sp_ms:.2f} | {sp_ms / ours_ms:.1f}x "
               f"| {'yes' if same else 'NO'} ({o['total_m']:.3f} vs {total:.3f}) |")
     sys.exit(0 if ok else 1)
 

@@ -1,5 +1,6 @@
 #include "swarmsim/assignment/lap.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -33,26 +34,30 @@ std::vector<double> DistanceMatrix(std::span<const geometry::Vec3> ground,
   return cost;
 }
 
-// Jonker & Volgenant, "A shortest augmenting path algorithm for dense and
-// sparse linear assignment problems", Computing 38 (1987). Rows are UAVs,
-// columns slots, v the column prices; the reduced cost of (i, j) is
-// c[i][j] − v[j]. Written from the paper's description.
-double SolveLap(int n, std::span<const double> cost, std::vector<int>& col_of_row) {
-  col_of_row.assign(n, -1);
-  if (n == 0) return 0.0;
-  if (cost.size() != static_cast<std::size_t>(n) * n) {
-    std::fprintf(stderr, "SolveLap: cost has %zu entries, need %d²\n", cost.size(), n);
-    std::abort();
-  }
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  const double* c = cost.data();
-  std::vector<int>& x = col_of_row;       // column of each row
-  std::vector<int> y(n, -1);              // row of each column
-  std::vector<double> v(n);               // column prices
-  std::vector<int> matches(n, 0);         // columns whose minimum is in this row
-  std::vector<int> free_rows;             // unassigned rows
-  free_rows.reserve(n);
+namespace {
 
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Solver state: x = column of each row, y = row of each column (−1: none),
+// v = column prices; the reduced cost of (i, j) is c[i][j] − v[j]. Every
+// assigned row holds a column of minimum reduced cost in its row.
+struct State {
+  std::vector<int>& x;
+  std::vector<int> y;
+  std::vector<double> v;
+  std::vector<int> free_rows;
+};
+
+// Jonker & Volgenant, "A shortest augmenting path algorithm for dense and
+// sparse linear assignment problems", Computing 38 (1987): column
+// reduction, reduction transfer, two rounds of augmenting row reduction.
+// Written from the paper's description.
+void InitJonkerVolgenant(int n, const double* c, State& st) {
+  std::vector<int>& x = st.x;
+  std::vector<int>& y = st.y;
+  std::vector<double>& v = st.v;
+  std::vector<int>& free_rows = st.free_rows;
+  std::vector<int> matches(n, 0);  // columns whose minimum is in this row
   // 1. Column reduction, columns in reverse order: each column goes to the
   // row of its minimum if that row has none cheaper yet.
   for (int j = n - 1; j >= 0; --j) {
@@ -145,6 +150,68 @@ double SolveLap(int n, std::span<const double> cost, std::vector<int>& col_of_ro
     free_rows.resize(kept);
   }
 
+}
+
+// ε-scaling forward auction (Bertsekas) for the prices only: rows bid for
+// their best column (benefit −c), raising its price by (best − second best)
+// + ε; ε starts at max cost / 4 and shrinks tenfold per phase down to
+// 1e-7 · max cost. Its prices are then nearly optimal, so that the exact
+// shortest augmenting paths that follow, started from an empty assignment
+// with v = −price, stay short. A phase that needs more than 100·n bids ends
+// early; exactness never depends on the auction.
+void InitAuction(int n, const double* c, State& st) {
+  double cmax = 0.0;
+  for (std::size_t k = 0; k < static_cast<std::size_t>(n) * n; ++k) cmax = std::max(cmax, c[k]);
+  const double eps_final = 1e-7 * cmax;
+  double eps = 0.25 * cmax;
+  std::vector<double> price(n, 0.0);
+  std::vector<int> owner(n, -1);
+  std::vector<int> queue;
+  queue.reserve(n);
+  while (cmax > 0.0) {
+    std::fill(owner.begin(), owner.end(), -1);
+    queue.clear();
+    for (int i = n - 1; i >= 0; --i) queue.push_back(i);
+    long long bids = 0;
+    while (!queue.empty() && bids < 100LL * n) {
+      const int i = queue.back();
+      queue.pop_back();
+      const double* row = c + static_cast<std::size_t>(i) * n;
+      double best = -kInf, second = -kInf;
+      int jbest = 0;
+      for (int j = 0; j < n; ++j) {
+        const double value = -row[j] - price[j];
+        if (value > second) {
+          if (value > best) {
+            second = best;
+            best = value;
+            jbest = j;
+          } else {
+            second = value;
+          }
+        }
+      }
+      if (n == 1) second = best;
+      price[jbest] += best - second + eps;
+      const int previous = owner[jbest];
+      owner[jbest] = i;
+      if (previous >= 0) queue.push_back(previous);
+      ++bids;
+    }
+    if (eps <= eps_final) break;
+    eps = std::max(0.1 * eps, eps_final);
+  }
+  for (int j = 0; j < n; ++j) st.v[j] = -price[j];
+  st.free_rows.resize(n);
+  for (int i = 0; i < n; ++i) st.free_rows[i] = i;
+}
+
+// Shortest augmenting path (Dijkstra on reduced costs) for each free row.
+void Augment(int n, const double* c, State& st) {
+  std::vector<int>& x = st.x;
+  std::vector<int>& y = st.y;
+  std::vector<double>& v = st.v;
+  const std::vector<int>& free_rows = st.free_rows;
   // 4. Shortest augmenting path (Dijkstra on reduced costs) for each row
   // still free. One pass per scanned row both relaxes the distances of the
   // columns not yet reached and finds the next closest one (as in Crouse,
@@ -226,6 +293,27 @@ double SolveLap(int n, std::span<const double> cost, std::vector<int>& col_of_ro
     }
   }
 
+}
+
+}  // namespace
+
+double SolveLap(int n, std::span<const double> cost, std::vector<int>& col_of_row, LapInit init) {
+  col_of_row.assign(n, -1);
+  if (n == 0) return 0.0;
+  if (cost.size() != static_cast<std::size_t>(n) * n) {
+    std::fprintf(stderr, "SolveLap: cost has %zu entries, need %d²\n", cost.size(), n);
+    std::abort();
+  }
+  const double* c = cost.data();
+  State st{col_of_row, std::vector<int>(n, -1), std::vector<double>(n, 0.0), {}};
+  st.free_rows.reserve(n);
+  if (init == LapInit::kJonkerVolgenant) {
+    InitJonkerVolgenant(n, c, st);
+  } else {
+    InitAuction(n, c, st);
+  }
+  Augment(n, c, st);
+  const std::vector<int>& x = st.x;
   double total = 0.0;
   for (int i = 0; i < n; ++i) {
     if (x[i] < 0) {

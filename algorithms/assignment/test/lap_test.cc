@@ -69,9 +69,11 @@ void ExpectPermutation(const std::vector<int>& x) {
 TEST(Lap, SmallKnownMatrix) {
   // Optimum 5 = c[0][1] + c[1][0] + c[2][2] = 1 + 2 + 2.
   const std::vector<double> c{4, 1, 3, 2, 0, 5, 3, 2, 2};
-  std::vector<int> x;
-  EXPECT_DOUBLE_EQ(SolveLap(3, c, x), 5.0);
-  EXPECT_EQ(x, (std::vector<int>{1, 0, 2}));
+  for (LapInit init : {LapInit::kAuction, LapInit::kJonkerVolgenant}) {
+    std::vector<int> x;
+    EXPECT_DOUBLE_EQ(SolveLap(3, c, x, init), 5.0);
+    EXPECT_EQ(x, (std::vector<int>{1, 0, 2}));
+  }
 }
 
 TEST(Lap, TrivialSizes) {
@@ -80,6 +82,8 @@ TEST(Lap, TrivialSizes) {
   EXPECT_TRUE(x.empty());
   EXPECT_EQ(SolveLap(1, std::vector<double>{7.5}, x), 7.5);
   EXPECT_EQ(x, std::vector<int>{0});
+  EXPECT_EQ(SolveLap(2, std::vector<double>{0, 0, 0, 0}, x), 0.0);  // all-zero costs
+  EXPECT_EQ(SolveLap(1, std::vector<double>{7.5}, x, LapInit::kJonkerVolgenant), 7.5);
 }
 
 TEST(Lap, MatchesReferenceOnRandomAndTiedMatrices) {
@@ -89,10 +93,13 @@ TEST(Lap, MatchesReferenceOnRandomAndTiedMatrices) {
     const bool ties = trial % 2 == 0;  // small integer costs: many ties
     std::vector<double> c(static_cast<std::size_t>(n) * n);
     for (double& e : c) e = ties ? static_cast<double>(rng.Below(5)) : rng.Uniform(0, 1000);
-    std::vector<int> x;
-    const double ours = SolveLap(n, c, x);
-    ExpectPermutation(x);
-    EXPECT_NEAR(ours, ReferenceHungarian(n, c), 1e-9 * std::max(1.0, ours)) << "n=" << n;
+    const double ref = ReferenceHungarian(n, c);
+    for (LapInit init : {LapInit::kAuction, LapInit::kJonkerVolgenant}) {
+      std::vector<int> x;
+      const double ours = SolveLap(n, c, x, init);
+      ExpectPermutation(x);
+      EXPECT_NEAR(ours, ref, 1e-9 * std::max(1.0, ours)) << "n=" << n;
+    }
   }
 }
 
@@ -104,10 +111,13 @@ TEST(Lap, MatchesReferenceOnGeometricInstances) {
     for (auto& p : g) p = {rng.Uniform(0, 200), rng.Uniform(0, 200), 0};
     for (int i = 0; i < n; ++i) a[i] = {20.0 * (i % 17), 20.0 * (i / 17), 30};
     const std::vector<double> c = DistanceMatrix(g, a);
-    std::vector<int> x;
-    const double ours = SolveLap(n, c, x);
-    ExpectPermutation(x);
-    EXPECT_NEAR(ours, ReferenceHungarian(n, c), 1e-9 * ours);
+    const double ref = ReferenceHungarian(n, c);
+    for (LapInit init : {LapInit::kAuction, LapInit::kJonkerVolgenant}) {
+      std::vector<int> x;
+      const double ours = SolveLap(n, c, x, init);
+      ExpectPermutation(x);
+      EXPECT_NEAR(ours, ref, 1e-9 * ours);
+    }
   }
 }
 

@@ -14,11 +14,18 @@ namespace swarmsim::assignment {
 std::vector<double> DistanceMatrix(std::span<const geometry::Vec3> ground,
                                    std::span<const geometry::Vec3> air);
 
-// Minimum-cost perfect matching of a dense row-major n × n cost matrix
-// (Jonker–Volgenant: column reduction, reduction transfer, two rounds of
-// augmenting row reduction, then shortest augmenting paths). Exact for
-// finite costs. Fills col_of_row (size n) and returns the total cost summed
-// in row order. n = 0 returns 0.
-double SolveLap(int n, std::span<const double> cost, std::vector<int>& col_of_row);
+// How the solver finds its starting prices before the shortest augmenting
+// paths; both give the same, exact optimum.
+enum class LapInit {
+  kAuction,          // ε-scaling auction prices (fastest on formation instances)
+  kJonkerVolgenant,  // column reduction, reduction transfer, augmenting row reduction
+};
+
+// Minimum-cost perfect matching of a dense row-major n × n cost matrix with
+// finite costs: starting prices from `init`, then Jonker–Volgenant shortest
+// augmenting paths for every row left free. Exact. Fills col_of_row (size n)
+// and returns the total cost summed in row order. n = 0 returns 0.
+double SolveLap(int n, std::span<const double> cost, std::vector<int>& col_of_row,
+                LapInit init = LapInit::kAuction);
 
 }  // namespace swarmsim::assignment
