@@ -1,7 +1,8 @@
 // Exact assignment benchmark: reads instances written by
 // bench/assignment_vs_scipy.py, times the cost matrix and the
-// exact solve (auction prices + Jonker–Volgenant shortest augmenting paths,
-// and the classic Jonker–Volgenant initialisation for comparison), prints one
+// exact solve (default LapInit::kAutomatic: Jonker–Volgenant initialisation
+// up to 600 UAVs, auction prices above; then shortest augmenting paths) and,
+// for comparison, the classic Jonker–Volgenant initialisation, prints one
 // JSON line per instance. Times are process CPU time (the machine is shared),
 // best of REPEATS.
 //

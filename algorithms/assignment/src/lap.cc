@@ -307,6 +307,9 @@ double SolveLap(int n, std::span<const double> cost, std::vector<int>& col_of_ro
   const double* c = cost.data();
   State st{col_of_row, std::vector<int>(n, -1), std::vector<double>(n, 0.0), {}};
   st.free_rows.reserve(n);
+  if (init == LapInit::kAutomatic) {
+    init = n > kLapAuctionMinSize ? LapInit::kAuction : LapInit::kJonkerVolgenant;
+  }
   if (init == LapInit::kJonkerVolgenant) {
     InitJonkerVolgenant(n, c, st);
   } else {

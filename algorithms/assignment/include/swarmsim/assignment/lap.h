@@ -17,15 +17,20 @@ std::vector<double> DistanceMatrix(std::span<const geometry::Vec3> ground,
 // How the solver finds its starting prices before the shortest augmenting
 // paths; both give the same, exact optimum.
 enum class LapInit {
-  kAuction,          // ε-scaling auction prices (fastest on formation instances)
+  kAutomatic,        // kJonkerVolgenant for n ≤ kLapAuctionMinSize, else kAuction
+  kAuction,          // ε-scaling auction prices (fastest on large formation instances)
   kJonkerVolgenant,  // column reduction, reduction transfer, augmenting row reduction
 };
+
+// Smallest n for which kAutomatic uses the auction (below it the auction's
+// fixed phases cost more than they save; measured in docs/performance.md).
+inline constexpr int kLapAuctionMinSize = 600;
 
 // Minimum-cost perfect matching of a dense row-major n × n cost matrix with
 // finite costs: starting prices from `init`, then Jonker–Volgenant shortest
 // augmenting paths for every row left free. Exact. Fills col_of_row (size n)
 // and returns the total cost summed in row order. n = 0 returns 0.
 double SolveLap(int n, std::span<const double> cost, std::vector<int>& col_of_row,
-                LapInit init = LapInit::kAuction);
+                LapInit init = LapInit::kAutomatic);
 
 }  // namespace swarmsim::assignment
