@@ -17,9 +17,12 @@ std::vector<double> DistanceMatrix(std::span<const geometry::Vec3> ground,
 // How the solver finds its starting prices before the shortest augmenting
 // paths; both give the same, exact optimum.
 enum class LapInit {
-  kAutomatic,        // kJonkerVolgenant for n ≤ kLapAuctionMinSize, else kAuction
+  kAutomatic,        // kZero for flat rows (the middle 90 % of every sampled row within
+                     // its median: e.g. a circle far around the ground), else
+                     // kJonkerVolgenant for n ≤ kLapAuctionMinSize, else kAuction
   kAuction,          // ε-scaling auction prices (fastest on large formation instances)
   kJonkerVolgenant,  // column reduction, reduction transfer, augmenting row reduction
+  kZero,             // zero prices, rows in ascending order of their cheapest cost
 };
 
 // Smallest n for which kAutomatic uses the auction (below it the auction's
