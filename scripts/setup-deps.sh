@@ -10,6 +10,7 @@ packages=(
   liblcm-dev liblcm-bin libglib2.0-dev
   libsundials-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev iproute2 util-linux
+  python3-venv  # bench/assignment_vs_scipy.py: venv for numpy + scipy from PyPI
 )
 
 missing=()

@@ -2,6 +2,8 @@
 // swarm takes in the air or on the ground, as local ENU points in metres.
 // Pure functions of their parameters; the random layouts draw from their own
 // seeded stream, so equal parameters give bit-identical positions.
+//
+// Bus: none (library only).
 #pragma once
 
 #include <cstdint>
