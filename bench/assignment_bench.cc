@@ -9,9 +9,9 @@
 // Instance file: int32 n, then n ground points and n air points, each three
 // little-endian float64 (x, y, z) in metres.
 #include <algorithm>
-#include <ctime>
 #include <cstdint>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <vector>
 
@@ -69,9 +69,10 @@ int main(int argc, char** argv) {
       best_solve = std::min(best_solve, t2 - t1);
       best_jv = std::min(best_jv, t3 - t2);
     }
-    std::printf("{\"file\": \"%s\", \"n\": %d, \"build_ms\": %.3f, \"solve_ms\": %.3f, "
-                "\"solve_jv_init_ms\": %.3f, \"total_m\": %.10f, \"total_jv_init_m\": %.10f}\n",
-                argv[a], n, best_build, best_solve, best_jv, total, total_jv);
+    std::printf(
+        "{\"file\": \"%s\", \"n\": %d, \"build_ms\": %.3f, \"solve_ms\": %.3f, "
+        "\"solve_jv_init_ms\": %.3f, \"total_m\": %.10f, \"total_jv_init_m\": %.10f}\n",
+        argv[a], n, best_build, best_solve, best_jv, total, total_jv);
   }
   return 0;
 }

@@ -40,13 +40,14 @@ Instance Make(Shape shape, int n, std::uint64_t seed) {
   namespace formation = swarmsim::formation;
   namespace assignment = swarmsim::assignment;
   const auto ground = formation::MakeRandomGround(n, 10.0, {}, seed);
-  const auto air = formation::MakeFormation({.shape = shape, .count = n, .min_distance_m = 20.0,
+  const auto air = formation::MakeFormation({.shape = shape,
+                                             .count = n,
+                                             .min_distance_m = 20.0,
                                              .centre = formation::Centroid(ground),
                                              .altitude_m = 30.0});
   const auto t0 = Clock::now();
-  const auto a = assignment::Assign(ground, air,
-                                    {.method = assignment::Method::kKuhnMunkres,
-                                     .count_collisions = false});
+  const auto a = assignment::Assign(
+      ground, air, {.method = assignment::Method::kKuhnMunkres, .count_collisions = false});
   Instance inst;
   inst.assign_ms = Ms(t0, Clock::now());
   inst.paths = takeoff::MakeFlightPaths(ground, air, a.slot_of_uav, {});
@@ -72,17 +73,19 @@ std::vector<int> Sizes(int argc, char** argv, std::vector<int> fallback) {
 }
 
 void EdCst(const std::vector<int>& sizes) {
-  std::printf("| formation | n | path pairs | conflicts | ED-CST swept [ms] | ED-CST all pairs [ms] "
-              "| same pairs |\n|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| formation | n | path pairs | conflicts | ED-CST swept [ms] | ED-CST all pairs [ms] "
+      "| same pairs |\n|---|---|---|---|---|---|---|\n");
   for (Shape shape : {Shape::kMatrix, Shape::kCircle, Shape::kLinear}) {
     for (int n : sizes) {
       const Instance inst = Make(shape, n, 1);
       std::vector<swarmsim::geometry::Vec3> v;
       for (const auto& p : inst.paths) v.insert(v.end(), p.vertex.begin(), p.vertex.end());
       std::vector<swarmsim::geometry::PathPair> swept, naive;
-      const double t_swept = Time(5, [&] { swept = swarmsim::geometry::ClosePathPairs(v, 4, 8.0); });
-      const double t_naive =
-          Time(n > 2000 ? 1 : 3, [&] { naive = swarmsim::geometry::ClosePathPairsNaive(v, 4, 8.0); });
+      const double t_swept =
+          Time(5, [&] { swept = swarmsim::geometry::ClosePathPairs(v, 4, 8.0); });
+      const double t_naive = Time(
+          n > 2000 ? 1 : 3, [&] { naive = swarmsim::geometry::ClosePathPairsNaive(v, 4, 8.0); });
       bool same = swept.size() == naive.size();
       for (std::size_t i = 0; same && i < swept.size(); ++i) {
         same = swept[i].a == naive[i].a && swept[i].b == naive[i].b;
@@ -98,9 +101,10 @@ void EdCst(const std::vector<int>& sizes) {
 
 void Csth(const std::vector<int>& sizes) {
   using takeoff::Detector;
-  std::printf("| formation | n | detector | thesis rule, no prefilter [ms] | missed | "
-              "conservative + prefilter [ms] | missed | pairs found |\n"
-              "|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| formation | n | detector | thesis rule, no prefilter [ms] | missed | "
+      "conservative + prefilter [ms] | missed | pairs found |\n"
+      "|---|---|---|---|---|---|---|---|\n");
   for (Shape shape : {Shape::kMatrix, Shape::kCircle, Shape::kLinear}) {
     for (int n : sizes) {
       const Instance inst = Make(shape, n, 1);
@@ -111,9 +115,10 @@ void Csth(const std::vector<int>& sizes) {
         for (const auto& p : exact) m += std::find(found.begin(), found.end(), p) == found.end();
         return m;
       };
-      for (Detector d : {Detector::kCsth, Detector::kCsthRsr, Detector::kCsthDtd,
-                         Detector::kCsthRsrDtd}) {
-        takeoff::DetectorParams literal{.detector = d, .conservative = false, .box_prefilter = false};
+      for (Detector d :
+           {Detector::kCsth, Detector::kCsthRsr, Detector::kCsthDtd, Detector::kCsthRsrDtd}) {
+        takeoff::DetectorParams literal{
+            .detector = d, .conservative = false, .box_prefilter = false};
         takeoff::DetectorParams fast{.detector = d};
         std::vector<takeoff::UavPair> a, b;
         const double ta = Time(1, [&] { a = takeoff::DetectConflicts(inst.paths, literal); });
@@ -130,15 +135,17 @@ void Csth(const std::vector<int>& sizes) {
 }
 
 void Batches(const std::vector<int>& sizes) {
-  std::printf("| formation | n | assignment (KMA) [ms] | ED-CST [ms] | conflicts | recursive batches "
-              "| DSatur batches | batching both [ms] |\n|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| formation | n | assignment (KMA) [ms] | ED-CST [ms] | conflicts | recursive batches "
+      "| DSatur batches | batching both [ms] |\n|---|---|---|---|---|---|---|---|\n");
   for (Shape shape : {Shape::kMatrix, Shape::kCircle, Shape::kLinear}) {
     for (int n : sizes) {
       const Instance inst = Make(shape, n, 1);
       std::vector<takeoff::UavPair> c;
       const double t_ed = Time(3, [&] { c = takeoff::DetectConflicts(inst.paths, {}); });
       takeoff::Batching b;
-      const double t_b = Time(3, [&] { b = takeoff::MakeBatches(n, c, takeoff::BatchMethod::kBest); });
+      const double t_b =
+          Time(3, [&] { b = takeoff::MakeBatches(n, c, takeoff::BatchMethod::kBest); });
       std::printf("| %s | %d | %.1f | %.2f | %zu | %d | %d | %.2f |\n",
                   swarmsim::formation::ShapeName(shape).data(), n, inst.assign_ms, t_ed, c.size(),
                   b.recursive_batches, b.dsatur_batches, t_b);

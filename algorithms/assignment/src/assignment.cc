@@ -11,7 +11,9 @@
 namespace swarmsim::assignment {
 namespace {
 
-bool Finite(const Vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
+bool Finite(const Vec3& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+}
 
 void Validate(std::span<const Vec3> ground, std::span<const Vec3> air) {
   if (ground.size() != air.size()) {
@@ -35,8 +37,9 @@ AssignmentReport Evaluate(std::span<const Vec3> ground, std::span<const Vec3> ai
   Validate(ground, air);
   const std::size_t n = ground.size();
   if (slot_of_uav.size() != n) {
-    throw std::invalid_argument("assignment: slot_of_uav has " + std::to_string(slot_of_uav.size()) +
-                                " entries, need " + std::to_string(n));
+    throw std::invalid_argument("assignment: slot_of_uav has " +
+                                std::to_string(slot_of_uav.size()) + " entries, need " +
+                                std::to_string(n));
   }
   std::vector<char> used(n, 0);
   for (int s : slot_of_uav) {
@@ -93,20 +96,26 @@ AssignmentResult Assign(std::span<const Vec3> ground, std::span<const Vec3> air,
 
 std::string_view MethodName(Method method) {
   switch (method) {
-    case Method::kBruteForce: return "brute_force";
-    case Method::kHeuristic: return "heuristic";
-    case Method::kKuhnMunkres: return "kuhn_munkres";
-    case Method::kRandom: return "random";
+    case Method::kBruteForce:
+      return "brute_force";
+    case Method::kHeuristic:
+      return "heuristic";
+    case Method::kKuhnMunkres:
+      return "kuhn_munkres";
+    case Method::kRandom:
+      return "random";
   }
   return "unknown";
 }
 
 Method ParseMethod(std::string_view name) {
-  for (Method m : {Method::kBruteForce, Method::kHeuristic, Method::kKuhnMunkres, Method::kRandom}) {
+  for (Method m :
+       {Method::kBruteForce, Method::kHeuristic, Method::kKuhnMunkres, Method::kRandom}) {
     if (MethodName(m) == name) return m;
   }
-  throw std::invalid_argument("assignment: method: '" + std::string(name) +
-                              "' is unknown, allowed: brute_force, heuristic, kuhn_munkres, random");
+  throw std::invalid_argument(
+      "assignment: method: '" + std::string(name) +
+      "' is unknown, allowed: brute_force, heuristic, kuhn_munkres, random");
 }
 
 }  // namespace swarmsim::assignment

@@ -149,7 +149,6 @@ void InitJonkerVolgenant(int n, const double* c, State& st) {
     }
     free_rows.resize(kept);
   }
-
 }
 
 // ε-scaling forward auction (Bertsekas) for the prices only: rows bid for
@@ -329,7 +328,6 @@ void Augment(int n, const double* c, State& st) {
       j = next;
     }
   }
-
 }
 
 }  // namespace
@@ -345,9 +343,9 @@ double SolveLap(int n, std::span<const double> cost, std::vector<int>& col_of_ro
   State st{col_of_row, std::vector<int>(n, -1), std::vector<double>(n, 0.0), {}};
   st.free_rows.reserve(n);
   if (init == LapInit::kAutomatic) {
-    init = FlatRows(n, c)                 ? LapInit::kZero
-           : n > kLapAuctionMinSize       ? LapInit::kAuction
-                                          : LapInit::kJonkerVolgenant;
+    init = FlatRows(n, c)           ? LapInit::kZero
+           : n > kLapAuctionMinSize ? LapInit::kAuction
+                                    : LapInit::kJonkerVolgenant;
   }
   if (init == LapInit::kJonkerVolgenant) {
     InitJonkerVolgenant(n, c, st);

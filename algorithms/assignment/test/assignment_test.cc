@@ -77,7 +77,8 @@ TEST(Assignment, KuhnMunkresNeverWorseThanHeuristicOnFormations) {
 
 TEST(Assignment, BruteForceRefusesElevenUavs) {
   const auto ground = formation::MakeRandomGround(11, 10, {}, 1);
-  const auto air = formation::MakeFormation({.shape = Shape::kMatrix, .count = 11, .altitude_m = 30});
+  const auto air =
+      formation::MakeFormation({.shape = Shape::kMatrix, .count = 11, .altitude_m = 30});
   try {
     Assign(ground, air, With(Method::kBruteForce));
     FAIL() << "brute force accepted 11 UAVs";
@@ -90,7 +91,8 @@ TEST(Assignment, BruteForceRefusesElevenUavs) {
 
 TEST(Assignment, BruteForceTakesTen) {
   const auto ground = formation::MakeRandomGround(10, 10, {}, 1);
-  const auto air = formation::MakeFormation({.shape = Shape::kCircle, .count = 10, .altitude_m = 30});
+  const auto air =
+      formation::MakeFormation({.shape = Shape::kCircle, .count = 10, .altitude_m = 30});
   const auto b = Assign(ground, air, With(Method::kBruteForce));
   const auto k = Assign(ground, air, With(Method::kKuhnMunkres));
   EXPECT_NEAR(b.report.total_distance_m, k.report.total_distance_m, 1e-9);
@@ -98,7 +100,8 @@ TEST(Assignment, BruteForceTakesTen) {
 
 TEST(Assignment, RandomIsSeededPermutation) {
   const auto ground = formation::MakeRandomGround(50, 10, {}, 1);
-  const auto air = formation::MakeFormation({.shape = Shape::kMatrix, .count = 50, .altitude_m = 30});
+  const auto air =
+      formation::MakeFormation({.shape = Shape::kMatrix, .count = 50, .altitude_m = 30});
   AssignmentParams p{.method = Method::kRandom, .seed = 5};
   const auto a = Assign(ground, air, p);
   const auto b = Assign(ground, air, p);
@@ -127,7 +130,8 @@ TEST(Assignment, RejectsMismatchedCounts) {
     Assign(ground, air, {});
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "assignment: 3 ground positions but 2 air slots; the counts must be equal");
+    EXPECT_STREQ(e.what(),
+                 "assignment: 3 ground positions but 2 air slots; the counts must be equal");
   }
   EXPECT_THROW(Evaluate(std::vector<Vec3>(2), std::vector<Vec3>(2), std::vector<int>{0, 0}, 5),
                std::invalid_argument);

@@ -69,8 +69,8 @@ void ExpectPermutation(const std::vector<int>& x) {
 TEST(Lap, SmallKnownMatrix) {
   // Optimum 5 = c[0][1] + c[1][0] + c[2][2] = 1 + 2 + 2.
   const std::vector<double> c{4, 1, 3, 2, 0, 5, 3, 2, 2};
-  for (LapInit init : {LapInit::kAutomatic, LapInit::kAuction, LapInit::kJonkerVolgenant,
-                         LapInit::kZero}) {
+  for (LapInit init :
+       {LapInit::kAutomatic, LapInit::kAuction, LapInit::kJonkerVolgenant, LapInit::kZero}) {
     std::vector<int> x;
     EXPECT_DOUBLE_EQ(SolveLap(3, c, x, init), 5.0);
     EXPECT_EQ(x, (std::vector<int>{1, 0, 2}));
@@ -95,8 +95,8 @@ TEST(Lap, MatchesReferenceOnRandomAndTiedMatrices) {
     std::vector<double> c(static_cast<std::size_t>(n) * n);
     for (double& e : c) e = ties ? static_cast<double>(rng.Below(5)) : rng.Uniform(0, 1000);
     const double ref = ReferenceHungarian(n, c);
-    for (LapInit init : {LapInit::kAutomatic, LapInit::kAuction, LapInit::kJonkerVolgenant,
-                         LapInit::kZero}) {
+    for (LapInit init :
+         {LapInit::kAutomatic, LapInit::kAuction, LapInit::kJonkerVolgenant, LapInit::kZero}) {
       std::vector<int> x;
       const double ours = SolveLap(n, c, x, init);
       ExpectPermutation(x);
@@ -114,8 +114,8 @@ TEST(Lap, MatchesReferenceOnGeometricInstances) {
     for (int i = 0; i < n; ++i) a[i] = {20.0 * (i % 17), 20.0 * (i / 17), 30};
     const std::vector<double> c = DistanceMatrix(g, a);
     const double ref = ReferenceHungarian(n, c);
-    for (LapInit init : {LapInit::kAutomatic, LapInit::kAuction, LapInit::kJonkerVolgenant,
-                         LapInit::kZero}) {
+    for (LapInit init :
+         {LapInit::kAutomatic, LapInit::kAuction, LapInit::kJonkerVolgenant, LapInit::kZero}) {
       std::vector<int> x;
       const double ours = SolveLap(n, c, x, init);
       ExpectPermutation(x);

@@ -19,11 +19,16 @@ std::vector<Vec3> FormationOffsets(Shape shape, int count, double min_distance_m
                                 " is not allowed, need a finite distance > 0 m");
   }
   switch (shape) {
-    case Shape::kLinear: return detail::LinearOffsets(count, min_distance_m);
-    case Shape::kCircle: return detail::CircleOffsets(count, min_distance_m);
-    case Shape::kMatrix: return detail::MatrixOffsets(count, min_distance_m);
-    case Shape::kMesh: return detail::MeshOffsets(count, min_distance_m);
-    case Shape::kRandom: return detail::RandomOffsets(count, min_distance_m, seed);
+    case Shape::kLinear:
+      return detail::LinearOffsets(count, min_distance_m);
+    case Shape::kCircle:
+      return detail::CircleOffsets(count, min_distance_m);
+    case Shape::kMatrix:
+      return detail::MatrixOffsets(count, min_distance_m);
+    case Shape::kMesh:
+      return detail::MeshOffsets(count, min_distance_m);
+    case Shape::kRandom:
+      return detail::RandomOffsets(count, min_distance_m, seed);
   }
   throw std::invalid_argument("formation: unknown shape");
 }
@@ -40,11 +45,16 @@ std::vector<Vec3> MakeFormation(const FormationParams& p) {
 
 std::string_view ShapeName(Shape shape) {
   switch (shape) {
-    case Shape::kLinear: return "linear";
-    case Shape::kCircle: return "circle";
-    case Shape::kMatrix: return "matrix";
-    case Shape::kMesh: return "mesh";
-    case Shape::kRandom: return "random";
+    case Shape::kLinear:
+      return "linear";
+    case Shape::kCircle:
+      return "circle";
+    case Shape::kMatrix:
+      return "matrix";
+    case Shape::kMesh:
+      return "mesh";
+    case Shape::kRandom:
+      return "random";
   }
   return "unknown";
 }

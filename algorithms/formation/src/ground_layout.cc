@@ -17,7 +17,8 @@ Vec3 Centroid(const std::vector<Vec3>& positions) {
 
 std::vector<Vec3> MakeTwoClusters(const TwoClusterParams& p) {
   if (p.large_count < 1 || p.small_count < 1) {
-    throw std::invalid_argument("formation: two clusters: large_count and small_count must be >= 1");
+    throw std::invalid_argument(
+        "formation: two clusters: large_count and small_count must be >= 1");
   }
   const Vec3 dir{std::cos(p.heading_rad), std::sin(p.heading_rad), 0.0};
   FormationParams cluster{.shape = p.cluster_shape,

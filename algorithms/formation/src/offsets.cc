@@ -99,8 +99,8 @@ std::vector<Vec3> RandomOffsets(int count, double d, std::uint64_t seed) {
   geometry::RandomStream rng(seed);
   const long long side =
       static_cast<long long>(std::ceil(std::sqrt(2.0 * static_cast<double>(count))));
-  const double cell = 1.4 * d;      // cell size, m
-  const double jitter = 0.2 * d;    // ± jitter per axis, m: 1.4·d − 2·0.2·d = d
+  const double cell = 1.4 * d;    // cell size, m
+  const double jitter = 0.2 * d;  // ± jitter per axis, m: 1.4·d − 2·0.2·d = d
   // Cells in doubled coordinates (centred grid, integer for even sides).
   std::vector<Cell> cells;
   cells.reserve(side * side);

@@ -19,14 +19,18 @@ void ExpectAt(const Vec3& p, double x, double y, double z) {
 double MinSpacing(const std::vector<Vec3>& v) {
   double best = 1e300;
   for (std::size_t i = 0; i < v.size(); ++i) {
-    for (std::size_t j = i + 1; j < v.size(); ++j) best = std::min(best, geometry::Distance(v[i], v[j]));
+    for (std::size_t j = i + 1; j < v.size(); ++j)
+      best = std::min(best, geometry::Distance(v[i], v[j]));
   }
   return best;
 }
 
 TEST(Formation, LinearIsArduSimOrder) {
-  const auto v = MakeFormation({.shape = Shape::kLinear, .count = 5, .min_distance_m = 10,
-                                .centre = {100, 200, 0}, .altitude_m = 30});
+  const auto v = MakeFormation({.shape = Shape::kLinear,
+                                .count = 5,
+                                .min_distance_m = 10,
+                                .centre = {100, 200, 0},
+                                .altitude_m = 30});
   ASSERT_EQ(v.size(), 5u);
   ExpectAt(v[0], 100, 200, 30);
   ExpectAt(v[1], 90, 200, 30);
@@ -36,7 +40,9 @@ TEST(Formation, LinearIsArduSimOrder) {
 }
 
 TEST(Formation, LinearHeadingRotatesTheAxis) {
-  const auto v = MakeFormation({.shape = Shape::kLinear, .count = 3, .min_distance_m = 10,
+  const auto v = MakeFormation({.shape = Shape::kLinear,
+                                .count = 3,
+                                .min_distance_m = 10,
                                 .heading_rad = std::numbers::pi / 2});
   ExpectAt(v[1], 0, -10, 0);
   ExpectAt(v[2], 0, 10, 0);
@@ -69,7 +75,7 @@ TEST(Formation, CircleOfNineGrowsTheRing) {
 
 TEST(Formation, MatrixFillsFromTheCentre) {
   const auto v = MakeFormation({.shape = Shape::kMatrix, .count = 10, .min_distance_m = 5});
-  const double expect[10][2] = {{0, 0},  {5, 0},  {0, 5},   {-5, 0}, {0, -5},
+  const double expect[10][2] = {{0, 0}, {5, 0},  {0, 5},   {-5, 0}, {0, -5},
                                 {5, 5}, {-5, 5}, {-5, -5}, {5, -5}, {10, 0}};
   for (int i = 0; i < 10; ++i) ExpectAt(v[i], expect[i][0], expect[i][1], 0);
 }
@@ -87,8 +93,12 @@ TEST(Formation, MeshFirstLayerIsAHexagon) {
 TEST(Formation, EveryShapeKeepsTheMinimumSpacing) {
   for (Shape s : {Shape::kLinear, Shape::kCircle, Shape::kMatrix, Shape::kMesh, Shape::kRandom}) {
     for (int n : {1, 2, 3, 5, 7, 8, 9, 25, 100, 333}) {
-      const auto v = MakeFormation({.shape = s, .count = n, .min_distance_m = 12.5,
-                                    .centre = {3, -4, 0}, .heading_rad = 0.7, .altitude_m = 40,
+      const auto v = MakeFormation({.shape = s,
+                                    .count = n,
+                                    .min_distance_m = 12.5,
+                                    .centre = {3, -4, 0},
+                                    .heading_rad = 0.7,
+                                    .altitude_m = 40,
                                     .seed = 99});
       ASSERT_EQ(static_cast<int>(v.size()), n) << ShapeName(s);
       if (n > 1) {
@@ -124,8 +134,9 @@ TEST(Formation, RejectsBadInput) {
     ParseShape("square");
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(),
-                 "formation: shape: 'square' is unknown, allowed: linear, circle, matrix, mesh, random");
+    EXPECT_STREQ(
+        e.what(),
+        "formation: shape: 'square' is unknown, allowed: linear, circle, matrix, mesh, random");
   }
 }
 

@@ -6,8 +6,8 @@ namespace swarmsim::formation {
 namespace {
 
 TEST(GroundLayout, TwoClustersOfDifferentSizes) {
-  const auto v = MakeTwoClusters({.large_count = 20, .small_count = 5, .min_distance_m = 50,
-                                  .separation_m = 800});
+  const auto v = MakeTwoClusters(
+      {.large_count = 20, .small_count = 5, .min_distance_m = 50, .separation_m = 800});
   ASSERT_EQ(v.size(), 25u);
   // Large cluster on the −x side, small on the +x side, centres ±400 m.
   std::vector<Vec3> large(v.begin(), v.begin() + 20);
@@ -17,19 +17,21 @@ TEST(GroundLayout, TwoClustersOfDifferentSizes) {
   for (const Vec3& p : large) EXPECT_LT(p.x, -200);
   for (const Vec3& p : small) EXPECT_GT(p.x, 200);
   for (std::size_t i = 0; i < v.size(); ++i) {
-    for (std::size_t j = i + 1; j < v.size(); ++j) EXPECT_GE(geometry::Distance(v[i], v[j]), 50 - 1e-9);
+    for (std::size_t j = i + 1; j < v.size(); ++j)
+      EXPECT_GE(geometry::Distance(v[i], v[j]), 50 - 1e-9);
   }
 }
 
 TEST(GroundLayout, OverlappingClustersAreRefused) {
-  EXPECT_THROW(MakeTwoClusters({.large_count = 20, .small_count = 5, .min_distance_m = 50,
-                                .separation_m = 100}),
-               std::invalid_argument);
+  EXPECT_THROW(
+      MakeTwoClusters(
+          {.large_count = 20, .small_count = 5, .min_distance_m = 50, .separation_m = 100}),
+      std::invalid_argument);
 }
 
 TEST(GroundLayout, ShiftedTighterAir) {
-  const auto ground = MakeFormation({.shape = Shape::kLinear, .count = 25, .min_distance_m = 50,
-                                     .centre = {10, 20, 0}});
+  const auto ground = MakeFormation(
+      {.shape = Shape::kLinear, .count = 25, .min_distance_m = 50, .centre = {10, 20, 0}});
   const auto air = MakeShiftedAir(
       ground, {.shape = Shape::kMatrix, .count = 25, .min_distance_m = 10, .altitude_m = 30},
       {50, 0, 0});

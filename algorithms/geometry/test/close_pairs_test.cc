@@ -39,8 +39,8 @@ TEST(ClosePathPairs, EqualsNaiveOnRandomPaths) {
 
 TEST(ClosePathPairs, StraightSegments) {
   // Two crossing straight paths 2 m apart vertically and one far away.
-  const std::vector<Vec3> v{{0, 0, 0}, {10, 0, 10}, {0, 10, 2}, {10, -10, 2},
-                            {100, 0, 0}, {100, 0, 30}};
+  const std::vector<Vec3> v{{0, 0, 0},    {10, 0, 10}, {0, 10, 2},
+                            {10, -10, 2}, {100, 0, 0}, {100, 0, 30}};
   const auto pairs = ClosePathPairs(v, 2, 5.0);
   ASSERT_EQ(pairs.size(), 1u);
   EXPECT_EQ(pairs[0].a, 0);

@@ -83,9 +83,9 @@ TEST(SegmentDistance, IntersectingPairsAreAtZero) {
 TEST(SegmentDistance, ClampedCasesAgreeWithDenseSampling) {
   // Lines cross but the closest points lie outside one or both segments (the
   // case the thesis's text dismisses as "no danger" when both are outside).
-  ExpectAgrees({0, 0, 0}, {10, 0, 0}, {12, -5, 1}, {12, 5, 1});    // one outside
-  ExpectAgrees({0, 0, 0}, {10, 0, 0}, {12, 2, 1}, {12, 12, 1});    // both outside
-  ExpectAgrees({0, 0, 0}, {0, 0, 10}, {3, 0, 12}, {30, 0, 20});    // vertical vs diagonal
+  ExpectAgrees({0, 0, 0}, {10, 0, 0}, {12, -5, 1}, {12, 5, 1});  // one outside
+  ExpectAgrees({0, 0, 0}, {10, 0, 0}, {12, 2, 1}, {12, 12, 1});  // both outside
+  ExpectAgrees({0, 0, 0}, {0, 0, 10}, {3, 0, 12}, {30, 0, 20});  // vertical vs diagonal
   EXPECT_NEAR(SegmentDistance({0, 0, 0}, {10, 0, 0}, {12, 2, 1}, {12, 12, 1}), 3.0, 1e-12);
 }
 

@@ -78,8 +78,8 @@ std::vector<std::vector<int>> Recursive(int n, const Adjacency& adj) {
       // A conflict is still open if its partner is in the current set and
       // has not been set aside in G2 already (Fig. 5.6: UAV 2 joins A
       // because its conflict with UAV 1 was solved by moving UAV 1 to B).
-      const bool open = std::any_of(adj[u].begin(), adj[u].end(),
-                                    [&](int v) { return member[v] && !in_g2[v]; });
+      const bool open =
+          std::any_of(adj[u].begin(), adj[u].end(), [&](int v) { return member[v] && !in_g2[v]; });
       if (open) {
         in_g2[u] = 1;
         g2.push_back(u);
@@ -88,6 +88,13 @@ std::vector<std::vector<int>> Recursive(int n, const Adjacency& adj) {
       }
     }
     for (int u : current) member[u] = 0;
+    if (g1.empty()) {
+      // Impossible: the last UAV of the set can only go to G2 through a
+      // partner in G1.
+      std::fprintf(stderr, "takeoff: recursive grouping found no conflict-free UAV among %zu\n",
+                   current.size());
+      std::abort();
+    }
     batches.push_back(std::move(g1));
     current = std::move(g2);
   }
@@ -149,9 +156,8 @@ Batching MakeBatches(int n, std::span<const UavPair> conflicts, BatchMethod meth
     CheckBatches(n, adj, dsatur, "DSatur");
     out.dsatur_batches = static_cast<int>(dsatur.size());
   }
-  const bool take_recursive =
-      method == BatchMethod::kRecursiveGrouping ||
-      (method == BatchMethod::kBest && recursive.size() < dsatur.size());
+  const bool take_recursive = method == BatchMethod::kRecursiveGrouping ||
+                              (method == BatchMethod::kBest && recursive.size() < dsatur.size());
   out.used = take_recursive ? BatchMethod::kRecursiveGrouping : BatchMethod::kDsatur;
   out.batches = take_recursive ? std::move(recursive) : std::move(dsatur);
   return out;
@@ -159,15 +165,19 @@ Batching MakeBatches(int n, std::span<const UavPair> conflicts, BatchMethod meth
 
 std::string_view BatchMethodName(BatchMethod m) {
   switch (m) {
-    case BatchMethod::kRecursiveGrouping: return "recursive";
-    case BatchMethod::kDsatur: return "dsatur";
-    case BatchMethod::kBest: return "best";
+    case BatchMethod::kRecursiveGrouping:
+      return "recursive";
+    case BatchMethod::kDsatur:
+      return "dsatur";
+    case BatchMethod::kBest:
+      return "best";
   }
   return "unknown";
 }
 
 BatchMethod ParseBatchMethod(std::string_view name) {
-  for (BatchMethod m : {BatchMethod::kRecursiveGrouping, BatchMethod::kDsatur, BatchMethod::kBest}) {
+  for (BatchMethod m :
+       {BatchMethod::kRecursiveGrouping, BatchMethod::kDsatur, BatchMethod::kBest}) {
     if (BatchMethodName(m) == name) return m;
   }
   throw std::invalid_argument("takeoff: batching: '" + std::string(name) +

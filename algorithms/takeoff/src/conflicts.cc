@@ -50,17 +50,23 @@ std::vector<UavPair> DetectConflicts(std::span<const FlightPath> paths, const De
     }
   }
   switch (p.detector) {
-    case Detector::kCsth: return detail::Csth(paths, p, false, false);
-    case Detector::kCsthRsr: return detail::Csth(paths, p, true, false);
-    case Detector::kCsthDtd: return detail::Csth(paths, p, false, true);
-    case Detector::kCsthRsrDtd: return detail::Csth(paths, p, true, true);
-    case Detector::kEdCst: break;
+    case Detector::kCsth:
+      return detail::Csth(paths, p, false, false);
+    case Detector::kCsthRsr:
+      return detail::Csth(paths, p, true, false);
+    case Detector::kCsthDtd:
+      return detail::Csth(paths, p, false, true);
+    case Detector::kCsthRsrDtd:
+      return detail::Csth(paths, p, true, true);
+    case Detector::kEdCst:
+      break;
   }
   // ED-CST: exact segment distances over all pairs, with a bounding-box sweep
   // that only skips pairs provably ≥ safety apart.
   std::vector<Vec3> vertices;
   vertices.reserve(4 * paths.size());
-  for (const FlightPath& f : paths) vertices.insert(vertices.end(), f.vertex.begin(), f.vertex.end());
+  for (const FlightPath& f : paths)
+    vertices.insert(vertices.end(), f.vertex.begin(), f.vertex.end());
   std::vector<UavPair> out;
   for (const geometry::PathPair& q : geometry::ClosePathPairs(vertices, 4, p.safety_m)) {
     out.push_back({q.a, q.b});
@@ -70,11 +76,16 @@ std::vector<UavPair> DetectConflicts(std::span<const FlightPath> paths, const De
 
 std::string_view DetectorName(Detector d) {
   switch (d) {
-    case Detector::kCsth: return "csth";
-    case Detector::kCsthRsr: return "csth_rsr";
-    case Detector::kCsthDtd: return "csth_dtd";
-    case Detector::kCsthRsrDtd: return "csth_rsr_dtd";
-    case Detector::kEdCst: return "ed_cst";
+    case Detector::kCsth:
+      return "csth";
+    case Detector::kCsthRsr:
+      return "csth_rsr";
+    case Detector::kCsthDtd:
+      return "csth_dtd";
+    case Detector::kCsthRsrDtd:
+      return "csth_rsr_dtd";
+    case Detector::kEdCst:
+      return "ed_cst";
   }
   return "unknown";
 }
@@ -84,8 +95,9 @@ Detector ParseDetector(std::string_view name) {
                      Detector::kEdCst}) {
     if (DetectorName(d) == name) return d;
   }
-  throw std::invalid_argument("takeoff: detector: '" + std::string(name) +
-                              "' is unknown, allowed: csth, csth_rsr, csth_dtd, csth_rsr_dtd, ed_cst");
+  throw std::invalid_argument(
+      "takeoff: detector: '" + std::string(name) +
+      "' is unknown, allowed: csth, csth_rsr, csth_dtd, csth_rsr_dtd, ed_cst");
 }
 
 }  // namespace swarmsim::takeoff

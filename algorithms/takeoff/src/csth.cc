@@ -41,8 +41,10 @@ Samples SampleAll(std::span<const FlightPath> paths, double granularity_m, bool 
     for (std::size_t k = b; k < e; k += step) {
       Block blk{k, std::min(e, k + step), {1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}};
       for (std::size_t q = blk.begin; q < blk.end; ++q) {
-        blk.lo = {std::min(blk.lo.x, s.x[q]), std::min(blk.lo.y, s.y[q]), std::min(blk.lo.z, s.z[q])};
-        blk.hi = {std::max(blk.hi.x, s.x[q]), std::max(blk.hi.y, s.y[q]), std::max(blk.hi.z, s.z[q])};
+        blk.lo = {std::min(blk.lo.x, s.x[q]), std::min(blk.lo.y, s.y[q]),
+                  std::min(blk.lo.z, s.z[q])};
+        blk.hi = {std::max(blk.hi.x, s.x[q]), std::max(blk.hi.y, s.y[q]),
+                  std::max(blk.hi.z, s.z[q])};
       }
       s.blocks.push_back(blk);
     }

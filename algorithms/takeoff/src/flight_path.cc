@@ -20,17 +20,19 @@ FlightPath MakeFlightPath(Vec3 ground, Vec3 slot, const PathParams& p) {
   const double sa2 = slot.z - p.sa2_below_slot_m;
   if (sa2 < sa1) {
     throw std::invalid_argument(
-        "takeoff: slot at z = " + std::to_string(slot.z) + " m is too low for a ground position at z = " +
-        std::to_string(ground.z) + " m: need slot z >= ground z + sa1_height_m + sa2_below_slot_m");
+        "takeoff: slot at z = " + std::to_string(slot.z) +
+        " m is too low for a ground position at z = " + std::to_string(ground.z) +
+        " m: need slot z >= ground z + sa1_height_m + sa2_below_slot_m");
   }
   return {{ground, Vec3{ground.x, ground.y, sa1}, Vec3{slot.x, slot.y, sa2}, slot}};
 }
 
 std::vector<FlightPath> MakeFlightPaths(std::span<const Vec3> ground, std::span<const Vec3> air,
-                                        std::span<const int> slot_of_uav, const PathParams& params) {
+                                        std::span<const int> slot_of_uav,
+                                        const PathParams& params) {
   if (ground.size() != air.size() || ground.size() != slot_of_uav.size()) {
-    throw std::invalid_argument("takeoff: " + std::to_string(ground.size()) + " ground positions, " +
-                                std::to_string(air.size()) + " slots and " +
+    throw std::invalid_argument("takeoff: " + std::to_string(ground.size()) +
+                                " ground positions, " + std::to_string(air.size()) + " slots and " +
                                 std::to_string(slot_of_uav.size()) +
                                 " assignments; the counts must be equal");
   }

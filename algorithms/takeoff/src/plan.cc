@@ -66,19 +66,24 @@ TakeoffPlan PlanTakeoff(std::span<const Vec3> ground, std::span<const Vec3> air,
 
 std::string_view ProcedureName(Procedure p) {
   switch (p) {
-    case Procedure::kSequential: return "sequential";
-    case Procedure::kFastSequential: return "fast_sequential";
-    case Procedure::kSemiSimultaneous: return "semi_simultaneous";
+    case Procedure::kSequential:
+      return "sequential";
+    case Procedure::kFastSequential:
+      return "fast_sequential";
+    case Procedure::kSemiSimultaneous:
+      return "semi_simultaneous";
   }
   return "unknown";
 }
 
 Procedure ParseProcedure(std::string_view name) {
-  for (Procedure p : {Procedure::kSequential, Procedure::kFastSequential, Procedure::kSemiSimultaneous}) {
+  for (Procedure p :
+       {Procedure::kSequential, Procedure::kFastSequential, Procedure::kSemiSimultaneous}) {
     if (ProcedureName(p) == name) return p;
   }
-  throw std::invalid_argument("takeoff: procedure: '" + std::string(name) +
-                              "' is unknown, allowed: sequential, fast_sequential, semi_simultaneous");
+  throw std::invalid_argument(
+      "takeoff: procedure: '" + std::string(name) +
+      "' is unknown, allowed: sequential, fast_sequential, semi_simultaneous");
 }
 
 }  // namespace swarmsim::takeoff

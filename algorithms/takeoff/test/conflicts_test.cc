@@ -16,7 +16,10 @@ using formation::Shape;
 using testing::ThesisSetup;
 
 DetectorParams With(Detector d, double g = 2.0, double range = 8.0, bool conservative = true) {
-  return {.detector = d, .safety_m = 8.0, .granularity_m = g, .search_range_m = range,
+  return {.detector = d,
+          .safety_m = 8.0,
+          .granularity_m = g,
+          .search_range_m = range,
           .conservative = conservative};
 }
 
@@ -52,8 +55,8 @@ TEST(Conflicts, CrossingDiagonalsAreFoundByEveryDetector) {
                                       MakeFlightPath({100, 0, 0}, {0, 0, 30}, {}),
                                       MakeFlightPath({0, 500, 0}, {0, 520, 30}, {})};
   EXPECT_NEAR(PathDistance(paths[0], paths[1]), 0.0, 1e-12);
-  for (Detector d : {Detector::kCsth, Detector::kCsthRsr, Detector::kCsthDtd,
-                     Detector::kCsthRsrDtd, Detector::kEdCst}) {
+  for (Detector d : {Detector::kCsth, Detector::kCsthRsr, Detector::kCsthDtd, Detector::kCsthRsrDtd,
+                     Detector::kEdCst}) {
     EXPECT_EQ(DetectConflicts(paths, With(d)), (std::vector<UavPair>{{0, 1}})) << DetectorName(d);
   }
 }
@@ -65,7 +68,8 @@ TEST(Conflicts, EdCstPrunedEqualsAllPairs) {
     for (const auto& p : s.paths) v.insert(v.end(), p.vertex.begin(), p.vertex.end());
     std::vector<UavPair> naive;
     for (const auto& q : geometry::ClosePathPairsNaive(v, 4, 8.0)) naive.push_back({q.a, q.b});
-    EXPECT_EQ(DetectConflicts(s.paths, With(Detector::kEdCst)), naive) << formation::ShapeName(shape);
+    EXPECT_EQ(DetectConflicts(s.paths, With(Detector::kEdCst)), naive)
+        << formation::ShapeName(shape);
   }
 }
 
@@ -83,11 +87,12 @@ TEST(Conflicts, CsthAtTwoMetresMissesNothingInTheThesisSetup) {
         const Detector d = Detector::kCsth;
         const auto found = DetectConflicts(s.paths, With(d, g));
         const auto literal = DetectConflicts(s.paths, Literal(d, g));
-        std::printf("%s seed %llu G=%.0f: ED-CST %zu, %s conservative %zu (missed %d), "
-                    "literal %zu (missed %d)\n",
-                    formation::ShapeName(shape).data(), static_cast<unsigned long long>(seed), g,
-                    exact.size(), DetectorName(d).data(), found.size(), Missed(exact, found),
-                    literal.size(), Missed(exact, literal));
+        std::printf(
+            "%s seed %llu G=%.0f: ED-CST %zu, %s conservative %zu (missed %d), "
+            "literal %zu (missed %d)\n",
+            formation::ShapeName(shape).data(), static_cast<unsigned long long>(seed), g,
+            exact.size(), DetectorName(d).data(), found.size(), Missed(exact, found),
+            literal.size(), Missed(exact, literal));
         EXPECT_EQ(Missed(exact, found), 0) << formation::ShapeName(shape) << " G=" << g;
         for (const UavPair& p : found) {
           EXPECT_LE(PathDistance(s.paths[p.a], s.paths[p.b]), std::sqrt(64.0 + g * g));
@@ -148,7 +153,8 @@ TEST(Conflicts, RejectsBadParameters) {
     DetectConflicts(paths, {.detector = Detector::kCsth, .granularity_m = 0});
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "takeoff: granularity_m: 0.000000 is not allowed, need a finite step > 0 m");
+    EXPECT_STREQ(e.what(),
+                 "takeoff: granularity_m: 0.000000 is not allowed, need a finite step > 0 m");
   }
   EXPECT_THROW(DetectConflicts(paths, {.safety_m = -1}), std::invalid_argument);
   EXPECT_EQ(ParseDetector("csth_rsr_dtd"), Detector::kCsthRsrDtd);

@@ -8,7 +8,8 @@ namespace swarmsim::takeoff {
 namespace {
 
 TEST(FlightPath, ThreeSegments) {
-  const FlightPath p = MakeFlightPath({1, 2, 0}, {31, 42, 30}, {.sa1_height_m = 10, .sa2_below_slot_m = 5});
+  const FlightPath p =
+      MakeFlightPath({1, 2, 0}, {31, 42, 30}, {.sa1_height_m = 10, .sa2_below_slot_m = 5});
   EXPECT_EQ(p.vertex[0], (Vec3{1, 2, 0}));
   EXPECT_EQ(p.vertex[1], (Vec3{1, 2, 10}));
   EXPECT_EQ(p.vertex[2], (Vec3{31, 42, 25}));
@@ -25,9 +26,10 @@ TEST(FlightPath, RejectsSlotsTooLow) {
     MakeFlightPath({0, 0, 0}, {10, 0, 15}, {});
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(),
-                 "takeoff: slot at z = 15.000000 m is too low for a ground position at z = 0.000000 m: "
-                 "need slot z >= ground z + sa1_height_m + sa2_below_slot_m");
+    EXPECT_STREQ(
+        e.what(),
+        "takeoff: slot at z = 15.000000 m is too low for a ground position at z = 0.000000 m: "
+        "need slot z >= ground z + sa1_height_m + sa2_below_slot_m");
   }
   EXPECT_THROW(MakeFlightPath({0, 0, 0}, {0, 0, 30}, {.sa1_height_m = -1}), std::invalid_argument);
   const std::vector<Vec3> g{{0, 0, 0}}, a{{0, 0, 30}};

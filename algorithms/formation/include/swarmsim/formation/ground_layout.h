@@ -13,16 +13,16 @@ namespace swarmsim::formation {
 // Two clusters of different sizes on the ground (thesis Fig. 4.11: 20 and 5
 // UAVs, far apart, the air formation between them).
 struct TwoClusterParams {
-  int large_count = 20;           // UAVs in the large cluster (first indices), ≥ 1
-  int small_count = 5;            // UAVs in the small cluster (last indices), ≥ 1
+  int large_count = 20;                  // UAVs in the large cluster (first indices), ≥ 1
+  int small_count = 5;                   // UAVs in the small cluster (last indices), ≥ 1
   Shape cluster_shape = Shape::kMatrix;  // layout inside each cluster
-  double min_distance_m = 50.0;   // spacing inside each cluster, m
-  double separation_m = 500.0;    // distance between the two cluster centres, m
-  Vec3 centre{};                  // midpoint between the cluster centres, m; z ignored
-  double heading_rad = 0.0;       // direction from the large to the small cluster,
-                                  // counter-clockwise from east, rad
-  double altitude_m = 0.0;        // z of every position, m
-  std::uint64_t seed = 0;         // seed for kRandom clusters
+  double min_distance_m = 50.0;          // spacing inside each cluster, m
+  double separation_m = 500.0;           // distance between the two cluster centres, m
+  Vec3 centre{};                         // midpoint between the cluster centres, m; z ignored
+  double heading_rad = 0.0;              // direction from the large to the small cluster,
+                                         // counter-clockwise from east, rad
+  double altitude_m = 0.0;               // z of every position, m
+  std::uint64_t seed = 0;                // seed for kRandom clusters
 };
 
 // Positions of both clusters: the large cluster centred at centre − separation/2

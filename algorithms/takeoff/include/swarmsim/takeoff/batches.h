@@ -19,10 +19,10 @@ enum class BatchMethod {
 
 // A grouping of UAVs 0..n−1.
 struct Batching {
-  std::vector<std::vector<int>> batches;  // in take-off order, UAV ids ascending in each
+  std::vector<std::vector<int>> batches;    // in take-off order, UAV ids ascending in each
   BatchMethod used = BatchMethod::kDsatur;  // method whose batches these are
-  int recursive_batches = -1;  // batches recursive grouping needed (−1: not run)
-  int dsatur_batches = -1;     // batches DSatur needed (−1: not run)
+  int recursive_batches = -1;               // batches recursive grouping needed (−1: not run)
+  int dsatur_batches = -1;                  // batches DSatur needed (−1: not run)
 };
 
 // Thesis grouping: UAVs in id order; a UAV conflicting with a UAV of the

@@ -13,11 +13,11 @@ namespace swarmsim::takeoff {
 
 // Detection algorithms.
 enum class Detector {
-  kCsth,         // Algorithm 5.1: every sampled point against every sampled point
-  kCsthRsr,      // Algorithm 5.2: only points within ±search_range_m in altitude
-  kCsthDtd,      // Algorithm 5.3/5.4: pairs whose first step diverges are skipped
-  kCsthRsrDtd,   // Algorithm 5.5: both
-  kEdCst,        // exact minimum distance between the paths' segments
+  kCsth,        // Algorithm 5.1: every sampled point against every sampled point
+  kCsthRsr,     // Algorithm 5.2: only points within ±search_range_m in altitude
+  kCsthDtd,     // Algorithm 5.3/5.4: pairs whose first step diverges are skipped
+  kCsthRsrDtd,  // Algorithm 5.5: both
+  kEdCst,       // exact minimum distance between the paths' segments
 };
 
 // Parameters of a detection run.
@@ -48,7 +48,8 @@ struct UavPair {
 // two sampled points are within the threshold (see `conservative`); ED-CST
 // when the exact minimum distance is < safety_m. Throws
 // std::invalid_argument on bad parameters.
-std::vector<UavPair> DetectConflicts(std::span<const FlightPath> paths, const DetectorParams& params);
+std::vector<UavPair> DetectConflicts(std::span<const FlightPath> paths,
+                                     const DetectorParams& params);
 
 // Exact minimum distance between two 3-segment paths (ED-CST for one pair), m.
 double PathDistance(const FlightPath& a, const FlightPath& b);

@@ -25,7 +25,8 @@ struct PathParams {
 // Vertices of one path: ground, SA1 point, SA2 point, slot. z never
 // decreases along it.
 struct FlightPath {
-  std::array<Vec3, 4> vertex;  // [0] ground, [1] above ground at SA1, [2] below slot at SA2, [3] slot
+  std::array<Vec3, 4>
+      vertex;  // [0] ground, [1] above ground at SA1, [2] below slot at SA2, [3] slot
 };
 
 // The 3-segment path from `ground` to `slot`. Throws std::invalid_argument
