@@ -119,6 +119,17 @@ void Network::Impl::ApplyPositions(const std::vector<Vec3>& positions) {
   grid_.Build(radio_positions_, config_.culling.grid_cell_m);
 }
 
+std::size_t Network::Impl::MaxPayloadBytes() const {
+  switch (config_.model) {
+    case ChannelModel::kArdusim80211a:
+      return 1472;  // ArduSim's maximum UDP payload
+    case ChannelModel::kDcf80211:
+      return static_cast<std::size_t>(std::max(0, 4095 - config_.dcf.mac_overhead_bytes));  // PSDU <= 4095 B
+    default:
+      return 65507;  // largest UDP payload
+  }
+}
+
 double Network::Impl::CullRangeOf(int sender) const {
   return sender < node_count_ ? node_cull_range_m_ : jammer_cull_range_m_[sender - node_count_];
 }
@@ -276,6 +287,13 @@ void Network::SetPositions(TimeNs t_ns, std::span<const Vec3> positions_enu_m) {
     throw std::invalid_argument("SetPositions: " + std::to_string(positions_enu_m.size()) +
                                 " positions for " + std::to_string(impl_->node_count_) + " nodes");
   }
+  for (std::size_t i = 0; i < positions_enu_m.size(); ++i) {
+    const Vec3& p = positions_enu_m[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+      throw std::invalid_argument("SetPositions: position of node " + std::to_string(i) +
+                                  " is not finite");
+    }
+  }
   impl_->pending_positions_.emplace_back(positions_enu_m.begin(), positions_enu_m.end());
   impl_->queue_.Schedule(t_ns, EventData{EventKind::kSetPositions});
 }
@@ -283,6 +301,11 @@ void Network::SetPositions(TimeNs t_ns, std::span<const Vec3> positions_enu_m) {
 std::uint64_t Network::Transmit(TimeNs t_ns, int node, std::vector<std::uint8_t> payload) {
   CheckTime("Transmit", t_ns, impl_->queue_.Now());
   CheckNode("Transmit", node, impl_->node_count_);
+  const std::size_t max_bytes = impl_->MaxPayloadBytes();
+  if (payload.size() > max_bytes) {
+    throw std::invalid_argument("Transmit: payload of " + std::to_string(payload.size()) +
+                                " B exceeds the model's maximum of " + std::to_string(max_bytes) + " B");
+  }
   const std::uint32_t slot = impl_->NewFrame();
   Frame& f = impl_->frames_[slot];
   f.sender = node;

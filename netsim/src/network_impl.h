@@ -119,6 +119,7 @@ struct Network::Impl {
   void ApplyPositions(const std::vector<Vec3>& positions);
   std::vector<Neighbour>& NeighboursOf(int sender);
   double CullRangeOf(int sender) const;
+  std::size_t MaxPayloadBytes() const;  // per model, see Network::Transmit
   // Deterministic received power, dBm; exact when >= min_dbm, otherwise
   // some value < min_dbm (the building search stops early).
   double MeanDbm(int sender, int receiver, double distance_m, double min_dbm = -INFINITY) const;

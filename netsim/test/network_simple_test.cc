@@ -114,6 +114,15 @@ TEST(Validation, ErrorsNameTheKey) {
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "radio.range.range_m: must be > 0");
   }
+  ChannelConfig a;
+  a.model = ChannelModel::kArdusim80211a;
+  Network ardusim(a, 2, 1);
+  EXPECT_THROW(ardusim.Transmit(0, 0, std::vector<std::uint8_t>(1473)), std::invalid_argument);
+  EXPECT_NO_THROW(ardusim.Transmit(0, 0, std::vector<std::uint8_t>(1472)));
+  EXPECT_THROW(ardusim.Transmit(0, 2, {}), std::invalid_argument);   // no node 2
+  EXPECT_THROW(ardusim.SetPositions(0, std::vector<Vec3>{{0, 0, 0}, {NAN, 0, 0}}), std::invalid_argument);
+  ardusim.AdvanceTo(100);
+  EXPECT_THROW(ardusim.Transmit(99, 0, {}), std::invalid_argument);  // before the clock
   ChannelConfig j;
   j.model = ChannelModel::kRange;
   j.jammers.push_back(JammerConfig{});

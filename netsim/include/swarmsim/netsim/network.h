@@ -15,6 +15,8 @@
 //
 // Determinism: same config, node count, seed and call sequence give a
 // bit-identical delivery list and statistics (docs/netsim.md).
+// Not thread-safe: one thread drives a Network. Errors in arguments throw
+// std::invalid_argument naming the method and what is allowed.
 #pragma once
 
 #include <cstdint>
@@ -60,11 +62,14 @@ class Network {
   Network& operator=(const Network&) = delete;
 
   // Sets every node's position (local ENU metres) from t_ns on;
-  // positions.size() must equal NodeCount().
+  // positions.size() must equal NodeCount(); every coordinate finite.
   void SetPositions(TimeNs t_ns, std::span<const Vec3> positions_enu_m);
 
   // Broadcasts `payload` from `node` at t_ns; returns the sequence number
-  // the delivery will carry. A full queue or radio off is counted, not thrown.
+  // the delivery will carry. A full queue or radio off is counted, not thrown;
+  // a payload above the model's maximum throws (dcf_80211: PSDU <= 4095 B,
+  // i.e. 4059 B with the default overhead; ardusim_80211a: 1472 B;
+  // ideal/range: 65 507 B).
   std::uint64_t Transmit(TimeNs t_ns, int node, std::vector<std::uint8_t> payload);
 
   // Switches `node`'s radio off or on at t_ns. Off: the queue is flushed
