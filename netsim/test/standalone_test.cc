@@ -22,6 +22,12 @@ TEST(Standalone, RunsTheExampleAndCountsEveryPacket) {
   // 40 m apart, nobody is hidden: every frame reaches the 3 others.
   EXPECT_EQ(r.deliveries, 3 * r.transmissions);
   EXPECT_EQ(RunStandalone(sc).delivery_hash, r.delivery_hash);
+  const StatisticsSummary sum = Summarize(r.statistics);
+  EXPECT_EQ(sum.sent, 70u);
+  EXPECT_EQ(sum.rx.delivered, 210u);
+  // 100 B frames (208 us) and 500 B frames (744 us) on an idle channel.
+  EXPECT_GT(sum.mean_delay_us, 208.0);
+  EXPECT_LT(sum.mean_delay_us, 744.0 + 1.0);
   std::ostringstream csv;
   WriteStatisticsCsv(csv, r.statistics);
   std::string header;

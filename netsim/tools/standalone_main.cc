@@ -28,6 +28,14 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(r.deliveries),
                 static_cast<unsigned long long>(r.events), static_cast<double>(r.events) / wall_s,
                 static_cast<unsigned long long>(r.delivery_hash));
+    const auto sum = swarmsim::netsim::Summarize(r.statistics);
+    std::printf("sent %llu  delivered %llu  lost: range %llu sinr %llu rx_busy_tx %llu radio_off %llu "
+                "queue_full %llu  mean delay %.1f us  busy %.3f\n",
+                static_cast<unsigned long long>(sum.sent), static_cast<unsigned long long>(sum.rx.delivered),
+                static_cast<unsigned long long>(sum.rx.lost_range), static_cast<unsigned long long>(sum.rx.lost_sinr),
+                static_cast<unsigned long long>(sum.rx.lost_rx_busy_tx),
+                static_cast<unsigned long long>(sum.rx.lost_radio_off),
+                static_cast<unsigned long long>(sum.lost_queue_full), sum.mean_delay_us, sum.mean_busy_fraction);
     if (csv == "-") {
       swarmsim::netsim::WriteStatisticsCsv(std::cout, r.statistics);
     } else if (!csv.empty()) {

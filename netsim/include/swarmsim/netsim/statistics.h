@@ -63,6 +63,20 @@ struct Statistics {
   std::vector<LinkStats> links;  // sorted by (sender, receiver); only links with a count
 };
 
+// Totals over every node, for run.json.
+struct StatisticsSummary {
+  std::uint64_t enqueued = 0;          // sum of NodeStats::enqueued
+  std::uint64_t sent = 0;              // frames put on the air
+  std::uint64_t lost_queue_full = 0;
+  std::uint64_t lost_tx_radio_off = 0;
+  RxCounters rx;                       // receptions summed over receivers
+  double mean_delay_us = 0;            // mean enqueue -> reception of delivered frames (0 if none)
+  double mean_busy_fraction = 0;       // mean over nodes
+};
+
+// Sums `stats` over nodes.
+StatisticsSummary Summarize(const Statistics& stats);
+
 // Writes one header line and one row per node and per link:
 //   kind,sender,receiver,enqueued,sent,lost_queue_full,lost_tx_radio_off,
 //   delivered,lost_range,lost_sinr,lost_rx_busy_tx,lost_radio_off,
