@@ -76,6 +76,16 @@ void Network::Impl::Release(std::uint32_t slot) {
 }
 
 RxCounters& Network::Impl::Link(int sender, int receiver) {
+  if (node_count_ <= kDenseLinkNodes) {
+    if (dense_links_.empty()) dense_links_.resize(static_cast<std::size_t>(node_count_));
+    auto& row = dense_links_[sender];
+    if (row.empty()) row.assign(static_cast<std::size_t>(node_count_), nullptr);
+    RxCounters*& p = row[receiver];
+    if (p == nullptr) {
+      p = &links_[(static_cast<std::uint64_t>(sender) << 32) | static_cast<std::uint32_t>(receiver)];
+    }
+    return *p;
+  }
   return links_[(static_cast<std::uint64_t>(sender) << 32) | static_cast<std::uint32_t>(receiver)];
 }
 

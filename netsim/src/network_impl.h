@@ -165,6 +165,9 @@ struct Network::Impl {
   NodeGrid grid_;
   std::vector<Vec3> radio_positions_;  // positions of the node_count_ radios
   std::unordered_map<std::uint64_t, RxCounters> links_;
+  // Direct sender x receiver table of links_ entries (node_count_ <= kDenseLinkNodes).
+  static constexpr int kDenseLinkNodes = 2048;
+  std::vector<std::vector<RxCounters*>> dense_links_;
   std::vector<std::uint32_t> active_tx_;  // ardusim: frames on the air
   std::vector<TimeNs> scratch_bounds_;    // DcfRxEnd chunk boundaries
 

@@ -26,7 +26,7 @@ double MaxRangeM(const PropagationParams& p, double budget_db);
 double NoiseDbm(double bandwidth_hz, double noise_figure_db);
 
 // dBm to milliwatts.
-inline double DbmToMw(double dbm) { return std::pow(10.0, dbm / 10.0); }
+inline double DbmToMw(double dbm) { return std::exp(dbm * 0.23025850929940458); }  // ln(10)/10
 // Milliwatts to dBm.
 inline double MwToDbm(double mw) { return 10.0 * std::log10(mw); }
 
