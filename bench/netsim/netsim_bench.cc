@@ -37,11 +37,14 @@ int main(int argc, char** argv) {
   std::string model = "dcf_80211";
   app.add_option("--nodes", counts, "broadcasting node counts");
   app.add_option("--duration", duration_s, "simulated seconds per run (0 = by size)");
-  app.add_flag("--moving", moving, "move every node every 10 ms window (defeats neighbour caching)");
+  app.add_flag("--moving", moving,
+               "move every node every 10 ms window (defeats neighbour caching)");
   app.add_option("--model", model, "channel model");
   CLI11_PARSE(app, argc, argv);
 
-  std::printf("| nodes | culling | buildings | sim s | wall s | CPU s | RTF (wall) | RTF (CPU) | events | events/s (CPU) | frames sent | deliveries | busy frac |\n");
+  std::printf(
+      "| nodes | culling | buildings | sim s | wall s | CPU s | RTF (wall) | RTF (CPU) | events | "
+      "events/s (CPU) | frames sent | deliveries | busy frac |\n");
   std::printf("|---:|:---:|:---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (int n : counts) {
     for (bool buildings : {false, true}) {
@@ -58,8 +61,8 @@ int main(int argc, char** argv) {
         for (TimeNs w = 0; w < windows; ++w) {
           for (int i = 0; i < n; ++i) {
             const double drift = moving ? 0.05 * static_cast<double>(w) : 0.0;  // 5 m/s east
-            sc.positions.push_back(PositionSample{w * sc.window_ns, i,
-                                                  Vec3{20.0 * (i % side) + drift, 20.0 * (i / side), 30.0}});
+            sc.positions.push_back(PositionSample{
+                w * sc.window_ns, i, Vec3{20.0 * (i % side) + drift, 20.0 * (i / side), 30.0}});
           }
         }
         sc.traffic.push_back(TrafficFlow{{}, 100, 5.0, 0});
@@ -70,20 +73,26 @@ int main(int argc, char** argv) {
         clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c0);
         const auto t0 = std::chrono::steady_clock::now();
         const StandaloneResult r = RunStandalone(sc);
-        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double wall =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c1);
-        const double cpu = static_cast<double>(c1.tv_sec - c0.tv_sec) + 1e-9 * static_cast<double>(c1.tv_nsec - c0.tv_nsec);
+        const double cpu = static_cast<double>(c1.tv_sec - c0.tv_sec) +
+                           1e-9 * static_cast<double>(c1.tv_nsec - c0.tv_nsec);
         std::uint64_t sent = 0;
         double busy = 0;
         for (const auto& s : r.statistics.nodes) {
           sent += s.sent;
-          busy += s.observed_ns ? static_cast<double>(s.busy_ns) / static_cast<double>(s.observed_ns) : 0.0;
+          busy += s.observed_ns
+                      ? static_cast<double>(s.busy_ns) / static_cast<double>(s.observed_ns)
+                      : 0.0;
         }
-        std::printf("| %d | %s | %s | %.0f | %.3f | %.3f | %.1f | %.1f | %llu | %.3g | %llu | %llu | %.3f |\n", n,
-                    culling ? "on" : "off", buildings ? "yes" : "no", d, wall, cpu, d / wall, d / cpu,
-                    static_cast<unsigned long long>(r.events), static_cast<double>(r.events) / cpu,
-                    static_cast<unsigned long long>(sent), static_cast<unsigned long long>(r.deliveries),
-                    busy / n);
+        std::printf(
+            "| %d | %s | %s | %.0f | %.3f | %.3f | %.1f | %.1f | %llu | %.3g | %llu | %llu | %.3f "
+            "|\n",
+            n, culling ? "on" : "off", buildings ? "yes" : "no", d, wall, cpu, d / wall, d / cpu,
+            static_cast<unsigned long long>(r.events), static_cast<double>(r.events) / cpu,
+            static_cast<unsigned long long>(sent), static_cast<unsigned long long>(r.deliveries),
+            busy / n);
         std::fflush(stdout);
       }
     }

@@ -58,7 +58,8 @@ Buildings::Buildings(std::vector<Building> buildings, double cell_m)
   stamp_.assign(buildings_.size(), 0);
   cell_max_height_.assign(cells.size(), 0.0);
   for (std::size_t c = 0; c < cells.size(); ++c)
-    for (std::uint32_t i : cells[c]) cell_max_height_[c] = std::max(cell_max_height_[c], buildings_[i].height_m);
+    for (std::uint32_t i : cells[c])
+      cell_max_height_[c] = std::max(cell_max_height_[c], buildings_[i].height_m);
 }
 
 void Buildings::TraceOne(std::size_t i, const Vec3& a, const Vec3& b, double length_m,
@@ -129,7 +130,10 @@ void Buildings::TraceOne(std::size_t i, const Vec3& a, const Vec3& b, double len
       if (a.z >= h) return 0.0;
     } else {
       const double t_roof = (h - a.z) / dz;  // where z(t) = h
-      if (dz > 0) hi = std::min(hi, t_roof); else lo = std::max(lo, t_roof);
+      if (dz > 0)
+        hi = std::min(hi, t_roof);
+      else
+        lo = std::max(lo, t_roof);
     }
     return hi > lo ? (hi - lo) * length_m : 0.0;
   };
@@ -173,7 +177,8 @@ Obstruction Buildings::TraceUntil(const Vec3& a, const Vec3& b, const BuildingPa
       stamp_[i] = query_;
       TraceOne(i, a, b, length_m, out);
       if (params != nullptr &&
-          params->wall_loss_db * out.walls + params->inside_loss_db_per_m * out.inside_m > stop_db) {
+          params->wall_loss_db * out.walls + params->inside_loss_db_per_m * out.inside_m >
+              stop_db) {
         stopped = true;
         return;
       }

@@ -42,8 +42,9 @@ PathLossModel ParsePathLossName(std::string_view name) {
   if (name == "log_distance") return PathLossModel::kLogDistance;
   if (name == "two_ray_ground") return PathLossModel::kTwoRayGround;
   if (name == "three_log_distance") return PathLossModel::kThreeLogDistance;
-  throw std::invalid_argument("radio.propagation.model: unknown model '" + std::string(name) +
-                              "', allowed: friis, log_distance, two_ray_ground, three_log_distance");
+  throw std::invalid_argument(
+      "radio.propagation.model: unknown model '" + std::string(name) +
+      "', allowed: friis, log_distance, two_ray_ground, three_log_distance");
 }
 
 void Validate(const ChannelConfig& c) {

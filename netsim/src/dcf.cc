@@ -9,7 +9,8 @@
 namespace swarmsim::netsim {
 
 int Network::Impl::DrawBackoff(int n) {
-  return static_cast<int>(nodes_[n].backoff_rng.UniformInt(static_cast<std::uint64_t>(cw_min_) + 1));
+  return static_cast<int>(
+      nodes_[n].backoff_rng.UniformInt(static_cast<std::uint64_t>(cw_min_) + 1));
 }
 
 // ---- MAC ----
@@ -96,7 +97,8 @@ void Network::Impl::DcfStartTx(TimeNs t, int n, std::uint32_t slot) {
   Frame& f = frames_[slot];
   f.tx_start_ns = t;
   f.duration_ns = FrameDurationNs(
-      standard_, mode_, static_cast<std::int64_t>(f.payload->size()) + config_.dcf.mac_overhead_bytes);
+      standard_, mode_,
+      static_cast<std::int64_t>(f.payload->size()) + config_.dcf.mac_overhead_bytes);
   node.transmitting = true;
   node.tx_frame = slot;
   ++node.stats.sent;
@@ -211,8 +213,8 @@ void Network::Impl::DcfJammerOn(TimeNs t, int jammer_node) {
   f.sender = jammer_node;
   f.jammer = true;
   f.enqueue_ns = f.head_ns = f.tx_start_ns = t;
-  f.duration_ns = std::max<TimeNs>(1, static_cast<TimeNs>(std::llround(jc.duty_cycle *
-                                                                       static_cast<double>(jc.period_ns))));
+  f.duration_ns = std::max<TimeNs>(
+      1, static_cast<TimeNs>(std::llround(jc.duty_cycle * static_cast<double>(jc.period_ns))));
   DcfRadiate(t, slot);
   Release(slot);
   if (t + jc.period_ns < jc.stop_ns) {
@@ -248,8 +250,9 @@ void Network::Impl::DcfRxStart(TimeNs t, int r, std::uint32_t slot, double power
       CountLost(link, r, &RxCounters::lost_rx_busy_tx);
     } else if (node.synced_uid != 0) {
       const DcfParams& d = config_.dcf;
-      const bool capture = d.capture && t - node.synced_start_ns <= d.capture_window_ns &&
-                           MwToDbm(power_mw) >= MwToDbm(node.synced_power_mw) + d.capture_threshold_db;
+      const bool capture =
+          d.capture && t - node.synced_start_ns <= d.capture_window_ns &&
+          MwToDbm(power_mw) >= MwToDbm(node.synced_power_mw) + d.capture_threshold_db;
       if (capture) {
         CountLost(node.synced_link, r, &RxCounters::lost_sinr);
         node.synced_uid = 0;
@@ -314,7 +317,8 @@ void Network::Impl::DcfRxEnd(TimeNs t, int r, std::uint32_t slot, std::vector<De
       if (b <= header_start) continue;  // preamble: detection only
       const double secs = static_cast<double>(b - a) * 1e-9;
       if (b <= data_start) {
-        psr *= ChunkSuccessRate(basic_mode_, sinr, secs * static_cast<double>(basic_mode_.rate_bps));
+        psr *=
+            ChunkSuccessRate(basic_mode_, sinr, secs * static_cast<double>(basic_mode_.rate_bps));
       } else {
         psr *= ChunkSuccessRate(mode_, sinr, secs * static_cast<double>(mode_.rate_bps));
       }
@@ -322,8 +326,8 @@ void Network::Impl::DcfRxEnd(TimeNs t, int r, std::uint32_t slot, std::vector<De
     Rng rng(StreamKey(seed_, f.uid, RandomPurpose::kPacketError, static_cast<std::uint64_t>(r)));
     if (rng.Uniform01() < psr) {
       node.use_eifs = false;
-      Deliver(t, r, f, s0 - f.tx_start_ns, MwToDbm(node.synced_power_mw), 10.0 * std::log10(min_sinr),
-              out, node.synced_link);
+      Deliver(t, r, f, s0 - f.tx_start_ns, MwToDbm(node.synced_power_mw),
+              10.0 * std::log10(min_sinr), out, node.synced_link);
     } else {
       node.use_eifs = true;
       CountLost(node.synced_link, r, &RxCounters::lost_sinr);

@@ -17,9 +17,9 @@ double CodedPe(double p, CodeRate rate) {
   double pe = 1.0;
   switch (rate) {
     case CodeRate::kHalf:
-      pe = 0.5 * (36.0 * pw[10] + 211.0 * pw[12] + 1404.0 * pw[14] + 11633.0 * pw[16] +
-                  77433.0 * pw[18] + 502690.0 * pw[20] + 3322763.0 * pw[22] +
-                  21292910.0 * pw[24] + 134365911.0 * pw[26]);
+      pe = 0.5 *
+           (36.0 * pw[10] + 211.0 * pw[12] + 1404.0 * pw[14] + 11633.0 * pw[16] + 77433.0 * pw[18] +
+            502690.0 * pw[20] + 3322763.0 * pw[22] + 21292910.0 * pw[24] + 134365911.0 * pw[26]);
       break;
     case CodeRate::kTwoThirds:
       pe = 1.0 / (2.0 * 2.0) *
@@ -30,8 +30,8 @@ double CodedPe(double p, CodeRate rate) {
     case CodeRate::kThreeQuarters:
       pe = 1.0 / (2.0 * 3.0) *
            (42.0 * pw[5] + 201.0 * pw[6] + 1492.0 * pw[7] + 10469.0 * pw[8] + 62935.0 * pw[9] +
-            379644.0 * pw[10] + 2253373.0 * pw[11] + 13073811.0 * pw[12] +
-            75152755.0 * pw[13] + 428005675.0 * pw[14]);
+            379644.0 * pw[10] + 2253373.0 * pw[11] + 13073811.0 * pw[12] + 75152755.0 * pw[13] +
+            428005675.0 * pw[14]);
       break;
   }
   return std::min(pe, 1.0);
@@ -64,8 +64,8 @@ double ChunkSuccessRate(const OfdmMode& mode, double sinr, double bits) {
   return std::pow(1.0 - pe, bits);
 }
 
-double FramePacketErrorRate(PhyStandard standard, const OfdmMode& mode,
-                            std::int64_t psdu_bytes, double sinr) {
+double FramePacketErrorRate(PhyStandard standard, const OfdmMode& mode, std::int64_t psdu_bytes,
+                            double sinr) {
   const PhyTiming t = TimingOf(standard);
   const TimeNs duration = FrameDurationNs(standard, mode, psdu_bytes);
   const OfdmMode basic = BasicModeOf(standard);

@@ -92,16 +92,17 @@ std::vector<Building> ParseGeoJsonBuildings(const std::string& text, const std::
           throw std::invalid_argument(key + ": a coordinate is not [x, y]");
         }
         const double u = c[0].get<double>(), v = c[1].get<double>();
-        b.footprint.push_back(options.wgs84
-                                  ? Wgs84ToLocal(v, u, options.origin_lat_deg, options.origin_lon_deg)
-                                  : Vec2{u, v});
+        b.footprint.push_back(
+            options.wgs84 ? Wgs84ToLocal(v, u, options.origin_lat_deg, options.origin_lon_deg)
+                          : Vec2{u, v});
       }
       // GeoJSON rings repeat the first vertex at the end.
       if (b.footprint.size() > 1 && b.footprint.front().x == b.footprint.back().x &&
           b.footprint.front().y == b.footprint.back().y) {
         b.footprint.pop_back();
       }
-      if (b.footprint.size() < 3) throw std::invalid_argument(key + ": ring has fewer than 3 vertices");
+      if (b.footprint.size() < 3)
+        throw std::invalid_argument(key + ": ring has fewer than 3 vertices");
       out.push_back(std::move(b));
     }
   }

@@ -34,8 +34,8 @@ Network::Impl::Impl(const ChannelConfig& config, int node_count, std::uint64_t s
   nodes_.resize(static_cast<std::size_t>(node_count) + config_.jammers.size());
   radio_positions_.assign(static_cast<std::size_t>(node_count), Vec3{});
   for (int n = 0; n < node_count; ++n) {
-    nodes_[n].backoff_rng = Rng(StreamKey(seed_, static_cast<std::uint64_t>(n),
-                                          RandomPurpose::kBackoff));
+    nodes_[n].backoff_rng =
+        Rng(StreamKey(seed_, static_cast<std::uint64_t>(n), RandomPurpose::kBackoff));
   }
   for (std::size_t j = 0; j < config_.jammers.size(); ++j) {
     const JammerConfig& jc = config_.jammers[j];
@@ -82,7 +82,8 @@ RxCounters& Network::Impl::Link(int sender, int receiver) {
     if (row.empty()) row.assign(static_cast<std::size_t>(node_count_), nullptr);
     RxCounters*& p = row[receiver];
     if (p == nullptr) {
-      p = &links_[(static_cast<std::uint64_t>(sender) << 32) | static_cast<std::uint32_t>(receiver)];
+      p = &links_[(static_cast<std::uint64_t>(sender) << 32) |
+                  static_cast<std::uint32_t>(receiver)];
     }
     return *p;
   }
@@ -134,7 +135,8 @@ std::size_t Network::Impl::MaxPayloadBytes() const {
     case ChannelModel::kArdusim80211a:
       return 1472;  // ArduSim's maximum UDP payload
     case ChannelModel::kDcf80211:
-      return static_cast<std::size_t>(std::max(0, 4095 - config_.dcf.mac_overhead_bytes));  // PSDU <= 4095 B
+      return static_cast<std::size_t>(
+          std::max(0, 4095 - config_.dcf.mac_overhead_bytes));  // PSDU <= 4095 B
     default:
       return 65507;  // largest UDP payload
   }
@@ -149,11 +151,10 @@ double Network::Impl::MeanDbm(int sender, int receiver, double distance_m, doubl
   const Vec3& a = nodes_[sender].pos;
   const Vec3& b = nodes_[receiver].pos;
   const PropagationParams& p = config_.propagation;
-  const double tx_dbm = sender < node_count_
-                            ? d.tx_power_dbm + d.tx_gain_dbi
-                            : config_.jammers[sender - node_count_].tx_power_dbm;
-  double loss = PathLossAtDistanceDb(p, distance_m, a.z + p.antenna_height_m,
-                                     b.z + p.antenna_height_m);
+  const double tx_dbm = sender < node_count_ ? d.tx_power_dbm + d.tx_gain_dbi
+                                             : config_.jammers[sender - node_count_].tx_power_dbm;
+  double loss =
+      PathLossAtDistanceDb(p, distance_m, a.z + p.antenna_height_m, b.z + p.antenna_height_m);
   const double open_dbm = tx_dbm + d.rx_gain_dbi - loss;
   if (buildings_.Empty() || open_dbm < min_dbm) return open_dbm;
   // The search may stop once the building loss pushes the power below min_dbm.
@@ -181,9 +182,8 @@ std::vector<Neighbour>& Network::Impl::NeighboursOf(int sender) {
     grid_.Query(s.pos, std::min(CullRangeOf(sender), 1e7), candidates);
     for (int r : candidates) add(r);
     // Receivers that cannot reach the floor even with the margin.
-    std::erase_if(s.neighbours, [&](const Neighbour& nb) {
-      return nb.mean_dbm + margin_db_ < floor_dbm_;
-    });
+    std::erase_if(s.neighbours,
+                  [&](const Neighbour& nb) { return nb.mean_dbm + margin_db_ < floor_dbm_; });
   } else {
     for (int r = 0; r < node_count_; ++r) add(r);
   }
@@ -197,12 +197,16 @@ void Network::Impl::Dispatch(TimeNs t, const EventData& e, std::vector<Delivery>
       pending_positions_.pop_front();
       break;
     case EventKind::kTransmit:
-      if (config_.model == ChannelModel::kDcf80211) DcfEnqueue(t, e.node, e.frame);
-      else if (config_.model == ChannelModel::kArdusim80211a) ArdusimEnqueue(t, e.node, e.frame);
-      else SimpleTransmit(t, e.node, e.frame);
+      if (config_.model == ChannelModel::kDcf80211)
+        DcfEnqueue(t, e.node, e.frame);
+      else if (config_.model == ChannelModel::kArdusim80211a)
+        ArdusimEnqueue(t, e.node, e.frame);
+      else
+        SimpleTransmit(t, e.node, e.frame);
       break;
     case EventKind::kRadioOn:
-      if (config_.model == ChannelModel::kDcf80211) DcfRadioOn(t, e.node);
+      if (config_.model == ChannelModel::kDcf80211)
+        DcfRadioOn(t, e.node);
       else if (!nodes_[e.node].radio_on) {
         nodes_[e.node].radio_on = true;
         if (config_.model == ChannelModel::kArdusim80211a) ArdusimTry(t, e.node);
@@ -314,7 +318,8 @@ std::uint64_t Network::Transmit(TimeNs t_ns, int node, std::vector<std::uint8_t>
   const std::size_t max_bytes = impl_->MaxPayloadBytes();
   if (payload.size() > max_bytes) {
     throw std::invalid_argument("Transmit: payload of " + std::to_string(payload.size()) +
-                                " B exceeds the model's maximum of " + std::to_string(max_bytes) + " B");
+                                " B exceeds the model's maximum of " + std::to_string(max_bytes) +
+                                " B");
   }
   const std::uint32_t slot = impl_->NewFrame();
   Frame& f = impl_->frames_[slot];
@@ -329,8 +334,8 @@ std::uint64_t Network::Transmit(TimeNs t_ns, int node, std::vector<std::uint8_t>
 void Network::SetRadioEnabled(TimeNs t_ns, int node, bool enabled) {
   CheckTime("SetRadioEnabled", t_ns, impl_->queue_.Now());
   CheckNode("SetRadioEnabled", node, impl_->node_count_);
-  impl_->queue_.Schedule(
-      t_ns, EventData{enabled ? EventKind::kRadioOn : EventKind::kRadioOff, node});
+  impl_->queue_.Schedule(t_ns,
+                         EventData{enabled ? EventKind::kRadioOn : EventKind::kRadioOff, node});
 }
 
 std::vector<Delivery> Network::AdvanceTo(TimeNs t_end_ns) {
@@ -352,9 +357,10 @@ Statistics Network::GetStatistics() const {
   }
   for (const auto& [key, counters] : impl_->links_) {
     const RxCounters& k = counters;
-    if (k.delivered + k.lost_range + k.lost_sinr + k.lost_rx_busy_tx + k.lost_radio_off == 0) continue;
-    s.links.push_back(LinkStats{static_cast<int>(key >> 32), static_cast<int>(key & 0xffffffffu),
-                                counters});
+    if (k.delivered + k.lost_range + k.lost_sinr + k.lost_rx_busy_tx + k.lost_radio_off == 0)
+      continue;
+    s.links.push_back(
+        LinkStats{static_cast<int>(key >> 32), static_cast<int>(key & 0xffffffffu), counters});
   }
   std::sort(s.links.begin(), s.links.end(), [](const LinkStats& a, const LinkStats& b) {
     return a.sender != b.sender ? a.sender < b.sender : a.receiver < b.receiver;

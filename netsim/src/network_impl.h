@@ -33,39 +33,39 @@ enum class EventKind : std::uint8_t {
 struct EventData {
   EventKind kind;
   std::int32_t node = 0;
-  std::uint32_t frame = 0;    // slot in Impl::frames_
+  std::uint32_t frame = 0;  // slot in Impl::frames_
   double power_mw = 0;
   RxCounters* link = nullptr;  // kRxStart/kRxEnd: statistics of the link
 };
 
 // One frame (or jammer burst) on the air or queued.
 struct Frame {
-  std::uint64_t uid = 0;       // unique over the run, from 1
-  int sender = 0;              // node index; >= node count for a jammer
-  std::uint64_t seq = 0;       // sender's sequence number
-  Payload payload;             // bytes (null for a jammer)
+  std::uint64_t uid = 0;  // unique over the run, from 1
+  int sender = 0;         // node index; >= node count for a jammer
+  std::uint64_t seq = 0;  // sender's sequence number
+  Payload payload;        // bytes (null for a jammer)
   bool jammer = false;
   TimeNs enqueue_ns = 0, head_ns = 0, tx_start_ns = 0, duration_ns = 0;
-  int refs = 0;                // pending events and queue entries holding it
+  int refs = 0;                                   // pending events and queue entries holding it
   std::vector<std::pair<int, double>> receivers;  // ideal/range/ardusim: (node, distance)
-  std::vector<char> rx_overflow;  // ardusim: receiver buffer overflowed
+  std::vector<char> rx_overflow;                  // ardusim: receiver buffer overflowed
 };
 
 // A signal present (or about to be) at a receiver.
 struct Signal {
-  std::uint64_t uid;           // frame uid
-  TimeNs start_ns, end_ns;     // at this receiver
+  std::uint64_t uid;        // frame uid
+  TimeNs start_ns, end_ns;  // at this receiver
   double power_mw;
 };
 
 // A receiver in a sender's cached neighbour list.
 struct Neighbour {
   int node;
-  double mean_dbm;             // tx power + gains - path loss - buildings
-  TimeNs prop_ns;              // propagation delay
+  double mean_dbm;  // tx power + gains - path loss - buildings
+  TimeNs prop_ns;   // propagation delay
   double distance_m;
-  double mean_mw;              // DbmToMw(mean_dbm)
-  RxCounters* link;            // links_ entry, looked up on first use
+  double mean_mw;    // DbmToMw(mean_dbm)
+  RxCounters* link;  // links_ entry, looked up on first use
 };
 
 // Mutable state of one radio.
@@ -73,32 +73,32 @@ struct NodeState {
   Vec3 pos;
   bool radio_on = true;
   // MAC
-  std::deque<std::uint32_t> queue;   // frames waiting, head first
-  int backoff = -1;                  // remaining slots; -1: no backoff running
-  bool draw_on_busy = false;         // draw a backoff if busy before the IFS ends
-  EventHandle access;                // pending kAccess
+  std::deque<std::uint32_t> queue;  // frames waiting, head first
+  int backoff = -1;                 // remaining slots; -1: no backoff running
+  bool draw_on_busy = false;        // draw a backoff if busy before the IFS ends
+  EventHandle access;               // pending kAccess
   bool transmitting = false;
   std::uint32_t tx_frame = 0;
-  TimeNs last_tx_end_ns = -1;        // ardusim half duplex
+  TimeNs last_tx_end_ns = -1;  // ardusim half duplex
   TimeNs last_tx_start_ns = -1;
   Rng backoff_rng{0};
   std::uint64_t next_seq = 0;
   // PHY
-  std::vector<Signal> signals;       // every signal >= floor, for SINR
-  std::vector<Signal> strong;        // strong signals present now, for CCA energy
-  std::uint64_t synced_uid = 0;      // frame being received, 0 = none
+  std::vector<Signal> signals;   // every signal >= floor, for SINR
+  std::vector<Signal> strong;    // strong signals present now, for CCA energy
+  std::uint64_t synced_uid = 0;  // frame being received, 0 = none
   std::uint32_t synced_frame = 0;
   TimeNs synced_start_ns = 0, synced_end_ns = 0;
   double synced_power_mw = 0;
   RxCounters* synced_link = nullptr;  // link statistics of the synced frame
-  bool busy = false;                 // CCA busy
+  bool busy = false;                  // CCA busy
   TimeNs busy_since_ns = 0;
-  TimeNs idle_since_ns = -kSecondNs; // medium idle since
-  TimeNs ifs_ns = 0;                 // IFS of the current idle period
-  bool use_eifs = false;             // last synced frame had errors
-  std::int64_t rx_buffer_bytes = 0;  // ardusim
+  TimeNs idle_since_ns = -kSecondNs;  // medium idle since
+  TimeNs ifs_ns = 0;                  // IFS of the current idle period
+  bool use_eifs = false;              // last synced frame had errors
+  std::int64_t rx_buffer_bytes = 0;   // ardusim
   // Caches
-  std::uint64_t cache_epoch = 0;     // position epoch of `neighbours`; 0 = none
+  std::uint64_t cache_epoch = 0;  // position epoch of `neighbours`; 0 = none
   std::vector<Neighbour> neighbours;
   NodeStats stats;
 };
@@ -156,7 +156,7 @@ struct Network::Impl {
   Buildings buildings_;
   EventQueue<EventData> queue_;
   std::uint64_t events_run_ = 0;
-  std::vector<NodeState> nodes_;     // node_count_ radios, then one per jammer
+  std::vector<NodeState> nodes_;  // node_count_ radios, then one per jammer
   std::vector<Frame> frames_;
   std::vector<std::uint32_t> free_frames_;
   std::uint64_t next_frame_uid_ = 1;
@@ -180,9 +180,9 @@ struct Network::Impl {
   int cw_min_ = 15;
   double noise_mw_ = 0;
   double cca_mw_ = 0;
-  double sync_dbm_ = 0;              // max(sensitivity, preamble detection)
+  double sync_dbm_ = 0;  // max(sensitivity, preamble detection)
   double floor_dbm_ = 0;
-  double margin_db_ = 0;             // culling margin for shadowing and fading
+  double margin_db_ = 0;  // culling margin for shadowing and fading
   double node_cull_range_m_ = 0;
   std::vector<double> jammer_cull_range_m_;
 };

@@ -35,15 +35,18 @@ void NodeGrid::Build(const std::vector<Vec3>& positions, double cell_m) {
   for (std::size_t c = 0; c < cells; ++c) count[c + 1] += count[c];
   start_ = count;
   items_.assign(positions.size(), 0);
-  for (std::size_t i = 0; i < positions.size(); ++i) items_[count[cell_of[i]]++] = static_cast<int>(i);
+  for (std::size_t i = 0; i < positions.size(); ++i)
+    items_[count[cell_of[i]]++] = static_cast<int>(i);
 }
 
 void NodeGrid::Query(const Vec3& p, double radius_m, std::vector<int>& out) const {
   const std::size_t first = out.size();
   const int x0 = std::max(0, static_cast<int>(std::floor((p.x - radius_m - origin_x_) / cell_m_)));
   const int y0 = std::max(0, static_cast<int>(std::floor((p.y - radius_m - origin_y_) / cell_m_)));
-  const int x1 = std::min(cells_x_ - 1, static_cast<int>(std::floor((p.x + radius_m - origin_x_) / cell_m_)));
-  const int y1 = std::min(cells_y_ - 1, static_cast<int>(std::floor((p.y + radius_m - origin_y_) / cell_m_)));
+  const int x1 =
+      std::min(cells_x_ - 1, static_cast<int>(std::floor((p.x + radius_m - origin_x_) / cell_m_)));
+  const int y1 =
+      std::min(cells_y_ - 1, static_cast<int>(std::floor((p.y + radius_m - origin_y_) / cell_m_)));
   const double r2 = radius_m * radius_m;
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {

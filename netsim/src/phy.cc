@@ -32,11 +32,10 @@ OfdmMode ModeOf(PhyStandard standard, std::int64_t rate_bps) {
     m.rate_bps /= divisor;
     if (m.rate_bps == rate_bps) return m;
   }
-  throw std::invalid_argument(
-      "rate_bps: " + std::to_string(rate_bps) + " is not an OFDM rate of " +
-      (standard == PhyStandard::k80211a
-           ? "802.11a (6, 9, 12, 18, 24, 36, 48, 54 Mb/s)"
-           : "802.11p (3, 4.5, 6, 9, 12, 18, 24, 27 Mb/s)"));
+  throw std::invalid_argument("rate_bps: " + std::to_string(rate_bps) + " is not an OFDM rate of " +
+                              (standard == PhyStandard::k80211a
+                                   ? "802.11a (6, 9, 12, 18, 24, 36, 48, 54 Mb/s)"
+                                   : "802.11p (3, 4.5, 6, 9, 12, 18, 24, 27 Mb/s)"));
 }
 
 OfdmMode BasicModeOf(PhyStandard standard) {

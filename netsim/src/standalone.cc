@@ -32,16 +32,19 @@ StandaloneResult RunStandalone(const StandaloneScenario& sc) {
   std::vector<TimeNs> period(sc.traffic.size());
   for (std::size_t f = 0; f < sc.traffic.size(); ++f) {
     const TrafficFlow& flow = sc.traffic[f];
-    if (!(flow.rate_hz > 0)) throw std::invalid_argument("traffic[" + std::to_string(f) + "].rate_hz: must be > 0");
+    if (!(flow.rate_hz > 0))
+      throw std::invalid_argument("traffic[" + std::to_string(f) + "].rate_hz: must be > 0");
     period[f] = std::llround(1e9 / flow.rate_hz);
     std::vector<int> nodes = flow.nodes;
     if (nodes.empty())
       for (int n = 0; n < sc.node_count; ++n) nodes.push_back(n);
     for (int n : nodes) {
       if (n < 0 || n >= sc.node_count)
-        throw std::invalid_argument("traffic[" + std::to_string(f) + "].nodes: " + std::to_string(n) + " is not a node");
+        throw std::invalid_argument("traffic[" + std::to_string(f) +
+                                    "].nodes: " + std::to_string(n) + " is not a node");
       Rng rng(StreamKey(sc.seed, static_cast<std::uint64_t>(n), RandomPurpose::kTraffic, f));
-      const TimeNs phase = static_cast<TimeNs>(rng.UniformInt(static_cast<std::uint64_t>(period[f])));
+      const TimeNs phase =
+          static_cast<TimeNs>(rng.UniformInt(static_cast<std::uint64_t>(period[f])));
       sends.push(Next{flow.start_ns + phase, f, n});
     }
   }
@@ -68,7 +71,9 @@ StandaloneResult RunStandalone(const StandaloneScenario& sc) {
     while (!sends.empty() && sends.top().t < t_end) {
       Next s = sends.top();
       sends.pop();
-      net.Transmit(s.t, s.node, std::vector<std::uint8_t>(static_cast<std::size_t>(sc.traffic[s.flow].bytes), 0));
+      net.Transmit(
+          s.t, s.node,
+          std::vector<std::uint8_t>(static_cast<std::size_t>(sc.traffic[s.flow].bytes), 0));
       ++result.transmissions;
       s.t += period[s.flow];
       sends.push(s);
@@ -115,12 +120,14 @@ std::vector<PositionSample> LoadPositionsCsv(const std::string& path, int* node_
       throw std::invalid_argument(path + ":" + std::to_string(line_no) +
                                   ": expected node,x_m,y_m,z_m or t_s,node,x_m,y_m,z_m");
     }
-    if (p.node < 0) throw std::invalid_argument(path + ":" + std::to_string(line_no) + ": node must be >= 0");
+    if (p.node < 0)
+      throw std::invalid_argument(path + ":" + std::to_string(line_no) + ": node must be >= 0");
     max_node = std::max(max_node, p.node);
     out.push_back(p);
   }
-  std::stable_sort(out.begin(), out.end(),
-                   [](const PositionSample& a, const PositionSample& b) { return a.t_ns < b.t_ns; });
+  std::stable_sort(out.begin(), out.end(), [](const PositionSample& a, const PositionSample& b) {
+    return a.t_ns < b.t_ns;
+  });
   if (node_count) *node_count = max_node + 1;
   return out;
 }
@@ -142,11 +149,16 @@ StandaloneScenario LoadStandaloneScenario(const std::string& traffic_yaml_path,
     const std::string key = kv.first.as<std::string>();
     const YAML::Node& v = kv.second;
     try {
-      if (key == "seed") sc.seed = v.as<std::uint64_t>();
-      else if (key == "duration_s") sc.duration_ns = std::llround(v.as<double>() * 1e9);
-      else if (key == "window_ms") sc.window_ns = std::llround(v.as<double>() * 1e6);
-      else if (key == "radio") sc.config = ParseChannelConfig(v, traffic_yaml_path);
-      else if (key == "buildings") sc.buildings = LoadGeoJsonBuildings(v.as<std::string>());
+      if (key == "seed")
+        sc.seed = v.as<std::uint64_t>();
+      else if (key == "duration_s")
+        sc.duration_ns = std::llround(v.as<double>() * 1e9);
+      else if (key == "window_ms")
+        sc.window_ns = std::llround(v.as<double>() * 1e6);
+      else if (key == "radio")
+        sc.config = ParseChannelConfig(v, traffic_yaml_path);
+      else if (key == "buildings")
+        sc.buildings = LoadGeoJsonBuildings(v.as<std::string>());
       else if (key == "traffic") {
         for (const auto& f : v) {
           TrafficFlow flow;
@@ -155,17 +167,22 @@ StandaloneScenario LoadStandaloneScenario(const std::string& traffic_yaml_path,
             if (k == "nodes") {
               if (fk.second.IsScalar() && fk.second.as<std::string>() == "all") continue;
               flow.nodes = fk.second.as<std::vector<int>>();
-            } else if (k == "bytes") flow.bytes = fk.second.as<int>();
-            else if (k == "rate_hz") flow.rate_hz = fk.second.as<double>();
-            else if (k == "start_s") flow.start_ns = std::llround(fk.second.as<double>() * 1e9);
-            else throw std::invalid_argument(at(fk.first, "traffic." + k) +
-                                             ": unknown key, allowed: nodes, bytes, rate_hz, start_s");
+            } else if (k == "bytes")
+              flow.bytes = fk.second.as<int>();
+            else if (k == "rate_hz")
+              flow.rate_hz = fk.second.as<double>();
+            else if (k == "start_s")
+              flow.start_ns = std::llround(fk.second.as<double>() * 1e9);
+            else
+              throw std::invalid_argument(at(fk.first, "traffic." + k) +
+                                          ": unknown key, allowed: nodes, bytes, rate_hz, start_s");
           }
           sc.traffic.push_back(flow);
         }
       } else {
-        throw std::invalid_argument(at(kv.first, key) +
-                                    ": unknown key, allowed: seed, duration_s, window_ms, radio, buildings, traffic");
+        throw std::invalid_argument(
+            at(kv.first, key) +
+            ": unknown key, allowed: seed, duration_s, window_ms, radio, buildings, traffic");
       }
     } catch (const YAML::Exception&) {
       throw std::invalid_argument(at(v, key) + ": wrong type");

@@ -6,8 +6,8 @@ namespace swarmsim::netsim {
 namespace {
 
 void WriteRx(std::ostream& out, const RxCounters& rx) {
-  out << rx.delivered << ',' << rx.lost_range << ',' << rx.lost_sinr << ','
-      << rx.lost_rx_busy_tx << ',' << rx.lost_radio_off;
+  out << rx.delivered << ',' << rx.lost_range << ',' << rx.lost_sinr << ',' << rx.lost_rx_busy_tx
+      << ',' << rx.lost_radio_off;
   for (TimeNs sum : {rx.queueing_ns, rx.access_ns, rx.airtime_ns, rx.propagation_ns}) {
     out << ',';
     if (rx.delivered > 0) {

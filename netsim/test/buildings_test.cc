@@ -59,8 +59,9 @@ TEST(Buildings, GridTraversalFindsWhatABruteForceSearchFinds) {
     const double x = 1000 * rng.Uniform01(), y = 1000 * rng.Uniform01();
     const double w = 5 + 30 * rng.Uniform01(), h = 5 + 30 * rng.Uniform01();
     // Irregular pentagons, some concave.
-    city.push_back(Building{{{x, y}, {x + w, y + 3}, {x + w * 0.6, y + h * 0.4}, {x + w, y + h}, {x - 2, y + h}},
-                            5 + 40 * rng.Uniform01()});
+    city.push_back(Building{
+        {{x, y}, {x + w, y + 3}, {x + w * 0.6, y + h * 0.4}, {x + w, y + h}, {x - 2, y + h}},
+        5 + 40 * rng.Uniform01()});
   }
   const Buildings indexed(city, 25.0);
   const Buildings brute(city, 1e7);  // one cell: every building is a candidate

@@ -33,7 +33,8 @@ TEST(GeoJson, MissingHeightIsAnErrorWithItsLocation) {
     ParseGeoJsonBuildings(text, "city.geojson");
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "city.geojson: features[0]: no height or building:levels and no default height");
+    EXPECT_STREQ(e.what(),
+                 "city.geojson: features[0]: no height or building:levels and no default height");
   }
   GeoJsonOptions o;
   o.default_height_m = 8;

@@ -45,8 +45,8 @@ TEST(Dcf, DeliveryRatioAgainstDistanceMatchesAnalyticPer) {
     const double snr = DbToLinear(net.MeanRxPowerDbm(0, 1 + i) - noise);
     const double per = FramePacketErrorRate(c.dcf.standard, mode, 136, snr);
     const double measured = 1.0 - static_cast<double>(Count(ds, 0, 1 + i)) / n;
-    std::printf("  snr %.2f dB  d %.1f m  analytic PER %.4f  measured %.4f\n",
-                10 * std::log10(snr), Distance(pos[0], pos[1 + i]), per, measured);
+    std::printf("  snr %.2f dB  d %.1f m  analytic PER %.4f  measured %.4f\n", 10 * std::log10(snr),
+                Distance(pos[0], pos[1 + i]), per, measured);
     EXPECT_NEAR(measured, per, 0.02) << "receiver " << i;
     spans_low |= per < 0.02;
     spans_high |= per > 0.98;
@@ -107,8 +107,9 @@ TEST(Dcf, NodesInCarrierSenseRangeDeferAndCollideOnlyOnEqualBackoff) {
   const double p_equal = 1.0 / (cw + 1.0);  // P(two uniform draws on {0..15} are equal)
   const double collided_ab = static_cast<double>(s.nodes[2].rx.lost_rx_busy_tx) / n;
   const double collided_ba = static_cast<double>(s.nodes[0].rx.lost_rx_busy_tx) / n;
-  std::printf("  P(equal backoff) %.4f, A->B lost (B transmitting) %.4f, B->A %.4f, delivered A->B %d\n",
-              p_equal, collided_ab, collided_ba, Count(ds, 0, 2));
+  std::printf(
+      "  P(equal backoff) %.4f, A->B lost (B transmitting) %.4f, B->A %.4f, delivered A->B %d\n",
+      p_equal, collided_ab, collided_ba, Count(ds, 0, 2));
   const double sigma = std::sqrt(p_equal * (1 - p_equal) / n);
   EXPECT_NEAR(collided_ab, p_equal, 3 * sigma);
   EXPECT_EQ(s.nodes[0].rx.lost_rx_busy_tx, s.nodes[2].rx.lost_rx_busy_tx);  // symmetric
@@ -225,11 +226,13 @@ JamResult RunJammer(double duty) {
   // After Drive: positions apply when the kernel runs.
   const double sig_mw = DbmToMw(net.MeanRxPowerDbm(0, 1));
   const double sinr = sig_mw / (noise_mw + jam_mw);
-  const double per = FramePacketErrorRate(c.dcf.standard, ModeOf(c.dcf.standard, c.dcf.rate_bps), 136, sinr);
+  const double per =
+      FramePacketErrorRate(c.dcf.standard, ModeOf(c.dcf.standard, c.dcf.rate_bps), 136, sinr);
   const double measured = static_cast<double>(Count(ds, 0, 1)) / n;
   const double predicted = duty * (1.0 - per) + (1.0 - duty);
-  std::printf("  duty %.2f  SINR %.2f dB  PER(jammed) %.4f  predicted delivery %.4f  measured %.4f\n",
-              duty, 10 * std::log10(sinr), per, predicted, measured);
+  std::printf(
+      "  duty %.2f  SINR %.2f dB  PER(jammed) %.4f  predicted delivery %.4f  measured %.4f\n", duty,
+      10 * std::log10(sinr), per, predicted, measured);
   return {measured, predicted};
 }
 

@@ -24,20 +24,24 @@ Outcome Scenario(ChannelConfig c, std::uint64_t seed) {
   Rng layout(1234);
   std::vector<Vec3> pos(n), vel(n);
   for (int i = 0; i < n; ++i) {
-    pos[i] = Vec3{1600 * layout.Uniform01(), 1600 * layout.Uniform01(), 10 + 50 * layout.Uniform01()};
+    pos[i] =
+        Vec3{1600 * layout.Uniform01(), 1600 * layout.Uniform01(), 10 + 50 * layout.Uniform01()};
     vel[i] = Vec3{10 * layout.Uniform01() - 5, 10 * layout.Uniform01() - 5, 0};
   }
   std::vector<Building> city;
   for (int i = 0; i < 30; ++i) {
     const double x = 1600 * layout.Uniform01(), y = 1600 * layout.Uniform01();
-    city.push_back(Building{{{x, y}, {x + 30, y}, {x + 30, y + 20}, {x, y + 20}}, 15 + 30 * layout.Uniform01()});
+    city.push_back(Building{{{x, y}, {x + 30, y}, {x + 30, y + 20}, {x, y + 20}},
+                            15 + 30 * layout.Uniform01()});
   }
   Network net(c, n, seed, Buildings(city));
   std::vector<testing::Tx> txs;
   for (int i = 0; i < n; ++i) {
-    testing::Periodic(txs, i, static_cast<TimeNs>(layout.UniformInt(100'000'000)), 100 * kMillisecondNs, 40);
+    testing::Periodic(txs, i, static_cast<TimeNs>(layout.UniformInt(100'000'000)),
+                      100 * kMillisecondNs, 40);
   }
-  std::stable_sort(txs.begin(), txs.end(), [](const auto& a, const auto& b) { return a.t_ns < b.t_ns; });
+  std::stable_sort(txs.begin(), txs.end(),
+                   [](const auto& a, const auto& b) { return a.t_ns < b.t_ns; });
   Outcome run;
   std::size_t k = 0;
   const TimeNs dt = 10 * kMillisecondNs;
@@ -48,7 +52,8 @@ Outcome Scenario(ChannelConfig c, std::uint64_t seed) {
       pos[i].y += vel[i].y * 0.01;
     }
     while (k < txs.size() && txs[k].t_ns < t + dt) {
-      net.Transmit(txs[k].t_ns, txs[k].node, std::vector<std::uint8_t>(100, static_cast<std::uint8_t>(k)));
+      net.Transmit(txs[k].t_ns, txs[k].node,
+                   std::vector<std::uint8_t>(100, static_cast<std::uint8_t>(k)));
       ++k;
     }
     net.AdvanceTo(t + dt, run.deliveries);
@@ -61,12 +66,15 @@ Outcome Scenario(ChannelConfig c, std::uint64_t seed) {
 
 // Number of deliveries that differ in any field, bitwise.
 std::size_t Differences(const Outcome& a, const Outcome& b) {
-  std::size_t diff = a.deliveries.size() > b.deliveries.size() ? a.deliveries.size() - b.deliveries.size()
-                                                               : b.deliveries.size() - a.deliveries.size();
+  std::size_t diff = a.deliveries.size() > b.deliveries.size()
+                         ? a.deliveries.size() - b.deliveries.size()
+                         : b.deliveries.size() - a.deliveries.size();
   for (std::size_t i = 0; i < std::min(a.deliveries.size(), b.deliveries.size()); ++i) {
     const Delivery &x = a.deliveries[i], &y = b.deliveries[i];
-    if (x.receiver != y.receiver || x.sender != y.sender || x.t_rx_ns != y.t_rx_ns || x.seq != y.seq ||
-        *x.payload != *y.payload || std::bit_cast<std::uint64_t>(x.rx_power_dbm) != std::bit_cast<std::uint64_t>(y.rx_power_dbm) ||
+    if (x.receiver != y.receiver || x.sender != y.sender || x.t_rx_ns != y.t_rx_ns ||
+        x.seq != y.seq || *x.payload != *y.payload ||
+        std::bit_cast<std::uint64_t>(x.rx_power_dbm) !=
+            std::bit_cast<std::uint64_t>(y.rx_power_dbm) ||
         std::bit_cast<std::uint64_t>(x.sinr_db) != std::bit_cast<std::uint64_t>(y.sinr_db))
       ++diff;
   }
@@ -103,8 +111,8 @@ TEST(Culling, MarginIsConservativeWithShadowingAndFading) {
   ChannelConfig on = Fading(), off = on;
   off.culling.enabled = false;
   const Outcome a = Scenario(on, 9), b = Scenario(off, 9);
-  std::printf("  deliveries on %zu off %zu, differing %zu\n", a.deliveries.size(), b.deliveries.size(),
-              Differences(a, b));
+  std::printf("  deliveries on %zu off %zu, differing %zu\n", a.deliveries.size(),
+              b.deliveries.size(), Differences(a, b));
   EXPECT_EQ(Differences(a, b), 0u);
   EXPECT_EQ(a.csv, b.csv);
   // Without a margin the culling is not conservative and results change.

@@ -119,8 +119,9 @@ TEST(Validation, ErrorsNameTheKey) {
   Network ardusim(a, 2, 1);
   EXPECT_THROW(ardusim.Transmit(0, 0, std::vector<std::uint8_t>(1473)), std::invalid_argument);
   EXPECT_NO_THROW(ardusim.Transmit(0, 0, std::vector<std::uint8_t>(1472)));
-  EXPECT_THROW(ardusim.Transmit(0, 2, {}), std::invalid_argument);   // no node 2
-  EXPECT_THROW(ardusim.SetPositions(0, std::vector<Vec3>{{0, 0, 0}, {NAN, 0, 0}}), std::invalid_argument);
+  EXPECT_THROW(ardusim.Transmit(0, 2, {}), std::invalid_argument);  // no node 2
+  EXPECT_THROW(ardusim.SetPositions(0, std::vector<Vec3>{{0, 0, 0}, {NAN, 0, 0}}),
+               std::invalid_argument);
   ardusim.AdvanceTo(100);
   EXPECT_THROW(ardusim.Transmit(99, 0, {}), std::invalid_argument);  // before the clock
   ChannelConfig j;

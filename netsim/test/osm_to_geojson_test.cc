@@ -12,7 +12,8 @@ namespace {
 
 TEST(OsmToGeoJson, BuildingsWithHeightsAndLevels) {
   const std::string out = ::testing::TempDir() + "town.geojson";
-  const std::string cmd = std::string(SWARMSIM_OSM_TOOL) + " netsim/test/data/town.osm " + out + " > /dev/null";
+  const std::string cmd =
+      std::string(SWARMSIM_OSM_TOOL) + " netsim/test/data/town.osm " + out + " > /dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   GeoJsonOptions o;
   o.wgs84 = true;

@@ -36,14 +36,16 @@ TEST(Phy, FrameDurationsMatchTheFormulaAtEveryRateAndSeveralSizes) {
   }
   // Spot values: 11p 3 Mb/s, 136 B: 40 + 8 * ceil(1110/24) = 416 us;
   // 11a 54 Mb/s 1536 B: 20 + 4 * ceil(12310/216) = 248 us.
-  EXPECT_EQ(FrameDurationNs(PhyStandard::k80211p, ModeOf(PhyStandard::k80211p, 3'000'000), 136), 416'000);
-  EXPECT_EQ(FrameDurationNs(PhyStandard::k80211a, ModeOf(PhyStandard::k80211a, 54'000'000), 1536), 248'000);
+  EXPECT_EQ(FrameDurationNs(PhyStandard::k80211p, ModeOf(PhyStandard::k80211p, 3'000'000), 136),
+            416'000);
+  EXPECT_EQ(FrameDurationNs(PhyStandard::k80211a, ModeOf(PhyStandard::k80211a, 54'000'000), 1536),
+            248'000);
 }
 
 TEST(Phy, InterframeSpaces) {
-  EXPECT_EQ(AifsNs(PhyStandard::k80211a, 2), 34'000);   // DIFS 11a
-  EXPECT_EQ(AifsNs(PhyStandard::k80211p, 2), 58'000);   // DIFS 11p
-  EXPECT_EQ(EifsNs(PhyStandard::k80211a), 94'000);      // REFERENCE_FACTS
+  EXPECT_EQ(AifsNs(PhyStandard::k80211a, 2), 34'000);  // DIFS 11a
+  EXPECT_EQ(AifsNs(PhyStandard::k80211p, 2), 58'000);  // DIFS 11p
+  EXPECT_EQ(EifsNs(PhyStandard::k80211a), 94'000);     // REFERENCE_FACTS
   EXPECT_EQ(EifsNs(PhyStandard::k80211p), 32'000 + 58'000 + 40'000 + 8'000 * 6);
 }
 
@@ -53,8 +55,8 @@ TEST(Phy, RejectsRatesThatAreNotOfdm) {
 }
 
 TEST(Phy, ArdusimAirtime) {
-  EXPECT_EQ(ArdusimAirtimeNs(0), 20'000 + 4'000 * 21);    // ceil(61/3) = 21
-  EXPECT_EQ(ArdusimAirtimeNs(80), 20'000 + 4'000 * 47);   // ceil(141/3) = 47
+  EXPECT_EQ(ArdusimAirtimeNs(0), 20'000 + 4'000 * 21);   // ceil(61/3) = 21
+  EXPECT_EQ(ArdusimAirtimeNs(80), 20'000 + 4'000 * 47);  // ceil(141/3) = 47
   EXPECT_EQ(ArdusimAirtimeNs(1472), 20'000 + 4'000 * 511);
 }
 

@@ -13,7 +13,8 @@ namespace {
 const std::string kData = "netsim/test/data/";
 
 TEST(Standalone, RunsTheExampleAndCountsEveryPacket) {
-  const StandaloneScenario sc = LoadStandaloneScenario(kData + "traffic.yaml", kData + "positions.csv");
+  const StandaloneScenario sc =
+      LoadStandaloneScenario(kData + "traffic.yaml", kData + "positions.csv");
   EXPECT_EQ(sc.node_count, 4);
   ASSERT_EQ(sc.traffic.size(), 2u);
   const StandaloneResult r = RunStandalone(sc);
@@ -55,7 +56,8 @@ TEST(ConfigYaml, UnknownKeyListsTheAllowedOnes) {
     FAIL();
   } catch (const std::invalid_argument& e) {
     const std::string msg = e.what();
-    EXPECT_NE(msg.find("s.yaml:2: radio.dcf.rate: unknown key, allowed: "), std::string::npos) << msg;
+    EXPECT_NE(msg.find("s.yaml:2: radio.dcf.rate: unknown key, allowed: "), std::string::npos)
+        << msg;
   }
   const ChannelConfig c = ParseChannelConfig(
       YAML::Load("model: ardusim_80211a\nardusim: {carrier_sensing: false}\n"), "s.yaml");

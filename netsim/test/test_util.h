@@ -19,7 +19,8 @@ struct Tx {
 
 // Feeds `txs` into `net` in 10 ms windows up to `end_ns`; returns every delivery.
 inline std::vector<Delivery> Drive(Network& net, std::vector<Tx> txs, TimeNs end_ns) {
-  std::stable_sort(txs.begin(), txs.end(), [](const Tx& a, const Tx& b) { return a.t_ns < b.t_ns; });
+  std::stable_sort(txs.begin(), txs.end(),
+                   [](const Tx& a, const Tx& b) { return a.t_ns < b.t_ns; });
   std::vector<Delivery> out;
   std::size_t i = 0;
   for (TimeNs t = net.Now(); t < end_ns; t += 10 * kMillisecondNs) {
@@ -65,7 +66,8 @@ inline double NoiseOf(const ChannelConfig& c) {
 // Distance at which log-distance gives received power `dbm` for `c`.
 inline double DistanceForDbm(const ChannelConfig& c, double dbm) {
   const double budget = c.dcf.tx_power_dbm + c.dcf.tx_gain_dbi + c.dcf.rx_gain_dbi - dbm;
-  return std::pow(10.0, (budget - c.propagation.reference_loss_db) / (10.0 * c.propagation.exponent));
+  return std::pow(10.0,
+                  (budget - c.propagation.reference_loss_db) / (10.0 * c.propagation.exponent));
 }
 
 }  // namespace swarmsim::netsim::testing

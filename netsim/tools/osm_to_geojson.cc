@@ -74,8 +74,8 @@ int main(int argc, char** argv) {
     BuildingCollector collector;
     osmium::io::Reader reader{file};
     osmium::apply(reader, locations, manager.handler([&collector](osmium::memory::Buffer&& buffer) {
-                    osmium::apply(buffer, collector);
-                  }));
+      osmium::apply(buffer, collector);
+    }));
     reader.close();
     std::ofstream out(output);
     if (!out) throw std::runtime_error(output + ": cannot write");

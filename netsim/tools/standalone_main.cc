@@ -19,7 +19,8 @@ int main(int argc, char** argv) {
     const auto scenario = swarmsim::netsim::LoadStandaloneScenario(traffic, positions);
     const auto t0 = std::chrono::steady_clock::now();
     const auto r = swarmsim::netsim::RunStandalone(scenario);
-    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double sim_s = static_cast<double>(scenario.duration_ns) * 1e-9;
     std::printf("nodes %d  sim %.3f s  wall %.3f s  real-time factor %.2f\n", scenario.node_count,
                 sim_s, wall_s, sim_s / wall_s);
@@ -29,13 +30,17 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(r.events), static_cast<double>(r.events) / wall_s,
                 static_cast<unsigned long long>(r.delivery_hash));
     const auto sum = swarmsim::netsim::Summarize(r.statistics);
-    std::printf("sent %llu  delivered %llu  lost: range %llu sinr %llu rx_busy_tx %llu radio_off %llu "
-                "queue_full %llu  mean delay %.1f us  busy %.3f\n",
-                static_cast<unsigned long long>(sum.sent), static_cast<unsigned long long>(sum.rx.delivered),
-                static_cast<unsigned long long>(sum.rx.lost_range), static_cast<unsigned long long>(sum.rx.lost_sinr),
-                static_cast<unsigned long long>(sum.rx.lost_rx_busy_tx),
-                static_cast<unsigned long long>(sum.rx.lost_radio_off),
-                static_cast<unsigned long long>(sum.lost_queue_full), sum.mean_delay_us, sum.mean_busy_fraction);
+    std::printf(
+        "sent %llu  delivered %llu  lost: range %llu sinr %llu rx_busy_tx %llu radio_off %llu "
+        "queue_full %llu  mean delay %.1f us  busy %.3f\n",
+        static_cast<unsigned long long>(sum.sent),
+        static_cast<unsigned long long>(sum.rx.delivered),
+        static_cast<unsigned long long>(sum.rx.lost_range),
+        static_cast<unsigned long long>(sum.rx.lost_sinr),
+        static_cast<unsigned long long>(sum.rx.lost_rx_busy_tx),
+        static_cast<unsigned long long>(sum.rx.lost_radio_off),
+        static_cast<unsigned long long>(sum.lost_queue_full), sum.mean_delay_us,
+        sum.mean_busy_fraction);
     if (csv == "-") {
       swarmsim::netsim::WriteStatisticsCsv(std::cout, r.statistics);
     } else if (!csv.empty()) {

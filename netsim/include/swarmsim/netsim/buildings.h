@@ -31,8 +31,8 @@ struct Building {
 
 // What a ray crosses below the roofs.
 struct Obstruction {
-  int walls = 0;            // walls crossed below the roof
-  double inside_m = 0;      // metres of the 3-D ray inside buildings below the roof
+  int walls = 0;        // walls crossed below the roof
+  double inside_m = 0;  // metres of the 3-D ray inside buildings below the roof
 };
 
 // The building data set with its spatial index. Immutable after construction.
@@ -75,7 +75,7 @@ class Buildings {
   int cells_x_ = 0, cells_y_ = 0;
   std::vector<std::uint32_t> cell_start_;  // CSR index: cell -> building ids
   std::vector<std::uint32_t> cell_items_;
-  std::vector<double> cell_max_height_;    // tallest building overlapping each cell
+  std::vector<double> cell_max_height_;       // tallest building overlapping each cell
   mutable std::vector<std::uint32_t> stamp_;  // per building: last query id
   mutable std::uint32_t query_ = 0;
 };

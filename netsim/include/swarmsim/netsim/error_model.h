@@ -20,7 +20,7 @@ double ChunkSuccessRate(const OfdmMode& mode, double sinr, double bits);
 // Analytic packet error rate of a whole frame at constant linear SINR, with
 // the chunks netsim uses: the SIGNAL field (24 bits at the basic mode) and the
 // data part (duration after preamble and SIGNAL times rate).
-double FramePacketErrorRate(PhyStandard standard, const OfdmMode& mode,
-                            std::int64_t psdu_bytes, double sinr);
+double FramePacketErrorRate(PhyStandard standard, const OfdmMode& mode, std::int64_t psdu_bytes,
+                            double sinr);
 
 }  // namespace swarmsim::netsim

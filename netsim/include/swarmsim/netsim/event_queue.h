@@ -27,9 +27,9 @@ class EventQueue {
  public:
   // One event as returned by Pop().
   struct Event {
-    TimeNs t_ns;         // when it happens
-    std::uint64_t uid;   // tie-breaker, increasing in scheduling order
-    Payload payload;     // what happens
+    TimeNs t_ns;        // when it happens
+    std::uint64_t uid;  // tie-breaker, increasing in scheduling order
+    Payload payload;    // what happens
   };
 
   // Schedules `payload` at `t_ns` (must be >= Now()); returns its handle.

@@ -22,11 +22,11 @@ namespace swarmsim::netsim {
 
 // How to read a GeoJSON file.
 struct GeoJsonOptions {
-  bool wgs84 = false;             // coordinates are [lon, lat] degrees
-  double origin_lat_deg = 0;      // scenario origin (wgs84 only)
+  bool wgs84 = false;         // coordinates are [lon, lat] degrees
+  double origin_lat_deg = 0;  // scenario origin (wgs84 only)
   double origin_lon_deg = 0;
-  double level_height_m = 3.0;    // metres per building:levels
-  double default_height_m = -1;   // height when none is given; < 0: error
+  double level_height_m = 3.0;   // metres per building:levels
+  double default_height_m = -1;  // height when none is given; < 0: error
 };
 
 // Parses GeoJSON text; `where` names the source in error messages. Throws

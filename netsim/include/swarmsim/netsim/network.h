@@ -37,14 +37,14 @@ using Payload = std::shared_ptr<const std::vector<std::uint8_t>>;
 
 // One frame received by one node.
 struct Delivery {
-  int receiver = 0;            // node index
-  int sender = 0;              // node index
-  TimeNs t_rx_ns = 0;          // end of the frame's reception at the receiver
-  std::uint64_t seq = 0;       // the sender's Transmit() count before this one (from 0; a
-                               // dropped frame also uses a number, so gaps mean drops)
-  Payload payload;             // the bytes given to Transmit(), never null
-  double rx_power_dbm = 0;     // received power (NaN for ideal/range)
-  double sinr_db = 0;          // minimum SINR over the frame (NaN for ideal/range/ardusim)
+  int receiver = 0;         // node index
+  int sender = 0;           // node index
+  TimeNs t_rx_ns = 0;       // end of the frame's reception at the receiver
+  std::uint64_t seq = 0;    // the sender's Transmit() count before this one (from 0; a
+                            // dropped frame also uses a number, so gaps mean drops)
+  Payload payload;          // the bytes given to Transmit(), never null
+  double rx_power_dbm = 0;  // received power (NaN for ideal/range)
+  double sinr_db = 0;       // minimum SINR over the frame (NaN for ideal/range/ardusim)
   // The payload bytes.
   std::span<const std::uint8_t> Bytes() const { return *payload; }
 };

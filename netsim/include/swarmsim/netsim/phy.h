@@ -27,22 +27,22 @@ enum class CodeRate { kHalf, kTwoThirds, kThreeQuarters };
 
 // One OFDM data rate.
 struct OfdmMode {
-  std::int64_t rate_bps;   // data rate, bit/s
-  int data_bits_per_symbol; // N_DBPS
-  Modulation modulation;   // constellation
-  CodeRate code_rate;      // coding rate
+  std::int64_t rate_bps;     // data rate, bit/s
+  int data_bits_per_symbol;  // N_DBPS
+  Modulation modulation;     // constellation
+  CodeRate code_rate;        // coding rate
 };
 
 // Timing constants of a PHY standard (REFERENCE_FACTS.md, IEEE 802.11-2016 Table 17-21).
 struct PhyTiming {
-  TimeNs slot_ns;          // aSlotTime
-  TimeNs sifs_ns;          // aSIFSTime
-  TimeNs preamble_ns;      // PLCP preamble (short + long training)
-  TimeNs signal_ns;        // SIGNAL field
-  TimeNs symbol_ns;        // OFDM symbol
-  double bandwidth_hz;     // channel width
-  int cw_min;              // aCWmin
-  int cw_max;              // aCWmax
+  TimeNs slot_ns;       // aSlotTime
+  TimeNs sifs_ns;       // aSIFSTime
+  TimeNs preamble_ns;   // PLCP preamble (short + long training)
+  TimeNs signal_ns;     // SIGNAL field
+  TimeNs symbol_ns;     // OFDM symbol
+  double bandwidth_hz;  // channel width
+  int cw_min;           // aCWmin
+  int cw_max;           // aCWmax
 };
 
 // Timing constants for `standard`.

@@ -22,13 +22,13 @@ namespace swarmsim::netsim {
 
 // What a random stream is used for; part of the stream key.
 enum class RandomPurpose : std::uint64_t {
-  kBackoff = 1,        // DCF backoff slot draws (per node stream)
-  kTraffic = 2,        // standalone traffic start phases (per node stream)
-  kPacketError = 3,    // success draw of a received frame (per frame, receiver)
-  kFading = 4,         // Nakagami fading (per frame, receiver)
-  kShadowing = 5,      // log-normal shadowing (per link pair, time block)
-  kArdusimLoss = 6,    // ardusim_80211a loss draw (per frame, receiver)
-  kJammer = 7,         // jammer phase (per jammer)
+  kBackoff = 1,      // DCF backoff slot draws (per node stream)
+  kTraffic = 2,      // standalone traffic start phases (per node stream)
+  kPacketError = 3,  // success draw of a received frame (per frame, receiver)
+  kFading = 4,       // Nakagami fading (per frame, receiver)
+  kShadowing = 5,    // log-normal shadowing (per link pair, time block)
+  kArdusimLoss = 6,  // ardusim_80211a loss draw (per frame, receiver)
+  kJammer = 7,       // jammer phase (per jammer)
 };
 
 // SplitMix64 finaliser: a bijective 64-bit mix.

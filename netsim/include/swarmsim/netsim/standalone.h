@@ -29,25 +29,25 @@ namespace swarmsim::netsim {
 
 // One periodic broadcast flow.
 struct TrafficFlow {
-  std::vector<int> nodes;       // senders; empty = every node
-  int bytes = 100;              // payload, bytes
-  double rate_hz = 5.0;         // packets per second per sender
-  TimeNs start_ns = 0;          // flows start at start_ns + phase
+  std::vector<int> nodes;  // senders; empty = every node
+  int bytes = 100;         // payload, bytes
+  double rate_hz = 5.0;    // packets per second per sender
+  TimeNs start_ns = 0;     // flows start at start_ns + phase
 };
 
 // Position of one node from a time on.
 struct PositionSample {
-  TimeNs t_ns = 0;              // from this time
-  int node = 0;                 // node index
-  Vec3 position_enu_m;          // local ENU metres
+  TimeNs t_ns = 0;      // from this time
+  int node = 0;         // node index
+  Vec3 position_enu_m;  // local ENU metres
 };
 
 // Everything a standalone run needs.
 struct StandaloneScenario {
-  ChannelConfig config;                 // the channel
-  int node_count = 0;                   // radios
-  std::uint64_t seed = 1;               // scenario seed
-  TimeNs duration_ns = 10 * kSecondNs;  // simulated time
+  ChannelConfig config;                    // the channel
+  int node_count = 0;                      // radios
+  std::uint64_t seed = 1;                  // scenario seed
+  TimeNs duration_ns = 10 * kSecondNs;     // simulated time
   TimeNs window_ns = 10 * kMillisecondNs;  // co-simulation window
   std::vector<PositionSample> positions;   // sorted by time; every node at t = 0
   std::vector<TrafficFlow> traffic;        // flows
@@ -56,11 +56,11 @@ struct StandaloneScenario {
 
 // What a standalone run produced.
 struct StandaloneResult {
-  Statistics statistics;                // per node and per link
-  std::uint64_t deliveries = 0;         // frames delivered
-  std::uint64_t transmissions = 0;      // Transmit() calls
-  std::uint64_t events = 0;             // kernel events run
-  std::uint64_t delivery_hash = 0;      // FNV-1a over (t_rx, receiver, sender, seq)
+  Statistics statistics;            // per node and per link
+  std::uint64_t deliveries = 0;     // frames delivered
+  std::uint64_t transmissions = 0;  // Transmit() calls
+  std::uint64_t events = 0;         // kernel events run
+  std::uint64_t delivery_hash = 0;  // FNV-1a over (t_rx, receiver, sender, seq)
 };
 
 // Runs `scenario` window by window. Throws std::invalid_argument on bad input.

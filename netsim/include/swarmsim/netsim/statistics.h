@@ -6,7 +6,8 @@
 //              range/ardusim: beyond the model's range
 //   sinr       frame decoded with errors (SINR chunk by chunk, NIST), lost to
 //              another frame the receiver was already locked on (collision),
-//              or the ardusim_80211a loss draw / collision detection
+//              or the ardusim_80211a loss draw / collision detection / receive
+//              buffer overflow
 //   rx_busy_tx the receiver was transmitting (half duplex)
 //   radio_off  the receiver's radio was off
 // and at the sender: queue_full (transmit queue at its limit) and
@@ -41,13 +42,13 @@ struct RxCounters {
 
 // Statistics of one node.
 struct NodeStats {
-  std::uint64_t enqueued = 0;         // Transmit() calls accepted into the queue
-  std::uint64_t sent = 0;             // frames put on the air
-  std::uint64_t lost_queue_full = 0;  // Transmit() refused: queue at its limit
+  std::uint64_t enqueued = 0;           // Transmit() calls accepted into the queue
+  std::uint64_t sent = 0;               // frames put on the air
+  std::uint64_t lost_queue_full = 0;    // Transmit() refused: queue at its limit
   std::uint64_t lost_tx_radio_off = 0;  // sent or queued while the radio was off
-  RxCounters rx;                      // as a receiver
-  TimeNs busy_ns = 0;                 // time the medium was busy here (CCA or own tx)
-  TimeNs observed_ns = 0;             // time covered by busy_ns
+  RxCounters rx;                        // as a receiver
+  TimeNs busy_ns = 0;                   // time the medium was busy here (CCA or own tx)
+  TimeNs observed_ns = 0;               // time covered by busy_ns
 };
 
 // Statistics of one directed link sender -> receiver.
@@ -65,13 +66,13 @@ struct Statistics {
 
 // Totals over every node, for run.json.
 struct StatisticsSummary {
-  std::uint64_t enqueued = 0;          // sum of NodeStats::enqueued
-  std::uint64_t sent = 0;              // frames put on the air
+  std::uint64_t enqueued = 0;  // sum of NodeStats::enqueued
+  std::uint64_t sent = 0;      // frames put on the air
   std::uint64_t lost_queue_full = 0;
   std::uint64_t lost_tx_radio_off = 0;
-  RxCounters rx;                       // receptions summed over receivers
-  double mean_delay_us = 0;            // mean enqueue -> reception of delivered frames (0 if none)
-  double mean_busy_fraction = 0;       // mean over nodes
+  RxCounters rx;                  // receptions summed over receivers
+  double mean_delay_us = 0;       // mean enqueue -> reception of delivered frames (0 if none)
+  double mean_busy_fraction = 0;  // mean over nodes
 };
 
 // Sums `stats` over nodes.
