@@ -180,6 +180,64 @@ TEST(Dcf, Ieee80211pTimingEndToEnd) {
   EXPECT_EQ(ds[0].t_rx_ns, 5 * kMillisecondNs + 232'000 + 100);
 }
 
+// Received powers of `n` frames over a 20 m link (SNR about 45 dB, so even
+// deep fades are decoded).
+std::vector<double> RxPowersDbm(const ChannelConfig& c, int n, double* mean_dbm) {
+  Network net(c, 2, 17);
+  net.SetPositions(0, std::vector<Vec3>{{0, 0, 10}, {20, 0, 10}});
+  std::vector<Tx> txs;
+  Periodic(txs, 0, kMillisecondNs, 10 * kMillisecondNs, n);
+  const auto ds = Drive(net, txs, n * 10 * kMillisecondNs + kMillisecondNs);
+  *mean_dbm = net.MeanRxPowerDbm(0, 1);
+  std::vector<double> out;
+  for (const Delivery& d : ds) out.push_back(d.rx_power_dbm);
+  return out;
+}
+
+TEST(Dcf, NakagamiFadingHasUnitMeanGainAndVarianceOneOverM) {
+  ChannelConfig c = DcfConfig();
+  c.propagation.nakagami = true;  // m0 = 1.5 below 80 m
+  double mean_dbm = 0;
+  const int n = 20000;
+  const auto p = RxPowersDbm(c, n, &mean_dbm);
+  ASSERT_GE(static_cast<int>(p.size()), n - 20);  // fades below -45 dB are lost
+  double s = 0, s2 = 0;
+  for (double dbm : p) {
+    const double g = DbToLinear(dbm - mean_dbm);
+    s += g;
+    s2 += g * g;
+  }
+  const double mean = s / p.size(), var = s2 / p.size() - mean * mean;
+  std::printf("  Nakagami m = 1.5: mean gain %.4f (1), variance %.4f (%.4f)\n", mean, var, 1 / 1.5);
+  EXPECT_NEAR(mean, 1.0, 0.02);
+  EXPECT_NEAR(var, 1.0 / 1.5, 0.04);
+}
+
+TEST(Dcf, ShadowingHasTheConfiguredSigmaAndCoherence) {
+  ChannelConfig c = DcfConfig();
+  c.propagation.shadowing_sigma_db = 6.0;
+  c.propagation.shadowing_coherence_ns = 10 * kMillisecondNs;  // a new draw every frame
+  double mean_dbm = 0;
+  const int n = 20000;
+  const auto p = RxPowersDbm(c, n, &mean_dbm);
+  ASSERT_GE(static_cast<int>(p.size()), n - 20);
+  double s = 0, s2 = 0;
+  for (double dbm : p) {
+    s += dbm - mean_dbm;
+    s2 += (dbm - mean_dbm) * (dbm - mean_dbm);
+  }
+  const double mean = s / p.size(), sd = std::sqrt(s2 / p.size() - mean * mean);
+  std::printf("  shadowing: mean %.3f dB (0), sigma %.3f dB (6)\n", mean, sd);
+  EXPECT_NEAR(mean, 0.0, 0.15);
+  EXPECT_NEAR(sd, 6.0, 0.15);
+  // With the default 1 s coherence the 100 frames of one second share a draw.
+  c.propagation.shadowing_coherence_ns = kSecondNs;
+  const auto q = RxPowersDbm(c, 300, &mean_dbm);
+  ASSERT_EQ(q.size(), 300u);
+  EXPECT_EQ(q[0], q[98]);
+  EXPECT_NE(q[0], q[150]);
+}
+
 TEST(Dcf, QueueOverflowDropsAndCounts) {
   ChannelConfig c = DcfConfig();
   c.dcf.queue_packets = 10;
