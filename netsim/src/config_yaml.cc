@@ -137,7 +137,17 @@ ChannelConfig ParseChannelConfig(const YAML::Node& node, const std::string& wher
                        {"antenna_height_m", NUM(q.antenna_height_m)},
                        {"shadowing_sigma_db", NUM(q.shadowing_sigma_db)},
                        {"shadowing_coherence_s", SEC(q.shadowing_coherence_ns)},
-                       {"nakagami", BOOL(q.nakagami)}});
+                       {"nakagami", BOOL(q.nakagami)},
+                       {"three_log_d1_m", NUM(q.three_log_d1_m)},
+                       {"three_log_d2_m", NUM(q.three_log_d2_m)},
+                       {"three_log_n0", NUM(q.three_log_n0)},
+                       {"three_log_n1", NUM(q.three_log_n1)},
+                       {"three_log_n2", NUM(q.three_log_n2)},
+                       {"nakagami_d1_m", NUM(q.nakagami_d1_m)},
+                       {"nakagami_d2_m", NUM(q.nakagami_d2_m)},
+                       {"nakagami_m0", NUM(q.nakagami_m0)},
+                       {"nakagami_m1", NUM(q.nakagami_m1)},
+                       {"nakagami_m2", NUM(q.nakagami_m2)}});
            }},
           {"buildings",
            [&](const YAML::Node& v) {

@@ -68,20 +68,20 @@ struct PropagationParams {
   double reference_distance_m = 1.0;                  // d0 of the log-distance models
   double reference_loss_db = 46.6777;                 // L0 at d0 (ns-3: 5.15 GHz)
   double exponent = 3.0;                              // log-distance exponent n
-  double three_log_d1_m = 200.0;                      // three-log-distance breakpoints
-  double three_log_d2_m = 500.0;
-  double three_log_n0 = 1.9;  // exponents in the three ranges
-  double three_log_n1 = 3.8;
-  double three_log_n2 = 3.8;
-  double antenna_height_m = 0.0;              // added to z for two-ray ground
-  double shadowing_sigma_db = 0.0;            // log-normal shadowing; 0 = off
-  TimeNs shadowing_coherence_ns = kSecondNs;  // a link keeps one draw this long
-  bool nakagami = false;                      // Nakagami-m fast fading per frame
-  double nakagami_d1_m = 80.0;                // m0 below d1, m1 below d2, m2 beyond
-  double nakagami_d2_m = 200.0;
-  double nakagami_m0 = 1.5;
-  double nakagami_m1 = 0.75;
-  double nakagami_m2 = 0.75;
+  double three_log_d1_m = 200.0;                      // three-log-distance: first breakpoint d1, m
+  double three_log_d2_m = 500.0;                      // second breakpoint d2, m
+  double three_log_n0 = 1.9;                          // exponent over [d0, d1)
+  double three_log_n1 = 3.8;                          // exponent over [d1, d2)
+  double three_log_n2 = 3.8;                          // exponent beyond d2
+  double antenna_height_m = 0.0;                      // added to z for two-ray ground
+  double shadowing_sigma_db = 0.0;                    // log-normal shadowing; 0 = off
+  TimeNs shadowing_coherence_ns = kSecondNs;          // a link keeps one draw this long
+  bool nakagami = false;                              // Nakagami-m fast fading per frame
+  double nakagami_d1_m = 80.0;                        // Nakagami: m0 below d1, m
+  double nakagami_d2_m = 200.0;                       // m1 in [d1, d2), m2 beyond, m
+  double nakagami_m0 = 1.5;                           // shape m below d1 (ns-3)
+  double nakagami_m1 = 0.75;                          // shape m in [d1, d2)
+  double nakagami_m2 = 0.75;                          // shape m beyond d2
 };
 
 // PHY and MAC of dcf_80211.
@@ -90,19 +90,19 @@ struct DcfParams {
   std::int64_t rate_bps = 6'000'000;            // data rate of every frame
   int mac_overhead_bytes = 36;                  // LLC/SNAP 8 + MAC header 24 + FCS 4
   double tx_power_dbm = 16.0206;                // ns-3 default (40 mW)
-  double tx_gain_dbi = 5.0;                     // thesis: 5 dBi antennas
-  double rx_gain_dbi = 5.0;
-  double noise_figure_db = 7.0;            // receiver noise figure
-  double cca_energy_dbm = -62.0;           // CCA energy detection threshold
-  double preamble_detection_dbm = -82.0;   // minimum RSSI to synchronise on a frame
-  double sensitivity_dbm = -101.0;         // weaker frames cannot be received
-  double interference_floor_dbm = -101.0;  // weaker signals are ignored entirely
-  int aifsn = 2;                           // AIFS = SIFS + aifsn * slot; 2 = DIFS
-  int cw_min = -1;                         // -1: the standard's aCWmin (15)
-  int queue_packets = 500;                 // per-node transmit queue limit (ns-3 500p)
-  bool capture = false;                    // switch to a stronger frame
-  double capture_threshold_db = 5.0;       // ... at least this much stronger
-  TimeNs capture_window_ns = 16'000;       // ... arriving within this after the first
+  double tx_gain_dbi = 5.0;                     // transmit antenna gain, dBi (thesis: 5 dBi)
+  double rx_gain_dbi = 5.0;                     // receive antenna gain, dBi
+  double noise_figure_db = 7.0;                 // receiver noise figure
+  double cca_energy_dbm = -62.0;                // CCA energy detection threshold
+  double preamble_detection_dbm = -82.0;        // minimum RSSI to synchronise on a frame
+  double sensitivity_dbm = -101.0;              // weaker frames cannot be received
+  double interference_floor_dbm = -101.0;       // weaker signals are ignored entirely
+  int aifsn = 2;                                // AIFS = SIFS + aifsn * slot; 2 = DIFS
+  int cw_min = -1;                              // -1: the standard's aCWmin (15)
+  int queue_packets = 500;                      // per-node transmit queue limit (ns-3 500p)
+  bool capture = false;                         // switch to a stronger frame
+  double capture_threshold_db = 5.0;            // ... at least this much stronger
+  TimeNs capture_window_ns = 16'000;            // ... arriving within this after the first
 };
 
 // Building obstruction (applies to dcf_80211).

@@ -13,7 +13,9 @@
 //   propagation: {model: friis | log_distance | two_ray_ground |
 //         three_log_distance, frequency_hz, system_loss_db, min_distance_m,
 //         reference_distance_m, reference_loss_db, exponent, antenna_height_m,
-//         shadowing_sigma_db, shadowing_coherence_s, nakagami}
+//         shadowing_sigma_db, shadowing_coherence_s, nakagami, three_log_d1_m,
+//         three_log_d2_m, three_log_n0..n2, nakagami_d1_m, nakagami_d2_m,
+//         nakagami_m0..m2}
 //   buildings: {wall_loss_db, inside_loss_db_per_m, grid_cell_m}
 //   culling: {enabled, grid_cell_m, shadowing_sigmas, fading_margin_db}
 //   jammers: [{x_m, y_m, z_m, tx_power_dbm, duty_cycle, period_ms, start_s, stop_s}]
