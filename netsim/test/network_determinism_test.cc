@@ -19,18 +19,18 @@ struct Outcome {
 // 80 UAVs scattered over 1.6 km x 1.6 km at 10..60 m, a few buildings,
 // everybody broadcasting 100 B at 10 Hz for 4 s, positions moving every
 // 10 ms window.
-Outcome Scenario(ChannelConfig c, std::uint64_t seed) {
+Outcome Scenario(ChannelConfig c, std::uint64_t seed, double extent_m = 1600) {
   const int n = 80;
   Rng layout(1234);
   std::vector<Vec3> pos(n), vel(n);
   for (int i = 0; i < n; ++i) {
-    pos[i] =
-        Vec3{1600 * layout.Uniform01(), 1600 * layout.Uniform01(), 10 + 50 * layout.Uniform01()};
+    pos[i] = Vec3{extent_m * layout.Uniform01(), extent_m * layout.Uniform01(),
+                  10 + 50 * layout.Uniform01()};
     vel[i] = Vec3{10 * layout.Uniform01() - 5, 10 * layout.Uniform01() - 5, 0};
   }
   std::vector<Building> city;
   for (int i = 0; i < 30; ++i) {
-    const double x = 1600 * layout.Uniform01(), y = 1600 * layout.Uniform01();
+    const double x = extent_m * layout.Uniform01(), y = extent_m * layout.Uniform01();
     city.push_back(Building{{{x, y}, {x + 30, y}, {x + 30, y + 20}, {x, y + 20}},
                             15 + 30 * layout.Uniform01()});
   }
@@ -89,11 +89,13 @@ ChannelConfig Fading() {
 }
 
 TEST(Determinism, SameSeedTwiceIsBitIdentical) {
-  const Outcome a = Scenario(Fading(), 5), b = Scenario(Fading(), 5);
-  EXPECT_GT(a.deliveries.size(), 1000u);
+  // Dense (300 m square): contention, backoff, collisions and fading all play.
+  const Outcome a = Scenario(Fading(), 5, 300), b = Scenario(Fading(), 5, 300);
+  std::printf("  deliveries %zu\n", a.deliveries.size());
+  EXPECT_GT(a.deliveries.size(), 20000u);
   EXPECT_EQ(Differences(a, b), 0u);
   EXPECT_EQ(a.csv, b.csv);
-  const Outcome other = Scenario(Fading(), 6);
+  const Outcome other = Scenario(Fading(), 6, 300);
   EXPECT_NE(Differences(a, other), 0u);  // the seed matters
 }
 
