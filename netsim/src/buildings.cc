@@ -94,9 +94,9 @@ void Buildings::TraceOne(std::size_t i, const Vec3& a, const Vec3& b, double len
     if (denom == 0.0) continue;  // parallel: grazing contact is not a crossing
     const double wx = p.x - a.x, wy = p.y - a.y;
     const double num_t = wx * ey - wy * ex, num_s = wx * dy - wy * dx;
-    // t = num_t / denom in [0, 1] and s = num_s / denom in [0, 1), without dividing.
-    if (denom > 0 ? (num_t < 0 || num_t > denom || num_s < 0 || num_s >= denom)
-                  : (num_t > 0 || num_t < denom || num_s > 0 || num_s <= denom))
+    // t = num_t / denom in [0, 1] and s = num_s / denom in [0, 1], without dividing.
+    if (denom > 0 ? (num_t < 0 || num_t > denom || num_s < 0 || num_s > denom)
+                  : (num_t > 0 || num_t < denom || num_s > 0 || num_s < denom))
       continue;
     const double t = num_t / denom;
     if (n < kMaxInline) {
@@ -106,21 +106,56 @@ void Buildings::TraceOne(std::size_t i, const Vec3& a, const Vec3& b, double len
       many.push_back(t);
     }
   }
-  double* ts_begin = many.empty() ? inline_ts : many.data();
-  double* ts_end = many.empty() ? inline_ts + n : many.data() + many.size();
-  std::sort(ts_begin, ts_end);
   const bool start_in_box =
       a.x >= box.min_x && a.x <= box.max_x && a.y >= box.min_y && a.y <= box.max_y;
-  if (ts_begin == ts_end && !start_in_box) return;  // no crossing, start outside: a miss
-  // Inside status at t = 0 by the even-odd rule on the start point.
-  bool inside = false;
-  if (start_in_box) {
+  if (n == 0 && !start_in_box) return;  // no crossing, start outside: a miss
+  // Boundary points 0 = u_0 < u_1 < ... < u_m = 1 along the segment, merging
+  // crossings closer than kMergeT (a vertex hit yields two equal crossings).
+  // Each interval is classified by whether its midpoint is strictly inside
+  // the footprint (farther than kEdgeM from every edge), so touching a corner
+  // or running along a wall counts as outside: nothing is attenuated by a
+  // contact of zero length, whichever grid cells were visited.
+  // u: the sorted boundary parameters, in a stack buffer unless there are
+  // very many crossings.
+  double stack_u[kMaxInline + 2];
+  double* u = stack_u;
+  std::size_t m = 0;
+  if (!many.empty()) {
+    many.push_back(0.0);
+    many.push_back(1.0);
+    u = many.data();
+    m = many.size();
+  } else {
+    stack_u[0] = 0.0;
+    stack_u[1] = 1.0;
+    std::copy(inline_ts, inline_ts + n, stack_u + 2);
+    m = static_cast<std::size_t>(n) + 2;
+  }
+  std::sort(u, u + m);
+  constexpr double kMergeT = 1e-9;
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < m; ++k) {
+    if (kept == 0 || u[k] - u[kept - 1] > kMergeT) u[kept++] = u[k];
+  }
+  if (kept < 2) return;
+  u[kept - 1] = 1.0;
+  constexpr double kEdgeM = 1e-6;
+  const auto strictly_inside = [&](double t) {
+    const double x = a.x + t * dx, y = a.y + t * dy;
+    bool in = false;
     for (std::size_t k = 0, j = nv - 1; k < nv; j = k++) {
       const Vec2 p = bld.footprint[k], q = bld.footprint[j];
-      if ((p.y > a.y) != (q.y > a.y) && a.x < (q.x - p.x) * (a.y - p.y) / (q.y - p.y) + p.x)
-        inside = !inside;
+      if ((p.y > y) != (q.y > y) && x < (q.x - p.x) * (y - p.y) / (q.y - p.y) + p.x) in = !in;
+      // Distance from (x, y) to the edge p-q.
+      const double ex = q.x - p.x, ey = q.y - p.y;
+      const double len2 = ex * ex + ey * ey;
+      double f = len2 > 0 ? ((x - p.x) * ex + (y - p.y) * ey) / len2 : 0.0;
+      f = std::clamp(f, 0.0, 1.0);
+      const double cx = p.x + f * ex - x, cy = p.y + f * ey - y;
+      if (cx * cx + cy * cy <= kEdgeM * kEdgeM) return false;
     }
-  }
+    return in;
+  };
   const double h = bld.height_m;
   const auto below = [&](double t) { return a.z + t * dz < h; };
   // Length of [t0, t1] where the ray is below the roof.
@@ -137,15 +172,13 @@ void Buildings::TraceOne(std::size_t i, const Vec3& a, const Vec3& b, double len
     }
     return hi > lo ? (hi - lo) * length_m : 0.0;
   };
-  double prev = 0.0;
-  for (const double* it = ts_begin; it != ts_end; ++it) {
-    const double t = *it;
-    if (inside) out.inside_m += below_len(prev, t);
-    if (below(t)) ++out.walls;
-    inside = !inside;
-    prev = t;
+  bool prev_inside = false;
+  for (std::size_t k = 0; k + 1 < kept; ++k) {
+    const bool inside = strictly_inside(0.5 * (u[k] + u[k + 1]));
+    if (k > 0 && inside != prev_inside && below(u[k])) ++out.walls;
+    if (inside) out.inside_m += below_len(u[k], u[k + 1]);
+    prev_inside = inside;
   }
-  if (inside) out.inside_m += below_len(prev, 1.0);
 }
 
 Obstruction Buildings::Trace(const Vec3& a, const Vec3& b) const {

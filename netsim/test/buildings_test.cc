@@ -77,6 +77,39 @@ TEST(Buildings, GridTraversalFindsWhatABruteForceSearchFinds) {
   EXPECT_GT(obstructed, 1000);
 }
 
+TEST(Buildings, GrazingContactsCostNothingWhateverTheCellSize) {
+  // UAVs on a 20 m lattice whose lines run along building walls and through
+  // their corners (the benchmark city): a ray touching a corner or running
+  // along a wall is not attenuated, so no grid cell size changes a result.
+  std::vector<Building> city;
+  int k = 0;
+  for (double x = -100; x < 740; x += 60) {
+    for (double y = -100; y < 740; y += 60) {
+      city.push_back(Building{{{x, y}, {x + 20, y}, {x + 20, y + 20}, {x, y + 20}},
+                              25.0 + 20.0 * ((k++ * 7) % 10) / 10.0});
+    }
+  }
+  const Buildings ref(city, 1e7);
+  // Along the wall y = 20 of the block [20, 40] x [20, 40], and corner to corner.
+  EXPECT_EQ(ref.LossDb({0, 20, 10}, {60, 20, 10}, BuildingParams{}), 0.0);
+  EXPECT_EQ(ref.Trace({0, 40, 10}, {40, 0, 10}).walls, 0);  // touches the corner (20, 20)
+  EXPECT_EQ(ref.Trace({0, 60, 10}, {60, 0, 10}).walls, 2);  // corner to corner, through it
+  for (double cell : {20.0, 30.0, 50.0, 100.0}) {
+    const Buildings b(city, cell);
+    int compared = 0;
+    for (int i = 0; i < 32; ++i) {
+      for (int j = 0; j < 32; ++j) {
+        const Vec3 a{20.0 * i, 20.0 * j, 30}, c{20.0 * j, 20.0 * ((i * 7 + j) % 32), 30};
+        const Obstruction x = b.Trace(a, c), y = ref.Trace(a, c);
+        ASSERT_EQ(x.walls, y.walls) << "cell " << cell << " from " << a.x << "," << a.y;
+        ASSERT_NEAR(x.inside_m, y.inside_m, 1e-9);
+        compared += y.walls > 0;
+      }
+    }
+    EXPECT_GT(compared, 300);
+  }
+}
+
 TEST(Buildings, NetworkLinkBudgetIncludesTheBuilding) {
   ChannelConfig c = testing::DcfConfig();
   const std::vector<Vec3> low = {{-50, 0, 10}, {50, 0, 10}};
