@@ -37,6 +37,8 @@ Buildings::Buildings(std::vector<Building> buildings, double cell_m)
   }
   origin_x_ = min_x;
   origin_y_ = min_y;
+  // At most about 4M cells, whatever the extent (results do not depend on it).
+  cell_m_ = std::max(cell_m_, std::max(max_x - min_x, max_y - min_y) / 2048.0);
   cells_x_ = std::max(1, static_cast<int>(std::ceil((max_x - min_x) / cell_m_)) + 1);
   cells_y_ = std::max(1, static_cast<int>(std::ceil((max_y - min_y) / cell_m_)) + 1);
   std::vector<std::vector<std::uint32_t>> cells(static_cast<std::size_t>(cells_x_) * cells_y_);

@@ -21,6 +21,9 @@ void NodeGrid::Build(const std::vector<Vec3>& positions, double cell_m) {
   }
   origin_x_ = min_x;
   origin_y_ = min_y;
+  // Bound the grid to about 1M cells for very spread-out swarms (the grid
+  // only accelerates Query; its result does not depend on the cell size).
+  cell_m_ = std::max(cell_m_, std::max(max_x - min_x, max_y - min_y) / 1024.0);
   cells_x_ = static_cast<int>((max_x - min_x) / cell_m_) + 1;
   cells_y_ = static_cast<int>((max_y - min_y) / cell_m_) + 1;
   const std::size_t cells = static_cast<std::size_t>(cells_x_) * cells_y_;
