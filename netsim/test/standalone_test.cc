@@ -13,7 +13,8 @@ namespace {
 const std::string kData = "netsim/test/data/";
 
 TEST(Standalone, RunsTheExampleAndCountsEveryPacket) {
-  const StandaloneScenario sc = LoadStandaloneScenario(kData + "traffic.yaml", kData + "positions.csv");
+  const StandaloneScenario sc =
+      LoadStandaloneScenario(kData + "traffic.yaml", kData + "positions.csv");
   EXPECT_EQ(sc.node_count, 4);
   ASSERT_EQ(sc.traffic.size(), 2u);
   const StandaloneResult r = RunStandalone(sc);
@@ -22,6 +23,12 @@ TEST(Standalone, RunsTheExampleAndCountsEveryPacket) {
   // 40 m apart, nobody is hidden: every frame reaches the 3 others.
   EXPECT_EQ(r.deliveries, 3 * r.transmissions);
   EXPECT_EQ(RunStandalone(sc).delivery_hash, r.delivery_hash);
+  const StatisticsSummary sum = Summarize(r.statistics);
+  EXPECT_EQ(sum.sent, 70u);
+  EXPECT_EQ(sum.rx.delivered, 210u);
+  // 100 B frames (208 us) and 500 B frames (744 us) on an idle channel.
+  EXPECT_GT(sum.mean_delay_us, 208.0);
+  EXPECT_LT(sum.mean_delay_us, 744.0 + 1.0);
   std::ostringstream csv;
   WriteStatisticsCsv(csv, r.statistics);
   std::string header;
@@ -49,7 +56,8 @@ TEST(ConfigYaml, UnknownKeyListsTheAllowedOnes) {
     FAIL();
   } catch (const std::invalid_argument& e) {
     const std::string msg = e.what();
-    EXPECT_NE(msg.find("s.yaml:2: radio.dcf.rate: unknown key, allowed: "), std::string::npos) << msg;
+    EXPECT_NE(msg.find("s.yaml:2: radio.dcf.rate: unknown key, allowed: "), std::string::npos)
+        << msg;
   }
   const ChannelConfig c = ParseChannelConfig(
       YAML::Load("model: ardusim_80211a\nardusim: {carrier_sensing: false}\n"), "s.yaml");
