@@ -17,9 +17,6 @@ swarmsim_add_library(netsim
     src/statistics.cc
   DEPS nlohmann_json::nlohmann_json yaml-cpp)
 
-swarmsim_add_executable(swarmsim-netsim-standalone
-  SOURCES tools/standalone_main.cc
-  DEPS swarmsim::netsim CLI11::CLI11)
 
 foreach(t random event_queue phy error_model network_dcf propagation buildings network_simple network_determinism geojson standalone
     )
@@ -50,8 +47,8 @@ endif()
 
 # The participant process: the library on the bus.
 swarmsim_add_executable(swarmsim-netsim
-  SOURCES main/netsim_participant.cc main/main.cc
-  DEPS swarmsim::netsim swarmsim::participant_main)
+  SOURCES main/netsim_participant.cc main/standalone_command.cc main/main.cc
+  DEPS swarmsim::netsim swarmsim::participant_main CLI11::CLI11)
 
 swarmsim_add_test(netsim_scenario_radio_test SOURCES test/scenario_radio_test.cc
                   DEPS swarmsim::netsim swarmsim::scenario)

@@ -1,7 +1,10 @@
-// swarmsim-netsim: the radio channel as a co-simulation participant.
+// swarmsim-netsim: the radio channel as a co-simulation participant, or on its
+// own with `swarmsim-netsim standalone ...`.
 #include <cmath>
+#include <string_view>
 
 #include "netsim_participant.h"
+#include "standalone_command.h"
 #include "swarmsim/cosim/participant_main.h"
 #include "swarmsim/netsim/config_yaml.h"
 #include "swarmsim/netsim/geojson.h"
@@ -35,6 +38,9 @@ std::vector<RadioSwitch> RadioSwitches(const swarmsim::scenario::Scenario& scena
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string_view(argv[1]) == "standalone") {
+    return swarmsim::netsim::StandaloneCommand(argc - 1, argv + 1);
+  }
   return swarmsim::cosim::ParticipantMain(
       argc, argv, "swarmsim-netsim", [](const swarmsim::cosim::ParticipantContext& context) {
         const auto& scenario = context.scenario;

@@ -51,6 +51,16 @@ TEST(ScenarioRadio, ResolvedDefaultsAreTheLibraryDefaults) {
   EXPECT_EQ(c.propagation.shadowing_sigma_db, d.propagation.shadowing_sigma_db);
   EXPECT_EQ(c.propagation.shadowing_coherence_ns, d.propagation.shadowing_coherence_ns);
   EXPECT_EQ(c.propagation.nakagami, d.propagation.nakagami);
+  EXPECT_EQ(c.propagation.three_log_d1_m, d.propagation.three_log_d1_m);
+  EXPECT_EQ(c.propagation.three_log_d2_m, d.propagation.three_log_d2_m);
+  EXPECT_EQ(c.propagation.three_log_n0, d.propagation.three_log_n0);
+  EXPECT_EQ(c.propagation.three_log_n1, d.propagation.three_log_n1);
+  EXPECT_EQ(c.propagation.three_log_n2, d.propagation.three_log_n2);
+  EXPECT_EQ(c.propagation.nakagami_d1_m, d.propagation.nakagami_d1_m);
+  EXPECT_EQ(c.propagation.nakagami_d2_m, d.propagation.nakagami_d2_m);
+  EXPECT_EQ(c.propagation.nakagami_m0, d.propagation.nakagami_m0);
+  EXPECT_EQ(c.propagation.nakagami_m1, d.propagation.nakagami_m1);
+  EXPECT_EQ(c.propagation.nakagami_m2, d.propagation.nakagami_m2);
   EXPECT_EQ(c.buildings.wall_loss_db, d.buildings.wall_loss_db);
   EXPECT_EQ(c.buildings.inside_loss_db_per_m, d.buildings.inside_loss_db_per_m);
   EXPECT_EQ(c.buildings.grid_cell_m, d.buildings.grid_cell_m);

@@ -100,6 +100,19 @@ TEST(BadInput, EveryWrongValueIsReported) {
                           ":7: modules[0].params.period_ms: -5 is out of range [1, 60000]\n");
 }
 
+TEST(Netsim, StandaloneRunsTheChannelWithoutTheOtherProcesses) {
+  const std::string data = std::string(SWARMSIM_SOURCE_DIR) + "/netsim/test/data/";
+  CommandResult r = Shell(std::string(SWARMSIM_BIN_DIR) + "/swarmsim-netsim standalone " + data + "traffic.yaml " +
+                          data + "positions.csv --csv -");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("nodes 4  sim 2.000 s"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("\nkind,sender,receiver,"), std::string::npos) << r.output;
+  CommandResult bad = Shell(std::string(SWARMSIM_BIN_DIR) + "/swarmsim-netsim standalone " + data +
+                            "bad_traffic.yaml " + data + "positions.csv");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.output.find("swarmsim-netsim standalone: "), std::string::npos) << bad.output;
+}
+
 TEST(Docs, ScenarioReferenceIsCurrent) {
   CommandResult r = Swarmsim("schema");
   EXPECT_EQ(r.exit_code, 0);

@@ -147,10 +147,20 @@ std::shared_ptr<Schema> RadioSchema() {
       .Double("reference_distance_m", 1.0, 0.001, 1e4, "d0 of the log-distance models [m]")
       .Double("reference_loss_db", 46.6777, 0.0, 200.0, "loss at d0 [dB] (ns-3 at 5.15 GHz)")
       .Double("exponent", 3.0, 1.0, 8.0, "log-distance exponent")
+      .Double("three_log_d1_m", 200.0, 0.001, 1e6, "three-log-distance: first breakpoint [m]")
+      .Double("three_log_d2_m", 500.0, 0.001, 1e6, "three-log-distance: second breakpoint [m]")
+      .Double("three_log_n0", 1.9, 0.0, 10.0, "three-log-distance: exponent below d1")
+      .Double("three_log_n1", 3.8, 0.0, 10.0, "three-log-distance: exponent from d1 to d2")
+      .Double("three_log_n2", 3.8, 0.0, 10.0, "three-log-distance: exponent beyond d2")
       .Double("antenna_height_m", 0.0, 0.0, 100.0, "added to z for two-ray ground [m]")
       .Double("shadowing_sigma_db", 0.0, 0.0, 30.0, "log-normal shadowing std [dB] (0 = off)")
       .Double("shadowing_coherence_s", 1.0, 0.001, 1e6, "a link keeps one shadowing draw this long [s]")
-      .Bool("nakagami", false, "Nakagami-m fast fading per frame (m 1.5 below 80 m, 0.75 beyond)");
+      .Bool("nakagami", false, "Nakagami-m fast fading per frame")
+      .Double("nakagami_d1_m", 80.0, 0.0, 1e6, "Nakagami: m0 below this distance [m]")
+      .Double("nakagami_d2_m", 200.0, 0.0, 1e6, "Nakagami: m1 below this distance, m2 beyond [m]")
+      .Double("nakagami_m0", 1.5, 0.5, 100.0, "Nakagami m below d1")
+      .Double("nakagami_m1", 0.75, 0.5, 100.0, "Nakagami m from d1 to d2")
+      .Double("nakagami_m2", 0.75, 0.5, 100.0, "Nakagami m beyond d2");
   auto buildings = std::make_shared<Schema>();
   buildings->Double("wall_loss_db", 9.0, 0.0, 100.0, "per wall crossed below the roof [dB] (Veins)")
       .Double("inside_loss_db_per_m", 0.4, 0.0, 100.0, "per metre of ray inside a building [dB/m] (Veins)")

@@ -1,5 +1,5 @@
-// swarmsim-netsim-standalone: run the channel from a positions file and a
-// traffic description, print a summary and (optionally) the statistics CSV.
+#include "standalone_command.h"
+
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
@@ -8,8 +8,10 @@
 
 #include "swarmsim/netsim/standalone.h"
 
-int main(int argc, char** argv) {
-  CLI::App app{"Run netsim alone from positions and a traffic description"};
+namespace swarmsim::netsim {
+
+int StandaloneCommand(int argc, char** argv) {
+  CLI::App app{"swarmsim-netsim standalone: run the channel alone from positions and a traffic description"};
   std::string traffic, positions, csv;
   app.add_option("traffic", traffic, "traffic description YAML")->required();
   app.add_option("positions", positions, "positions CSV (node,x_m,y_m,z_m)")->required();
@@ -48,8 +50,10 @@ int main(int argc, char** argv) {
       swarmsim::netsim::WriteStatisticsCsv(out, r.statistics);
     }
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "swarmsim-netsim-standalone: %s\n", e.what());
+    std::fprintf(stderr, "swarmsim-netsim standalone: %s\n", e.what());
     return 1;
   }
   return 0;
 }
+
+}  // namespace swarmsim::netsim
