@@ -1,0 +1,1 @@
+# camera: see vision/CMakeLists.txt
