@@ -7,6 +7,7 @@
 #include <apriltag/common/zarray.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -80,8 +81,10 @@ std::vector<TagObservation> TagDetector::Detect(const std::uint8_t* pixels, int 
         obs.t_cam_m[r] = MATD_EL(pose.t, r, 0);
         for (int c = 0; c < 3; ++c) obs.r_cam_tag[r * 3 + c] = MATD_EL(pose.R, r, c);
       }
-      matd_destroy(pose.R);
-      matd_destroy(pose.t);
+      // Debian's libapriltag exports only the apriltag_* / tag*_ / estimate_tag_pose
+      // symbols, not matd_destroy; a matd_t is one calloc block (flexible array).
+      std::free(pose.R);
+      std::free(pose.t);
     }
     out.push_back(obs);
   }

@@ -18,6 +18,8 @@ enum class StreamId : std::uint32_t {
   kBaro = 2,      // barometric altitude error
   kWind = 3,      // turbulence
   kVelocity = 4,  // velocity-estimate error
+  kCamera = 5,    // camera image noise and exposure (vision/camera)
+  kGround = 6,    // ground texture of the camera scene (uav 0: one world texture)
 };
 
 // The splitmix64 finaliser (bijective 64-bit mix).
