@@ -4,3 +4,5 @@ add_subdirectory(cosim)
 add_subdirectory(netsim)
 swarmsim_add_executable(swarmsim_engine_bench SOURCES engine/swarm_step_bench.cc DEPS swarmsim::engine)
 swarmsim_add_executable(assignment_bench SOURCES assignment_bench.cc DEPS swarmsim::assignment)
+swarmsim_add_executable(camera_bench SOURCES vision/camera_bench.cc
+                        DEPS swarmsim::camera swarmsim::landing opencv_core)

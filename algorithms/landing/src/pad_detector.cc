@@ -71,9 +71,10 @@ std::vector<MarkerFix> PadDetector::Detect(const std::uint8_t* pixels,
   return fixes;
 }
 
-int SelectSmallestMarker(const std::vector<MarkerFix>& fixes) {
+int SelectSmallestMarker(const std::vector<MarkerFix>& fixes, int pad_id) {
   int best = -1;
   for (int i = 0; i < static_cast<int>(fixes.size()); ++i) {
+    if (pad_id >= 0 && fixes[i].pad_id != pad_id) continue;
     if (best < 0 || fixes[i].size_m < fixes[best].size_m ||
         (fixes[i].size_m == fixes[best].size_m && fixes[i].tag_id > fixes[best].tag_id)) {
       best = i;

@@ -15,7 +15,7 @@ namespace swarmsim::camera {
 namespace {
 
 constexpr float kSkyReflectance = 0.85f;        // rays that miss the ground
-constexpr double kSupersampleBudgetPx = 1.0e6;  // max supersampled pixels per quad
+constexpr double kSupersampleBudgetPx = 2.5e5;  // max supersampled pixels per quad
 
 // World ray direction of pixel (u, v) for the camera (not normalised; its
 // camera-z component is 1): d = R * ((u - cx)/fx, (v - cy)/fy, 1).
@@ -36,9 +36,24 @@ RayBasis MakeRayBasis(const CameraPose& pose, const fiducial::Intrinsics& k) {
   return b;
 }
 
-// Ground colour of every pixel.
+// Ground point hit by the ray of pixel (u, v); false if the ray misses the ground.
+inline bool GroundHit(const RayBasis& b, const engine::Vec3& c, double h, double u, double v,
+                      double* x, double* y) {
+  const double dz = b.d0[2] + b.du[2] * u + b.dv[2] * v;
+  if (!(dz < -1e-12) || c.z <= h) return false;
+  const double t = (h - c.z) / dz;
+  *x = c.x + t * (b.d0[0] + b.du[0] * u + b.dv[0] * v);
+  *y = c.y + t * (b.d0[1] + b.du[1] * u + b.dv[1] * v);
+  return true;
+}
+
+// Ground colour of every pixel. Texture octaves whose lattice spacing is at
+// least kCoarseSpacingPx are smooth at pixel scale: they are evaluated on a
+// grid every kGridPx pixels and bilinearly interpolated; finer ones per pixel.
 void RenderGround(const Scene& scene, const CameraPose& pose, const fiducial::Intrinsics& k,
                   cv::Mat* img) {
+  constexpr int kGridPx = 8;
+  constexpr double kCoarseSpacingPx = 48.0;
   const double h = scene.Ground().height_m;
   const engine::Vec3& c = pose.position_m;
   const RayBasis b = MakeRayBasis(pose, k);
@@ -46,19 +61,41 @@ void RenderGround(const Scene& scene, const CameraPose& pose, const fiducial::In
   // optical axis / f); the texture keeps octaves coarser than ~2 of them.
   const double axis_z = pose.world_from_camera[8];
   const double depth = axis_z < -1e-6 ? (h - c.z) / axis_z : std::max(c.z - h, 0.01);
+  const double footprint = std::max(depth, 0.01) / k.fx;
   float weights[Scene::kOctaves];
-  scene.OctaveWeights(std::max(depth, 0.01) / k.fx, weights);
+  scene.OctaveWeights(footprint, weights);
+  float coarse[Scene::kOctaves] = {}, fine[Scene::kOctaves] = {};
+  for (int o = 0; o < Scene::kOctaves; ++o) {
+    (Scene::OctaveSpacingM(o) / footprint >= kCoarseSpacingPx ? coarse : fine)[o] = weights[o];
+  }
+  // Coarse part (mean grey included) on the grid, upsampled to the image.
+  const int gw = (img->cols + kGridPx - 1) / kGridPx, gh = (img->rows + kGridPx - 1) / kGridPx;
+  cv::Mat grid(gh, gw, CV_32F);
+  for (int i = 0; i < gh; ++i) {
+    for (int j = 0; j < gw; ++j) {
+      double x = 0, y = 0;
+      const double u = (j + 0.5) * kGridPx - 0.5, v = (i + 0.5) * kGridPx - 0.5;
+      grid.at<float>(i, j) = GroundHit(b, c, h, u, v, &x, &y)
+                                 ? scene.GroundReflectance(x, y, coarse, /*clamp=*/false)
+                                 : kSkyReflectance;
+    }
+  }
+  cv::Mat up;
+  cv::resize(grid, up, cv::Size(gw * kGridPx, gh * kGridPx), 0, 0, cv::INTER_LINEAR);
+  bool any_fine = false;
+  for (float w : fine) any_fine = any_fine || w != 0.0f;
   for (int v = 0; v < img->rows; ++v) {
     float* row = img->ptr<float>(v);
+    const float* base = up.ptr<float>(v);
     double d[3];
     for (int i = 0; i < 3; ++i) d[i] = b.d0[i] + b.dv[i] * v;
     for (int u = 0; u < img->cols; ++u) {
-      if (d[2] < -1e-12 && c.z > h) {
+      float value = base[u];
+      if (any_fine && d[2] < -1e-12 && c.z > h) {
         const double t = (h - c.z) / d[2];
-        row[u] = scene.GroundReflectance(c.x + t * d[0], c.y + t * d[1], weights);
-      } else {
-        row[u] = kSkyReflectance;
+        value += scene.GroundDetail(c.x + t * d[0], c.y + t * d[1], fine);
       }
+      row[u] = std::clamp(value, 0.02f, 0.98f);
       for (int i = 0; i < 3; ++i) d[i] += b.du[i];
     }
   }
@@ -116,24 +153,18 @@ void DrawQuad(const SceneQuad& q, const CameraPose& pose, const fiducial::Intrin
                            sy * s, -sy * c, sy * (q.half_width_y_m - ey) - 0.5,  //
                            0, 0, 1);
   const cv::Matx33d map = to_tex * GroundToImage(pose, k, q.z_m).inv() * from_ss;
-  const cv::Mat bitmap(n, n, CV_32F, const_cast<float*>(q.bitmap.data()));
-  const cv::Mat ones(n, n, CV_32F, cv::Scalar(1.0f));
-  cv::Mat value, mask;
-  const cv::Size dst(w * ss, h * ss);
-  cv::warpPerspective(bitmap, value, cv::Mat(map), dst, cv::INTER_NEAREST | cv::WARP_INVERSE_MAP,
-                      cv::BORDER_CONSTANT, cv::Scalar(0));
-  cv::warpPerspective(ones, mask, cv::Mat(map), dst, cv::INTER_NEAREST | cv::WARP_INVERSE_MAP,
-                      cv::BORDER_CONSTANT, cv::Scalar(0));
-  if (ss > 1) {
-    cv::resize(value, value, cv::Size(w, h), 0, 0, cv::INTER_AREA);
-    cv::resize(mask, mask, cv::Size(w, h), 0, 0, cv::INTER_AREA);
-  }
+  // Channel 0: reflectance, channel 1: coverage (1 inside the quad, 0 outside).
+  cv::Mat src(n, n, CV_32FC2);
+  for (int i = 0; i < n * n; ++i) src.at<cv::Vec2f>(i / n, i % n) = {q.bitmap[i], 1.0f};
+  cv::Mat warped;
+  cv::warpPerspective(src, warped, cv::Mat(map), cv::Size(w * ss, h * ss),
+                      cv::INTER_NEAREST | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT, cv::Scalar(0, 0));
+  if (ss > 1) cv::resize(warped, warped, cv::Size(w, h), 0, 0, cv::INTER_AREA);
   cv::Mat roi = (*img)(cv::Rect(x0, y0, w, h));
   for (int r = 0; r < h; ++r) {
     float* p = roi.ptr<float>(r);
-    const float* val = value.ptr<float>(r);
-    const float* m = mask.ptr<float>(r);
-    for (int col = 0; col < w; ++col) p[col] = p[col] * (1.0f - m[col]) + val[col];
+    const cv::Vec2f* vm = warped.ptr<cv::Vec2f>(r);
+    for (int col = 0; col < w; ++col) p[col] = p[col] * (1.0f - vm[col][1]) + vm[col][0];
   }
 }
 
@@ -148,17 +179,13 @@ void DrawShadow(const CameraParams& params, const Scene& scene, const engine::Ve
   const double sx = body_m.x - run * std::cos(az), sy = body_m.y - run * std::sin(az);
   const double r = params.shadow_radius_m;
   const RayBasis b = MakeRayBasis(pose, k);
-  const engine::Vec3& c = pose.position_m;
   const auto factor = static_cast<float>(params.shadow_factor);
   for (int v = 0; v < img->rows; ++v) {
     float* row = img->ptr<float>(v);
     for (int u = 0; u < img->cols; ++u) {
-      const double dz = b.d0[2] + b.du[2] * u + b.dv[2] * v;
-      if (!(dz < -1e-12) || c.z <= h) continue;
-      const double t = (h - c.z) / dz;
-      const double x = c.x + t * (b.d0[0] + b.du[0] * u + b.dv[0] * v) - sx;
-      const double y = c.y + t * (b.d0[1] + b.du[1] * u + b.dv[1] * v) - sy;
-      if (x * x + y * y < r * r) row[u] *= factor;
+      double x = 0, y = 0;
+      if (!GroundHit(b, pose.position_m, h, u, v, &x, &y)) continue;
+      if ((x - sx) * (x - sx) + (y - sy) * (y - sy) < r * r) row[u] *= factor;
     }
   }
 }
@@ -192,12 +219,19 @@ void RenderFrame(const CameraParams& params, const Scene& scene, const engine::V
   frame->pixels.resize(static_cast<std::size_t>(k.width_px) * k.height_px);
   std::uint8_t* out = frame->pixels.data();
   const double sigma = params.noise_sigma_grey;
+  const auto noise_scale = static_cast<float>(sigma * std::sqrt(3.0));
   for (int v = 0; v < img.rows; ++v) {
     const float* row = img.ptr<float>(v);
     for (int u = 0; u < img.cols; ++u) {
-      double g = row[u] * scale;
-      if (sigma > 0.0) g += sigma * state->rng.Normal();
-      *out++ = static_cast<std::uint8_t>(std::clamp(std::lround(g), 0L, 255L));
+      float g = row[u] * scale;
+      if (sigma > 0.0) {
+        // Irwin-Hall: four 16-bit uniforms from one draw, sum - 2 has variance 1/3.
+        const std::uint64_t r = state->rng.NextU64();
+        const float sum = static_cast<float>((r & 0xffff) + ((r >> 16) & 0xffff) +
+                                             ((r >> 32) & 0xffff) + (r >> 48)) * (1.0f / 65536.0f);
+        g += noise_scale * (sum - 2.0f);
+      }
+      *out++ = static_cast<std::uint8_t>(std::clamp(static_cast<int>(std::lround(g)), 0, 255));
     }
   }
   ++state->frames;

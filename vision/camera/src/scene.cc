@@ -91,9 +91,16 @@ void Scene::OctaveWeights(double footprint_m, float* weights) const {
   }
 }
 
-float Scene::GroundReflectance(double x_m, double y_m, const float* w) const {
+double Scene::OctaveSpacingM(int k) { return kSpacingM[k]; }
+
+float Scene::GroundReflectance(double x_m, double y_m, const float* w, bool clamp) const {
+  const double value = ground_.mean_grey + GroundDetail(x_m, y_m, w);
+  return static_cast<float>(clamp ? std::clamp(value, 0.02, 0.98) : value);
+}
+
+float Scene::GroundDetail(double x_m, double y_m, const float* w) const {
   constexpr int kMask = kLatticeSize - 1;
-  double value = ground_.mean_grey;
+  double value = 0.0;
   for (int k = 0; k < kOctaves; ++k) {
     if (w[k] == 0.0f) continue;
     const double gx = x_m / kSpacingM[k] + 37.25 * k;
@@ -110,7 +117,7 @@ float Scene::GroundReflectance(double x_m, double y_m, const float* w) const {
     const double c = lat[iy1 * kLatticeSize + ix], d = lat[iy1 * kLatticeSize + ix1];
     value += w[k] * ((a + (b - a) * tx) * (1.0 - ty) + (c + (d - c) * tx) * ty);
   }
-  return static_cast<float>(std::clamp(value, 0.02, 0.98));
+  return static_cast<float>(value);
 }
 
 }  // namespace swarmsim::camera

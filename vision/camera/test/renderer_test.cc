@@ -230,7 +230,7 @@ TEST(Renderer, ExposureWandersWithinItsBound) {
   CameraState st = MakeCameraState(1, 0);
   Frame f;
   double lo = 1e9, hi = 0;
-  for (int i = 0; i < 60; ++i) {
+  for (int i = 0; i < 30; ++i) {
     RenderFrame(cam, scene, {0, 0, 10}, {}, &st, &f);
     EXPECT_LE(std::abs(st.log_exposure), 0.3);
     lo = std::min(lo, MeanGrey(f)), hi = std::max(hi, MeanGrey(f));

@@ -68,11 +68,14 @@ std::vector<TagObservation> TagDetector::Detect(const std::uint8_t* pixels, int 
     obs.tag_id = det->id;
     obs.hamming = det->hamming;
     obs.decision_margin = det->decision_margin;
-    for (int k = 0; k < 4; ++k) obs.corners_px[k] = {det->p[k][0], det->p[k][1]};
-    obs.center_px = {det->c[0], det->c[1]};
+    // AprilTag puts the centre of pixel (0, 0) at (0.5, 0.5); swarmsim (and
+    // OpenCV) at (0, 0). Measured: corners +0.49/+0.51 px off without this.
+    for (int k = 0; k < 4; ++k) obs.corners_px[k] = {det->p[k][0] - 0.5, det->p[k][1] - 0.5};
+    obs.center_px = {det->c[0] - 0.5, det->c[1] - 0.5};
     const auto size = tag_sizes_m_.find(det->id);
     if (size != tag_sizes_m_.end()) {
-      apriltag_detection_info_t info{det, size->second, intr.fx, intr.fy, intr.cx, intr.cy};
+      // The pose works in AprilTag's pixel coordinates: shift the principal point.
+      apriltag_detection_info_t info{det, size->second, intr.fx, intr.fy, intr.cx + 0.5, intr.cy + 0.5};
       apriltag_pose_t pose{nullptr, nullptr};
       obs.pose_error = estimate_tag_pose(&info, &pose);
       obs.has_pose = true;

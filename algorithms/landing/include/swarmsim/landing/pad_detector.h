@@ -47,8 +47,9 @@ class PadDetector {
   fiducial::TagDetector detector_;                // the AprilTag detector
 };
 
-// Index into `fixes` of the smallest marker (Algorithm 8.1 line 11: highest
-// id = smallest marker on the thesis's pad; ties: highest tag id); -1 if empty.
-int SelectSmallestMarker(const std::vector<MarkerFix>& fixes);
+// Index into `fixes` of the smallest marker of pad `pad_id` (-1: any pad)
+// (Algorithm 8.1 line 11: highest id = smallest marker on the thesis's pad;
+// ties: highest tag id); -1 if there is none.
+int SelectSmallestMarker(const std::vector<MarkerFix>& fixes, int pad_id);
 
 }  // namespace swarmsim::landing

@@ -39,9 +39,15 @@ class Scene {
   const std::vector<fiducial::PadSpec>& Pads() const { return pads_; }
   // Quads to draw, in drawing order (each pad's board, then its markers).
   const std::vector<SceneQuad>& Quads() const { return quads_; }
-  // Ground reflectance at (x, y) m, keeping only texture octaves coarser than
-  // ~2 pixels of `footprint_m` (ground size of one pixel, m).
-  float GroundReflectance(double x_m, double y_m, const float* octave_weights) const;
+  // Ground reflectance at (x, y) m with the texture octaves weighted by
+  // `octave_weights` (kOctaves entries, from OctaveWeights). With `clamp`
+  // the result is limited to [0.02, 0.98].
+  float GroundReflectance(double x_m, double y_m, const float* octave_weights,
+                          bool clamp = true) const;
+  // The texture part only (no mean grey, no clamp) for the given octave weights.
+  float GroundDetail(double x_m, double y_m, const float* octave_weights) const;
+  // Lattice spacing of octave `k` (0 = coarsest), m.
+  static double OctaveSpacingM(int k);
   // Per-octave weights for a pixel footprint (m); `weights` has kOctaves entries.
   void OctaveWeights(double footprint_m, float* weights) const;
 

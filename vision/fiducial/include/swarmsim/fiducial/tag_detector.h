@@ -24,7 +24,8 @@ struct DetectorParams {
   double min_decision_margin = 15.0;      // detections with a lower margin are dropped
 };
 
-// One detected tag. Camera frame (OpenCV): x right, y down, z along the optical axis.
+// One detected tag. Pixel coordinates as in intrinsics.h (centre of the top-left
+// pixel at (0, 0)); camera frame (OpenCV): x right, y down, z along the optical axis.
 struct TagObservation {
   int tag_id = -1;                                 // decoded id
   int hamming = 0;                                 // bit errors corrected

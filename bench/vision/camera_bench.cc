@@ -1,0 +1,67 @@
+// Rendering and detection cost per frame of the downward camera and the pad
+// detector (docs/performance.md, "camera and detection"). Not a test.
+//
+//   camera_bench [frames_per_altitude=40]
+// For each altitude: the UAV hovers above a two-marker pad (small tilt, yaw
+// changing per frame) with the default camera (640x480, 45 deg, noise, blur,
+// exposure, shadow on); prints ms per frame for rendering and for detection
+// (process CPU time, single thread; OpenCV set to one thread).
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "swarmsim/camera/renderer.h"
+#include "swarmsim/camera/scene.h"
+#include "swarmsim/landing/pad_detector.h"
+
+namespace {
+
+double CpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace swarmsim;
+  const int frames = argc > 1 ? std::atoi(argv[1]) : 40;
+  cv::setNumThreads(1);
+  camera::CameraParams cam;
+  cam.shadow = true;
+  const std::vector<fiducial::PadSpec> pads = {fiducial::TwoMarkerPad(0, 0, 0),
+                                               fiducial::TwoMarkerPad(1, 4, 0)};
+  const camera::Scene scene(camera::GroundParams{}, pads, 1);
+  landing::PadDetector detector(fiducial::DetectorParams{}, pads);
+  camera::CameraState st = camera::MakeCameraState(1, 0);
+  camera::Frame f;
+  std::printf("%8s %12s %12s %10s\n", "alt_m", "render_ms", "detect_ms", "detected");
+  double all_r = 0, all_d = 0;
+  int n_all = 0;
+  for (double h : {30.0, 20.0, 10.0, 5.0, 2.0, 1.0, 0.5}) {
+    double tr = 0, td = 0;
+    int found = 0;
+    for (int i = 0; i < frames; ++i) {
+      const double yaw = 0.1 * i;
+      const engine::Quat q{std::cos(yaw / 2), 0.01, -0.01, std::sin(yaw / 2)};
+      const double n = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+      const engine::Quat qn{q.w / n, q.x / n, q.y / n, q.z / n};
+      const double t0 = CpuMs();
+      camera::RenderFrame(cam, scene, {0.01, 0.0, h}, qn, &st, &f);
+      const double t1 = CpuMs();
+      const auto fixes = detector.Detect(f.pixels.data(), f.intrinsics);
+      const double t2 = CpuMs();
+      tr += t1 - t0, td += t2 - t1;
+      found += !fixes.empty();
+    }
+    std::printf("%8.1f %12.2f %12.2f %7d/%d\n", h, tr / frames, td / frames, found, frames);
+    all_r += tr, all_d += td, n_all += frames;
+  }
+  std::printf("%8s %12.2f %12.2f\n", "mean", all_r / n_all, all_d / n_all);
+  return 0;
+}
