@@ -1,7 +1,7 @@
 // Rendering and detection cost per frame of the downward camera and the pad
 // detector (docs/performance.md, "camera and detection"). Not a test.
 //
-//   camera_bench [frames_per_altitude=40]
+//   camera_bench [frames_per_altitude=40] [quad_decimate=1] [shadow=1]
 // For each altitude: the UAV hovers above a two-marker pad (small tilt, yaw
 // changing per frame) with the default camera (640x480, 45 deg, noise, blur,
 // exposure, shadow on); prints ms per frame for rendering and for detection
@@ -33,13 +33,16 @@ int main(int argc, char** argv) {
   const int frames = argc > 1 ? std::atoi(argv[1]) : 40;
   cv::setNumThreads(1);
   camera::CameraParams cam;
-  cam.shadow = true;
+  cam.shadow = argc > 3 ? std::atoi(argv[3]) != 0 : true;
+  fiducial::DetectorParams det_params;
+  det_params.quad_decimate = argc > 2 ? std::atof(argv[2]) : 1.0;
   const std::vector<fiducial::PadSpec> pads = {fiducial::TwoMarkerPad(0, 0, 0),
                                                fiducial::TwoMarkerPad(1, 4, 0)};
   const camera::Scene scene(camera::GroundParams{}, pads, 1);
-  landing::PadDetector detector(fiducial::DetectorParams{}, pads);
+  landing::PadDetector detector(det_params, pads);
   camera::CameraState st = camera::MakeCameraState(1, 0);
   camera::Frame f;
+  std::printf("quad_decimate %.1f, shadow %d\n", det_params.quad_decimate, cam.shadow ? 1 : 0);
   std::printf("%8s %12s %12s %10s\n", "alt_m", "render_ms", "detect_ms", "detected");
   double all_r = 0, all_d = 0;
   int n_all = 0;
