@@ -21,8 +21,12 @@ struct LandingParams {
   double static_descent = 0.10;        // Alg. 8.1 experiments: throttle lowered by 10 %
   double static_horizontal = 0.05;     // Alg. 8.1 experiments: roll/pitch 5 %
   double recovery_climb_m = 1.0;       // Alg. 8.2: climb when the marker is lost, m
+  double handover_below_m = 0.6;      // swarmsim: below this and within handover_radius_m -> land, m
+  double handover_radius_m = 0.06;    // swarmsim: centred enough to hand over (2x after a loss), m
+  double horizontal_gain_1_s = 2.0;   // swarmsim: horizontal speed <= gain * distance, 1/s
+  bool correct_while_descending = true;  // swarmsim: horizontal correction during Descend (false = thesis)
   double abort_after_s = 30.0;         // Alg. 8.1/8.2: no detection this long -> GPS landing, s
-  double horizontal_full_scale_m_s = 2.0;  // speed of 100 % roll/pitch, m/s (swarmsim choice)
+  double horizontal_full_scale_m_s = 5.0;  // speed of 100 % roll/pitch, m/s (swarmsim choice: v2 = 0.25 m/s beats GNSS drift)
   double vertical_full_scale_m_s = 1.5;    // speed of 100 % descent, m/s (= engine descent limit)
 };
 
