@@ -10,9 +10,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
-#include <vector>
-
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "swarmsim/camera/renderer.h"
 #include "swarmsim/camera/scene.h"

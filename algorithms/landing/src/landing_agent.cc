@@ -31,11 +31,16 @@ engine::Command Land(std::uint64_t id) {
 
 const char* PhaseName(Phase phase) {
   switch (phase) {
-    case Phase::kTracking: return "tracking";
-    case Phase::kSearching: return "searching";
-    case Phase::kFinal: return "final";
-    case Phase::kAborted: return "aborted";
-    case Phase::kGpsLanding: return "gps_landing";
+    case Phase::kTracking:
+      return "tracking";
+    case Phase::kSearching:
+      return "searching";
+    case Phase::kFinal:
+      return "final";
+    case Phase::kAborted:
+      return "aborted";
+    case Phase::kGpsLanding:
+      return "gps_landing";
   }
   return "?";
 }
@@ -124,11 +129,13 @@ std::optional<engine::Command> LandingAgent::Step(const LandingParams& p,
     if (strategy_ == Strategy::kAdaptive) {
       if (phase_ != Phase::kSearching) recovery_target_z_m_ = est.position_m.z + p.recovery_climb_m;
       phase_ = Phase::kSearching;
-      const double climb = est.position_m.z < recovery_target_z_m_ ? p.v3 * p.vertical_full_scale_m_s : 0.0;
+      const double climb =
+          est.position_m.z < recovery_target_z_m_ ? p.v3 * p.vertical_full_scale_m_s : 0.0;
       // Recovery: climb 1 m; swarmsim addition: drift back towards where the
       // pad was last seen (estimate frame) at v2.
       double vx = 0.0, vy = 0.0;
-      const double dx = last_pad_est_x_m_ - est.position_m.x, dy = last_pad_est_y_m_ - est.position_m.y;
+      const double dx = last_pad_est_x_m_ - est.position_m.x,
+                   dy = last_pad_est_y_m_ - est.position_m.y;
       const double d = std::hypot(dx, dy);
       if (last_height_m_ < 1e8 && d > 0.05) {
         const double v = std::min(p.v2 * p.horizontal_full_scale_m_s, d);
@@ -177,7 +184,8 @@ std::optional<engine::Command> LandingAgent::Step(const LandingParams& p,
   if (!last_inside_) return Velocity(vx, vy, 0.0, next_id_++);  // Move(x, y)
   double descent = p.static_descent;
   if (strategy_ == Strategy::kAdaptive) {
-    descent = z > p.fast_descent_above_m ? std::min(p.fast_descent_max, z * p.fast_descent_per_m) : p.v3;
+    descent =
+        z > p.fast_descent_above_m ? std::min(p.fast_descent_max, z * p.fast_descent_per_m) : p.v3;
   }
   // Descend(speed); swarmsim addition: keep correcting horizontally while
   // descending (the autopilot's position hold follows the GNSS estimate, whose

@@ -34,7 +34,8 @@ PadDetector::PadDetector(const fiducial::DetectorParams& params,
     for (const auto& m : pad.markers) {
       if (!by_id.emplace(m.tag_id, Entry{pad.pad_id, m}).second) {
         throw std::invalid_argument("pad " + std::to_string(pad.pad_id) + ": tag " +
-                                    std::to_string(m.tag_id) + " used twice; allowed: each tag once");
+                                    std::to_string(m.tag_id) +
+                                    " used twice; allowed: each tag once");
       }
     }
   }
@@ -64,8 +65,9 @@ std::vector<MarkerFix> PadDetector::Detect(const std::uint8_t* pixels,
     const auto& r = obs.r_cam_tag;
     const double ox = -e.marker.offset_x_m, oy = e.marker.offset_y_m;  // in tag axes
     const engine::Vec3 off_cam{r[0] * ox + r[1] * oy, r[3] * ox + r[4] * oy, r[6] * ox + r[7] * oy};
-    fix.landing_point_body_m = camera::CameraToBody(
-        {fix.marker_cam_m.x + off_cam.x, fix.marker_cam_m.y + off_cam.y, fix.marker_cam_m.z + off_cam.z});
+    fix.landing_point_body_m =
+        camera::CameraToBody({fix.marker_cam_m.x + off_cam.x, fix.marker_cam_m.y + off_cam.y,
+                              fix.marker_cam_m.z + off_cam.z});
     fixes.push_back(fix);
   }
   return fixes;

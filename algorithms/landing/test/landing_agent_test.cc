@@ -19,11 +19,11 @@ namespace {
 constexpr std::int64_t kStepNs = 10'000'000;  // 10 ms exchange step
 
 struct Outcome {
-  double error_m = 1e9;       // truth horizontal distance to the landing point at disarm, m
+  double error_m = 1e9;            // truth horizontal distance to the landing point at disarm, m
   double touchdown_error_m = 1e9;  // the same at the first tick on the ground, m
-  double time_s = 0.0;        // from the start (or the first detection) to the disarm, s
-  bool landed = false;        // disarmed on the ground within the time limit
-  LandingCounters counters;   // the agent's counters
+  double time_s = 0.0;             // from the start (or the first detection) to the disarm, s
+  bool landed = false;             // disarmed on the ground within the time limit
+  LandingCounters counters;        // the agent's counters
 };
 
 Outcome RunLanding(Strategy strategy, std::uint64_t seed, double camera_rate_hz, double limit_s,
@@ -45,7 +45,8 @@ Outcome RunLanding(Strategy strategy, std::uint64_t seed, double camera_rate_hz,
   const camera::Scene scene(camera::GroundParams{}, pads, seed);
   camera::CameraState cam_state = camera::MakeCameraState(seed, 0);
   fiducial::DetectorParams det_params;
-  det_params.quad_decimate = start_z_m <= 10.0 ? 2.0 : 1.0;  // 2: full detection rate at <= 10 m, 4x faster
+  det_params.quad_decimate =
+      start_z_m <= 10.0 ? 2.0 : 1.0;  // 2: full detection rate at <= 10 m, 4x faster
   PadDetector detector(det_params, pads);
   LandingAgent agent(strategy, 0, 0.0, 0.0, 0.0);
   const LandingParams params;
@@ -62,16 +63,18 @@ Outcome RunLanding(Strategy strategy, std::uint64_t seed, double camera_rate_hz,
     if (truth.landed && !truth.armed) {
       out.landed = true;
       out.error_m = std::hypot(truth.position_m.x, truth.position_m.y);
-      const std::int64_t from = agent.Counters().first_detection_ns >= 0 ? agent.Counters().first_detection_ns : 0;
+      const std::int64_t from =
+          agent.Counters().first_detection_ns >= 0 ? agent.Counters().first_detection_ns : 0;
       out.time_s = static_cast<double>(t - from) * 1e-9;
       break;
     }
     if (std::getenv("LANDING_TRACE") && agent.CurrentPhase() == Phase::kFinal) {
       const engine::UavState e = swarm.Estimate(0);
-      std::printf("final t %.2f truth (%.3f %.3f %.3f) v (%.2f %.2f %.2f) est (%.3f %.3f %.3f) landed %d\n", t * 1e-9,
-                  truth.position_m.x, truth.position_m.y, truth.position_m.z, truth.velocity_m_s.x,
-                  truth.velocity_m_s.y, truth.velocity_m_s.z, e.position_m.x, e.position_m.y, e.position_m.z,
-                  truth.landed);
+      std::printf(
+          "final t %.2f truth (%.3f %.3f %.3f) v (%.2f %.2f %.2f) est (%.3f %.3f %.3f) landed %d\n",
+          t * 1e-9, truth.position_m.x, truth.position_m.y, truth.position_m.z,
+          truth.velocity_m_s.x, truth.velocity_m_s.y, truth.velocity_m_s.z, e.position_m.x,
+          e.position_m.y, e.position_m.z, truth.landed);
     }
     std::optional<engine::Command> cmd;
     if (strategy == Strategy::kGpsOnly) {
@@ -79,13 +82,16 @@ Outcome RunLanding(Strategy strategy, std::uint64_t seed, double camera_rate_hz,
     } else if (t >= next_frame) {
       next_frame += period;
       camera::RenderFrame(cam, scene, truth.position_m, truth.attitude, &cam_state, &frame);
-      cmd = agent.Step(params, swarm.Estimate(0), detector.Detect(frame.pixels.data(), frame.intrinsics));
+      cmd = agent.Step(params, swarm.Estimate(0),
+                       detector.Detect(frame.pixels.data(), frame.intrinsics));
     }
     if (cmd && std::getenv("LANDING_TRACE") && strategy != Strategy::kGpsOnly) {
-      std::printf("t %.2f truth (%.2f %.2f %.2f) est z %.2f phase %s ref %d cmd %d v (%.2f %.2f %.2f)\n", t * 1e-9,
-                  truth.position_m.x, truth.position_m.y, truth.position_m.z, swarm.Estimate(0).position_m.z,
-                  PhaseName(agent.CurrentPhase()), agent.ReferenceTag(), static_cast<int>(cmd->type),
-                  cmd->velocity_m_s.x, cmd->velocity_m_s.y, cmd->velocity_m_s.z);
+      std::printf(
+          "t %.2f truth (%.2f %.2f %.2f) est z %.2f phase %s ref %d cmd %d v (%.2f %.2f %.2f)\n",
+          t * 1e-9, truth.position_m.x, truth.position_m.y, truth.position_m.z,
+          swarm.Estimate(0).position_m.z, PhaseName(agent.CurrentPhase()), agent.ReferenceTag(),
+          static_cast<int>(cmd->type), cmd->velocity_m_s.x, cmd->velocity_m_s.y,
+          cmd->velocity_m_s.z);
     }
     if (cmd) {
       const engine::CommandResult r = swarm.ApplyCommand("landing", 0, *cmd);
@@ -93,11 +99,15 @@ Outcome RunLanding(Strategy strategy, std::uint64_t seed, double camera_rate_hz,
     }
   }
   out.counters = agent.Counters();
-  std::printf("%s seed %llu: landed %d, touchdown error %.3f m, error %.3f m, time %.1f s, frames %d, without %d, longest gap %d, switches %d, aborted %d\n",
-              strategy == Strategy::kGpsOnly ? "gps" : strategy == Strategy::kStatic ? "alg8.1" : "alg8.2",
-              static_cast<unsigned long long>(seed), out.landed, out.touchdown_error_m, out.error_m, out.time_s, out.counters.frames,
-              out.counters.frames_without, out.counters.longest_gap_frames, out.counters.marker_switches,
-              out.counters.aborted);
+  std::printf(
+      "%s seed %llu: landed %d, touchdown error %.3f m, error %.3f m, time %.1f s, frames %d, "
+      "without %d, longest gap %d, switches %d, aborted %d\n",
+      strategy == Strategy::kGpsOnly  ? "gps"
+      : strategy == Strategy::kStatic ? "alg8.1"
+                                      : "alg8.2",
+      static_cast<unsigned long long>(seed), out.landed, out.touchdown_error_m, out.error_m,
+      out.time_s, out.counters.frames, out.counters.frames_without, out.counters.longest_gap_frames,
+      out.counters.marker_switches, out.counters.aborted);
   return out;
 }
 

@@ -39,7 +39,8 @@ engine::Vec3 BodyOffset(const engine::Vec3& p, const engine::Quat& q, const engi
 // horizontal <= 5 mm + 0.2 % of the height, vertical <= 1 cm + 6 % of the height.
 TEST(PadDetector, TwoMarkerPadDetectedFrom30mTo0p5m) {
   const camera::CameraParams cam;
-  const double heights[] = {30, 27, 24, 21, 18, 15, 13, 11, 9, 7, 5, 4, 3, 2.5, 2, 1.5, 1.2, 1.0, 0.8, 0.65, 0.5};
+  const double heights[] = {30, 27, 24,  21, 18,  15,  13,  11,  9,    7,  5,
+                            4,  3,  2.5, 2,  1.5, 1.2, 1.0, 0.8, 0.65, 0.5};
   double worst_h = 0, worst_h_at = 0, worst_z_rel = 0, worst_z_at = 0;
   int frames = 0;
   for (double pad_yaw : {0.0, 0.4, std::numbers::pi / 4}) {
@@ -76,8 +77,10 @@ TEST(PadDetector, TwoMarkerPadDetectedFrom30mTo0p5m) {
       if (ez / h > worst_z_rel) worst_z_rel = ez / h, worst_z_at = h;
     }
   }
-  std::printf("%d frames: worst horizontal error %.4f m (at %.1f m), worst vertical %.2f %% of height (at %.1f m)\n",
-              frames, worst_h, worst_h_at, 100 * worst_z_rel, worst_z_at);
+  std::printf(
+      "%d frames: worst horizontal error %.4f m (at %.1f m), worst vertical %.2f %% of height (at "
+      "%.1f m)\n",
+      frames, worst_h, worst_h_at, 100 * worst_z_rel, worst_z_at);
 }
 
 TEST(PadDetector, SelectsSmallestMarkerOfTheTargetPad) {
@@ -132,15 +135,16 @@ TEST(PadDetector, DetectedCornersMatchTheProjection) {
     for (int i = 0; i < 4; ++i) {
       const double lx = (i == 0 || i == 3) ? -0.28 : 0.28, ly = i < 2 ? -0.28 : 0.28;
       double u = 0, v = 0;
-      ASSERT_TRUE(camera::ProjectWorldPoint(pose, f.intrinsics,
-                                            {pad.x_m + c * lx - s * ly, pad.y_m + s * lx + c * ly, 0}, &u, &v));
+      ASSERT_TRUE(camera::ProjectWorldPoint(
+          pose, f.intrinsics, {pad.x_m + c * lx - s * ly, pad.y_m + s * lx + c * ly, 0}, &u, &v));
       const double d = std::hypot(corner[0] - u, corner[1] - v);
       if (d < best) best = d, bu = corner[0] - u, bv = corner[1] - v;
     }
     mean_du += bu / 4, mean_dv += bv / 4;
     worst = std::max(worst, best);
   }
-  std::printf("AprilTag corner - projection: mean (%.3f, %.3f) px, worst %.3f px\n", mean_du, mean_dv, worst);
+  std::printf("AprilTag corner - projection: mean (%.3f, %.3f) px, worst %.3f px\n", mean_du,
+              mean_dv, worst);
   EXPECT_LT(worst, 0.5);
 }
 

@@ -19,7 +19,8 @@ CameraPose CameraPoseOf(const CameraParams& params, const engine::Vec3& position
   const double m[3] = {params.mount_x_m, params.mount_y_m, params.mount_z_m};
   const double p[3] = {position_m.x, position_m.y, position_m.z};
   double c[3];
-  for (int i = 0; i < 3; ++i) c[i] = p[i] + r[i * 3] * m[0] + r[i * 3 + 1] * m[1] + r[i * 3 + 2] * m[2];
+  for (int i = 0; i < 3; ++i)
+    c[i] = p[i] + r[i * 3] * m[0] + r[i * 3 + 1] * m[1] + r[i * 3 + 2] * m[2];
   pose.position_m = {c[0], c[1], c[2]};
   // Columns of world_from_camera: the camera axes in world = R_wb * (axis in body).
   const engine::Vec3 axes[3] = {CameraToBody({1, 0, 0}), CameraToBody({0, 1, 0}),

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -106,7 +105,8 @@ cv::Matx33d GroundToImage(const CameraPose& pose, const fiducial::Intrinsics& k,
   const Mat3& r = pose.world_from_camera;  // camera -> world; rows of R^T are its columns
   const cv::Matx33d rt(r[0], r[3], r[6], r[1], r[4], r[7], r[2], r[5], r[8]);
   const cv::Vec3d t = rt * cv::Vec3d(-pose.position_m.x, -pose.position_m.y, z - pose.position_m.z);
-  const cv::Matx33d ext(rt(0, 0), rt(0, 1), t[0], rt(1, 0), rt(1, 1), t[1], rt(2, 0), rt(2, 1), t[2]);
+  const cv::Matx33d ext(rt(0, 0), rt(0, 1), t[0], rt(1, 0), rt(1, 1), t[1], rt(2, 0), rt(2, 1),
+                        t[2]);
   const cv::Matx33d kk(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
   return kk * ext;
 }
@@ -121,7 +121,8 @@ void DrawQuad(const SceneQuad& q, const CameraPose& pose, const fiducial::Intrin
   for (int i = 0; i < 4; ++i) {
     const double lx = (i == 0 || i == 3) ? -q.half_width_x_m : q.half_width_x_m;
     const double ly = (i < 2) ? -q.half_width_y_m : q.half_width_y_m;
-    const engine::Vec3 corner{q.center_x_m + c * lx - s * ly, q.center_y_m + s * lx + c * ly, q.z_m};
+    const engine::Vec3 corner{q.center_x_m + c * lx - s * ly, q.center_y_m + s * lx + c * ly,
+                              q.z_m};
     double u = 0.0, v = 0.0;
     if (!ProjectWorldPoint(pose, k, corner, &u, &v)) {
       all_in_front = false;
@@ -149,7 +150,7 @@ void DrawQuad(const SceneQuad& q, const CameraPose& pose, const fiducial::Intrin
   const double sx = n / (2.0 * q.half_width_x_m), sy = n / (2.0 * q.half_width_y_m);
   const double ex = -(c * q.center_x_m + s * q.center_y_m);
   const double ey = -(-s * q.center_x_m + c * q.center_y_m);
-  const cv::Matx33d to_tex(sx * c, sx * s, sx * (ex + q.half_width_x_m) - 0.5,  //
+  const cv::Matx33d to_tex(sx * c, sx * s, sx * (ex + q.half_width_x_m) - 0.5,   //
                            sy * s, -sy * c, sy * (q.half_width_y_m - ey) - 0.5,  //
                            0, 0, 1);
   const cv::Matx33d map = to_tex * GroundToImage(pose, k, q.z_m).inv() * from_ss;
@@ -158,7 +159,8 @@ void DrawQuad(const SceneQuad& q, const CameraPose& pose, const fiducial::Intrin
   for (int i = 0; i < n * n; ++i) src.at<cv::Vec2f>(i / n, i % n) = {q.bitmap[i], 1.0f};
   cv::Mat warped;
   cv::warpPerspective(src, warped, cv::Mat(map), cv::Size(w * ss, h * ss),
-                      cv::INTER_NEAREST | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT, cv::Scalar(0, 0));
+                      cv::INTER_NEAREST | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT,
+                      cv::Scalar(0, 0));
   if (ss > 1) cv::resize(warped, warped, cv::Size(w, h), 0, 0, cv::INTER_AREA);
   cv::Mat roi = (*img)(cv::Rect(x0, y0, w, h));
   for (int r = 0; r < h; ++r) {
@@ -207,8 +209,9 @@ void RenderFrame(const CameraParams& params, const Scene& scene, const engine::V
   for (const SceneQuad& q : scene.Quads()) DrawQuad(q, pose, k, params.max_supersample, &img);
   if (params.shadow) DrawShadow(params, scene, position_m, pose, k, &img);
   if (params.exposure_step > 0.0) {
-    state->log_exposure = std::clamp(state->log_exposure + params.exposure_step * state->rng.Normal(),
-                                     -params.exposure_max_log, params.exposure_max_log);
+    state->log_exposure =
+        std::clamp(state->log_exposure + params.exposure_step * state->rng.Normal(),
+                   -params.exposure_max_log, params.exposure_max_log);
   }
   if (params.blur_sigma_px > 0.0) {
     cv::GaussianBlur(img, img, cv::Size(0, 0), params.blur_sigma_px, params.blur_sigma_px,
@@ -228,7 +231,8 @@ void RenderFrame(const CameraParams& params, const Scene& scene, const engine::V
         // Irwin-Hall: four 16-bit uniforms from one draw, sum - 2 has variance 1/3.
         const std::uint64_t r = state->rng.NextU64();
         const float sum = static_cast<float>((r & 0xffff) + ((r >> 16) & 0xffff) +
-                                             ((r >> 32) & 0xffff) + (r >> 48)) * (1.0f / 65536.0f);
+                                             ((r >> 32) & 0xffff) + (r >> 48)) *
+                          (1.0f / 65536.0f);
         g += noise_scale * (sum - 2.0f);
       }
       *out++ = static_cast<std::uint8_t>(std::clamp(static_cast<int>(std::lround(g)), 0, 255));

@@ -28,7 +28,8 @@ Scene::Scene(const GroundParams& ground, std::vector<fiducial::PadSpec> pads, st
   for (std::size_t i = 0; i < pads_.size(); ++i) {
     const fiducial::PadSpec& pad = pads_[i];
     const std::string where = "pads[" + std::to_string(i) + "]";
-    if (pad.markers.empty()) throw std::invalid_argument(where + ".markers: empty; allowed >= 1 marker");
+    if (pad.markers.empty())
+      throw std::invalid_argument(where + ".markers: empty; allowed >= 1 marker");
     const fiducial::TagFamily family(pad.family);
     const double c = std::cos(pad.yaw_rad), s = std::sin(pad.yaw_rad);
     auto to_world_x = [&](double px, double py) { return pad.x_m + c * px - s * py; };

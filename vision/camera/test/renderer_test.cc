@@ -60,14 +60,15 @@ double Bilinear(const Frame& f, double u, double v) {
   const int x = static_cast<int>(std::floor(u)), y = static_cast<int>(std::floor(v));
   const double a = u - x, b = v - y;
   auto at = [&](int xx, int yy) { return static_cast<double>(f.pixels[yy * w + xx]); };
-  return (1 - b) * ((1 - a) * at(x, y) + a * at(x + 1, y)) + b * ((1 - a) * at(x, y + 1) + a * at(x + 1, y + 1));
+  return (1 - b) * ((1 - a) * at(x, y) + a * at(x + 1, y)) +
+         b * ((1 - a) * at(x, y + 1) + a * at(x + 1, y + 1));
 }
 
 // Measures the image corners of the black border: sub-pixel edge points along
 // each projected edge (50 % crossing between the white ring and the black
 // border), a least-squares line per edge, intersections of adjacent lines.
-std::array<std::array<double, 2>, 4> MeasureCorners(const Frame& f,
-                                                    const std::array<std::array<double, 2>, 4>& guess) {
+std::array<std::array<double, 2>, 4> MeasureCorners(
+    const Frame& f, const std::array<std::array<double, 2>, 4>& guess) {
   const double mid = (0.92 + 0.06) / 2 * 255.0;
   double line[4][3];  // a u + b v = c
   for (int e = 0; e < 4; ++e) {
@@ -82,7 +83,8 @@ std::array<std::array<double, 2>, 4> MeasureCorners(const Frame& f,
       const double t = k / 20.0;
       const double bu = p0[0] + t * (p1[0] - p0[0]), bv = p0[1] + t * (p1[1] - p0[1]);
       // Which side is black: sample both.
-      const double sgn = Bilinear(f, bu + 3 * nu, bv + 3 * nv) < Bilinear(f, bu - 3 * nu, bv - 3 * nv) ? 1 : -1;
+      const double sgn =
+          Bilinear(f, bu + 3 * nu, bv + 3 * nv) < Bilinear(f, bu - 3 * nu, bv - 3 * nv) ? 1 : -1;
       double prev = Bilinear(f, bu - sgn * 4 * nu, bv - sgn * 4 * nv);
       for (double sdist = -4.0 + 0.02; sdist <= 4.0; sdist += 0.02) {
         const double cur = Bilinear(f, bu + sgn * sdist * nu, bv + sgn * sdist * nv);
@@ -101,7 +103,8 @@ std::array<std::array<double, 2>, 4> MeasureCorners(const Frame& f,
     mu /= pts.size(), mv /= pts.size();
     double suu = 0, suv = 0, svv = 0;
     for (auto& p : pts) {
-      suu += (p[0] - mu) * (p[0] - mu), suv += (p[0] - mu) * (p[1] - mv), svv += (p[1] - mv) * (p[1] - mv);
+      suu += (p[0] - mu) * (p[0] - mu), suv += (p[0] - mu) * (p[1] - mv),
+          svv += (p[1] - mv) * (p[1] - mv);
     }
     // Normal = eigenvector of the smallest eigenvalue of the scatter matrix.
     const double ang = 0.5 * std::atan2(2 * suv, suu - svv);  // direction of the line
@@ -184,7 +187,8 @@ TEST(Renderer, MarkerCornersWherePinholeSaysTilted) {
 }
 
 TEST(Renderer, SameSeedSameBytesOtherSeedOtherBytes) {
-  const std::vector<fiducial::PadSpec> pads = {fiducial::TwoMarkerPad(0, 0, 0), fiducial::TwoMarkerPad(1, 3, 1)};
+  const std::vector<fiducial::PadSpec> pads = {fiducial::TwoMarkerPad(0, 0, 0),
+                                               fiducial::TwoMarkerPad(1, 3, 1)};
   CameraParams cam;
   cam.shadow = true;
   auto render = [&](std::uint64_t seed) {
@@ -252,7 +256,8 @@ TEST(CameraParams, InvalidFieldIsNamed) {
 }
 
 TEST(Scene, RejectsDuplicateTagAndEmptyPad) {
-  std::vector<fiducial::PadSpec> pads = {fiducial::TwoMarkerPad(0, 0, 0), fiducial::TwoMarkerPad(0, 5, 0)};
+  std::vector<fiducial::PadSpec> pads = {fiducial::TwoMarkerPad(0, 0, 0),
+                                         fiducial::TwoMarkerPad(0, 5, 0)};
   EXPECT_THROW(Scene(GroundParams{}, pads, 1), std::invalid_argument);
   pads = {fiducial::PadSpec{}};
   try {

@@ -8,9 +8,18 @@ namespace {
 // AprilTag structs in tag_family_test.
 void FamilyWidths(FamilyId family, int* total, int* at_border) {
   switch (family) {
-    case FamilyId::kTag36h11: *total = 10; *at_border = 8; return;
-    case FamilyId::kTagStandard41h12: *total = 9; *at_border = 5; return;
-    case FamilyId::kTagCustom48h12: *total = 10; *at_border = 6; return;
+    case FamilyId::kTag36h11:
+      *total = 10;
+      *at_border = 8;
+      return;
+    case FamilyId::kTagStandard41h12:
+      *total = 9;
+      *at_border = 5;
+      return;
+    case FamilyId::kTagCustom48h12:
+      *total = 10;
+      *at_border = 6;
+      return;
   }
 }
 

@@ -75,7 +75,8 @@ std::vector<TagObservation> TagDetector::Detect(const std::uint8_t* pixels, int 
     const auto size = tag_sizes_m_.find(det->id);
     if (size != tag_sizes_m_.end()) {
       // The pose works in AprilTag's pixel coordinates: shift the principal point.
-      apriltag_detection_info_t info{det, size->second, intr.fx, intr.fy, intr.cx + 0.5, intr.cy + 0.5};
+      apriltag_detection_info_t info{det,     size->second,  intr.fx,
+                                     intr.fy, intr.cx + 0.5, intr.cy + 0.5};
       apriltag_pose_t pose{nullptr, nullptr};
       obs.pose_error = estimate_tag_pose(&info, &pose);
       obs.has_pose = true;

@@ -28,18 +28,27 @@ FamilyId ParseFamilyId(std::string_view name) {
 
 const char* FamilyName(FamilyId id) {
   switch (id) {
-    case FamilyId::kTag36h11: return "tag36h11";
-    case FamilyId::kTagStandard41h12: return "tagStandard41h12";
-    case FamilyId::kTagCustom48h12: return "tagCustom48h12";
+    case FamilyId::kTag36h11:
+      return "tag36h11";
+    case FamilyId::kTagStandard41h12:
+      return "tagStandard41h12";
+    case FamilyId::kTagCustom48h12:
+      return "tagCustom48h12";
   }
   return "?";
 }
 
 TagFamily::TagFamily(FamilyId id) : id_(id) {
   switch (id) {
-    case FamilyId::kTag36h11: family_ = tag36h11_create(); break;
-    case FamilyId::kTagStandard41h12: family_ = tagStandard41h12_create(); break;
-    case FamilyId::kTagCustom48h12: family_ = tagCustom48h12_create(); break;
+    case FamilyId::kTag36h11:
+      family_ = tag36h11_create();
+      break;
+    case FamilyId::kTagStandard41h12:
+      family_ = tagStandard41h12_create();
+      break;
+    case FamilyId::kTagCustom48h12:
+      family_ = tagCustom48h12_create();
+      break;
   }
   if (family_ == nullptr) {
     std::fprintf(stderr, "fiducial: could not create tag family %s\n", FamilyName(id));
@@ -49,9 +58,15 @@ TagFamily::TagFamily(FamilyId id) : id_(id) {
 
 TagFamily::~TagFamily() {
   switch (id_) {
-    case FamilyId::kTag36h11: tag36h11_destroy(Family(family_)); break;
-    case FamilyId::kTagStandard41h12: tagStandard41h12_destroy(Family(family_)); break;
-    case FamilyId::kTagCustom48h12: tagCustom48h12_destroy(Family(family_)); break;
+    case FamilyId::kTag36h11:
+      tag36h11_destroy(Family(family_));
+      break;
+    case FamilyId::kTagStandard41h12:
+      tagStandard41h12_destroy(Family(family_));
+      break;
+    case FamilyId::kTagCustom48h12:
+      tagCustom48h12_destroy(Family(family_));
+      break;
   }
 }
 

@@ -3,9 +3,9 @@
 #include "swarmsim/fiducial/tag_family.h"
 
 #include <apriltag/apriltag.h>
-#include <cstdlib>
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <stdexcept>
 
 #include "swarmsim/fiducial/pad.h"

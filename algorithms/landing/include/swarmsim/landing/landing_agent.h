@@ -67,23 +67,23 @@ class LandingAgent {
   // Reference marker among `fixes` of the pad per Algorithm 8.1 / 8.2; -1 if none.
   int ChooseReference(const std::vector<MarkerFix>& fixes, double height_m);
 
-  Strategy strategy_;                    // which strategy
-  int pad_id_;                           // target pad
-  double pad_x_m_, pad_y_m_, pad_z_m_;   // surveyed pad position, m
-  Phase phase_;                          // current phase
-  std::int64_t last_seen_ns_ = -1;       // last frame with a marker of the pad (or the start), ns
-  std::map<int, double> activation_m_;   // Alg. 8.2: height at which each tag was first seen, m
-  int reference_tag_ = -1;               // tag currently steered on
-  double last_height_m_ = 1e9;           // last height above the pad from vision, m
-  bool last_inside_ = false;             // last fix was inside the virtual border
-  double last_dist_m_ = 1e9;             // horizontal distance to the landing point at the last fix, m
-  double last_pad_est_x_m_ = 0.0;        // pad position in the estimate frame at the last fix, east, m
-  double last_pad_est_y_m_ = 0.0;        // same, north, m
-  double recovery_target_z_m_ = 0.0;     // Alg. 8.2: estimate z to climb to, m
-  bool sent_final_ = false;              // GPS baseline: `land` already sent
-  std::int32_t gap_frames_ = 0;          // current run of frames without a marker
-  std::uint64_t next_id_ = 1;            // command ids
-  LandingCounters counters_;             // metrics
+  Strategy strategy_;                   // which strategy
+  int pad_id_;                          // target pad
+  double pad_x_m_, pad_y_m_, pad_z_m_;  // surveyed pad position, m
+  Phase phase_;                         // current phase
+  std::int64_t last_seen_ns_ = -1;      // last frame with a marker of the pad (or the start), ns
+  std::map<int, double> activation_m_;  // Alg. 8.2: height at which each tag was first seen, m
+  int reference_tag_ = -1;              // tag currently steered on
+  double last_height_m_ = 1e9;          // last height above the pad from vision, m
+  bool last_inside_ = false;            // last fix was inside the virtual border
+  double last_dist_m_ = 1e9;          // horizontal distance to the landing point at the last fix, m
+  double last_pad_est_x_m_ = 0.0;     // pad position in the estimate frame at the last fix, east, m
+  double last_pad_est_y_m_ = 0.0;     // same, north, m
+  double recovery_target_z_m_ = 0.0;  // Alg. 8.2: estimate z to climb to, m
+  bool sent_final_ = false;           // GPS baseline: `land` already sent
+  std::int32_t gap_frames_ = 0;       // current run of frames without a marker
+  std::uint64_t next_id_ = 1;         // command ids
+  LandingCounters counters_;          // metrics
 };
 
 // Names for logs ("tracking", "searching", ...).

@@ -25,7 +25,7 @@ engine::Vec3 CameraToBody(const engine::Vec3& v_cam);
 
 // Pose of the camera in the world.
 struct CameraPose {
-  engine::Vec3 position_m;  // camera centre, ENU, m
+  engine::Vec3 position_m;   // camera centre, ENU, m
   Mat3 world_from_camera{};  // rotation camera axes -> ENU
 };
 

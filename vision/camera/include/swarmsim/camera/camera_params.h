@@ -10,30 +10,30 @@ namespace swarmsim::camera {
 
 // A pinhole camera fixed to the body, looking down (see camera_model.h for the axes).
 struct CameraParams {
-  int width_px = 640;              // image width, pixels
-  int height_px = 480;             // image height, pixels
-  double hfov_deg = 45.0;          // horizontal field of view, degrees (square pixels)
-  double rate_hz = 15.0;           // frame rate, Hz
-  double mount_x_m = 0.0;          // camera centre in the body frame, forward, m
-  double mount_y_m = 0.0;          // camera centre in the body frame, left, m
-  double mount_z_m = 0.0;          // camera centre in the body frame, up, m
-  double noise_sigma_grey = 2.0;   // additive Gaussian read noise, grey levels (of 255); 0 = none
-  double blur_sigma_px = 0.6;      // Gaussian blur of optics and motion, pixels; 0 = none
-  double exposure_step = 0.03;     // per-frame step of the log exposure gain random walk; 0 = fixed
-  double exposure_max_log = 0.3;   // bound of |log gain| (0.3: gain 0.74 .. 1.35)
-  bool shadow = false;             // draw the UAV's shadow on the ground and pads
-  double shadow_radius_m = 0.35;   // radius of the shadow disc, m
-  double shadow_factor = 0.45;     // brightness multiplier inside the shadow
-  double sun_elevation_deg = 60.0; // sun elevation above the horizon, degrees
-  double sun_azimuth_deg = 135.0;  // sun direction on the ground, from +x (east) CCW, degrees
-  int max_supersample = 4;         // anti-aliasing: up to this many samples per pixel side
+  int width_px = 640;             // image width, pixels
+  int height_px = 480;            // image height, pixels
+  double hfov_deg = 45.0;         // horizontal field of view, degrees (square pixels)
+  double rate_hz = 15.0;          // frame rate, Hz
+  double mount_x_m = 0.0;         // camera centre in the body frame, forward, m
+  double mount_y_m = 0.0;         // camera centre in the body frame, left, m
+  double mount_z_m = 0.0;         // camera centre in the body frame, up, m
+  double noise_sigma_grey = 2.0;  // additive Gaussian read noise, grey levels (of 255); 0 = none
+  double blur_sigma_px = 0.6;     // Gaussian blur of optics and motion, pixels; 0 = none
+  double exposure_step = 0.03;    // per-frame step of the log exposure gain random walk; 0 = fixed
+  double exposure_max_log = 0.3;  // bound of |log gain| (0.3: gain 0.74 .. 1.35)
+  bool shadow = false;            // draw the UAV's shadow on the ground and pads
+  double shadow_radius_m = 0.35;  // radius of the shadow disc, m
+  double shadow_factor = 0.45;    // brightness multiplier inside the shadow
+  double sun_elevation_deg = 60.0;  // sun elevation above the horizon, degrees
+  double sun_azimuth_deg = 135.0;   // sun direction on the ground, from +x (east) CCW, degrees
+  int max_supersample = 4;          // anti-aliasing: up to this many samples per pixel side
 };
 
 // The flat ground the camera sees.
 struct GroundParams {
-  double height_m = 0.0;    // ground height (ENU z), m
-  double mean_grey = 0.40;  // mean reflectance of the ground, 0..1
-  double contrast = 0.18;   // amplitude of the grass-like noise texture, 0..1
+  double height_m = 0.0;      // ground height (ENU z), m
+  double mean_grey = 0.40;    // mean reflectance of the ground, 0..1
+  double contrast = 0.18;     // amplitude of the grass-like noise texture, 0..1
   double paper_white = 0.92;  // reflectance of pad board and white tag cells, 0..1
   double ink_black = 0.06;    // reflectance of black tag cells, 0..1
 };

@@ -16,9 +16,9 @@ namespace swarmsim::camera {
 
 // Per-UAV mutable camera state.
 struct CameraState {
-  engine::Rng rng;             // noise and exposure stream
-  double log_exposure = 0.0;   // current log exposure gain
-  std::int64_t frames = 0;     // frames rendered so far
+  engine::Rng rng;            // noise and exposure stream
+  double log_exposure = 0.0;  // current log exposure gain
+  std::int64_t frames = 0;    // frames rendered so far
 };
 
 // State of UAV `uav`'s camera: stream StreamSeed(seed, kCamera, uav).
@@ -26,7 +26,7 @@ CameraState MakeCameraState(std::uint64_t scenario_seed, std::uint32_t uav);
 
 // One 8-bit grey image with its intrinsics (the content of camera_frame_t).
 struct Frame {
-  fiducial::Intrinsics intrinsics;  // pinhole intrinsics
+  fiducial::Intrinsics intrinsics;   // pinhole intrinsics
   std::vector<std::uint8_t> pixels;  // width * height, row-major, 0 = black
 };
 

@@ -14,15 +14,15 @@ namespace swarmsim::camera {
 
 // One square of the scene lying on the ground: the white pad board or a marker.
 struct SceneQuad {
-  int pad_index = 0;              // index into Scene::Pads()
-  double center_x_m = 0.0;        // centre, ENU east, m
-  double center_y_m = 0.0;        // centre, ENU north, m
-  double z_m = 0.0;               // height, m
-  double yaw_rad = 0.0;           // rotation about up, rad (bitmap columns along +x at 0)
-  double half_width_x_m = 0.0;    // half extent along the quad's x, m
-  double half_width_y_m = 0.0;    // half extent along the quad's y, m
-  int bitmap_cells = 1;           // bitmap is bitmap_cells x bitmap_cells
-  std::vector<float> bitmap;      // reflectance per cell, row 0 at the quad's +y edge
+  int pad_index = 0;            // index into Scene::Pads()
+  double center_x_m = 0.0;      // centre, ENU east, m
+  double center_y_m = 0.0;      // centre, ENU north, m
+  double z_m = 0.0;             // height, m
+  double yaw_rad = 0.0;         // rotation about up, rad (bitmap columns along +x at 0)
+  double half_width_x_m = 0.0;  // half extent along the quad's x, m
+  double half_width_y_m = 0.0;  // half extent along the quad's y, m
+  int bitmap_cells = 1;         // bitmap is bitmap_cells x bitmap_cells
+  std::vector<float> bitmap;    // reflectance per cell, row 0 at the quad's +y edge
 };
 
 // The ground texture tables and the pads.

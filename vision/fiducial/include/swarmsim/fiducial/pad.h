@@ -20,14 +20,14 @@ struct MarkerSpec {
 
 // A landing pad lying flat on the ground.
 struct PadSpec {
-  int pad_id = 0;                              // pad number in the scenario
-  FamilyId family = FamilyId::kTag36h11;       // family of every marker on the pad
-  double x_m = 0.0;                            // landing point, ENU east, m
-  double y_m = 0.0;                            // landing point, ENU north, m
-  double z_m = 0.0;                            // height of the pad surface, m
-  double yaw_rad = 0.0;                        // rotation of the pad frame about up, rad (ENU, from +x CCW)
-  double board_margin_m = 0.05;                // white board beyond the markers' outer rings, m
-  std::vector<MarkerSpec> markers;             // markers, big first; must not be empty
+  int pad_id = 0;                         // pad number in the scenario
+  FamilyId family = FamilyId::kTag36h11;  // family of every marker on the pad
+  double x_m = 0.0;                       // landing point, ENU east, m
+  double y_m = 0.0;                       // landing point, ENU north, m
+  double z_m = 0.0;                       // height of the pad surface, m
+  double yaw_rad = 0.0;             // rotation of the pad frame about up, rad (ENU, from +x CCW)
+  double board_margin_m = 0.05;     // white board beyond the markers' outer rings, m
+  std::vector<MarkerSpec> markers;  // markers, big first; must not be empty
 };
 
 // Marker sizes of the thesis's pad (section 8.2: 56 x 56 cm and 18 x 18 cm).

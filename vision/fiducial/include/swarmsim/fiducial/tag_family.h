@@ -26,8 +26,8 @@ const char* FamilyName(FamilyId id);
 
 // A square bitmap of one tag, one pixel per cell, 0 = black, 255 = white.
 struct TagBitmap {
-  int width_cells = 0;                // total width (including the outer ring), cells
-  int width_at_border_cells = 0;      // width of the detection border (the "tag size"), cells
+  int width_cells = 0;               // total width (including the outer ring), cells
+  int width_at_border_cells = 0;     // width of the detection border (the "tag size"), cells
   std::vector<std::uint8_t> pixels;  // row-major, width_cells^2; row 0 is the top
 };
 
@@ -52,7 +52,7 @@ class TagFamily {
   void* Raw() const { return family_; }
 
  private:
-  FamilyId id_;           // which family
+  FamilyId id_;             // which family
   void* family_ = nullptr;  // apriltag_family_t*, owned
 };
 
