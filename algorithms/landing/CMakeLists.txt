@@ -6,3 +6,5 @@ swarmsim_add_test(landing_pad_detector_test SOURCES test/pad_detector_test.cc
                   DEPS swarmsim::landing swarmsim::camera)
 swarmsim_add_test(landing_agent_test SOURCES test/landing_agent_test.cc
                   DEPS swarmsim::landing swarmsim::camera swarmsim::engine)
+swarmsim_add_test(landing_strategies_test SOURCES test/strategies_test.cc
+                  DEPS swarmsim::landing swarmsim::camera swarmsim::engine)
