@@ -6,3 +6,5 @@ swarmsim_add_executable(swarmsim_engine_bench SOURCES engine/swarm_step_bench.cc
 swarmsim_add_executable(assignment_bench SOURCES assignment_bench.cc DEPS swarmsim::assignment)
 swarmsim_add_executable(takeoff_bench SOURCES takeoff_bench.cc
                         DEPS swarmsim::takeoff swarmsim::assignment swarmsim::formation)
+swarmsim_add_executable(camera_bench SOURCES vision/camera_bench.cc
+                        DEPS swarmsim::camera swarmsim::landing opencv_core)
