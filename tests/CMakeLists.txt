@@ -2,8 +2,9 @@
 # private network namespace where one can be made (tests/netns-exec.sh).
 swarmsim_add_test(integration_test
   SOURCES integration/run_helpers.cc integration/run_test.cc integration/failure_test.cc
-          integration/takeoff_test.cc
+          integration/takeoff_test.cc integration/muscop_test.cc
   DEPS nlohmann_json::nlohmann_json)
 target_compile_definitions(integration_test PRIVATE SWARMSIM_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
                                                    SWARMSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_dependencies(integration_test swarmsim swarmsim-engine swarmsim-netsim swarmsim-heartbeat swarmsim-takeoff)
+add_dependencies(integration_test swarmsim swarmsim-engine swarmsim-netsim swarmsim-heartbeat swarmsim-takeoff
+                 swarmsim-muscop)

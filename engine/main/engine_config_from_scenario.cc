@@ -43,6 +43,7 @@ Fault FaultOf(const YAML::Node& f) {
   } else {
     fault.trigger = FaultTrigger::kNearWaypoint;
     fault.distance_m = Get(f, "near_waypoint_m");
+    fault.goto_index = f["goto_index"].as<int>();
   }
   return fault;
 }

@@ -1,4 +1,5 @@
 // Command validation and acceptance, flight-mode transitions, faults.
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -139,6 +140,7 @@ CommandResult Swarm::Impl::Apply(std::string_view module, UavIndex i, const Comm
       StartPath(vm.autopilot, c.target_m, c.speed_m_s, u.ap);
       u.goto_target_m = c.target_m;
       u.goto_active = true;
+      ++u.goto_count;
       u.mode = FlightMode::kGoto;
       break;
     case CommandType::kVelocity:
@@ -175,6 +177,7 @@ void Swarm::Impl::UpdateMode(int i, Uav& u) {
     case FlightMode::kGoto:
       if (PathDone(u.ap) && Norm(nav.position_m - u.goto_target_m) < ap.waypoint_radius_m) {
         u.mode = FlightMode::kHold;
+        ++u.goto_arrivals;
         if (u.has_command) CompleteCommand(i, u);
       }
       break;
@@ -251,8 +254,12 @@ void Swarm::Impl::FireDueFaults() {
         due = f.at_ns <= t_ns;
         break;
       case FaultTrigger::kNearWaypoint: {
-        const double d = f.distance_m > 0.0 ? f.distance_m : config.autopilot.waypoint_radius_m;
-        due = u.goto_active && Norm(u.truth.position_m - u.goto_target_m) <= d;
+        if (f.distance_m > 0.0) {
+          due = u.goto_active && (f.goto_index <= 0 || u.goto_count == f.goto_index) &&
+                Norm(u.truth.position_m - u.goto_target_m) <= f.distance_m;
+        } else {  // on arrival: when the autopilot completes the go-to (N-th, or any)
+          due = u.goto_arrivals >= std::max(1, f.goto_index);
+        }
         break;
       }
       case FaultTrigger::kNearPosition:

@@ -44,6 +44,8 @@ struct Uav {
   CommandType command = CommandType::kHold;
   Vec3 goto_target_m;
   bool goto_active = false;
+  int goto_count = 0;     // go-to commands accepted so far (fault trigger goto_index)
+  int goto_arrivals = 0;  // go-to commands completed so far (fault trigger at 0 m)
   // Truth (cached from ODE at the start of each tick).
   BodyState truth;
   Vec3 rate_body_rad_s;

@@ -31,6 +31,7 @@ void Swarm::Impl::Tick() {
     UpdateSensorsAndWind(i, u);
   }
   for (int i = 0; i < n; ++i) UpdateMode(i, uavs[i]);
+  FireDueFaults();  // a fault on arrival strikes in the tick the go-to completes
   for (int i = 0; i < n; ++i) ControlAndForces(i, uavs[i]);
   HandleContacts(ode->Collide());
   ode->Step(dt_s);

@@ -123,6 +123,26 @@ TEST(Faults, FiresWhenWithinDistanceOfTheWaypoint) {
   EXPECT_NE(Find(ev, EventType::kCommandAborted), nullptr);  // the go-to ends with the failure
 }
 
+TEST(Faults, GotoIndexSelectsWhichGotoTriggersAndZeroMetresIsTheArrival) {
+  Swarm s(IdealConfig(), {Spec({0, 0, 20})}, 1);
+  Fault f;
+  f.type = FaultType::kMotorFailure;
+  f.motor = -1;
+  f.trigger = FaultTrigger::kNearWaypoint;
+  f.distance_m = 0.0;
+  f.goto_index = 2;
+  s.InjectFault(f);
+  ASSERT_TRUE(s.ApplyCommand("test", 0, Goto({50, 0, 20}, 10.0)).accepted);
+  auto ev = FlyCollect(s, 15.0);
+  EXPECT_EQ(Find(ev, EventType::kFault), nullptr);  // the first go-to completes unharmed
+  ASSERT_NE(Find(ev, EventType::kCommandCompleted), nullptr);
+  ASSERT_TRUE(s.ApplyCommand("test", 0, Goto({100, 0, 20}, 10.0)).accepted);
+  ev = FlyCollect(s, 15.0);
+  const Event* fault = Find(ev, EventType::kFault);
+  ASSERT_NE(fault, nullptr);
+  EXPECT_LT(Dist(fault->position_m, {100, 0, 20}), 1.0);  // fired on the second arrival
+}
+
 TEST(Faults, AFallingUavDriftsDownwind) {
   // Wind FROM the north (0 rad) blows towards -y; FROM the east (pi/2) towards -x.
   for (const double from_rad : {0.0, 1.5707963}) {

@@ -99,7 +99,9 @@ std::shared_ptr<Schema> FaultSchema() {
             "what fails")
       .Double("at_s", -1.0, -1.0, 1e7, "when [s]; -1 = use near_waypoint_m")
       .Double("near_waypoint_m", -1.0, -1.0, 1e6,
-              "when the UAV comes within this distance of its go-to target [m] (0 = on arrival); -1 = use at_s");
+              "when the UAV comes within this distance of its go-to target [m] (0 = when the go-to completes); -1 = use at_s")
+      .Int("goto_index", 0, 0, 1e6,
+           "near_waypoint_m: only during the UAV's N-th go-to command, counted from 1 over the run (0 = any)");
   return s;
 }
 
@@ -226,6 +228,31 @@ std::shared_ptr<Schema> TakeoffParams() {
   return s;
 }
 
+std::shared_ptr<Schema> MuscopParams() {
+  auto waypoint = std::make_shared<Schema>();
+  waypoint->Double("east_m", 0.0, -1e7, 1e7, "waypoint_frame enu: east of the origin [m]")
+      .Double("north_m", 0.0, -1e7, 1e7, "waypoint_frame enu: north of the origin [m]")
+      .Double("up_m", 30.0, -1e4, 1e5, "waypoint_frame enu: above the origin [m]")
+      .Double("lat_deg", 0.0, -90.0, 90.0, "waypoint_frame wgs84: latitude [deg]")
+      .Double("lon_deg", 0.0, -180.0, 180.0, "waypoint_frame wgs84: longitude [deg]")
+      .Double("alt_m", 30.0, -1e4, 1e5, "waypoint_frame wgs84: altitude above the origin [m]");
+  auto s = std::make_shared<Schema>();
+  s->Enum("start", "hand_over", {"hand_over", "ground"},
+          "hand_over: UAVs come from the take-off module; ground: arm, discover, climb to waypoint 0 by itself")
+      .Enum("waypoint_frame", "enu", {"enu", "wgs84"}, "coordinates of `waypoints`")
+      .List("waypoints", waypoint, "the mission of the formation centre; the last waypoint is where it lands")
+      .Path("mission_file", "the mission as a QGroundControl `QGC WPL 110` file (instead of `waypoints`)")
+      .Double("speed_mps", 10.0, 0.1, 30.0, "mission speed between waypoints [m/s] (capped by engine.max_speed_mps)")
+      .Double("beacon_period_ms", 200.0, 10.0, 10000.0, "period of every UAV's broadcast [ms] (thesis: 200 ms)")
+      .Double("time_to_live_s", 5.0, 0.1, 1e4, "a UAV silent this long is dropped at a waypoint [s] (thesis: 5 s)")
+      .Double("arrival_tolerance_m", 1.5, 0.05, 100.0, "own estimate this close to a waypoint = reached [m]")
+      .Double("discovery_timeout_s", 20.0, 0.1, 1e5, "start ground: set up with the UAVs heard after this [s]")
+      .Enum("land_at", "near_master", {"near_master", "own_slot"},
+            "where slaves land: near their current master (thesis) or below their last waypoint")
+      .Double("landing_scale", 0.2, 0.0, 1.0, "near_master: slaves land at this fraction of their offset from it");
+  return s;
+}
+
 std::shared_ptr<Schema> PythonParams() {
   auto s = std::make_shared<Schema>();
   s->String("script", std::nullopt,
@@ -251,6 +278,8 @@ std::shared_ptr<Schema> ModuleSchema(const YAML::Node& entry) {
     s->Map("params", HeartbeatParams(), "module parameters");
   } else if (module == "takeoff") {
     s->Map("params", TakeoffParams(), "module parameters");
+  } else if (module == "muscop") {
+    s->Map("params", MuscopParams(), "module parameters");
   } else if (module == "python") {
     s->Map("params", PythonParams(), "module parameters (run by `python -m swarmsim.module`)");
   } else {
@@ -284,7 +313,7 @@ Schema MakeScenarioSchema() {
 
 }  // namespace
 
-std::vector<std::string> KnownModules() { return {"heartbeat", "python", "takeoff"}; }
+std::vector<std::string> KnownModules() { return {"heartbeat", "muscop", "python", "takeoff"}; }
 
 std::shared_ptr<Schema> ModuleEntrySchema(const std::string& module) {
   YAML::Node entry;

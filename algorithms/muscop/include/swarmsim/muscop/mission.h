@@ -1,0 +1,42 @@
+// A MUSCOP mission: the user's waypoints in local ENU metres, from the scenario
+// or from a QGroundControl `QGC WPL 110` file, and each UAV's own copy of it
+// shifted by its formation offset (thesis §6.1).
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace swarmsim::muscop {
+
+/// A point in local ENU metres from the scenario origin.
+using Enu = std::array<double, 3>;
+
+/// WGS84 origin of the local ENU frame.
+struct Origin {
+  double lat_deg = 0;  ///< latitude [deg]
+  double lon_deg = 0;  ///< longitude [deg]
+};
+
+/// The user's mission: waypoints visited in order, the last one is where the swarm lands.
+struct Mission {
+  std::vector<Enu> waypoints_m;  ///< formation-centre waypoints, ENU [m]; z above the origin
+};
+
+/// Converts a WGS84 point to local ENU around `origin` (local tangent plane, WGS84 radii
+/// of curvature at the origin: under 1 cm error over a few km). `alt_rel_m` is kept as up.
+Enu Wgs84ToEnu(const Origin& origin, double lat_deg, double lon_deg, double alt_rel_m);
+
+/// Parses a `QGC WPL 110` file's text: NAV_WAYPOINT (16) and TAKEOFF (22) items become
+/// waypoints (a take-off item with lat = lon = 0 is placed at the previous waypoint or, first,
+/// skipped); LAND (21) adds its point (or repeats the last) and ends the mission; RTL (20)
+/// ends it. Item 0 (the home position) is skipped. Altitudes are relative (frame 3).
+/// Throws std::invalid_argument "line N: what is wrong" on a malformed file or an
+/// unsupported command.
+Mission ParseQgcWpl(const std::string& text, const Origin& origin);
+
+/// One UAV's waypoints: every mission waypoint plus the UAV's formation offset `slot_m`
+/// (x, y added; z of the offset added too, normally 0).
+std::vector<Enu> OwnWaypoints(const Mission& mission, const Enu& slot_m);
+
+}  // namespace swarmsim::muscop

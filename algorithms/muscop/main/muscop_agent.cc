@@ -1,0 +1,395 @@
+#include "muscop_agent.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "swarmsim/uav_state_t.hpp"
+
+namespace swarmsim::muscop {
+
+namespace {
+
+uav_command_t Simple(std::int8_t kind) {
+  uav_command_t c{};
+  c.kind = kind;
+  return c;
+}
+
+uav_command_t Goto(const Enu& target, double speed_mps) {
+  uav_command_t c = Simple(uav_command_t::GOTO);
+  for (int i = 0; i < 3; ++i) c.target_m[i] = target[static_cast<std::size_t>(i)];
+  c.speed_mps = speed_mps;
+  return c;
+}
+
+double Seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
+
+}  // namespace
+
+std::uint32_t MissionFingerprint(const Mission& mission) {
+  std::uint32_t h = 2166136261u;
+  auto mix = [&h](std::int64_t v) {
+    for (int i = 0; i < 8; ++i) {
+      h ^= static_cast<std::uint8_t>(v >> (8 * i));
+      h *= 16777619u;
+    }
+  };
+  mix(static_cast<std::int64_t>(mission.waypoints_m.size()));
+  for (const Enu& w : mission.waypoints_m) {
+    for (double v : w) mix(std::llround(v * 100.0));
+  }
+  return h;
+}
+
+MuscopAgent::MuscopAgent(const MuscopParams& params)
+    : params_(params), fingerprint_(MissionFingerprint(params.mission)),
+      wait_s_(params.mission.waypoints_m.size(), -1.0) {}
+
+bool MuscopAgent::IsMaster() const { return master_ == id_; }
+
+bool MuscopAgent::Reached(const agent::Tick& tick, const Enu& target) const {
+  // The state must be one the engine produced after the last command: a command sent at
+  // t reaches the engine one step later, and its effect comes back one step after that.
+  const agent::OwnState& own = tick.own;
+  if (own.t_ns < command_ns_ + 2 * (tick.t_end_ns - tick.t_begin_ns)) return false;
+  const double d = std::hypot(own.position_m[0] - target[0], own.position_m[1] - target[1],
+                              own.position_m[2] - target[2]);
+  return own.mode == uav_state_t::MODE_HOLD && d < params_.arrival_tolerance_m;
+}
+
+void MuscopAgent::Command(std::int64_t t_ns, uav_command_t command, agent::Actions& act) {
+  command_ns_ = t_ns;
+  act.Command(t_ns, std::move(command));
+}
+
+void MuscopAgent::Send(std::int64_t t_ns, const Message& m, agent::Actions& act) {
+  Message out = m;
+  out.sender = id_;
+  out.position_m = {static_cast<float>(position_m_[0]), static_cast<float>(position_m_[1]),
+                    static_cast<float>(position_m_[2])};
+  act.Send(t_ns, Encode(out));
+  ++sent_[static_cast<std::size_t>(out.type) - 1];
+}
+
+// What this UAV broadcasts now (nothing before it has a role).
+std::optional<Message> MuscopAgent::Current(const agent::OwnState& own) const {
+  (void)own;
+  Message m;
+  switch (stage_) {
+    case Stage::kDiscovery:
+      m.type = MessageType::kHello;
+      return m;
+    case Stage::kSetup:
+      if (IsMaster()) {
+        m.type = data_acked_.size() < candidates_.size() ? MessageType::kData : MessageType::kReadyToFly;
+        m.mission = fingerprint_;
+        return m;
+      }
+      if (rtf_heard_) {
+        m.type = MessageType::kReadyToFlyAck;
+      } else if (data_heard_) {
+        m.type = MessageType::kDataAck;
+        m.mission = fingerprint_;
+      } else if (params_.start == Start::kGround) {
+        m.type = MessageType::kHello;  // still announcing the ground position
+      } else {
+        return std::nullopt;
+      }
+      return m;
+    case Stage::kClimb:
+    case Stage::kFly:
+    case Stage::kAtWaypoint:
+    case Stage::kToLanding:
+    case Stage::kLanding:
+      if (IsMaster()) {
+        m.type = MessageType::kMoveToWaypoint;
+        m.waypoint = static_cast<std::int16_t>(released_);
+      } else {
+        m.type = MessageType::kReachWaypointAck;
+        m.waypoint = static_cast<std::int16_t>(last_reached_);
+      }
+      return m;
+    default:
+      return std::nullopt;
+  }
+}
+
+void MuscopAgent::Beacon(const agent::Tick& tick, agent::Actions& act) {
+  while (next_beacon_ns_ < tick.t_end_ns) {
+    const std::int64_t t = std::max(next_beacon_ns_, tick.t_begin_ns);
+    if (auto m = Current(tick.own)) Send(t, *m, act);
+    next_beacon_ns_ += params_.beacon_period_ns;
+  }
+}
+
+void MuscopAgent::Handle(const agent::Received& rx, const Message& m) {
+  ++received_[static_cast<std::size_t>(m.type) - 1];
+  positions_m_[m.sender] = {m.position_m[0], m.position_m[1], m.position_m[2]};
+  if (live_) live_->Heard(m.sender, rx.t_rx_ns);
+  switch (m.type) {
+    case MessageType::kHello:
+      break;
+    case MessageType::kData:
+      if (m.sender == master_ && m.mission == fingerprint_) data_heard_ = true;
+      break;
+    case MessageType::kDataAck:
+      if (m.mission == fingerprint_) data_acked_.insert(m.sender);
+      break;
+    case MessageType::kReadyToFly:
+      if (m.sender == master_ && data_heard_) rtf_heard_ = true;
+      break;
+    case MessageType::kReadyToFlyAck:
+      rtf_acked_.insert(m.sender);
+      break;
+    case MessageType::kReachWaypointAck:
+      reached_[m.sender] = std::max(reached_[m.sender], static_cast<int>(m.waypoint));
+      break;
+    case MessageType::kMoveToWaypoint:
+      // Accepted from any UAV still considered alive: in a connected sub-swarm that is its master.
+      if (m.waypoint >= 0 && (!live_ || live_->IsAlive(m.sender))) {
+        released_ = std::max(released_, static_cast<int>(m.waypoint));
+        reached_[m.sender] = std::max(reached_[m.sender], static_cast<int>(m.waypoint) - 1);
+      }
+      break;
+  }
+}
+
+void MuscopAgent::Begin(const agent::Tick& tick, agent::Actions& act) {
+  if (params_.start == Start::kGround) {
+    stage_ = Stage::kDiscovery;
+    positions_m_[id_] = position_m_;
+    act.Event(tick.t_begin_ns, "muscop_start", {{"start", "ground"}});
+    return;
+  }
+  if (!tick.handed_over.empty()) pending_ = tick.handed_over.back();
+  if (!pending_ || !tick.own.owned) return;  // commands only once the engine lets this module fly it
+  const agent::HandOver h = *pending_;
+  slot_m_ = {h.slot_m[0], h.slot_m[1], h.slot_m[2]};
+  candidates_ = h.master_candidates;
+  master_ = candidates_.empty() ? id_ : candidates_.front();
+  if (candidates_.empty()) candidates_ = {id_};
+  waypoints_m_ = OwnWaypoints(params_.mission, slot_m_);
+  data_acked_.insert(id_);
+  rtf_acked_.insert(id_);
+  stage_ = Stage::kSetup;
+  act.Event(tick.t_begin_ns, "muscop_start",
+            {{"start", "hand_over"}, {"master", master_}, {"slot_m", {slot_m_[0], slot_m_[1], slot_m_[2]}}});
+}
+
+void MuscopAgent::Discover(const agent::Tick& tick, agent::Actions& act) {
+  const bool everyone = static_cast<int>(positions_m_.size()) >= params_.uav_count;
+  if (!everyone && tick.t_begin_ns - t_start_ns_ < params_.discovery_timeout_ns) return;
+  // Slots: offsets from the centroid of the announced ground positions; candidates by
+  // horizontal distance to it rounded to whole metres (so that GNSS noise cannot reorder
+  // symmetric UAVs), ties by id. Every UAV computes the same from the same values.
+  double cx = 0, cy = 0;
+  for (const auto& [uav, p] : positions_m_) {
+    cx += p[0];
+    cy += p[1];
+  }
+  cx /= static_cast<double>(positions_m_.size());
+  cy /= static_cast<double>(positions_m_.size());
+  std::vector<std::pair<double, std::int32_t>> by_distance;
+  for (const auto& [uav, p] : positions_m_) by_distance.emplace_back(std::round(std::hypot(p[0] - cx, p[1] - cy)), uav);
+  std::sort(by_distance.begin(), by_distance.end());
+  candidates_.clear();
+  for (const auto& [d, uav] : by_distance) candidates_.push_back(uav);
+  master_ = candidates_.front();
+  const auto& own = positions_m_.at(id_);
+  slot_m_ = {own[0] - cx, own[1] - cy, 0.0};
+  waypoints_m_ = OwnWaypoints(params_.mission, slot_m_);
+  data_acked_.insert(id_);
+  rtf_acked_.insert(id_);
+  stage_ = Stage::kSetup;
+  act.Event(tick.t_begin_ns, "muscop_discovered",
+            {{"heard", positions_m_.size()}, {"master", master_}, {"slot_m", {slot_m_[0], slot_m_[1], slot_m_[2]}}});
+}
+
+void MuscopAgent::Setup(const agent::Tick& tick, agent::Actions& act) {
+  if (IsMaster()) {
+    if (rtf_acked_.size() < candidates_.size()) return;
+    released_ = 0;
+    act.Event(tick.t_begin_ns, "muscop_setup_done", {{"uavs", candidates_.size()}});
+    Message m;
+    m.type = MessageType::kMoveToWaypoint;
+    m.waypoint = 0;
+    Send(tick.t_begin_ns, m, act);
+  }
+  if (released_ >= 0) StartFlight(tick.t_begin_ns, act);
+}
+
+void MuscopAgent::StartFlight(std::int64_t t_ns, agent::Actions& act) {
+  live_.emplace(id_, candidates_, t_ns);  // Algorithm 6.1, setup phase: everyone heard now
+  flight_start_ns_ = t_ns;
+  current_ = 0;
+  const Enu& wp0 = waypoints_m_.front();
+  if (params_.start == Start::kGround) {
+    uav_command_t takeoff = Simple(uav_command_t::TAKEOFF);
+    takeoff.altitude_m = wp0[2] - position_m_[2];
+    Command(t_ns, Simple(uav_command_t::ARM), act);
+    Command(t_ns, takeoff, act);
+    stage_ = Stage::kClimb;
+  } else {
+    Command(t_ns, Goto(wp0, params_.speed_mps), act);
+    stage_ = Stage::kFly;
+  }
+}
+
+void MuscopAgent::Fly(const agent::Tick& tick, agent::Actions& act) {
+  const std::int64_t t = tick.t_begin_ns;
+  if (stage_ == Stage::kClimb) {
+    if (tick.own.t_ns < command_ns_ + 2 * (tick.t_end_ns - tick.t_begin_ns) || tick.own.mode != uav_state_t::MODE_HOLD ||
+        std::fabs(tick.own.position_m[2] - waypoints_m_.front()[2]) > params_.arrival_tolerance_m) {
+      return;
+    }
+    Command(t, Goto(waypoints_m_.front(), params_.speed_mps), act);
+    stage_ = Stage::kFly;
+    return;
+  }
+  if (!Reached(tick, waypoints_m_[static_cast<std::size_t>(current_)])) return;
+  last_reached_ = current_;
+  stage_ = Stage::kAtWaypoint;
+  arrived_ns_ = t;
+  act.Event(t, "muscop_waypoint_reached",
+            {{"waypoint", current_}, {"position_m", {position_m_[0], position_m_[1], position_m_[2]}}});
+  Message m;
+  m.type = IsMaster() ? MessageType::kMoveToWaypoint : MessageType::kReachWaypointAck;
+  m.waypoint = static_cast<std::int16_t>(IsMaster() ? released_ : last_reached_);
+  if (!IsMaster()) Send(t, m, act);  // report at once; the beacon repeats it
+}
+
+void MuscopAgent::AtWaypoint(const agent::Tick& tick, agent::Actions& act) {
+  const std::int64_t t = tick.t_begin_ns;
+  // Algorithm 6.1, lines 18-27.
+  for (std::int32_t uav : live_->Prune(t, params_.time_to_live_ns)) {
+    dropped_.push_back(uav);
+    act.Event(t, "muscop_uav_dropped", {{"dropped", uav}, {"waypoint", current_}});
+  }
+  if (live_->Master() != master_) {
+    act.Event(t, "muscop_master_change", {{"from", master_}, {"to", live_->Master()}, {"waypoint", current_}});
+    master_ = live_->Master();
+    ++master_changes_;
+  }
+  if (IsMaster() && released_ <= current_) {
+    bool all = true;
+    for (std::int32_t uav : live_->Alive()) {
+      if (uav == id_) continue;
+      const auto r = reached_.find(uav);
+      if (r == reached_.end() || r->second < current_) {
+        all = false;
+        break;
+      }
+    }
+    if (all) {
+      released_ = current_ + 1;
+      act.Event(t, "muscop_release", {{"waypoint", released_}, {"alive", live_->Alive().size()}});
+      Message m;
+      m.type = MessageType::kMoveToWaypoint;
+      m.waypoint = static_cast<std::int16_t>(released_);
+      Send(t, m, act);
+    }
+  }
+  if (released_ > current_) Leave(tick, act);
+}
+
+void MuscopAgent::Leave(const agent::Tick& tick, agent::Actions& act) {
+  const std::int64_t t = tick.t_begin_ns;
+  const double wait_s = Seconds(t - arrived_ns_);
+  wait_s_[static_cast<std::size_t>(current_)] = wait_s;
+  act.Event(t, "muscop_wait_end", {{"waypoint", current_}, {"wait_s", wait_s}, {"master", master_}});
+  if (current_ + 1 < static_cast<int>(waypoints_m_.size())) {
+    ++current_;
+    Command(t, Goto(waypoints_m_[static_cast<std::size_t>(current_)], params_.speed_mps), act);
+    stage_ = Stage::kFly;
+    return;
+  }
+  // The end of the mission: land (the thesis: slaves near their current master).
+  land_ns_ = t;
+  landing_target_m_ = {position_m_[0], position_m_[1], position_m_[2]};
+  const auto master_at = positions_m_.find(master_);
+  if (!IsMaster() && params_.land_at == LandAt::kNearMaster && master_at != positions_m_.end()) {
+    const auto& mp = master_at->second;
+    for (int i = 0; i < 2; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      landing_target_m_[k] = mp[k] + params_.landing_scale * (position_m_[k] - mp[k]);
+    }
+    Command(t, Goto(landing_target_m_, params_.speed_mps), act);
+    stage_ = Stage::kToLanding;
+  } else {
+    Command(t, Simple(uav_command_t::LAND), act);
+    stage_ = Stage::kLanding;
+  }
+  act.Event(t, "muscop_landing", {{"master", master_},
+                                  {"target_m", {landing_target_m_[0], landing_target_m_[1]}},
+                                  {"alive", live_->Alive()}});
+}
+
+void MuscopAgent::Land(const agent::Tick& tick, agent::Actions& act) {
+  const std::int64_t t = tick.t_begin_ns;
+  if (stage_ == Stage::kToLanding) {
+    if (!Reached(tick, landing_target_m_)) return;
+    Command(t, Simple(uav_command_t::LAND), act);
+    stage_ = Stage::kLanding;
+    return;
+  }
+  if (tick.own.mode != uav_state_t::MODE_DISARMED) return;
+  landed_ns_ = t;
+  stage_ = Stage::kDone;
+  act.Event(t, "muscop_landed", {{"position_m", {position_m_[0], position_m_[1]}}});
+}
+
+void MuscopAgent::Step(const agent::Tick& tick, agent::Actions& act) {
+  const agent::OwnState& own = tick.own;
+  if (own.t_ns < 0 || stage_ == Stage::kDone || stage_ == Stage::kOutOfMission) return;
+  if (stage_ == Stage::kStart && t_start_ns_ == 0) {
+    id_ = own.id;
+    t_start_ns_ = tick.t_begin_ns;
+    // Spread the swarm's beacons over the period.
+    next_beacon_ns_ = tick.t_begin_ns + params_.beacon_period_ns * id_ / std::max(1, params_.uav_count);
+  }
+  position_m_ = own.position_m;
+  // The aircraft left the mission (motor or battery failure, GNSS failsafe): the
+  // companion computer shares its fate and goes silent.
+  const bool airborne = stage_ >= Stage::kClimb;
+  if (own.mode == uav_state_t::MODE_FAILED || (airborne && !own.gnss_valid)) {
+    out_reason_ = own.mode == uav_state_t::MODE_FAILED ? "aircraft failed" : "gnss lost";
+    stage_ = Stage::kOutOfMission;
+    act.Event(tick.t_begin_ns, "muscop_out_of_mission", {{"reason", out_reason_}, {"waypoint", current_}});
+    return;
+  }
+  for (const agent::Received& rx : tick.received) {
+    if (auto m = Decode(rx.data)) Handle(rx, *m);
+  }
+  if (stage_ == Stage::kStart) Begin(tick, act);
+  if (stage_ == Stage::kDiscovery) Discover(tick, act);
+  if (stage_ == Stage::kSetup) Setup(tick, act);
+  if (stage_ == Stage::kClimb || stage_ == Stage::kFly) Fly(tick, act);
+  if (stage_ == Stage::kAtWaypoint) AtWaypoint(tick, act);
+  if (stage_ == Stage::kToLanding || stage_ == Stage::kLanding) Land(tick, act);
+  Beacon(tick, act);
+}
+
+nlohmann::json MuscopAgent::Metrics() const {
+  nlohmann::json sent = nlohmann::json::object(), received = nlohmann::json::object();
+  for (int i = 0; i < kMessageTypes; ++i) {
+    const std::string name(MessageName(static_cast<MessageType>(i + 1)));
+    sent[name] = sent_[static_cast<std::size_t>(i)];
+    received[name] = received_[static_cast<std::size_t>(i)];
+  }
+  auto time_s = [](std::int64_t ns) { return ns >= 0 ? Seconds(ns) : -1.0; };
+  return {{"uav", id_},
+          {"master", master_},
+          {"alive", live_ ? live_->Alive() : candidates_},
+          {"dropped", dropped_},
+          {"master_changes", master_changes_},
+          {"out_of_mission", out_reason_},
+          {"last_reached", last_reached_},
+          {"wait_s", wait_s_},
+          {"flight_start_s", time_s(flight_start_ns_)},
+          {"land_s", time_s(land_ns_)},
+          {"landed_s", time_s(landed_ns_)},
+          {"sent", sent},
+          {"received", received}};
+}
+
+}  // namespace swarmsim::muscop

@@ -1,0 +1,127 @@
+// One UAV's part in MUSCOP with the resilience mechanism (thesis ch. 6), talking
+// only over the simulated radio:
+//   1. start: the take-off module hands the UAV over in the air with its slot
+//      and the master-candidate order (`start: hand_over`), or the UAVs start
+//      on the ground, announce their positions (Hello) and derive slots and
+//      candidates from them (`start: ground`);
+//   2. setup (§6.1): the master broadcasts Data (its mission fingerprint) until
+//      every UAV has answered DataAck, then ReadyToFly until every ReadyToFlyAck,
+//      then MoveToWaypoint 0 (on the ground: everyone climbs to waypoint 0);
+//   3. flight: each UAV flies its own mission (the user's waypoints plus its
+//      formation offset); at waypoint k it reports ReachWaypointAck k; the master
+//      releases k+1 (MoveToWaypoint) once every UAV it considers alive reported k;
+//   4. resilience (§6.2, Algorithm 6.1): at a waypoint every UAV drops the UAVs it
+//      has not heard for TimeToLive; the first alive candidate is the master;
+//   5. end: MoveToWaypoint n (n = waypoint count) lands the swarm: the master
+//      where it is, the slaves near it (or at their own last waypoint).
+// Every UAV broadcasts its current message every beacon period, and at once on
+// a state change. A UAV whose aircraft failed (motor, battery, GNSS) goes silent.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "muscop_messages.h"
+#include "swarmsim/agent/agent.h"
+#include "swarmsim/muscop/liveness.h"
+#include "swarmsim/muscop/mission.h"
+
+namespace swarmsim::muscop {
+
+/// How the agents get their UAVs.
+enum class Start { kHandOver, kGround };
+
+/// Where the slaves land.
+enum class LandAt { kNearMaster, kOwnSlot };
+
+/// Parameters of the MUSCOP module (scenario `modules[i].params` of module `muscop`).
+struct MuscopParams {
+  int uav_count = 1;                                   ///< swarm size
+  Mission mission;                                     ///< the user's mission (formation centre)
+  double speed_mps = 10.0;                             ///< mission speed between waypoints [m/s]
+  std::int64_t beacon_period_ns = 200'000'000;         ///< broadcast period [ns] (thesis: 200 ms)
+  std::int64_t time_to_live_ns = 5'000'000'000;        ///< silence after which a UAV is dropped [ns]
+  double arrival_tolerance_m = 1.5;                    ///< estimate this close to a waypoint = reached [m]
+  Start start = Start::kHandOver;                      ///< hand-over from take-off, or ground start
+  std::int64_t discovery_timeout_ns = 20'000'000'000;  ///< ground start: set up with whoever was heard [ns]
+  LandAt land_at = LandAt::kNearMaster;                ///< where the slaves land
+  double landing_scale = 0.2;                          ///< near master: slaves land at this fraction of their offset
+};
+
+/// Fingerprint of a mission (FNV-1a over the waypoints at cm resolution).
+std::uint32_t MissionFingerprint(const Mission& mission);
+
+/// One UAV's MUSCOP agent.
+class MuscopAgent : public agent::Agent {
+ public:
+  explicit MuscopAgent(const MuscopParams& params);
+
+  void Step(const agent::Tick& tick, agent::Actions& act) override;
+  bool Done() const override { return stage_ == Stage::kDone || stage_ == Stage::kOutOfMission; }
+  /// Waits per waypoint, message counts, final master and alive list, times.
+  nlohmann::json Metrics() const override;
+
+ private:
+  enum class Stage { kStart, kDiscovery, kSetup, kClimb, kFly, kAtWaypoint, kToLanding, kLanding, kDone, kOutOfMission };
+
+  void Begin(const agent::Tick& tick, agent::Actions& act);
+  void Discover(const agent::Tick& tick, agent::Actions& act);
+  void Handle(const agent::Received& rx, const Message& m);
+  void Setup(const agent::Tick& tick, agent::Actions& act);
+  void StartFlight(std::int64_t t_ns, agent::Actions& act);
+  void Fly(const agent::Tick& tick, agent::Actions& act);
+  void AtWaypoint(const agent::Tick& tick, agent::Actions& act);
+  void Leave(const agent::Tick& tick, agent::Actions& act);
+  void Land(const agent::Tick& tick, agent::Actions& act);
+  bool IsMaster() const;
+  std::optional<Message> Current(const agent::OwnState& own) const;
+  void Send(std::int64_t t_ns, const Message& m, agent::Actions& act);
+  void Beacon(const agent::Tick& tick, agent::Actions& act);
+  void Command(std::int64_t t_ns, uav_command_t command, agent::Actions& act);
+  bool Reached(const agent::Tick& tick, const Enu& target) const;
+
+  MuscopParams params_;
+  std::uint32_t fingerprint_ = 0;
+  std::int32_t id_ = 0;
+  Stage stage_ = Stage::kStart;
+  std::int64_t t_start_ns_ = 0;
+  std::int64_t next_beacon_ns_ = 0;
+  std::int64_t command_ns_ = -1'000'000'000;  // when the last autopilot command was sent
+  std::array<double, 3> position_m_{};  // latest own estimate
+
+  // Formation and roles.
+  std::optional<agent::HandOver> pending_;       // hand-over received, not yet owned
+  Enu slot_m_{};                                 // offset from the formation centre
+  std::vector<std::int32_t> candidates_;         // master candidates (setup order)
+  std::vector<Enu> waypoints_m_;                 // own mission
+  std::optional<Liveness> live_;                 // from the start of the flight
+  std::int32_t master_ = -1;                     // current master, as this UAV sees it
+  std::map<std::int32_t, std::array<double, 3>> positions_m_;  // last reported, by UAV
+
+  // Setup.
+  bool data_heard_ = false, rtf_heard_ = false;
+  std::set<std::int32_t> data_acked_, rtf_acked_;
+
+  // Flight.
+  int current_ = 0;                              // waypoint flown to / held
+  int released_ = -1;                            // highest MoveToWaypoint known
+  int last_reached_ = -1;                        // own last reached waypoint
+  std::map<std::int32_t, int> reached_;          // last reported waypoint, by UAV
+  std::vector<double> wait_s_;                   // per waypoint, -1 = not waited
+  std::int64_t arrived_ns_ = 0;
+  std::int64_t flight_start_ns_ = -1, land_ns_ = -1, landed_ns_ = -1;
+  Enu landing_target_m_{};
+  std::vector<std::int32_t> dropped_;
+  int master_changes_ = 0;
+  std::string out_reason_;
+
+  // Counters, by message type - 1.
+  std::array<int, kMessageTypes> sent_{}, received_{};
+};
+
+}  // namespace swarmsim::muscop

@@ -1,0 +1,90 @@
+#include "swarmsim/muscop/mission.h"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+namespace swarmsim::muscop {
+
+Enu Wgs84ToEnu(const Origin& origin, double lat_deg, double lon_deg, double alt_rel_m) {
+  constexpr double kA = 6378137.0;             // WGS84 semi-major axis [m]
+  constexpr double kE2 = 6.69437999014e-3;     // first eccentricity squared
+  const double lat0 = origin.lat_deg * std::numbers::pi / 180.0;
+  const double s = std::sin(lat0);
+  const double w = std::sqrt(1.0 - kE2 * s * s);
+  const double n_m = kA / w;                   // prime vertical radius
+  const double m_m = kA * (1.0 - kE2) / (w * w * w);  // meridian radius
+  const double dlat = (lat_deg - origin.lat_deg) * std::numbers::pi / 180.0;
+  const double dlon = (lon_deg - origin.lon_deg) * std::numbers::pi / 180.0;
+  return {dlon * n_m * std::cos(lat0), dlat * m_m, alt_rel_m};
+}
+
+Mission ParseQgcWpl(const std::string& text, const Origin& origin) {
+  std::istringstream lines(text);
+  std::string line;
+  int n = 0;
+  auto fail = [&](const std::string& what) {
+    throw std::invalid_argument("line " + std::to_string(n) + ": " + what);
+  };
+  Mission mission;
+  bool ended = false;
+  while (std::getline(lines, line)) {
+    ++n;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (n == 1) {
+      if (line.rfind("QGC WPL 110", 0) != 0) fail("expected the header 'QGC WPL 110'");
+      continue;
+    }
+    if (line.find_first_not_of(" \t") == std::string::npos) continue;
+    std::istringstream cells(line);
+    double v[12];
+    for (double& x : v) {
+      if (!(cells >> x)) fail("expected 12 tab-separated numbers");
+    }
+    const int index = static_cast<int>(v[0]);
+    const int command = static_cast<int>(v[3]);
+    const double lat = v[8], lon = v[9], alt = v[10];
+    if (index == 0) continue;  // home position
+    if (ended) fail("item after LAND/RTL");
+    switch (command) {
+      case 16:  // NAV_WAYPOINT
+        mission.waypoints_m.push_back(Wgs84ToEnu(origin, lat, lon, alt));
+        break;
+      case 22:  // NAV_TAKEOFF: a waypoint above the take-off point
+        if (lat == 0 && lon == 0) {
+          if (!mission.waypoints_m.empty()) mission.waypoints_m.push_back({mission.waypoints_m.back()[0],
+                                                                            mission.waypoints_m.back()[1], alt});
+        } else {
+          mission.waypoints_m.push_back(Wgs84ToEnu(origin, lat, lon, alt));
+        }
+        break;
+      case 21:  // NAV_LAND
+        if (!(lat == 0 && lon == 0)) {
+          Enu p = Wgs84ToEnu(origin, lat, lon, alt);
+          if (!mission.waypoints_m.empty()) p[2] = mission.waypoints_m.back()[2];  // land from cruise altitude
+          mission.waypoints_m.push_back(p);
+        }
+        ended = true;
+        break;
+      case 20:  // NAV_RETURN_TO_LAUNCH
+        ended = true;
+        break;
+      default:
+        fail("unsupported command " + std::to_string(command) +
+             " (allowed: 16 NAV_WAYPOINT, 20 RTL, 21 LAND, 22 TAKEOFF)");
+    }
+  }
+  if (n == 0) fail("empty file");
+  if (mission.waypoints_m.empty()) throw std::invalid_argument("no waypoint in the mission");
+  return mission;
+}
+
+std::vector<Enu> OwnWaypoints(const Mission& mission, const Enu& slot_m) {
+  std::vector<Enu> own;
+  own.reserve(mission.waypoints_m.size());
+  for (const Enu& w : mission.waypoints_m) own.push_back({w[0] + slot_m[0], w[1] + slot_m[1], w[2] + slot_m[2]});
+  return own;
+}
+
+}  // namespace swarmsim::muscop

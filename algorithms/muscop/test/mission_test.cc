@@ -1,0 +1,58 @@
+#include "swarmsim/muscop/mission.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+namespace swarmsim::muscop {
+namespace {
+
+constexpr Origin kValencia{39.4823, -0.3464};
+
+TEST(Mission, Wgs84ToEnuMatchesTheMetresPerDegreeAtTheOrigin) {
+  // At 39.48 deg (WGS84): 1 deg of latitude = pi/180 a(1-e2)/w^3 = 111 024 m, 1 deg of
+  // longitude = pi/180 a cos(lat)/w = 86 035 m, w = sqrt(1 - e2 sin^2(lat)).
+  const Enu p = Wgs84ToEnu(kValencia, 39.4823 + 0.001, -0.3464 + 0.001, 30.0);
+  EXPECT_NEAR(p[0], 86.035, 0.01);
+  EXPECT_NEAR(p[1], 111.024, 0.05);
+  EXPECT_EQ(p[2], 30.0);
+}
+
+TEST(Mission, ParsesAQgcFileWithTakeoffWaypointsAndLand) {
+  const std::string text =
+      "QGC WPL 110\n"
+      "0\t1\t0\t16\t0\t0\t0\t0\t39.4823\t-0.3464\t0\t1\n"
+      "1\t0\t3\t22\t0\t0\t0\t0\t0\t0\t30\t1\n"
+      "2\t0\t3\t16\t0\t0\t0\t0\t39.4823\t-0.3464\t30\t1\n"
+      "3\t0\t3\t16\t0\t0\t0\t0\t39.4833\t-0.3464\t30\t1\r\n"
+      "4\t0\t3\t21\t0\t0\t0\t0\t39.4843\t-0.3464\t0\t1\n";
+  const Mission m = ParseQgcWpl(text, kValencia);
+  ASSERT_EQ(m.waypoints_m.size(), 3u);  // the first take-off has no point before it
+  EXPECT_NEAR(m.waypoints_m[0][1], 0.0, 1e-9);
+  EXPECT_NEAR(m.waypoints_m[1][1], 111.024, 0.05);
+  EXPECT_NEAR(m.waypoints_m[2][1], 222.048, 0.1);
+  EXPECT_EQ(m.waypoints_m[2][2], 30.0);  // lands from the cruise altitude
+}
+
+TEST(Mission, RejectsUnsupportedCommandsWithTheLine) {
+  const std::string text = "QGC WPL 110\n1\t0\t3\t178\t0\t0\t0\t0\t0\t0\t0\t1\n";
+  try {
+    ParseQgcWpl(text, kValencia);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "line 2: unsupported command 178 (allowed: 16 NAV_WAYPOINT, 20 RTL, 21 LAND, 22 TAKEOFF)");
+  }
+  EXPECT_THROW(ParseQgcWpl("QGC WPL 120\n", kValencia), std::invalid_argument);
+}
+
+TEST(Mission, OwnWaypointsAddTheFormationOffset) {
+  Mission m;
+  m.waypoints_m = {{0, 0, 30}, {100, 0, 30}};
+  const auto own = OwnWaypoints(m, {0, -50, 0});
+  EXPECT_EQ(own[1][0], 100.0);
+  EXPECT_EQ(own[1][1], -50.0);
+  EXPECT_EQ(own[1][2], 30.0);
+}
+
+}  // namespace
+}  // namespace swarmsim::muscop
