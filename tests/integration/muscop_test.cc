@@ -5,7 +5,9 @@
 // TimeToLive at 0 m, nothing at 200 m, in between at 15 m (eq. 6.1).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -80,13 +82,13 @@ TEST(Muscop, WithoutFailuresEveryUavVisitsEveryWaypointInFormationAndLands) {
   for (int wp = 1; wp < 4; ++wp) EXPECT_LT(r.metrics["wait_s_mean"][wp].get<double>(), 1.0) << wp;
   // The slaves land near the master (thesis): within landing_scale (0.2) of their 50/100 m offsets.
   for (const auto& e : Events(r.out, "muscop_landed")) {
-    EXPECT_LT(std::abs(e["detail"]["position_m"][0].get<double>() - at[3][1][0].get<double>()), 21.0) << e;
+    EXPECT_LT(std::abs(e["position_m"][0].get<double>() - at[3][1][0].get<double>()), 21.0) << e;
   }
 }
 
 struct Case {
   const char* scenario;
-  int waypoint;       // where the failure is felt
+  int waypoint;       // where the (last) failure is felt
   int survivors;
   int final_master;
   int drops;          // muscop_uav_dropped events: each survivor drops each failed UAV
@@ -98,18 +100,24 @@ TEST_P(MuscopFailure, OverheadFollowsEquation61AndTheRestLands) {
   const Case c = GetParam();
   const std::string s = c.scenario;
   const MuscopRun r = RunMuscop(s);
-  const double overhead_s = Overhead(r, c.waypoint);
-  RecordProperty("overhead_s", std::to_string(overhead_s));
-  std::printf("muscop %s: overhead at waypoint %d = %.3f s (mission time %+.3f s)\n", c.scenario, c.waypoint,
-              overhead_s,
-              r.metrics["mission_time_s"].get<double>() - Control().metrics["mission_time_s"].get<double>());
-  if (s.ends_with("_0m")) {
-    EXPECT_NEAR(overhead_s, kTimeToLiveS, 0.5);
-  } else if (s.ends_with("_200m")) {
-    EXPECT_LT(std::abs(overhead_s), 0.5);
-  } else {  // 15 m: TTL - t, t the time from the failure to the arrival (eq. 6.1)
-    EXPECT_GT(overhead_s, 0.5);
-    EXPECT_LT(overhead_s, kTimeToLiveS - 0.5);
+  // Scenario E: the backup fails at waypoint 1, the master at waypoint 2; both count.
+  const std::vector<int> felt = c.waypoint == 2 ? std::vector<int>{1, 2} : std::vector<int>{c.waypoint};
+  for (int wp : felt) {
+    const double overhead_s = Overhead(r, wp);
+    std::printf("muscop %s: overhead at waypoint %d = %.3f s (mission time %+.3f s)\n", c.scenario, wp, overhead_s,
+                r.metrics["mission_time_s"].get<double>() - Control().metrics["mission_time_s"].get<double>());
+    if (s.ends_with("_0m")) {
+      EXPECT_NEAR(overhead_s, kTimeToLiveS, 0.5) << "waypoint " << wp;
+    } else if (s.ends_with("_200m")) {
+      EXPECT_LT(std::abs(overhead_s), 0.5) << "waypoint " << wp;
+    } else {  // 15 m: TTL - t, t the time from the failure to the arrival (eq. 6.1)
+      EXPECT_GT(overhead_s, 0.5) << "waypoint " << wp;
+      EXPECT_LT(overhead_s, kTimeToLiveS - 0.5) << "waypoint " << wp;
+    }
+  }
+  // Waypoints with no failure cost nothing.
+  for (int wp = 0; wp < 4; ++wp) {
+    if (std::find(felt.begin(), felt.end(), wp) == felt.end()) EXPECT_LT(std::abs(Overhead(r, wp)), 0.5) << wp;
   }
   EXPECT_EQ(r.metrics["uavs_landed"], c.survivors);
   EXPECT_EQ(r.metrics["uavs_out_of_mission"], 4 - c.survivors);
