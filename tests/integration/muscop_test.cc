@@ -145,6 +145,21 @@ TEST(Muscop, TheOverheadGrowsAsTheFailureComesCloserToTheWaypoint) {
   EXPECT_LT(near, at);
 }
 
+TEST(Muscop, APartitionedSwarmCarriesOnAsIndependentSubSwarms) {
+  // 3 UAVs 100 m apart, radio range 150 m: the ends hear only the master, which fails.
+  const MuscopRun r = RunMuscop("split_2");
+  EXPECT_EQ(r.metrics["sub_swarms"],
+            nlohmann::json::parse(R"([{"master": 1, "uavs": [1]}, {"master": 2, "uavs": [2]}])"));
+  EXPECT_EQ(r.metrics["uavs_landed"], 2);
+  EXPECT_EQ(r.metrics["master_changes"], 2);  // each end promotes itself
+  std::map<int, double> last_arrival_s;
+  for (const auto& e : Events(r.out, "muscop_waypoint_reached")) {
+    if (e["waypoint"] == 3) last_arrival_s[e["uav"]] = e["t_s"].get<double>();
+  }
+  ASSERT_EQ(last_arrival_s.size(), 2u);
+  EXPECT_LT(std::abs(last_arrival_s[1] - last_arrival_s[2]), 0.5);  // Fig. 6.6: < 500 ms
+}
+
 TEST(Muscop, RepeatedRunsAreBitIdentical) {
   const MuscopRun a = RunMuscop("d_0m", "_rep_a");
   const MuscopRun b = RunMuscop("d_0m", "_rep_b");
