@@ -1,5 +1,5 @@
 // The radio messages of MUSCOP (thesis §6.1), one fixed little-endian layout
-// for all (27 bytes):
+// for all (23 bytes):
 //   type u8, sender i32, waypoint i16, mission u32, position f32 x3
 // `waypoint` is the waypoint the message is about (ReachWaypointAck: the last
 // reached; MoveToWaypoint: the one to fly to, = waypoint count for "land"),
