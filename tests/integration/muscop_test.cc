@@ -160,6 +160,15 @@ TEST(Muscop, APartitionedSwarmCarriesOnAsIndependentSubSwarms) {
   EXPECT_LT(std::abs(last_arrival_s[1] - last_arrival_s[2]), 0.5);  // Fig. 6.6: < 500 ms
 }
 
+TEST(Muscop, AUavWhoseRadioGoesOffFinishesAloneAndTheOthersWithoutIt) {
+  // Slave 3's radio goes off between waypoints 0 and 1; it keeps flying, hears nobody.
+  const MuscopRun r = RunMuscop("a_radio_off");
+  EXPECT_EQ(r.metrics["sub_swarms"],
+            nlohmann::json::parse(R"([{"master": 1, "uavs": [0, 1, 2]}, {"master": 3, "uavs": [3]}])"));
+  EXPECT_EQ(r.metrics["uavs_landed"], 4);
+  EXPECT_LT(std::abs(Overhead(r, 1)), 0.5);  // silent for 14 s before waypoint 1: no wait
+}
+
 TEST(Muscop, RepeatedRunsAreBitIdentical) {
   const MuscopRun a = RunMuscop("d_0m", "_rep_a");
   const MuscopRun b = RunMuscop("d_0m", "_rep_b");

@@ -1,0 +1,26 @@
+# Scenario A with a radio failure: slave 3 switches its radio off at 35 s, between
+# waypoints 0 and 1. It keeps flying, hears nobody, drops the others at waypoint 1
+# and finishes the mission alone; the others drop it and finish without it.
+# Thesis §6.3: 4 UAVs in line 50 m apart, 10 m/s, 4 waypoints (waypoint 0 above the
+# take-off position, waypoint 3 the landing place). Ground start: UAV 1 is the master
+# (closest to the centre, lower id), UAV 2 its backup, UAVs 0 and 3 slaves.
+name: muscop_radio_off
+seed: 7
+duration_s: 300
+uavs: {count: 4, layout: line, spacing_m: 50}
+engine:
+  sensors: {gnss_sigma_horizontal_m: 0.05, gnss_sigma_vertical_m: 0.1, baro_sigma_m: 0.05}
+radio: {model: ardusim_80211a}
+outputs: {trajectory_rate_hz: 2}
+modules:
+  - module: muscop
+    params:
+      start: ground
+      speed_mps: 10
+      waypoints:
+        - {east_m: 0, north_m: 0, up_m: 30}
+        - {east_m: 0, north_m: 300, up_m: 30}
+        - {east_m: 150, north_m: 600, up_m: 30}
+        - {east_m: 0, north_m: 900, up_m: 30}
+faults:
+  - {uav: 3, kind: radio_off, at_s: 35}
