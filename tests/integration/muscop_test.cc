@@ -169,6 +169,30 @@ TEST(Muscop, AUavWhoseRadioGoesOffFinishesAloneAndTheOthersWithoutIt) {
   EXPECT_LT(std::abs(Overhead(r, 1)), 0.5);  // silent for 14 s before waypoint 1: no wait
 }
 
+TEST(Muscop, AQgcMissionFileFliesLikeTheSameMissionFromTheScenario) {
+  const MuscopRun r = RunMuscop("qgc_control");
+  EXPECT_EQ(r.metrics["uavs_landed"], 4);
+  ASSERT_EQ(r.metrics["wait_s_mean"].size(), 4u);  // take-off item + 4 waypoints + RTL = 4 waypoints
+  EXPECT_NEAR(r.metrics["mission_time_s"].get<double>(), Control().metrics["mission_time_s"].get<double>(), 1.0);
+}
+
+TEST(Muscop, TakesTheSwarmOverFromTheTakeoffAndFliesTheMission) {
+  const MuscopRun r = RunMuscop("handover");
+  EXPECT_TRUE(r.run["ended_early"].get<bool>());
+  EXPECT_EQ(Events(r.out, "hand_over").size(), 4u);
+  EXPECT_EQ(Events(r.out, "muscop_start").size(), 4u);
+  EXPECT_EQ(Events(r.out, "muscop_waypoint_reached").size(), 16u);
+  EXPECT_EQ(r.metrics["uavs_landed"], 4);
+  EXPECT_EQ(r.metrics["master_changes"], 0);
+  EXPECT_EQ(r.run["metrics"]["engine"]["commands_rejected_not_owner"], 0);
+  EXPECT_EQ(r.run["metrics"]["engine"]["crashes"], 0);
+  // The take-off's master-candidate order: its first candidate is MUSCOP's master.
+  const auto starts = Events(r.out, "muscop_start");
+  for (const auto& e : starts) EXPECT_EQ(e["master"], starts[0]["master"]);
+  EXPECT_EQ(r.metrics["sub_swarms"].size(), 1u);
+  EXPECT_EQ(r.metrics["sub_swarms"][0]["master"], starts[0]["master"]);
+}
+
 TEST(Muscop, RepeatedRunsAreBitIdentical) {
   const MuscopRun a = RunMuscop("d_0m", "_rep_a");
   const MuscopRun b = RunMuscop("d_0m", "_rep_b");

@@ -72,8 +72,7 @@ void MuscopAgent::Send(std::int64_t t_ns, const Message& m, agent::Actions& act)
 }
 
 // What this UAV broadcasts now (nothing before it has a role).
-std::optional<Message> MuscopAgent::Current(const agent::OwnState& own) const {
-  (void)own;
+std::optional<Message> MuscopAgent::Current() const {
   Message m;
   switch (stage_) {
     case Stage::kDiscovery:
@@ -117,7 +116,7 @@ std::optional<Message> MuscopAgent::Current(const agent::OwnState& own) const {
 void MuscopAgent::Beacon(const agent::Tick& tick, agent::Actions& act) {
   while (next_beacon_ns_ < tick.t_end_ns) {
     const std::int64_t t = std::max(next_beacon_ns_, tick.t_begin_ns);
-    if (auto m = Current(tick.own)) Send(t, *m, act);
+    if (auto m = Current()) Send(t, *m, act);
     next_beacon_ns_ += params_.beacon_period_ns;
   }
 }
@@ -252,10 +251,11 @@ void MuscopAgent::Fly(const agent::Tick& tick, agent::Actions& act) {
   arrived_ns_ = t;
   act.Event(t, "muscop_waypoint_reached",
             {{"waypoint", current_}, {"position_m", {position_m_[0], position_m_[1], position_m_[2]}}});
+  if (IsMaster()) return;  // the master checks the others' reports in AtWaypoint
   Message m;
-  m.type = IsMaster() ? MessageType::kMoveToWaypoint : MessageType::kReachWaypointAck;
-  m.waypoint = static_cast<std::int16_t>(IsMaster() ? released_ : last_reached_);
-  if (!IsMaster()) Send(t, m, act);  // report at once; the beacon repeats it
+  m.type = MessageType::kReachWaypointAck;
+  m.waypoint = static_cast<std::int16_t>(last_reached_);
+  Send(t, m, act);  // report at once; the beacon repeats it
 }
 
 void MuscopAgent::AtWaypoint(const agent::Tick& tick, agent::Actions& act) {

@@ -61,7 +61,9 @@ class MuscopAgent : public agent::Agent {
  public:
   explicit MuscopAgent(const MuscopParams& params);
 
+  /// Receives, runs the protocol step of the current stage, broadcasts the beacon.
   void Step(const agent::Tick& tick, agent::Actions& act) override;
+  /// True once the UAV has landed and disarmed, or left the mission (failure).
   bool Done() const override { return stage_ == Stage::kDone || stage_ == Stage::kOutOfMission; }
   /// Waits per waypoint, message counts, final master and alive list, times.
   nlohmann::json Metrics() const override;
@@ -79,7 +81,7 @@ class MuscopAgent : public agent::Agent {
   void Leave(const agent::Tick& tick, agent::Actions& act);
   void Land(const agent::Tick& tick, agent::Actions& act);
   bool IsMaster() const;
-  std::optional<Message> Current(const agent::OwnState& own) const;
+  std::optional<Message> Current() const;
   void Send(std::int64_t t_ns, const Message& m, agent::Actions& act);
   void Beacon(const agent::Tick& tick, agent::Actions& act);
   void Command(std::int64_t t_ns, uav_command_t command, agent::Actions& act);
