@@ -15,6 +15,8 @@
 //
 // Determinism: same config, node count, seed and call sequence give a
 // bit-identical delivery list and statistics (docs/netsim.md).
+// Not thread-safe: one thread drives a Network. Errors in arguments throw
+// std::invalid_argument naming the method and what is allowed.
 #pragma once
 
 #include <cstdint>
@@ -35,14 +37,14 @@ using Payload = std::shared_ptr<const std::vector<std::uint8_t>>;
 
 // One frame received by one node.
 struct Delivery {
-  int receiver = 0;            // node index
-  int sender = 0;              // node index
-  TimeNs t_rx_ns = 0;          // end of the frame's reception at the receiver
-  std::uint64_t seq = 0;       // the sender's Transmit() count before this one (from 0; a
-                               // dropped frame also uses a number, so gaps mean drops)
-  Payload payload;             // the bytes given to Transmit(), never null
-  double rx_power_dbm = 0;     // received power (NaN for ideal/range)
-  double sinr_db = 0;          // minimum SINR over the frame (NaN for ideal/range/ardusim)
+  int receiver = 0;         // node index
+  int sender = 0;           // node index
+  TimeNs t_rx_ns = 0;       // end of the frame's reception at the receiver
+  std::uint64_t seq = 0;    // the sender's Transmit() count before this one (from 0; a
+                            // dropped frame also uses a number, so gaps mean drops)
+  Payload payload;          // the bytes given to Transmit(), never null
+  double rx_power_dbm = 0;  // received power (NaN for ideal/range)
+  double sinr_db = 0;       // minimum SINR over the frame (NaN for ideal/range/ardusim)
   // The payload bytes.
   std::span<const std::uint8_t> Bytes() const { return *payload; }
 };
@@ -60,11 +62,14 @@ class Network {
   Network& operator=(const Network&) = delete;
 
   // Sets every node's position (local ENU metres) from t_ns on;
-  // positions.size() must equal NodeCount().
+  // positions.size() must equal NodeCount(); every coordinate finite.
   void SetPositions(TimeNs t_ns, std::span<const Vec3> positions_enu_m);
 
   // Broadcasts `payload` from `node` at t_ns; returns the sequence number
-  // the delivery will carry. A full queue or radio off is counted, not thrown.
+  // the delivery will carry. A full queue or radio off is counted, not thrown;
+  // a payload above the model's maximum throws (dcf_80211: PSDU <= 4095 B,
+  // i.e. 4059 B with the default overhead; ardusim_80211a: 1472 B;
+  // ideal/range: 65 507 B).
   std::uint64_t Transmit(TimeNs t_ns, int node, std::vector<std::uint8_t> payload);
 
   // Switches `node`'s radio off or on at t_ns. Off: the queue is flushed
