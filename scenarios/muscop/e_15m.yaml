@@ -5,6 +5,7 @@
 name: muscop_e_15m
 seed: 7
 duration_s: 300
+cosim: {timeout_s: 30}  # patient with a loaded shared machine; results do not depend on it
 uavs: {count: 4, layout: line, spacing_m: 50}
 engine:
   sensors: {gnss_sigma_horizontal_m: 0.05, gnss_sigma_vertical_m: 0.1, baro_sigma_m: 0.05}

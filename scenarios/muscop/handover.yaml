@@ -4,6 +4,7 @@
 name: muscop_handover
 seed: 7
 duration_s: 400
+cosim: {timeout_s: 30}  # patient with a loaded shared machine; results do not depend on it
 uavs: {count: 4, layout: grid, spacing_m: 10}
 engine:
   sensors: {gnss_sigma_horizontal_m: 0.05, gnss_sigma_vertical_m: 0.1, baro_sigma_m: 0.05}
