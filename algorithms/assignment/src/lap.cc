@@ -254,14 +254,14 @@ void Augment(int n, const double* c, State& st) {
   // IEEE TAES 2016), over a compact list of those columns.
   std::vector<double> d(n);
   std::vector<int> pred(n);
-  std::vector<int> todo(n);     // columns not yet scanned: todo[0, remaining)
+  std::vector<int> unscanned(n);  // columns not yet scanned: unscanned[0, remaining)
   std::vector<int> scanned(n);  // columns scanned, in order
   for (const int start : free_rows) {
     const double* srow = c + static_cast<std::size_t>(start) * n;
     for (int j = 0; j < n; ++j) {
       d[j] = srow[j] - v[j];
       pred[j] = start;
-      todo[j] = j;
+      unscanned[j] = j;
     }
     int remaining = n;
     int nscanned = 0;
@@ -272,7 +272,7 @@ void Augment(int n, const double* c, State& st) {
     {
       double best = kInf;
       for (int k = 0; k < remaining; ++k) {
-        const int j = todo[k];
+        const int j = unscanned[k];
         if (d[j] < best || (d[j] == best && y[j] < 0)) {
           best = d[j];
           kbest = k;
@@ -280,9 +280,9 @@ void Augment(int n, const double* c, State& st) {
       }
     }
     while (true) {
-      const int j1 = todo[kbest];
+      const int j1 = unscanned[kbest];
       dmin = d[j1];
-      todo[kbest] = todo[--remaining];
+      unscanned[kbest] = unscanned[--remaining];
       if (y[j1] < 0) {
         end = j1;
         break;
@@ -294,7 +294,7 @@ void Augment(int n, const double* c, State& st) {
       double best = kInf;
       kbest = -1;
       for (int k = 0; k < remaining; ++k) {
-        const int j = todo[k];
+        const int j = unscanned[k];
         const double r = row[j] - v[j] - h;
         double dj = d[j];
         if (r < dj) {
