@@ -31,9 +31,11 @@ bool IsUpstream(std::string_view channel) {
 struct LcmTransport::Impl {
   lcm::LCM down;  // STEP, RESEND and data: everyone listens
   lcm::LCM up;    // HELLO and READY: only the coordinator listens
+  bool listens_up;
   Handler handler;
 
-  Impl(const std::string& url, const std::string& up_url) : down(url), up(up_url) {}
+  Impl(const std::string& url, const std::string& up_url, bool coordinator)
+      : down(url), up(up_url), listens_up(coordinator) {}
 
   void OnMessage(const lcm::ReceiveBuffer* buffer, const std::string& channel) {
     if (!handler) return;
@@ -43,11 +45,11 @@ struct LcmTransport::Impl {
 };
 
 LcmTransport::LcmTransport(const std::string& url, const std::string& run_id, Role role)
-    : impl_(std::make_unique<Impl>(url, UpstreamUrl(url))) {
+    : impl_(std::make_unique<Impl>(url, UpstreamUrl(url), role == Role::kCoordinator)) {
   if (!impl_->down.good() || !impl_->up.good()) throw std::runtime_error("cannot open the LCM bus at " + url);
   const std::string pattern = channels::Prefix(run_id) + ".*";
   impl_->down.subscribe(pattern, &Impl::OnMessage, impl_.get());
-  if (role == Role::kCoordinator) impl_->up.subscribe(pattern, &Impl::OnMessage, impl_.get());
+  if (impl_->listens_up) impl_->up.subscribe(pattern, &Impl::OnMessage, impl_.get());
 }
 
 LcmTransport::~LcmTransport() = default;
@@ -60,8 +62,10 @@ void LcmTransport::Publish(std::string_view channel, std::span<const std::uint8_
 void LcmTransport::SetHandler(Handler handler) { impl_->handler = std::move(handler); }
 
 int LcmTransport::Poll(std::chrono::microseconds timeout) {
-  // The second bus has no receive socket unless subscribed; its fd then never fires.
-  pollfd fds[2] = {{impl_->down.getFileno(), POLLIN, 0}, {impl_->up.getFileno(), POLLIN, 0}};
+  // Participants never touch the second bus's receive side (asking LCM for its fd
+  // would make it join the group and receive every READY).
+  pollfd fds[2] = {{impl_->down.getFileno(), POLLIN, 0}, {-1, 0, 0}};
+  if (impl_->listens_up) fds[1] = {impl_->up.getFileno(), POLLIN, 0};
   int timeout_ms = static_cast<int>((timeout.count() + 999) / 1000);
   int dispatched = 0;
   while (::poll(fds, 2, dispatched == 0 ? timeout_ms : 0) > 0) {
