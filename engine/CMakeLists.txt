@@ -43,5 +43,13 @@ swarmsim_engine_test(determinism)
 
 # The participant process: the library on the bus.
 swarmsim_add_executable(swarmsim-engine
-  SOURCES main/engine_participant.cc main/engine_config_from_scenario.cc main/main.cc
-  DEPS swarmsim::engine swarmsim::netsim swarmsim::participant_main)
+  SOURCES main/engine_participant.cc main/engine_config_from_scenario.cc
+          main/ground_layout_from_scenario.cc main/main.cc
+  DEPS swarmsim::engine swarmsim::netsim swarmsim::participant_main swarmsim::formation)
+swarmsim_add_test(engine_ground_layout_from_scenario_test
+  SOURCES test/ground_layout_from_scenario_test.cc main/ground_layout_from_scenario.cc
+  DEPS swarmsim::scenario swarmsim::formation)
+if(TARGET engine_ground_layout_from_scenario_test)
+  target_include_directories(engine_ground_layout_from_scenario_test PRIVATE
+                             ${CMAKE_CURRENT_SOURCE_DIR}/main)
+endif()

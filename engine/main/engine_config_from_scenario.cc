@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "ground_layout_from_scenario.h"
 #include "swarmsim/netsim/geojson.h"
 
 namespace swarmsim::engine {
@@ -92,7 +93,7 @@ std::vector<UavSpec> UavSpecsFromScenario(const scenario::Scenario& scenario) {
   const YAML::Node modules = scenario.resolved["modules"];
   const std::string owner = modules.size() > 0 ? modules[0]["name"].as<std::string>() : "";
   std::vector<UavSpec> specs;
-  for (const auto& p : scenario::InitialPositions(scenario)) {
+  for (const auto& p : GroundPositionsFromScenario(scenario)) {
     UavSpec spec;
     // z at or below the ground means "on the ground": the engine rests the UAV on the terrain.
     spec.position_m = Vec3{p[0], p[1], -1e6};

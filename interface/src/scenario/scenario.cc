@@ -4,6 +4,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 namespace swarmsim::scenario {
 
@@ -101,7 +102,14 @@ std::vector<std::array<double, 3>> InitialPositions(const Scenario& scenario) {
   const int n = uavs["count"].as<int>();
   const double d = uavs["spacing_m"].as<double>();
   const auto center = uavs["center_m"].as<std::array<double, 3>>();
-  const bool line = uavs["layout"].as<std::string>() == "line";
+  const std::string layout = uavs["layout"].as<std::string>();
+  if (layout != "grid" && layout != "line") {
+    throw std::invalid_argument(scenario.path + ": uavs.layout: " + layout +
+                                " is computed by the engine (GroundPositionsFromScenario in "
+                                "engine/main/ground_layout_from_scenario.h); this function "
+                                "handles grid and line");
+  }
+  const bool line = layout == "line";
   const int columns = line ? n : static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
   const int rows = (n + columns - 1) / columns;
   std::vector<std::array<double, 3>> positions;

@@ -26,12 +26,31 @@ std::shared_ptr<Schema> OriginSchema() {
   return s;
 }
 
+std::shared_ptr<Schema> ClustersSchema() {
+  auto s = std::make_shared<Schema>();
+  s->Int("small_count", 5, 1, 100000,
+         "UAVs in the small cluster (the last ids; the large one holds the rest, >= 1)")
+      .Enum("shape", "matrix", {"linear", "circle", "matrix", "mesh", "random"},
+            "layout inside each cluster, spacing_m apart")
+      .Double("separation_m", 500.0, 1.0, 1e6, "distance between the two cluster centres [m]");
+  return s;
+}
+
 std::shared_ptr<Schema> UavsSchema() {
   auto s = std::make_shared<Schema>();
   s->Int("count", 10, 1, 100000, "number of UAVs")
-      .Enum("layout", "grid", {"grid", "line"}, "ground layout before take-off")
-      .Double("spacing_m", 10.0, 0.5, 1e5, "distance between neighbours on the ground [m]")
-      .Vec3("center_m", std::array<double, 3>{0, 0, 0}, "centre of the ground layout, ENU [m]");
+      .Enum("layout", "grid",
+            {"grid", "line", "linear", "circle", "matrix", "mesh", "random", "two_clusters"},
+            "ground layout before take-off: grid/line (rows from a corner), the formation "
+            "shapes linear/circle/matrix/mesh/random (ArduSim's rules, docs/algorithms-planning.md) "
+            "or two_clusters (thesis Fig. 4.11); computed by the engine")
+      .Double("spacing_m", 10.0, 0.5, 1e5,
+              "distance between neighbours on the ground (formation shapes: minimum distance) [m]")
+      .Vec3("center_m", std::array<double, 3>{0, 0, 0}, "centre of the ground layout, ENU [m]")
+      .Double("heading_deg", 0.0, -360.0, 360.0,
+              "formation shapes: layout axis; two_clusters: direction from the large to the "
+              "small cluster; counter-clockwise from east [deg]")
+      .Map("clusters", ClustersSchema(), "layout two_clusters: the second, smaller cluster");
   return s;
 }
 

@@ -47,7 +47,10 @@ Scenario LoadFromString(const std::string& text, const std::string& path);
 /// The resolved scenario as YAML text, as written to scenario.resolved.yaml.
 std::string ToYaml(const Scenario& scenario);
 
-/// Ground positions of the UAVs before take-off, from `uavs:` (ENU m), by UAV id.
+/// Ground positions of the UAVs before take-off for `uavs.layout` grid and line
+/// (ENU m), by UAV id. The formation-shaped layouts need the formation library and
+/// are computed by the engine (engine/main/ground_layout_from_scenario.h); for them
+/// this throws std::invalid_argument.
 std::vector<std::array<double, 3>> InitialPositions(const Scenario& scenario);
 
 }  // namespace swarmsim::scenario
