@@ -6,3 +6,6 @@ swarmsim_add_executable(swarmsim_engine_bench SOURCES engine/swarm_step_bench.cc
 swarmsim_add_executable(assignment_bench SOURCES assignment_bench.cc DEPS swarmsim::assignment)
 swarmsim_add_executable(takeoff_bench SOURCES takeoff_bench.cc
                         DEPS swarmsim::takeoff swarmsim::assignment swarmsim::formation)
+# The thesis's chapter 4–5 planning experiments (docs/results-takeoff.md).
+swarmsim_add_executable(results_planning SOURCES results_planning.cc
+                        DEPS swarmsim::takeoff swarmsim::assignment swarmsim::formation)

@@ -1,0 +1,176 @@
+"""Plots of the thesis's chapter 4–5 experiments (docs/results-takeoff.md).
+
+    .venv/bin/python bench/results/plot_results.py [--csv docs/results] [--sweep DIR] [--out docs/results]
+
+Reads the CSV tables written by bench/results/run.sh (results_planning) and,
+if given, the table of the take-off sweep (`<DIR>/results.csv` of
+`swarmsim sweep scenarios/results/takeoff_sweep.yaml`), and writes one PNG per
+thesis figure (fig4_2.png, ...) with matplotlib's Agg backend.
+"""
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import pandas as pd  # noqa: E402
+
+SHAPES = ["circle", "linear", "matrix"]
+
+
+def save(fig, out: Path, name: str) -> None:
+    out.mkdir(parents=True, exist_ok=True)
+    fig.tight_layout()
+    fig.savefig(out / name, dpi=100)
+    plt.close(fig)
+    print(out / name)
+
+
+def assignment(df: pd.DataFrame, out: Path) -> None:
+    m = df.groupby(["formation", "n"]).mean(numeric_only=True).reset_index()
+    # Fig. 4.2: mean over the formations.
+    a = m.groupby("n").mean(numeric_only=True).reset_index()
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.plot(a["n"], a["heuristic_ms"], "o-", label="heuristic")
+    ax.plot(a["n"], a["kma_ms"], "s-", label="KMA (Jonker-Volgenant)")
+    ax.set(xlabel="UAVs", ylabel="CPU time [ms]", yscale="log",
+           title="Fig. 4.2: calculation time, mean over formations")
+    ax.grid(alpha=0.3)
+    ax.legend()
+    save(fig, out, "fig4_2.png")
+    # Figs. 4.3, 4.4: per formation.
+    for col, name, fig_no in (("kma_ms", "KMA", "4_3"), ("heuristic_ms", "heuristic", "4_4")):
+        fig, ax = plt.subplots(figsize=(6, 4))
+        for s in SHAPES:
+            g = m[m.formation == s]
+            ax.plot(g["n"], g[col], "o-", label=s)
+        ax.set(xlabel="UAVs", ylabel="CPU time [ms]", yscale="log",
+               title=f"Fig. {fig_no.replace('_', '.')}: {name} time per formation")
+        ax.grid(alpha=0.3)
+        ax.legend()
+        save(fig, out, f"fig{fig_no}.png")
+    # Figs. 4.5–4.7: total distance.
+    for s, fig_no in zip(SHAPES, ("4_5", "4_6", "4_7")):
+        g = m[m.formation == s]
+        fig, ax = plt.subplots(figsize=(6, 4))
+        ax.plot(g["n"], g["heuristic_distance_m"] / 1e3, "o-", label="heuristic")
+        ax.plot(g["n"], g["kma_distance_m"] / 1e3, "s-", label="KMA")
+        ax2 = ax.twinx()
+        ax2.bar(g["n"], (g["heuristic_distance_m"] - g["kma_distance_m"]) / 1e3,
+                width=g["n"].max() / 40, color="grey", alpha=0.4, label="extra (right axis)")
+        ax2.set_ylabel("heuristic - KMA [km]")
+        ax.set(xlabel="UAVs", ylabel="total distance [km]",
+               title=f"Fig. {fig_no.replace('_', '.')}: total distance, {s}")
+        ax.grid(alpha=0.3)
+        ax.legend(loc="upper left")
+        save(fig, out, f"fig{fig_no}.png")
+    # Figs. 4.8, 4.9: potential collisions.
+    for shapes, fig_no in ((["circle", "matrix"], "4_8"), (["linear"], "4_9")):
+        fig, ax = plt.subplots(figsize=(6, 4))
+        for s in shapes:
+            g = m[m.formation == s]
+            ax.plot(g["n"], g["heuristic_collisions"], "o-", label=f"{s} heuristic")
+            ax.plot(g["n"], g["kma_collisions"], "s--", label=f"{s} KMA")
+        ax.set(xlabel="UAVs", ylabel="potential collisions (< 5 m)", yscale="symlog",
+               title=f"Fig. {fig_no.replace('_', '.')}: potential collisions")
+        ax.grid(alpha=0.3)
+        ax.legend()
+        save(fig, out, f"fig{fig_no}.png")
+
+
+def granularity(df: pd.DataFrame, out: Path) -> None:
+    m = df.groupby(["formation", "granularity_m"]).mean(numeric_only=True).reset_index()
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for s in SHAPES:
+        g = m[m.formation == s]
+        ax.plot(g["granularity_m"], g["csth_ms"], "o-", label=f"{s} (thesis rule)")
+        ax.plot(g["granularity_m"], g["conservative_ms"], "x:", label=f"{s} (conservative+boxes)")
+    ax.set(xlabel="granularity G [m]", ylabel="CPU time [ms]", yscale="log",
+           title="Fig. 5.8: CSTH time vs granularity, 200 UAVs")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    save(fig, out, "fig5_8.png")
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for s in SHAPES:
+        g = m[m.formation == s]
+        ax.plot(g["granularity_m"], g["csth_missed"], "o-", label=f"{s} (thesis rule)")
+        ax.plot(g["granularity_m"], g["conservative_missed"], "x:", label=f"{s} (conservative)")
+    ax.set(xlabel="granularity G [m]", ylabel="undetected conflicts (vs ED-CST)",
+           title="Fig. 5.9: undetected conflicts vs granularity")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    save(fig, out, "fig5_9.png")
+
+
+def search_range(df: pd.DataFrame, out: Path) -> None:
+    m = df.groupby(["formation", "search_range_m"]).mean(numeric_only=True).reset_index()
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for s in SHAPES:
+        g = m[m.formation == s]
+        ax.plot(g["search_range_m"], g["rsr_missed"], "o-", label=f"{s} (thesis rule)")
+    ax.set(xlabel="search range [m]", ylabel="undetected conflicts (vs ED-CST)",
+           title="Fig. 5.10: CSTH+RSR, G = 2 m, 200 UAVs")
+    ax.grid(alpha=0.3)
+    ax.legend()
+    save(fig, out, "fig5_10.png")
+
+
+def variants(df: pd.DataFrame, out: Path) -> None:
+    for s, fig_no in (("linear", "5_11"), ("circle", "5_12"), ("matrix", "5_13")):
+        g = df[(df.formation == s) & (df.detector != "ed_cst")]
+        fig, ax = plt.subplots(figsize=(6, 4))
+        for d, h in g.groupby("detector"):
+            ax.plot(h["n"], h["ms"], "o-", label=d)
+        ax.set(xlabel="UAVs", ylabel="CPU time [ms]", yscale="log",
+               title=f"Fig. {fig_no.replace('_', '.')}: CSTH variants, {s}")
+        ax.grid(alpha=0.3)
+        ax.legend()
+        save(fig, out, f"fig{fig_no}.png")
+    for s, fig_no in (("circle", "5_14"), ("matrix", "5_15"), ("linear", "5_16")):
+        g = df[(df.formation == s) & df.detector.isin(["csth_rsr_dtd", "ed_cst"])]
+        fig, ax = plt.subplots(figsize=(6, 4))
+        for d, h in g.groupby("detector"):
+            ax.plot(h["n"], h["ms"], "o-", label=d)
+        ax.set(xlabel="UAVs", ylabel="CPU time [ms]", yscale="log",
+               title=f"Fig. {fig_no.replace('_', '.')}: ED-CST vs CSTH+RSR+DTD, {s}")
+        ax.grid(alpha=0.3)
+        ax.legend()
+        save(fig, out, f"fig{fig_no}.png")
+
+
+def takeoff(table: pd.DataFrame, out: Path) -> None:
+    shape_col = "modules.0.params.air_shape"
+    proc_col = "modules.0.params.procedure"
+    t = table[table.status == "completed"]
+    for s, fig_no in (("matrix", "5_17"), ("circle", "5_18"), ("linear", "5_19")):
+        fig, ax = plt.subplots(figsize=(6, 4))
+        for p in ("sequential", "fast_sequential", "semi_simultaneous"):
+            g = t[(t[shape_col] == s) & (t[proc_col] == p)].sort_values("uavs.count")
+            ax.plot(g["uavs.count"], g["metrics.takeoff.plan.takeoff_time_s"] / 60, "o-", label=p)
+        ax.set(xlabel="UAVs", ylabel="take-off time [min]",
+               title=f"Fig. {fig_no.replace('_', '.')}: take-off time, {s} (co-simulation)")
+        ax.grid(alpha=0.3)
+        ax.legend()
+        save(fig, out, f"fig{fig_no}.png")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--csv", default="docs/results", type=Path)
+    ap.add_argument("--sweep", type=Path, default=None)
+    ap.add_argument("--out", default="docs/results", type=Path)
+    a = ap.parse_args()
+    for name, fn in (("assignment", assignment), ("granularity", granularity),
+                     ("range", search_range), ("variants", variants)):
+        path = a.csv / f"{name}.csv"
+        if path.exists():
+            fn(pd.read_csv(path), a.out)
+    if a.sweep is not None:
+        takeoff(pd.read_csv(a.sweep / "results.csv"), a.out)
+
+
+if __name__ == "__main__":
+    main()
