@@ -92,10 +92,10 @@ std::vector<takeoff::FlightPath> KmaPaths(const Setup& s) {
 
 int Missed(const std::vector<takeoff::UavPair>& exact, const std::vector<takeoff::UavPair>& found) {
   int m = 0;
-  for (const auto& p : exact) m += !std::binary_search(found.begin(), found.end(), p,
-                                                       [](const auto& x, const auto& y) {
-                                                         return x.a != y.a ? x.a < y.a : x.b < y.b;
-                                                       });
+  for (const auto& p : exact)
+    m += !std::binary_search(found.begin(), found.end(), p, [](const auto& x, const auto& y) {
+      return x.a != y.a ? x.a < y.a : x.b < y.b;
+    });
   return m;
 }
 
@@ -142,8 +142,8 @@ void Irregular() {
                              {.method = assignment::Method::kHeuristic, .count_collisions = false});
     });
     const double tk = Time([&] {
-      k = assignment::Assign(ground, air,
-                             {.method = assignment::Method::kKuhnMunkres, .count_collisions = false});
+      k = assignment::Assign(
+          ground, air, {.method = assignment::Method::kKuhnMunkres, .count_collisions = false});
     });
     const auto rh = assignment::Evaluate(ground, air, h.slot_of_uav, 5.0);
     const auto rk = assignment::Evaluate(ground, air, k.slot_of_uav, 5.0);
@@ -151,8 +151,8 @@ void Irregular() {
                 rh.total_distance_m, rk.total_distance_m, rh.potential_collisions,
                 rk.potential_collisions);
   };
-  const auto ground = formation::MakeFormation(
-      {.shape = Shape::kLinear, .count = 25, .min_distance_m = 50.0});
+  const auto ground =
+      formation::MakeFormation({.shape = Shape::kLinear, .count = 25, .min_distance_m = 50.0});
   const struct {
     const char* name;
     Vec3 shift;
@@ -263,8 +263,7 @@ int main(int argc, char** argv) {
   const char* env = std::getenv("RESULTS_SEEDS");
   const int seeds = env != nullptr ? std::max(1, std::atoi(env)) : 1;
   if (std::strcmp(mode, "assignment") == 0) {
-    AssignmentSweep(Sizes(argc, argv, {10, 25, 50, 100, 250, 500, 750, 1000, 1500, 2000}),
-                    seeds);
+    AssignmentSweep(Sizes(argc, argv, {10, 25, 50, 100, 250, 500, 750, 1000, 1500, 2000}), seeds);
   } else if (std::strcmp(mode, "irregular") == 0) {
     Irregular();
   } else if (std::strcmp(mode, "granularity") == 0) {

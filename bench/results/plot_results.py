@@ -155,6 +155,24 @@ def takeoff(table: pd.DataFrame, out: Path) -> None:
         ax.grid(alpha=0.3)
         ax.legend()
         save(fig, out, f"fig{fig_no}.png")
+    # The numbers of the figures, as a Markdown table on stdout.
+    print("| formation | UAVs | sequential [min] | fast-sequential [min] | semi-simultaneous [min] "
+          "| batches (conflicts) | crashes (seq, fast, semi) | near misses < 8 m | wall [s] |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for s in ("matrix", "circle", "linear"):
+        for n in sorted(t["uavs.count"].unique()):
+            g = t[(t[shape_col] == s) & (t["uavs.count"] == n)].set_index(proc_col)
+            cell = lambda p: (f"{g.loc[p, 'metrics.takeoff.plan.takeoff_time_s'] / 60:.1f}"
+                              if p in g.index else "-")
+            semi = g.loc["semi_simultaneous"] if "semi_simultaneous" in g.index else None
+            batches = (f'{int(semi["metrics.takeoff.plan.steps"])} '
+                       f'({int(semi["metrics.takeoff.plan.conflicts"])})' if semi is not None else "-")
+            order = [p for p in ("sequential", "fast_sequential", "semi_simultaneous") if p in g.index]
+            slot = ", ".join(str(int(g.loc[p, "metrics.engine.crashes"])) for p in order)
+            near = sum(int(g.loc[p, "metrics.engine.near_misses"]) for p in order)
+            print(f"| {s} | {n} | {cell('sequential')} | {cell('fast_sequential')} | "
+                  f"{cell('semi_simultaneous')} | {batches} | {slot} | {near} | "
+                  f"{g['wall_time_s'].sum():.0f} |")
 
 
 def main() -> None:

@@ -36,21 +36,20 @@ std::vector<std::array<double, 3>> GroundPositionsFromScenario(const scenario::S
     const YAML::Node& k = uavs["clusters"];
     const int small = k["small_count"].as<int>();
     if (small >= n) {
-      throw std::invalid_argument(scenario.path + ": uavs.clusters.small_count: " +
-                                  std::to_string(small) +
-                                  " is not allowed, it must be below uavs.count (" +
-                                  std::to_string(n) + ")");
+      throw std::invalid_argument(
+          scenario.path + ": uavs.clusters.small_count: " + std::to_string(small) +
+          " is not allowed, it must be below uavs.count (" + std::to_string(n) + ")");
     }
     try {
-      points = formation::MakeTwoClusters({.large_count = n - small,
-                                           .small_count = small,
-                                           .cluster_shape =
-                                               formation::ParseShape(k["shape"].as<std::string>()),
-                                           .min_distance_m = d,
-                                           .separation_m = k["separation_m"].as<double>(),
-                                           .centre = centre,
-                                           .heading_rad = heading_rad,
-                                           .seed = seed});
+      points = formation::MakeTwoClusters(
+          {.large_count = n - small,
+           .small_count = small,
+           .cluster_shape = formation::ParseShape(k["shape"].as<std::string>()),
+           .min_distance_m = d,
+           .separation_m = k["separation_m"].as<double>(),
+           .centre = centre,
+           .heading_rad = heading_rad,
+           .seed = seed});
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(scenario.path + ": uavs.clusters: " + e.what());
     }

@@ -42,7 +42,8 @@ TEST(GroundLayout, GridAndLineAreUnchanged) {
 
 TEST(GroundLayout, LinearFollowsArduSimsOrderAlongTheHeading) {
   // Offsets 0, −d, +d, −2d, +2d along the axis; heading 90° = north.
-  const Points p = Of("{count: 5, layout: linear, spacing_m: 10, center_m: [5, 7, 0], heading_deg: 90}");
+  const Points p =
+      Of("{count: 5, layout: linear, spacing_m: 10, center_m: [5, 7, 0], heading_deg: 90}");
   const double y[] = {7, -3, 17, -13, 27};
   for (int i = 0; i < 5; ++i) {
     EXPECT_NEAR(p[i][0], 5.0, 1e-9) << i;
@@ -77,13 +78,13 @@ TEST(GroundLayout, RandomGroundDependsOnTheScenarioSeedOnly) {
 
 TEST(GroundLayout, TwoClustersOfTheThesis) {
   // Fig. 4.11: 20 + 5 UAVs, 50 m apart inside each cluster, cluster centres 500 m apart.
-  const Points p = Of(
-      "{count: 25, layout: two_clusters, spacing_m: 50, center_m: [0, 0, 0],"
-      " clusters: {small_count: 5, separation_m: 500}}");
+  const Points p =
+      Of("{count: 25, layout: two_clusters, spacing_m: 50, center_m: [0, 0, 0],"
+         " clusters: {small_count: 5, separation_m: 500}}");
   ASSERT_EQ(p.size(), 25u);
-  for (int i = 0; i < 20; ++i) EXPECT_LT(p[i][0], -100.0) << i;   // large cluster, west
-  for (int i = 20; i < 25; ++i) EXPECT_GT(p[i][0], 100.0) << i;   // small cluster, east
-  EXPECT_NEAR(p[0][0], -250.0, 1e-9);   // matrix index 0 is the cluster centre
+  for (int i = 0; i < 20; ++i) EXPECT_LT(p[i][0], -100.0) << i;  // large cluster, west
+  for (int i = 20; i < 25; ++i) EXPECT_GT(p[i][0], 100.0) << i;  // small cluster, east
+  EXPECT_NEAR(p[0][0], -250.0, 1e-9);  // matrix index 0 is the cluster centre
   EXPECT_NEAR(p[20][0], 250.0, 1e-9);
   EXPECT_GE(MinSpacing(p), 50.0 - 1e-9);
 }
