@@ -42,8 +42,9 @@ std::shared_ptr<Schema> UavsSchema() {
       .Enum("layout", "grid",
             {"grid", "line", "linear", "circle", "matrix", "mesh", "random", "two_clusters"},
             "ground layout before take-off: grid/line (rows from a corner), the formation "
-            "shapes linear/circle/matrix/mesh/random (ArduSim's rules, docs/algorithms-planning.md) "
-            "or two_clusters (thesis Fig. 4.11); computed by the engine")
+            "shapes linear/circle/matrix/mesh/random (ArduSim's rules, "
+            "docs/algorithms-planning.md) or two_clusters (thesis Fig. 4.11); computed by the "
+            "engine")
       .Double("spacing_m", 10.0, 0.5, 1e5,
               "distance between neighbours on the ground (formation shapes: minimum distance) [m]")
       .Vec3("center_m", std::array<double, 3>{0, 0, 0}, "centre of the ground layout, ENU [m]")
