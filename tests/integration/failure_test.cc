@@ -88,7 +88,7 @@ TEST(BadInput, UnknownKeyIsRejectedWithFileAndLine) {
   std::string path = TestScenario("bad_unknown_key.yaml");
   CommandResult r = Swarmsim("run " + path + " --quiet --out " + FreshDir("bad"));
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.output, path + ":4: uavs.colour: unknown key (allowed: count, layout, spacing_m, center_m)\n");
+  EXPECT_EQ(r.output, path + ":4: uavs.colour: unknown key (allowed: count, layout, spacing_m, center_m, heading_deg, clusters)\n");
 }
 
 TEST(BadInput, EveryWrongValueIsReported) {
