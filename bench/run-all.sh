@@ -10,3 +10,8 @@ for n in 2 4 8; do
     tests/netns-exec.sh "$bin/swarmsim-bench-cosim" --participants "$n" --payload-bytes "$bytes" --steps 3000
   done
 done
+echo "# engine step cost (bench/engine)"
+"$bin/swarmsim_engine_bench" 10
+echo "# netsim channel cost (bench/netsim)"
+"$bin/netsim_bench"
+echo "# exact assignment vs scipy, take-off planning: see docs/performance.md (needs .venv-bench)"
