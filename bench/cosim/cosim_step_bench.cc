@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
   for (int i = 1; i <= participants; ++i) {
     pid_t pid = ::fork();
     if (pid == 0) {
-      cosim::LcmTransport transport(url, run_id);
+      cosim::LcmTransport transport(url);
       PayloadModel model(payload);
       cosim::Participant participant({"p" + std::to_string(i), i, run_id}, transport);
       participant.Run(model);
@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
     }
     children.push_back(pid);
   }
-  cosim::LcmTransport transport(url, run_id, cosim::LcmTransport::Role::kCoordinator);
+  cosim::LcmTransport transport(url, cosim::LcmTransport::Role::kCoordinator);
   cosim::CoordinatorOptions options;
   options.run_id = run_id;
   for (int i = 1; i <= participants; ++i) options.participants.push_back({i, "p" + std::to_string(i)});

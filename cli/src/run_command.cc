@@ -161,7 +161,7 @@ void Run::Prepare() {
 }
 
 void Run::Launch() {
-  transport_ = std::make_unique<cosim::LcmTransport>(url_, run_id_, cosim::LcmTransport::Role::kCoordinator);
+  transport_ = std::make_unique<cosim::LcmTransport>(url_, cosim::LcmTransport::Role::kCoordinator);
   if (options_.bus_loss > 0) {
     transport_ = std::make_unique<cosim::LossyTransport>(std::move(transport_), options_.bus_loss, 1);
   }

@@ -27,6 +27,15 @@ Coordinator::Coordinator(CoordinatorOptions options, Transport& transport)
       inbox_(0) {
   if (options_.observe_all) inbox_.WatchAll();
   for (const std::string& channel : options_.observe) inbox_.Watch(channel);
+  transport_.Subscribe(prefix_ + std::string(channels::kHello));
+  transport_.Subscribe(prefix_ + std::string(channels::kReady));
+  if (options_.observe_all) {
+    // Every data channel (STEP and RESEND are the coordinator's own or not for it, and
+    // are dropped by OnMessage).
+    transport_.Subscribe(prefix_ + ".*");
+  } else {
+    for (const std::string& channel : options_.observe) transport_.Subscribe(prefix_ + channel);
+  }
   transport_.SetHandler(
       [this](std::string_view channel, std::span<const std::uint8_t> data) { OnMessage(channel, data); });
 }

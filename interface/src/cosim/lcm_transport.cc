@@ -44,12 +44,17 @@ struct LcmTransport::Impl {
   }
 };
 
-LcmTransport::LcmTransport(const std::string& url, const std::string& run_id, Role role)
+LcmTransport::LcmTransport(const std::string& url, Role role)
     : impl_(std::make_unique<Impl>(url, UpstreamUrl(url), role == Role::kCoordinator)) {
   if (!impl_->down.good() || !impl_->up.good()) throw std::runtime_error("cannot open the LCM bus at " + url);
-  const std::string pattern = channels::Prefix(run_id) + ".*";
-  impl_->down.subscribe(pattern, &Impl::OnMessage, impl_.get());
-  if (impl_->listens_up) impl_->up.subscribe(pattern, &Impl::OnMessage, impl_.get());
+}
+
+void LcmTransport::Subscribe(const std::string& channel) {
+  if (IsUpstream(channel)) {
+    if (impl_->listens_up) impl_->up.subscribe(channel, &Impl::OnMessage, impl_.get());
+  } else {
+    impl_->down.subscribe(channel, &Impl::OnMessage, impl_.get());
+  }
 }
 
 LcmTransport::~LcmTransport() = default;

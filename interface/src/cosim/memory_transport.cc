@@ -19,6 +19,9 @@ class MemoryEndpoint final : public Transport {
 
   void SetHandler(Handler handler) override { handler_ = std::move(handler); }
 
+  // The in-memory bus delivers every message; handlers filter.
+  void Subscribe(const std::string&) override {}
+
   int Poll(std::chrono::microseconds timeout) override {
     std::deque<Entry> taken;
     {

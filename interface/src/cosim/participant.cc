@@ -50,7 +50,12 @@ void Participant::OnMessage(std::string_view channel, std::span<const std::uint8
 }
 
 void Participant::Run(Model& model) {
-  for (const std::string& channel : model.Subscriptions()) inbox_.Watch(channel);
+  transport_.Subscribe(prefix_ + std::string(channels::kStep));
+  transport_.Subscribe(prefix_ + std::string(channels::kResend));
+  for (const std::string& channel : model.Subscriptions()) {
+    inbox_.Watch(channel);
+    transport_.Subscribe(prefix_ + channel);
+  }
   last_heard_ = Clock::now();
   bool started = false;
   auto next_hello = Clock::now();

@@ -35,7 +35,7 @@ int ParticipantMain(int argc, char** argv, const std::string& program, const Mod
                            std::chrono::milliseconds(static_cast<long>(timeout_s * 1000))},
         scenario::Load(scenario_path), out_dir, module_index};
     std::unique_ptr<Model> model = factory(context);
-    std::unique_ptr<Transport> transport = std::make_unique<LcmTransport>(url, run_id);
+    std::unique_ptr<Transport> transport = std::make_unique<LcmTransport>(url);
     if (bus_loss > 0) {
       transport = std::make_unique<LossyTransport>(std::move(transport), bus_loss,
                                                    static_cast<std::uint64_t>(id) * 7919u);

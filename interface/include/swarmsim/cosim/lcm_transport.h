@@ -8,7 +8,9 @@
 
 namespace swarmsim::cosim {
 
-/// LCM transport receiving only the channels of one run ("SWARMSIM/<run_id>/...").
+/// LCM transport for the channels of one run ("SWARMSIM/<run_id>/..."). Each process
+/// subscribes only to what it reads, so that LCM's receive thread drops the rest
+/// without waking the process.
 ///
 /// Messages for the coordinator alone (HELLO, READY) travel on a second bus, the
 /// URL's port + 1, that only the coordinator listens to: participants never wake
@@ -20,11 +22,13 @@ class LcmTransport final : public Transport {
 
   /// Opens `url` (e.g. "udpm://239.255.76.67:7667?ttl=0") and its port + 1. Throws
   /// std::runtime_error with the URL in the message if LCM cannot start.
-  LcmTransport(const std::string& url, const std::string& run_id, Role role = Role::kParticipant);
+  LcmTransport(const std::string& url, Role role = Role::kParticipant);
   ~LcmTransport() override;
 
   void Publish(std::string_view channel, std::span<const std::uint8_t> data) override;
   void SetHandler(Handler handler) override;
+  /// HELLO and READY are taken from the coordinator's bus, everything else from the main one.
+  void Subscribe(const std::string& channel) override;
   int Poll(std::chrono::microseconds timeout) override;
 
  private:

@@ -17,6 +17,7 @@ class LossyTransport final : public Transport {
 
   void Publish(std::string_view channel, std::span<const std::uint8_t> data) override;
   void SetHandler(Handler handler) override;
+  void Subscribe(const std::string& channel) override { inner_->Subscribe(channel); }
   int Poll(std::chrono::microseconds timeout) override;
 
   /// Messages dropped so far.

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <span>
+#include <string>
 #include <string_view>
 
 namespace swarmsim::cosim {
@@ -23,8 +24,12 @@ class Transport {
   /// Publishes `data` on the full channel name `channel`. Delivery is best effort.
   virtual void Publish(std::string_view channel, std::span<const std::uint8_t> data) = 0;
 
-  /// Sets the function that receives every message of this run (replaces any earlier one).
+  /// Sets the function that receives the subscribed messages (replaces any earlier one).
   virtual void SetHandler(Handler handler) = 0;
+
+  /// Asks for the messages of full channel name `channel` (an LCM regular expression).
+  /// Transports may deliver more than was asked for; handlers filter.
+  virtual void Subscribe(const std::string& channel) = 0;
 
   /// Waits at most `timeout` for a message, then dispatches every pending one to the
   /// handler. Returns the number dispatched (0 on timeout).
