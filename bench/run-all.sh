@@ -5,9 +5,12 @@ cd "$(dirname "$0")/.."
 bin=build/bin
 echo "# machine: $(lscpu | sed -n 's/^Model name: *//p') ($(nproc) cores)"
 echo "# lockstep cost per step (bench/cosim)"
-for n in 2 4 8; do
-  for bytes in 1024 10240 102400; do
-    tests/netns-exec.sh "$bin/swarmsim-bench-cosim" --participants "$n" --payload-bytes "$bytes" --steps 3000
+for transport in shm lcm; do
+  for n in 2 4 8; do
+    for bytes in 1024 10240 102400; do
+      tests/netns-exec.sh "$bin/swarmsim-bench-cosim" --transport "$transport" --participants "$n" \
+        --payload-bytes "$bytes" --steps 3000
+    done
   done
 done
 echo "# engine step cost (bench/engine)"

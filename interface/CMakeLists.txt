@@ -33,6 +33,7 @@ swarmsim_add_library(cosim
   SOURCES
     src/cosim/memory_transport.cc
     src/cosim/lcm_transport.cc
+    src/cosim/shm_transport.cc
     src/cosim/lossy_transport.cc
     src/cosim/inbox.cc
     src/cosim/outbox.cc
@@ -53,7 +54,7 @@ swarmsim_add_library(participant_main
   DEPS swarmsim::cosim swarmsim::scenario CLI11::CLI11)
 
 swarmsim_add_test(cosim_test
-  SOURCES test/inbox_test.cc test/participant_test.cc
+  SOURCES test/inbox_test.cc test/participant_test.cc test/shm_transport_test.cc
   DEPS swarmsim::cosim)
 swarmsim_add_test(scenario_test
   SOURCES test/scenario_test.cc

@@ -1,19 +1,23 @@
-// Wall time per lockstep step over real LCM between real processes, against
-// the number of participants and the payload each publishes per step.
+// Wall time per lockstep step between real processes, over the shared-memory
+// bus or LCM, against the number of participants and the payload each
+// publishes per step.
 //
-//   swarmsim-bench-cosim [--participants N] [--payload-bytes B] [--steps S]
+//   swarmsim-bench-cosim [--transport shm|lcm] [--participants N] [--payload-bytes B] [--steps S]
 //
-// Run it inside a private network namespace: bench/run-all.sh does.
+// Run the LCM case inside a private network namespace: bench/run-all.sh does.
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
+#include <memory>
 #include <random>
+#include <string>
 
 #include "swarmsim/cosim/coordinator.h"
 #include "swarmsim/cosim/lcm_transport.h"
+#include "swarmsim/cosim/shm_transport.h"
 #include "swarmsim/metrics_t.hpp"
 
 namespace {
@@ -42,8 +46,10 @@ class PayloadModel : public cosim::Model {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"lockstep cost per step over LCM"};
+  CLI::App app{"lockstep cost per step"};
   int participants = 4, payload = 10240, steps = 5000;
+  std::string transport_name = "shm";
+  app.add_option("--transport", transport_name, "bus: shm or lcm")->check(CLI::IsMember({"shm", "lcm"}));
   app.add_option("--participants", participants, "participant processes")->check(CLI::Range(1, 64));
   app.add_option("--payload-bytes", payload, "bytes each participant publishes per step")->check(CLI::Range(0, 1 << 22));
   app.add_option("--steps", steps, "steps to time")->check(CLI::Range(10, 10'000'000));
@@ -52,26 +58,35 @@ int main(int argc, char** argv) {
   char run_id[16];
   std::snprintf(run_id, sizeof run_id, "b%07x", std::random_device{}() & 0xfffffff);
   const std::string url = "udpm://239.255.76.67:7669?ttl=0";
+  const std::string segment = std::string("swarmsim-bench-") + run_id;
+  const bool shm = transport_name == "shm";
+  std::unique_ptr<cosim::Transport> transport;  // the coordinator's, created before the children open it
+  if (shm) transport = std::make_unique<cosim::ShmTransport>(segment, cosim::ShmTransport::Role::kCoordinator);
   std::vector<pid_t> children;
   for (int i = 1; i <= participants; ++i) {
     pid_t pid = ::fork();
     if (pid == 0) {
-      cosim::LcmTransport transport(url);
+      std::unique_ptr<cosim::Transport> own;
+      if (shm) {
+        own = std::make_unique<cosim::ShmTransport>(segment, cosim::ShmTransport::Role::kParticipant);
+      } else {
+        own = std::make_unique<cosim::LcmTransport>(url);
+      }
       PayloadModel model(payload);
-      cosim::Participant participant({"p" + std::to_string(i), i, run_id}, transport);
+      cosim::Participant participant({"p" + std::to_string(i), i, run_id}, *own);
       participant.Run(model);
       ::_exit(0);
     }
     children.push_back(pid);
   }
-  cosim::LcmTransport transport(url, cosim::LcmTransport::Role::kCoordinator);
+  if (!shm) transport = std::make_unique<cosim::LcmTransport>(url, cosim::LcmTransport::Role::kCoordinator);
   cosim::CoordinatorOptions options;
   options.run_id = run_id;
   for (int i = 1; i <= participants; ++i) options.participants.push_back({i, "p" + std::to_string(i)});
   options.step_ns = 10'000'000;
   options.end_ns = static_cast<std::int64_t>(steps) * options.step_ns;
   options.end_when_done = false;
-  cosim::Coordinator coordinator(options, transport);
+  cosim::Coordinator coordinator(options, *transport);
   std::chrono::steady_clock::time_point start;
   coordinator.on_step = [&](const cosim::Window& window, const cosim::Inputs&) {
     if (window.step == 0) start = std::chrono::steady_clock::now();  // exclude start-up
@@ -86,7 +101,7 @@ int main(int argc, char** argv) {
         return std::all_of(children.begin(), children.end(), [](pid_t p) { return p < 0; });
       },
       std::chrono::seconds(5));
-  std::printf("participants=%d payload_bytes=%d steps=%d us_per_step=%.1f\n", participants, payload, steps,
-              wall_s / (steps - 1) * 1e6);
+  std::printf("transport=%s participants=%d payload_bytes=%d steps=%d us_per_step=%.1f\n", transport_name.c_str(),
+              participants, payload, steps, wall_s / (steps - 1) * 1e6);
   return 0;
 }

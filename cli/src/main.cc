@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--bus-loss", run.bus_loss, "testing: drop this fraction of bus messages in every process")
       ->check(CLI::Range(0.0, 0.9));
   run_cmd->add_flag("--quiet,-q", run.quiet, "no progress line and no summary");
+  run_cmd->add_option("--transport", run.transport, "override cosim.transport: auto, shm (shared memory) or lcm")
+      ->check(CLI::IsMember({"auto", "shm", "lcm"}));
 
   std::string validate_path;
   bool print_resolved = false;

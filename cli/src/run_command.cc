@@ -21,6 +21,7 @@
 #include "swarmsim/cosim/coordinator.h"
 #include "swarmsim/cosim/lcm_transport.h"
 #include "swarmsim/cosim/lossy_transport.h"
+#include "swarmsim/cosim/shm_transport.h"
 #include "swarmsim/interface/channels.h"
 #include "swarmsim/scenario/scenario.h"
 
@@ -107,6 +108,19 @@ std::vector<Participant> ParticipantsOf(const scenario::Scenario& s) {
   return list;
 }
 
+// `cosim.transport`: shm and lcm as asked; auto is shm unless a Python module
+// takes part (the Python package speaks LCM only).
+bool UsesSharedMemory(const scenario::Scenario& s, const std::vector<Participant>& participants) {
+  const std::string transport = s.resolved["cosim"]["transport"].as<std::string>();
+  bool python = false;
+  for (const Participant& p : participants) python = python || !p.leading_args.empty();
+  if (transport == "shm" && python) {
+    throw std::runtime_error(s.path + ": cosim.transport: shm cannot carry a `module: python` participant "
+                             "(the Python package speaks LCM); use auto or lcm");
+  }
+  return transport == "shm" || (transport == "auto" && !python);
+}
+
 // Everything one run needs while it goes.
 class Run {
  public:
@@ -126,7 +140,8 @@ class Run {
   RunOptions options_;
   scenario::Scenario scenario_;
   std::string out_dir_;
-  std::string run_id_, url_;
+  std::string run_id_, url_;  // url_: LCM URL, empty on the shared-memory bus
+  std::string shm_bus_;       // segment name of the shared-memory bus, empty on LCM
   std::vector<Participant> participants_;
   Launcher launcher_;
   std::unique_ptr<cosim::Transport> transport_;
@@ -144,15 +159,20 @@ void Run::Prepare() {
   const std::string resolved_path = out_dir_ + "/scenario.resolved.yaml";
   std::ofstream(resolved_path) << scenario::ToYaml(scenario_);
   run_id_ = NewRunId();
-  // SWARMSIM_LCM_PORT pins the port (runs then share a multicast group; the run id keeps them apart).
-  const char* pinned = std::getenv("SWARMSIM_LCM_PORT");
-  const int port = pinned ? std::stoi(pinned) : FreeUdpPort();
-  url_ = "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0";
   participants_ = ParticipantsOf(scenario_);
+  if (UsesSharedMemory(scenario_, participants_)) {
+    shm_bus_ = "swarmsim-" + run_id_;
+    report_.bus = "shm://" + shm_bus_;
+  } else {
+    // SWARMSIM_LCM_PORT pins the port (runs then share a multicast group; the run id keeps them apart).
+    const char* pinned = std::getenv("SWARMSIM_LCM_PORT");
+    const int port = pinned ? std::stoi(pinned) : FreeUdpPort();
+    url_ = "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0";
+    report_.bus = url_;
+  }
   report_.scenario_path = options_.scenario_path;
   report_.scenario_name = scenario_.resolved["name"].as<std::string>();
   report_.run_id = run_id_;
-  report_.lcm_url = url_;
   report_.seed = scenario_.seed();
   report_.uav_count = scenario_.uav_count();
   report_.step_s = static_cast<double>(scenario_.step_ns()) * 1e-9;
@@ -161,7 +181,11 @@ void Run::Prepare() {
 }
 
 void Run::Launch() {
-  transport_ = std::make_unique<cosim::LcmTransport>(url_, cosim::LcmTransport::Role::kCoordinator);
+  if (shm_bus_.empty()) {
+    transport_ = std::make_unique<cosim::LcmTransport>(url_, cosim::LcmTransport::Role::kCoordinator);
+  } else {
+    transport_ = std::make_unique<cosim::ShmTransport>(shm_bus_, cosim::ShmTransport::Role::kCoordinator);
+  }
   if (options_.bus_loss > 0) {
     transport_ = std::make_unique<cosim::LossyTransport>(std::move(transport_), options_.bus_loss, 1);
   }
@@ -169,7 +193,7 @@ void Run::Launch() {
   for (const Participant& p : participants_) {
     ChildSpec spec{p.name, p.program, p.leading_args, out_dir_ + "/logs/" + p.name + ".log"};
     spec.args.insert(spec.args.end(),
-                   {"--lcm-url", url_, "--run-id", run_id_, "--id", std::to_string(p.id), "--name", p.name,
+                   {shm_bus_.empty() ? "--lcm-url" : "--shm-bus", shm_bus_.empty() ? url_ : shm_bus_, "--run-id", run_id_, "--id", std::to_string(p.id), "--name", p.name,
                     "--scenario", out_dir_ + "/scenario.resolved.yaml", "--out", out_dir_,
                     "--coordinator-timeout", std::to_string(std::max(10.0, 2.5 * timeout_s))});
     if (p.module_index >= 0) {
@@ -303,6 +327,7 @@ int RunScenario(const RunOptions& options) {
     return 2;
   }
   if (options.seed) s.resolved["seed"] = *options.seed;
+  if (!options.transport.empty()) s.resolved["cosim"]["transport"] = options.transport;
   std::string out = options.out_dir.empty() ? "runs/" + fs::path(options.scenario_path).stem().string()
                                             : options.out_dir;
   struct sigaction action {};

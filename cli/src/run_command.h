@@ -16,6 +16,7 @@ struct RunOptions {
   double realtime_factor = 0;          ///< >0: pace sim time to wall time x factor
   double bus_loss = 0;                 ///< testing: fraction of bus messages every process drops
   bool quiet = false;                  ///< no progress line, no summary
+  std::string transport;               ///< overrides cosim.transport ("" = the scenario's)
 };
 
 /// Runs one scenario. Returns the process exit code: 0 done, 1 the run failed,

@@ -61,7 +61,7 @@ void WriteRunJson(const std::string& path, const RunReport& r) {
   j["step_s"] = r.step_s;
   j["ended_early"] = r.ended_early;
   j["run_id"] = r.run_id;
-  j["lcm_url"] = r.lcm_url;
+  j["bus"] = r.bus;
   j["versions"] = {{"swarmsim", kVersion},
                    {"lcm", std::to_string(LCM_MAJOR_VERSION) + "." + std::to_string(LCM_MINOR_VERSION) + "." +
                                std::to_string(LCM_MICRO_VERSION)},

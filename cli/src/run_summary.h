@@ -25,7 +25,7 @@ struct RunReport {
   std::string scenario_path;       ///< scenario file as given
   std::string scenario_name;       ///< its `name:`
   std::string run_id;              ///< run id on the bus
-  std::string lcm_url;             ///< the bus
+  std::string bus;                 ///< the bus: "shm://<name>" or the LCM URL
   std::uint64_t seed = 0;          ///< seed of the run
   int uav_count = 0;               ///< swarm size
   double sim_time_s = 0;           ///< sim time reached [s]

@@ -99,10 +99,27 @@ TEST(Run, AnotherSeedIsAnotherRun) {
 
 TEST(Run, LossOnTheBusLeavesOutputsBitIdentical) {
   std::string clean = RunSmall("lossless");
-  std::string lossy = RunSmall("lossy", "--bus-loss 0.05");
+  std::string lossy_shm = RunSmall("lossy_shm", "--bus-loss 0.05 --transport shm");
+  std::string lossy_lcm = RunSmall("lossy_lcm", "--bus-loss 0.05 --transport lcm");
   for (const char* file : kOutputs) {
-    EXPECT_EQ(ReadFile(clean + "/" + file), ReadFile(lossy + "/" + file)) << file << " differs";
+    EXPECT_EQ(ReadFile(clean + "/" + file), ReadFile(lossy_shm + "/" + file)) << file << " differs (shm)";
+    EXPECT_EQ(ReadFile(clean + "/" + file), ReadFile(lossy_lcm + "/" + file)) << file << " differs (lcm)";
   }
+}
+
+TEST(Run, SharedMemoryAndLcmGiveIdenticalOutputs) {
+  std::string shm = RunSmall("on_shm", "--transport shm");
+  std::string lcm = RunSmall("on_lcm", "--transport lcm");
+  for (const char* file : kOutputs) {
+    EXPECT_EQ(ReadFile(shm + "/" + file), ReadFile(lcm + "/" + file)) << file << " differs";
+  }
+  nlohmann::json run_shm = nlohmann::json::parse(ReadFile(shm + "/run.json"));
+  nlohmann::json run_lcm = nlohmann::json::parse(ReadFile(lcm + "/run.json"));
+  EXPECT_EQ(run_shm["bus"], "shm://swarmsim-" + run_shm["run_id"].get<std::string>());
+  EXPECT_TRUE(run_lcm["bus"].get<std::string>().starts_with("udpm://239.255.76.67:")) << run_lcm["bus"];
+  EXPECT_TRUE(run_lcm["bus"].get<std::string>().ends_with("?ttl=0")) << run_lcm["bus"];
+  // The coordinator removed the segment.
+  EXPECT_FALSE(std::ifstream("/dev/shm/swarmsim-" + run_shm["run_id"].get<std::string>()).good());
 }
 
 TEST(Run, TwoRunsOnOneBusNeverHearEachOther) {
@@ -111,8 +128,8 @@ TEST(Run, TwoRunsOnOneBusNeverHearEachOther) {
   std::string alone = RunSmall("alone");
   std::string a = FreshDir("together_a"), b = FreshDir("together_b");
   std::string scenario = TestScenario("heartbeat_small.yaml");
-  CommandResult r = Shell("export SWARMSIM_LCM_PORT=7667; $SWARMSIM run " + scenario + " --quiet --out " + a +
-                          " & first=$!; $SWARMSIM run " + scenario + " --quiet --out " + b +
+  CommandResult r = Shell("export SWARMSIM_LCM_PORT=7667; $SWARMSIM run " + scenario + " --transport lcm --quiet --out " +
+                          a + " & first=$!; $SWARMSIM run " + scenario + " --transport lcm --quiet --out " + b +
                           " && wait $first");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* file : kOutputs) {
@@ -121,7 +138,7 @@ TEST(Run, TwoRunsOnOneBusNeverHearEachOther) {
   }
   nlohmann::json run_a = nlohmann::json::parse(ReadFile(a + "/run.json"));
   nlohmann::json run_b = nlohmann::json::parse(ReadFile(b + "/run.json"));
-  EXPECT_EQ(run_a["lcm_url"], run_b["lcm_url"]);
+  EXPECT_EQ(run_a["bus"], run_b["bus"]);
   EXPECT_NE(run_a["run_id"], run_b["run_id"]);
 }
 

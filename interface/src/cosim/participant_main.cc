@@ -8,6 +8,7 @@
 
 #include "swarmsim/cosim/lcm_transport.h"
 #include "swarmsim/cosim/lossy_transport.h"
+#include "swarmsim/cosim/shm_transport.h"
 
 namespace swarmsim::cosim {
 
@@ -15,10 +16,13 @@ int ParticipantMain(int argc, char** argv, const std::string& program, const Mod
   // A participant never outlives its coordinator.
   ::prctl(PR_SET_PDEATHSIG, SIGTERM);
   CLI::App app{program + ": a swarmsim co-simulation participant, started by `swarmsim run`"};
-  std::string url, run_id, name, scenario_path, out_dir;
+  std::string url, shm_bus, run_id, name, scenario_path, out_dir;
   int id = 0, module_index = -1;
   double bus_loss = 0, timeout_s = 10;
-  app.add_option("--lcm-url", url, "LCM URL of the run's bus")->required();
+  CLI::Option_group* bus = app.add_option_group("bus", "the run's bus: exactly one of");
+  bus->add_option("--lcm-url", url, "LCM URL of the run's bus");
+  bus->add_option("--shm-bus", shm_bus, "name of the run's shared-memory bus (in /dev/shm)");
+  bus->require_option(1);
   app.add_option("--run-id", run_id, "run id carried by every channel")->required();
   app.add_option("--id", id, "participant id (>= 1)")->required()->check(CLI::PositiveNumber);
   app.add_option("--name", name, "participant name")->required();
@@ -35,7 +39,12 @@ int ParticipantMain(int argc, char** argv, const std::string& program, const Mod
                            std::chrono::milliseconds(static_cast<long>(timeout_s * 1000))},
         scenario::Load(scenario_path), out_dir, module_index};
     std::unique_ptr<Model> model = factory(context);
-    std::unique_ptr<Transport> transport = std::make_unique<LcmTransport>(url);
+    std::unique_ptr<Transport> transport;
+    if (!shm_bus.empty()) {
+      transport = std::make_unique<ShmTransport>(shm_bus, ShmTransport::Role::kParticipant);
+    } else {
+      transport = std::make_unique<LcmTransport>(url);
+    }
     if (bus_loss > 0) {
       transport = std::make_unique<LossyTransport>(std::move(transport), bus_loss,
                                                    static_cast<std::uint64_t>(id) * 7919u);

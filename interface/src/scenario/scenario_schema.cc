@@ -14,7 +14,10 @@ std::shared_ptr<Schema> CosimSchema() {
       .Double("timeout_s", 3.0, 0.1, 3600.0,
               "a participant silent this long during a step fails the run [s]")
       .Double("startup_timeout_s", 30.0, 1.0, 3600.0, "time every participant has to join [s]")
-      .Bool("end_when_done", true, "end the run early once every algorithm module is done");
+      .Bool("end_when_done", true, "end the run early once every algorithm module is done")
+      .Enum("transport", "auto", {"auto", "shm", "lcm"},
+            "bus between the processes: shared memory (this host), LCM over UDP multicast, or "
+            "auto = shm unless a Python module takes part (Python participants speak LCM)");
   return s;
 }
 

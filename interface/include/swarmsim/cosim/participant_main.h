@@ -1,7 +1,7 @@
 // The main() shared by every participant program (engine, netsim, modules):
 // command-line options, the transport, the resolved scenario, error reporting.
 //
-//   swarmsim-<x> --lcm-url URL --run-id ID --id N --name NAME --scenario FILE --out DIR
+//   swarmsim-<x> (--shm-bus NAME | --lcm-url URL) --run-id ID --id N --name NAME --scenario FILE --out DIR
 //                [--module-index I] [--bus-loss P]
 //
 // The coordinator (`swarmsim run`) passes these; users do not start participants by hand.

@@ -1,0 +1,54 @@
+// The same-host bus: one shared-memory ring that every process of a run maps.
+// A publish is a copy into the ring and, for each process that subscribed to
+// the channel and sleeps, one futex wake; nothing else wakes a process. It is
+// the default when every participant is a C++ process on this host; LCM
+// (lcm_transport.h) stays for Python participants and multi-host runs.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "swarmsim/cosim/transport.h"
+
+namespace swarmsim::cosim {
+
+/// Shared-memory transport of one run. The coordinator creates the segment
+/// (`/dev/shm/<name>`), participants open it; it holds a byte ring of messages
+/// and one slot per reader (its subscriptions and its wake word). A reader that
+/// falls a whole ring behind loses the overwritten messages, which the lockstep
+/// protocol re-requests like lost datagrams.
+class ShmTransport final : public Transport {
+ public:
+  /// Who creates the segment.
+  enum class Role { kParticipant, kCoordinator };
+
+  /// Default ring size [bytes] (tmpfs pages are only allocated when touched).
+  static constexpr std::size_t kDefaultRingBytes = std::size_t{64} << 20;
+  /// Most readers (processes) one segment serves.
+  static constexpr int kMaxReaders = 64;
+
+  /// Coordinator: creates segment `name` (a single path component, e.g.
+  /// "swarmsim-<run_id>") with a ring of `ring_bytes`, failing if it exists.
+  /// Participant: opens the existing segment. Throws std::runtime_error naming
+  /// the segment and the system error.
+  ShmTransport(const std::string& name, Role role, std::size_t ring_bytes = kDefaultRingBytes);
+  /// Frees this process's reader slot; the coordinator also removes the name.
+  ~ShmTransport() override;
+
+  /// Copies the message into the ring; wakes the sleeping readers subscribed to `channel`.
+  /// Throws std::runtime_error if the message is larger than a quarter of the ring.
+  void Publish(std::string_view channel, std::span<const std::uint8_t> data) override;
+  void SetHandler(Handler handler) override;
+  /// `channel` is an LCM-style regular expression matched against whole channel names.
+  void Subscribe(const std::string& channel) override;
+  int Poll(std::chrono::microseconds timeout) override;
+
+  /// Messages this reader lost because the ring overtook it (for tests and logs).
+  std::uint64_t overrun_count() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace swarmsim::cosim

@@ -1,0 +1,346 @@
+#include "swarmsim/cosim/shm_transport.h"
+
+#include <fcntl.h>
+#include <linux/futex.h>
+#include <pthread.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <regex>
+#include <stdexcept>
+#include <unordered_map>
+#include <vector>
+
+namespace swarmsim::cosim {
+
+namespace {
+
+constexpr std::uint64_t kMagic = 0x53574D53484D3031ULL;  // "SWMSHM01"
+constexpr int kMaxPatterns = 32;
+constexpr std::size_t kPatternBytes = 192;
+constexpr std::size_t kAlign = 16;
+
+// One process's place in the segment. The owner writes its patterns before it
+// first sleeps; publishers read them to decide whom to wake.
+struct ReaderSlot {
+  std::atomic<std::uint32_t> in_use;      // 0 free, 1 taken (claimed by compare-exchange)
+  std::atomic<std::uint32_t> wake;        // futex word, bumped by publishers
+  std::atomic<std::uint32_t> sleeping;    // 1 while the owner waits on `wake`
+  std::atomic<std::uint32_t> generation;  // bumped when the patterns change; odd while writing
+  std::uint32_t pattern_count;
+  char patterns[kMaxPatterns][kPatternBytes];
+};
+
+struct Header {
+  std::atomic<std::uint64_t> magic;     // kMagic once the creator has set the segment up
+  std::uint64_t ring_bytes;
+  std::int32_t creator_pid;
+  pthread_mutex_t write_lock;           // process-shared, robust
+  std::atomic<std::uint64_t> reserved;  // end of the record being written (absolute offset)
+  std::atomic<std::uint64_t> committed;  // end of the last complete record (absolute offset)
+  ReaderSlot slots[ShmTransport::kMaxReaders];
+};
+
+// Every record starts on a 16-byte boundary and never wraps around the ring end.
+struct RecordHeader {
+  std::uint32_t total;        // bytes including this header and padding
+  std::uint32_t channel_len;  // 0 for a padding record
+  std::uint32_t data_len;
+  std::uint32_t padding;      // 1 for a padding record (skips to the ring's end)
+};
+static_assert(sizeof(RecordHeader) == kAlign);
+
+std::size_t AlignUp(std::size_t n) { return (n + kAlign - 1) / kAlign * kAlign; }
+
+std::string SegmentPath(const std::string& name) { return "/" + name; }
+
+std::runtime_error SystemError(const std::string& what, const std::string& name) {
+  return std::runtime_error(what + " shared-memory bus /dev/shm/" + name + ": " + std::strerror(errno));
+}
+
+long Futex(std::atomic<std::uint32_t>* word, int op, std::uint32_t value, const timespec* timeout) {
+  return ::syscall(SYS_futex, reinterpret_cast<std::uint32_t*>(word), op, value, timeout, nullptr, 0);
+}
+
+// Full-name match of an LCM channel pattern (LCM anchors its regular expressions).
+bool Matches(const std::regex& pattern, std::string_view channel) {
+  return std::regex_match(channel.begin(), channel.end(), pattern);
+}
+
+}  // namespace
+
+struct ShmTransport::Impl {
+  std::string name;
+  bool owner = false;
+  Header* header = nullptr;
+  std::uint8_t* ring = nullptr;
+  std::size_t mapped_bytes = 0;
+  int slot_index = -1;
+  std::uint64_t cursor = 0;
+  std::uint64_t overruns = 0;
+  Handler handler;
+  std::vector<std::regex> subscriptions;
+  std::unordered_map<std::string, bool> wanted;  // channel -> matches a subscription
+  std::vector<std::uint8_t> scratch;
+
+  // Publisher side: which slots want which channel, valid for the slot's generation.
+  struct SlotMatch {
+    std::uint32_t generation = 1;  // odd = never computed
+    bool wants = true;
+  };
+  std::unordered_map<std::string, std::vector<SlotMatch>> slot_matches;
+  std::vector<std::vector<std::regex>> foreign_patterns =
+      std::vector<std::vector<std::regex>>(kMaxReaders);
+  std::vector<std::uint32_t> foreign_generation = std::vector<std::uint32_t>(kMaxReaders, 1);
+
+  ReaderSlot& slot() { return header->slots[slot_index]; }
+
+  bool SlotWants(int k, const std::string& channel, std::vector<SlotMatch>& cache);
+  void WakeSubscribers(const std::string& channel);
+  int Drain();
+};
+
+bool ShmTransport::Impl::SlotWants(int k, const std::string& channel, std::vector<SlotMatch>& cache) {
+  ReaderSlot& s = header->slots[k];
+  const std::uint32_t generation = s.generation.load(std::memory_order_acquire);
+  if (generation % 2 == 1) return true;  // being written: wake to be safe
+  SlotMatch& m = cache[k];
+  if (m.generation == generation) return m.wants;
+  if (foreign_generation[k] != generation) {
+    std::vector<std::regex> patterns;
+    const std::uint32_t count = std::min<std::uint32_t>(s.pattern_count, kMaxPatterns);
+    for (std::uint32_t p = 0; p < count; ++p) {
+      patterns.emplace_back(std::string(s.patterns[p], ::strnlen(s.patterns[p], kPatternBytes)));
+    }
+    if (s.generation.load(std::memory_order_acquire) != generation) return true;
+    foreign_patterns[k] = std::move(patterns);
+    foreign_generation[k] = generation;
+  }
+  bool wants = false;
+  for (const std::regex& pattern : foreign_patterns[k]) wants = wants || Matches(pattern, channel);
+  m = {generation, wants};
+  return wants;
+}
+
+void ShmTransport::Impl::WakeSubscribers(const std::string& channel) {
+  std::vector<SlotMatch>& cache = slot_matches.try_emplace(channel, kMaxReaders).first->second;
+  for (int k = 0; k < kMaxReaders; ++k) {
+    ReaderSlot& s = header->slots[k];
+    if (k == slot_index || s.in_use.load(std::memory_order_acquire) == 0) continue;
+    if (!SlotWants(k, channel, cache)) continue;
+    s.wake.fetch_add(1, std::memory_order_seq_cst);
+    if (s.sleeping.load(std::memory_order_seq_cst) != 0) Futex(&s.wake, FUTEX_WAKE, 1, nullptr);
+  }
+}
+
+int ShmTransport::Impl::Drain() {
+  const std::uint64_t ring_bytes = header->ring_bytes;
+  int dispatched = 0;
+  // A record read at `cursor` is intact if no writer had reserved past cursor + ring.
+  const auto intact = [&] {
+    return header->reserved.load(std::memory_order_acquire) <= cursor + ring_bytes;
+  };
+  const auto overrun = [&] {
+    ++overruns;
+    cursor = header->committed.load(std::memory_order_acquire);
+  };
+  while (true) {
+    const std::uint64_t end = header->committed.load(std::memory_order_acquire);
+    if (cursor == end) return dispatched;
+    if (end - cursor > ring_bytes) {
+      overrun();
+      continue;
+    }
+    const std::uint8_t* at = ring + cursor % ring_bytes;
+    RecordHeader rh;
+    std::memcpy(&rh, at, sizeof rh);
+    const bool sane = rh.total >= kAlign && rh.total % kAlign == 0 && rh.total <= end - cursor &&
+                      sizeof rh + rh.channel_len + rh.data_len <= rh.total;
+    if (!sane || !intact()) {
+      overrun();
+      continue;
+    }
+    if (rh.padding != 0) {
+      cursor += rh.total;
+      continue;
+    }
+    std::string channel(reinterpret_cast<const char*>(at + sizeof rh), rh.channel_len);
+    if (!intact()) {
+      overrun();
+      continue;
+    }
+    auto [it, fresh] = wanted.try_emplace(channel, false);
+    if (fresh) {
+      for (const std::regex& pattern : subscriptions) it->second = it->second || Matches(pattern, channel);
+    }
+    if (it->second && handler) {
+      scratch.assign(at + sizeof rh + rh.channel_len, at + sizeof rh + rh.channel_len + rh.data_len);
+      if (!intact()) {
+        overrun();
+        continue;
+      }
+      cursor += rh.total;
+      handler(channel, scratch);
+      ++dispatched;
+    } else {
+      cursor += rh.total;
+    }
+  }
+}
+
+ShmTransport::ShmTransport(const std::string& name, Role role, std::size_t ring_bytes)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.name = name;
+  m.owner = role == Role::kCoordinator;
+  const std::string path = SegmentPath(name);
+  int fd = -1;
+  if (m.owner) {
+    ring_bytes = AlignUp(std::max<std::size_t>(ring_bytes, 1 << 16));
+    fd = ::shm_open(path.c_str(), O_RDWR | O_CREAT | O_EXCL, 0600);
+    if (fd < 0) throw SystemError("cannot create the", name);
+    m.mapped_bytes = AlignUp(sizeof(Header)) + ring_bytes;
+    if (::ftruncate(fd, static_cast<off_t>(m.mapped_bytes)) != 0) {
+      ::close(fd);
+      ::shm_unlink(path.c_str());
+      throw SystemError("cannot size the", name);
+    }
+  } else {
+    fd = ::shm_open(path.c_str(), O_RDWR, 0);
+    if (fd < 0) throw SystemError("cannot open the", name);
+    struct stat st {};
+    if (::fstat(fd, &st) != 0 || static_cast<std::size_t>(st.st_size) <= sizeof(Header)) {
+      ::close(fd);
+      throw std::runtime_error("shared-memory bus /dev/shm/" + name + " is not a swarmsim bus");
+    }
+    m.mapped_bytes = static_cast<std::size_t>(st.st_size);
+  }
+  void* base = ::mmap(nullptr, m.mapped_bytes, PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0);
+  ::close(fd);
+  if (base == MAP_FAILED) {
+    if (m.owner) ::shm_unlink(path.c_str());
+    throw SystemError("cannot map the", name);
+  }
+  m.header = static_cast<Header*>(base);
+  m.ring = static_cast<std::uint8_t*>(base) + AlignUp(sizeof(Header));
+  if (m.owner) {
+    // A fresh tmpfs file is zero-filled: the atomics and slots start at 0.
+    m.header->ring_bytes = ring_bytes;
+    m.header->creator_pid = static_cast<std::int32_t>(::getpid());
+    pthread_mutexattr_t attr;
+    pthread_mutexattr_init(&attr);
+    pthread_mutexattr_setpshared(&attr, PTHREAD_PROCESS_SHARED);
+    pthread_mutexattr_setrobust(&attr, PTHREAD_MUTEX_ROBUST);
+    pthread_mutex_init(&m.header->write_lock, &attr);
+    pthread_mutexattr_destroy(&attr);
+    m.header->magic.store(kMagic, std::memory_order_release);
+  } else if (m.header->magic.load(std::memory_order_acquire) != kMagic ||
+             AlignUp(sizeof(Header)) + m.header->ring_bytes != m.mapped_bytes) {
+    ::munmap(base, m.mapped_bytes);
+    throw std::runtime_error("shared-memory bus /dev/shm/" + name + " is not a swarmsim bus (or not ready)");
+  }
+  for (int k = 0; k < kMaxReaders && m.slot_index < 0; ++k) {
+    std::uint32_t expected = 0;
+    if (m.header->slots[k].in_use.compare_exchange_strong(expected, 1)) m.slot_index = k;
+  }
+  if (m.slot_index < 0) {
+    ::munmap(base, m.mapped_bytes);
+    throw std::runtime_error("shared-memory bus /dev/shm/" + name + " has no free reader slot (" +
+                             std::to_string(kMaxReaders) + " processes)");
+  }
+  ReaderSlot& s = m.slot();
+  s.generation.fetch_add(1);  // odd: writing
+  s.pattern_count = 0;
+  s.sleeping.store(0);
+  s.generation.fetch_add(1);
+  m.cursor = m.header->committed.load(std::memory_order_acquire);
+}
+
+ShmTransport::~ShmTransport() {
+  Impl& m = *impl_;
+  m.slot().in_use.store(0, std::memory_order_release);
+  ::munmap(m.header, m.mapped_bytes);
+  if (m.owner) ::shm_unlink(SegmentPath(m.name).c_str());
+}
+
+void ShmTransport::Publish(std::string_view channel, std::span<const std::uint8_t> data) {
+  Impl& m = *impl_;
+  Header& h = *m.header;
+  const std::size_t need = AlignUp(sizeof(RecordHeader) + channel.size() + data.size());
+  if (need > h.ring_bytes / 4) {
+    throw std::runtime_error("message of " + std::to_string(data.size()) + " bytes on " + std::string(channel) +
+                             " does not fit the shared-memory bus (ring " + std::to_string(h.ring_bytes) +
+                             " bytes)");
+  }
+  if (pthread_mutex_lock(&h.write_lock) == EOWNERDEAD) {
+    // A writer died holding the lock; its record was never committed.
+    pthread_mutex_consistent(&h.write_lock);
+  }
+  std::uint64_t pos = h.committed.load(std::memory_order_relaxed);
+  const std::uint64_t to_end = h.ring_bytes - pos % h.ring_bytes;
+  const bool wrap = to_end < need;
+  h.reserved.store(pos + (wrap ? to_end : 0) + need, std::memory_order_seq_cst);
+  if (wrap) {
+    const RecordHeader pad{static_cast<std::uint32_t>(to_end), 0, 0, 1};
+    std::memcpy(m.ring + pos % h.ring_bytes, &pad, sizeof pad);
+    pos += to_end;
+  }
+  std::uint8_t* at = m.ring + pos % h.ring_bytes;
+  const RecordHeader rh{static_cast<std::uint32_t>(need), static_cast<std::uint32_t>(channel.size()),
+                        static_cast<std::uint32_t>(data.size()), 0};
+  std::memcpy(at, &rh, sizeof rh);
+  std::memcpy(at + sizeof rh, channel.data(), channel.size());
+  if (!data.empty()) std::memcpy(at + sizeof rh + channel.size(), data.data(), data.size());
+  h.committed.store(pos + need, std::memory_order_seq_cst);
+  pthread_mutex_unlock(&h.write_lock);
+  m.WakeSubscribers(std::string(channel));
+}
+
+void ShmTransport::SetHandler(Handler handler) { impl_->handler = std::move(handler); }
+
+void ShmTransport::Subscribe(const std::string& channel) {
+  Impl& m = *impl_;
+  ReaderSlot& s = m.slot();
+  if (s.pattern_count >= static_cast<std::uint32_t>(kMaxPatterns) || channel.size() >= kPatternBytes) {
+    throw std::runtime_error("shared-memory bus: too many or too long subscriptions (" + channel + ")");
+  }
+  m.subscriptions.emplace_back(channel);
+  m.wanted.clear();
+  s.generation.fetch_add(1, std::memory_order_acq_rel);  // odd: publishers wake us meanwhile
+  std::memcpy(s.patterns[s.pattern_count], channel.c_str(), channel.size() + 1);
+  ++s.pattern_count;
+  s.generation.fetch_add(1, std::memory_order_acq_rel);
+}
+
+int ShmTransport::Poll(std::chrono::microseconds timeout) {
+  Impl& m = *impl_;
+  ReaderSlot& s = m.slot();
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (true) {
+    if (const int n = m.Drain(); n > 0) return n;
+    const std::uint32_t seen = s.wake.load(std::memory_order_seq_cst);
+    s.sleeping.store(1, std::memory_order_seq_cst);
+    if (m.header->committed.load(std::memory_order_seq_cst) != m.cursor) {
+      s.sleeping.store(0, std::memory_order_relaxed);
+      continue;
+    }
+    const auto left = deadline - std::chrono::steady_clock::now();
+    if (left <= std::chrono::nanoseconds::zero()) {
+      s.sleeping.store(0, std::memory_order_relaxed);
+      return 0;
+    }
+    const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(left).count();
+    const timespec wait{static_cast<time_t>(ns / 1'000'000'000), static_cast<long>(ns % 1'000'000'000)};
+    Futex(&s.wake, FUTEX_WAIT, seen, &wait);
+    s.sleeping.store(0, std::memory_order_relaxed);
+  }
+}
+
+std::uint64_t ShmTransport::overrun_count() const { return impl_->overruns; }
+
+}  // namespace swarmsim::cosim

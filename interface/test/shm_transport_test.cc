@@ -1,0 +1,180 @@
+// The shared-memory bus: delivery, subscriptions, the ring's wrap-around and
+// overrun, errors, and delivery between real processes.
+#include "swarmsim/cosim/shm_transport.h"
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+namespace swarmsim::cosim {
+namespace {
+
+using namespace std::chrono_literals;
+
+struct Received {
+  std::string channel;
+  std::vector<std::uint8_t> data;
+};
+
+std::string UniqueName(const char* what) {
+  return "swarmsim-test-" + std::string(what) + "-" + std::to_string(::getpid());
+}
+
+std::vector<std::uint8_t> Bytes(std::size_t n, std::uint8_t seed) {
+  std::vector<std::uint8_t> b(n);
+  for (std::size_t i = 0; i < n; ++i) b[i] = static_cast<std::uint8_t>(seed + 31 * i);
+  return b;
+}
+
+void Collect(ShmTransport& t, std::vector<Received>& into) {
+  t.SetHandler([&into](std::string_view channel, std::span<const std::uint8_t> data) {
+    into.push_back({std::string(channel), {data.begin(), data.end()}});
+  });
+}
+
+TEST(ShmTransport, DeliversSubscribedChannelsOnlyInOrder) {
+  const std::string name = UniqueName("order");
+  ShmTransport coordinator(name, ShmTransport::Role::kCoordinator, 1 << 16);
+  ShmTransport participant(name, ShmTransport::Role::kParticipant);
+  std::vector<Received> got;
+  Collect(participant, got);
+  participant.Subscribe("SWARMSIM/r1/STEP");
+  participant.Subscribe("SWARMSIM/r1/DATA.*");
+  coordinator.Publish("SWARMSIM/r1/STEP", Bytes(10, 1));
+  coordinator.Publish("SWARMSIM/r1/READY", Bytes(10, 2));      // not subscribed
+  coordinator.Publish("SWARMSIM/r1/DATA_A", Bytes(0, 3));      // empty payload
+  coordinator.Publish("SWARMSIM/r2/STEP", Bytes(10, 4));       // another run
+  coordinator.Publish("SWARMSIM/r1/DATA_B", Bytes(5000, 5));
+  EXPECT_EQ(participant.Poll(0us), 3);
+  ASSERT_EQ(got.size(), 3u);
+  EXPECT_EQ(got[0].channel, "SWARMSIM/r1/STEP");
+  EXPECT_EQ(got[0].data, Bytes(10, 1));
+  EXPECT_EQ(got[1].channel, "SWARMSIM/r1/DATA_A");
+  EXPECT_TRUE(got[1].data.empty());
+  EXPECT_EQ(got[2].data, Bytes(5000, 5));
+  EXPECT_EQ(participant.Poll(1ms), 0);
+  EXPECT_EQ(participant.overrun_count(), 0u);
+}
+
+TEST(ShmTransport, WrapsAroundTheRingWithoutLosingBytes) {
+  const std::string name = UniqueName("wrap");
+  ShmTransport coordinator(name, ShmTransport::Role::kCoordinator, 1 << 16);
+  ShmTransport participant(name, ShmTransport::Role::kParticipant);
+  std::vector<Received> got;
+  Collect(participant, got);
+  participant.Subscribe("C.*");
+  // 200 messages of odd sizes through a 64 KiB ring, read every few messages.
+  std::size_t expected = 0;
+  for (int k = 0; k < 200; ++k) {
+    coordinator.Publish("C" + std::to_string(k), Bytes(997 + 13 * (k % 7), static_cast<std::uint8_t>(k)));
+    if (k % 5 == 4) expected += participant.Poll(0us);
+  }
+  expected += participant.Poll(0us);
+  ASSERT_EQ(expected, 200u);
+  for (int k = 0; k < 200; ++k) {
+    EXPECT_EQ(got[k].channel, "C" + std::to_string(k));
+    EXPECT_EQ(got[k].data, Bytes(997 + 13 * (k % 7), static_cast<std::uint8_t>(k))) << k;
+  }
+  EXPECT_EQ(participant.overrun_count(), 0u);
+}
+
+TEST(ShmTransport, AReaderOvertakenByTheRingLosesMessagesNotTheBus) {
+  const std::string name = UniqueName("overrun");
+  ShmTransport coordinator(name, ShmTransport::Role::kCoordinator, 1 << 16);
+  ShmTransport participant(name, ShmTransport::Role::kParticipant);
+  std::vector<Received> got;
+  Collect(participant, got);
+  participant.Subscribe(".*");
+  for (int k = 0; k < 100; ++k) coordinator.Publish("X", Bytes(4000, 0));  // 400 KB through 64 KiB
+  participant.Poll(0us);
+  EXPECT_GT(participant.overrun_count(), 0u);
+  for (const Received& r : got) EXPECT_EQ(r.data, Bytes(4000, 0));  // whatever arrived is intact
+  got.clear();
+  coordinator.Publish("Y", Bytes(10, 9));
+  EXPECT_EQ(participant.Poll(0us), 1);
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].channel, "Y");
+}
+
+TEST(ShmTransport, ErrorsNameTheSegment) {
+  const std::string name = UniqueName("errors");
+  try {
+    ShmTransport missing(name, ShmTransport::Role::kParticipant);
+    FAIL() << "opened a segment that does not exist";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "cannot open the shared-memory bus /dev/shm/" + name + ": No such file or directory");
+  }
+  ShmTransport coordinator(name, ShmTransport::Role::kCoordinator, 1 << 16);
+  try {
+    ShmTransport twice(name, ShmTransport::Role::kCoordinator, 1 << 16);
+    FAIL() << "created the same segment twice";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "cannot create the shared-memory bus /dev/shm/" + name + ": File exists");
+  }
+  try {
+    coordinator.Publish("BIG", Bytes(20000, 0));
+    FAIL() << "published more than a quarter of the ring";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "message of 20000 bytes on BIG does not fit the shared-memory bus (ring 65536 bytes)");
+  }
+}
+
+TEST(ShmTransport, TheCoordinatorRemovesTheSegment) {
+  const std::string name = UniqueName("unlink");
+  { ShmTransport coordinator(name, ShmTransport::Role::kCoordinator, 1 << 16); }
+  EXPECT_THROW(ShmTransport(name, ShmTransport::Role::kParticipant), std::runtime_error);
+}
+
+// A child process echoes every PING as PONG; the parent sleeps in Poll and must
+// be woken by the child's publish, 1000 round trips.
+TEST(ShmTransport, WakesASleepingProcess) {
+  const std::string name = UniqueName("pingpong");
+  ShmTransport parent(name, ShmTransport::Role::kCoordinator, 1 << 20);
+  std::vector<Received> got;
+  Collect(parent, got);
+  parent.Subscribe("PONG|HELLO");
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    int code = 0;
+    {
+      ShmTransport echo(name, ShmTransport::Role::kParticipant);
+      int pings = 0;
+      echo.SetHandler([&](std::string_view, std::span<const std::uint8_t> data) {
+        echo.Publish("PONG", data);
+        ++pings;
+      });
+      echo.Subscribe("PING");
+      echo.Publish("HELLO", {});
+      while (pings < 1000) {
+        if (echo.Poll(5s) == 0) {
+          code = 3;
+          break;
+        }
+      }
+    }
+    ::_exit(code);
+  }
+  ASSERT_GT(parent.Poll(10s), 0);  // HELLO
+  ASSERT_EQ(got.at(0).channel, "HELLO");
+  got.clear();
+  for (int k = 0; k < 1000; ++k) {
+    const std::vector<std::uint8_t> payload = Bytes(100, static_cast<std::uint8_t>(k));
+    parent.Publish("PING", payload);
+    ASSERT_EQ(parent.Poll(5s), 1) << "no answer to ping " << k;
+    ASSERT_EQ(got.back().data, payload);
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  EXPECT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+}
+
+}  // namespace
+}  // namespace swarmsim::cosim
