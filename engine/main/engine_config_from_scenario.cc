@@ -45,6 +45,7 @@ Fault FaultOf(const YAML::Node& f) {
     fault.trigger = FaultTrigger::kNearWaypoint;
     fault.distance_m = Get(f, "near_waypoint_m");
     fault.goto_index = f["goto_index"].as<int>();
+    fault.goto_module = f["goto_module"].as<std::string>();
   }
   return fault;
 }

@@ -141,6 +141,8 @@ CommandResult Swarm::Impl::Apply(std::string_view module, UavIndex i, const Comm
       u.goto_target_m = c.target_m;
       u.goto_active = true;
       ++u.goto_count;
+      u.goto_module = u.owner;
+      ++u.module_gotos[u.owner];
       u.mode = FlightMode::kGoto;
       break;
     case CommandType::kVelocity:
@@ -178,6 +180,7 @@ void Swarm::Impl::UpdateMode(int i, Uav& u) {
       if (PathDone(u.ap) && Norm(nav.position_m - u.goto_target_m) < ap.waypoint_radius_m) {
         u.mode = FlightMode::kHold;
         ++u.goto_arrivals;
+        ++u.module_arrivals[u.goto_module];
         if (u.has_command) CompleteCommand(i, u);
       }
       break;
@@ -254,11 +257,19 @@ void Swarm::Impl::FireDueFaults() {
         due = f.at_ns <= t_ns;
         break;
       case FaultTrigger::kNearWaypoint: {
+        // goto_module: count only that module's go-tos (its N-th, whatever came before).
+        auto count_in = [&](const std::map<std::string, int>& counts) {
+          const auto it = counts.find(f.goto_module);
+          return it == counts.end() ? 0 : it->second;
+        };
+        const bool any_module = f.goto_module.empty();
         if (f.distance_m > 0.0) {
-          due = u.goto_active && (f.goto_index <= 0 || u.goto_count == f.goto_index) &&
+          const int index = any_module ? u.goto_count : count_in(u.module_gotos);
+          due = u.goto_active && (any_module || u.goto_module == f.goto_module) &&
+                (f.goto_index <= 0 || index == f.goto_index) &&
                 Norm(u.truth.position_m - u.goto_target_m) <= f.distance_m;
         } else {  // on arrival: when the autopilot completes the go-to (N-th, or any)
-          due = u.goto_arrivals >= std::max(1, f.goto_index);
+          due = (any_module ? u.goto_arrivals : count_in(u.module_arrivals)) >= std::max(1, f.goto_index);
         }
         break;
       }

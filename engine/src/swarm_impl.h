@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,9 @@ struct Uav {
   bool goto_active = false;
   int goto_count = 0;     // go-to commands accepted so far (fault trigger goto_index)
   int goto_arrivals = 0;  // go-to commands completed so far (fault trigger at 0 m)
+  std::string goto_module;                     // module that issued the active (or last) go-to
+  std::map<std::string, int> module_gotos;     // go-tos accepted, per issuing module (fault goto_module)
+  std::map<std::string, int> module_arrivals;  // go-tos completed, per issuing module
   // Truth (cached from ODE at the start of each tick).
   BodyState truth;
   Vec3 rate_body_rad_s;

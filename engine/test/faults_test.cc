@@ -143,6 +143,32 @@ TEST(Faults, GotoIndexSelectsWhichGotoTriggersAndZeroMetresIsTheArrival) {
   EXPECT_LT(Dist(fault->position_m, {100, 0, 20}), 1.0);  // fired on the second arrival
 }
 
+TEST(Faults, GotoModuleCountsOnlyThatModulesGotos) {
+  // A take-off module flies two legs, then hands over: "the mission's 2nd go-to" stays put.
+  Swarm s(IdealConfig(), {Spec({0, 0, 20})}, 1);
+  s.SetOwner(0, "takeoff");
+  Fault f;
+  f.type = FaultType::kMotorFailure;
+  f.motor = -1;
+  f.trigger = FaultTrigger::kNearWaypoint;
+  f.distance_m = 5.0;
+  f.goto_index = 2;
+  f.goto_module = "mission";
+  s.InjectFault(f);
+  for (const Vec3& leg : {Vec3{20, 0, 20}, Vec3{40, 0, 20}}) {
+    ASSERT_TRUE(s.ApplyCommand("takeoff", 0, Goto(leg, 10.0)).accepted);
+    EXPECT_EQ(Find(FlyCollect(s, 10.0), EventType::kFault), nullptr);  // the take-off's 2nd go-to: no
+  }
+  s.SetOwner(0, "mission");
+  ASSERT_TRUE(s.ApplyCommand("mission", 0, Goto({60, 0, 20}, 10.0)).accepted);
+  EXPECT_EQ(Find(FlyCollect(s, 10.0), EventType::kFault), nullptr);  // the mission's 1st: no
+  ASSERT_TRUE(s.ApplyCommand("mission", 0, Goto({100, 0, 20}, 10.0)).accepted);
+  const auto ev = FlyCollect(s, 10.0);
+  const Event* fault = Find(ev, EventType::kFault);
+  ASSERT_NE(fault, nullptr);
+  EXPECT_NEAR(Dist(fault->position_m, {100, 0, 20}), 5.0, 0.2);  // the mission's 2nd, 5 m before it
+}
+
 TEST(Faults, AFallingUavDriftsDownwind) {
   // Wind FROM the north (0 rad) blows towards -y; FROM the east (pi/2) towards -x.
   for (const double from_rad : {0.0, 1.5707963}) {

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "swarmsim/formation/ground_layout.h"
+#include "swarmsim/formation/groups.h"
 #include "swarmsim/uav_state_t.hpp"
 
 namespace swarmsim::takeoff {
@@ -94,7 +95,8 @@ void TakeoffAgent::MakePlan(const agent::Tick& tick, agent::Actions& act) {
   air_params.count = static_cast<int>(ground.size());
   const Vec3 centre = formation::Centroid(ground);
   air_params.centre = {centre.x, centre.y, 0.0};
-  const std::vector<Vec3> air = formation::MakeFormation(air_params);
+  const std::vector<Vec3> air =
+      formation::MakeGroupedFormation(air_params, params_.air_groups, params_.air_group_distance_m);
   assignment::AssignmentParams assign;
   assign.method = params_.assignment;
   assignment::AssignmentResult slots = assignment::Assign(ground, air, assign);

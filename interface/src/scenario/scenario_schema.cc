@@ -121,7 +121,10 @@ std::shared_ptr<Schema> FaultSchema() {
       .Double("near_waypoint_m", -1.0, -1.0, 1e6,
               "when the UAV comes within this distance of its go-to target [m] (0 = when the go-to completes); -1 = use at_s")
       .Int("goto_index", 0, 0, 1e6,
-           "near_waypoint_m: only during the UAV's N-th go-to command, counted from 1 over the run (0 = any)");
+           "near_waypoint_m: only during the UAV's N-th go-to command, counted from 1 over the run (0 = any)")
+      .String("goto_module", "",
+              "goto_index counts only this module's go-tos (muscop: go-to k+1 = mission waypoint k, whatever "
+              "the take-off flew before; \"\" = every go-to)");
   return s;
 }
 
@@ -237,6 +240,11 @@ std::shared_ptr<Schema> TakeoffParams() {
   s->Enum("air_shape", "matrix", {"linear", "circle", "matrix", "mesh", "random"},
           "air formation (ArduSim's placement rules; docs/algorithms-planning.md)")
       .Double("air_spacing_m", 20.0, 1.0, 1e4, "minimum distance between air slots [m]")
+      .Int("air_groups", 1, 1, 1000,
+           "> 1: the centre slot alone and the other UAVs in this many groups of air_shape around it "
+           "(the split-up formation of thesis §6.3)")
+      .Double("air_group_distance_m", 100.0, 1.0, 1e5,
+              "air_groups > 1: distance from the centre slot to each group's first slot [m]")
       .Double("altitude_m", 30.0, 1.0, 1e4, "altitude of the air formation [m]")
       .Double("heading_deg", 0.0, -360.0, 360.0, "formation axis, counter-clockwise from east [deg]")
       .Enum("assignment", "kuhn_munkres", {"brute_force", "heuristic", "kuhn_munkres", "random"},

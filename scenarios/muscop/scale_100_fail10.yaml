@@ -1,0 +1,60 @@
+# Scalability (thesis §6.3, Fig. 6.5, case c), short: 100 UAVs, 10 % of them (and the
+# master) failing 15 m before each of waypoints 1, 2 and 3. The unrestricted radio of
+# the thesis (`ideal`: every UAV hears every other). A 10 x 10 ground grid 20 m apart,
+# ground start: ids row by row, so the master candidates begin 44, 45, 54, 55 (the
+# four central UAVs, equally far from the centre, by id). Each waypoint loses its
+# master and 9 other UAVs; 70 UAVs land under master 55. Legs of 100 m keep it short
+# for `make test`; scenarios/muscop/results/scale_*.yaml fly the thesis's mission.
+name: muscop_scale_100_fail10
+seed: 7
+duration_s: 300
+cosim: {timeout_s: 30}  # patient with a loaded shared machine; results do not depend on it
+uavs: {count: 100, layout: grid, spacing_m: 20}
+engine:
+  sensors: {gnss_sigma_horizontal_m: 0.05, gnss_sigma_vertical_m: 0.1, baro_sigma_m: 0.05}
+radio: {model: ideal}
+outputs: {trajectory_rate_hz: 1}
+modules:
+  - module: muscop
+    params:
+      start: ground
+      speed_mps: 10
+      waypoints:
+        - {east_m: 0, north_m: 0, up_m: 30}
+        - {east_m: 0, north_m: 100, up_m: 30}
+        - {east_m: 0, north_m: 200, up_m: 30}
+        - {east_m: 0, north_m: 300, up_m: 30}
+faults:  # goto_index k+1 = waypoint k (muscop's go-tos)
+  # waypoint 1: master 44 and 9 others
+  - {uav: 44, kind: motor_failure, near_waypoint_m: 15, goto_index: 2, goto_module: muscop}
+  - {uav: 0, kind: motor_failure, near_waypoint_m: 15, goto_index: 2, goto_module: muscop}
+  - {uav: 9, kind: motor_failure, near_waypoint_m: 15, goto_index: 2, goto_module: muscop}
+  - {uav: 90, kind: motor_failure, near_waypoint_m: 15, goto_index: 2, goto_module: muscop}
+  - {uav: 99, kind: motor_failure, near_waypoint_m: 15, goto_index: 2, goto_module: muscop}
+  - {uav: 22, kind: motor_failure, near_waypoint_m: 15, goto_index: 2, goto_module: muscop}
+  - {uav: 27, kind: motor_failure, near_waypoint_m: 15, goto_index: 2, goto_module: muscop}
+  - {uav: 72, kind: motor_failure, near_waypoint_m: 15, goto_index: 2, goto_module: muscop}
+  - {uav: 77, kind: motor_failure, near_waypoint_m: 15, goto_index: 2, goto_module: muscop}
+  - {uav: 50, kind: motor_failure, near_waypoint_m: 15, goto_index: 2, goto_module: muscop}
+  # waypoint 2: master 45 and 9 others
+  - {uav: 45, kind: motor_failure, near_waypoint_m: 15, goto_index: 3, goto_module: muscop}
+  - {uav: 1, kind: motor_failure, near_waypoint_m: 15, goto_index: 3, goto_module: muscop}
+  - {uav: 8, kind: motor_failure, near_waypoint_m: 15, goto_index: 3, goto_module: muscop}
+  - {uav: 91, kind: motor_failure, near_waypoint_m: 15, goto_index: 3, goto_module: muscop}
+  - {uav: 98, kind: motor_failure, near_waypoint_m: 15, goto_index: 3, goto_module: muscop}
+  - {uav: 13, kind: motor_failure, near_waypoint_m: 15, goto_index: 3, goto_module: muscop}
+  - {uav: 31, kind: motor_failure, near_waypoint_m: 15, goto_index: 3, goto_module: muscop}
+  - {uav: 68, kind: motor_failure, near_waypoint_m: 15, goto_index: 3, goto_module: muscop}
+  - {uav: 86, kind: motor_failure, near_waypoint_m: 15, goto_index: 3, goto_module: muscop}
+  - {uav: 5, kind: motor_failure, near_waypoint_m: 15, goto_index: 3, goto_module: muscop}
+  # waypoint 3: master 54 and 9 others
+  - {uav: 54, kind: motor_failure, near_waypoint_m: 15, goto_index: 4, goto_module: muscop}
+  - {uav: 2, kind: motor_failure, near_waypoint_m: 15, goto_index: 4, goto_module: muscop}
+  - {uav: 7, kind: motor_failure, near_waypoint_m: 15, goto_index: 4, goto_module: muscop}
+  - {uav: 92, kind: motor_failure, near_waypoint_m: 15, goto_index: 4, goto_module: muscop}
+  - {uav: 97, kind: motor_failure, near_waypoint_m: 15, goto_index: 4, goto_module: muscop}
+  - {uav: 24, kind: motor_failure, near_waypoint_m: 15, goto_index: 4, goto_module: muscop}
+  - {uav: 42, kind: motor_failure, near_waypoint_m: 15, goto_index: 4, goto_module: muscop}
+  - {uav: 57, kind: motor_failure, near_waypoint_m: 15, goto_index: 4, goto_module: muscop}
+  - {uav: 75, kind: motor_failure, near_waypoint_m: 15, goto_index: 4, goto_module: muscop}
+  - {uav: 39, kind: motor_failure, near_waypoint_m: 15, goto_index: 4, goto_module: muscop}
