@@ -2,11 +2,13 @@
 #   make run    install dependencies, build, run scenarios/quickstart.yaml
 #   make test   install dependencies, build, run every test (CTest, then pytest of
 #               bindings/python in .venv, inside a private network namespace)
+#   make baselines  re-record the stored protocol-timing baselines (tests/baselines/*.json)
+#               from fresh runs, on purpose, after a change that moves them
 PRESET ?= release
 OUT ?= runs/quickstart
 BUILD_DIR = $(if $(filter debug,$(PRESET)),build-debug,build)
 
-.PHONY: setup build run test bench clean
+.PHONY: setup build run test baselines bench clean
 
 setup:
 	@scripts/setup-deps.sh
@@ -21,6 +23,9 @@ run: build
 test: build
 	@ctest --preset $(PRESET)
 	@SWARMSIM_BIN=$(CURDIR)/$(BUILD_DIR)/bin/swarmsim tests/netns-exec.sh .venv/bin/python -m pytest -q -p no:cacheprovider bindings/python/tests
+
+baselines: build
+	@SWARMSIM_RECORD_BASELINES=1 ctest --preset $(PRESET) -R 'Stored/Baselines\.'
 
 bench: build
 	@bench/run-all.sh

@@ -3,6 +3,8 @@
 swarmsim_add_test(integration_test
   SOURCES integration/run_helpers.cc integration/run_test.cc integration/failure_test.cc
           integration/takeoff_test.cc integration/muscop_test.cc
+          integration/muscop_run.cc integration/muscop_split_test.cc integration/muscop_scale_test.cc
+          integration/baseline_test.cc
   DEPS nlohmann_json::nlohmann_json)
 target_compile_definitions(integration_test PRIVATE SWARMSIM_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
                                                    SWARMSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -12,37 +12,13 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "muscop_run.h"
 #include "run_helpers.h"
 
 namespace swarmsim::testing {
 namespace {
 
 constexpr double kTimeToLiveS = 5.0;
-
-struct MuscopRun {
-  std::string out;
-  nlohmann::json metrics;  // run.json metrics.muscop
-  nlohmann::json run;
-};
-
-MuscopRun RunMuscop(const std::string& scenario, const std::string& tag = "") {
-  std::string out = FreshDir("muscop_" + scenario + tag);
-  CommandResult r = Swarmsim("run " + std::string(SWARMSIM_SOURCE_DIR) + "/scenarios/muscop/" + scenario +
-                             ".yaml --quiet --out " + out);
-  EXPECT_EQ(r.exit_code, 0) << r.output;
-  nlohmann::json run = nlohmann::json::parse(ReadFile(out + "/run.json"));
-  return {out, run["metrics"]["muscop"], run};
-}
-
-std::vector<nlohmann::json> Events(const std::string& out, const std::string& kind) {
-  std::vector<nlohmann::json> found;
-  std::istringstream lines(ReadFile(out + "/events.jsonl"));
-  for (std::string line; std::getline(lines, line);) {
-    nlohmann::json e = nlohmann::json::parse(line);
-    if (e["kind"] == kind) found.push_back(e);
-  }
-  return found;
-}
 
 // The control run, once for every test of this file.
 const MuscopRun& Control() {
@@ -196,12 +172,7 @@ TEST(Muscop, TakesTheSwarmOverFromTheTakeoffAndFliesTheMission) {
 TEST(Muscop, RepeatedRunsAreBitIdentical) {
   const MuscopRun a = RunMuscop("d_0m", "_rep_a");
   const MuscopRun b = RunMuscop("d_0m", "_rep_b");
-  for (const char* file : {"events.jsonl", "trajectories.csv", "radio.csv"}) {
-    const std::string text = ReadFile(a.out + "/" + file);
-    EXPECT_FALSE(text.empty()) << file;
-    EXPECT_EQ(text, ReadFile(b.out + "/" + file)) << file << " differs";
-  }
-  EXPECT_EQ(a.metrics, b.metrics);
+  ExpectBitIdentical(a, b);
 }
 
 }  // namespace
