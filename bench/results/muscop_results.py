@@ -159,21 +159,25 @@ def fig6_4(runs: Path, out: Path, workers: int) -> None:
     base = load_yaml(SCENARIOS / "b_15m.yaml")
     jobs = {}
     spacings = list(range(25, 651, 25))  # the ends hear each other on the ground up to ~1300 m apart
+    seeds = range(1, 6)  # the distribution: 5 seeds x 2 survivors per spacing
     for spacing in spacings:
-        s = copy.deepcopy(base)
-        s["name"] = f"muscop_fig6_4_{spacing}m"
-        s["uavs"] = {"count": 3, "layout": "line", "spacing_m": spacing}
-        s["faults"] = [{"uav": 1, "kind": "motor_failure", "near_waypoint_m": 15, "goto_index": 2,
-                        "goto_module": "muscop"}]
-        jobs[f"spacing_{spacing}"] = s
+        for seed in seeds:
+            s = copy.deepcopy(base)
+            s["name"] = f"muscop_fig6_4_{spacing}m"
+            s["seed"] = seed
+            s["uavs"] = {"count": 3, "layout": "line", "spacing_m": spacing}
+            s["faults"] = [{"uav": 1, "kind": "motor_failure", "near_waypoint_m": 15, "goto_index": 2,
+                            "goto_module": "muscop"}]
+            jobs[f"spacing_{spacing}_seed_{seed}"] = s
     res = run_all(jobs, runs / "fig6_4", workers)
     rows = []
     for spacing in spacings:
-        m = muscop(res[f"spacing_{spacing}"])
-        for a in m["agents"]:
-            if a["wait_s"][1] >= 0:
-                rows.append({"spacing_m": spacing, "uav": a["uav"], "wait_s": a["wait_s"][1],
-                             "sub_swarms": len(m["sub_swarms"])})
+        for seed in seeds:
+            m = muscop(res[f"spacing_{spacing}_seed_{seed}"])
+            for a in m["agents"]:
+                if a["wait_s"][1] >= 0:
+                    rows.append({"spacing_m": spacing, "seed": seed, "uav": a["uav"], "wait_s": a["wait_s"][1],
+                                 "sub_swarms": len(m["sub_swarms"])})
     df = pd.DataFrame(rows)
     out.mkdir(parents=True, exist_ok=True)
     df.to_csv(out / "fig6_4.csv", index=False)
@@ -182,7 +186,7 @@ def fig6_4(runs: Path, out: Path, workers: int) -> None:
     ax.boxplot(groups, positions=spacings, widths=15)
     split = df[df.sub_swarms > 1].spacing_m.min()
     if pd.notna(split):
-        ax.axvline(split - 12.5, color="red", ls="--", label=f"split-up from {split} m")
+        ax.axvline(split - 12.5, color="red", ls="--", label=f"first split-up at {split} m")
         ax.legend()
     ax.set(xlabel="distance between the UAVs [m]", ylabel="wait at waypoint 1 [s]",
            title="Fig. 6.4: waits at waypoint 1, master failing 15 m before it (ardusim_80211a)")

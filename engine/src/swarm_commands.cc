@@ -269,7 +269,8 @@ void Swarm::Impl::FireDueFaults() {
                 (f.goto_index <= 0 || index == f.goto_index) &&
                 Norm(u.truth.position_m - u.goto_target_m) <= f.distance_m;
         } else {  // on arrival: when the autopilot completes the go-to (N-th, or any)
-          due = (any_module ? u.goto_arrivals : count_in(u.module_arrivals)) >= std::max(1, f.goto_index);
+          due = (any_module ? u.goto_arrivals : count_in(u.module_arrivals)) >=
+                std::max(1, f.goto_index);
         }
         break;
       }

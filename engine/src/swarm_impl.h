@@ -2,8 +2,8 @@
 #pragma once
 
 #include <cstdint>
-#include <memory>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -48,7 +48,7 @@ struct Uav {
   int goto_count = 0;     // go-to commands accepted so far (fault trigger goto_index)
   int goto_arrivals = 0;  // go-to commands completed so far (fault trigger at 0 m)
   std::string goto_module;                     // module that issued the active (or last) go-to
-  std::map<std::string, int> module_gotos;     // go-tos accepted, per issuing module (fault goto_module)
+  std::map<std::string, int> module_gotos;     // go-tos accepted per issuing module
   std::map<std::string, int> module_arrivals;  // go-tos completed, per issuing module
   // Truth (cached from ODE at the start of each tick).
   BodyState truth;

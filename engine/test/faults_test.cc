@@ -157,7 +157,8 @@ TEST(Faults, GotoModuleCountsOnlyThatModulesGotos) {
   s.InjectFault(f);
   for (const Vec3& leg : {Vec3{20, 0, 20}, Vec3{40, 0, 20}}) {
     ASSERT_TRUE(s.ApplyCommand("takeoff", 0, Goto(leg, 10.0)).accepted);
-    EXPECT_EQ(Find(FlyCollect(s, 10.0), EventType::kFault), nullptr);  // the take-off's 2nd go-to: no
+    EXPECT_EQ(Find(FlyCollect(s, 10.0), EventType::kFault),
+              nullptr);  // the take-off's 2nd go-to: no
   }
   s.SetOwner(0, "mission");
   ASSERT_TRUE(s.ApplyCommand("mission", 0, Goto({60, 0, 20}, 10.0)).accepted);

@@ -13,7 +13,6 @@ cosim: {timeout_s: 30}  # patient with a loaded shared machine; results do not d
 uavs: {count: 13, layout: matrix, spacing_m: 10}
 engine:
   sensors: {gnss_sigma_horizontal_m: 0.05, gnss_sigma_vertical_m: 0.1, baro_sigma_m: 0.05}
-  wind: {speed_mps: 5, from_deg: 270}  # a cross wind, its turbulence drawn per UAV: no two fly alike
 radio:
   model: range
   range: {range_m: 150}

@@ -26,7 +26,8 @@ namespace fs = std::filesystem;
 // The baseline files, sorted by name.
 std::vector<std::string> BaselineFiles() {
   std::vector<std::string> files;
-  for (const auto& e : fs::directory_iterator(std::string(SWARMSIM_SOURCE_DIR) + "/tests/baselines")) {
+  for (const auto& e :
+       fs::directory_iterator(std::string(SWARMSIM_SOURCE_DIR) + "/tests/baselines")) {
     if (e.path().extension() == ".json") files.push_back(e.path().string());
   }
   std::sort(files.begin(), files.end());
@@ -48,8 +49,9 @@ TEST_P(Baselines, MetricsStayWithinTheirToleranceOfTheStoredBaseline) {
   nlohmann::json baseline = nlohmann::json::parse(ReadFile(file));
   const std::string name = fs::path(file).stem().string();
   const std::string out = FreshDir("baseline_" + name);
-  const CommandResult r = Swarmsim("run " + std::string(SWARMSIM_SOURCE_DIR) + "/" +
-                                   baseline["scenario"].get<std::string>() + " --quiet --out " + out);
+  const CommandResult r =
+      Swarmsim("run " + std::string(SWARMSIM_SOURCE_DIR) + "/" +
+               baseline["scenario"].get<std::string>() + " --quiet --out " + out);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json metrics = nlohmann::json::parse(ReadFile(out + "/run.json"))["metrics"];
   const bool record = std::getenv("SWARMSIM_RECORD_BASELINES") != nullptr;
@@ -64,8 +66,8 @@ TEST_P(Baselines, MetricsStayWithinTheirToleranceOfTheStoredBaseline) {
     const double expected = entry["baseline"].get<double>();
     const double tolerance = entry["tolerance"].get<double>();
     char line[512];
-    std::snprintf(line, sizeof line, "%s: %s: baseline %.6g, measured %.6g, tolerance %.6g", name.c_str(),
-                  metric.c_str(), expected, measured, tolerance);
+    std::snprintf(line, sizeof line, "%s: %s: baseline %.6g, measured %.6g, tolerance %.6g",
+                  name.c_str(), metric.c_str(), expected, measured, tolerance);
     EXPECT_LE(std::abs(measured - expected), tolerance) << line;
   }
   if (record) {

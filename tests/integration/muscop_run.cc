@@ -10,8 +10,8 @@ namespace swarmsim::testing {
 
 MuscopRun RunMuscop(const std::string& scenario, const std::string& tag) {
   const std::string out = FreshDir("muscop_" + scenario + tag);
-  const CommandResult r = Swarmsim("run " + std::string(SWARMSIM_SOURCE_DIR) + "/scenarios/muscop/" + scenario +
-                                   ".yaml --quiet --out " + out);
+  const CommandResult r = Swarmsim("run " + std::string(SWARMSIM_SOURCE_DIR) +
+                                   "/scenarios/muscop/" + scenario + ".yaml --quiet --out " + out);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   nlohmann::json run = nlohmann::json::parse(ReadFile(out + "/run.json"));
   return {out, run["metrics"]["muscop"], run};

@@ -9,18 +9,20 @@ namespace swarmsim::testing {
 
 /// A finished MUSCOP run.
 struct MuscopRun {
-  std::string out;          ///< output folder
-  nlohmann::json metrics;   ///< run.json metrics.muscop
-  nlohmann::json run;       ///< the whole run.json
+  std::string out;         ///< output folder
+  nlohmann::json metrics;  ///< run.json metrics.muscop
+  nlohmann::json run;      ///< the whole run.json
 };
 
-/// Runs scenarios/muscop/<scenario>.yaml into a fresh folder (named with `tag`); expects exit code 0.
+/// Runs scenarios/muscop/<scenario>.yaml into a fresh folder (named with `tag`); expects exit code
+/// 0.
 MuscopRun RunMuscop(const std::string& scenario, const std::string& tag = "");
 
 /// The events of kind `kind` of the run in `out`, in file order.
 std::vector<nlohmann::json> Events(const std::string& out, const std::string& kind);
 
-/// Expects events.jsonl, trajectories.csv, radio.csv and the metrics of `a` and `b` to be identical.
+/// Expects events.jsonl, trajectories.csv, radio.csv and the metrics of `a` and `b` to be
+/// identical.
 void ExpectBitIdentical(const MuscopRun& a, const MuscopRun& b);
 
 }  // namespace swarmsim::testing

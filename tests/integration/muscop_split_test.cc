@@ -49,7 +49,8 @@ TEST_P(MuscopSplit, EachGroupFinishesAsItsOwnSubSwarmAndTheyArriveTogether) {
   for (const auto& e : Events(r.out, "muscop_waypoint_reached")) {
     const int uav = e["uav"].get<int>();
     if (!sub_of.contains(uav)) continue;
-    auto [it, fresh] = arrival_s[e["waypoint"].get<int>()].emplace(sub_of[uav], e["t_s"].get<double>());
+    auto [it, fresh] =
+        arrival_s[e["waypoint"].get<int>()].emplace(sub_of[uav], e["t_s"].get<double>());
     if (!fresh) it->second = std::min(it->second, e["t_s"].get<double>());
   }
   ASSERT_EQ(arrival_s.size(), 4u);
@@ -60,7 +61,8 @@ TEST_P(MuscopSplit, EachGroupFinishesAsItsOwnSubSwarmAndTheyArriveTogether) {
       first = std::min(first, t);
       last = std::max(last, t);
     }
-    std::printf("split into %d: waypoint %d, sub-swarm arrivals spread %.3f s\n", groups, wp, last - first);
+    std::printf("split into %d: waypoint %d, sub-swarm arrivals spread %.3f s\n", groups, wp,
+                last - first);
     EXPECT_LT(last - first, 0.5) << "waypoint " << wp;
   }
 }

@@ -14,9 +14,10 @@ void CheckSpacing(const std::vector<Vec3>& positions, double min_distance_m) {
   for (std::size_t i = 0; i < positions.size(); ++i) {
     for (std::size_t j = i + 1; j < positions.size(); ++j) {
       if (geometry::Distance(positions[i], positions[j]) < min_distance_m - 1e-9) {
-        throw std::invalid_argument("formation: groups: air_group_distance_m is too small: positions " +
-                                    std::to_string(i) + " and " + std::to_string(j) + " come closer than " +
-                                    std::to_string(min_distance_m) + " m");
+        throw std::invalid_argument(
+            "formation: groups: air_group_distance_m is too small: positions " + std::to_string(i) +
+            " and " + std::to_string(j) + " come closer than " + std::to_string(min_distance_m) +
+            " m");
       }
     }
   }
@@ -24,14 +25,17 @@ void CheckSpacing(const std::vector<Vec3>& positions, double min_distance_m) {
 
 }  // namespace
 
-std::vector<Vec3> MakeGroupedFormation(const FormationParams& params, int groups, double group_distance_m) {
+std::vector<Vec3> MakeGroupedFormation(const FormationParams& params, int groups,
+                                       double group_distance_m) {
   if (groups < 1) {
-    throw std::invalid_argument("formation: groups: " + std::to_string(groups) + " is not allowed, need >= 1");
+    throw std::invalid_argument("formation: groups: " + std::to_string(groups) +
+                                " is not allowed, need >= 1");
   }
   if (groups == 1 && group_distance_m == 0.0) return MakeFormation(params);
   if (groups > params.count - 1) {
-    throw std::invalid_argument("formation: groups: " + std::to_string(groups) + " groups need at least " +
-                                std::to_string(groups + 1) + " UAVs, have " + std::to_string(params.count));
+    throw std::invalid_argument("formation: groups: " + std::to_string(groups) +
+                                " groups need at least " + std::to_string(groups + 1) +
+                                " UAVs, have " + std::to_string(params.count));
   }
   std::vector<Vec3> out{{params.centre.x, params.centre.y, params.altitude_m}};
   const int members = params.count - 1;

@@ -8,7 +8,8 @@ namespace {
 // The thesis's split-up formation: 13 UAVs, a centre UAV and groups 125 m away.
 TEST(GroupedFormation, CentreAloneAndGroupsEvenlyAroundIt) {
   for (int groups : {2, 3, 4}) {
-    const FormationParams p{.shape = Shape::kMatrix, .count = 13, .min_distance_m = 10, .altitude_m = 30};
+    const FormationParams p{
+        .shape = Shape::kMatrix, .count = 13, .min_distance_m = 10, .altitude_m = 30};
     const std::vector<Vec3> v = MakeGroupedFormation(p, groups, 125);
     ASSERT_EQ(v.size(), 13u);
     EXPECT_EQ(v[0].x, 0.0);
@@ -17,19 +18,21 @@ TEST(GroupedFormation, CentreAloneAndGroupsEvenlyAroundIt) {
     const int size = 12 / groups;
     for (int g = 0; g < groups; ++g) {
       const std::size_t first = 1 + static_cast<std::size_t>(g * size);
-      EXPECT_NEAR(geometry::Distance(v[first], v[0]), 125.0, 1e-9) << groups << " groups, group " << g;
+      EXPECT_NEAR(geometry::Distance(v[first], v[0]), 125.0, 1e-9)
+          << groups << " groups, group " << g;
       for (int k = 0; k < size; ++k) {
         const Vec3& m = v[first + static_cast<std::size_t>(k)];
         EXPECT_EQ(m.z, 30.0);
-        EXPECT_LT(geometry::Distance(m, v[0]), 140.0);              // the centre hears every member
-        EXPECT_LT(geometry::Distance(m, v[first]), 15.0);           // a compact group
+        EXPECT_LT(geometry::Distance(m, v[0]), 140.0);     // the centre hears every member
+        EXPECT_LT(geometry::Distance(m, v[first]), 15.0);  // a compact group
       }
     }
     // Members of different groups are far apart (more than 150 m).
     for (std::size_t i = 1; i < v.size(); ++i) {
       for (std::size_t j = i + 1; j < v.size(); ++j) {
         if ((i - 1) / static_cast<std::size_t>(size) != (j - 1) / static_cast<std::size_t>(size)) {
-          EXPECT_GT(geometry::Distance(v[i], v[j]), 150.0) << groups << " groups: " << i << ", " << j;
+          EXPECT_GT(geometry::Distance(v[i], v[j]), 150.0)
+              << groups << " groups: " << i << ", " << j;
         }
       }
     }
@@ -47,11 +50,13 @@ TEST(GroupedFormation, UnevenGroupsTakeTheExtraUavsFirst) {
 }
 
 TEST(GroupedFormation, OneGroupAtNoDistanceIsThePlainFormation) {
-  const FormationParams p{.shape = Shape::kMatrix, .count = 9, .min_distance_m = 20, .altitude_m = 30};
+  const FormationParams p{
+      .shape = Shape::kMatrix, .count = 9, .min_distance_m = 20, .altitude_m = 30};
   const std::vector<Vec3> plain = MakeFormation(p);
   const std::vector<Vec3> grouped = MakeGroupedFormation(p, 1, 0.0);
   ASSERT_EQ(plain.size(), grouped.size());
-  for (std::size_t i = 0; i < plain.size(); ++i) EXPECT_EQ(geometry::Distance(plain[i], grouped[i]), 0.0);
+  for (std::size_t i = 0; i < plain.size(); ++i)
+    EXPECT_EQ(geometry::Distance(plain[i], grouped[i]), 0.0);
 }
 
 TEST(GroupedFormation, BadGroupingsAreRefusedWithTheReason) {
@@ -62,7 +67,8 @@ TEST(GroupedFormation, BadGroupingsAreRefusedWithTheReason) {
     MakeGroupedFormation(p, 4, 5);
     FAIL() << "groups 5 m from the centre overlap";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("air_group_distance_m is too small"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("air_group_distance_m is too small"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -34,7 +34,8 @@ takeoff::TakeoffAgentParams ParamsOf(const cosim::ParticipantContext& context) {
   params.air.altitude_m = p["altitude_m"].as<double>();
   params.air.heading_rad = p["heading_deg"].as<double>() * std::numbers::pi / 180.0;
   params.air_groups = p["air_groups"].as<int>();
-  params.air_group_distance_m = params.air_groups > 1 ? p["air_group_distance_m"].as<double>() : 0.0;
+  params.air_group_distance_m =
+      params.air_groups > 1 ? p["air_group_distance_m"].as<double>() : 0.0;
   params.air.seed = context.scenario.seed();
   params.assignment = assignment::ParseMethod(p["assignment"].as<std::string>());
   params.plan.procedure = takeoff::ParseProcedure(p["procedure"].as<std::string>());

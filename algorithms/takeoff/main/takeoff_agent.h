@@ -35,8 +35,8 @@ namespace swarmsim::takeoff {
 struct TakeoffAgentParams {
   int uav_count = 1;                                   ///< swarm size
   formation::FormationParams air;                      ///< air formation; centre and count set by the master
-  int air_groups = 1;                  ///< > 1: the centre slot alone, the rest in this many groups (§6.3)
-  double air_group_distance_m = 0.0;   ///< distance of each group from the centre slot [m]
+  int air_groups = 1;  ///< > 1: the centre slot alone, the rest in this many groups (§6.3)
+  double air_group_distance_m = 0.0;  ///< distance of each group from the centre slot [m]
   assignment::Method assignment = assignment::Method::kKuhnMunkres;  ///< slot assignment
   TakeoffParams plan;                                  ///< procedure, paths, detector, batching
   double speed_mps = 5.0;                              ///< go-to speed of the diagonal and final legs [m/s]

@@ -115,15 +115,19 @@ std::shared_ptr<Schema> WorldSchema() {
 std::shared_ptr<Schema> FaultSchema() {
   auto s = std::make_shared<Schema>();
   s->Int("uav", std::nullopt, 0, 1e6, "UAV id")
-      .Enum("kind", std::nullopt, {"motor_failure", "battery_depleted", "gnss_loss", "radio_off", "radio_on"},
+      .Enum("kind", std::nullopt,
+            {"motor_failure", "battery_depleted", "gnss_loss", "radio_off", "radio_on"},
             "what fails")
       .Double("at_s", -1.0, -1.0, 1e7, "when [s]; -1 = use near_waypoint_m")
       .Double("near_waypoint_m", -1.0, -1.0, 1e6,
-              "when the UAV comes within this distance of its go-to target [m] (0 = when the go-to completes); -1 = use at_s")
+              "when the UAV comes within this distance of its go-to target [m] (0 = when the go-to "
+              "completes); -1 = use at_s")
       .Int("goto_index", 0, 0, 1e6,
-           "near_waypoint_m: only during the UAV's N-th go-to command, counted from 1 over the run (0 = any)")
+           "near_waypoint_m: only during the UAV's N-th go-to command, counted from 1 over the run "
+           "(0 = any)")
       .String("goto_module", "",
-              "goto_index counts only this module's go-tos (muscop: go-to k+1 = mission waypoint k, whatever "
+              "goto_index counts only this module's go-tos (muscop: go-to k+1 = mission waypoint "
+              "k, whatever "
               "the take-off flew before; \"\" = every go-to)");
   return s;
 }
@@ -241,27 +245,34 @@ std::shared_ptr<Schema> TakeoffParams() {
           "air formation (ArduSim's placement rules; docs/algorithms-planning.md)")
       .Double("air_spacing_m", 20.0, 1.0, 1e4, "minimum distance between air slots [m]")
       .Int("air_groups", 1, 1, 1000,
-           "> 1: the centre slot alone and the other UAVs in this many groups of air_shape around it "
+           "> 1: the centre slot alone and the other UAVs in this many groups of air_shape around "
+           "it "
            "(the split-up formation of thesis §6.3)")
       .Double("air_group_distance_m", 100.0, 1.0, 1e5,
               "air_groups > 1: distance from the centre slot to each group's first slot [m]")
       .Double("altitude_m", 30.0, 1.0, 1e4, "altitude of the air formation [m]")
-      .Double("heading_deg", 0.0, -360.0, 360.0, "formation axis, counter-clockwise from east [deg]")
+      .Double("heading_deg", 0.0, -360.0, 360.0,
+              "formation axis, counter-clockwise from east [deg]")
       .Enum("assignment", "kuhn_munkres", {"brute_force", "heuristic", "kuhn_munkres", "random"},
             "which UAV takes which slot (thesis ch. 4)")
-      .Enum("procedure", "semi_simultaneous", {"sequential", "fast_sequential", "semi_simultaneous"},
+      .Enum("procedure", "semi_simultaneous",
+            {"sequential", "fast_sequential", "semi_simultaneous"},
             "take-off procedure (thesis 5.1)")
       .Enum("detector", "ed_cst", {"csth", "csth_rsr", "csth_dtd", "csth_rsr_dtd", "ed_cst"},
             "conflict detection between flight paths (semi-simultaneous)")
-      .Enum("batching", "best", {"recursive", "dsatur", "best"}, "grouping of conflict-free UAVs into batches")
+      .Enum("batching", "best", {"recursive", "dsatur", "best"},
+            "grouping of conflict-free UAVs into batches")
       .Double("safety_m", 8.0, 0.1, 1000.0, "paths closer than this conflict [m] (thesis: 8 m)")
       .Double("granularity_m", 2.0, 0.01, 100.0, "CSTH sampling step [m]")
       .Double("search_range_m", 8.0, 0.0, 1000.0, "RSR altitude window [m]")
-      .Double("sa1_height_m", 10.0, 0.0, 1000.0, "first vertical climb, above the ground position [m]")
+      .Double("sa1_height_m", 10.0, 0.0, 1000.0,
+              "first vertical climb, above the ground position [m]")
       .Double("sa2_below_slot_m", 10.0, 0.0, 1000.0, "end of the diagonal, below the slot [m]")
       .Double("speed_mps", 5.0, 0.1, 15.0, "speed of the diagonal and final legs [m/s]")
-      .Double("beacon_period_ms", 200.0, 10.0, 10000.0, "repetition period of every take-off message [ms]")
-      .Double("discovery_timeout_s", 20.0, 0.1, 1e5, "plan with the UAVs heard so far after this [s]")
+      .Double("beacon_period_ms", 200.0, 10.0, 10000.0,
+              "repetition period of every take-off message [ms]")
+      .Double("discovery_timeout_s", 20.0, 0.1, 1e5,
+              "plan with the UAVs heard so far after this [s]")
       .String("next_module", "", "module the UAVs are handed to in their slots (\"\" = stay)");
   return s;
 }

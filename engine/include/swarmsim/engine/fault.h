@@ -31,7 +31,7 @@ struct Fault {
   std::int64_t at_ns = 0;                        // kAtTime: sim time, ns
   double distance_m = 0.0;  // kNearWaypoint / kNearPosition: trigger distance, m
   int goto_index = 0;       // kNearWaypoint: only the UAV's N-th go-to (from 1); 0 = any (at 0 m: the first)
-  std::string goto_module;  // kNearWaypoint: count only the go-tos of this module ("" = every go-to)
+  std::string goto_module;  // kNearWaypoint: count only this module's go-tos ("" = all)
   Vec3 position_m;          // kNearPosition: ENU point, m
 };
 

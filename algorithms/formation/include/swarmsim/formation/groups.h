@@ -18,6 +18,7 @@ namespace swarmsim::formation {
 // group_distance_m == 0 it is MakeFormation(params). Throws std::invalid_argument
 // if groups < 1, groups > count − 1 (for groups > 1), or two positions would
 // come closer than params.min_distance_m.
-std::vector<Vec3> MakeGroupedFormation(const FormationParams& params, int groups, double group_distance_m);
+std::vector<Vec3> MakeGroupedFormation(const FormationParams& params, int groups,
+                                       double group_distance_m);
 
 }  // namespace swarmsim::formation
