@@ -14,4 +14,6 @@ echo "# engine step cost (bench/engine)"
 "$bin/swarmsim_engine_bench" 10
 echo "# netsim channel cost (bench/netsim)"
 "$bin/netsim_bench"
+echo "# MUSCOP, 100 UAVs through dcf_80211, end to end (bench/muscop)"
+bench/muscop/run.sh 1
 echo "# exact assignment vs scipy, take-off planning: see docs/performance.md (needs .venv-bench)"

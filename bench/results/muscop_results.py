@@ -183,14 +183,14 @@ def fig6_4(runs: Path, out: Path, workers: int) -> None:
     df.to_csv(out / "fig6_4.csv", index=False)
     fig, ax = plt.subplots(figsize=(8, 4))
     groups = [df[df.spacing_m == s].wait_s.values for s in spacings]
-    ax.boxplot(groups, positions=spacings, widths=15)
+    ax.boxplot(groups, positions=spacings, widths=15, manage_ticks=False)
     split = df[df.sub_swarms > 1].spacing_m.min()
     if pd.notna(split):
         ax.axvline(split - 12.5, color="red", ls="--", label=f"first split-up at {split} m")
         ax.legend()
     ax.set(xlabel="distance between the UAVs [m]", ylabel="wait at waypoint 1 [s]",
            title="Fig. 6.4: waits at waypoint 1, master failing 15 m before it (ardusim_80211a)")
-    ax.set_xticks(spacings[::2])
+    ax.set_xticks(spacings[1::2])
     ax.grid(alpha=0.3)
     save(fig, out, "fig6_4.png")
 

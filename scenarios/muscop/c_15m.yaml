@@ -22,5 +22,5 @@ modules:
         - {east_m: 150, north_m: 600, up_m: 30}
         - {east_m: 0, north_m: 900, up_m: 30}
 faults:
-  - {uav: 0, kind: motor_failure, near_waypoint_m: 15, goto_index: 2}
-  - {uav: 3, kind: motor_failure, near_waypoint_m: 15, goto_index: 2}
+  - {uav: 0, kind: motor_failure, near_waypoint_m: 15, goto_index: 2, goto_module: muscop}
+  - {uav: 3, kind: motor_failure, near_waypoint_m: 15, goto_index: 2, goto_module: muscop}
