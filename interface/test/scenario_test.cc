@@ -92,6 +92,9 @@ TEST(Scenario, FaultsNeedAnExistingUavAndOneTrigger) {
             "bad.yaml:2: faults[0].at_s: give exactly one of at_s and near_waypoint_m");
   EXPECT_EQ(ErrorOf("faults:\n  - {uav: 0, kind: radio_off, near_waypoint_m: 15}\n"),
             "bad.yaml:2: faults[0].near_waypoint_m: radio faults take at_s only");
+  EXPECT_EQ(ErrorOf("modules:\n  - module: heartbeat\nfaults:\n"
+                    "  - {uav: 0, kind: gnss_loss, near_waypoint_m: 15, goto_index: 2, goto_module: muscop}\n"),
+            "bad.yaml:4: faults[0].goto_module: no module named 'muscop' in modules");
 }
 
 TEST(Scenario, DataFilesMustExistAndBecomeAbsolute) {

@@ -26,9 +26,11 @@ void CheckConsistency(const YAML::Node& root, const Scenario& s, std::vector<std
   }
 }
 
-// Faults name existing UAVs and exactly one trigger; radio faults fire at a time.
+// Faults name existing UAVs and modules and exactly one trigger; radio faults fire at a time.
 void CheckFaults(const YAML::Node& root, const Scenario& s, std::vector<std::string>& errors) {
   const YAML::Node& faults = s.resolved["faults"];
+  std::set<std::string> modules;
+  for (const YAML::Node& m : s.resolved["modules"]) modules.insert(m["name"].as<std::string>());
   for (std::size_t i = 0; i < faults.size(); ++i) {
     const YAML::Node& f = faults[i];
     const YAML::Node written = root["faults"][i];
@@ -45,6 +47,10 @@ void CheckFaults(const YAML::Node& root, const Scenario& s, std::vector<std::str
     const std::string kind = f["kind"].as<std::string>();
     if (near && (kind == "radio_off" || kind == "radio_on")) {
       fail("near_waypoint_m", "radio faults take at_s only");
+    }
+    const std::string goto_module = f["goto_module"].as<std::string>();
+    if (!goto_module.empty() && !modules.contains(goto_module)) {
+      fail("goto_module", "no module named '" + goto_module + "' in modules");
     }
   }
 }
