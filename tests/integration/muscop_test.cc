@@ -9,6 +9,8 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -22,7 +24,9 @@ constexpr double kTimeToLiveS = 5.0;
 
 // The control run, once for every test of this file.
 const MuscopRun& Control() {
-  static const MuscopRun control = RunMuscop("control");
+  // ctest runs each test in its own process, several at once: each makes its own
+  // control run in its own folder.
+  static const MuscopRun control = RunMuscop("control", "_" + std::to_string(::getpid()));
   return control;
 }
 
