@@ -23,6 +23,7 @@ endif()
 
 add_subdirectory(interface)
 add_subdirectory(netsim)
+add_subdirectory(dem)
 add_subdirectory(engine)
 add_subdirectory(vision)
 add_subdirectory(algorithms)

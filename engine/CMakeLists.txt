@@ -15,7 +15,7 @@ swarmsim_add_library(engine
     src/swarm_step.cc
     src/terrain.cc
     src/validation.cc
-  DEPS)
+  DEPS swarmsim::dem)
 target_link_libraries(swarmsim_engine PRIVATE PkgConfig::ODE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared)
 
 # Tests of internal pieces see the private headers in src/.

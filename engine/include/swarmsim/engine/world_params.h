@@ -5,22 +5,13 @@
 #include <string>
 #include <vector>
 
+#include "swarmsim/terrain/dem.h"
+
 namespace swarmsim::engine {
 
-// A regular elevation grid (ESRI ASCII grid semantics, already in local ENU m).
-struct DemGrid {
-  int ncols = 0;                  // samples along x (east)
-  int nrows = 0;                  // samples along y (north)
-  double xll_m = 0.0;             // x of the lower-left (south-west) sample
-  double yll_m = 0.0;             // y of the lower-left (south-west) sample
-  double cell_size_m = 1.0;       // spacing between samples
-  std::vector<double> heights_m;  // nrows*ncols, row 0 = northernmost (file order)
-};
-
-// Reads an ESRI ASCII grid (ncols/nrows/xllcorner|xllcenter/.../cellsize/
-// NODATA_value header; corners are taken as sample positions). NODATA cells
-// become the minimum valid height. Throws std::runtime_error "path:line: what".
-DemGrid LoadEsriAsciiGrid(const std::string& path);
+// The DEM grid and its reader live in the shared DEM library (swarmsim/terrain/dem.h).
+using terrain::DemGrid;
+using terrain::LoadEsriAsciiGrid;
 
 // A building: footprint polygon extruded from base to base + height.
 struct Building {
