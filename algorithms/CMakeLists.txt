@@ -8,3 +8,5 @@ add_subdirectory(takeoff)
 add_subdirectory(heartbeat)
 add_subdirectory(landing)
 add_subdirectory(muscop)
+# terrain: terrain following (thesis §7.2), used by the MUSCOP agents.
+add_subdirectory(terrain)
