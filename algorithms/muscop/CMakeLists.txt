@@ -5,7 +5,7 @@ swarmsim_add_test(muscop_liveness_test SOURCES test/liveness_test.cc DEPS swarms
 
 # The distributed agents and their participant process.
 swarmsim_add_library(muscop_agent
-  SOURCES main/muscop_messages.cc main/muscop_agent.cc
-  DEPS swarmsim::muscop swarmsim::agent)
+  SOURCES main/muscop_messages.cc main/muscop_agent.cc main/terrain_flight.cc
+  DEPS swarmsim::muscop swarmsim::agent swarmsim::terrain_following)
 target_include_directories(swarmsim_muscop_agent PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/main)
 swarmsim_add_executable(swarmsim-muscop SOURCES main/main.cc DEPS swarmsim::muscop_agent swarmsim::participant_main)

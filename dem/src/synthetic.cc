@@ -62,12 +62,12 @@ struct Octave {
 double RuralHills(std::uint64_t seed, double x, double y) {
   // The hill: 60 m in the west, a gentle 150 m rise over 1.9 km to ~210 m, a steep
   // 130 m fall over 450 m in the east.
-  double h = 60.0 + 150.0 * Step(x, 150.0, 2050.0) - 130.0 * Step(x, 2150.0, 2600.0);
+  double h = 60.0 + 150.0 * Step(x, 150.0, 2050.0) - 130.0 * Step(x, 2150.0, 2700.0);
   // Everywhere: low rolling relief.
-  h += 20.0 * Noise(seed, 0, x, y, 400.0) + 12.0 * Noise(seed, 1, x, y, 150.0);
+  h += 20.0 * Noise(seed, 0, x, y, 400.0) + 20.0 * Noise(seed, 1, x, y, 150.0);
   // Centre of the mission: abrupt peaks and troughs.
   const double rough = Bump(x, 1100.0, 550.0);
-  h += rough * (18.0 * Noise(seed, 2, x, y, 60.0) + 7.0 * Noise(seed, 3, x, y, 25.0));
+  h += rough * (10.0 * Noise(seed, 2, x, y, 60.0) + 3.0 * Noise(seed, 3, x, y, 25.0));
   return h;
 }
 

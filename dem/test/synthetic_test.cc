@@ -88,11 +88,11 @@ TEST(SyntheticDem, GeneratedFilesHaveTheirRecordedChecksums) {
   rural.y_min_m = -60;
   rural.y_max_m = 60;
   WriteEsriAsciiGrid(GenerateSyntheticDem(rural), path, 2);
-  EXPECT_EQ(FileChecksum(path), 0ULL) << std::hex << FileChecksum(path);
+  EXPECT_EQ(FileChecksum(path), 8239238072149723250ULL) << std::hex << FileChecksum(path);
   SyntheticDemSpec mountain = FullSizeSpec(SyntheticTerrain::kMountain);
   mountain.x_max_m = 500;
   WriteEsriAsciiGrid(GenerateSyntheticDem(mountain), path, 2);
-  EXPECT_EQ(FileChecksum(path), 0ULL) << std::hex << FileChecksum(path);
+  EXPECT_EQ(FileChecksum(path), 12287177245510278970ULL) << std::hex << FileChecksum(path);
 }
 
 TEST(SyntheticDem, BadNamesAndWindowsAreRejectedWithTheAllowedValues) {

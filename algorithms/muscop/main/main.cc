@@ -1,5 +1,6 @@
 // swarmsim-muscop: MUSCOP with the resilience mechanism (thesis ch. 6) as a participant process.
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -66,6 +67,31 @@ class MuscopHost : public agent::AgentHost {
     metrics["sub_swarms"] = sub_swarms;
     metrics["messages_sent"] = sent;
     metrics["messages_received"] = received;
+    SummariseTerrain(metrics);
+  }
+
+  // Terrain following: error figures pooled over every UAV's samples, mean vertical distance.
+  static void SummariseTerrain(nlohmann::json& metrics) {
+    double n = 0, sum = 0, sq = 0, within = 0, vertical = 0;
+    int uavs = 0;
+    for (const auto& a : metrics["agents"]) {
+      const auto& t = a["terrain"];
+      if (t.is_null()) continue;
+      const double k = t["samples"].get<double>(), mean = t["error_mean_m"].get<double>();
+      const double sigma = t["error_sigma_m"].get<double>();
+      n += k;
+      sum += k * mean;
+      sq += (k > 1 ? (k - 1) * sigma * sigma : 0.0) + k * mean * mean;
+      within += k * t["within_5m"].get<double>();
+      vertical += t["vertical_distance_m"].get<double>();
+      ++uavs;
+    }
+    if (uavs == 0) return;
+    const double mean = n > 0 ? sum / n : 0.0;
+    metrics["terrain"] = {{"error_mean_m", mean},
+                          {"error_sigma_m", n > 1 ? std::sqrt(std::max(0.0, (sq - n * mean * mean) / (n - 1))) : 0.0},
+                          {"within_5m", n > 0 ? within / n : 0.0},
+                          {"vertical_distance_m", vertical / uavs}};
   }
 };
 
@@ -114,6 +140,22 @@ muscop::MuscopParams ParamsOf(const cosim::ParticipantContext& context) {
   params.discovery_timeout_ns = std::llround(p["discovery_timeout_s"].as<double>() * 1e9);
   params.land_at = p["land_at"].as<std::string>() == "own_slot" ? muscop::LandAt::kOwnSlot : muscop::LandAt::kNearMaster;
   params.landing_scale = p["landing_scale"].as<double>();
+  const YAML::Node tf = p["terrain_following"];
+  if (tf["enabled"].as<bool>()) {
+    terrain::FollowParams f;
+    f.period_s = tf["period_ms"].as<double>() * 1e-3;
+    f.kp = tf["kp"].as<double>();
+    f.kd = tf["kd"].as<double>();
+    f.max_vertical_mps = tf["max_vertical_mps"].as<double>();
+    f.max_horizontal_mps = tf["max_horizontal_mps"].as<double>();
+    f.stop_fraction = tf["stop_fraction"].as<double>();
+    f.look_ahead_m = tf["look_ahead_m"].as<double>();
+    f.brake_decel_mps2 = tf["brake_decel_mps2"].as<double>();
+    params.terrain_following = f;
+    // The same file as the engine's terrain (the scenario checks that there is one).
+    params.dem = std::make_shared<const terrain::DemGrid>(
+        terrain::LoadEsriAsciiGrid(context.scenario.resolved["world"]["dem"].as<std::string>()));
+  }
   return params;
 }
 

@@ -43,7 +43,23 @@ std::uint32_t MissionFingerprint(const Mission& mission) {
 
 MuscopAgent::MuscopAgent(const MuscopParams& params)
     : params_(params), fingerprint_(MissionFingerprint(params.mission)),
-      wait_s_(params.mission.waypoints_m.size(), -1.0) {}
+      wait_s_(params.mission.waypoints_m.size(), -1.0) {
+  if (params.terrain_following) terrain_.emplace(*params.terrain_following, params.dem);
+}
+
+void MuscopAgent::FlyTo(std::int64_t t_ns, const Enu& target, agent::Actions& act) {
+  if (terrain_) {
+    command_ns_ = t_ns;
+    terrain_->FlyTo(target);
+  } else {
+    Command(t_ns, Goto(target, params_.speed_mps), act);
+  }
+}
+
+double MuscopAgent::AltitudeError(const Enu& target) const {
+  const double ground = terrain_ ? terrain_->GroundM(position_m_[0], position_m_[1]) : 0.0;
+  return position_m_[2] - ground - target[2];
+}
 
 bool MuscopAgent::IsMaster() const { return master_ == id_; }
 
@@ -52,6 +68,7 @@ bool MuscopAgent::Reached(const agent::Tick& tick, const Enu& target) const {
   // t reaches the engine one step later, and its effect comes back one step after that.
   const agent::OwnState& own = tick.own;
   if (own.t_ns < command_ns_ + 2 * (tick.t_end_ns - tick.t_begin_ns)) return false;
+  if (terrain_ && terrain_->Active()) return terrain_->Reached(own, params_.arrival_tolerance_m);
   const double d = std::hypot(own.position_m[0] - target[0], own.position_m[1] - target[1],
                               own.position_m[2] - target[2]);
   return own.mode == uav_state_t::MODE_HOLD && d < params_.arrival_tolerance_m;
@@ -224,12 +241,12 @@ void MuscopAgent::StartFlight(std::int64_t t_ns, agent::Actions& act) {
   const Enu& wp0 = waypoints_m_.front();
   if (params_.start == Start::kGround) {
     uav_command_t takeoff = Simple(uav_command_t::TAKEOFF);
-    takeoff.altitude_m = wp0[2] - position_m_[2];
+    takeoff.altitude_m = -AltitudeError(wp0);
     Command(t_ns, Simple(uav_command_t::ARM), act);
     Command(t_ns, takeoff, act);
     stage_ = Stage::kClimb;
   } else {
-    Command(t_ns, Goto(wp0, params_.speed_mps), act);
+    FlyTo(t_ns, wp0, act);
     stage_ = Stage::kFly;
   }
 }
@@ -238,10 +255,10 @@ void MuscopAgent::Fly(const agent::Tick& tick, agent::Actions& act) {
   const std::int64_t t = tick.t_begin_ns;
   if (stage_ == Stage::kClimb) {
     if (tick.own.t_ns < command_ns_ + 2 * (tick.t_end_ns - tick.t_begin_ns) || tick.own.mode != uav_state_t::MODE_HOLD ||
-        std::fabs(tick.own.position_m[2] - waypoints_m_.front()[2]) > params_.arrival_tolerance_m) {
+        std::fabs(AltitudeError(waypoints_m_.front())) > params_.arrival_tolerance_m) {
       return;
     }
-    Command(t, Goto(waypoints_m_.front(), params_.speed_mps), act);
+    FlyTo(t, waypoints_m_.front(), act);
     stage_ = Stage::kFly;
     return;
   }
@@ -299,7 +316,7 @@ void MuscopAgent::Leave(const agent::Tick& tick, agent::Actions& act) {
   act.Event(t, "muscop_wait_end", {{"waypoint", current_}, {"wait_s", wait_s}, {"master", master_}});
   if (current_ + 1 < static_cast<int>(waypoints_m_.size())) {
     ++current_;
-    Command(t, Goto(waypoints_m_[static_cast<std::size_t>(current_)], params_.speed_mps), act);
+    FlyTo(t, waypoints_m_[static_cast<std::size_t>(current_)], act);
     stage_ = Stage::kFly;
     return;
   }
@@ -313,9 +330,11 @@ void MuscopAgent::Leave(const agent::Tick& tick, agent::Actions& act) {
       const auto k = static_cast<std::size_t>(i);
       landing_target_m_[k] = mp[k] + params_.landing_scale * (position_m_[k] - mp[k]);
     }
-    Command(t, Goto(landing_target_m_, params_.speed_mps), act);
+    if (terrain_) landing_target_m_[2] = waypoints_m_.back()[2];  // above the ground
+    FlyTo(t, landing_target_m_, act);
     stage_ = Stage::kToLanding;
   } else {
+    if (terrain_) terrain_->Stop();
     Command(t, Simple(uav_command_t::LAND), act);
     stage_ = Stage::kLanding;
   }
@@ -328,6 +347,7 @@ void MuscopAgent::Land(const agent::Tick& tick, agent::Actions& act) {
   const std::int64_t t = tick.t_begin_ns;
   if (stage_ == Stage::kToLanding) {
     if (!Reached(tick, landing_target_m_)) return;
+    if (terrain_) terrain_->Stop();
     Command(t, Simple(uav_command_t::LAND), act);
     stage_ = Stage::kLanding;
     return;
@@ -366,6 +386,7 @@ void MuscopAgent::Step(const agent::Tick& tick, agent::Actions& act) {
   if (stage_ == Stage::kClimb || stage_ == Stage::kFly) Fly(tick, act);
   if (stage_ == Stage::kAtWaypoint) AtWaypoint(tick, act);
   if (stage_ == Stage::kToLanding || stage_ == Stage::kLanding) Land(tick, act);
+  if (terrain_ && stage_ != Stage::kOutOfMission) terrain_->Step(tick, act);
   Beacon(tick, act);
 }
 
@@ -389,7 +410,8 @@ nlohmann::json MuscopAgent::Metrics() const {
           {"land_s", time_s(land_ns_)},
           {"landed_s", time_s(landed_ns_)},
           {"sent", sent},
-          {"received", received}};
+          {"received", received},
+          {"terrain", terrain_ ? terrain_->Metrics() : nlohmann::json(nullptr)}};
 }
 
 }  // namespace swarmsim::muscop

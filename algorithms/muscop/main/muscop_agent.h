@@ -21,12 +21,14 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
 #include "muscop_messages.h"
+#include "terrain_flight.h"
 #include "swarmsim/agent/agent.h"
 #include "swarmsim/muscop/liveness.h"
 #include "swarmsim/muscop/mission.h"
@@ -51,6 +53,10 @@ struct MuscopParams {
   std::int64_t discovery_timeout_ns = 20'000'000'000;  ///< ground start: set up with whoever was heard [ns]
   LandAt land_at = LandAt::kNearMaster;                ///< where the slaves land
   double landing_scale = 0.2;                          ///< near master: slaves land at this fraction of their offset
+  /// Terrain following (thesis §7.2, docs/terrain.md): set = every leg is flown by
+  /// TerrainFlight and a waypoint's z is its height above the ground of `dem`.
+  std::optional<terrain::FollowParams> terrain_following;
+  std::shared_ptr<const terrain::DemGrid> dem;         ///< the map for terrain following (world.dem)
 };
 
 /// Fingerprint of a mission (FNV-1a over the waypoints at cm resolution).
@@ -86,6 +92,8 @@ class MuscopAgent : public agent::Agent {
   void Beacon(const agent::Tick& tick, agent::Actions& act);
   void Command(std::int64_t t_ns, uav_command_t command, agent::Actions& act);
   bool Reached(const agent::Tick& tick, const Enu& target) const;
+  void FlyTo(std::int64_t t_ns, const Enu& target, agent::Actions& act);  // go-to, or terrain following
+  double AltitudeError(const Enu& target) const;  // own z minus the target's, absolute or above ground
 
   MuscopParams params_;
   std::uint32_t fingerprint_ = 0;
@@ -121,6 +129,8 @@ class MuscopAgent : public agent::Agent {
   std::vector<std::int32_t> dropped_;
   int master_changes_ = 0;
   std::string out_reason_;
+
+  std::optional<TerrainFlight> terrain_;  // set when terrain following is on
 
   // Counters, by message type - 1.
   std::array<int, kMessageTypes> sent_{}, received_{};

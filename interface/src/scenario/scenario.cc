@@ -26,6 +26,18 @@ void CheckConsistency(const YAML::Node& root, const Scenario& s, std::vector<std
   }
 }
 
+// Terrain following reads the scenario's DEM: it needs one.
+void CheckTerrainFollowing(const YAML::Node& root, const Scenario& s, std::vector<std::string>& errors) {
+  const YAML::Node& modules = s.resolved["modules"];
+  for (std::size_t i = 0; i < modules.size(); ++i) {
+    const YAML::Node tf = modules[i]["params"]["terrain_following"];
+    if (!tf || !tf["enabled"].as<bool>() || !s.resolved["world"]["dem"].as<std::string>().empty()) continue;
+    const YAML::Node at = root["modules"][i]["params"]["terrain_following"]["enabled"];
+    errors.push_back(s.path + ":" + std::to_string(at.Mark().line + 1) + ": modules[" + std::to_string(i) +
+                     "].params.terrain_following.enabled: needs a terrain: set world.dem");
+  }
+}
+
 // Faults name existing UAVs and exactly one trigger; radio faults fire at a time.
 void CheckFaults(const YAML::Node& root, const Scenario& s, std::vector<std::string>& errors) {
   const YAML::Node& faults = s.resolved["faults"];
@@ -54,6 +66,7 @@ Scenario Resolve(const YAML::Node& root, const std::string& path) {
   Scenario s{path, ScenarioSchema().Resolve(root, {path, ""}, errors)};
   if (errors.empty()) CheckConsistency(root, s, errors);
   if (errors.empty()) CheckFaults(root, s, errors);
+  if (errors.empty()) CheckTerrainFollowing(root, s, errors);
   if (!errors.empty()) throw ScenarioError(std::move(errors));
   return s;
 }

@@ -258,6 +258,22 @@ std::shared_ptr<Schema> TakeoffParams() {
   return s;
 }
 
+// Terrain following inside a MUSCOP mission (thesis §7.2; docs/terrain.md).
+std::shared_ptr<Schema> TerrainFollowingSchema() {
+  auto s = std::make_shared<Schema>();
+  s->Bool("enabled", false,
+          "fly every leg on velocity commands that hold each waypoint's up_m above the ground of world.dem")
+      .Double("period_ms", 200.0, 10.0, 10000.0, "T_s: velocity update period [ms] (thesis: 200 ms)")
+      .Double("kp", 1.5, 0.0, 100.0, "K_p: proportional gain on the altitude error [1/s] (thesis: 1.5)")
+      .Double("kd", 1.9, 0.0, 100.0, "K_d: derivative gain [-] (thesis: 1.9)")
+      .Double("max_vertical_mps", 5.0, 0.1, 10.0, "max_v_ver: vertical speed limit [m/s] (thesis: 5)")
+      .Double("max_horizontal_mps", 15.0, 0.1, 30.0, "max_v_hor: speed toward the waypoint [m/s] (thesis: 15)")
+      .Double("stop_fraction", 0.9, 0.0, 1.0, "horizontal speed 0 while |v_z| > this x max_vertical_mps (thesis: 0.9)")
+      .Double("look_ahead_m", 8.0, 0.0, 1000.0, "reference altitude from the DEM this far ahead [m] (thesis: 8 rural, 4 mountain)")
+      .Double("brake_decel_mps2", 2.5, 0.1, 20.0, "approach: speed <= sqrt(2 a d) so that the UAV stops at the waypoint [m/s^2]");
+  return s;
+}
+
 std::shared_ptr<Schema> MuscopParams() {
   auto waypoint = std::make_shared<Schema>();
   waypoint->Double("east_m", 0.0, -1e7, 1e7, "waypoint_frame enu: east of the origin [m]")
@@ -279,7 +295,8 @@ std::shared_ptr<Schema> MuscopParams() {
       .Double("discovery_timeout_s", 20.0, 0.1, 1e5, "start ground: set up with the UAVs heard after this [s]")
       .Enum("land_at", "near_master", {"near_master", "own_slot"},
             "where slaves land: near their current master (thesis) or below their last waypoint")
-      .Double("landing_scale", 0.2, 0.0, 1.0, "near_master: slaves land at this fraction of their offset from it");
+      .Double("landing_scale", 0.2, 0.0, 1.0, "near_master: slaves land at this fraction of their offset from it")
+      .Map("terrain_following", TerrainFollowingSchema(), "terrain following (thesis §7.2): up_m becomes the height above the ground");
   return s;
 }
 

@@ -1,0 +1,64 @@
+#include "terrain_flight.h"
+
+#include <cmath>
+#include <utility>
+
+#include "swarmsim/uav_command_t.hpp"
+
+namespace swarmsim::muscop {
+
+TerrainFlight::TerrainFlight(const terrain::FollowParams& params, std::shared_ptr<const terrain::DemGrid> dem)
+    : params_(params), dem_(std::move(dem)), period_ns_(std::llround(params.period_s * 1e9)) {}
+
+double TerrainFlight::GroundM(double x_m, double y_m) const { return terrain::HeightAt(*dem_, x_m, y_m); }
+
+void TerrainFlight::FlyTo(const Enu& target_m) {
+  target_m_ = target_m;
+  active_ = true;
+}
+
+void TerrainFlight::Step(const agent::Tick& tick, agent::Actions& act) {
+  if (!active_) return;
+  if (next_update_ns_ < tick.t_begin_ns) next_update_ns_ = tick.t_begin_ns;
+  if (next_update_ns_ >= tick.t_end_ns) return;
+  const auto& p = tick.own.position_m;
+  const terrain::FollowStep step =
+      terrain::FollowUpdate(params_, *dem_, p, {target_m_[0], target_m_[1]}, target_m_[2], state_);
+  uav_command_t c{};
+  c.kind = uav_command_t::VELOCITY;
+  for (int i = 0; i < 3; ++i) c.velocity_mps[i] = step.velocity_mps[static_cast<std::size_t>(i)];
+  act.Command(next_update_ns_, c);
+  next_update_ns_ += period_ns_;
+  // Figures, one sample per update (the thesis measures every 200 ms).
+  const double error_m = GroundM(p[0], p[1]) + target_m_[2] - p[2];
+  ++samples_;
+  error_sum_m_ += error_m;
+  error_sq_sum_m2_ += error_m * error_m;
+  max_abs_error_m_ = std::max(max_abs_error_m_, std::fabs(error_m));
+  within_5m_ += std::fabs(error_m) < 5.0;
+  stopped_updates_ += step.horizontal_stopped;
+  if (has_last_z_) vertical_distance_m_ += std::fabs(p[2] - last_z_m_);
+  last_z_m_ = p[2];
+  has_last_z_ = true;
+}
+
+bool TerrainFlight::Reached(const agent::OwnState& own, double tolerance_m) const {
+  const double d = std::hypot(own.position_m[0] - target_m_[0], own.position_m[1] - target_m_[1]);
+  return d < tolerance_m && std::hypot(own.velocity_mps[0], own.velocity_mps[1]) < 1.0;
+}
+
+nlohmann::json TerrainFlight::Metrics() const {
+  const double n = static_cast<double>(samples_);
+  const double mean = samples_ > 0 ? error_sum_m_ / n : 0.0;
+  const double var = samples_ > 1 ? std::max(0.0, (error_sq_sum_m2_ - n * mean * mean) / (n - 1)) : 0.0;
+  return {{"samples", samples_},
+          {"error_mean_m", mean},
+          {"error_sigma_m", std::sqrt(var)},
+          {"error_max_abs_m", max_abs_error_m_},
+          {"within_5m", samples_ > 0 ? static_cast<double>(within_5m_) / n : 0.0},
+          {"vertical_distance_m", vertical_distance_m_},
+          {"stopped_s", static_cast<double>(stopped_updates_) * params_.period_s},
+          {"look_ahead_m", params_.look_ahead_m}};
+}
+
+}  // namespace swarmsim::muscop

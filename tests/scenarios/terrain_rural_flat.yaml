@@ -1,0 +1,23 @@
+# The mission of terrain_rural_tf.yaml without the adjustment (thesis Table 7.4,
+# "without adjustment"): go-to legs at 15 m/s at one altitude, 20 m above the highest
+# ground of the stretch (210.4 m), so that only the altitude changes differ.
+name: terrain_rural_flat
+seed: 3
+duration_s: 300
+cosim: {timeout_s: 30}
+uavs: {count: 2, layout: linear, spacing_m: 20, heading_deg: 90, center_m: [1350, 0, 0]}
+world: {dem: terrain_rural_window.asc}
+engine:
+  climb_mps: 5
+  descent_mps: 5
+  sensors: {gnss_sigma_horizontal_m: 0.05, gnss_sigma_vertical_m: 0.1, baro_sigma_m: 0.05}
+radio: {model: ideal}
+outputs: {trajectory_rate_hz: 5}
+modules:
+  - module: muscop
+    params:
+      start: ground
+      speed_mps: 15
+      waypoints:  # up_m: absolute (ENU z)
+        - {east_m: 1350, north_m: 0, up_m: 230}
+        - {east_m: 1950, north_m: 0, up_m: 230}
