@@ -83,12 +83,12 @@ std::uint64_t FileChecksum(const std::string& path) {
 TEST(SyntheticDem, GeneratedFilesHaveTheirRecordedChecksums) {
   const std::string path = ::testing::TempDir() + "/synthetic_checksum.asc";
   SyntheticDemSpec rural = FullSizeSpec(SyntheticTerrain::kRuralHills);
-  rural.x_min_m = 500;
-  rural.x_max_m = 1300;
+  rural.x_min_m = 1300;  // the stretch of tests/integration/terrain_test.cc
+  rural.x_max_m = 2000;
   rural.y_min_m = -60;
   rural.y_max_m = 60;
   WriteEsriAsciiGrid(GenerateSyntheticDem(rural), path, 2);
-  EXPECT_EQ(FileChecksum(path), 8239238072149723250ULL) << std::hex << FileChecksum(path);
+  EXPECT_EQ(FileChecksum(path), 501150903564808337ULL) << std::hex << FileChecksum(path);
   SyntheticDemSpec mountain = FullSizeSpec(SyntheticTerrain::kMountain);
   mountain.x_max_m = 500;
   WriteEsriAsciiGrid(GenerateSyntheticDem(mountain), path, 2);

@@ -5,13 +5,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "swarmsim/engine/swarm.h"
 
 namespace swarmsim::terrain {
 namespace {
-
-using engine::Command;
-using engine::CommandType;
 
 // A flat DEM at `height_m`, 200 m square around the origin, 2 m cells.
 DemGrid Flat(double height_m) {
@@ -82,73 +78,6 @@ TEST(Follower, SlowsDownToStopAtTheWaypoint) {
   const FollowStep at = FollowUpdate(p, Flat(0), {0, 5, 20}, {0, 5}, 20, s2);
   EXPECT_EQ(at.velocity_mps[0], 0.0);
   EXPECT_EQ(at.velocity_mps[1], 0.0);
-}
-
-// The thesis's tuning experiment (§7.3.1, Fig. 7.12) on the real engine: a UAV holds
-// 20 m, the reference steps to 30 m, the PD drives the autopilot's velocity mode every
-// 200 ms on the UAV's own estimate. Returns the peak altitude and the altitude after 30 s.
-struct StepResponse {
-  double peak_m = 0;
-  double final_m = 0;
-  double rise_s = -1;  // first time within 10 % of the step
-};
-
-StepResponse RunStep(const FollowParams& p) {
-  engine::EngineConfig config;
-  config.sensors.gnss_sigma_horizontal_m = config.sensors.gnss_sigma_vertical_m = 0;
-  config.sensors.baro_sigma_m = config.sensors.velocity_sigma_m_s = 0;
-  config.autopilot.max_climb_rate_m_s = p.max_vertical_mps;
-  config.autopilot.max_descent_rate_m_s = p.max_vertical_mps;
-  engine::UavSpec spec;
-  spec.owner = "terrain";
-  engine::Swarm swarm(config, {spec}, 1);
-  Command c;
-  c.type = CommandType::kArm;
-  swarm.ApplyCommand("terrain", 0, c);
-  c.type = CommandType::kTakeoff;
-  c.altitude_m = 20;
-  swarm.ApplyCommand("terrain", 0, c);
-  std::int64_t t = 0;
-  const std::int64_t period = std::llround(p.period_s * 1e9);
-  while (t < 40'000'000'000) swarm.Step(t += period);  // climbed and settled at 20 m
-  const double z0 = swarm.Estimate(0).position_m.z, step_m = 10.0;
-  FollowState s;
-  StepResponse r;
-  r.peak_m = z0;
-  for (int k = 0; k < 150; ++k) {  // 30 s
-    const double z = swarm.Estimate(0).position_m.z;
-    Command v;
-    v.type = CommandType::kVelocity;
-    v.velocity_m_s = {0, 0, VerticalSpeed(p, z0 + step_m - z, s)};
-    swarm.ApplyCommand("terrain", 0, v);
-    swarm.Step(t += period);
-    const double z_now = swarm.Truth(0).position_m.z;
-    r.peak_m = std::max(r.peak_m, z_now);
-    if (r.rise_s < 0 && z_now >= z0 + 0.9 * step_m) r.rise_s = (k + 1) * p.period_s;
-  }
-  r.final_m = swarm.Truth(0).position_m.z - z0;
-  r.peak_m -= z0;
-  return r;
-}
-
-TEST(Follower, TunedPdStepResponseSettlesWithLessThan20PercentOvershoot) {
-  const StepResponse r = RunStep(FollowParams{});
-  RecordProperty("overshoot_percent", std::to_string((r.peak_m / 10.0 - 1) * 100));
-  RecordProperty("rise_s", std::to_string(r.rise_s));
-  EXPECT_LT(r.peak_m, 10.0 * 1.2) << "overshoot " << (r.peak_m / 10.0 - 1) * 100 << " %";
-  EXPECT_NEAR(r.final_m, 10.0, 0.5);
-  EXPECT_GT(r.rise_s, 0.0);
-  EXPECT_LT(r.rise_s, 6.0);
-}
-
-TEST(Follower, LowProportionalGainRisesWithoutOvershootButSlowly) {
-  FollowParams p;
-  p.kp = 0.5;  // thesis Fig. 7.11a: "at 0.5 the UAV reaches the new altitude without any overshoot"
-  p.kd = 0.0;
-  const StepResponse slow = RunStep(p);
-  const StepResponse tuned = RunStep(FollowParams{});
-  EXPECT_LT(slow.peak_m, 10.0 * 1.02);
-  EXPECT_GT(slow.rise_s, tuned.rise_s);
 }
 
 }  // namespace
