@@ -2,12 +2,12 @@
 //   results_terrain_step curves   # t_s and the rise [m] of a 10 m step for Fig. 7.11a
 //                                 # (Kp 0..2, Kd 0), Fig. 7.11b (Kp 1.5, Kd 0..1.9), Fig. 7.12
 //   results_terrain_step grid     # Kp, Kd 0..2 in 0.1 steps (441 runs): overshoot, rise, settling
+#include "swarmsim/terrain/step_response.h"
+
 #include <cstdio>
 #include <cstring>
 #include <utility>
 #include <vector>
-
-#include "swarmsim/terrain/step_response.h"
 
 namespace {
 
@@ -23,8 +23,9 @@ FollowParams Gains(double kp, double kd) {
 }
 
 void Curves() {
-  const std::vector<std::pair<double, double>> gains = {{0.0, 0.0}, {0.5, 0.0}, {1.0, 0.0}, {1.5, 0.0},
-                                                        {2.0, 0.0}, {1.5, 0.5}, {1.5, 1.0}, {1.5, 1.9}};
+  const std::vector<std::pair<double, double>> gains = {{0.0, 0.0}, {0.5, 0.0}, {1.0, 0.0},
+                                                        {1.5, 0.0}, {2.0, 0.0}, {1.5, 0.5},
+                                                        {1.5, 1.0}, {1.5, 1.9}};
   std::vector<StepResponse> runs;
   std::printf("t_s");
   for (const auto& [kp, kd] : gains) {
@@ -44,7 +45,8 @@ void Grid() {
   for (int i = 0; i <= 20; ++i)
     for (int j = 0; j <= 20; ++j) {
       const StepResponse r = RunStepResponse(Gains(0.1 * i, 0.1 * j));
-      std::printf("%.1f,%.1f,%.2f,%.1f,%.1f\n", 0.1 * i, 0.1 * j, 100 * r.overshoot, r.rise_s, r.settle_s);
+      std::printf("%.1f,%.1f,%.2f,%.1f,%.1f\n", 0.1 * i, 0.1 * j, 100 * r.overshoot, r.rise_s,
+                  r.settle_s);
     }
 }
 

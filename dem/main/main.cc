@@ -30,7 +30,8 @@ int main(int argc, char** argv) {
     const DemGrid g = GenerateSyntheticDem(spec);
     WriteEsriAsciiGrid(g, out, 2);
     std::printf("swarmsim-dem: %s seed %llu, %d x %d samples at %g m -> %s\n", terrain_name.c_str(),
-                static_cast<unsigned long long>(seed), g.ncols, g.nrows, g.cell_size_m, out.c_str());
+                static_cast<unsigned long long>(seed), g.ncols, g.nrows, g.cell_size_m,
+                out.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "swarmsim-dem: %s\n", e.what());
     return 1;

@@ -11,7 +11,9 @@ bool Contains(const DemGrid& g, double x, double y) {
   return fx >= 0.0 && fy >= 0.0 && fx <= g.ncols - 1 && fy <= g.nrows - 1;
 }
 
-double MinHeightM(const DemGrid& g) { return *std::min_element(g.heights_m.begin(), g.heights_m.end()); }
+double MinHeightM(const DemGrid& g) {
+  return *std::min_element(g.heights_m.begin(), g.heights_m.end());
+}
 
 double HeightAt(const DemGrid& g, double x, double y) {
   if (!Contains(g, x, y)) return MinHeightM(g);

@@ -99,15 +99,19 @@ DemGrid GenerateSyntheticDem(const SyntheticDemSpec& spec) {
   g.cell_size_m = spec.cell_size_m;
   g.xll_m = spec.x_min_m;
   g.yll_m = spec.y_min_m;
-  g.ncols = static_cast<int>(std::floor((spec.x_max_m - spec.x_min_m) / spec.cell_size_m + 1e-9)) + 1;
-  g.nrows = static_cast<int>(std::floor((spec.y_max_m - spec.y_min_m) / spec.cell_size_m + 1e-9)) + 1;
+  g.ncols =
+      static_cast<int>(std::floor((spec.x_max_m - spec.x_min_m) / spec.cell_size_m + 1e-9)) + 1;
+  g.nrows =
+      static_cast<int>(std::floor((spec.y_max_m - spec.y_min_m) / spec.cell_size_m + 1e-9)) + 1;
   if (g.ncols < 2 || g.nrows < 2)
-    throw std::invalid_argument("window: needs at least 2 x 2 samples (x_max > x_min, y_max > y_min)");
+    throw std::invalid_argument(
+        "window: needs at least 2 x 2 samples (x_max > x_min, y_max > y_min)");
   g.heights_m.reserve(static_cast<std::size_t>(g.ncols) * g.nrows);
   for (int r = 0; r < g.nrows; ++r) {
     const double y = spec.y_min_m + (g.nrows - 1 - r) * spec.cell_size_m;  // row 0 = north
     for (int c = 0; c < g.ncols; ++c)
-      g.heights_m.push_back(SyntheticHeightM(spec.terrain, spec.seed, spec.x_min_m + c * spec.cell_size_m, y));
+      g.heights_m.push_back(
+          SyntheticHeightM(spec.terrain, spec.seed, spec.x_min_m + c * spec.cell_size_m, y));
   }
   return g;
 }

@@ -78,12 +78,12 @@ TEST(Dem, ReportsBadInputWithFileAndLine) {
     }
     return std::string("no error");
   };
-  const std::string bad_number = Write(
-      "bad_number.asc",
-      "ncols 3\nnrows 2\nxllcorner 10\nyllcorner 20\ncellsize 5\nNODATA_value -9999\n1 2 3\n4 x 6\n");
+  const std::string bad_number = Write("bad_number.asc",
+                                       "ncols 3\nnrows 2\nxllcorner 10\nyllcorner 20\ncellsize "
+                                       "5\nNODATA_value -9999\n1 2 3\n4 x 6\n");
   EXPECT_EQ(error_of(bad_number), bad_number + ":8: expected a number");
-  const std::string short_data = Write(
-      "short.asc", "ncols 3\nnrows 2\nxllcorner 10\nyllcorner 20\ncellsize 5\n1 2 3\n4 5\n");
+  const std::string short_data =
+      Write("short.asc", "ncols 3\nnrows 2\nxllcorner 10\nyllcorner 20\ncellsize 5\n1 2 3\n4 5\n");
   EXPECT_EQ(error_of(short_data), short_data + ":7: expected 6 samples, found 5");
   const std::string bad_key =
       Write("bad_key.asc", "ncols 3\nrows 2\nxllcorner 10\nyllcorner 20\ncellsize 5\n");
@@ -91,7 +91,8 @@ TEST(Dem, ReportsBadInputWithFileAndLine) {
             bad_key +
                 ":2: unknown header key 'rows', allowed ncols, nrows, xllcorner, yllcorner, "
                 "cellsize, NODATA_value");
-  EXPECT_EQ(error_of("/nonexistent/dem.asc"), "/nonexistent/dem.asc:0: cannot open ESRI ASCII grid");
+  EXPECT_EQ(error_of("/nonexistent/dem.asc"),
+            "/nonexistent/dem.asc:0: cannot open ESRI ASCII grid");
 }
 
 }  // namespace

@@ -188,7 +188,8 @@ TEST(OdeWorld, TriangulatesNonConvexFootprints) {
   EXPECT_NEAR(area, 75.0, 1e-9);
 }
 
-TEST(Dem, LoadsEsriAsciiGridAndReportsErrorsWithLine) {
+// The reader itself is tested in dem/test; here: the engine samples what it read.
+TEST(Dem, TerrainSamplesTheLoadedGrid) {
   const std::string path = ::testing::TempDir() + "/dem_test.asc";
   {
     std::ofstream f(path);
@@ -203,17 +204,7 @@ TEST(Dem, LoadsEsriAsciiGridAndReportsErrorsWithLine) {
   wp.dem = g;
   EXPECT_DOUBLE_EQ(Terrain(wp).HeightM(10, 20), 4.0);  // south-west sample is row 1
   EXPECT_DOUBLE_EQ(Terrain(wp).HeightM(20, 25), 3.0);  // north-east
-  {
-    std::ofstream f(path);
-    f << "ncols 3\nnrows 2\nxllcorner 10\nyllcorner 20\ncellsize 5\nNODATA_value -9999\n1 2 3\n4 x "
-         "6\n";
-  }
-  try {
-    LoadEsriAsciiGrid(path);
-    FAIL() << "no error";
-  } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), path + ":8: expected a number");
-  }
+  EXPECT_DOUBLE_EQ(Terrain(wp).HeightM(100, 100), 1.0);  // outside: the minimum, as the ground plane
 }
 
 }  // namespace

@@ -80,6 +80,19 @@ TEST(Scenario, PythonModulesNeedAScriptAndTakeAnyArgs) {
   EXPECT_EQ(s.resolved["modules"][0]["name"].as<std::string>(), "python");
 }
 
+TEST(Scenario, TerrainFollowingNeedsADem) {
+  EXPECT_EQ(ErrorOf("modules:\n  - module: muscop\n    params:\n      waypoints: [{east_m: 1}]\n"
+                    "      terrain_following: {enabled: true}\n"),
+            "bad.yaml:5: modules[0].params.terrain_following.enabled: needs a terrain: set world.dem");
+  const YAML::Node tf = LoadFromString("modules:\n  - module: muscop\n    params:\n      waypoints: [{east_m: 1}]\n",
+                                       "ok.yaml")
+                            .resolved["modules"][0]["params"]["terrain_following"];
+  EXPECT_FALSE(tf["enabled"].as<bool>());
+  EXPECT_EQ(tf["look_ahead_m"].as<double>(), 8.0);  // thesis: 8 m rural, 4 m mountain
+  EXPECT_EQ(tf["kp"].as<double>(), 1.5);
+  EXPECT_EQ(tf["kd"].as<double>(), 1.9);
+}
+
 TEST(Scenario, DuplicateModuleNamesAreRejected) {
   EXPECT_EQ(ErrorOf("modules:\n  - module: heartbeat\n  - module: heartbeat\n"),
             "bad.yaml:3: modules[1].name: 'heartbeat' is already taken; give each module a unique name");

@@ -26,11 +26,14 @@ constexpr double kHeightAglM = 20.0;
 const std::string& Folder() {
   static const std::string dir = [] {
     // One folder per test program run: ctest runs each test in its own process, maybe in parallel.
-    const std::string d = FreshDir(std::string("terrain_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    const CommandResult r = Shell(std::string(SWARMSIM_BIN_DIR) + "/swarmsim-dem rural-hills -o " + d +
-                                  "/terrain_rural_window.asc --x-min 1300 --x-max 2000 --y-min -60 --y-max 60");
+    const std::string d = FreshDir(std::string("terrain_") +
+                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    const CommandResult r =
+        Shell(std::string(SWARMSIM_BIN_DIR) + "/swarmsim-dem rural-hills -o " + d +
+              "/terrain_rural_window.asc --x-min 1300 --x-max 2000 --y-min -60 --y-max 60");
     EXPECT_EQ(r.exit_code, 0) << r.output;
-    for (const char* s : {"terrain_rural_tf.yaml", "terrain_rural_flat.yaml", "terrain_rural_no_tf.yaml"})
+    for (const char* s :
+         {"terrain_rural_tf.yaml", "terrain_rural_flat.yaml", "terrain_rural_no_tf.yaml"})
       fs::copy_file(TestScenario(s), d + "/" + s, fs::copy_options::overwrite_existing);
     return d;
   }();
@@ -64,15 +67,17 @@ std::vector<nlohmann::json> Events(const std::string& out) {
 // One UAV's mission leg: from leaving waypoint 0 to reaching waypoint 1.
 struct Leg {
   double start_s = -1, end_s = -1;
-  double energy_wh = 0;               // drawn during the leg
-  std::vector<double> agl_error_m;    // true height above the ground minus the wanted 20 m
+  double energy_wh = 0;             // drawn during the leg
+  std::vector<double> agl_error_m;  // true height above the ground minus the wanted 20 m
 };
 
 std::map<int, Leg> Legs(const TerrainRun& run, const terrain::DemGrid& dem) {
   std::map<int, Leg> legs;
   for (const auto& e : Events(run.out)) {
-    if (e["kind"] == "muscop_wait_end" && e["waypoint"] == 0) legs[e["uav"].get<int>()].start_s = e["t_s"];
-    if (e["kind"] == "muscop_waypoint_reached" && e["waypoint"] == 1) legs[e["uav"].get<int>()].end_s = e["t_s"];
+    if (e["kind"] == "muscop_wait_end" && e["waypoint"] == 0)
+      legs[e["uav"].get<int>()].start_s = e["t_s"];
+    if (e["kind"] == "muscop_waypoint_reached" && e["waypoint"] == 1)
+      legs[e["uav"].get<int>()].end_s = e["t_s"];
   }
   std::istringstream rows(ReadFile(run.out + "/trajectories.csv"));
   std::string line;
@@ -85,14 +90,17 @@ std::map<int, Leg> Legs(const TerrainRun& run, const terrain::DemGrid& dem) {
     Leg& leg = legs[static_cast<int>(f[1])];
     const double t = f[0];
     if (t < leg.start_s || leg.end_s < 0 || t > leg.end_s) continue;
-    if (!energy_at_start.count(static_cast<int>(f[1]))) energy_at_start[static_cast<int>(f[1])] = f.back();
+    if (!energy_at_start.count(static_cast<int>(f[1])))
+      energy_at_start[static_cast<int>(f[1])] = f.back();
     leg.energy_wh = f.back() - energy_at_start[static_cast<int>(f[1])];
     leg.agl_error_m.push_back(f[4] - terrain::HeightAt(dem, f[2], f[3]) - kHeightAglM);
   }
   return legs;
 }
 
-terrain::DemGrid Dem() { return terrain::LoadEsriAsciiGrid(Folder() + "/terrain_rural_window.asc"); }
+terrain::DemGrid Dem() {
+  return terrain::LoadEsriAsciiGrid(Folder() + "/terrain_rural_window.asc");
+}
 
 TEST(Terrain, EveryUavHoldsItsHeightAboveTheGroundWithin5mAtLeast99PercentOfTheTime) {
   const TerrainRun& tf = RunOf("terrain_rural_tf");
@@ -133,7 +141,8 @@ TEST(Terrain, FollowingTheGroundCostsLessThan10PercentFlightTime) {
     const double tf_s = leg.end_s - leg.start_s, base_s = base.end_s - base.start_s;
     EXPECT_GT(base_s, 40.0);  // 600 m at <= 15 m/s
     EXPECT_GT(tf_s, base_s);
-    EXPECT_LT(tf_s, 1.10 * base_s) << "uav " << uav << ": " << tf_s << " s against " << base_s << " s";
+    EXPECT_LT(tf_s, 1.10 * base_s)
+        << "uav " << uav << ": " << tf_s << " s against " << base_s << " s";
     EXPECT_GT(leg.energy_wh, base.energy_wh);  // climbing costs energy
   }
 }
@@ -142,7 +151,8 @@ TEST(Terrain, WithoutTerrainFollowingTheSameMissionEndsInAGroundCollision) {
   const TerrainRun& low = RunOf("terrain_rural_no_tf");
   EXPECT_GE(low.metrics["engine"]["crashes"].get<int>(), 1);
   int terrain_crashes = 0;
-  for (const auto& e : Events(low.out)) terrain_crashes += e["kind"] == "crash" && e["with"] == "terrain";
+  for (const auto& e : Events(low.out))
+    terrain_crashes += e["kind"] == "crash" && e["with"] == "terrain";
   EXPECT_GE(terrain_crashes, 1);
   EXPECT_GE(low.metrics["muscop"]["uavs_out_of_mission"].get<int>(), 1);
 }

@@ -7,10 +7,13 @@
 
 namespace swarmsim::muscop {
 
-TerrainFlight::TerrainFlight(const terrain::FollowParams& params, std::shared_ptr<const terrain::DemGrid> dem)
+TerrainFlight::TerrainFlight(const terrain::FollowParams& params,
+                             std::shared_ptr<const terrain::DemGrid> dem)
     : params_(params), dem_(std::move(dem)), period_ns_(std::llround(params.period_s * 1e9)) {}
 
-double TerrainFlight::GroundM(double x_m, double y_m) const { return terrain::HeightAt(*dem_, x_m, y_m); }
+double TerrainFlight::GroundM(double x_m, double y_m) const {
+  return terrain::HeightAt(*dem_, x_m, y_m);
+}
 
 void TerrainFlight::FlyTo(const Enu& target_m) {
   target_m_ = target_m;
@@ -50,7 +53,8 @@ bool TerrainFlight::Reached(const agent::OwnState& own, double tolerance_m) cons
 nlohmann::json TerrainFlight::Metrics() const {
   const double n = static_cast<double>(samples_);
   const double mean = samples_ > 0 ? error_sum_m_ / n : 0.0;
-  const double var = samples_ > 1 ? std::max(0.0, (error_sq_sum_m2_ - n * mean * mean) / (n - 1)) : 0.0;
+  const double var =
+      samples_ > 1 ? std::max(0.0, (error_sq_sum_m2_ - n * mean * mean) / (n - 1)) : 0.0;
   return {{"samples", samples_},
           {"error_mean_m", mean},
           {"error_sigma_m", std::sqrt(var)},

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 
-
 namespace swarmsim::terrain {
 namespace {
 
@@ -35,9 +34,9 @@ DemGrid Ramp(double slope) {
 TEST(Follower, PdLawIsEquation76WithTheVerticalLimit) {
   const FollowParams p;  // Kp 1.5, Kd 1.9, Ts 0.2 s, 5 m/s
   FollowState s;
-  EXPECT_DOUBLE_EQ(VerticalSpeed(p, 2.0, s), 3.0);               // first update: no derivative kick
-  EXPECT_DOUBLE_EQ(VerticalSpeed(p, 1.8, s), 1.5 * 1.8 - 1.9);   // e falls 0.2 m in 0.2 s
-  EXPECT_DOUBLE_EQ(VerticalSpeed(p, 10.0, s), 5.0);              // clamped
+  EXPECT_DOUBLE_EQ(VerticalSpeed(p, 2.0, s), 3.0);              // first update: no derivative kick
+  EXPECT_DOUBLE_EQ(VerticalSpeed(p, 1.8, s), 1.5 * 1.8 - 1.9);  // e falls 0.2 m in 0.2 s
+  EXPECT_DOUBLE_EQ(VerticalSpeed(p, 10.0, s), 5.0);             // clamped
   EXPECT_DOUBLE_EQ(VerticalSpeed(p, -10.0, s), -5.0);
 }
 

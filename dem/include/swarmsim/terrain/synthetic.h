@@ -22,10 +22,10 @@ struct SyntheticDemSpec {
   SyntheticTerrain terrain = SyntheticTerrain::kRuralHills;  // the landscape
   std::uint64_t seed = 1;                                    // noise seed
   double x_min_m = -100.0;                                   // west edge (a sample), m
-  double x_max_m = 3400.0;                                   // east edge, m (rounded down to a sample)
-  double y_min_m = -200.0;                                   // south edge (a sample), m
-  double y_max_m = 200.0;                                    // north edge, m (rounded down to a sample)
-  double cell_size_m = 2.0;                                  // sample spacing, m (thesis: 2 m)
+  double x_max_m = 3400.0;   // east edge, m (rounded down to a sample)
+  double y_min_m = -200.0;   // south edge (a sample), m
+  double y_max_m = 200.0;    // north edge, m (rounded down to a sample)
+  double cell_size_m = 2.0;  // sample spacing, m (thesis: 2 m)
 };
 
 // The full-size window of a landscape: rural 3.5 km x 400 m (a 3238 m mission along

@@ -11,16 +11,17 @@ namespace swarmsim::terrain {
 
 // One step response.
 struct StepResponse {
-  double step_m = 0;               // size of the reference step [m]
-  double overshoot = 0;            // (peak - step) / step, >= 0 [-]
-  double rise_s = -1;              // first time the UAV is within 10 % of the step [s]; -1 = never
-  double settle_s = -1;            // time after which it stays within 5 % [s]; -1 = never
-  double final_m = 0;              // rise at the end [m]
-  std::vector<double> rise_m;      // true rise above the start every T_s from the step on [m]
+  double step_m = 0;           // size of the reference step [m]
+  double overshoot = 0;        // (peak - step) / step, >= 0 [-]
+  double rise_s = -1;          // first time the UAV is within 10 % of the step [s]; -1 = never
+  double settle_s = -1;        // time after which it stays within 5 % [s]; -1 = never
+  double final_m = 0;          // rise at the end [m]
+  std::vector<double> rise_m;  // true rise above the start every T_s from the step on [m]
 };
 
 // Hovers one UAV (ideal sensors, no wind, climb and descent limits = the follower's
 // max_v_ver) at 20 m, then steps the reference by `step_m` for `duration_s`.
-StepResponse RunStepResponse(const FollowParams& params, double step_m = 10.0, double duration_s = 30.0);
+StepResponse RunStepResponse(const FollowParams& params, double step_m = 10.0,
+                             double duration_s = 30.0);
 
 }  // namespace swarmsim::terrain
