@@ -157,5 +157,15 @@ TEST(Terrain, WithoutTerrainFollowingTheSameMissionEndsInAGroundCollision) {
   EXPECT_GE(low.metrics["muscop"]["uavs_out_of_mission"].get<int>(), 1);
 }
 
+TEST(Terrain, TheSameScenarioFliesBitForBitTheSameAgain) {
+  const TerrainRun& first = RunOf("terrain_rural_tf");
+  const std::string again = Folder() + "/out_again";
+  const CommandResult r =
+      Swarmsim("run " + Folder() + "/terrain_rural_tf.yaml --quiet --out " + again);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(ReadFile(again + "/trajectories.csv"), ReadFile(first.out + "/trajectories.csv"));
+  EXPECT_EQ(ReadFile(again + "/events.jsonl"), ReadFile(first.out + "/events.jsonl"));
+}
+
 }  // namespace
 }  // namespace swarmsim::testing
