@@ -13,3 +13,5 @@ swarmsim_add_executable(camera_bench SOURCES vision/camera_bench.cc
                         DEPS swarmsim::camera swarmsim::landing opencv_core)
 # The thesis's §7.3.1 PD tuning on the engine (docs/results-ch7.md, "Terrain following").
 swarmsim_add_executable(results_terrain_step SOURCES terrain/step_response.cc DEPS swarmsim::terrain_tuning)
+swarmsim_add_executable(results_terrain_profile SOURCES terrain/profile.cc
+                        DEPS swarmsim::dem nlohmann_json::nlohmann_json)

@@ -6,6 +6,8 @@
   bench/terrain/results.py lookahead mountain   # Table 7.5: look-ahead 0..10 m on scenario B
   bench/terrain/results.py cost rural           # Table 7.4: with and without the adjustment
   bench/terrain/results.py cost mountain        # Table 7.6
+  bench/terrain/results.py profile rural        # Fig. 7.13 data (after `cost rural`): altitude, terrain, v_z at 1 Hz
+  bench/terrain/results.py profile mountain     # Fig. 7.14 data (after `cost mountain`)
 
 Runs build/bin/swarmsim (SWARMSIM_BIN to override) on the scenarios of
 scenarios/terrain/, two at a time, into runs/terrain/, and writes one CSV per
@@ -121,9 +123,22 @@ def cost(terrain):
     print("crashes without / with:", crashes)
 
 
+def profile(terrain):
+    out = os.path.join(RUNS, terrain + "_cost_tf")
+    if not os.path.exists(os.path.join(out, "run.json")):
+        sys.exit("profile: run `bench/terrain/results.py cost %s` first" % terrain)
+    path = os.path.join(RESULTS, "terrain_profile_%s.csv" % terrain)
+    with open(path, "w") as f:
+        subprocess.run([os.path.join(BIN, "results_terrain_profile"), out,
+                        os.path.join(DEMS, TERRAINS[terrain] + ".asc")], stdout=f, check=True)
+    print("->", os.path.relpath(path, ROOT))
+
+
 def main(argv):
     if len(argv) == 2 and argv[1] == "dems":
         return dems()
+    if len(argv) == 3 and argv[1] == "profile" and argv[2] in TERRAINS:
+        return profile(argv[2])
     if len(argv) == 3 and argv[1] in ("lookahead", "cost") and argv[2] in TERRAINS:
         if not os.path.exists(os.path.join(DEMS, TERRAINS[argv[2]] + ".asc")):
             dems()
