@@ -44,8 +44,9 @@ swarmsim_engine_test(determinism)
 # The participant process: the library on the bus.
 swarmsim_add_executable(swarmsim-engine
   SOURCES main/engine_participant.cc main/engine_config_from_scenario.cc
-          main/ground_layout_from_scenario.cc main/main.cc
-  DEPS swarmsim::engine swarmsim::netsim swarmsim::participant_main swarmsim::formation)
+          main/ground_layout_from_scenario.cc main/camera_publisher.cc main/main.cc
+  DEPS swarmsim::engine swarmsim::netsim swarmsim::participant_main swarmsim::formation
+       swarmsim::vision_scenario)
 swarmsim_add_test(engine_ground_layout_from_scenario_test
   SOURCES test/ground_layout_from_scenario_test.cc main/ground_layout_from_scenario.cc
   DEPS swarmsim::scenario swarmsim::formation)

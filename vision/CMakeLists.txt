@@ -5,3 +5,5 @@
 #   camera/    swarmsim_camera: pinhole camera that renders ground and pads.
 add_subdirectory(fiducial)
 add_subdirectory(camera)
+#   scenario/  swarmsim_vision_scenario: world.pads and engine.camera from a scenario.
+add_subdirectory(scenario)

@@ -8,3 +8,10 @@ swarmsim_add_test(landing_agent_test SOURCES test/landing_agent_test.cc
                   DEPS swarmsim::landing swarmsim::camera swarmsim::engine)
 swarmsim_add_test(landing_strategies_test SOURCES test/strategies_test.cc
                   DEPS swarmsim::landing swarmsim::camera swarmsim::engine)
+
+# The landing agents as a module process (docs/landing.md).
+swarmsim_add_library(landing_agent SOURCES main/landing_module_agent.cc
+                     DEPS swarmsim::landing swarmsim::agent)
+target_include_directories(swarmsim_landing_agent PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/main)
+swarmsim_add_executable(swarmsim-landing SOURCES main/main.cc
+                        DEPS swarmsim::landing_agent swarmsim::vision_scenario swarmsim::participant_main)

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "swarmsim/camera_control_t.hpp"
 #include "swarmsim/camera_frame_t.hpp"
 #include "swarmsim/cosim_step_t.hpp"
 #include "swarmsim/fault_t.hpp"
@@ -40,6 +41,7 @@ nlohmann::ordered_json InterfaceFingerprints() {
   Fingerprint<fault_t>(out);
   Fingerprint<phase_t>(out);
   Fingerprint<camera_frame_t>(out);
+  Fingerprint<camera_control_t>(out);
   Fingerprint<metrics_t>(out);
   return out;
 }

@@ -1,7 +1,9 @@
 #include "engine_participant.h"
 
 #include <cmath>
+#include <limits>
 
+#include "swarmsim/camera_control_t.hpp"
 #include "swarmsim/fault_t.hpp"
 #include "swarmsim/interface/channels.h"
 #include "swarmsim/phase_t.hpp"
@@ -99,10 +101,18 @@ nlohmann::json Detail(const Event& e) {
 
 }  // namespace
 
-EngineParticipant::EngineParticipant(std::unique_ptr<Swarm> swarm) : swarm_(std::move(swarm)) {}
+EngineParticipant::EngineParticipant(std::unique_ptr<Swarm> swarm, std::unique_ptr<CameraPublisher> cameras,
+                                     std::vector<fiducial::PadSpec> pads)
+    : swarm_(std::move(swarm)),
+      cameras_(std::move(cameras)),
+      pads_(std::move(pads)),
+      flown_(static_cast<std::size_t>(swarm_->Size()), false) {}
 
 std::vector<std::string> EngineParticipant::Subscriptions() const {
-  return {std::string(channels::kCommands), std::string(channels::kFaults), std::string(channels::kPhase)};
+  std::vector<std::string> channels = {std::string(channels::kCommands), std::string(channels::kFaults),
+                                       std::string(channels::kPhase)};
+  if (cameras_) channels.emplace_back(channels::kCameraControl);
+  return channels;
 }
 
 void EngineParticipant::Step(const cosim::Window& window, const cosim::Inputs& inputs, cosim::Outbox& out) {
@@ -144,6 +154,19 @@ void EngineParticipant::Step(const cosim::Window& window, const cosim::Inputs& i
     swarm_->InjectFault(fault);
   }
 
+  if (cameras_) {
+    for (const cosim::Message& m : inputs.On(std::string(channels::kCameraControl))) {
+      const camera_control_t c = m.Decode<camera_control_t>();
+      cameras_->Switch(c.uav, c.on);
+    }
+    std::vector<camera_frame_t> frames;
+    for (std::int64_t t = cameras_->NextFrameAfter(window.t_begin_ns - 1); t < window.t_end_ns;
+         t += cameras_->PeriodNs()) {
+      swarm_->Step(t);
+      cameras_->Render(*swarm_, t, &frames);
+    }
+    for (camera_frame_t& f : frames) out.Publish(channels::kCamera, f.header.t_ns, f);
+  }
   swarm_->Step(window.t_end_ns);
 
   swarm_state_t state;
@@ -163,6 +186,7 @@ void EngineParticipant::Step(const cosim::Window& window, const cosim::Inputs& i
     s.mode = ModeOf(truth.mode);
     s.gnss_valid = estimate.gnss_fix;
     s.owner = swarm_->Owner(i);
+    if (!truth.landed) flown_[static_cast<std::size_t>(i)] = true;
   }
   out.Publish(channels::kSwarmState, window.t_end_ns, state);
 
@@ -189,7 +213,7 @@ nlohmann::json EngineParticipant::Metrics() const {
     failed += m.failed;
   }
   const double min_sep = swarm_->MinSeparationM();
-  return {{"model", "ode_rigid_body"},
+  nlohmann::json metrics = {{"model", "ode_rigid_body"},
           {"energy_wh", energy},
           {"distance_flown_m", distance},
           {"collisions", collisions},
@@ -199,6 +223,30 @@ nlohmann::json EngineParticipant::Metrics() const {
           {"commands_rejected_not_owner", rejected_owner},
           {"failed_uavs", failed},
           {"bad_fault_messages", bad_faults_}};
+  if (cameras_) metrics["camera_frames"] = cameras_->FramesRendered();
+  if (!pads_.empty()) metrics["landing"] = LandingErrors();
+  return metrics;
+}
+
+nlohmann::json EngineParticipant::LandingErrors() const {
+  nlohmann::json error = nlohmann::json::array(), pad = nlohmann::json::array();
+  for (int i = 0; i < swarm_->Size(); ++i) {
+    const UavState truth = swarm_->Truth(i);
+    if (!flown_[static_cast<std::size_t>(i)] || !truth.landed) {
+      error.push_back(nullptr);
+      pad.push_back(nullptr);
+      continue;
+    }
+    double best = std::numeric_limits<double>::infinity();
+    int best_pad = -1;
+    for (const fiducial::PadSpec& p : pads_) {
+      const double d = std::hypot(truth.position_m.x - p.x_m, truth.position_m.y - p.y_m);
+      if (d < best) best = d, best_pad = p.pad_id;
+    }
+    error.push_back(best);
+    pad.push_back(best_pad);
+  }
+  return {{"error_m", error}, {"pad", pad}};
 }
 
 }  // namespace swarmsim::engine

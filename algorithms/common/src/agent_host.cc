@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "swarmsim/interface/channels.h"
+#include "swarmsim/camera_control_t.hpp"
 #include "swarmsim/phase_t.hpp"
 #include "swarmsim/radio_rx_batch_t.hpp"
 #include "swarmsim/radio_tx_batch_t.hpp"
@@ -27,13 +28,18 @@ void Actions::Event(std::int64_t t_ns, std::string kind, nlohmann::json detail) 
 
 void Actions::Hand(std::int64_t t_ns, HandOver hand_over) { hand_overs_.emplace_back(t_ns, std::move(hand_over)); }
 
-AgentHost::AgentHost(std::string module, std::vector<std::unique_ptr<Agent>> agents)
-    : module_(std::move(module)), agents_(std::move(agents)), own_(agents_.size()) {
+void Actions::Camera(std::int64_t t_ns, bool on) { camera_switches_.emplace_back(t_ns, on); }
+
+AgentHost::AgentHost(std::string module, std::vector<std::unique_ptr<Agent>> agents, bool camera)
+    : module_(std::move(module)), agents_(std::move(agents)), own_(agents_.size()), camera_(camera) {
   for (std::size_t i = 0; i < own_.size(); ++i) own_[i].id = static_cast<std::int32_t>(i);
 }
 
 std::vector<std::string> AgentHost::Subscriptions() const {
-  return {std::string(channels::kSwarmState), std::string(channels::kRadioRx), std::string(channels::kPhase)};
+  std::vector<std::string> channels = {std::string(channels::kSwarmState), std::string(channels::kRadioRx),
+                                       std::string(channels::kPhase)};
+  if (camera_) channels.emplace_back(channels::kCamera);
+  return channels;
 }
 
 void AgentHost::Step(const cosim::Window& window, const cosim::Inputs& inputs, cosim::Outbox& out) {
@@ -46,6 +52,7 @@ void AgentHost::Step(const cosim::Window& window, const cosim::Inputs& inputs, c
       own.t_ns = state.header.t_ns;
       std::copy_n(uav.estimate.position_m, 3, own.position_m.begin());
       std::copy_n(uav.estimate.velocity_mps, 3, own.velocity_mps.begin());
+      std::copy_n(uav.estimate.attitude_wxyz, 4, own.attitude_wxyz.begin());
       own.baro_altitude_m = uav.baro_altitude_m;
       own.battery_soc = uav.battery_soc;
       own.mode = uav.mode;
@@ -72,6 +79,13 @@ void AgentHost::Step(const cosim::Window& window, const cosim::Inputs& inputs, c
     handed[static_cast<std::size_t>(phase.uav)].push_back(std::move(h));
   }
 
+  std::vector<std::vector<camera_frame_t>> frames(agents_.size());
+  for (const cosim::Message& m : inputs.On(std::string(channels::kCamera))) {
+    camera_frame_t frame = m.Decode<camera_frame_t>();
+    if (frame.uav < 0 || static_cast<std::size_t>(frame.uav) >= agents_.size()) continue;
+    frames[static_cast<std::size_t>(frame.uav)].push_back(std::move(frame));
+  }
+
   radio_tx_batch_t tx;
   uav_command_batch_t commands;
   sim_event_batch_t events;
@@ -82,7 +96,7 @@ void AgentHost::Step(const cosim::Window& window, const cosim::Inputs& inputs, c
       return a.t_rx_ns != b.t_rx_ns ? a.t_rx_ns < b.t_rx_ns : a.src < b.src;
     });
     Actions act;
-    agents_[i]->Step(Tick{window.t_begin_ns, window.t_end_ns, own_[i], inbox, handed[i]}, act);
+    agents_[i]->Step(Tick{window.t_begin_ns, window.t_end_ns, own_[i], inbox, handed[i], frames[i]}, act);
     const auto uav = static_cast<std::int32_t>(i);
     for (auto& p : act.packets_) {
       radio_packet_t packet;
@@ -112,6 +126,12 @@ void AgentHost::Step(const cosim::Window& window, const cosim::Inputs& inputs, c
       phase.detail = h.detail.dump();
       out.Publish(channels::kPhase, t_ns, phase);
       events.events.push_back(sim_event_t{t_ns, uav, "hand_over", nlohmann::json{{"to", h.to_module}}.dump()});
+    }
+    for (const auto& [t_ns, on] : act.camera_switches_) {
+      camera_control_t control;
+      control.uav = uav;
+      control.on = on;
+      out.Publish(channels::kCameraControl, t_ns, control);
     }
   }
   if (!tx.packets.empty()) {

@@ -160,6 +160,8 @@ std::optional<engine::Command> LandingAgent::Step(const LandingParams& p,
   const double y = r[3] * b.x + r[4] * b.y + r[5] * b.z;
   const double z = -(r[6] * b.x + r[7] * b.y + r[8] * b.z);
   last_height_m_ = z;
+  last_x_m_ = x;
+  last_y_m_ = y;
   last_pad_est_x_m_ = est.position_m.x + x;
   last_pad_est_y_m_ = est.position_m.y + y;
   const double dist = std::hypot(x, y);

@@ -85,6 +85,31 @@ std::shared_ptr<Schema> BatterySchema() {
   return s;
 }
 
+// Keys and defaults mirror camera::CameraParams (vision/camera, docs/landing.md).
+std::shared_ptr<Schema> CameraSchema() {
+  auto s = std::make_shared<Schema>();
+  s->Bool("enabled", false, "every UAV carries the downward camera; the engine publishes camera_frame_t")
+      .Enum("trigger", "on_request", {"on_request", "always"},
+            "on_request: frames only while the UAV's module has switched the camera on (the landing "
+            "module does in its vision stage); always: every UAV in the air from start_s on")
+      .Double("start_s", 0.0, 0.0, 1e7, "no frames before this time [s]")
+      .Int("width_px", 640, 16, 4096, "image width [pixels]")
+      .Int("height_px", 480, 16, 4096, "image height [pixels]")
+      .Double("hfov_deg", 45.0, 5.0, 120.0, "horizontal field of view [deg] (square pixels)")
+      .Double("rate_hz", 15.0, 0.1, 100.0, "frame rate [Hz]")
+      .Vec3("mount_m", std::array<double, 3>{0, 0, 0}, "camera centre in the body frame, FLU [m]")
+      .Double("noise_sigma_grey", 2.0, 0.0, 50.0, "additive Gaussian read noise [grey levels of 255]")
+      .Double("blur_sigma_px", 0.6, 0.0, 10.0, "Gaussian blur of optics and motion [pixels]")
+      .Double("exposure_step", 0.03, 0.0, 1.0, "per-frame step of the log exposure gain random walk")
+      .Double("exposure_max_log", 0.3, 0.0, 2.0, "bound of |log exposure gain|")
+      .Bool("shadow", false, "draw the UAV's shadow on the ground and pads")
+      .Double("shadow_radius_m", 0.35, 0.0, 10.0, "radius of the shadow disc [m]")
+      .Double("shadow_factor", 0.45, 0.0, 1.0, "brightness multiplier inside the shadow")
+      .Double("sun_elevation_deg", 60.0, 1.0, 90.0, "sun elevation above the horizon [deg]")
+      .Double("sun_azimuth_deg", 135.0, -360.0, 360.0, "sun direction on the ground, CCW from east [deg]");
+  return s;
+}
+
 std::shared_ptr<Schema> EngineSchema() {
   auto s = std::make_shared<Schema>();
   s->Enum("vehicle", "quad_x", {"quad_x", "hexa_x"},
@@ -99,7 +124,26 @@ std::shared_ptr<Schema> EngineSchema() {
       .Double("near_miss_m", 5.0, 0.0, 1000.0, "pairs closer than this count as near misses [m]")
       .Map("sensors", SensorsSchema(), "GNSS, barometer and velocity errors")
       .Map("wind", WindSchema(), "mean wind and turbulence")
-      .Map("battery", BatterySchema(), "battery pack of every UAV");
+      .Map("battery", BatterySchema(), "battery pack of every UAV")
+      .Map("camera", CameraSchema(), "downward camera of every UAV (vision landing, docs/landing.md)");
+  return s;
+}
+
+// A landing pad (fiducial::SideBySidePad): AprilTag tag36h11 markers in a row,
+// the smallest centred on the landing point; tag ids are given out in list order.
+std::shared_ptr<Schema> PadSchema() {
+  auto s = std::make_shared<Schema>();
+  s->Double("x_m", std::nullopt, -1e7, 1e7, "landing point, east [m]")
+      .Double("y_m", std::nullopt, -1e7, 1e7, "landing point, north [m]")
+      .Double("z_m", 0.0, -1e4, 1e5, "height of the pad surface [m]")
+      .Double("heading_deg", 0.0, -360.0, 360.0, "rotation of the pad, CCW from east [deg]")
+      .Enum("layout", "two_marker", {"two_marker", "three_marker"},
+            "two_marker: the thesis's big + small marker; three_marker: plus a tiny marker at the "
+            "landing point, seen down to 0.3 m (docs/landing.md)")
+      .Double("big_size_m", 0.56, 0.01, 10.0, "big marker's border edge [m] (thesis: 0.56)")
+      .Double("small_size_m", 0.18, 0.01, 10.0, "small marker's border edge [m] (thesis: 0.18)")
+      .Double("tiny_size_m", 0.06, 0.01, 10.0, "three_marker: tiny marker's border edge [m]")
+      .Double("gap_m", 0.04, 0.0, 10.0, "white between neighbouring markers' outer rings [m]");
   return s;
 }
 
@@ -108,7 +152,8 @@ std::shared_ptr<Schema> WorldSchema() {
   s->Path("dem", "terrain: ESRI ASCII grid in local ENU metres (\"\" = flat ground at z 0)")
       .Path("buildings", "building footprints with heights, GeoJSON (engine collisions and netsim obstruction)")
       .Bool("buildings_wgs84", false, "building coordinates are [lon, lat] degrees around `origin`")
-      .Double("level_height_m", 3.0, 0.5, 20.0, "height of one `building:levels` level [m]");
+      .Double("level_height_m", 3.0, 0.5, 20.0, "height of one `building:levels` level [m]")
+      .List("pads", PadSchema(), "landing pads (pad k = the k-th entry), seen by engine.camera");
   return s;
 }
 
@@ -283,6 +328,35 @@ std::shared_ptr<Schema> MuscopParams() {
   return s;
 }
 
+// Mirrors landing::LandingParams (Tables 8.1-8.2) and the module's flight plan.
+std::shared_ptr<Schema> LandingParams() {
+  auto s = std::make_shared<Schema>();
+  s->Enum("strategy", "adaptive", {"gps", "static", "adaptive"},
+          "gps: land on the pad's coordinates (baseline); static: Algorithm 8.1; adaptive: Algorithm 8.2")
+      .Enum("start", "ground", {"ground", "hand_over"},
+            "ground: arm and climb to altitude_m; hand_over: the UAV comes in the air from another module")
+      .Int("pad", -1, -1, 1e6, "pad (world.pads index) every UAV lands on; -1 = UAV i on pad i")
+      .Double("altitude_m", 20.0, 1.0, 1000.0, "approach altitude above the pad [m] (thesis: 20)")
+      .Double("speed_mps", 5.0, 0.1, 15.0, "approach speed [m/s]")
+      .Double("quad_decimate", 1.0, 1.0, 4.0,
+              "AprilTag quad_decimate (2: 4x faster, reliable only below ~10 m)")
+      .Double("z1_m", 0.30, 0.05, 5.0, "Table 8.1 z1: below it the flight controller lands [m]")
+      .Double("z2_m", 13.0, 0.5, 100.0, "Table 8.1 z2: above it alpha_high_deg applies [m]")
+      .Double("alpha_high_deg", 20.0, 1.0, 60.0, "Table 8.1: virtual border angle above z2 [deg]")
+      .Double("alpha_low_deg", 10.0, 1.0, 60.0, "Table 8.1: virtual border angle at or below z2 [deg]")
+      .Double("v1", 0.15, 0.0, 1.0, "Table 8.2: horizontal speed farther than 1 m [fraction of full scale]")
+      .Double("v2", 0.05, 0.0, 1.0, "Table 8.2: horizontal speed within 1 m [fraction]")
+      .Double("v3", 0.10, 0.0, 1.0, "Table 8.2: descent speed at or below 6 m [fraction]")
+      .Double("abort_after_s", 30.0, 1.0, 1e4, "no marker this long: GPS landing [s] (thesis: 30)")
+      .Double("horizontal_full_scale_mps", 5.0, 0.1, 30.0, "speed of 100 % roll/pitch [m/s]")
+      .Double("vertical_full_scale_mps", 1.5, 0.1, 10.0, "speed of 100 % descent [m/s]")
+      .Double("handover_below_m", 0.6, 0.0, 10.0,
+              "below this and within handover_radius_m the flight controller lands [m]")
+      .Double("handover_radius_m", 0.06, 0.0, 10.0, "centred enough to hand over low down [m]")
+      .Bool("trace_frames", false, "log a landing_frame event per camera frame (for the figures)");
+  return s;
+}
+
 std::shared_ptr<Schema> PythonParams() {
   auto s = std::make_shared<Schema>();
   s->String("script", std::nullopt,
@@ -310,6 +384,8 @@ std::shared_ptr<Schema> ModuleSchema(const YAML::Node& entry) {
     s->Map("params", TakeoffParams(), "module parameters");
   } else if (module == "muscop") {
     s->Map("params", MuscopParams(), "module parameters");
+  } else if (module == "landing") {
+    s->Map("params", LandingParams(), "module parameters (docs/landing.md)");
   } else if (module == "python") {
     s->Map("params", PythonParams(), "module parameters (run by `python -m swarmsim.module`)");
   } else {
@@ -343,7 +419,7 @@ Schema MakeScenarioSchema() {
 
 }  // namespace
 
-std::vector<std::string> KnownModules() { return {"heartbeat", "muscop", "python", "takeoff"}; }
+std::vector<std::string> KnownModules() { return {"heartbeat", "landing", "muscop", "python", "takeoff"}; }
 
 std::shared_ptr<Schema> ModuleEntrySchema(const std::string& module) {
   YAML::Node entry;

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "swarmsim/camera_frame_t.hpp"
 #include "swarmsim/uav_command_t.hpp"
 
 namespace swarmsim::agent {
@@ -20,6 +21,7 @@ struct OwnState {
   std::int64_t t_ns = -1;                     ///< time of this estimate [ns]; -1 = none yet
   std::array<double, 3> position_m{};         ///< GNSS position estimate, ENU [m]
   std::array<double, 3> velocity_mps{};       ///< velocity estimate, ENU [m/s]
+  std::array<double, 4> attitude_wxyz{1, 0, 0, 0};  ///< attitude estimate (IMU), body FLU -> ENU
   double baro_altitude_m = 0;                 ///< barometric altitude [m]
   double battery_soc = 1;                     ///< state of charge [0, 1]
   std::int8_t mode = 0;                       ///< uav_state_t::MODE_*
@@ -54,6 +56,8 @@ class Actions {
   void Event(std::int64_t t_ns, std::string kind, nlohmann::json detail = nlohmann::json::object());
   /// Hands the agent's UAV to another module at `t_ns` (the engine switches its owner).
   void Hand(std::int64_t t_ns, HandOver hand_over);
+  /// Switches the UAV's downward camera on or off at `t_ns` (engine.camera.trigger on_request).
+  void Camera(std::int64_t t_ns, bool on);
 
  private:
   friend class AgentHost;
@@ -71,6 +75,7 @@ class Actions {
   std::vector<uav_command_t> commands_;
   std::vector<LoggedEvent> events_;
   std::vector<std::pair<std::int64_t, HandOver>> hand_overs_;
+  std::vector<std::pair<std::int64_t, bool>> camera_switches_;
 };
 
 /// The window an agent advances through, and its inputs.
@@ -80,6 +85,7 @@ struct Tick {
   const OwnState& own;                    ///< own UAV, as estimated at t_begin_ns
   const std::vector<Received>& received;  ///< receptions since the last tick, by time
   const std::vector<HandOver>& handed_over;  ///< hand-overs of this UAV to this module since the last tick
+  const std::vector<camera_frame_t>& frames;  ///< own camera's frames since the last tick, by time (camera hosts)
 };
 
 /// The behaviour of one UAV.

@@ -2,7 +2,8 @@
 // participant. It splits the swarm state (estimates only) and the receptions
 // by UAV, steps the agents in id order, and batches what they do.
 //
-// Subscribes: SWARM_STATE, RADIO_RX, PHASE. Publishes: COMMANDS, RADIO_TX, EVENTS, PHASE.
+// Subscribes: SWARM_STATE, RADIO_RX, PHASE (+ CAMERA for a camera host).
+// Publishes: COMMANDS, RADIO_TX, EVENTS, PHASE (+ CAMERA_CONTROL).
 #pragma once
 
 #include <memory>
@@ -17,8 +18,9 @@ namespace swarmsim::agent {
 /// A module's agents as a participant model.
 class AgentHost : public cosim::Model {
  public:
-  /// `module` is the module's name (the command owner); `agents[i]` drives UAV i.
-  AgentHost(std::string module, std::vector<std::unique_ptr<Agent>> agents);
+  /// `module` is the module's name (the command owner); `agents[i]` drives UAV i;
+  /// with `camera` the agents also get their UAV's camera frames.
+  AgentHost(std::string module, std::vector<std::unique_ptr<Agent>> agents, bool camera = false);
 
   std::vector<std::string> Subscriptions() const override;
   void Step(const cosim::Window& window, const cosim::Inputs& inputs, cosim::Outbox& out) override;
@@ -34,6 +36,7 @@ class AgentHost : public cosim::Model {
   std::string module_;
   std::vector<std::unique_ptr<Agent>> agents_;
   std::vector<OwnState> own_;
+  bool camera_ = false;  // subscribes to CAMERA
 };
 
 }  // namespace swarmsim::agent

@@ -5,6 +5,7 @@
 // commands it returns; it never sees ground truth.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -62,6 +63,10 @@ class LandingAgent {
   const LandingCounters& Counters() const { return counters_; }
   // The reference tag id (-1 if none yet).
   int ReferenceTag() const { return reference_tag_; }
+  // The landing point P(x, y, z) of the last frame with the pad, level ENU axes at the UAV, m.
+  std::array<double, 3> LastOffsetM() const { return {last_x_m_, last_y_m_, last_height_m_}; }
+  // The last frame showed a marker of the target pad.
+  bool LastFrameSawPad() const { return counters_.frames > 0 && gap_frames_ == 0; }
 
  private:
   // Reference marker among `fixes` of the pad per Algorithm 8.1 / 8.2; -1 if none.
@@ -75,6 +80,8 @@ class LandingAgent {
   std::map<int, double> activation_m_;  // Alg. 8.2: height at which each tag was first seen, m
   int reference_tag_ = -1;              // tag currently steered on
   double last_height_m_ = 1e9;          // last height above the pad from vision, m
+  double last_x_m_ = 0.0;               // last landing point east of the UAV (level axes), m
+  double last_y_m_ = 0.0;               // last landing point north of the UAV (level axes), m
   bool last_inside_ = false;            // last fix was inside the virtual border
   double last_dist_m_ = 1e9;          // horizontal distance to the landing point at the last fix, m
   double last_pad_est_x_m_ = 0.0;     // pad position in the estimate frame at the last fix, east, m

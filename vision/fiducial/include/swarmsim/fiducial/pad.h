@@ -40,6 +40,19 @@ inline constexpr double kSmallMarkerSizeM = 0.18;  // small marker, m
 // outer rings. Higher id = smaller marker, as in the thesis.
 PadSpec TwoMarkerPad(int pad_id, double x_m, double y_m, double yaw_rad = 0.0);
 
+// Smallest marker of the three-marker pad (swarmsim: fits the 45 deg camera's
+// view down to z1 = 0.3 m, docs/landing.md section 8), m.
+inline constexpr double kTinyMarkerSizeM = 0.06;
+
+// Markers of sizes `sizes_m` (largest first) in a row along the pad's -x, the
+// smallest centred on the landing point, `gap_m` of white between neighbouring
+// outer rings; tag ids first_tag_id, first_tag_id + 1, ... (largest first, so
+// higher id = smaller marker). TwoMarkerPad is SideBySidePad(k, 2k, x, y, yaw,
+// {0.56, 0.18}, 0.04). Throws std::invalid_argument for no sizes or sizes not
+// strictly decreasing.
+PadSpec SideBySidePad(int pad_id, int first_tag_id, double x_m, double y_m, double yaw_rad,
+                      const std::vector<double>& sizes_m, double gap_m);
+
 // Total width of a marker including its outer ring, m (tag36h11: size * 10 / 8).
 double MarkerOuterWidthM(FamilyId family, double size_m);
 
