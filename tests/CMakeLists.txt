@@ -8,3 +8,11 @@ target_compile_definitions(integration_test PRIVATE SWARMSIM_BIN_DIR="${CMAKE_BI
                                                    SWARMSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(integration_test swarmsim swarmsim-engine swarmsim-netsim swarmsim-heartbeat swarmsim-takeoff
                  swarmsim-muscop)
+
+# Vision landing through engine (camera) + landing module processes.
+swarmsim_add_test(landing_cosim_test
+  SOURCES integration/run_helpers.cc integration/landing_test.cc
+  DEPS nlohmann_json::nlohmann_json)
+target_compile_definitions(landing_cosim_test PRIVATE SWARMSIM_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
+                                                      SWARMSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(landing_cosim_test swarmsim swarmsim-engine swarmsim-netsim swarmsim-landing)

@@ -31,7 +31,7 @@ class EngineParticipant : public cosim::Model {
   void Step(const cosim::Window& window, const cosim::Inputs& inputs, cosim::Outbox& out) override;
   /// Per-UAV energy, distance, collisions, near misses; swarm totals and minimum separation;
   /// with pads, "landing": each flown UAV's truth horizontal distance to the nearest pad's
-  /// landing point once landed (null while not), and that pad.
+  /// landing point once landed (null while not), that pad, and whether it rests on its board.
   nlohmann::json Metrics() const override;
 
  private:

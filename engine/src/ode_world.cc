@@ -352,8 +352,11 @@ const std::vector<Contact>& OdeWorld::Collide() {
   });
   for (const RawContact& r : im.raw) {
     dContact c{};
-    c.surface.mode = dContactBounce | dContactSoftERP | dContactSoftCFM | dContactApprox1;
+    c.surface.mode =
+        dContactBounce | dContactSoftERP | dContactSoftCFM | dContactApprox1 | dContactRolling;
     c.surface.mu = im.contact_params.friction;
+    c.surface.rho = im.contact_params.rolling_m;
+    c.surface.rhoN = im.contact_params.rolling_m;
     c.surface.bounce = im.contact_params.bounce;
     c.surface.bounce_vel = 0.1;
     c.surface.soft_erp = 0.5;

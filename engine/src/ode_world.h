@@ -33,6 +33,8 @@ struct Contact {
 struct ContactParams {
   double friction = 1.0;  // Coulomb mu
   double bounce = 0.1;    // restitution
+  double rolling_m = 0.1;  // rolling and spinning friction (ODE rho, rhoN), m: the landing gear's
+                           // footprint that keeps a landed sphere body from rolling in the wind
 };
 
 class OdeWorld {

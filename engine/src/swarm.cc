@@ -37,7 +37,8 @@ Swarm::Impl::Impl(const EngineConfig& cfg, const std::vector<UavSpec>& specs, st
   const int n = static_cast<int>(specs.size());
   ode = std::make_unique<OdeWorld>(
       config.gravity_m_s2, config.ode_iterations,
-      ContactParams{config.world.contact_friction, config.world.contact_bounce}, n);
+      ContactParams{config.world.contact_friction, config.world.contact_bounce,
+                    config.world.contact_rolling_m}, n);
   terrain = std::make_unique<Terrain>(config.world);
   if (config.world.dem.ncols > 0) {
     ode->AddHeightfield(config.world.dem);

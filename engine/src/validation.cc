@@ -109,6 +109,7 @@ void ValidateConfig(const EngineConfig& c, const std::vector<UavSpec>& specs) {
   k.Positive("engine.world.near_miss_distance_m", w.near_miss_distance_m);
   k.Range("engine.world.proximity_rate_hz", w.proximity_rate_hz, 0.01, c.physics_rate_hz);
   k.NonNegative("engine.world.contact_friction", w.contact_friction);
+  k.NonNegative("engine.world.contact_rolling_m", w.contact_rolling_m);
   k.Range("engine.world.contact_bounce", w.contact_bounce, 0.0, 1.0);
   if (w.dem.ncols != 0) {
     if (w.dem.ncols < 2 || w.dem.nrows < 2 ||

@@ -21,6 +21,12 @@ uav_command_t CommandOf(const engine::Command& c) {
   return out;
 }
 
+fiducial::DetectorParams LowDetector(const LandingModuleParams& p) {
+  fiducial::DetectorParams d = p.detector;
+  d.quad_decimate = p.low_quad_decimate;
+  return d;
+}
+
 const char* StrategyName(Strategy s) {
   return s == Strategy::kGpsOnly ? "gps" : s == Strategy::kStatic ? "static" : "adaptive";
 }
@@ -30,8 +36,20 @@ const char* StrategyName(Strategy s) {
 LandingModuleAgent::LandingModuleAgent(std::shared_ptr<const LandingModuleParams> params, int pad)
     : params_(std::move(params)),
       pad_(params_->pads.at(static_cast<std::size_t>(pad))),
+      landing_(params_->landing),
       logic_(params_->strategy, pad_.pad_id, pad_.x_m, pad_.y_m, pad_.z_m),
-      detector_(params_->detector, params_->pads) {}
+      detector_high_(params_->detector, params_->pads),
+      detector_low_(LowDetector(*params_), params_->pads) {
+  if (landing_.handover_below_m < 0.0) {
+    // Auto: vision down to z1 if the pad's smallest marker, centred, fits the
+    // view there at any heading (three_marker pads); otherwise hand over from
+    // 0.6 m when centred, before the marker leaves the view (docs/landing.md).
+    const double smallest_m = pad_.markers.back().size_m;
+    const double diagonal_m = fiducial::MarkerOuterWidthM(pad_.family, smallest_m) * std::sqrt(2.0);
+    const double view_m = 2.0 * landing_.z1_m * params_->view_tan_half_short;
+    landing_.handover_below_m = diagonal_m <= view_m ? 0.0 : 0.6;
+  }
+}
 
 void LandingModuleAgent::Step(const agent::Tick& tick, agent::Actions& act) {
   const agent::OwnState& own = tick.own;
@@ -121,8 +139,12 @@ void LandingModuleAgent::OnFrame(const agent::Tick& tick, const camera_frame_t& 
   intr.fy = frame.fy;
   intr.cx = frame.cx;
   intr.cy = frame.cy;
-  const std::vector<MarkerFix> fixes = detector_.Detect(frame.pixels.data(), intr);
-  const std::optional<engine::Command> cmd = logic_.Step(params_->landing, est, fixes);
+  // Height above the pad: vision's last, else the estimate's.
+  const double height_m =
+      logic_.Counters().first_detection_ns >= 0 ? logic_.LastOffsetM()[2] : est.position_m.z - pad_.z_m;
+  PadDetector& detector = height_m < params_->low_below_m ? detector_low_ : detector_high_;
+  const std::vector<MarkerFix> fixes = detector.Detect(frame.pixels.data(), intr);
+  const std::optional<engine::Command> cmd = logic_.Step(landing_, est, fixes);
   const std::int64_t t = tick.t_begin_ns;
   if (params_->trace_frames) {
     const auto offset = logic_.LastOffsetM();

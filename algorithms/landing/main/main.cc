@@ -1,5 +1,7 @@
 // swarmsim-landing: vision landing (thesis ch. 8) as a participant process,
 // one LandingModuleAgent per UAV on its own camera frames.
+#include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <stdexcept>
 
@@ -48,6 +50,12 @@ landing::LandingModuleParams ParamsOf(const cosim::ParticipantContext& context) 
   params.altitude_m = p["altitude_m"].as<double>();
   params.speed_mps = p["speed_mps"].as<double>();
   params.detector.quad_decimate = p["quad_decimate"].as<double>();
+  params.low_quad_decimate = p["low_quad_decimate"].as<double>();
+  params.low_below_m = p["low_below_m"].as<double>();
+  const camera::CameraParams camera = vision::CameraParamsFromScenario(context.scenario);
+  const double short_side_px = std::min(camera.width_px, camera.height_px);
+  params.view_tan_half_short =
+      short_side_px / camera.width_px * std::tan(camera.hfov_deg * std::numbers::pi / 360.0);
   params.trace_frames = p["trace_frames"].as<bool>();
   landing::LandingParams& l = params.landing;
   l.z1_m = p["z1_m"].as<double>();

@@ -339,7 +339,9 @@ std::shared_ptr<Schema> LandingParams() {
       .Double("altitude_m", 20.0, 1.0, 1000.0, "approach altitude above the pad [m] (thesis: 20)")
       .Double("speed_mps", 5.0, 0.1, 15.0, "approach speed [m/s]")
       .Double("quad_decimate", 1.0, 1.0, 4.0,
-              "AprilTag quad_decimate (2: 4x faster, reliable only below ~10 m)")
+              "AprilTag quad_decimate high up (2: 4x faster, reliable only below ~10 m)")
+      .Double("low_quad_decimate", 2.0, 1.0, 4.0, "AprilTag quad_decimate below low_below_m")
+      .Double("low_below_m", 10.0, 0.0, 1000.0, "height above the pad where low_quad_decimate starts [m]")
       .Double("z1_m", 0.30, 0.05, 5.0, "Table 8.1 z1: below it the flight controller lands [m]")
       .Double("z2_m", 13.0, 0.5, 100.0, "Table 8.1 z2: above it alpha_high_deg applies [m]")
       .Double("alpha_high_deg", 20.0, 1.0, 60.0, "Table 8.1: virtual border angle above z2 [deg]")
@@ -350,8 +352,9 @@ std::shared_ptr<Schema> LandingParams() {
       .Double("abort_after_s", 30.0, 1.0, 1e4, "no marker this long: GPS landing [s] (thesis: 30)")
       .Double("horizontal_full_scale_mps", 5.0, 0.1, 30.0, "speed of 100 % roll/pitch [m/s]")
       .Double("vertical_full_scale_mps", 1.5, 0.1, 10.0, "speed of 100 % descent [m/s]")
-      .Double("handover_below_m", 0.6, 0.0, 10.0,
-              "below this and within handover_radius_m the flight controller lands [m]")
+      .Double("handover_below_m", -1.0, -1.0, 10.0,
+              "below this and within handover_radius_m the flight controller lands [m]; -1 = auto: "
+              "0 if the pad's smallest marker fits the view at z1 (three_marker), else 0.6")
       .Double("handover_radius_m", 0.06, 0.0, 10.0, "centred enough to hand over low down [m]")
       .Bool("trace_frames", false, "log a landing_frame event per camera frame (for the figures)");
   return s;

@@ -39,6 +39,7 @@ struct WorldParams {
   double proximity_rate_hz = 50.0;    // how often near misses are evaluated
   double contact_friction = 1.0;      // Coulomb friction of contacts
   double contact_bounce = 0.1;        // restitution of contacts
+  double contact_rolling_m = 0.1;     // rolling friction of contacts (landing gear footprint), m
 };
 
 }  // namespace swarmsim::engine
