@@ -10,4 +10,4 @@ swarmsim_add_executable(takeoff_bench SOURCES takeoff_bench.cc
 swarmsim_add_executable(results_planning SOURCES results_planning.cc
                         DEPS swarmsim::takeoff swarmsim::assignment swarmsim::formation)
 swarmsim_add_executable(camera_bench SOURCES vision/camera_bench.cc
-                        DEPS swarmsim::camera swarmsim::landing opencv_core)
+                        DEPS swarmsim::camera swarmsim::landing swarmsim::interface opencv_core)
