@@ -60,7 +60,8 @@ def load(strategy, seed):
     metrics = json.load(open(path))["metrics"]
     agent = metrics["landing"]["agents"][0]
     error = metrics["engine"]["landing"]["error_m"][0]
-    return {"strategy": strategy, "seed": seed, "error_m": error, "landed": agent["landed"],
+    on_pad = metrics["engine"]["landing"]["on_pad"][0]
+    return {"strategy": strategy, "seed": seed, "error_m": error, "on_pad": on_pad, "landed": agent["landed"],
             "landing_time_s": agent["landing_time_s"], "aborted": agent["aborted"],
             "longest_gap_frames": agent["longest_gap_frames"], "frames": agent["frames"],
             "marker_switches": agent["marker_switches"]}
@@ -101,7 +102,7 @@ def command_plot(args):
         t = [r["landing_time_s"] for r in rs]
         table.append({"strategy": LABEL[s], "runs": len(rs),
                       "mean_error_m": round(mean(err), 3), "min_error_m": round(min(err), 3),
-                      "max_error_m": round(max(err), 3),
+                      "max_error_m": round(max(err), 3), "on_pad": sum(bool(r["on_pad"]) for r in rs),
                       "mean_landing_time_s": round(mean(t), 1),
                       "landing_speed_mps": round(20.0 / mean(t), 3),
                       "aborts": sum(r["aborted"] for r in rs),
