@@ -11,25 +11,28 @@ CameraPublisher::CameraPublisher(const camera::CameraParams& params, camera::Sce
       start_ns_(start_ns),
       period_ns_(camera::FramePeriodNs(params)),
       on_(static_cast<std::size_t>(uav_count), false) {
-  for (int i = 0; i < uav_count; ++i) states_.push_back(camera::MakeCameraState(seed, static_cast<std::uint32_t>(i)));
+  for (int i = 0; i < uav_count; ++i)
+    states_.push_back(camera::MakeCameraState(seed, static_cast<std::uint32_t>(i)));
 }
 
 void CameraPublisher::Switch(int uav, bool on) {
-  if (uav >= 0 && static_cast<std::size_t>(uav) < on_.size()) on_[static_cast<std::size_t>(uav)] = on;
+  if (uav >= 0 && static_cast<std::size_t>(uav) < on_.size())
+    on_[static_cast<std::size_t>(uav)] = on;
 }
 
 std::int64_t CameraPublisher::NextFrameAfter(std::int64_t t_ns) const {
   return (t_ns / period_ns_ + 1) * period_ns_;
 }
 
-void CameraPublisher::Render(const Swarm& swarm, std::int64_t t_ns, std::vector<camera_frame_t>* frames) {
+void CameraPublisher::Render(const Swarm& swarm, std::int64_t t_ns,
+                             std::vector<camera_frame_t>* frames) {
   if (t_ns < start_ns_) return;
   for (int i = 0; i < swarm.Size(); ++i) {
     if (trigger_ == CameraTrigger::kOnRequest && !on_[static_cast<std::size_t>(i)]) continue;
     const UavState truth = swarm.Truth(i);
     if (truth.landed || truth.mode == FlightMode::kFailed) continue;
-    camera::RenderFrame(params_, scene_, truth.position_m, truth.attitude, &states_[static_cast<std::size_t>(i)],
-                        &frame_);
+    camera::RenderFrame(params_, scene_, truth.position_m, truth.attitude,
+                        &states_[static_cast<std::size_t>(i)], &frame_);
     ++frames_rendered_;
     const UavState estimate = swarm.Estimate(i);
     camera_frame_t m;

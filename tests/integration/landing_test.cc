@@ -17,13 +17,13 @@ namespace swarmsim::testing {
 namespace {
 
 struct Landing {
-  double error_m = -1;        // engine: truth horizontal distance to the landing point
-  bool on_pad = false;        // engine: rests on the pad's board
-  double landing_time_s = -1;  // landing module
-  bool aborted = true;        // landing module
-  int longest_gap_frames = -1;  // landing module
+  double error_m = -1;              // engine: truth horizontal distance to the landing point
+  bool on_pad = false;              // engine: rests on the pad's board
+  double landing_time_s = -1;       // landing module
+  bool aborted = true;              // landing module
+  int longest_gap_frames = -1;      // landing module
   std::int64_t camera_frames = -1;  // engine: frames rendered
-  int vision_frames = -1;     // landing module: frames processed
+  int vision_frames = -1;           // landing module: frames processed
 };
 
 Landing RunLanding(const std::string& strategy, int seed) {
@@ -32,7 +32,8 @@ Landing RunLanding(const std::string& strategy, int seed) {
   yaml = std::regex_replace(yaml, std::regex("strategy: adaptive"), "strategy: " + strategy);
   const std::string scenario = out + "/scenario.yaml";
   std::ofstream(scenario) << yaml;
-  const CommandResult r = Swarmsim("run " + scenario + " --quiet --seed " + std::to_string(seed) + " --out " + out + "/run");
+  const CommandResult r = Swarmsim("run " + scenario + " --quiet --seed " + std::to_string(seed) +
+                                   " --out " + out + "/run");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json m = nlohmann::json::parse(ReadFile(out + "/run/run.json"))["metrics"];
   Landing l;
@@ -46,10 +47,12 @@ Landing RunLanding(const std::string& strategy, int seed) {
   l.longest_gap_frames = agent["longest_gap_frames"].get<int>();
   l.camera_frames = m["engine"].value("camera_frames", std::int64_t{0});
   l.vision_frames = agent["frames"].get<int>();
-  std::printf("%s seed %d: error %.3f m, on pad %d, landing time %.1f s, aborted %d, longest gap %d frames, "
-              "%lld camera frames\n",
-              strategy.c_str(), seed, l.error_m, l.on_pad, l.landing_time_s, l.aborted, l.longest_gap_frames,
-              static_cast<long long>(l.camera_frames));
+  std::printf(
+      "%s seed %d: error %.3f m, on pad %d, landing time %.1f s, aborted %d, longest gap %d "
+      "frames, "
+      "%lld camera frames\n",
+      strategy.c_str(), seed, l.error_m, l.on_pad, l.landing_time_s, l.aborted,
+      l.longest_gap_frames, static_cast<long long>(l.camera_frames));
   return l;
 }
 

@@ -71,7 +71,8 @@ void LandingModuleAgent::Step(const agent::Tick& tick, agent::Actions& act) {
       stage_ = Stage::kClimb;  // in the air already: straight to the approach
       [[fallthrough]];
     case Stage::kClimb: {
-      const bool climbing = own.mode == uav_state_t::MODE_TAKEOFF || own.mode == uav_state_t::MODE_ARMED ||
+      const bool climbing = own.mode == uav_state_t::MODE_TAKEOFF ||
+                            own.mode == uav_state_t::MODE_ARMED ||
                             own.mode == uav_state_t::MODE_DISARMED;
       if (climbing) return;
       uav_command_t go{};
@@ -89,10 +90,12 @@ void LandingModuleAgent::Step(const agent::Tick& tick, agent::Actions& act) {
       // The go-to completes (HOLD) within 1 m of the target on the estimate.
       // (The state must be younger than the command's round trip: two windows.)
       const std::int64_t round_trip_ns = 2 * (tick.t_end_ns - tick.t_begin_ns);
-      const bool arrived = own.t_ns >= approach_ns_ + round_trip_ns && own.mode == uav_state_t::MODE_HOLD &&
-                           std::hypot(own.position_m[0] - pad_.x_m, own.position_m[1] - pad_.y_m) < 1.5;
+      const bool arrived =
+          own.t_ns >= approach_ns_ + round_trip_ns && own.mode == uav_state_t::MODE_HOLD &&
+          std::hypot(own.position_m[0] - pad_.x_m, own.position_m[1] - pad_.y_m) < 1.5;
       if (!arrived) return;
-      act.Event(t, "landing_start", {{"strategy", StrategyName(params_->strategy)}, {"pad", pad_.pad_id}});
+      act.Event(t, "landing_start",
+                {{"strategy", StrategyName(params_->strategy)}, {"pad", pad_.pad_id}});
       if (params_->strategy == Strategy::kGpsOnly) {
         uav_command_t land{};
         land.kind = uav_command_t::LAND;
@@ -125,13 +128,15 @@ void LandingModuleAgent::Step(const agent::Tick& tick, agent::Actions& act) {
   }
 }
 
-void LandingModuleAgent::OnFrame(const agent::Tick& tick, const camera_frame_t& frame, agent::Actions& act) {
+void LandingModuleAgent::OnFrame(const agent::Tick& tick, const camera_frame_t& frame,
+                                 agent::Actions& act) {
   const agent::OwnState& own = tick.own;
   engine::UavState est;
   est.t_ns = frame.header.t_ns;
   est.position_m = {own.position_m[0], own.position_m[1], own.position_m[2]};
   est.velocity_m_s = {own.velocity_mps[0], own.velocity_mps[1], own.velocity_mps[2]};
-  est.attitude = {frame.attitude_wxyz[0], frame.attitude_wxyz[1], frame.attitude_wxyz[2], frame.attitude_wxyz[3]};
+  est.attitude = {frame.attitude_wxyz[0], frame.attitude_wxyz[1], frame.attitude_wxyz[2],
+                  frame.attitude_wxyz[3]};
   fiducial::Intrinsics intr;
   intr.width_px = frame.width;
   intr.height_px = frame.height;
@@ -140,8 +145,8 @@ void LandingModuleAgent::OnFrame(const agent::Tick& tick, const camera_frame_t& 
   intr.cx = frame.cx;
   intr.cy = frame.cy;
   // Height above the pad: vision's last, else the estimate's.
-  const double height_m =
-      logic_.Counters().first_detection_ns >= 0 ? logic_.LastOffsetM()[2] : est.position_m.z - pad_.z_m;
+  const double height_m = logic_.Counters().first_detection_ns >= 0 ? logic_.LastOffsetM()[2]
+                                                                    : est.position_m.z - pad_.z_m;
   PadDetector& detector = height_m < params_->low_below_m ? detector_low_ : detector_high_;
   const std::vector<MarkerFix> fixes = detector.Detect(frame.pixels.data(), intr);
   const std::optional<engine::Command> cmd = logic_.Step(landing_, est, fixes);
@@ -168,17 +173,20 @@ void LandingModuleAgent::OnFrame(const agent::Tick& tick, const camera_frame_t& 
 nlohmann::json LandingModuleAgent::Metrics() const {
   const LandingCounters& c = logic_.Counters();
   const bool landed = disarmed_ns_ >= 0;
-  const std::int64_t from = params_->strategy == Strategy::kGpsOnly ? land_ns_ : c.first_detection_ns;
-  nlohmann::json m = {{"strategy", StrategyName(params_->strategy)},
-                      {"pad", pad_.pad_id},
-                      {"landed", landed},
-                      {"landing_time_s", landed && from >= 0 ? nlohmann::json(1e-9 * static_cast<double>(disarmed_ns_ - from))
-                                                             : nlohmann::json(nullptr)},
-                      {"frames", c.frames},
-                      {"frames_without_pad", c.frames_without},
-                      {"longest_gap_frames", c.longest_gap_frames},
-                      {"marker_switches", c.marker_switches},
-                      {"aborted", c.aborted}};
+  const std::int64_t from =
+      params_->strategy == Strategy::kGpsOnly ? land_ns_ : c.first_detection_ns;
+  nlohmann::json m = {
+      {"strategy", StrategyName(params_->strategy)},
+      {"pad", pad_.pad_id},
+      {"landed", landed},
+      {"landing_time_s", landed && from >= 0
+                             ? nlohmann::json(1e-9 * static_cast<double>(disarmed_ns_ - from))
+                             : nlohmann::json(nullptr)},
+      {"frames", c.frames},
+      {"frames_without_pad", c.frames_without},
+      {"longest_gap_frames", c.longest_gap_frames},
+      {"marker_switches", c.marker_switches},
+      {"aborted", c.aborted}};
   return m;
 }
 

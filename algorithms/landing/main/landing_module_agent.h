@@ -16,17 +16,17 @@ namespace swarmsim::landing {
 
 /// The module's parameters (modules[].params of a `landing` module).
 struct LandingModuleParams {
-  Strategy strategy = Strategy::kAdaptive;     ///< how the UAVs land
-  bool start_on_ground = true;                 ///< arm and climb (false: taken over in the air)
-  double altitude_m = 20.0;                    ///< approach altitude above the pad, m
-  double speed_mps = 5.0;                      ///< approach speed, m/s
-  fiducial::DetectorParams detector;           ///< AprilTag settings (high up)
-  double low_quad_decimate = 2.0;              ///< AprilTag quad_decimate below low_below_m
-  double low_below_m = 10.0;                   ///< height below which low_quad_decimate applies, m
-  double view_tan_half_short = 0.3124;         ///< tan(half the camera's shorter FOV) (45 x 34.7 deg)
-  LandingParams landing;                       ///< Tables 8.1-8.2
-  std::vector<fiducial::PadSpec> pads;         ///< surveyed pads (world.pads)
-  bool trace_frames = false;                   ///< log a `landing_frame` event per frame
+  Strategy strategy = Strategy::kAdaptive;  ///< how the UAVs land
+  bool start_on_ground = true;              ///< arm and climb (false: taken over in the air)
+  double altitude_m = 20.0;                 ///< approach altitude above the pad, m
+  double speed_mps = 5.0;                   ///< approach speed, m/s
+  fiducial::DetectorParams detector;        ///< AprilTag settings (high up)
+  double low_quad_decimate = 2.0;           ///< AprilTag quad_decimate below low_below_m
+  double low_below_m = 10.0;                ///< height below which low_quad_decimate applies, m
+  double view_tan_half_short = 0.3124;      ///< tan(half the camera's shorter FOV) (45 x 34.7 deg)
+  LandingParams landing;                    ///< Tables 8.1-8.2
+  std::vector<fiducial::PadSpec> pads;      ///< surveyed pads (world.pads)
+  bool trace_frames = false;                ///< log a `landing_frame` event per frame
 };
 
 /// The agent of one UAV, landing on pad `pad` (an index into params.pads).
@@ -49,16 +49,16 @@ class LandingModuleAgent : public agent::Agent {
   void OnFrame(const agent::Tick& tick, const camera_frame_t& frame, agent::Actions& act);
 
   std::shared_ptr<const LandingModuleParams> params_;  // module parameters
-  const fiducial::PadSpec& pad_;       // target pad
-  Stage stage_ = Stage::kStart;        // where the UAV is
-  LandingParams landing_;              // Tables 8.1-8.2, handover resolved for this pad
-  LandingAgent logic_;                 // GPS / 8.1 / 8.2 logic
-  PadDetector detector_high_;          // this UAV's own detector, high up
-  PadDetector detector_low_;           // the same with the faster low-altitude decimation
-  std::int64_t approach_ns_ = -1;      // go-to sent, ns
-  std::int64_t land_ns_ = -1;          // final `land` sent, ns
-  std::int64_t vision_ns_ = -1;        // camera switched on, ns
-  std::int64_t disarmed_ns_ = -1;      // disarm seen, ns
+  const fiducial::PadSpec& pad_;                       // target pad
+  Stage stage_ = Stage::kStart;                        // where the UAV is
+  LandingParams landing_;          // Tables 8.1-8.2, handover resolved for this pad
+  LandingAgent logic_;             // GPS / 8.1 / 8.2 logic
+  PadDetector detector_high_;      // this UAV's own detector, high up
+  PadDetector detector_low_;       // the same with the faster low-altitude decimation
+  std::int64_t approach_ns_ = -1;  // go-to sent, ns
+  std::int64_t land_ns_ = -1;      // final `land` sent, ns
+  std::int64_t vision_ns_ = -1;    // camera switched on, ns
+  std::int64_t disarmed_ns_ = -1;  // disarm seen, ns
 };
 
 }  // namespace swarmsim::landing

@@ -33,13 +33,15 @@ class LandingHost : public agent::AgentHost {
     metrics["uavs_landed"] = landed;
     metrics["aborts"] = aborted;
     metrics["longest_gap_frames"] = longest_gap;
-    metrics["mean_landing_time_s"] = timed > 0 ? nlohmann::json(time_sum / timed) : nlohmann::json(nullptr);
+    metrics["mean_landing_time_s"] =
+        timed > 0 ? nlohmann::json(time_sum / timed) : nlohmann::json(nullptr);
   }
 };
 
 landing::Strategy ParseStrategy(const std::string& s) {
-  return s == "gps" ? landing::Strategy::kGpsOnly : s == "static" ? landing::Strategy::kStatic
-                                                                  : landing::Strategy::kAdaptive;
+  return s == "gps"      ? landing::Strategy::kGpsOnly
+         : s == "static" ? landing::Strategy::kStatic
+                         : landing::Strategy::kAdaptive;
 }
 
 landing::LandingModuleParams ParamsOf(const cosim::ParticipantContext& context) {
@@ -77,32 +79,37 @@ landing::LandingModuleParams ParamsOf(const cosim::ParticipantContext& context) 
 }  // namespace
 
 int main(int argc, char** argv) {
-  return cosim::ParticipantMain(argc, argv, "swarmsim-landing", [](const cosim::ParticipantContext& context) {
-    auto shared = std::make_shared<const landing::LandingModuleParams>(ParamsOf(context));
-    const landing::LandingModuleParams& params = *shared;
-    const YAML::Node p = context.scenario.resolved["modules"][context.module_index]["params"];
-    const int fixed_pad = p["pad"].as<int>();
-    const int uavs = context.scenario.uav_count();
-    const int pads = static_cast<int>(params.pads.size());
-    if (pads == 0) throw std::invalid_argument("landing: world.pads is empty; the UAVs have nowhere to land");
-    if (fixed_pad >= pads) {
-      throw std::invalid_argument("landing: params.pad " + std::to_string(fixed_pad) + " but world.pads has " +
-                                  std::to_string(pads));
-    }
-    if (fixed_pad < 0 && uavs > pads) {
-      throw std::invalid_argument("landing: " + std::to_string(uavs) + " UAVs land on pads 0.." +
-                                  std::to_string(uavs - 1) + " but world.pads has " + std::to_string(pads) +
-                                  " (add pads or set params.pad)");
-    }
-    const bool camera = context.scenario.resolved["engine"]["camera"]["enabled"].as<bool>();
-    if (params.strategy != landing::Strategy::kGpsOnly && !camera) {
-      throw std::invalid_argument("landing: strategy " + p["strategy"].as<std::string>() +
-                                  " needs engine.camera.enabled: true");
-    }
-    std::vector<std::unique_ptr<agent::Agent>> agents;
-    for (int i = 0; i < uavs; ++i) {
-      agents.push_back(std::make_unique<landing::LandingModuleAgent>(shared, fixed_pad >= 0 ? fixed_pad : i));
-    }
-    return std::make_unique<LandingHost>(context.options.name, std::move(agents), camera);
-  });
+  return cosim::ParticipantMain(
+      argc, argv, "swarmsim-landing", [](const cosim::ParticipantContext& context) {
+        auto shared = std::make_shared<const landing::LandingModuleParams>(ParamsOf(context));
+        const landing::LandingModuleParams& params = *shared;
+        const YAML::Node p = context.scenario.resolved["modules"][context.module_index]["params"];
+        const int fixed_pad = p["pad"].as<int>();
+        const int uavs = context.scenario.uav_count();
+        const int pads = static_cast<int>(params.pads.size());
+        if (pads == 0)
+          throw std::invalid_argument(
+              "landing: world.pads is empty; the UAVs have nowhere to land");
+        if (fixed_pad >= pads) {
+          throw std::invalid_argument("landing: params.pad " + std::to_string(fixed_pad) +
+                                      " but world.pads has " + std::to_string(pads));
+        }
+        if (fixed_pad < 0 && uavs > pads) {
+          throw std::invalid_argument("landing: " + std::to_string(uavs) +
+                                      " UAVs land on pads 0.." + std::to_string(uavs - 1) +
+                                      " but world.pads has " + std::to_string(pads) +
+                                      " (add pads or set params.pad)");
+        }
+        const bool camera = context.scenario.resolved["engine"]["camera"]["enabled"].as<bool>();
+        if (params.strategy != landing::Strategy::kGpsOnly && !camera) {
+          throw std::invalid_argument("landing: strategy " + p["strategy"].as<std::string>() +
+                                      " needs engine.camera.enabled: true");
+        }
+        std::vector<std::unique_ptr<agent::Agent>> agents;
+        for (int i = 0; i < uavs; ++i) {
+          agents.push_back(std::make_unique<landing::LandingModuleAgent>(
+              shared, fixed_pad >= 0 ? fixed_pad : i));
+        }
+        return std::make_unique<LandingHost>(context.options.name, std::move(agents), camera);
+      });
 }

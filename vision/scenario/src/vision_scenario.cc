@@ -9,11 +9,12 @@ std::vector<fiducial::PadSpec> PadsFromScenario(const scenario::Scenario& scenar
   int next_tag = 0;
   for (const YAML::Node& p : scenario.resolved["world"]["pads"]) {
     std::vector<double> sizes = {p["big_size_m"].as<double>(), p["small_size_m"].as<double>()};
-    if (p["layout"].as<std::string>() == "three_marker") sizes.push_back(p["tiny_size_m"].as<double>());
+    if (p["layout"].as<std::string>() == "three_marker")
+      sizes.push_back(p["tiny_size_m"].as<double>());
     const int id = static_cast<int>(pads.size());
-    pads.push_back(fiducial::SideBySidePad(id, next_tag, p["x_m"].as<double>(), p["y_m"].as<double>(),
-                                           p["heading_deg"].as<double>() * std::numbers::pi / 180.0, sizes,
-                                           p["gap_m"].as<double>()));
+    pads.push_back(fiducial::SideBySidePad(
+        id, next_tag, p["x_m"].as<double>(), p["y_m"].as<double>(),
+        p["heading_deg"].as<double>() * std::numbers::pi / 180.0, sizes, p["gap_m"].as<double>()));
     pads.back().z_m = p["z_m"].as<double>();
     next_tag += static_cast<int>(sizes.size());
   }

@@ -42,7 +42,8 @@ TEST(VisionScenario, PadsGetConsecutiveTagIdsLargestFirstAndTheSmallestAtTheLand
 }
 
 TEST(VisionScenario, CameraKeysBecomeCameraParams) {
-  const camera::CameraParams c = CameraParamsFromScenario(scenario::LoadFromString(kScenario, "cam.yaml"));
+  const camera::CameraParams c =
+      CameraParamsFromScenario(scenario::LoadFromString(kScenario, "cam.yaml"));
   EXPECT_EQ(c.width_px, 320);
   EXPECT_EQ(c.height_px, 240);
   EXPECT_DOUBLE_EQ(c.hfov_deg, 60.0);
@@ -53,7 +54,8 @@ TEST(VisionScenario, CameraKeysBecomeCameraParams) {
 }
 
 TEST(VisionScenario, MarkerSizesMustDecrease) {
-  const auto bad = scenario::LoadFromString("world: {pads: [{x_m: 0, y_m: 0, big_size_m: 0.1}]}", "bad.yaml");
+  const auto bad =
+      scenario::LoadFromString("world: {pads: [{x_m: 0, y_m: 0, big_size_m: 0.1}]}", "bad.yaml");
   try {
     PadsFromScenario(bad);
     FAIL() << "accepted a big marker smaller than the small one";
