@@ -91,5 +91,18 @@ TEST(LandingCosim, AdaptiveLandsOnThePadWithinElevenCentimetresAndStaticIsSlower
   EXPECT_GT(fixed.landing_time_s, adaptive_time);
 }
 
+// A vision strategy without a camera is refused at start, with the reason.
+TEST(LandingCosim, VisionWithoutACameraFailsWithTheReason) {
+  const std::string out = FreshDir("landing_no_camera");
+  std::string yaml = ReadFile(TestScenario("landing_short.yaml"));
+  yaml = std::regex_replace(yaml, std::regex("camera: \\{enabled: true, rate_hz: 5\\}"), "camera: {enabled: false}");
+  std::ofstream(out + "/scenario.yaml") << yaml;
+  const CommandResult r = Swarmsim("run " + out + "/scenario.yaml --quiet --out " + out + "/run");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("swarmsim-landing: error: landing: strategy adaptive needs engine.camera.enabled: true"),
+            std::string::npos)
+      << r.output;
+}
+
 }  // namespace
 }  // namespace swarmsim::testing
