@@ -100,8 +100,13 @@ def command_plot(args):
             continue
         err = [r["error_m"] for r in rs]
         t = [r["landing_time_s"] for r in rs]
+        kept = [r for r in rs if not r["aborted"]]
         table.append({"strategy": LABEL[s], "runs": len(rs),
-                      "mean_error_m": round(mean(err), 3), "min_error_m": round(min(err), 3),
+                      "mean_error_m": round(mean(err), 3),
+                      "mean_error_without_aborts_m": round(mean([r["error_m"] for r in kept]), 3),
+                      "mean_landing_time_without_aborts_s": round(mean([r["landing_time_s"] for r in kept]), 1),
+                      "mean_marker_switches": round(mean([r["marker_switches"] for r in rs]), 1),
+                      "min_error_m": round(min(err), 3),
                       "max_error_m": round(max(err), 3), "on_pad": sum(bool(r["on_pad"]) for r in rs),
                       "mean_landing_time_s": round(mean(t), 1),
                       "landing_speed_mps": round(20.0 / mean(t), 3),
@@ -198,7 +203,8 @@ def command_plot(args):
         fig.tight_layout()
         fig.savefig(os.path.join(DOCS, "fig8_9.png"), dpi=110)
         fig, ax = plt.subplots(figsize=(5, 4))
-        ax.boxplot([[e["x_m"] for e in ev], [e["y_m"] for e in ev]], labels=["x", "y"])
+        ax.boxplot([[e["x_m"] for e in ev], [e["y_m"] for e in ev]])
+        ax.set_xticks([1, 2], ["x (east)", "y (north)"])
         ax.set_ylabel("pad offset estimated by vision [m]")
         ax.set_title("Fig. 8.10: estimated x, y of the pad (8.1, seed 1)")
         fig.tight_layout()
