@@ -15,3 +15,8 @@ echo "# engine step cost (bench/engine)"
 echo "# netsim channel cost (bench/netsim)"
 "$bin/netsim_bench"
 echo "# exact assignment vs scipy, take-off planning: see docs/performance.md (needs .venv-bench)"
+echo "# camera rendering, detection and bus cost per frame (bench/vision), three-marker pad"
+"$bin/camera_bench" 40 1 1 3
+"$bin/camera_bench" 40 2 1 3
+echo "# 20 UAVs landing on 20 pads in one co-simulation (several minutes)"
+bench/landing/run-swarm.sh
