@@ -17,6 +17,7 @@ namespace swarmsim::testing {
 namespace {
 
 struct Landing {
+  std::string dir;            // the run's output folder
   double error_m = -1;              // engine: truth horizontal distance to the landing point
   bool on_pad = false;              // engine: rests on the pad's board
   double landing_time_s = -1;       // landing module
@@ -26,8 +27,9 @@ struct Landing {
   int vision_frames = -1;           // landing module: frames processed
 };
 
-Landing RunLanding(const std::string& strategy, int seed) {
-  const std::string out = FreshDir("landing_" + strategy + "_" + std::to_string(seed));
+// Runs landing_short.yaml with `strategy` and `seed` in build/test-runs/landing_<strategy>_<seed><tag>.
+Landing RunLanding(const std::string& strategy, int seed, const std::string& tag = "") {
+  const std::string out = FreshDir("landing_" + strategy + "_" + std::to_string(seed) + tag);
   std::string yaml = ReadFile(TestScenario("landing_short.yaml"));
   yaml = std::regex_replace(yaml, std::regex("strategy: adaptive"), "strategy: " + strategy);
   const std::string scenario = out + "/scenario.yaml";
@@ -37,6 +39,7 @@ Landing RunLanding(const std::string& strategy, int seed) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json m = nlohmann::json::parse(ReadFile(out + "/run/run.json"))["metrics"];
   Landing l;
+  l.dir = out + "/run";
   const nlohmann::json& agent = m["landing"]["agents"][0];
   EXPECT_TRUE(agent["landed"].get<bool>()) << strategy << " seed " << seed;
   if (!agent["landed"].get<bool>()) return l;
@@ -77,6 +80,7 @@ TEST(LandingCosim, GpsOnlyLandsWhereTheThesisGpsLandingsDid) {
 TEST(LandingCosim, AdaptiveLandsOnThePadWithinElevenCentimetresAndStaticIsSlower) {
   double sum = 0;
   double adaptive_time = 0;
+  std::string first_dir;
   for (int seed : {1, 2}) {
     const Landing l = RunLanding("adaptive", seed);
     EXPECT_TRUE(l.on_pad) << "seed " << seed;
@@ -84,9 +88,16 @@ TEST(LandingCosim, AdaptiveLandsOnThePadWithinElevenCentimetresAndStaticIsSlower
     EXPECT_EQ(l.camera_frames, l.vision_frames);
     EXPECT_GT(l.vision_frames, 100);
     sum += l.error_m;
-    if (seed == 1) adaptive_time = l.landing_time_s;
+    if (seed == 1) adaptive_time = l.landing_time_s, first_dir = l.dir;
   }
   EXPECT_LE(sum / 2, 0.11);
+  // Determinism: the same seed again gives the same frames, commands and flight, byte for byte.
+  const std::string again = RunLanding("adaptive", 1, "_again").dir;
+  for (const char* file : {"/trajectories.csv", "/events.jsonl"}) {
+    const std::string a = ReadFile(first_dir + file);
+    EXPECT_FALSE(a.empty()) << file;
+    EXPECT_TRUE(a == ReadFile(again + file)) << file << " differs on repeat";
+  }
   const Landing fixed = RunLanding("static", 1);
   EXPECT_GT(fixed.landing_time_s, adaptive_time);
 }
