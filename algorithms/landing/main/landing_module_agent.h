@@ -45,7 +45,7 @@ class LandingModuleAgent : public agent::Agent {
  private:
   enum class Stage : std::uint8_t { kStart, kClimb, kApproach, kVision, kFinal, kDone };
 
-  // Feeds one camera frame to the landing logic; returns the command, if any.
+  // Feeds one camera frame to the detector and the landing logic; sends its command.
   void OnFrame(const agent::Tick& tick, const camera_frame_t& frame, agent::Actions& act);
 
   std::shared_ptr<const LandingModuleParams> params_;  // module parameters
