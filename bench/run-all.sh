@@ -20,3 +20,8 @@ echo "# netsim channel cost (bench/netsim)"
 echo "# MUSCOP, 100 UAVs through dcf_80211, end to end (bench/muscop)"
 bench/muscop/run.sh 1
 echo "# exact assignment vs scipy, take-off planning: see docs/performance.md (needs .venv-bench)"
+echo "# camera rendering, detection and bus cost per frame (bench/vision), three-marker pad"
+"$bin/camera_bench" 40 1 1 3
+"$bin/camera_bench" 40 2 1 3
+echo "# 20 UAVs landing on 20 pads in one co-simulation (several minutes)"
+bench/landing/run-swarm.sh

@@ -1,7 +1,10 @@
 #include "engine_participant.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include "swarmsim/camera_control_t.hpp"
 #include "swarmsim/fault_t.hpp"
 #include "swarmsim/interface/channels.h"
 #include "swarmsim/phase_t.hpp"
@@ -99,10 +102,18 @@ nlohmann::json Detail(const Event& e) {
 
 }  // namespace
 
-EngineParticipant::EngineParticipant(std::unique_ptr<Swarm> swarm) : swarm_(std::move(swarm)) {}
+EngineParticipant::EngineParticipant(std::unique_ptr<Swarm> swarm, std::unique_ptr<CameraPublisher> cameras,
+                                     std::vector<fiducial::PadSpec> pads)
+    : swarm_(std::move(swarm)),
+      cameras_(std::move(cameras)),
+      pads_(std::move(pads)),
+      flown_(static_cast<std::size_t>(swarm_->Size()), false) {}
 
 std::vector<std::string> EngineParticipant::Subscriptions() const {
-  return {std::string(channels::kCommands), std::string(channels::kFaults), std::string(channels::kPhase)};
+  std::vector<std::string> channels = {std::string(channels::kCommands), std::string(channels::kFaults),
+                                       std::string(channels::kPhase)};
+  if (cameras_) channels.emplace_back(channels::kCameraControl);
+  return channels;
 }
 
 void EngineParticipant::Step(const cosim::Window& window, const cosim::Inputs& inputs, cosim::Outbox& out) {
@@ -144,6 +155,19 @@ void EngineParticipant::Step(const cosim::Window& window, const cosim::Inputs& i
     swarm_->InjectFault(fault);
   }
 
+  if (cameras_) {
+    for (const cosim::Message& m : inputs.On(std::string(channels::kCameraControl))) {
+      const camera_control_t c = m.Decode<camera_control_t>();
+      cameras_->Switch(c.uav, c.on);
+    }
+    std::vector<camera_frame_t> frames;
+    for (std::int64_t t = cameras_->NextFrameAfter(window.t_begin_ns - 1); t < window.t_end_ns;
+         t += cameras_->PeriodNs()) {
+      swarm_->Step(t);
+      cameras_->Render(*swarm_, t, &frames);
+    }
+    for (camera_frame_t& f : frames) out.Publish(channels::kCamera, f.header.t_ns, f);
+  }
   swarm_->Step(window.t_end_ns);
 
   swarm_state_t state;
@@ -163,6 +187,7 @@ void EngineParticipant::Step(const cosim::Window& window, const cosim::Inputs& i
     s.mode = ModeOf(truth.mode);
     s.gnss_valid = estimate.gnss_fix;
     s.owner = swarm_->Owner(i);
+    if (!truth.landed) flown_[static_cast<std::size_t>(i)] = true;
   }
   out.Publish(channels::kSwarmState, window.t_end_ns, state);
 
@@ -189,7 +214,7 @@ nlohmann::json EngineParticipant::Metrics() const {
     failed += m.failed;
   }
   const double min_sep = swarm_->MinSeparationM();
-  return {{"model", "ode_rigid_body"},
+  nlohmann::json metrics = {{"model", "ode_rigid_body"},
           {"energy_wh", energy},
           {"distance_flown_m", distance},
           {"collisions", collisions},
@@ -199,6 +224,51 @@ nlohmann::json EngineParticipant::Metrics() const {
           {"commands_rejected_not_owner", rejected_owner},
           {"failed_uavs", failed},
           {"bad_fault_messages", bad_faults_}};
+  if (cameras_) metrics["camera_frames"] = cameras_->FramesRendered();
+  if (!pads_.empty()) metrics["landing"] = LandingErrors();
+  return metrics;
+}
+
+namespace {
+
+// `x`, `y` (ENU, m) lies on the pad's white board: the rectangle of its markers'
+// outer rings grown by the board margin, in the pad frame.
+bool OnBoard(const fiducial::PadSpec& p, double x, double y) {
+  const double c = std::cos(p.yaw_rad), s = std::sin(p.yaw_rad);
+  const double px = c * (x - p.x_m) + s * (y - p.y_m), py = -s * (x - p.x_m) + c * (y - p.y_m);
+  double lo_x = 1e300, hi_x = -1e300, lo_y = 1e300, hi_y = -1e300;
+  for (const fiducial::MarkerSpec& m : p.markers) {
+    const double h = fiducial::MarkerOuterWidthM(p.family, m.size_m) / 2.0 + p.board_margin_m;
+    lo_x = std::min(lo_x, m.offset_x_m - h), hi_x = std::max(hi_x, m.offset_x_m + h);
+    lo_y = std::min(lo_y, m.offset_y_m - h), hi_y = std::max(hi_y, m.offset_y_m + h);
+  }
+  return px >= lo_x && px <= hi_x && py >= lo_y && py <= hi_y;
+}
+
+}  // namespace
+
+nlohmann::json EngineParticipant::LandingErrors() const {
+  nlohmann::json error = nlohmann::json::array(), pad = nlohmann::json::array(),
+                 on_pad = nlohmann::json::array();
+  for (int i = 0; i < swarm_->Size(); ++i) {
+    const UavState truth = swarm_->Truth(i);
+    if (!flown_[static_cast<std::size_t>(i)] || !truth.landed) {
+      error.push_back(nullptr);
+      pad.push_back(nullptr);
+      on_pad.push_back(nullptr);
+      continue;
+    }
+    double best = std::numeric_limits<double>::infinity();
+    int best_pad = -1;
+    for (const fiducial::PadSpec& p : pads_) {
+      const double d = std::hypot(truth.position_m.x - p.x_m, truth.position_m.y - p.y_m);
+      if (d < best) best = d, best_pad = p.pad_id;
+    }
+    error.push_back(best);
+    pad.push_back(best_pad);
+    on_pad.push_back(OnBoard(pads_[static_cast<std::size_t>(best_pad)], truth.position_m.x, truth.position_m.y));
+  }
+  return {{"error_m", error}, {"pad", pad}, {"on_pad", on_pad}};
 }
 
 }  // namespace swarmsim::engine
