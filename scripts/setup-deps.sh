@@ -16,7 +16,7 @@ packages=(
   libgtest-dev libgmock-dev iproute2 util-linux
   libosmium2-dev libexpat1-dev zlib1g-dev libbz2-dev
   clang-format
-  python3 python3-venv
+  python3 python3-venv python3-dev pybind11-dev
 )
 
 missing=()

@@ -1,0 +1,33 @@
+# swarmsim.core: the C++ core libraries as a Python extension module (pybind11,
+# Debian package pybind11-dev), linked against the same static libraries the C++
+# programs use. The module is written into the package folder src/swarmsim, so
+# that the editable install of .venv and the pytest tests import it as
+# swarmsim.core, and a non-editable `pip install bindings/python` copies it.
+# The interpreter is the source tree's .venv when it exists (scripts/setup-deps.sh
+# makes it before CMake runs), else the first Python 3 found.
+if(SWARMSIM_SANITIZE)
+  message(STATUS "swarmsim.core is not built with the sanitizers (a plain interpreter cannot load it)")
+  return()
+endif()
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS ${CMAKE_SOURCE_DIR}/.venv/bin/python)
+  set(Python_EXECUTABLE ${CMAKE_SOURCE_DIR}/.venv/bin/python)
+endif()
+find_package(Python 3.10 COMPONENTS Interpreter Development.Module)
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 2.10 CONFIG)
+if(NOT Python_FOUND OR NOT pybind11_FOUND)
+  message(STATUS "Python development files or pybind11 not found: swarmsim.core is not built "
+                 "(scripts/setup-deps.sh installs python3-dev and pybind11-dev)")
+  return()
+endif()
+
+pybind11_add_module(swarmsim_python_core MODULE
+  core/module.cc core/arrays.cc core/formation_bindings.cc core/assignment_bindings.cc
+  core/takeoff_bindings.cc core/netsim_bindings.cc)
+target_link_libraries(swarmsim_python_core PRIVATE
+  swarmsim::formation swarmsim::assignment swarmsim::takeoff swarmsim::netsim)
+set_target_properties(swarmsim_python_core PROPERTIES
+  OUTPUT_NAME core
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/src/swarmsim)
+swarmsim_target_options(swarmsim_python_core)
+message(STATUS "swarmsim.core: built for ${Python_EXECUTABLE} into ${CMAKE_CURRENT_SOURCE_DIR}/src/swarmsim")

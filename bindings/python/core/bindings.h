@@ -1,0 +1,20 @@
+// The submodules of the extension module swarmsim.core, one per C++ library.
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+namespace swarmsim::python {
+
+// swarmsim.core.formation: air formations and ground layouts (algorithms/formation).
+void BindFormation(pybind11::module_& m);
+
+// swarmsim.core.assignment: airborne-position assignment (algorithms/assignment).
+void BindAssignment(pybind11::module_& m);
+
+// swarmsim.core.takeoff: flight paths, conflict detection, batches, plans (algorithms/takeoff).
+void BindTakeoff(pybind11::module_& m);
+
+// swarmsim.core.netsim: 802.11 PHY timing, error model and propagation loss (netsim).
+void BindNetsim(pybind11::module_& m);
+
+}  // namespace swarmsim::python

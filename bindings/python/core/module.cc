@@ -1,0 +1,20 @@
+// swarmsim.core: the C++ core libraries, linked as built by the project's CMake.
+#include <pybind11/pybind11.h>
+
+#include "bindings.h"
+
+PYBIND11_MODULE(core, m) {
+  m.doc() =
+      "The swarmsim C++ core libraries with NumPy arrays in and out: formation, assignment, "
+      "takeoff, netsim (docs/python.md).";
+  auto formation = m.def_submodule("formation", "Air formations and ground layouts (thesis §3.3).");
+  swarmsim::python::BindFormation(formation);
+  auto assignment = m.def_submodule("assignment", "Airborne-position assignment (thesis ch. 4).");
+  swarmsim::python::BindAssignment(assignment);
+  auto takeoff = m.def_submodule(
+      "takeoff", "Take-off flight paths, conflict detection and batches (thesis §5.1).");
+  swarmsim::python::BindTakeoff(takeoff);
+  auto netsim = m.def_submodule(
+      "netsim", "802.11 OFDM frame timing, NIST error model and propagation loss.");
+  swarmsim::python::BindNetsim(netsim);
+}
