@@ -8,3 +8,6 @@ target_compile_definitions(integration_test PRIVATE SWARMSIM_BIN_DIR="${CMAKE_BI
                                                    SWARMSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(integration_test swarmsim swarmsim-engine swarmsim-netsim swarmsim-heartbeat swarmsim-takeoff
                  swarmsim-muscop)
+
+# Cases shared by the C++ libraries and the Python bindings (tests/shared_cases/*.json).
+add_subdirectory(shared_cases)

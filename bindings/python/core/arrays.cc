@@ -24,10 +24,11 @@ py::array Numeric(const py::handle& obj, std::string_view name, std::string_view
   return a;
 }
 
-// True for [] or np.empty(0): no items, whatever dtype NumPy guessed.
-bool IsEmptyList(const py::handle& obj) {
+// True for [], np.empty(0) or np.empty((0, columns)): no items, whatever dtype
+// NumPy guessed for them.
+bool IsEmpty(const py::handle& obj, py::ssize_t columns) {
   py::array a = py::array::ensure(obj);
-  return a && a.ndim() == 1 && a.size() == 0;
+  return a && a.size() == 0 && (a.ndim() == 1 || (a.ndim() == 2 && a.shape(1) == columns));
 }
 
 using RealArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
@@ -53,7 +54,7 @@ std::string ShapeText(const py::array& a) {
 
 std::vector<geometry::Vec3> ToPoints(const py::handle& obj, std::string_view name) {
   constexpr std::string_view kExpected = "an (n, 3) array of real numbers (x, y, z in m)";
-  if (IsEmptyList(obj)) return {};
+  if (IsEmpty(obj, 3)) return {};
   const py::array a = Numeric(obj, name, "iuf", kExpected);
   if (a.ndim() != 2 || a.shape(1) != 3) Fail(name, kExpected, "shape " + ShapeText(a));
   const auto r = RealArray::ensure(a).unchecked<2>();
@@ -72,7 +73,7 @@ geometry::Vec3 ToPoint(const py::handle& obj, std::string_view name) {
 
 std::vector<int> ToInts(const py::handle& obj, std::string_view name) {
   constexpr std::string_view kExpected = "a 1-D array of integers";
-  if (IsEmptyList(obj)) return {};
+  if (IsEmpty(obj, 0)) return {};
   const py::array a = Numeric(obj, name, "iu", kExpected);
   if (a.ndim() != 1) Fail(name, kExpected, "shape " + ShapeText(a));
   const auto r = IntArray::ensure(a).unchecked<1>();
@@ -83,7 +84,7 @@ std::vector<int> ToInts(const py::handle& obj, std::string_view name) {
 
 std::vector<std::array<int, 2>> ToIntPairs(const py::handle& obj, std::string_view name) {
   constexpr std::string_view kExpected = "a (k, 2) array of integers";
-  if (IsEmptyList(obj)) return {};
+  if (IsEmpty(obj, 2)) return {};
   const py::array a = Numeric(obj, name, "iu", kExpected);
   if (a.ndim() != 2 || a.shape(1) != 2) Fail(name, kExpected, "shape " + ShapeText(a));
   const auto r = IntArray::ensure(a).unchecked<2>();
