@@ -17,4 +17,7 @@ void BindTakeoff(pybind11::module_& m);
 // swarmsim.core.netsim: 802.11 PHY timing, error model and propagation loss (netsim).
 void BindNetsim(pybind11::module_& m);
 
+// swarmsim.core.terrain: DEM grids, ESRI ASCII I/O, height sampling (dem/).
+void BindTerrain(pybind11::module_& m);
+
 }  // namespace swarmsim::python

@@ -6,7 +6,7 @@
 PYBIND11_MODULE(core, m) {
   m.doc() =
       "The swarmsim C++ core libraries with NumPy arrays in and out: formation, assignment, "
-      "takeoff, netsim (docs/python.md).";
+      "takeoff, netsim, terrain (docs/python.md).";
   auto formation = m.def_submodule("formation", "Air formations and ground layouts (thesis §3.3).");
   swarmsim::python::BindFormation(formation);
   auto assignment = m.def_submodule("assignment", "Airborne-position assignment (thesis ch. 4).");
@@ -17,4 +17,7 @@ PYBIND11_MODULE(core, m) {
   auto netsim = m.def_submodule(
       "netsim", "802.11 OFDM frame timing, NIST error model and propagation loss.");
   swarmsim::python::BindNetsim(netsim);
+  auto terrain = m.def_submodule(
+      "terrain", "Digital elevation models: grid, ESRI ASCII I/O, bilinear sampling.");
+  swarmsim::python::BindTerrain(terrain);
 }

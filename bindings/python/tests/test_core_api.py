@@ -6,7 +6,7 @@ import re
 import numpy as np
 import pytest
 
-from swarmsim.core import assignment, formation, netsim, takeoff
+from swarmsim.core import assignment, formation, netsim, takeoff, terrain
 
 GROUND = formation.make_random_ground(12, 10.0, seed=5)
 AIR = formation.make_formation("mesh", 12, 15.0, centre=formation.centroid(GROUND), altitude_m=30.0)
@@ -98,6 +98,38 @@ def test_channel_outputs_follow_the_input_shape():
                                                 "modulation": "bpsk", "code_rate": "3/4"}
 
 
+def test_dem_grid_sampling_and_files(tmp_path):
+    heights = np.array([[3.0, 4.0, 5.0], [1.0, 2.0, 3.0]])  # row 0 north: y = 10; row 1: y = 0
+    dem = terrain.Dem(heights, xll_m=-10.0, yll_m=0.0, cell_size_m=10.0)
+    assert (dem.nrows, dem.ncols, dem.min_height_m) == (2, 3, 1.0)
+    assert dem.heights_m.tolist() == heights.tolist() and dem.heights_m.dtype == np.float64
+    assert dem.height_at(-10.0, 0.0) == 1.0 and dem.height_at(10.0, 10.0) == 5.0  # the corners
+    assert isinstance(dem.height_at(0.0, 5.0), float) and dem.height_at(-5.0, 5.0) == 2.5
+    xs, ys = np.meshgrid(np.linspace(-10, 10, 5), [0.0, 5.0, 10.0])
+    grid = dem.height_at(xs, ys)
+    assert grid.shape == (3, 5)
+    np.testing.assert_allclose(grid, 2.0 + xs / 10.0 + ys / 5.0, rtol=1e-15)  # a plane stays a plane
+    assert dem.height_at([0.0, 500.0], 5.0).tolist() == [3.0, 1.0]  # outside: the lowest sample
+    assert dem.contains(10.0, [0.0, 10.0, 10.5]).tolist() == [True, True, False]
+    dem.save(str(tmp_path / "g.asc"))
+    again = terrain.Dem.load(str(tmp_path / "g.asc"))
+    assert again.heights_m.tolist() == heights.tolist()
+    assert (again.xll_m, again.yll_m, again.cell_size_m) == (-10.0, 0.0, 10.0)
+    with pytest.raises(RuntimeError, match=r"missing\.asc:0: cannot open ESRI ASCII grid$"):
+        terrain.Dem.load(str(tmp_path / "missing.asc"))
+
+
+def test_synthetic_dems_are_seeded_windows():
+    dem = terrain.synthetic_dem("rural-hills", seed=4, x_min_m=0.0, x_max_m=100.0, y_min_m=-20.0,
+                                y_max_m=20.0, cell_size_m=2.0)
+    assert (dem.nrows, dem.ncols) == (21, 51)
+    x = dem.xll_m + 2.0 * np.arange(dem.ncols)
+    y = dem.yll_m + 2.0 * np.arange(dem.nrows)[::-1]  # row 0 the northernmost
+    xs, ys = np.meshgrid(x, y)
+    np.testing.assert_array_equal(dem.heights_m, terrain.synthetic_height_m("rural-hills", 4, xs, ys))
+    assert not np.array_equal(dem.heights_m, terrain.synthetic_height_m("rural-hills", 5, xs, ys))
+
+
 POINTS = "an (n, 3) array of real numbers (x, y, z in m)"
 
 
@@ -142,6 +174,14 @@ POINTS = "an (n, 3) array of real numbers (x, y, z in m)"
      "rx: 3 positions for 2 in tx, need as many"),
     (lambda: netsim.max_range_m(netsim.PropagationParams(frequency_hz=-1.0), 100.0),
      "radio.propagation.frequency_hz: must be > 0"),
+    (lambda: terrain.Dem(np.zeros(5)),
+     "heights_m: expected an (nrows, ncols) array of heights in m with at least 2 x 2 samples, got shape (5,)"),
+    (lambda: terrain.Dem([[0, 1], [2, np.nan]]), "heights_m: every height must be finite"),
+    (lambda: terrain.Dem(np.zeros((2, 2)), cell_size_m=0.0), "cell_size_m: must be a finite spacing > 0 m"),
+    (lambda: terrain.Dem(np.zeros((2, 2))).height_at(np.zeros(3), np.zeros(2)),
+     "y_m: shape (2,) does not broadcast against x_m's (3,)"),
+    (lambda: terrain.Dem(np.zeros((2, 2))).height_at("a", 0.0), "x_m: expected real numbers, got dtype <U1"),
+    (lambda: terrain.synthetic_height_m("alps", 1, 0.0, 0.0), "terrain: unknown 'alps', allowed rural-hills, mountain"),
 ])
 def test_bad_input_is_a_value_error_naming_the_parameter(call, message):
     with pytest.raises(ValueError, match=f"^{re.escape(message)}$"):

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from conftest import ROOT
-from swarmsim.core import assignment, formation, netsim, takeoff
+from swarmsim.core import assignment, formation, netsim, takeoff, terrain
 
 CASES = ROOT / "tests" / "shared_cases"
 
@@ -29,6 +29,7 @@ def layout(spec):
 ASSIGNMENT = load("assignment.json")
 CONFLICTS = load("conflicts.json")
 CHANNEL = load("channel.json")
+DEM = load("dem.json")
 
 
 @pytest.mark.parametrize("case", ASSIGNMENT["cases"], ids=lambda c: c["name"])
@@ -113,3 +114,17 @@ def test_path_loss_and_maximum_range(case):
     got = netsim.path_loss_at_distance_db(params, case["distance_m"], case["height_tx_m"], case["height_rx_m"])
     np.testing.assert_allclose(got, case["loss_db"], rtol=rel, atol=0)
     assert netsim.max_range_m(params, case["budget_db"]) == pytest.approx(case["max_range_m"], rel=rel, abs=0)
+
+
+def test_dem_sampling():
+    g = DEM["grid"]
+    dem = terrain.Dem(g["heights_m"], xll_m=g["xll_m"], yll_m=g["yll_m"], cell_size_m=g["cell_size_m"])
+    assert dem.min_height_m == g["min_height_m"]
+    x = np.array([s["x_m"] for s in DEM["samples"]])
+    y = np.array([s["y_m"] for s in DEM["samples"]])
+    rel = DEM["relative_tolerance"]
+    np.testing.assert_allclose(dem.height_at(x, y), [s["height_m"] for s in DEM["samples"]], rtol=rel, atol=0)
+    assert dem.contains(x, y).tolist() == [s["contains"] for s in DEM["samples"]]
+    for c in DEM["synthetic"]:
+        got = terrain.synthetic_height_m(c["terrain"], c["seed"], c["x_m"], c["y_m"])
+        np.testing.assert_allclose(got, c["height_m"], rtol=rel, atol=0)
