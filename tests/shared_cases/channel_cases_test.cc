@@ -47,9 +47,7 @@ class SharedCasesChannel : public ::testing::Test {
   const json doc_ = Load("channel.json");
   const double rel_ = doc_.at("relative_tolerance");
 
-  void ExpectClose(double got, double want) const {
-    EXPECT_NEAR(got, want, rel_ * std::abs(want));
-  }
+  void ExpectClose(double got, double want) const { EXPECT_NEAR(got, want, rel_ * std::abs(want)); }
 };
 
 TEST_F(SharedCasesChannel, FrameDurationsAndInterFrameSpaces) {
@@ -65,7 +63,8 @@ TEST_F(SharedCasesChannel, FrameDurationsAndInterFrameSpaces) {
     EXPECT_EQ(netsim::EifsNs(s), c.at("eifs_ns").get<netsim::TimeNs>());
   }
   for (const json& c : doc_.at("ardusim_airtimes")) {
-    EXPECT_EQ(netsim::ArdusimAirtimeNs(c.at("payload_bytes")), c.at("airtime_ns").get<netsim::TimeNs>());
+    EXPECT_EQ(netsim::ArdusimAirtimeNs(c.at("payload_bytes")),
+              c.at("airtime_ns").get<netsim::TimeNs>());
   }
 }
 

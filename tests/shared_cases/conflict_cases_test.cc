@@ -40,26 +40,27 @@ TEST(SharedCases, ConflictsAndBatchesOfPaths) {
     const std::vector<int> slot_of_uav =
         c.contains("slot_of_uav")
             ? c.at("slot_of_uav").get<std::vector<int>>()
-            : assignment::Assign(ground, air,
-                                 {.method = assignment::ParseMethod(c.at("assignment").get<std::string>()),
-                                  .count_collisions = false})
+            : assignment::Assign(
+                  ground, air,
+                  {.method = assignment::ParseMethod(c.at("assignment").get<std::string>()),
+                   .count_collisions = false})
                   .slot_of_uav;
-    const auto paths = takeoff::MakeFlightPaths(
-        ground, air, slot_of_uav,
-        {.sa1_height_m = c.at("path").at("sa1_height_m"),
-         .sa2_below_slot_m = c.at("path").at("sa2_below_slot_m")});
+    const auto paths =
+        takeoff::MakeFlightPaths(ground, air, slot_of_uav,
+                                 {.sa1_height_m = c.at("path").at("sa1_height_m"),
+                                  .sa2_below_slot_m = c.at("path").at("sa2_below_slot_m")});
     std::map<std::string, std::vector<UavPair>> found;
     for (const json& d : c.at("detections")) {
       const std::string name = d.at("detector");
       SCOPED_TRACE(name + " G=" + d.at("granularity_m").dump() +
                    " conservative=" + d.at("conservative").dump());
-      const std::vector<UavPair> got = takeoff::DetectConflicts(
-          paths, {.detector = takeoff::ParseDetector(name),
-                  .safety_m = d.at("safety_m"),
-                  .granularity_m = d.at("granularity_m"),
-                  .search_range_m = d.at("search_range_m"),
-                  .conservative = d.at("conservative"),
-                  .box_prefilter = d.at("box_prefilter")});
+      const std::vector<UavPair> got =
+          takeoff::DetectConflicts(paths, {.detector = takeoff::ParseDetector(name),
+                                           .safety_m = d.at("safety_m"),
+                                           .granularity_m = d.at("granularity_m"),
+                                           .search_range_m = d.at("search_range_m"),
+                                           .conservative = d.at("conservative"),
+                                           .box_prefilter = d.at("box_prefilter")});
       EXPECT_EQ(got, Pairs(d.at("conflicts")));
       found.try_emplace(name, got);
       ++detections;

@@ -37,7 +37,8 @@ TEST(SharedCases, DemSampling) {
     const auto h = c.at("height_m").get<std::vector<double>>();
     ASSERT_EQ(x.size(), h.size());
     for (std::size_t i = 0; i < x.size(); ++i) {
-      EXPECT_NEAR(terrain::SyntheticHeightM(t, c.at("seed"), x[i], y[i]), h[i], rel * std::abs(h[i]));
+      EXPECT_NEAR(terrain::SyntheticHeightM(t, c.at("seed"), x[i], y[i]), h[i],
+                  rel * std::abs(h[i]));
     }
   }
 }

@@ -4,9 +4,8 @@
 // results as the libraries.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -42,17 +41,18 @@ inline std::vector<Vec3> Layout(const json& spec) {
     return points;
   }
   if (kind == "formation") {
-    return formation::MakeFormation({.shape = formation::ParseShape(p.at("shape").get<std::string>()),
-                                     .count = p.at("count"),
-                                     .min_distance_m = p.at("min_distance_m"),
-                                     .centre = Point(p.at("centre")),
-                                     .heading_rad = p.at("heading_rad"),
-                                     .altitude_m = p.at("altitude_m"),
-                                     .seed = p.at("seed")});
+    return formation::MakeFormation(
+        {.shape = formation::ParseShape(p.at("shape").get<std::string>()),
+         .count = p.at("count"),
+         .min_distance_m = p.at("min_distance_m"),
+         .centre = Point(p.at("centre")),
+         .heading_rad = p.at("heading_rad"),
+         .altitude_m = p.at("altitude_m"),
+         .seed = p.at("seed")});
   }
   if (kind == "random_ground") {
-    return formation::MakeRandomGround(p.at("count"), p.at("min_distance_m"),
-                                       Point(p.at("centre")), p.at("seed"));
+    return formation::MakeRandomGround(p.at("count"), p.at("min_distance_m"), Point(p.at("centre")),
+                                       p.at("seed"));
   }
   if (kind == "two_clusters") {
     return formation::MakeTwoClusters(

@@ -16,8 +16,10 @@ namespace {
 py::array Numeric(const py::handle& obj, std::string_view name, std::string_view kinds,
                   std::string_view expected) {
   py::array a = py::array::ensure(obj);
-  if (!a) Fail(name, expected, "a " + std::string(py::str(py::type::handle_of(obj).attr("__name__"))) +
-                                   " that is not a rectangular array");
+  if (!a)
+    Fail(name, expected,
+         "a " + std::string(py::str(py::type::handle_of(obj).attr("__name__"))) +
+             " that is not a rectangular array");
   if (kinds.find(a.dtype().kind()) == std::string_view::npos) {
     Fail(name, expected, "dtype " + std::string(py::str(a.dtype())));
   }
@@ -36,7 +38,8 @@ using IntArray = py::array_t<std::int64_t, py::array::c_style | py::array::force
 
 int CheckedInt(std::int64_t v, std::string_view name) {
   if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max()) {
-    throw py::value_error(std::string(name) + ": value " + std::to_string(v) + " does not fit in int");
+    throw py::value_error(std::string(name) + ": value " + std::to_string(v) +
+                          " does not fit in int");
   }
   return static_cast<int>(v);
 }

@@ -38,7 +38,8 @@ void RequireSameCount(const std::vector<geometry::Vec3>& ground,
 void BindAssignment(py::module_& m) {
   using assignment::Method;
   py::list methods;
-  for (Method x : {Method::kBruteForce, Method::kHeuristic, Method::kKuhnMunkres, Method::kRandom}) {
+  for (Method x :
+       {Method::kBruteForce, Method::kHeuristic, Method::kKuhnMunkres, Method::kRandom}) {
     methods.append(std::string(assignment::MethodName(x)));
   }
   m.attr("METHODS") = py::tuple(methods);
@@ -73,7 +74,8 @@ void BindAssignment(py::module_& m) {
       .def_readonly("report", &assignment::AssignmentResult::report, "The Report.")
       .def("__repr__", [](const assignment::AssignmentResult& r) {
         return "Assignment(slot_of_uav=" + std::string(py::repr(FromInts(r.slot_of_uav))) +
-               ", total_distance_m=" + std::string(py::repr(py::float_(r.report.total_distance_m))) +
+               ", total_distance_m=" +
+               std::string(py::repr(py::float_(r.report.total_distance_m))) +
                ", potential_collisions=" + std::to_string(r.report.potential_collisions) + ")";
       });
 

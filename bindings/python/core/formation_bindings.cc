@@ -51,9 +51,9 @@ void BindFormation(py::module_& m) {
 
   m.def(
       "make_two_clusters",
-      [](int large_count, int small_count, const std::string& cluster_shape,
-         double min_distance_m, double separation_m, const py::object& centre, double heading_rad,
-         double altitude_m, std::uint64_t seed) {
+      [](int large_count, int small_count, const std::string& cluster_shape, double min_distance_m,
+         double separation_m, const py::object& centre, double heading_rad, double altitude_m,
+         std::uint64_t seed) {
         return FromPoints(
             formation::MakeTwoClusters({.large_count = large_count,
                                         .small_count = small_count,

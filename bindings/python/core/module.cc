@@ -14,8 +14,8 @@ PYBIND11_MODULE(core, m) {
   auto takeoff = m.def_submodule(
       "takeoff", "Take-off flight paths, conflict detection and batches (thesis §5.1).");
   swarmsim::python::BindTakeoff(takeoff);
-  auto netsim = m.def_submodule(
-      "netsim", "802.11 OFDM frame timing, NIST error model and propagation loss.");
+  auto netsim =
+      m.def_submodule("netsim", "802.11 OFDM frame timing, NIST error model and propagation loss.");
   swarmsim::python::BindNetsim(netsim);
   auto terrain = m.def_submodule(
       "terrain", "Digital elevation models: grid, ESRI ASCII I/O, bilinear sampling.");

@@ -77,7 +77,8 @@ std::string PathLossName(netsim::PathLossModel m) {
 }
 
 py::dict ModeDict(const netsim::OfdmMode& mode) {
-  return py::dict("rate_bps"_a = mode.rate_bps, "data_bits_per_symbol"_a = mode.data_bits_per_symbol,
+  return py::dict("rate_bps"_a = mode.rate_bps,
+                  "data_bits_per_symbol"_a = mode.data_bits_per_symbol,
                   "modulation"_a = ModulationName(mode.modulation),
                   "code_rate"_a = CodeRateName(mode.code_rate));
 }
@@ -186,7 +187,8 @@ void BindNetsim(py::module_& m) {
       "standard"_a, "aifsn"_a = 2, "AIFS = SIFS + aifsn · slot [ns]; aifsn = 2 is DIFS.");
 
   m.def(
-      "eifs_ns", [](const std::string& standard) { return netsim::EifsNs(ParseStandard(standard)); },
+      "eifs_ns",
+      [](const std::string& standard) { return netsim::EifsNs(ParseStandard(standard)); },
       "standard"_a, "EIFS = SIFS + DIFS + a 14 B ACK at the basic rate [ns] (94 µs for 802.11a).");
 
   m.def(
@@ -196,7 +198,8 @@ void BindNetsim(py::module_& m) {
           return netsim::ArdusimAirtimeNs(RequireBytes(b, "payload_bytes"));
         });
       },
-      "payload_bytes"_a, "ArduSim's 802.11a airtime: 20 µs + 4 µs · ceil((payload + 61) / 3) [ns].");
+      "payload_bytes"_a,
+      "ArduSim's 802.11a airtime: 20 µs + 4 µs · ceil((payload + 61) / 3) [ns].");
 
   m.def(
       "uncoded_ber",
@@ -282,14 +285,14 @@ void BindNetsim(py::module_& m) {
       .def_readwrite("antenna_height_m", &netsim::PropagationParams::antenna_height_m,
                      "Added to z for two-ray ground [m].")
       .def("__repr__", [](const netsim::PropagationParams& p) {
-        return "PropagationParams(model='" + PathLossName(p.model) + "', frequency_hz=" +
-               std::string(py::repr(py::float_(p.frequency_hz))) + ", ...)";
+        return "PropagationParams(model='" + PathLossName(p.model) +
+               "', frequency_hz=" + std::string(py::repr(py::float_(p.frequency_hz))) + ", ...)";
       });
 
   m.def(
       "path_loss_at_distance_db",
-      [](const netsim::PropagationParams& params, const py::object& distance_m,
-         double height_tx_m, double height_rx_m) {
+      [](const netsim::PropagationParams& params, const py::object& distance_m, double height_tx_m,
+         double height_rx_m) {
         Validate(params);
         return MapReal(distance_m, "distance_m", [&](double d) {
           return netsim::PathLossAtDistanceDb(params, d, height_tx_m, height_rx_m);

@@ -37,8 +37,8 @@ std::vector<FlightPath> ToPaths(const py::handle& obj, std::string_view name) {
     for (int k = 0; k < 4; ++k) {
       paths[i].vertex[k] = {r(i, k, 0), r(i, k, 1), r(i, k, 2)};
       if (!std::isfinite(r(i, k, 0)) || !std::isfinite(r(i, k, 1)) || !std::isfinite(r(i, k, 2))) {
-        throw py::value_error(key + ": path " + std::to_string(i) + " vertex " +
-                              std::to_string(k) + " is not finite");
+        throw py::value_error(key + ": path " + std::to_string(i) + " vertex " + std::to_string(k) +
+                              " is not finite");
       }
       if (k > 0 && r(i, k, 2) < r(i, k - 1, 2)) {
         throw py::value_error(key + ": path " + std::to_string(i) + " descends from vertex " +
@@ -98,7 +98,7 @@ int RequireCount(int n) {
 
 takeoff::DetectorParams DetectorOf(const std::string& detector, double safety_m,
                                    double granularity_m, double search_range_m, bool conservative,
-                                 bool box_prefilter) {
+                                   bool box_prefilter) {
   return {.detector = takeoff::ParseDetector(detector),
           .safety_m = safety_m,
           .granularity_m = granularity_m,
@@ -149,8 +149,8 @@ void BindTakeoff(py::module_& m) {
 
   m.def(
       "path_length",
-      [](const py::object& path) { return takeoff::PathLength(ToPath(path, "path")); },
-      "path"_a, "Length of one (4, 3) path along its three segments [m].");
+      [](const py::object& path) { return takeoff::PathLength(ToPath(path, "path")); }, "path"_a,
+      "Length of one (4, 3) path along its three segments [m].");
 
   m.def(
       "detect_conflicts",
@@ -158,7 +158,7 @@ void BindTakeoff(py::module_& m) {
          double granularity_m, double search_range_m, bool conservative, bool box_prefilter) {
         const auto p = ToPaths(paths, "paths");
         const auto params = DetectorOf(detector, safety_m, granularity_m, search_range_m,
-                                     conservative, box_prefilter);
+                                       conservative, box_prefilter);
         std::vector<UavPair> pairs;
         {
           py::gil_scoped_release unlocked;
@@ -211,7 +211,8 @@ void BindTakeoff(py::module_& m) {
       [](int n, const py::object& conflicts) {
         return takeoff::RecursiveGrouping(RequireCount(n), ToPairs(conflicts, "conflicts"));
       },
-      "n"_a, "conflicts"_a, "The thesis's recursive G1 / G2 grouping (Fig. 5.5): lists of UAV ids.");
+      "n"_a, "conflicts"_a,
+      "The thesis's recursive G1 / G2 grouping (Fig. 5.5): lists of UAV ids.");
 
   m.def(
       "dsatur_batches",
@@ -223,7 +224,9 @@ void BindTakeoff(py::module_& m) {
   py::class_<takeoff::TakeoffPlan>(m, "Plan", "The take-off plan the agents execute.")
       .def_property_readonly(
           "procedure",
-          [](const takeoff::TakeoffPlan& p) { return std::string(takeoff::ProcedureName(p.procedure)); },
+          [](const takeoff::TakeoffPlan& p) {
+            return std::string(takeoff::ProcedureName(p.procedure));
+          },
           "Procedure planned, one of PROCEDURES.")
       .def_property_readonly(
           "release", [](const takeoff::TakeoffPlan& p) { return ReleaseName(p.release); },
@@ -243,9 +246,8 @@ void BindTakeoff(py::module_& m) {
       "plan_takeoff",
       [](const py::object& ground, const py::object& air, const py::object& slot_of_uav,
          const std::string& procedure, double sa1_height_m, double sa2_below_slot_m,
-         const std::string& detector, double safety_m, double granularity_m,
-         double search_range_m, bool conservative, bool box_prefilter, const std::string& batching,
-         int master_uav) {
+         const std::string& detector, double safety_m, double granularity_m, double search_range_m,
+         bool conservative, bool box_prefilter, const std::string& batching, int master_uav) {
         const auto g = ToPoints(ground, "ground");
         const auto a = ToPoints(air, "air");
         const auto s = ToInts(slot_of_uav, "slot_of_uav");
@@ -253,7 +255,7 @@ void BindTakeoff(py::module_& m) {
             .procedure = takeoff::ParseProcedure(procedure),
             .path = {.sa1_height_m = sa1_height_m, .sa2_below_slot_m = sa2_below_slot_m},
             .detector = DetectorOf(detector, safety_m, granularity_m, search_range_m, conservative,
-                                 box_prefilter),
+                                   box_prefilter),
             .batching = takeoff::ParseBatchMethod(batching),
             .master_uav = master_uav};
         py::gil_scoped_release unlocked;
@@ -262,21 +264,23 @@ void BindTakeoff(py::module_& m) {
       "ground"_a, "air"_a, "slot_of_uav"_a, "procedure"_a = "semi_simultaneous",
       "sa1_height_m"_a = 10.0, "sa2_below_slot_m"_a = 10.0, "detector"_a = "ed_cst",
       "safety_m"_a = 8.0, "granularity_m"_a = 2.0, "search_range_m"_a = 8.0,
-      "conservative"_a = true, "box_prefilter"_a = true, "batching"_a = "best",
-      "master_uav"_a = -1,
+      "conservative"_a = true, "box_prefilter"_a = true, "batching"_a = "best", "master_uav"_a = -1,
       "Plans the take-off of UAV i from ground[i] to air[slot_of_uav[i]] (thesis §5.1), a Plan. "
       "Sequential procedures order UAVs by descending path length, master_uav (if ≥ 0) last.");
 
   m.def(
-      "master_uav", [](const py::object& ground) { return takeoff::MasterUav(ToPoints(ground, "ground")); },
-      "ground"_a, "The UAV closest to the mean of the (n, 3) ground positions, ties to the lower id.");
+      "master_uav",
+      [](const py::object& ground) { return takeoff::MasterUav(ToPoints(ground, "ground")); },
+      "ground"_a,
+      "The UAV closest to the mean of the (n, 3) ground positions, ties to the lower id.");
 
   m.def(
       "master_candidates",
       [](const py::object& ground) {
         return FromInts(takeoff::MasterCandidates(ToPoints(ground, "ground")));
       },
-      "ground"_a, "UAV ids by distance to the mean of the ground positions, nearest first, (n,) int64.");
+      "ground"_a,
+      "UAV ids by distance to the mean of the ground positions, nearest first, (n,) int64.");
 
   m.def(
       "sample_path",

@@ -28,7 +28,8 @@ DemGrid MakeGrid(const py::handle& heights_m, double xll_m, double yll_m, double
         ShapeText(h));
   }
   for (py::ssize_t i = 0; i < h.size(); ++i) {
-    if (!std::isfinite(h.data()[i])) throw py::value_error("heights_m: every height must be finite");
+    if (!std::isfinite(h.data()[i]))
+      throw py::value_error("heights_m: every height must be finite");
   }
   if (!(cell_size_m > 0.0) || !std::isfinite(cell_size_m)) {
     throw py::value_error("cell_size_m: must be a finite spacing > 0 m");
@@ -97,7 +98,8 @@ void BindTerrain(py::module_& m) {
       .def_property_readonly(
           "heights_m",
           [](const DemGrid& g) {
-            py::array_t<double> out({static_cast<py::ssize_t>(g.nrows), static_cast<py::ssize_t>(g.ncols)});
+            py::array_t<double> out(
+                {static_cast<py::ssize_t>(g.nrows), static_cast<py::ssize_t>(g.ncols)});
             std::copy(g.heights_m.begin(), g.heights_m.end(), out.mutable_data());
             return out;
           },
@@ -106,7 +108,8 @@ void BindTerrain(py::module_& m) {
       .def(
           "height_at",
           [](const DemGrid& g, const py::object& x_m, const py::object& y_m) {
-            return MapXy<double>(x_m, y_m, [&g](double x, double y) { return terrain::HeightAt(g, x, y); });
+            return MapXy<double>(x_m, y_m,
+                                 [&g](double x, double y) { return terrain::HeightAt(g, x, y); });
           },
           "x_m"_a, "y_m"_a,
           "Ground height [m] at (x_m, y_m) [m], numbers or arrays (broadcast): bilinear between "
@@ -114,9 +117,11 @@ void BindTerrain(py::module_& m) {
       .def(
           "contains",
           [](const DemGrid& g, const py::object& x_m, const py::object& y_m) {
-            return MapXy<bool>(x_m, y_m, [&g](double x, double y) { return terrain::Contains(g, x, y); });
+            return MapXy<bool>(x_m, y_m,
+                               [&g](double x, double y) { return terrain::Contains(g, x, y); });
           },
-          "x_m"_a, "y_m"_a, "True where (x_m, y_m) [m] lies on the sampled extent (edges included).")
+          "x_m"_a, "y_m"_a,
+          "True where (x_m, y_m) [m] lies on the sampled extent (edges included).")
       .def("__repr__", [](const DemGrid& g) {
         return "Dem(nrows=" + std::to_string(g.nrows) + ", ncols=" + std::to_string(g.ncols) +
                ", xll_m=" + std::string(py::repr(py::float_(g.xll_m))) +
@@ -130,13 +135,14 @@ void BindTerrain(py::module_& m) {
       "synthetic_dem",
       [](const std::string& terrain_name, std::uint64_t seed, double x_min_m, double x_max_m,
          double y_min_m, double y_max_m, double cell_size_m) {
-        return terrain::GenerateSyntheticDem({.terrain = terrain::ParseSyntheticTerrain(terrain_name),
-                                              .seed = seed,
-                                              .x_min_m = x_min_m,
-                                              .x_max_m = x_max_m,
-                                              .y_min_m = y_min_m,
-                                              .y_max_m = y_max_m,
-                                              .cell_size_m = cell_size_m});
+        return terrain::GenerateSyntheticDem(
+            {.terrain = terrain::ParseSyntheticTerrain(terrain_name),
+             .seed = seed,
+             .x_min_m = x_min_m,
+             .x_max_m = x_max_m,
+             .y_min_m = y_min_m,
+             .y_max_m = y_max_m,
+             .cell_size_m = cell_size_m});
       },
       "terrain"_a = "rural-hills", "seed"_a = 1, "x_min_m"_a = -100.0, "x_max_m"_a = 3400.0,
       "y_min_m"_a = -200.0, "y_max_m"_a = 200.0, "cell_size_m"_a = 2.0,
@@ -160,9 +166,8 @@ void BindTerrain(py::module_& m) {
       [](const std::string& terrain_name, std::uint64_t seed, const py::object& x_m,
          const py::object& y_m) {
         const terrain::SyntheticTerrain t = terrain::ParseSyntheticTerrain(terrain_name);
-        return MapXy<double>(x_m, y_m, [&](double x, double y) {
-          return terrain::SyntheticHeightM(t, seed, x, y);
-        });
+        return MapXy<double>(
+            x_m, y_m, [&](double x, double y) { return terrain::SyntheticHeightM(t, seed, x, y); });
       },
       "terrain"_a, "seed"_a, "x_m"_a, "y_m"_a,
       "The synthetic landscape's height [m] at world (x_m, y_m) [m], numbers or arrays.");
