@@ -18,3 +18,5 @@ swarmsim_add_test(landing_cosim_test
 target_compile_definitions(landing_cosim_test PRIVATE SWARMSIM_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
                                                       SWARMSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(landing_cosim_test swarmsim swarmsim-engine swarmsim-netsim swarmsim-landing)
+# Cases shared by the C++ libraries and the Python bindings (tests/shared_cases/*.json).
+add_subdirectory(shared_cases)
