@@ -131,28 +131,30 @@ TEST(ShmTransport, TheCoordinatorRemovesTheSegment) {
   EXPECT_THROW(ShmTransport(name, ShmTransport::Role::kParticipant), std::runtime_error);
 }
 
-// A child process echoes every PING as PONG; the parent sleeps in Poll and must
-// be woken by the child's publish, 1000 round trips.
-TEST(ShmTransport, WakesASleepingProcess) {
+// A child process answers every STEP with a data message and a READY; the
+// parent sleeps in Poll and must be woken by each READY, 1000 round trips, and
+// must find the data that came before it.
+TEST(ShmTransport, ControlMessagesWakeASleepingProcessAndDataComesWithThem) {
   const std::string name = UniqueName("pingpong");
   ShmTransport parent(name, ShmTransport::Role::kCoordinator, 1 << 20);
   std::vector<Received> got;
   Collect(parent, got);
-  parent.Subscribe("PONG|HELLO");
+  parent.Subscribe("R/READY|R/HELLO|R/DATA");
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
     int code = 0;
     {
       ShmTransport echo(name, ShmTransport::Role::kParticipant);
-      int pings = 0;
+      int steps = 0;
       echo.SetHandler([&](std::string_view, std::span<const std::uint8_t> data) {
-        echo.Publish("PONG", data);
-        ++pings;
+        echo.Publish("R/DATA", data);
+        echo.Publish("R/READY", {});
+        ++steps;
       });
-      echo.Subscribe("PING");
-      echo.Publish("HELLO", {});
-      while (pings < 1000) {
+      echo.Subscribe("R/STEP");
+      echo.Publish("R/HELLO", {});
+      while (steps < 1000) {
         if (echo.Poll(5s) == 0) {
           code = 3;
           break;
@@ -161,19 +163,53 @@ TEST(ShmTransport, WakesASleepingProcess) {
     }
     ::_exit(code);
   }
-  ASSERT_GT(parent.Poll(10s), 0);  // HELLO
-  ASSERT_EQ(got.at(0).channel, "HELLO");
-  got.clear();
+  ASSERT_GT(parent.Poll(10s), 0);
+  ASSERT_EQ(got.at(0).channel, "R/HELLO");
   for (int k = 0; k < 1000; ++k) {
+    got.clear();
     const std::vector<std::uint8_t> payload = Bytes(100, static_cast<std::uint8_t>(k));
-    parent.Publish("PING", payload);
-    ASSERT_EQ(parent.Poll(5s), 1) << "no answer to ping " << k;
-    ASSERT_EQ(got.back().data, payload);
+    parent.Publish("R/STEP", payload);
+    const auto start = std::chrono::steady_clock::now();
+    while (got.empty() || got.back().channel != "R/READY") {
+      ASSERT_LT(std::chrono::steady_clock::now() - start, 5s) << "no READY for step " << k;
+      parent.Poll(5s);
+    }
+    ASSERT_EQ(got.size(), 2u);
+    EXPECT_EQ(got[0].channel, "R/DATA");
+    ASSERT_EQ(got[0].data, payload);
   }
   int status = 0;
   ASSERT_EQ(::waitpid(child, &status, 0), child);
   EXPECT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 0);
+}
+
+// Data alone does not wake a sleeper (it waits for the lockstep's next control
+// message), but the next poll delivers it.
+TEST(ShmTransport, DataAloneDoesNotWakeASleeper) {
+  const std::string name = UniqueName("nowake");
+  ShmTransport parent(name, ShmTransport::Role::kCoordinator, 1 << 20);
+  std::vector<Received> got;
+  Collect(parent, got);
+  parent.Subscribe("R/DATA");
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    {
+      ShmTransport sender(name, ShmTransport::Role::kParticipant);
+      ::usleep(50'000);  // let the parent fall asleep
+      sender.Publish("R/DATA", Bytes(10, 1));
+    }
+    ::_exit(0);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const int n = parent.Poll(400ms);
+  const auto waited = std::chrono::steady_clock::now() - start;
+  EXPECT_EQ(n, 1);
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].data, Bytes(10, 1));
+  EXPECT_GE(waited, 400ms);  // slept its whole timeout: nothing woke it
+  ::waitpid(child, nullptr, 0);
 }
 
 }  // namespace

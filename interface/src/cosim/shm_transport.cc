@@ -16,6 +16,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "swarmsim/interface/channels.h"
+
 namespace swarmsim::cosim {
 
 namespace {
@@ -70,6 +72,22 @@ long Futex(std::atomic<std::uint32_t>* word, int op, std::uint32_t value, const 
 // Full-name match of an LCM channel pattern (LCM anchors its regular expressions).
 bool Matches(const std::regex& pattern, std::string_view channel) {
   return std::regex_match(channel.begin(), channel.end(), pattern);
+}
+
+// Only the lockstep's control messages wake a sleeping reader. Data of step k
+// (and METRICS) is committed to the ring before its publisher's READY k, hence
+// before STEP k+1, so the reader finds it when STEP wakes it; waking it for
+// each data message would cost a context switch each (measured: 4 x 10 KB
+// per step went from 210 to 140-150 us per step without those wakes). A resent
+// message is found at the requester's next poll (its retry interval).
+bool WakesReaders(std::string_view channel) {
+  for (const std::string_view control : {channels::kStep, channels::kReady, channels::kHello, channels::kResend}) {
+    if (channel.size() > control.size() && channel.ends_with(control) &&
+        channel[channel.size() - control.size() - 1] == '/') {
+      return true;
+    }
+  }
+  return false;
 }
 
 }  // namespace
@@ -128,6 +146,7 @@ bool ShmTransport::Impl::SlotWants(int k, const std::string& channel, std::vecto
 }
 
 void ShmTransport::Impl::WakeSubscribers(const std::string& channel) {
+  if (!WakesReaders(channel)) return;
   std::vector<SlotMatch>& cache = slot_matches.try_emplace(channel, kMaxReaders).first->second;
   for (int k = 0; k < kMaxReaders; ++k) {
     ReaderSlot& s = header->slots[k];
