@@ -11,3 +11,5 @@ swarmsim_add_executable(results_planning SOURCES results_planning.cc
                         DEPS swarmsim::takeoff swarmsim::assignment swarmsim::formation)
 swarmsim_add_executable(camera_bench SOURCES vision/camera_bench.cc
                         DEPS swarmsim::camera swarmsim::landing opencv_core)
+# The thesis's §7.1 reconfiguration planning experiments (docs/results-ch7.md).
+swarmsim_add_executable(results_reconfig SOURCES results_reconfig.cc DEPS swarmsim::reconfig swarmsim::formation)

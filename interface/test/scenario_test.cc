@@ -62,7 +62,7 @@ TEST(Scenario, ModulesAreCheckedAgainstTheirOwnParameters) {
             "bad.yaml:3: modules[0].params.period: unknown key (allowed: takeoff_altitude_m, "
             "period_ms, payload_bytes, hover_s)");
   EXPECT_EQ(ErrorOf("modules:\n  - module: dance\n"),
-            "bad.yaml:2: modules[0].module: 'dance' is not one of: heartbeat, muscop, python, takeoff");
+            "bad.yaml:2: modules[0].module: 'dance' is not one of: heartbeat, muscop, python, reconfig, takeoff");
   EXPECT_EQ(ErrorOf("modules:\n  - params: {}\n"), "bad.yaml:2: modules[0].module: missing (required)");
 }
 

@@ -283,6 +283,26 @@ std::shared_ptr<Schema> MuscopParams() {
   return s;
 }
 
+std::shared_ptr<Schema> ReconfigParams() {
+  auto s = std::make_shared<Schema>();
+  s->Enum("shape", "mesh", {"linear", "circle", "matrix", "mesh", "random"},
+          "the new formation, centred on the swarm's centroid (docs/reconfig.md)")
+      .Double("spacing_m", 10.0, 1.0, 1e4, "minimum distance between the new slots [m]")
+      .Double("heading_deg", 0.0, -360.0, 360.0, "new formation axis, counter-clockwise from east [deg]")
+      .Enum("approach", "D", {"A", "B", "C", "D"},
+            "thesis 7.1.2: A random slots, B random + layers, C KMA, D KMA + layers")
+      .Int("sectors", 3, 1, 1000, "direction sectors, one altitude layer each (Algorithm 7.1)")
+      .Double("sector_offset_m", 5.0, 0.1, 1000.0, "altitude step between layers [m] (thesis: 5 m)")
+      .Double("speed_mps", 5.0, 0.1, 30.0, "Move_XY speed [m/s]")
+      .Double("vertical_speed_mps", 2.0, 0.1, 10.0, "Move_Z and Move_Z_Initial speed [m/s] (thesis: 2 m/s)")
+      .Double("arrival_tolerance_m", 1.0, 0.05, 100.0, "own estimate this close to a stage target = reached [m]")
+      .Double("collision_distance_m", 5.0, 0.1, 1000.0, "planned pairs closer than this are potential collisions [m]")
+      .Double("beacon_period_ms", 200.0, 10.0, 10000.0, "repetition period of every message [ms]")
+      .Double("trigger_time_s", 0.0, 0.0, 1e7, "the master starts the analysis no earlier than this [s]")
+      .String("next_module", "", "module the UAVs are handed to in their new slots (\"\" = land there)");
+  return s;
+}
+
 std::shared_ptr<Schema> PythonParams() {
   auto s = std::make_shared<Schema>();
   s->String("script", std::nullopt,
@@ -310,6 +330,8 @@ std::shared_ptr<Schema> ModuleSchema(const YAML::Node& entry) {
     s->Map("params", TakeoffParams(), "module parameters");
   } else if (module == "muscop") {
     s->Map("params", MuscopParams(), "module parameters");
+  } else if (module == "reconfig") {
+    s->Map("params", ReconfigParams(), "module parameters");
   } else if (module == "python") {
     s->Map("params", PythonParams(), "module parameters (run by `python -m swarmsim.module`)");
   } else {
@@ -343,7 +365,7 @@ Schema MakeScenarioSchema() {
 
 }  // namespace
 
-std::vector<std::string> KnownModules() { return {"heartbeat", "muscop", "python", "takeoff"}; }
+std::vector<std::string> KnownModules() { return {"heartbeat", "muscop", "python", "reconfig", "takeoff"}; }
 
 std::shared_ptr<Schema> ModuleEntrySchema(const std::string& module) {
   YAML::Node entry;

@@ -1,0 +1,84 @@
+#include "swarmsim/reconfig/plan.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "swarmsim/assignment/assignment.h"
+#include "swarmsim/reconfig/sectors.h"
+
+namespace swarmsim::reconfig {
+
+bool IntelligentPositions(Approach approach) { return approach == Approach::kC || approach == Approach::kD; }
+
+bool AltitudeLayers(Approach approach) { return approach == Approach::kB || approach == Approach::kD; }
+
+std::string_view ApproachName(Approach approach) {
+  switch (approach) {
+    case Approach::kA: return "A";
+    case Approach::kB: return "B";
+    case Approach::kC: return "C";
+    case Approach::kD: return "D";
+  }
+  return "?";
+}
+
+Approach ParseApproach(std::string_view name) {
+  for (Approach a : {Approach::kA, Approach::kB, Approach::kC, Approach::kD}) {
+    if (ApproachName(a) == name) return a;
+  }
+  throw std::invalid_argument("approach: '" + std::string(name) + "' is not one of: A, B, C, D");
+}
+
+std::string_view StageName(Stage stage) {
+  switch (stage) {
+    case Stage::kMoveZ: return "move_z";
+    case Stage::kMoveXY: return "move_xy";
+    case Stage::kMoveZInitial: return "move_z_initial";
+  }
+  return "?";
+}
+
+std::vector<UavTarget> PlanReconfiguration(std::span<const Vec3> start, std::span<const Vec3> slots,
+                                           const ReconfigParams& params) {
+  if (params.sectors < 1) throw std::invalid_argument("sectors: " + std::to_string(params.sectors) + " is not > 0");
+  if (!(params.sector_offset_m > 0) || !std::isfinite(params.sector_offset_m)) {
+    throw std::invalid_argument("sector_offset_m: " + std::to_string(params.sector_offset_m) + " is not > 0");
+  }
+  // The cost is the horizontal distance: slots are put at the start altitude.
+  std::vector<Vec3> level(slots.size());
+  for (std::size_t s = 0; s < slots.size(); ++s) level[s] = {slots[s].x, slots[s].y, 0.0};
+  std::vector<Vec3> flat(start.size());
+  for (std::size_t i = 0; i < start.size(); ++i) flat[i] = {start[i].x, start[i].y, 0.0};
+  assignment::AssignmentParams ap;
+  ap.method = IntelligentPositions(params.approach) ? assignment::Method::kKuhnMunkres : assignment::Method::kRandom;
+  ap.seed = params.seed;
+  ap.count_collisions = false;
+  const assignment::AssignmentResult assigned = assignment::Assign(flat, level, ap);
+
+  std::vector<UavTarget> plan(start.size());
+  for (std::size_t i = 0; i < start.size(); ++i) {
+    UavTarget& u = plan[i];
+    u.slot = assigned.slot_of_uav[i];
+    const Vec3& slot = slots[static_cast<std::size_t>(u.slot)];
+    u.target_m = {slot.x, slot.y, start[i].z};
+    if (AltitudeLayers(params.approach)) {
+      u.sector = SectorOf(start[i], u.target_m, params.sectors);
+      u.dz_m = LayerOffset(u.sector, params.sector_offset_m);
+    }
+  }
+  return plan;
+}
+
+std::vector<std::array<Vec3, kStages + 1>> StageWaypoints(std::span<const Vec3> start,
+                                                          std::span<const UavTarget> plan) {
+  if (start.size() != plan.size()) throw std::invalid_argument("stage waypoints: start and plan differ in length");
+  std::vector<std::array<Vec3, kStages + 1>> way(start.size());
+  for (std::size_t i = 0; i < start.size(); ++i) {
+    const Vec3 up{0.0, 0.0, plan[i].dz_m};
+    way[i] = {start[i], start[i] + up, plan[i].target_m + up, plan[i].target_m};
+  }
+  return way;
+}
+
+}  // namespace swarmsim::reconfig
