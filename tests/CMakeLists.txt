@@ -3,8 +3,9 @@
 swarmsim_add_test(integration_test
   SOURCES integration/run_helpers.cc integration/run_test.cc integration/failure_test.cc
           integration/takeoff_test.cc integration/muscop_test.cc
+          integration/reconfig_test.cc
   DEPS nlohmann_json::nlohmann_json)
 target_compile_definitions(integration_test PRIVATE SWARMSIM_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
                                                    SWARMSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(integration_test swarmsim swarmsim-engine swarmsim-netsim swarmsim-heartbeat swarmsim-takeoff
-                 swarmsim-muscop)
+                 swarmsim-muscop swarmsim-reconfig)

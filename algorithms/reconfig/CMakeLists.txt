@@ -12,3 +12,5 @@ swarmsim_add_library(reconfig_agent
 target_include_directories(swarmsim_reconfig_agent PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/main)
 swarmsim_add_executable(swarmsim-reconfig SOURCES main/main.cc DEPS swarmsim::reconfig_agent swarmsim::participant_main)
 swarmsim_add_test(reconfig_messages_test SOURCES test/messages_test.cc DEPS swarmsim::reconfig_agent)
+swarmsim_add_test(reconfig_thesis_results_test SOURCES test/thesis_results_test.cc
+                  DEPS swarmsim::reconfig swarmsim::formation)

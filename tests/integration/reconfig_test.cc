@@ -1,0 +1,108 @@
+// The mid-air reconfiguration (thesis §7.1) through engine, netsim and the
+// take-off and reconfiguration agents: 9 UAVs take off into a line 10 m apart and
+// become a compact mesh 10 m apart (Tables 7.1-7.2). The engine watches every
+// pair on the truth at the physics rate (engine.near_miss_m = 5 m, the thesis's
+// potential collision).
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "run_helpers.h"
+
+namespace swarmsim::testing {
+namespace {
+
+struct ReconfigRun {
+  std::string out;
+  nlohmann::json run;
+};
+
+ReconfigRun RunReconfig(const std::string& scenario, const std::string& tag = "") {
+  std::string out = FreshDir("reconfig_" + scenario + tag);
+  CommandResult r = Swarmsim("run " + std::string(SWARMSIM_SOURCE_DIR) + "/scenarios/reconfig/" + scenario +
+                             ".yaml --quiet --out " + out);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  return {out, nlohmann::json::parse(ReadFile(out + "/run.json"))};
+}
+
+std::vector<nlohmann::json> Events(const std::string& out, const std::string& kind) {
+  std::vector<nlohmann::json> found;
+  std::istringstream lines(ReadFile(out + "/events.jsonl"));
+  for (std::string line; std::getline(lines, line);) {
+    nlohmann::json e = nlohmann::json::parse(line);
+    if (e["kind"] == kind) found.push_back(e);
+  }
+  return found;
+}
+
+// Distinct UAV pairs the engine saw closer than near_miss_m.
+std::set<std::pair<int, int>> ClosePairs(const std::string& out) {
+  std::set<std::pair<int, int>> pairs;
+  for (const auto& e : Events(out, "near_miss")) {
+    const int a = e["uav"].get<int>(), b = e["other_uav"].get<int>();
+    pairs.insert({std::min(a, b), std::max(a, b)});
+  }
+  return pairs;
+}
+
+TEST(Reconfig, ApproachDTakesNineUavsFromLineToMeshNeverCloserThanFiveMetres) {
+  const ReconfigRun r = RunReconfig("linear_to_mesh_d");
+  const auto& engine = r.run["metrics"]["engine"];
+  const auto& m = r.run["metrics"]["reconfig"];
+  EXPECT_TRUE(r.run["ended_early"].get<bool>());  // every UAV reconfigured and landed
+  EXPECT_EQ(engine["near_misses"], 0);
+  EXPECT_TRUE(engine["min_separation_m"].is_null());  // no pair ever closer than 5 m
+  EXPECT_EQ(engine["collisions"], 0);
+  EXPECT_EQ(engine["commands_rejected_not_owner"], 0);
+  EXPECT_EQ(m["uavs_finished"], 9);
+  EXPECT_EQ(m["plan"]["planned_potential_collisions"], 0);
+  // Move_Z climbs the top layer 3 x 5 m at 2 m/s: 7.5 s plus acceleration and an ack round
+  // (thesis eq. 7.2: eps 1.5 s; Table 7.2 D: 8.6 s).
+  for (int stage : {0, 2}) {
+    EXPECT_GT(m["stage_s"][stage].get<double>(), 7.5);
+    EXPECT_LT(m["stage_s"][stage].get<double>(), 11.0);
+  }
+  EXPECT_GT(m["stage_s"][1].get<double>(), 3.0);
+  // Every UAV lands in its mesh slot, 10 m from its nearest neighbour.
+  const auto landed = Events(r.out, "reconfig_landed");
+  ASSERT_EQ(landed.size(), 9u);
+  std::map<int, std::array<double, 2>> at;
+  for (const auto& e : landed) at[e["uav"].get<int>()] = {e["position_m"][0], e["position_m"][1]};
+  for (const auto& a : m["agents"]) {
+    const auto& p = at.at(a["uav"].get<int>());
+    EXPECT_LT(std::hypot(p[0] - a["target_m"][0].get<double>(), p[1] - a["target_m"][1].get<double>()), 1.0);
+  }
+  for (const auto& [i, p] : at) {
+    double nearest = 1e9;
+    for (const auto& [j, q] : at) {
+      if (i != j) nearest = std::min(nearest, std::hypot(p[0] - q[0], p[1] - q[1]));
+    }
+    EXPECT_NEAR(nearest, 10.0, 1.0) << "UAV " << i;
+  }
+  EXPECT_EQ(Events(r.out, "touchdown").size(), 9u);
+  // Deterministic: the same scenario gives the same run.
+  const ReconfigRun again = RunReconfig("linear_to_mesh_d", "_again");
+  EXPECT_EQ(ReadFile(r.out + "/events.jsonl"), ReadFile(again.out + "/events.jsonl"));
+  EXPECT_EQ(ReadFile(r.out + "/trajectories.csv"), ReadFile(again.out + "/trajectories.csv"));
+}
+
+TEST(Reconfig, ApproachCWithoutLayersBringsTwoPairsCloserThanFiveMetres) {
+  const ReconfigRun r = RunReconfig("linear_to_mesh_c");
+  const auto& m = r.run["metrics"]["reconfig"];
+  EXPECT_TRUE(r.run["ended_early"].get<bool>());
+  EXPECT_EQ(m["uavs_finished"], 9);
+  EXPECT_EQ(ClosePairs(r.out).size(), 2u);  // thesis Table 7.1, C: 2
+  EXPECT_EQ(m["plan"]["planned_potential_collisions"], 2);
+  EXPECT_LT(r.run["metrics"]["engine"]["min_separation_m"].get<double>(), 5.0);
+  // Without layers the vertical stages are only acknowledgement rounds (thesis: ~0.4 s).
+  EXPECT_LT(m["stage_s"][0].get<double>(), 1.5);
+  EXPECT_LT(m["stage_s"][2].get<double>(), 1.5);
+}
+
+}  // namespace
+}  // namespace swarmsim::testing
