@@ -104,5 +104,40 @@ TEST(Reconfig, ApproachCWithoutLayersBringsTwoPairsCloserThanFiveMetres) {
   EXPECT_LT(m["stage_s"][2].get<double>(), 1.5);
 }
 
+TEST(Reconfig, MuscopHandsTheSwarmOverMidMissionAndFliesOnInTheNewFormation) {
+  const ReconfigRun r = RunReconfig("muscop_linear_to_mesh");
+  const auto& metrics = r.run["metrics"];
+  EXPECT_TRUE(r.run["ended_early"].get<bool>());
+  EXPECT_EQ(metrics["engine"]["near_misses"], 0);
+  EXPECT_EQ(metrics["engine"]["commands_rejected_not_owner"], 0);
+  EXPECT_EQ(metrics["reconfig"]["uavs_finished"], 9);
+  EXPECT_EQ(metrics["muscop"]["uavs_landed"], 9);
+  // Everyone comes back to MUSCOP at the same moment, heading for waypoint 2.
+  const auto resumed = Events(r.out, "muscop_resume");
+  ASSERT_EQ(resumed.size(), 9u);
+  for (const auto& e : resumed) {
+    EXPECT_EQ(e["waypoint"], 2);
+    EXPECT_EQ(e["t_ns"], resumed.front()["t_ns"]);
+  }
+  // Waypoint 1 in the line, waypoint 2 in the mesh: 6 neighbours 10 m from the centre UAV.
+  std::map<int, std::vector<std::array<double, 2>>> at;  // waypoint -> positions
+  for (const auto& e : Events(r.out, "muscop_waypoint_reached")) {
+    at[e["waypoint"].get<int>()].push_back({e["position_m"][0], e["position_m"][1]});
+  }
+  auto within = [](const std::vector<std::array<double, 2>>& p, double r_m) {
+    int most = 0;
+    for (const auto& a : p) {
+      int n = 0;
+      for (const auto& b : p) n += &a != &b && std::hypot(a[0] - b[0], a[1] - b[1]) < r_m;
+      most = std::max(most, n);
+    }
+    return most;
+  };
+  ASSERT_EQ(at[1].size(), 9u);
+  ASSERT_EQ(at[2].size(), 9u);
+  EXPECT_EQ(within(at[1], 11.0), 2);  // a line: two neighbours at most
+  EXPECT_EQ(within(at[2], 11.0), 6);  // a mesh: the centre has six
+}
+
 }  // namespace
 }  // namespace swarmsim::testing

@@ -114,6 +114,8 @@ muscop::MuscopParams ParamsOf(const cosim::ParticipantContext& context) {
   params.discovery_timeout_ns = std::llround(p["discovery_timeout_s"].as<double>() * 1e9);
   params.land_at = p["land_at"].as<std::string>() == "own_slot" ? muscop::LandAt::kOwnSlot : muscop::LandAt::kNearMaster;
   params.landing_scale = p["landing_scale"].as<double>();
+  params.reconfigure_at_waypoint = p["reconfigure_at_waypoint"].as<int>();
+  params.reconfigure_module = p["reconfigure_module"].as<std::string>();
   return params;
 }
 

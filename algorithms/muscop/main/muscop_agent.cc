@@ -297,6 +297,20 @@ void MuscopAgent::Leave(const agent::Tick& tick, agent::Actions& act) {
   const double wait_s = Seconds(t - arrived_ns_);
   wait_s_[static_cast<std::size_t>(current_)] = wait_s;
   act.Event(t, "muscop_wait_end", {{"waypoint", current_}, {"wait_s", wait_s}, {"master", master_}});
+  if (current_ == params_.reconfigure_at_waypoint && !reconfigured_ &&
+      current_ + 1 < static_cast<int>(waypoints_m_.size())) {
+    reconfigured_ = true;
+    ++current_;
+    agent::HandOver h;
+    h.to_module = params_.reconfigure_module;
+    h.master_candidates = live_->Alive();
+    std::stable_partition(h.master_candidates.begin(), h.master_candidates.end(),
+                          [this](std::int32_t uav) { return uav == master_; });
+    h.detail = {{"resume_waypoint", current_}};
+    act.Hand(t, std::move(h));
+    stage_ = Stage::kReconfiguring;
+    return;
+  }
   if (current_ + 1 < static_cast<int>(waypoints_m_.size())) {
     ++current_;
     Command(t, Goto(waypoints_m_[static_cast<std::size_t>(current_)], params_.speed_mps), act);
@@ -338,6 +352,23 @@ void MuscopAgent::Land(const agent::Tick& tick, agent::Actions& act) {
   act.Event(t, "muscop_landed", {{"position_m", {position_m_[0], position_m_[1]}}});
 }
 
+// Back from the reconfiguration: the new slot and candidates, on to the released waypoint.
+void MuscopAgent::Resume(const agent::Tick& tick, agent::Actions& act) {
+  if (!tick.handed_over.empty()) pending_ = tick.handed_over.back();
+  if (!pending_ || !pending_->detail.contains("resume_waypoint") || !tick.own.owned) return;
+  const agent::HandOver h = *pending_;
+  pending_.reset();
+  slot_m_ = {h.slot_m[0], h.slot_m[1], h.slot_m[2]};
+  candidates_ = h.master_candidates;
+  master_ = candidates_.empty() ? id_ : candidates_.front();
+  waypoints_m_ = OwnWaypoints(params_.mission, slot_m_);
+  live_.emplace(id_, candidates_, tick.t_begin_ns);
+  Command(tick.t_begin_ns, Goto(waypoints_m_[static_cast<std::size_t>(current_)], params_.speed_mps), act);
+  stage_ = Stage::kFly;
+  act.Event(tick.t_begin_ns, "muscop_resume",
+            {{"waypoint", current_}, {"master", master_}, {"slot_m", {slot_m_[0], slot_m_[1], slot_m_[2]}}});
+}
+
 void MuscopAgent::Step(const agent::Tick& tick, agent::Actions& act) {
   const agent::OwnState& own = tick.own;
   if (own.t_ns < 0 || stage_ == Stage::kDone || stage_ == Stage::kOutOfMission) return;
@@ -366,6 +397,7 @@ void MuscopAgent::Step(const agent::Tick& tick, agent::Actions& act) {
   if (stage_ == Stage::kClimb || stage_ == Stage::kFly) Fly(tick, act);
   if (stage_ == Stage::kAtWaypoint) AtWaypoint(tick, act);
   if (stage_ == Stage::kToLanding || stage_ == Stage::kLanding) Land(tick, act);
+  if (stage_ == Stage::kReconfiguring) Resume(tick, act);
   Beacon(tick, act);
 }
 

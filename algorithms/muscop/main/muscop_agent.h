@@ -13,7 +13,11 @@
 //   4. resilience (§6.2, Algorithm 6.1): at a waypoint every UAV drops the UAVs it
 //      has not heard for TimeToLive; the first alive candidate is the master;
 //   5. end: MoveToWaypoint n (n = waypoint count) lands the swarm: the master
-//      where it is, the slaves near it (or at their own last waypoint).
+//      where it is, the slaves near it (or at their own last waypoint);
+//   reconfiguration (thesis §7.1): at waypoint `reconfigure_at_waypoint`, once the
+//   next waypoint is released, every UAV hands itself to the reconfiguration
+//   module; it comes back with a new slot and master-candidate order and flies
+//   on to the released waypoint in the new formation.
 // Every UAV broadcasts its current message every beacon period, and at once on
 // a state change. A UAV whose aircraft failed (motor, battery, GNSS) goes silent.
 #pragma once
@@ -51,6 +55,9 @@ struct MuscopParams {
   std::int64_t discovery_timeout_ns = 20'000'000'000;  ///< ground start: set up with whoever was heard [ns]
   LandAt land_at = LandAt::kNearMaster;                ///< where the slaves land
   double landing_scale = 0.2;                          ///< near master: slaves land at this fraction of their offset
+  int reconfigure_at_waypoint = -1;                    ///< hand the swarm to `reconfigure_module` when waypoint k+1
+                                                       ///< is released (thesis §7.1; -1 = never)
+  std::string reconfigure_module = "reconfig";         ///< module that reconfigures and hands the swarm back
 };
 
 /// Fingerprint of a mission (FNV-1a over the waypoints at cm resolution).
@@ -69,7 +76,7 @@ class MuscopAgent : public agent::Agent {
   nlohmann::json Metrics() const override;
 
  private:
-  enum class Stage { kStart, kDiscovery, kSetup, kClimb, kFly, kAtWaypoint, kToLanding, kLanding, kDone, kOutOfMission };
+  enum class Stage { kStart, kDiscovery, kSetup, kClimb, kFly, kAtWaypoint, kToLanding, kLanding, kReconfiguring, kDone, kOutOfMission };
 
   void Begin(const agent::Tick& tick, agent::Actions& act);
   void Discover(const agent::Tick& tick, agent::Actions& act);
@@ -80,6 +87,7 @@ class MuscopAgent : public agent::Agent {
   void AtWaypoint(const agent::Tick& tick, agent::Actions& act);
   void Leave(const agent::Tick& tick, agent::Actions& act);
   void Land(const agent::Tick& tick, agent::Actions& act);
+  void Resume(const agent::Tick& tick, agent::Actions& act);
   bool IsMaster() const;
   std::optional<Message> Current() const;
   void Send(std::int64_t t_ns, const Message& m, agent::Actions& act);
@@ -121,6 +129,7 @@ class MuscopAgent : public agent::Agent {
   std::vector<std::int32_t> dropped_;
   int master_changes_ = 0;
   std::string out_reason_;
+  bool reconfigured_ = false;                    // handed to the reconfiguration module once
 
   // Counters, by message type - 1.
   std::array<int, kMessageTypes> sent_{}, received_{};

@@ -68,7 +68,10 @@ void ReconfigAgent::Handle(const Message& m, std::int64_t t_ns) {
       if (IsMaster()) target_acked_.insert(m.sender);
       break;
     case MessageType::kStage:
-      if (m.sender == master_ && !IsMaster() && have_target_ && m.stage > stage_) pending_stage_ = m.stage;
+      if (m.sender == master_ && !IsMaster() && have_target_ && m.stage > pending_stage_) {
+        pending_stage_ = m.stage;
+        if (m.stage == kStageDone) leave_ns_ = m.leave_ns;
+      }
       break;
     case MessageType::kStageAck:
       if (IsMaster() && m.stage == stage_) stage_acked_.insert(m.sender);
@@ -203,6 +206,7 @@ void ReconfigAgent::Move(const agent::Tick& tick, agent::Actions& act) {
     if (pending_stage_ > stage_ && stage_done_) {
       if (pending_stage_ == kStageDone) {
         stage_ = kStageDone;
+        phase_ = Phase::kFinish;
         Finish(tick, act);
       } else {
         StartStage(pending_stage_, t, act);
@@ -222,10 +226,12 @@ void ReconfigAgent::Move(const agent::Tick& tick, agent::Actions& act) {
   }
   stage_ = kStageDone;
   done_ns_ = t;
+  leave_ns_ = t + params_.done_broadcast_ns;
   phase_ = Phase::kFinish;
   Message m;
   m.type = MessageType::kStage;
   m.stage = kStageDone;
+  m.leave_ns = leave_ns_;
   Send(t, m, act);
   act.Event(t, "reconfig_complete", {{"stage_s", stage_s_}, {"total_s", Seconds(t - trigger_ns_)}});
 }
@@ -233,7 +239,7 @@ void ReconfigAgent::Move(const agent::Tick& tick, agent::Actions& act) {
 // Hands the UAV on in its new slot, or lands it there.
 void ReconfigAgent::Finish(const agent::Tick& tick, agent::Actions& act) {
   const std::int64_t t = tick.t_begin_ns;
-  if (IsMaster() && t < done_ns_ + params_.done_broadcast_ns) return;
+  if (t < leave_ns_) return;
   if (params_.next_module.empty()) {
     Command(t, Simple(uav_command_t::LAND), act);
     phase_ = Phase::kLanding;
@@ -259,6 +265,7 @@ std::vector<Message> ReconfigAgent::BeaconMessages() const {
     } else if (phase_ == Phase::kMove || phase_ == Phase::kFinish) {
       m.type = MessageType::kStage;
       m.stage = stage_;
+      m.leave_ns = stage_ == kStageDone ? leave_ns_ : 0;
       out.push_back(m);
     }
     return out;

@@ -11,8 +11,9 @@
 //   3. mobility: the master broadcasts Stage 1 (Move_Z), 2 (Move_XY),
 //      3 (Move_Z_Initial), each once every UAV acknowledged the previous stage's
 //      move (StageAck) and the master finished its own, then Stage 4 (done);
-//   4. end: each UAV hands itself to the next module with its new slot and the
-//      new master-candidate order, or lands in its slot.
+//   4. end: Stage 4 names the moment the swarm leaves (done_broadcast later), so
+//      that every UAV hands itself to the next module with its new slot and the
+//      new master-candidate order, or lands in its slot, at the same time.
 // Every message repeats each beacon period until what it asks for is seen.
 // There is no resilience: the thesis's protocol waits for every UAV.
 #pragma once
@@ -46,7 +47,7 @@ struct ReconfigAgentParams {
   double collision_distance_m = 5.0;                 ///< planned pairs closer than this are counted [m]
   std::int64_t beacon_period_ns = 200'000'000;       ///< repetition period of every message [ns]
   std::int64_t trigger_ns = 0;                       ///< the master plans no earlier than this time [ns]
-  std::int64_t done_broadcast_ns = 2'000'000'000;    ///< master repeats Stage 4 this long [ns]
+  std::int64_t done_broadcast_ns = 2'000'000'000;    ///< Stage 4 is repeated this long; then every UAV leaves [ns]
   std::string next_module;                           ///< module the UAVs are handed to ("" = land)
 };
 
@@ -99,6 +100,7 @@ class ReconfigAgent : public agent::Agent {
   std::vector<std::int32_t> new_candidates_;
   std::uint8_t stage_ = 0;                   // stage being flown / last flown (0 none, 4 done)
   std::uint8_t pending_stage_ = 0;           // slave: highest Stage heard from the master
+  std::int64_t leave_ns_ = -1;               // when the swarm leaves the module (from Stage 4)
   Vec3 goal_m_{};                            // where the current stage's move ends
   bool stage_done_ = false;                  // own move of stage_ finished
   std::array<std::int64_t, kStages + 1> stage_start_ns_{-1, -1, -1, -1};  // own move start per stage

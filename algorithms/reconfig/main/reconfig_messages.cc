@@ -56,6 +56,9 @@ std::vector<std::uint8_t> Encode(const Message& m) {
     case MessageType::kTargetAck:
       break;
     case MessageType::kStage:
+      Put(out, m.stage);
+      Put(out, m.leave_ns);
+      break;
     case MessageType::kStageAck:
       Put(out, m.stage);
       break;
@@ -93,8 +96,9 @@ std::optional<Message> Decode(const std::vector<std::uint8_t>& data) {
       break;
     case MessageType::kStage:
     case MessageType::kStageAck:
-      if (body != 1) return std::nullopt;
+      if (body != (m.type == MessageType::kStage ? 1u + 8u : 1u)) return std::nullopt;
       m.stage = Get<std::uint8_t>(data, pos);
+      if (m.type == MessageType::kStage) m.leave_ns = Get<std::int64_t>(data, pos);
       if (m.stage < 1 || m.stage > kStageDone) return std::nullopt;
       break;
   }

@@ -7,7 +7,7 @@
 //   Target      uav i32, target x, y f64, dz f64, slot offset x, y f64,
 //               candidates u16 + i32 each                 (master -> one UAV, phase 1)
 //   TargetAck   -                                         (slave: target received)
-//   Stage       stage u8 (1 Move_Z, 2 Move_XY, 3 Move_Z_Initial, 4 done)  (master)
+//   Stage       stage u8 (1 Move_Z, 2 Move_XY, 3 Move_Z_Initial, 4 done), leave_ns i64  (master)
 //   StageAck    stage u8                                  (slave: that stage's move finished)
 #pragma once
 
@@ -42,6 +42,7 @@ struct Message {
   std::array<double, 2> slot_offset_m{};   ///< Target: slot offset from the new formation centre [m]
   std::vector<std::int32_t> candidates;    ///< Target: master candidates of the new formation, in order
   std::uint8_t stage = 0;                  ///< Stage, StageAck: 1..3 the stages, 4 done
+  std::int64_t leave_ns = 0;               ///< Stage 4: when every UAV leaves the module together [ns]
 };
 
 /// Encodes `message` for the radio.

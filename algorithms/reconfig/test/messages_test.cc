@@ -40,6 +40,12 @@ TEST(ReconfigMessages, EveryTypeRoundTrips) {
   EXPECT_EQ(Decode(Encode(ack))->stage, 3);
   ack.type = MessageType::kTargetAck;
   EXPECT_EQ(Decode(Encode(ack))->type, MessageType::kTargetAck);
+
+  Message done;
+  done.type = MessageType::kStage;
+  done.stage = kStageDone;
+  done.leave_ns = 92'710'000'000;
+  EXPECT_EQ(Decode(Encode(done))->leave_ns, done.leave_ns);
 }
 
 TEST(ReconfigMessages, MalformedOrForeignPayloadsAreRejected) {

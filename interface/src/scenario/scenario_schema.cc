@@ -279,7 +279,10 @@ std::shared_ptr<Schema> MuscopParams() {
       .Double("discovery_timeout_s", 20.0, 0.1, 1e5, "start ground: set up with the UAVs heard after this [s]")
       .Enum("land_at", "near_master", {"near_master", "own_slot"},
             "where slaves land: near their current master (thesis) or below their last waypoint")
-      .Double("landing_scale", 0.2, 0.0, 1.0, "near_master: slaves land at this fraction of their offset from it");
+      .Double("landing_scale", 0.2, 0.0, 1.0, "near_master: slaves land at this fraction of their offset from it")
+      .Int("reconfigure_at_waypoint", -1, -1, 100000,
+           "hand the swarm to reconfigure_module at this waypoint, then fly on in the new formation (-1 = never)")
+      .String("reconfigure_module", "reconfig", "module that reconfigures the swarm mid-air and hands it back");
   return s;
 }
 
