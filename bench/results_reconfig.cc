@@ -3,8 +3,9 @@
 // CSV table on stdout; bench/results/plot_reconfig.py draws docs/results/*.png.
 //
 // usage: results_reconfig table7_1      Table 7.1: 9 UAVs linear -> mesh, 10 m, 3 sectors, A-D
-//        results_reconfig sectors       Fig. 7.3: minimum sectors, linear -> {matrix, mesh, circle}, N = 9..25
-//        results_reconfig transitions   Fig. 7.4: minimum sectors, 15 UAVs, every transition
+//        results_reconfig sectors       Fig. 7.3: minimum sectors, linear -> {matrix, mesh,
+//        circle}, N = 9..25 results_reconfig transitions   Fig. 7.4: minimum sectors, 15 UAVs,
+//        every transition
 //
 // Setup: formations 10 m apart around one centre at 30 m, the start formation's
 // axis along east; the master's view of the start positions carries GNSS noise
@@ -41,7 +42,8 @@ int Seeds() {
 }
 
 std::vector<Vec3> Formation(Shape shape, int n) {
-  return formation::MakeFormation({.shape = shape, .count = n, .min_distance_m = kSpacingM, .altitude_m = kAltitudeM});
+  return formation::MakeFormation(
+      {.shape = shape, .count = n, .min_distance_m = kSpacingM, .altitude_m = kAltitudeM});
 }
 
 // Standard normal draw (Box-Muller) from `rng`.
@@ -64,7 +66,8 @@ std::vector<Vec3> Observed(const std::vector<Vec3>& truth, double sigma_m, std::
 
 // Plans on the observed positions; the UAVs fly from where they truly are.
 reconfig::Encounters Run(const std::vector<Vec3>& truth, const std::vector<Vec3>& slots,
-                         const reconfig::ReconfigParams& params, double sigma_m, std::uint64_t seed) {
+                         const reconfig::ReconfigParams& params, double sigma_m,
+                         std::uint64_t seed) {
   const auto plan = reconfig::PlanReconfiguration(Observed(truth, sigma_m, seed), slots, params);
   return reconfig::StageEncounters(reconfig::StageWaypoints(truth, plan), {}, kCollisionM);
 }
@@ -73,14 +76,16 @@ void Table71() {
   std::printf("gnss_sigma_m,approach,seed,collisions,min_distance_xy_m\n");
   const auto start = Formation(Shape::kLinear, 9), slots = Formation(Shape::kMesh, 9);
   for (double sigma : kGnssSigmasM) {
-    for (reconfig::Approach a : {reconfig::Approach::kA, reconfig::Approach::kB, reconfig::Approach::kC,
-                                 reconfig::Approach::kD}) {
+    for (reconfig::Approach a : {reconfig::Approach::kA, reconfig::Approach::kB,
+                                 reconfig::Approach::kC, reconfig::Approach::kD}) {
       for (int seed = 1; seed <= Seeds(); ++seed) {
-        const reconfig::ReconfigParams params{.approach = a, .sectors = 3, .sector_offset_m = 5.0,
+        const reconfig::ReconfigParams params{.approach = a,
+                                              .sectors = 3,
+                                              .sector_offset_m = 5.0,
                                               .seed = static_cast<std::uint64_t>(seed)};
         const auto e = Run(start, slots, params, sigma, static_cast<std::uint64_t>(seed));
-        std::printf("%.1f,%s,%d,%d,%.3f\n", sigma, reconfig::ApproachName(a).data(), seed, e.potential_collisions,
-                    e.min_distance_m[1]);
+        std::printf("%.1f,%s,%d,%d,%.3f\n", sigma, reconfig::ApproachName(a).data(), seed,
+                    e.potential_collisions, e.min_distance_m[1]);
       }
     }
   }
@@ -96,7 +101,8 @@ void SectorsVsN() {
   std::printf("from,to,n,min_sectors\n");
   for (Shape to : {Shape::kMatrix, Shape::kMesh, Shape::kCircle}) {
     for (int n = 9; n <= 25; ++n) {
-      std::printf("linear,%s,%d,%d\n", formation::ShapeName(to).data(), n, MinSectors(Shape::kLinear, to, n));
+      std::printf("linear,%s,%d,%d\n", formation::ShapeName(to).data(), n,
+                  MinSectors(Shape::kLinear, to, n));
     }
   }
 }
@@ -107,8 +113,8 @@ void Transitions() {
   for (Shape from : shapes) {
     for (Shape to : shapes) {
       if (from == to) continue;
-      std::printf("%s,%s,15,%d\n", formation::ShapeName(from).data(), formation::ShapeName(to).data(),
-                  MinSectors(from, to, 15));
+      std::printf("%s,%s,15,%d\n", formation::ShapeName(from).data(),
+                  formation::ShapeName(to).data(), MinSectors(from, to, 15));
     }
   }
 }

@@ -24,8 +24,8 @@ struct ReconfigRun {
 
 ReconfigRun RunReconfig(const std::string& scenario, const std::string& tag = "") {
   std::string out = FreshDir("reconfig_" + scenario + tag);
-  CommandResult r = Swarmsim("run " + std::string(SWARMSIM_SOURCE_DIR) + "/scenarios/reconfig/" + scenario +
-                             ".yaml --quiet --out " + out);
+  CommandResult r = Swarmsim("run " + std::string(SWARMSIM_SOURCE_DIR) + "/scenarios/reconfig/" +
+                             scenario + ".yaml --quiet --out " + out);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   return {out, nlohmann::json::parse(ReadFile(out + "/run.json"))};
 }
@@ -75,7 +75,9 @@ TEST(Reconfig, ApproachDTakesNineUavsFromLineToMeshNeverCloserThanFiveMetres) {
   for (const auto& e : landed) at[e["uav"].get<int>()] = {e["position_m"][0], e["position_m"][1]};
   for (const auto& a : m["agents"]) {
     const auto& p = at.at(a["uav"].get<int>());
-    EXPECT_LT(std::hypot(p[0] - a["target_m"][0].get<double>(), p[1] - a["target_m"][1].get<double>()), 1.0);
+    EXPECT_LT(
+        std::hypot(p[0] - a["target_m"][0].get<double>(), p[1] - a["target_m"][1].get<double>()),
+        1.0);
   }
   for (const auto& [i, p] : at) {
     double nearest = 1e9;

@@ -20,7 +20,8 @@ class ReconfigHost : public agent::AgentHost {
     int finished = 0;
     for (const auto& a : metrics["agents"]) {
       if (a.contains("plan")) {
-        for (const char* key : {"plan", "stage_s", "targets_s", "total_s", "trigger_s"}) metrics[key] = a[key];
+        for (const char* key : {"plan", "stage_s", "targets_s", "total_s", "trigger_s"})
+          metrics[key] = a[key];
       }
       finished += a["finished"].get<bool>();
     }
@@ -52,10 +53,12 @@ reconfig::ReconfigAgentParams ParamsOf(const cosim::ParticipantContext& context)
 }  // namespace
 
 int main(int argc, char** argv) {
-  return cosim::ParticipantMain(argc, argv, "swarmsim-reconfig", [](const cosim::ParticipantContext& context) {
-    const reconfig::ReconfigAgentParams params = ParamsOf(context);
-    std::vector<std::unique_ptr<agent::Agent>> agents;
-    for (int i = 0; i < params.uav_count; ++i) agents.push_back(std::make_unique<reconfig::ReconfigAgent>(params));
-    return std::make_unique<ReconfigHost>(context.options.name, std::move(agents));
-  });
+  return cosim::ParticipantMain(
+      argc, argv, "swarmsim-reconfig", [](const cosim::ParticipantContext& context) {
+        const reconfig::ReconfigAgentParams params = ParamsOf(context);
+        std::vector<std::unique_ptr<agent::Agent>> agents;
+        for (int i = 0; i < params.uav_count; ++i)
+          agents.push_back(std::make_unique<reconfig::ReconfigAgent>(params));
+        return std::make_unique<ReconfigHost>(context.options.name, std::move(agents));
+      });
 }

@@ -37,7 +37,8 @@ bool ReconfigAgent::Reached(const agent::Tick& tick, const Vec3& target) const {
   const agent::OwnState& own = tick.own;
   if (own.t_ns < command_ns_ + 2 * (tick.t_end_ns - tick.t_begin_ns)) return false;
   const Vec3 p{own.position_m[0], own.position_m[1], own.position_m[2]};
-  return own.mode == uav_state_t::MODE_HOLD && geometry::Distance(p, target) < params_.arrival_tolerance_m;
+  return own.mode == uav_state_t::MODE_HOLD &&
+         geometry::Distance(p, target) < params_.arrival_tolerance_m;
 }
 
 void ReconfigAgent::Send(std::int64_t t_ns, Message m, agent::Actions& act) {
@@ -46,7 +47,7 @@ void ReconfigAgent::Send(std::int64_t t_ns, Message m, agent::Actions& act) {
   ++sent_[static_cast<std::size_t>(m.type) - 1];
 }
 
-void ReconfigAgent::Handle(const Message& m, std::int64_t t_ns) {
+void ReconfigAgent::Handle(const Message& m) {
   ++received_[static_cast<std::size_t>(m.type) - 1];
   switch (m.type) {
     case MessageType::kReady:
@@ -77,12 +78,12 @@ void ReconfigAgent::Handle(const Message& m, std::int64_t t_ns) {
       if (IsMaster() && m.stage == stage_) stage_acked_.insert(m.sender);
       break;
   }
-  (void)t_ns;
 }
 
 void ReconfigAgent::Begin(const agent::Tick& tick, agent::Actions& act) {
   if (!tick.handed_over.empty()) pending_ = tick.handed_over.back();
-  if (!pending_ || !tick.own.owned) return;  // commands only once the engine lets this module fly it
+  if (!pending_ || !tick.own.owned)
+    return;  // commands only once the engine lets this module fly it
   candidates_ = pending_->master_candidates;
   if (candidates_.empty()) candidates_ = {id_};
   master_ = candidates_.front();
@@ -191,8 +192,9 @@ void ReconfigAgent::Move(const agent::Tick& tick, agent::Actions& act) {
   if (!stage_done_ && Reached(tick, goal_m_)) {
     stage_done_ = true;
     own_stage_s_[stage_ - 1] = Seconds(t - stage_start_ns_[stage_ - 1]);
-    act.Event(t, "reconfig_stage_done", {{"stage", StageName(static_cast<Stage>(stage_ - 1))},
-                                         {"time_s", own_stage_s_[stage_ - 1]}});
+    act.Event(t, "reconfig_stage_done",
+              {{"stage", StageName(static_cast<Stage>(stage_ - 1))},
+               {"time_s", own_stage_s_[stage_ - 1]}});
     if (IsMaster()) {
       stage_acked_.insert(id_);
     } else {
@@ -218,8 +220,9 @@ void ReconfigAgent::Move(const agent::Tick& tick, agent::Actions& act) {
     if (!stage_acked_.count(uav)) return;
   }
   stage_s_[stage_ - 1] = Seconds(t - stage_start_ns_[stage_ - 1]);
-  act.Event(t, "reconfig_stage_complete", {{"stage", StageName(static_cast<Stage>(stage_ - 1))},
-                                           {"time_s", stage_s_[stage_ - 1]}});
+  act.Event(
+      t, "reconfig_stage_complete",
+      {{"stage", StageName(static_cast<Stage>(stage_ - 1))}, {"time_s", stage_s_[stage_ - 1]}});
   if (stage_ < kStages) {
     StartStage(static_cast<std::uint8_t>(stage_ + 1), t, act);
     return;
@@ -300,11 +303,12 @@ void ReconfigAgent::Step(const agent::Tick& tick, agent::Actions& act) {
     started_ = true;
     id_ = own.id;
     // Spread the swarm's beacons over the period.
-    next_beacon_ns_ = tick.t_begin_ns + params_.beacon_period_ns * id_ / std::max(1, params_.uav_count);
+    next_beacon_ns_ =
+        tick.t_begin_ns + params_.beacon_period_ns * id_ / std::max(1, params_.uav_count);
   }
   position_m_ = {own.position_m[0], own.position_m[1], own.position_m[2]};
   for (const agent::Received& rx : tick.received) {
-    if (auto m = Decode(rx.data)) Handle(*m, rx.t_rx_ns);
+    if (auto m = Decode(rx.data)) Handle(*m);
   }
   const std::int64_t t = tick.t_begin_ns;
   switch (phase_) {
@@ -352,14 +356,10 @@ nlohmann::json ReconfigAgent::Metrics() const {
     sent[name] = sent_[static_cast<std::size_t>(i)];
     received[name] = received_[static_cast<std::size_t>(i)];
   }
-  nlohmann::json m = {{"uav", id_},
-                      {"master", master_},
-                      {"target_m", {target_m_.x, target_m_.y}},
-                      {"dz_m", dz_m_},
-                      {"own_stage_s", own_stage_s_},
-                      {"finished", stage_ == kStageDone},
-                      {"sent", sent},
-                      {"received", received}};
+  nlohmann::json m = {
+      {"uav", id_},    {"master", master_},           {"target_m", {target_m_.x, target_m_.y}},
+      {"dz_m", dz_m_}, {"own_stage_s", own_stage_s_}, {"finished", stage_ == kStageDone},
+      {"sent", sent},  {"received", received}};
   if (IsMaster()) {
     m["plan"] = plan_metrics_;
     m["stage_s"] = stage_s_;

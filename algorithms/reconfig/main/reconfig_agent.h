@@ -39,16 +39,17 @@ struct ReconfigAgentParams {
   int uav_count = 1;                                 ///< swarm size
   formation::Shape shape = formation::Shape::kMesh;  ///< the new formation
   double spacing_m = 10.0;                           ///< its minimum spacing [m]
-  double heading_rad = 0.0;                          ///< its axis, counter-clockwise from east [rad]
-  ReconfigParams plan;                               ///< approach, sectors, layer step, random seed
-  double speed_mps = 5.0;                            ///< Move_XY speed [m/s]
-  double vertical_speed_mps = 2.0;                   ///< Move_Z, Move_Z_Initial speed [m/s]
-  double arrival_tolerance_m = 1.0;                  ///< estimate this close to a target = reached [m]
-  double collision_distance_m = 5.0;                 ///< planned pairs closer than this are counted [m]
-  std::int64_t beacon_period_ns = 200'000'000;       ///< repetition period of every message [ns]
-  std::int64_t trigger_ns = 0;                       ///< the master plans no earlier than this time [ns]
-  std::int64_t done_broadcast_ns = 2'000'000'000;    ///< Stage 4 is repeated this long; then every UAV leaves [ns]
-  std::string next_module;                           ///< module the UAVs are handed to ("" = land)
+  double heading_rad = 0.0;                     ///< its axis, counter-clockwise from east [rad]
+  ReconfigParams plan;                          ///< approach, sectors, layer step, random seed
+  double speed_mps = 5.0;                       ///< Move_XY speed [m/s]
+  double vertical_speed_mps = 2.0;              ///< Move_Z, Move_Z_Initial speed [m/s]
+  double arrival_tolerance_m = 1.0;             ///< estimate this close to a target = reached [m]
+  double collision_distance_m = 5.0;            ///< planned pairs closer than this are counted [m]
+  std::int64_t beacon_period_ns = 200'000'000;  ///< repetition period of every message [ns]
+  std::int64_t trigger_ns = 0;                  ///< the master plans no earlier than this time [ns]
+  std::int64_t done_broadcast_ns =
+      2'000'000'000;        ///< Stage 4 is repeated this long; then every UAV leaves [ns]
+  std::string next_module;  ///< module the UAVs are handed to ("" = land)
 };
 
 /// One UAV's reconfiguration agent.
@@ -66,7 +67,7 @@ class ReconfigAgent : public agent::Agent {
  private:
   enum class Phase { kWaiting, kGather, kTargets, kMove, kFinish, kLanding, kDone };
 
-  void Handle(const Message& m, std::int64_t t_ns);
+  void Handle(const Message& m);
   void Begin(const agent::Tick& tick, agent::Actions& act);
   void Analyse(const agent::Tick& tick, agent::Actions& act);
   void StartStage(std::uint8_t stage, std::int64_t t_ns, agent::Actions& act);
@@ -84,26 +85,27 @@ class ReconfigAgent : public agent::Agent {
   bool started_ = false;
   Phase phase_ = Phase::kWaiting;
   std::int64_t next_beacon_ns_ = 0;
-  std::int64_t command_ns_ = -1'000'000'000;  // when the last autopilot command was sent
-  Vec3 position_m_{};                         // latest own estimate
-  std::optional<agent::HandOver> pending_;    // hand-over received, not yet owned
+  std::int64_t command_ns_ = -1'000'000'000;           // when the last autopilot command was sent
+  Vec3 position_m_{};                                  // latest own estimate
+  std::optional<agent::HandOver> pending_;             // hand-over received, not yet owned
   nlohmann::json pass_on_ = nlohmann::json::object();  // hand-over detail for the next module
-  std::vector<std::int32_t> candidates_;      // master candidates as handed over
+  std::vector<std::int32_t> candidates_;               // master candidates as handed over
   std::int32_t master_ = -1;
 
   // This UAV's target.
   bool have_target_ = false;
-  Vec3 start_m_{};                           // where Move_Z began
-  Vec3 target_m_{};                          // slot, at the start altitude
+  Vec3 start_m_{};   // where Move_Z began
+  Vec3 target_m_{};  // slot, at the start altitude
   double dz_m_ = 0;
   std::array<double, 2> slot_offset_m_{};
   std::vector<std::int32_t> new_candidates_;
-  std::uint8_t stage_ = 0;                   // stage being flown / last flown (0 none, 4 done)
-  std::uint8_t pending_stage_ = 0;           // slave: highest Stage heard from the master
-  std::int64_t leave_ns_ = -1;               // when the swarm leaves the module (from Stage 4)
-  Vec3 goal_m_{};                            // where the current stage's move ends
-  bool stage_done_ = false;                  // own move of stage_ finished
-  std::array<std::int64_t, kStages + 1> stage_start_ns_{-1, -1, -1, -1};  // own move start per stage
+  std::uint8_t stage_ = 0;          // stage being flown / last flown (0 none, 4 done)
+  std::uint8_t pending_stage_ = 0;  // slave: highest Stage heard from the master
+  std::int64_t leave_ns_ = -1;      // when the swarm leaves the module (from Stage 4)
+  Vec3 goal_m_{};                   // where the current stage's move ends
+  bool stage_done_ = false;         // own move of stage_ finished
+  std::array<std::int64_t, kStages + 1> stage_start_ns_{-1, -1, -1,
+                                                        -1};  // own move start per stage
   std::array<double, kStages> own_stage_s_{-1, -1, -1};
 
   // The master's bookkeeping.

@@ -27,11 +27,16 @@ T Get(const std::vector<std::uint8_t>& in, std::size_t& pos) {
 
 std::string_view MessageName(MessageType type) {
   switch (type) {
-    case MessageType::kReady: return "ready";
-    case MessageType::kTarget: return "target";
-    case MessageType::kTargetAck: return "target_ack";
-    case MessageType::kStage: return "stage";
-    case MessageType::kStageAck: return "stage_ack";
+    case MessageType::kReady:
+      return "ready";
+    case MessageType::kTarget:
+      return "target";
+    case MessageType::kTargetAck:
+      return "target_ack";
+    case MessageType::kStage:
+      return "stage";
+    case MessageType::kStageAck:
+      return "stage_ack";
   }
   return "?";
 }

@@ -38,11 +38,12 @@ struct Message {
   std::array<double, 3> position_m{};      ///< Ready: sender's GNSS estimate, ENU [m]
   std::int32_t uav = -1;                   ///< Target: the UAV the target is for
   std::array<double, 2> target_m{};        ///< Target: slot position, ENU x, y [m]
-  double dz_m = 0;                         ///< Target: Move_XY altitude above the start altitude [m]
-  std::array<double, 2> slot_offset_m{};   ///< Target: slot offset from the new formation centre [m]
-  std::vector<std::int32_t> candidates;    ///< Target: master candidates of the new formation, in order
-  std::uint8_t stage = 0;                  ///< Stage, StageAck: 1..3 the stages, 4 done
-  std::int64_t leave_ns = 0;               ///< Stage 4: when every UAV leaves the module together [ns]
+  double dz_m = 0;                        ///< Target: Move_XY altitude above the start altitude [m]
+  std::array<double, 2> slot_offset_m{};  ///< Target: slot offset from the new formation centre [m]
+  std::vector<std::int32_t>
+      candidates;             ///< Target: master candidates of the new formation, in order
+  std::uint8_t stage = 0;     ///< Stage, StageAck: 1..3 the stages, 4 done
+  std::int64_t leave_ns = 0;  ///< Stage 4: when every UAV leaves the module together [ns]
 };
 
 /// Encodes `message` for the radio.

@@ -31,17 +31,19 @@ double SimultaneousMinDistance(Vec3 a0, Vec3 a1, Vec3 b0, Vec3 b1, double speed_
   return best;
 }
 
-Encounters StageEncounters(std::span<const std::array<Vec3, kStages + 1>> way, const MotionParams& motion,
-                           double threshold_m) {
+Encounters StageEncounters(std::span<const std::array<Vec3, kStages + 1>> way,
+                           const MotionParams& motion, double threshold_m) {
   Encounters out;
   out.min_distance_m.fill(std::numeric_limits<double>::infinity());
-  const std::array<double, kStages> speed{motion.vertical_mps, motion.horizontal_mps, motion.vertical_mps};
+  const std::array<double, kStages> speed{motion.vertical_mps, motion.horizontal_mps,
+                                          motion.vertical_mps};
   for (std::size_t a = 0; a < way.size(); ++a) {
     for (std::size_t b = a + 1; b < way.size(); ++b) {
       bool close = false;
       for (int s = 0; s < kStages; ++s) {
         const auto k = static_cast<std::size_t>(s);
-        const double d = SimultaneousMinDistance(way[a][k], way[a][k + 1], way[b][k], way[b][k + 1], speed[k]);
+        const double d =
+            SimultaneousMinDistance(way[a][k], way[a][k + 1], way[b][k], way[b][k + 1], speed[k]);
         out.min_distance_m[k] = std::min(out.min_distance_m[k], d);
         close = close || d < threshold_m;
       }

@@ -2,8 +2,9 @@
 
 namespace swarmsim::reconfig {
 
-int MinSectorsCollisionFree(std::span<const Vec3> start, std::span<const Vec3> slots, ReconfigParams params,
-                            const MotionParams& motion, double threshold_m, int max_sectors) {
+int MinSectorsCollisionFree(std::span<const Vec3> start, std::span<const Vec3> slots,
+                            ReconfigParams params, const MotionParams& motion, double threshold_m,
+                            int max_sectors) {
   params.approach = Approach::kD;
   for (int sectors = 1; sectors <= max_sectors; ++sectors) {
     params.sectors = sectors;

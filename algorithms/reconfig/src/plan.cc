@@ -9,16 +9,24 @@
 
 namespace swarmsim::reconfig {
 
-bool IntelligentPositions(Approach approach) { return approach == Approach::kC || approach == Approach::kD; }
+bool IntelligentPositions(Approach approach) {
+  return approach == Approach::kC || approach == Approach::kD;
+}
 
-bool AltitudeLayers(Approach approach) { return approach == Approach::kB || approach == Approach::kD; }
+bool AltitudeLayers(Approach approach) {
+  return approach == Approach::kB || approach == Approach::kD;
+}
 
 std::string_view ApproachName(Approach approach) {
   switch (approach) {
-    case Approach::kA: return "A";
-    case Approach::kB: return "B";
-    case Approach::kC: return "C";
-    case Approach::kD: return "D";
+    case Approach::kA:
+      return "A";
+    case Approach::kB:
+      return "B";
+    case Approach::kC:
+      return "C";
+    case Approach::kD:
+      return "D";
   }
   return "?";
 }
@@ -32,18 +40,23 @@ Approach ParseApproach(std::string_view name) {
 
 std::string_view StageName(Stage stage) {
   switch (stage) {
-    case Stage::kMoveZ: return "move_z";
-    case Stage::kMoveXY: return "move_xy";
-    case Stage::kMoveZInitial: return "move_z_initial";
+    case Stage::kMoveZ:
+      return "move_z";
+    case Stage::kMoveXY:
+      return "move_xy";
+    case Stage::kMoveZInitial:
+      return "move_z_initial";
   }
   return "?";
 }
 
 std::vector<UavTarget> PlanReconfiguration(std::span<const Vec3> start, std::span<const Vec3> slots,
                                            const ReconfigParams& params) {
-  if (params.sectors < 1) throw std::invalid_argument("sectors: " + std::to_string(params.sectors) + " is not > 0");
+  if (params.sectors < 1)
+    throw std::invalid_argument("sectors: " + std::to_string(params.sectors) + " is not > 0");
   if (!(params.sector_offset_m > 0) || !std::isfinite(params.sector_offset_m)) {
-    throw std::invalid_argument("sector_offset_m: " + std::to_string(params.sector_offset_m) + " is not > 0");
+    throw std::invalid_argument("sector_offset_m: " + std::to_string(params.sector_offset_m) +
+                                " is not > 0");
   }
   // The cost is the horizontal distance: slots are put at the start altitude.
   std::vector<Vec3> level(slots.size());
@@ -51,7 +64,8 @@ std::vector<UavTarget> PlanReconfiguration(std::span<const Vec3> start, std::spa
   std::vector<Vec3> flat(start.size());
   for (std::size_t i = 0; i < start.size(); ++i) flat[i] = {start[i].x, start[i].y, 0.0};
   assignment::AssignmentParams ap;
-  ap.method = IntelligentPositions(params.approach) ? assignment::Method::kKuhnMunkres : assignment::Method::kRandom;
+  ap.method = IntelligentPositions(params.approach) ? assignment::Method::kKuhnMunkres
+                                                    : assignment::Method::kRandom;
   ap.seed = params.seed;
   ap.count_collisions = false;
   const assignment::AssignmentResult assigned = assignment::Assign(flat, level, ap);
@@ -72,7 +86,8 @@ std::vector<UavTarget> PlanReconfiguration(std::span<const Vec3> start, std::spa
 
 std::vector<std::array<Vec3, kStages + 1>> StageWaypoints(std::span<const Vec3> start,
                                                           std::span<const UavTarget> plan) {
-  if (start.size() != plan.size()) throw std::invalid_argument("stage waypoints: start and plan differ in length");
+  if (start.size() != plan.size())
+    throw std::invalid_argument("stage waypoints: start and plan differ in length");
   std::vector<std::array<Vec3, kStages + 1>> way(start.size());
   for (std::size_t i = 0; i < start.size(); ++i) {
     const Vec3 up{0.0, 0.0, plan[i].dz_m};

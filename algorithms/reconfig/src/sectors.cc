@@ -8,7 +8,8 @@
 namespace swarmsim::reconfig {
 
 int SectorOf(Vec3 start, Vec3 target, int sectors) {
-  if (sectors < 1) throw std::invalid_argument("sectors: " + std::to_string(sectors) + " is not > 0");
+  if (sectors < 1)
+    throw std::invalid_argument("sectors: " + std::to_string(sectors) + " is not > 0");
   double alpha = std::atan2(target.y - start.y, target.x - start.x);
   if (alpha < 0) alpha += 2.0 * std::numbers::pi;
   const double width = 2.0 * std::numbers::pi / sectors;
@@ -21,12 +22,14 @@ int SectorOf(Vec3 start, Vec3 target, int sectors) {
 
 std::vector<int> Sectors(std::span<const Vec3> start, std::span<const Vec3> target, int sectors) {
   if (start.size() != target.size()) {
-    throw std::invalid_argument("sectors: " + std::to_string(start.size()) + " start positions but " +
-                                std::to_string(target.size()) + " targets");
+    throw std::invalid_argument("sectors: " + std::to_string(start.size()) +
+                                " start positions but " + std::to_string(target.size()) +
+                                " targets");
   }
   std::vector<int> out;
   out.reserve(start.size());
-  for (std::size_t i = 0; i < start.size(); ++i) out.push_back(SectorOf(start[i], target[i], sectors));
+  for (std::size_t i = 0; i < start.size(); ++i)
+    out.push_back(SectorOf(start[i], target[i], sectors));
   return out;
 }
 

@@ -10,19 +10,23 @@ namespace swarmsim::reconfig {
 namespace {
 
 TEST(Encounters, HeadOnUavsMeet) {
-  EXPECT_NEAR(SimultaneousMinDistance({-10, 0, 0}, {10, 0, 0}, {10, 0, 0}, {-10, 0, 0}, 3.0), 0.0, 1e-12);
+  EXPECT_NEAR(SimultaneousMinDistance({-10, 0, 0}, {10, 0, 0}, {10, 0, 0}, {-10, 0, 0}, 3.0), 0.0,
+              1e-12);
 }
 
 TEST(Encounters, CrossingPathsMissWhenOneArrivesLater) {
   // a reaches the crossing after 10 m, b after 15 m: d² = (t−10)² + (t−15)², minimum at t = 12.5.
-  EXPECT_NEAR(SimultaneousMinDistance({-10, 0, 0}, {10, 0, 0}, {0, -15, 0}, {0, 15, 0}, 1.0), std::sqrt(12.5), 1e-12);
+  EXPECT_NEAR(SimultaneousMinDistance({-10, 0, 0}, {10, 0, 0}, {0, -15, 0}, {0, 15, 0}, 1.0),
+              std::sqrt(12.5), 1e-12);
   // The speed does not matter: both fly at it.
-  EXPECT_NEAR(SimultaneousMinDistance({-10, 0, 0}, {10, 0, 0}, {0, -15, 0}, {0, 15, 0}, 7.0), std::sqrt(12.5), 1e-12);
+  EXPECT_NEAR(SimultaneousMinDistance({-10, 0, 0}, {10, 0, 0}, {0, -15, 0}, {0, 15, 0}, 7.0),
+              std::sqrt(12.5), 1e-12);
 }
 
 TEST(Encounters, AUavThatArrivedIsStillInTheWay) {
   // a stops at (1, 0) after 1 s; b flies through it later.
-  EXPECT_NEAR(SimultaneousMinDistance({0, 0, 0}, {1, 0, 0}, {10, 0, 0}, {-10, 0, 0}, 1.0), 0.0, 1e-12);
+  EXPECT_NEAR(SimultaneousMinDistance({0, 0, 0}, {1, 0, 0}, {10, 0, 0}, {-10, 0, 0}, 1.0), 0.0,
+              1e-12);
   // Both held: the distance never changes.
   EXPECT_NEAR(SimultaneousMinDistance({0, 0, 0}, {0, 0, 0}, {3, 4, 0}, {3, 4, 0}, 1.0), 5.0, 1e-12);
 }

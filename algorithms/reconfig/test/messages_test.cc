@@ -1,8 +1,8 @@
 // The reconfiguration's radio messages: every type survives the round trip, and
 // neither a truncated payload nor another module's message decodes.
-#include "reconfig_messages.h"
-
 #include <gtest/gtest.h>
+
+#include "reconfig_messages.h"
 
 namespace swarmsim::reconfig {
 namespace {

@@ -16,7 +16,8 @@ namespace {
 using formation::Shape;
 
 std::vector<Vec3> Formation(Shape shape, int n, double altitude_m = 30.0) {
-  return formation::MakeFormation({.shape = shape, .count = n, .min_distance_m = 10.0, .altitude_m = altitude_m});
+  return formation::MakeFormation(
+      {.shape = shape, .count = n, .min_distance_m = 10.0, .altitude_m = altitude_m});
 }
 
 double TotalHorizontal(const std::vector<Vec3>& start, const std::vector<UavTarget>& plan) {
@@ -75,7 +76,8 @@ TEST(Plan, RandomSlotsDependOnlyOnTheSeed) {
   const auto start = Formation(Shape::kLinear, 9), slots = Formation(Shape::kCircle, 9);
   auto slots_of = [&](std::uint64_t seed) {
     std::vector<int> out;
-    for (const auto& u : PlanReconfiguration(start, slots, {.approach = Approach::kB, .seed = seed})) {
+    for (const auto& u :
+         PlanReconfiguration(start, slots, {.approach = Approach::kB, .seed = seed})) {
       out.push_back(u.slot);
     }
     return out;

@@ -12,18 +12,18 @@ namespace {
 
 TEST(Sectors, DirectionPicksTheSectorCounterClockwiseFromEast) {
   const Vec3 o{10, 20, 30};
-  EXPECT_EQ(SectorOf(o, {20, 20, 30}, 4), 0);   // east
-  EXPECT_EQ(SectorOf(o, {10, 30, 30}, 4), 1);   // north: α = π/2 opens sector 1
-  EXPECT_EQ(SectorOf(o, {0, 20, 30}, 4), 2);    // west
-  EXPECT_EQ(SectorOf(o, {20, 10, 30}, 4), 3);   // south-east: α = 7π/4
-  EXPECT_EQ(SectorOf(o, {11, 21, 0}, 3), 0);    // 45°, altitude ignored
-  EXPECT_EQ(SectorOf(o, {9, 21, 30}, 3), 1);    // 135°
-  EXPECT_EQ(SectorOf(o, {9, 19, 30}, 3), 1);    // 225°
-  EXPECT_EQ(SectorOf(o, {11, 19, 30}, 3), 2);   // 315°
-  EXPECT_EQ(SectorOf(o, {10, 20, 50}, 3), 0);   // no horizontal move
+  EXPECT_EQ(SectorOf(o, {20, 20, 30}, 4), 0);           // east
+  EXPECT_EQ(SectorOf(o, {10, 30, 30}, 4), 1);           // north: α = π/2 opens sector 1
+  EXPECT_EQ(SectorOf(o, {0, 20, 30}, 4), 2);            // west
+  EXPECT_EQ(SectorOf(o, {20, 10, 30}, 4), 3);           // south-east: α = 7π/4
+  EXPECT_EQ(SectorOf(o, {11, 21, 0}, 3), 0);            // 45°, altitude ignored
+  EXPECT_EQ(SectorOf(o, {9, 21, 30}, 3), 1);            // 135°
+  EXPECT_EQ(SectorOf(o, {9, 19, 30}, 3), 1);            // 225°
+  EXPECT_EQ(SectorOf(o, {11, 19, 30}, 3), 2);           // 315°
+  EXPECT_EQ(SectorOf(o, {10, 20, 50}, 3), 0);           // no horizontal move
   EXPECT_EQ(SectorOf(o, {20, 20 - 1e-300, 30}, 3), 0);  // α rounds to 2π: wraps to 0
   EXPECT_EQ(SectorOf(o, {20, 20 - 1e-9, 30}, 3), 2);    // just below east
-  EXPECT_EQ(SectorOf(o, {0, 10, 30}, 1), 0);    // one sector holds everything
+  EXPECT_EQ(SectorOf(o, {0, 10, 30}, 1), 0);            // one sector holds everything
 }
 
 TEST(Sectors, EveryUavOfASwarmGetsItsSector) {

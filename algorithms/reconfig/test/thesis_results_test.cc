@@ -13,19 +13,22 @@ namespace {
 using formation::Shape;
 
 std::vector<Vec3> Formation(Shape shape, int n) {
-  return formation::MakeFormation({.shape = shape, .count = n, .min_distance_m = 10.0, .altitude_m = 30.0});
+  return formation::MakeFormation(
+      {.shape = shape, .count = n, .min_distance_m = 10.0, .altitude_m = 30.0});
 }
 
 Encounters Reconfigure(Approach approach, std::uint64_t seed) {
   const auto start = Formation(Shape::kLinear, 9), slots = Formation(Shape::kMesh, 9);
-  const auto plan = PlanReconfiguration(start, slots, {.approach = approach, .sectors = 3, .seed = seed});
+  const auto plan =
+      PlanReconfiguration(start, slots, {.approach = approach, .sectors = 3, .seed = seed});
   return StageEncounters(StageWaypoints(start, plan), {}, 5.0);
 }
 
 // Mean potential collisions over seeds 1..50 (C and D do not depend on the seed).
 double MeanCollisions(Approach approach) {
   double sum = 0;
-  for (std::uint64_t seed = 1; seed <= 50; ++seed) sum += Reconfigure(approach, seed).potential_collisions;
+  for (std::uint64_t seed = 1; seed <= 50; ++seed)
+    sum += Reconfigure(approach, seed).potential_collisions;
   return sum / 50.0;
 }
 
@@ -57,7 +60,8 @@ TEST(ThesisResults, Fig73LargerSwarmsNeedMoreSectors) {
     for (int n = 22; n <= 25; ++n) large += MinSectors(Shape::kLinear, to, n) / 4.0;
     EXPECT_GT(large, 2.0 * small) << formation::ShapeName(to);
   }
-  EXPECT_EQ(MinSectors(Shape::kLinear, Shape::kMesh, 9), 3);  // Table 7.1's setup: the thesis's 3 sectors suffice
+  EXPECT_EQ(MinSectors(Shape::kLinear, Shape::kMesh, 9),
+            3);  // Table 7.1's setup: the thesis's 3 sectors suffice
 }
 
 TEST(ThesisResults, Fig74MeshToMatrixIsEasyMatrixToLinearHard) {

@@ -35,7 +35,7 @@ struct Encounters {
 
 // Encounters of the stage motion of `way` (StageWaypoints) with pairs closer than
 // `threshold_m` counted. Fewer than two UAVs: distances are +infinity, no pairs.
-Encounters StageEncounters(std::span<const std::array<Vec3, kStages + 1>> way, const MotionParams& motion,
-                           double threshold_m);
+Encounters StageEncounters(std::span<const std::array<Vec3, kStages + 1>> way,
+                           const MotionParams& motion, double threshold_m);
 
 }  // namespace swarmsim::reconfig

@@ -44,10 +44,10 @@ struct ReconfigParams {
 
 // What the master sends one UAV: its target (x, y, Δz).
 struct UavTarget {
-  int slot = 0;      // index into the new formation's slots
-  int sector = 0;    // direction sector (Algorithm 7.1); 0 without layers
-  Vec3 target_m{};   // slot position; z = the UAV's own start altitude, m
-  double dz_m = 0;   // altitude offset of Move_XY above the start altitude, m (0 without layers)
+  int slot = 0;     // index into the new formation's slots
+  int sector = 0;   // direction sector (Algorithm 7.1); 0 without layers
+  Vec3 target_m{};  // slot position; z = the UAV's own start altitude, m
+  double dz_m = 0;  // altitude offset of Move_XY above the start altitude, m (0 without layers)
 };
 
 // The three stages of the mobility phase.
