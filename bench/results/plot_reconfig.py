@@ -70,12 +70,12 @@ def fig7_5(csv: Path, out: Path) -> None:
     if not path.exists():
         return
     df = pd.read_csv(path)
-    labels = [f"{a}→{b}\n({s})" for a, b, s in zip(df["from"], df["to"], df.sectors)]
-    fig, ax = plt.subplots(figsize=(9, 4))
+    labels = [f"{a}→{b} ({s})" for a, b, s in zip(df["from"], df["to"], df.sectors)]
+    fig, ax = plt.subplots(figsize=(9, 5))
     ax.bar(labels, df.move_z_s + df.move_z_initial_s, label="vertical (states 1 + 3)")
     ax.bar(labels, df.move_xy_s, bottom=df.move_z_s + df.move_z_initial_s, label="horizontal (state 2)")
     ax.set(ylabel="time [s]", title="Fig. 7.5: time per state, 15 UAVs, minimum sectors (in brackets)")
-    ax.tick_params(axis="x", labelsize=7)
+    ax.tick_params(axis="x", labelsize=8, rotation=60)
     ax.grid(alpha=0.3, axis="y")
     ax.legend()
     save(fig, out, "fig7_5.png")
