@@ -106,6 +106,21 @@ TEST(Reconfig, ApproachCWithoutLayersBringsTwoPairsCloserThanFiveMetres) {
   EXPECT_LT(m["stage_s"][2].get<double>(), 1.5);
 }
 
+TEST(Reconfig, CompletesOverALossyChannel) {
+  std::string out = FreshDir("reconfig_lossy");
+  CommandResult c =
+      Swarmsim("run " + TestScenario("reconfig_lossy.yaml") + " --quiet --out " + out);
+  ASSERT_EQ(c.exit_code, 0) << c.output;
+  const nlohmann::json run = nlohmann::json::parse(ReadFile(out + "/run.json"));
+  EXPECT_TRUE(run["ended_early"].get<bool>());
+  EXPECT_LT(run["metrics"]["netsim"]["delivery_ratio"].get<double>(),
+            0.85);  // the channel is lossy
+  EXPECT_EQ(run["metrics"]["reconfig"]["uavs_finished"], 9);
+  EXPECT_EQ(run["metrics"]["engine"]["near_misses"], 0);
+  // The Target round needs repeats: longer than over the clean channel's single exchange.
+  EXPECT_GT(run["metrics"]["reconfig"]["targets_s"].get<double>(), 0.3);
+}
+
 TEST(Reconfig, MuscopHandsTheSwarmOverMidMissionAndFliesOnInTheNewFormation) {
   const ReconfigRun r = RunReconfig("muscop_linear_to_mesh");
   const auto& metrics = r.run["metrics"];
