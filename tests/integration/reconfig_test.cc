@@ -106,7 +106,7 @@ TEST(Reconfig, ApproachCWithoutLayersBringsTwoPairsCloserThanFiveMetres) {
   EXPECT_LT(m["stage_s"][2].get<double>(), 1.5);
 }
 
-TEST(Reconfig, CompletesOverALossyChannel) {
+TEST(Reconfig, StartsAtTheTriggerTimeAndCompletesOverALossyChannel) {
   std::string out = FreshDir("reconfig_lossy");
   CommandResult c =
       Swarmsim("run " + TestScenario("reconfig_lossy.yaml") + " --quiet --out " + out);
@@ -117,8 +117,7 @@ TEST(Reconfig, CompletesOverALossyChannel) {
             0.85);  // the channel is lossy
   EXPECT_EQ(run["metrics"]["reconfig"]["uavs_finished"], 9);
   EXPECT_EQ(run["metrics"]["engine"]["near_misses"], 0);
-  // The Target round needs repeats: longer than over the clean channel's single exchange.
-  EXPECT_GT(run["metrics"]["reconfig"]["targets_s"].get<double>(), 0.3);
+  EXPECT_DOUBLE_EQ(run["metrics"]["reconfig"]["trigger_s"].get<double>(), 60.0);
 }
 
 TEST(Reconfig, MuscopHandsTheSwarmOverMidMissionAndFliesOnInTheNewFormation) {

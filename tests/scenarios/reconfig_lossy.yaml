@@ -1,6 +1,7 @@
 # The reconfiguration of scenarios/reconfig/linear_to_mesh_d.yaml over a lossy
 # channel (1 % loss per metre: ~10 % at 10 m, ~40 % at 40 m): every message is
-# repeated until acknowledged, so the swarm still ends in its mesh.
+# repeated until acknowledged, so the swarm still ends in its mesh. The swarm
+# hovers in line until the trigger time, 60 s.
 name: reconfig_lossy
 seed: 11
 duration_s: 400
@@ -18,4 +19,4 @@ modules:
   - module: takeoff
     params: {air_shape: linear, air_spacing_m: 10, altitude_m: 30, procedure: semi_simultaneous, next_module: reconfig}
   - module: reconfig
-    params: {shape: mesh, spacing_m: 10, approach: D, sectors: 3}
+    params: {shape: mesh, spacing_m: 10, approach: D, sectors: 3, trigger_time_s: 60}

@@ -1,8 +1,10 @@
 #include "swarmsim/reconfig/plan.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "swarmsim/assignment/assignment.h"
 #include "swarmsim/reconfig/sectors.h"
@@ -54,15 +56,30 @@ std::vector<UavTarget> PlanReconfiguration(std::span<const Vec3> start, std::spa
                                            const ReconfigParams& params) {
   if (params.sectors < 1)
     throw std::invalid_argument("sectors: " + std::to_string(params.sectors) + " is not > 0");
+  if (!(params.position_grid_m >= 0) || !std::isfinite(params.position_grid_m)) {
+    throw std::invalid_argument("position_grid_m: " + std::to_string(params.position_grid_m) +
+                                " is not >= 0");
+  }
   if (!(params.sector_offset_m > 0) || !std::isfinite(params.sector_offset_m)) {
     throw std::invalid_argument("sector_offset_m: " + std::to_string(params.sector_offset_m) +
                                 " is not > 0");
   }
-  // The cost is the horizontal distance: slots are put at the start altitude.
+  // Assignment and sectors work on grid points: positions and slots both snapped.
+  const double grid = params.position_grid_m;
+  auto snap = [grid](double v) { return grid > 0 ? grid * std::round(v / grid) : v; };
   std::vector<Vec3> level(slots.size());
-  for (std::size_t s = 0; s < slots.size(); ++s) level[s] = {slots[s].x, slots[s].y, 0.0};
+  for (std::size_t k = 0; k < slots.size(); ++k)
+    level[k] = {snap(slots[k].x), snap(slots[k].y), 0.0};
+  // The solver sees the UAVs by snapped position (x, then y), not by id, so that among
+  // equally short assignments it picks the same one however the UAVs are numbered.
+  std::vector<std::size_t> order(start.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  auto key = [&](std::size_t i) { return std::pair{snap(start[i].x), snap(start[i].y)}; };
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
   std::vector<Vec3> flat(start.size());
-  for (std::size_t i = 0; i < start.size(); ++i) flat[i] = {start[i].x, start[i].y, 0.0};
+  for (std::size_t r = 0; r < order.size(); ++r)
+    flat[r] = {key(order[r]).first, key(order[r]).second, 0.0};
   assignment::AssignmentParams ap;
   ap.method = IntelligentPositions(params.approach) ? assignment::Method::kKuhnMunkres
                                                     : assignment::Method::kRandom;
@@ -71,13 +88,17 @@ std::vector<UavTarget> PlanReconfiguration(std::span<const Vec3> start, std::spa
   const assignment::AssignmentResult assigned = assignment::Assign(flat, level, ap);
 
   std::vector<UavTarget> plan(start.size());
-  for (std::size_t i = 0; i < start.size(); ++i) {
+  for (std::size_t r = 0; r < order.size(); ++r) {
+    const std::size_t i = order[r];
     UavTarget& u = plan[i];
-    u.slot = assigned.slot_of_uav[i];
+    u.slot = assigned.slot_of_uav[r];
     const Vec3& slot = slots[static_cast<std::size_t>(u.slot)];
     u.target_m = {slot.x, slot.y, start[i].z};
     if (AltitudeLayers(params.approach)) {
-      u.sector = SectorOf(start[i], u.target_m, params.sectors);
+      // On the grid too: a UAV that stays in its place (within the grid) is in sector 0,
+      // whatever direction its GNSS error points to.
+      u.sector = SectorOf(Vec3{snap(start[i].x), snap(start[i].y), 0.0},
+                          Vec3{snap(slot.x), snap(slot.y), 0.0}, params.sectors);
       u.dz_m = LayerOffset(u.sector, params.sector_offset_m);
     }
   }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "swarmsim/formation/formation.h"
@@ -86,6 +87,30 @@ TEST(Plan, RandomSlotsDependOnlyOnTheSeed) {
   EXPECT_NE(slots_of(3), slots_of(4));
 }
 
+TEST(Plan, GnssNoiseWithinTheGridDoesNotChangeTheSlots) {
+  const auto start = Formation(Shape::kLinear, 9), slots = Formation(Shape::kMesh, 9);
+  auto slots_of = [&](const std::vector<Vec3>& seen, double grid) {
+    std::vector<int> out;
+    for (const auto& u : PlanReconfiguration(seen, slots, {.position_grid_m = grid}))
+      out.push_back(u.slot);
+    return out;
+  };
+  const auto nominal = slots_of(start, 1.0);
+  EXPECT_EQ(nominal, slots_of(start, 0.0));
+  // Errors of up to 0.3 m per axis, as a hovering swarm's estimates drift.
+  bool exact_changed = false;
+  for (int k = 0; k < 20; ++k) {
+    std::vector<Vec3> seen = start;
+    for (std::size_t i = 0; i < seen.size(); ++i) {
+      seen[i].x += 0.3 * std::sin(1.7 * static_cast<double>(k * 9 + static_cast<int>(i)));
+      seen[i].y += 0.3 * std::cos(2.3 * static_cast<double>(k * 9 + static_cast<int>(i)));
+    }
+    EXPECT_EQ(slots_of(seen, 1.0), nominal) << "draw " << k;
+    exact_changed = exact_changed || slots_of(seen, 0.0) != nominal;
+  }
+  EXPECT_TRUE(exact_changed);  // without the grid the noise picks other, equally short assignments
+}
+
 TEST(Plan, StageWaypointsClimbCrossAndDescend) {
   const Vec3 start[] = {{0, 0, 30}};
   const UavTarget plan[] = {{0, 1, {10, 20, 30}, 10.0}};
@@ -105,6 +130,7 @@ TEST(Plan, BadInputIsRejectedWithTheReason) {
     EXPECT_STREQ(e.what(), "sectors: 0 is not > 0");
   }
   EXPECT_THROW(PlanReconfiguration(start, start, {.sector_offset_m = 0.0}), std::invalid_argument);
+  EXPECT_THROW(PlanReconfiguration(start, start, {.position_grid_m = -1.0}), std::invalid_argument);
 }
 
 }  // namespace
