@@ -64,17 +64,23 @@ std::vector<UavTarget> PlanReconfiguration(std::span<const Vec3> start, std::spa
     throw std::invalid_argument("sector_offset_m: " + std::to_string(params.sector_offset_m) +
                                 " is not > 0");
   }
-  // Assignment and sectors work on grid points: positions and slots both snapped.
+  // Assignment and sectors work on grid points: positions and slots both snapped, relative
+  // to the swarm's centroid so that the result does not depend on where the swarm is.
   const double grid = params.position_grid_m;
-  auto snap = [grid](double v) { return grid > 0 ? grid * std::round(v / grid) : v; };
+  Vec3 centre{};
+  for (const Vec3& p : start) centre = centre + p;
+  if (!start.empty()) centre = (1.0 / static_cast<double>(start.size())) * centre;
+  auto snap_to = [grid](double v, double c) {
+    return grid > 0 ? c + grid * std::round((v - c) / grid) : v;
+  };
+  auto snap = [&](Vec3 p) { return Vec3{snap_to(p.x, centre.x), snap_to(p.y, centre.y), 0.0}; };
   std::vector<Vec3> level(slots.size());
-  for (std::size_t k = 0; k < slots.size(); ++k)
-    level[k] = {snap(slots[k].x), snap(slots[k].y), 0.0};
+  for (std::size_t k = 0; k < slots.size(); ++k) level[k] = snap(slots[k]);
   // The solver sees the UAVs by snapped position (x, then y), not by id, so that among
   // equally short assignments it picks the same one however the UAVs are numbered.
   std::vector<std::size_t> order(start.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  auto key = [&](std::size_t i) { return std::pair{snap(start[i].x), snap(start[i].y)}; };
+  auto key = [&](std::size_t i) { return std::pair{snap(start[i]).x, snap(start[i]).y}; };
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
   std::vector<Vec3> flat(start.size());
@@ -97,8 +103,7 @@ std::vector<UavTarget> PlanReconfiguration(std::span<const Vec3> start, std::spa
     if (AltitudeLayers(params.approach)) {
       // On the grid too: a UAV that stays in its place (within the grid) is in sector 0,
       // whatever direction its GNSS error points to.
-      u.sector = SectorOf(Vec3{snap(start[i].x), snap(start[i].y), 0.0},
-                          Vec3{snap(slot.x), snap(slot.y), 0.0}, params.sectors);
+      u.sector = SectorOf(snap(start[i]), snap(slot), params.sectors);
       u.dz_m = LayerOffset(u.sector, params.sector_offset_m);
     }
   }
