@@ -7,7 +7,8 @@
 //        circle}, N = 9..25 results_reconfig transitions   Fig. 7.4: minimum sectors, 15 UAVs,
 //        every transition
 //
-// Setup: formations 10 m apart around one centre at 30 m, the start formation's
+// Setup: formations 10 m apart at 30 m, the new one centred on the start positions' centroid
+// (as the master places it), the start formation's
 // axis along east; the master's view of the start positions carries GNSS noise
 // in table7_1 (σ 0 and 0.5 m per horizontal axis, seeded). Ideal stage motion: all
 // UAVs of a stage start together at one speed; potential collision < 5 m;
@@ -20,6 +21,7 @@
 #include <vector>
 
 #include "swarmsim/formation/formation.h"
+#include "swarmsim/formation/ground_layout.h"
 #include "swarmsim/geometry/random_stream.h"
 #include "swarmsim/reconfig/min_sectors.h"
 
@@ -44,6 +46,15 @@ int Seeds() {
 std::vector<Vec3> Formation(Shape shape, int n) {
   return formation::MakeFormation(
       {.shape = shape, .count = n, .min_distance_m = kSpacingM, .altitude_m = kAltitudeM});
+}
+
+// The new formation as the master places it: centred on the centroid of the start positions.
+std::vector<Vec3> Target(Shape shape, const std::vector<Vec3>& start) {
+  return formation::MakeFormation({.shape = shape,
+                                   .count = static_cast<int>(start.size()),
+                                   .min_distance_m = kSpacingM,
+                                   .centre = formation::Centroid(start),
+                                   .altitude_m = kAltitudeM});
 }
 
 // Standard normal draw (Box-Muller) from `rng`.
@@ -74,7 +85,7 @@ reconfig::Encounters Run(const std::vector<Vec3>& truth, const std::vector<Vec3>
 
 void Table71() {
   std::printf("gnss_sigma_m,approach,seed,collisions,min_distance_xy_m\n");
-  const auto start = Formation(Shape::kLinear, 9), slots = Formation(Shape::kMesh, 9);
+  const auto start = Formation(Shape::kLinear, 9), slots = Target(Shape::kMesh, start);
   for (double sigma : kGnssSigmasM) {
     for (reconfig::Approach a : {reconfig::Approach::kA, reconfig::Approach::kB,
                                  reconfig::Approach::kC, reconfig::Approach::kD}) {
@@ -93,7 +104,7 @@ void Table71() {
 
 // On the true positions (no GNSS noise): the figures' setups are deterministic.
 int MinSectors(Shape from, Shape to, int n) {
-  const auto start = Formation(from, n), slots = Formation(to, n);
+  const auto start = Formation(from, n), slots = Target(to, start);
   return reconfig::MinSectorsCollisionFree(start, slots, {}, {}, kCollisionM, kMaxSectors);
 }
 

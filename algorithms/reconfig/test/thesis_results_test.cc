@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "swarmsim/formation/formation.h"
+#include "swarmsim/formation/ground_layout.h"
 #include "swarmsim/reconfig/min_sectors.h"
 
 namespace swarmsim::reconfig {
@@ -17,8 +18,17 @@ std::vector<Vec3> Formation(Shape shape, int n) {
       {.shape = shape, .count = n, .min_distance_m = 10.0, .altitude_m = 30.0});
 }
 
+// The new formation as the master places it: centred on the centroid of the start positions.
+std::vector<Vec3> Target(Shape shape, const std::vector<Vec3>& start) {
+  return formation::MakeFormation({.shape = shape,
+                                   .count = static_cast<int>(start.size()),
+                                   .min_distance_m = 10.0,
+                                   .centre = formation::Centroid(start),
+                                   .altitude_m = 30.0});
+}
+
 Encounters Reconfigure(Approach approach, std::uint64_t seed) {
-  const auto start = Formation(Shape::kLinear, 9), slots = Formation(Shape::kMesh, 9);
+  const auto start = Formation(Shape::kLinear, 9), slots = Target(Shape::kMesh, start);
   const auto plan =
       PlanReconfiguration(start, slots, {.approach = approach, .sectors = 3, .seed = seed});
   return StageEncounters(StageWaypoints(start, plan), {}, 5.0);
@@ -49,7 +59,8 @@ TEST(ThesisResults, Table71OnlyKmaWithLayersIsCollisionFree) {
 
 // Minimum sectors, with "none up to 64" counted as 65.
 int MinSectors(Shape from, Shape to, int n) {
-  const int s = MinSectorsCollisionFree(Formation(from, n), Formation(to, n), {}, {}, 5.0, 64);
+  const int s =
+      MinSectorsCollisionFree(Formation(from, n), Target(to, Formation(from, n)), {}, {}, 5.0, 64);
   return s < 0 ? 65 : s;
 }
 
