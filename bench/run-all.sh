@@ -5,13 +5,18 @@ cd "$(dirname "$0")/.."
 bin=build/bin
 echo "# machine: $(lscpu | sed -n 's/^Model name: *//p') ($(nproc) cores)"
 echo "# lockstep cost per step (bench/cosim)"
-for n in 2 4 8; do
-  for bytes in 1024 10240 102400; do
-    tests/netns-exec.sh "$bin/swarmsim-bench-cosim" --participants "$n" --payload-bytes "$bytes" --steps 3000
+for transport in shm lcm; do
+  for n in 2 4 8; do
+    for bytes in 1024 10240 102400; do
+      tests/netns-exec.sh "$bin/swarmsim-bench-cosim" --transport "$transport" --participants "$n" \
+        --payload-bytes "$bytes" --steps 3000
+    done
   done
 done
 echo "# engine step cost (bench/engine)"
 "$bin/swarmsim_engine_bench" 10
 echo "# netsim channel cost (bench/netsim)"
 "$bin/netsim_bench"
+echo "# MUSCOP, 100 UAVs through dcf_80211, end to end (bench/muscop)"
+bench/muscop/run.sh 1
 echo "# exact assignment vs scipy, take-off planning: see docs/performance.md (needs .venv-bench)"

@@ -34,7 +34,7 @@ TEST(Scenario, ResolvedYamlRoundTripsExactly) {
 TEST(Scenario, UnknownKeyNamesFileLineAndAllowedKeys) {
   EXPECT_EQ(ErrorOf("seed: 3\ncosim:\n  stepms: 5\n"),
             "bad.yaml:3: cosim.stepms: unknown key (allowed: step_ms, timeout_s, "
-            "startup_timeout_s, end_when_done)");
+            "startup_timeout_s, end_when_done, transport)");
 }
 
 TEST(Scenario, WrongTypeIsRejected) {
@@ -80,6 +80,19 @@ TEST(Scenario, PythonModulesNeedAScriptAndTakeAnyArgs) {
   EXPECT_EQ(s.resolved["modules"][0]["name"].as<std::string>(), "python");
 }
 
+TEST(Scenario, TerrainFollowingNeedsADem) {
+  EXPECT_EQ(ErrorOf("modules:\n  - module: muscop\n    params:\n      waypoints: [{east_m: 1}]\n"
+                    "      terrain_following: {enabled: true}\n"),
+            "bad.yaml:5: modules[0].params.terrain_following.enabled: needs a terrain: set world.dem");
+  const YAML::Node tf = LoadFromString("modules:\n  - module: muscop\n    params:\n      waypoints: [{east_m: 1}]\n",
+                                       "ok.yaml")
+                            .resolved["modules"][0]["params"]["terrain_following"];
+  EXPECT_FALSE(tf["enabled"].as<bool>());
+  EXPECT_EQ(tf["look_ahead_m"].as<double>(), 8.0);  // thesis: 8 m rural, 4 m mountain
+  EXPECT_EQ(tf["kp"].as<double>(), 1.5);
+  EXPECT_EQ(tf["kd"].as<double>(), 1.9);
+}
+
 TEST(Scenario, DuplicateModuleNamesAreRejected) {
   EXPECT_EQ(ErrorOf("modules:\n  - module: heartbeat\n  - module: heartbeat\n"),
             "bad.yaml:3: modules[1].name: 'heartbeat' is already taken; give each module a unique name");
@@ -92,6 +105,9 @@ TEST(Scenario, FaultsNeedAnExistingUavAndOneTrigger) {
             "bad.yaml:2: faults[0].at_s: give exactly one of at_s and near_waypoint_m");
   EXPECT_EQ(ErrorOf("faults:\n  - {uav: 0, kind: radio_off, near_waypoint_m: 15}\n"),
             "bad.yaml:2: faults[0].near_waypoint_m: radio faults take at_s only");
+  EXPECT_EQ(ErrorOf("modules:\n  - module: heartbeat\nfaults:\n"
+                    "  - {uav: 0, kind: gnss_loss, near_waypoint_m: 15, goto_index: 2, goto_module: muscop}\n"),
+            "bad.yaml:4: faults[0].goto_module: no module named 'muscop' in modules");
 }
 
 TEST(Scenario, DataFilesMustExistAndBecomeAbsolute) {

@@ -26,9 +26,23 @@ void CheckConsistency(const YAML::Node& root, const Scenario& s, std::vector<std
   }
 }
 
-// Faults name existing UAVs and exactly one trigger; radio faults fire at a time.
+// Terrain following reads the scenario's DEM: it needs one.
+void CheckTerrainFollowing(const YAML::Node& root, const Scenario& s, std::vector<std::string>& errors) {
+  const YAML::Node& modules = s.resolved["modules"];
+  for (std::size_t i = 0; i < modules.size(); ++i) {
+    const YAML::Node tf = modules[i]["params"]["terrain_following"];
+    if (!tf || !tf["enabled"].as<bool>() || !s.resolved["world"]["dem"].as<std::string>().empty()) continue;
+    const YAML::Node at = root["modules"][i]["params"]["terrain_following"]["enabled"];
+    errors.push_back(s.path + ":" + std::to_string(at.Mark().line + 1) + ": modules[" + std::to_string(i) +
+                     "].params.terrain_following.enabled: needs a terrain: set world.dem");
+  }
+}
+
+// Faults name existing UAVs and modules and exactly one trigger; radio faults fire at a time.
 void CheckFaults(const YAML::Node& root, const Scenario& s, std::vector<std::string>& errors) {
   const YAML::Node& faults = s.resolved["faults"];
+  std::set<std::string> modules;
+  for (const YAML::Node& m : s.resolved["modules"]) modules.insert(m["name"].as<std::string>());
   for (std::size_t i = 0; i < faults.size(); ++i) {
     const YAML::Node& f = faults[i];
     const YAML::Node written = root["faults"][i];
@@ -46,6 +60,10 @@ void CheckFaults(const YAML::Node& root, const Scenario& s, std::vector<std::str
     if (near && (kind == "radio_off" || kind == "radio_on")) {
       fail("near_waypoint_m", "radio faults take at_s only");
     }
+    const std::string goto_module = f["goto_module"].as<std::string>();
+    if (!goto_module.empty() && !modules.contains(goto_module)) {
+      fail("goto_module", "no module named '" + goto_module + "' in modules");
+    }
   }
 }
 
@@ -54,6 +72,7 @@ Scenario Resolve(const YAML::Node& root, const std::string& path) {
   Scenario s{path, ScenarioSchema().Resolve(root, {path, ""}, errors)};
   if (errors.empty()) CheckConsistency(root, s, errors);
   if (errors.empty()) CheckFaults(root, s, errors);
+  if (errors.empty()) CheckTerrainFollowing(root, s, errors);
   if (!errors.empty()) throw ScenarioError(std::move(errors));
   return s;
 }

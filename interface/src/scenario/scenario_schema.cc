@@ -14,7 +14,10 @@ std::shared_ptr<Schema> CosimSchema() {
       .Double("timeout_s", 3.0, 0.1, 3600.0,
               "a participant silent this long during a step fails the run [s]")
       .Double("startup_timeout_s", 30.0, 1.0, 3600.0, "time every participant has to join [s]")
-      .Bool("end_when_done", true, "end the run early once every algorithm module is done");
+      .Bool("end_when_done", true, "end the run early once every algorithm module is done")
+      .Enum("transport", "auto", {"auto", "shm", "lcm"},
+            "bus between the processes: shared memory (this host), LCM over UDP multicast, or "
+            "auto = shm unless a Python module takes part (Python participants speak LCM)");
   return s;
 }
 
@@ -115,13 +118,20 @@ std::shared_ptr<Schema> WorldSchema() {
 std::shared_ptr<Schema> FaultSchema() {
   auto s = std::make_shared<Schema>();
   s->Int("uav", std::nullopt, 0, 1e6, "UAV id")
-      .Enum("kind", std::nullopt, {"motor_failure", "battery_depleted", "gnss_loss", "radio_off", "radio_on"},
+      .Enum("kind", std::nullopt,
+            {"motor_failure", "battery_depleted", "gnss_loss", "radio_off", "radio_on"},
             "what fails")
       .Double("at_s", -1.0, -1.0, 1e7, "when [s]; -1 = use near_waypoint_m")
       .Double("near_waypoint_m", -1.0, -1.0, 1e6,
-              "when the UAV comes within this distance of its go-to target [m] (0 = when the go-to completes); -1 = use at_s")
+              "when the UAV comes within this distance of its go-to target [m] (0 = when the go-to "
+              "completes); -1 = use at_s")
       .Int("goto_index", 0, 0, 1e6,
-           "near_waypoint_m: only during the UAV's N-th go-to command, counted from 1 over the run (0 = any)");
+           "near_waypoint_m: only during the UAV's N-th go-to command, counted from 1 over the run "
+           "(0 = any)")
+      .String("goto_module", "",
+              "goto_index counts only this module's go-tos (muscop: go-to k+1 = mission waypoint "
+              "k, whatever "
+              "the take-off flew before; \"\" = every go-to)");
   return s;
 }
 
@@ -237,24 +247,52 @@ std::shared_ptr<Schema> TakeoffParams() {
   s->Enum("air_shape", "matrix", {"linear", "circle", "matrix", "mesh", "random"},
           "air formation (ArduSim's placement rules; docs/algorithms-planning.md)")
       .Double("air_spacing_m", 20.0, 1.0, 1e4, "minimum distance between air slots [m]")
+      .Int("air_groups", 1, 1, 1000,
+           "> 1: the centre slot alone and the other UAVs in this many groups of air_shape around "
+           "it "
+           "(the split-up formation of thesis §6.3)")
+      .Double("air_group_distance_m", 100.0, 1.0, 1e5,
+              "air_groups > 1: distance from the centre slot to each group's first slot [m]")
       .Double("altitude_m", 30.0, 1.0, 1e4, "altitude of the air formation [m]")
-      .Double("heading_deg", 0.0, -360.0, 360.0, "formation axis, counter-clockwise from east [deg]")
+      .Double("heading_deg", 0.0, -360.0, 360.0,
+              "formation axis, counter-clockwise from east [deg]")
       .Enum("assignment", "kuhn_munkres", {"brute_force", "heuristic", "kuhn_munkres", "random"},
             "which UAV takes which slot (thesis ch. 4)")
-      .Enum("procedure", "semi_simultaneous", {"sequential", "fast_sequential", "semi_simultaneous"},
+      .Enum("procedure", "semi_simultaneous",
+            {"sequential", "fast_sequential", "semi_simultaneous"},
             "take-off procedure (thesis 5.1)")
       .Enum("detector", "ed_cst", {"csth", "csth_rsr", "csth_dtd", "csth_rsr_dtd", "ed_cst"},
             "conflict detection between flight paths (semi-simultaneous)")
-      .Enum("batching", "best", {"recursive", "dsatur", "best"}, "grouping of conflict-free UAVs into batches")
+      .Enum("batching", "best", {"recursive", "dsatur", "best"},
+            "grouping of conflict-free UAVs into batches")
       .Double("safety_m", 8.0, 0.1, 1000.0, "paths closer than this conflict [m] (thesis: 8 m)")
       .Double("granularity_m", 2.0, 0.01, 100.0, "CSTH sampling step [m]")
       .Double("search_range_m", 8.0, 0.0, 1000.0, "RSR altitude window [m]")
-      .Double("sa1_height_m", 10.0, 0.0, 1000.0, "first vertical climb, above the ground position [m]")
+      .Double("sa1_height_m", 10.0, 0.0, 1000.0,
+              "first vertical climb, above the ground position [m]")
       .Double("sa2_below_slot_m", 10.0, 0.0, 1000.0, "end of the diagonal, below the slot [m]")
       .Double("speed_mps", 5.0, 0.1, 15.0, "speed of the diagonal and final legs [m/s]")
-      .Double("beacon_period_ms", 200.0, 10.0, 10000.0, "repetition period of every take-off message [ms]")
-      .Double("discovery_timeout_s", 20.0, 0.1, 1e5, "plan with the UAVs heard so far after this [s]")
+      .Double("beacon_period_ms", 200.0, 10.0, 10000.0,
+              "repetition period of every take-off message [ms]")
+      .Double("discovery_timeout_s", 20.0, 0.1, 1e5,
+              "plan with the UAVs heard so far after this [s]")
       .String("next_module", "", "module the UAVs are handed to in their slots (\"\" = stay)");
+  return s;
+}
+
+// Terrain following inside a MUSCOP mission (thesis §7.2; docs/terrain.md).
+std::shared_ptr<Schema> TerrainFollowingSchema() {
+  auto s = std::make_shared<Schema>();
+  s->Bool("enabled", false,
+          "fly every leg on velocity commands that hold each waypoint's up_m above the ground of world.dem")
+      .Double("period_ms", 200.0, 10.0, 10000.0, "T_s: velocity update period [ms] (thesis: 200 ms)")
+      .Double("kp", 1.5, 0.0, 100.0, "K_p: proportional gain on the altitude error [1/s] (thesis: 1.5)")
+      .Double("kd", 1.9, 0.0, 100.0, "K_d: derivative gain [-] (thesis: 1.9)")
+      .Double("max_vertical_mps", 5.0, 0.1, 10.0, "max_v_ver: vertical speed limit [m/s] (thesis: 5)")
+      .Double("max_horizontal_mps", 15.0, 0.1, 30.0, "max_v_hor: speed toward the waypoint [m/s] (thesis: 15)")
+      .Double("stop_fraction", 0.9, 0.0, 1.0, "horizontal speed 0 while |v_z| > this x max_vertical_mps (thesis: 0.9)")
+      .Double("look_ahead_m", 8.0, 0.0, 1000.0, "reference altitude from the DEM this far ahead [m] (thesis: 8 rural, 4 mountain)")
+      .Double("brake_decel_mps2", 2.5, 0.1, 20.0, "approach: speed <= sqrt(2 a d) so that the UAV stops at the waypoint [m/s^2]");
   return s;
 }
 
@@ -282,7 +320,8 @@ std::shared_ptr<Schema> MuscopParams() {
       .Double("landing_scale", 0.2, 0.0, 1.0, "near_master: slaves land at this fraction of their offset from it")
       .Int("reconfigure_at_waypoint", -1, -1, 100000,
            "hand the swarm to reconfigure_module at this waypoint, then fly on in the new formation (-1 = never)")
-      .String("reconfigure_module", "reconfig", "module that reconfigures the swarm mid-air and hands it back");
+      .String("reconfigure_module", "reconfig", "module that reconfigures the swarm mid-air and hands it back")
+      .Map("terrain_following", TerrainFollowingSchema(), "terrain following (thesis §7.2): up_m becomes the height above the ground");
   return s;
 }
 
