@@ -5,11 +5,12 @@ swarmsim_add_test(integration_test
           integration/takeoff_test.cc integration/muscop_test.cc
           integration/muscop_run.cc integration/muscop_split_test.cc integration/muscop_scale_test.cc
           integration/baseline_test.cc integration/terrain_test.cc
+          integration/reconfig_test.cc
   DEPS nlohmann_json::nlohmann_json swarmsim::dem)
 target_compile_definitions(integration_test PRIVATE SWARMSIM_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
                                                    SWARMSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(integration_test swarmsim swarmsim-engine swarmsim-netsim swarmsim-heartbeat swarmsim-takeoff
-                 swarmsim-muscop swarmsim-dem)
+                 swarmsim-muscop swarmsim-dem swarmsim-reconfig)
 
 # Vision landing through engine (camera) + landing module processes.
 swarmsim_add_test(landing_cosim_test
