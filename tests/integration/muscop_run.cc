@@ -17,16 +17,6 @@ MuscopRun RunMuscop(const std::string& scenario, const std::string& tag) {
   return {out, run["metrics"]["muscop"], run};
 }
 
-std::vector<nlohmann::json> Events(const std::string& out, const std::string& kind) {
-  std::vector<nlohmann::json> found;
-  std::istringstream lines(ReadFile(out + "/events.jsonl"));
-  for (std::string line; std::getline(lines, line);) {
-    nlohmann::json e = nlohmann::json::parse(line);
-    if (e["kind"] == kind) found.push_back(e);
-  }
-  return found;
-}
-
 void ExpectBitIdentical(const MuscopRun& a, const MuscopRun& b) {
   for (const char* file : {"events.jsonl", "trajectories.csv", "radio.csv"}) {
     const std::string text = ReadFile(a.out + "/" + file);

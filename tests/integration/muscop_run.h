@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "run_helpers.h"
+
 namespace swarmsim::testing {
 
 /// A finished MUSCOP run.
@@ -17,9 +19,6 @@ struct MuscopRun {
 /// Runs scenarios/muscop/<scenario>.yaml into a fresh folder (named with `tag`); expects exit code
 /// 0.
 MuscopRun RunMuscop(const std::string& scenario, const std::string& tag = "");
-
-/// The events of kind `kind` of the run in `out`, in file order.
-std::vector<nlohmann::json> Events(const std::string& out, const std::string& kind);
 
 /// Expects events.jsonl, trajectories.csv, radio.csv and the metrics of `a` and `b` to be
 /// identical.

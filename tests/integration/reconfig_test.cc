@@ -30,16 +30,6 @@ ReconfigRun RunReconfig(const std::string& scenario, const std::string& tag = ""
   return {out, nlohmann::json::parse(ReadFile(out + "/run.json"))};
 }
 
-std::vector<nlohmann::json> Events(const std::string& out, const std::string& kind) {
-  std::vector<nlohmann::json> found;
-  std::istringstream lines(ReadFile(out + "/events.jsonl"));
-  for (std::string line; std::getline(lines, line);) {
-    nlohmann::json e = nlohmann::json::parse(line);
-    if (e["kind"] == kind) found.push_back(e);
-  }
-  return found;
-}
-
 // Distinct UAV pairs the engine saw closer than near_miss_m.
 std::set<std::pair<int, int>> ClosePairs(const std::string& out) {
   std::set<std::pair<int, int>> pairs;

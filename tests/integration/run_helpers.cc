@@ -90,4 +90,14 @@ int ParticipantPid(const std::string& program, const std::string& out_dir) {
   return -1;
 }
 
+std::vector<nlohmann::json> Events(const std::string& out, const std::string& kind) {
+  std::vector<nlohmann::json> found;
+  std::istringstream lines(ReadFile(out + "/events.jsonl"));
+  for (std::string line; std::getline(lines, line);) {
+    nlohmann::json e = nlohmann::json::parse(line);
+    if (e["kind"] == kind) found.push_back(e);
+  }
+  return found;
+}
+
 }  // namespace swarmsim::testing

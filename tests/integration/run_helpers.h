@@ -1,7 +1,9 @@
 // Helpers of the integration tests: start `swarmsim` as a user would, read its outputs.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace swarmsim::testing {
 
@@ -11,6 +13,9 @@ struct CommandResult {
   std::string output;  ///< stdout and stderr, interleaved
   double wall_s = 0;   ///< how long it took [s]
 };
+
+/// The events of kind `kind` in run folder `out` (events.jsonl), in file order.
+std::vector<nlohmann::json> Events(const std::string& out, const std::string& kind);
 
 /// Runs shell `script` in a private network namespace (tests/netns-exec.sh); `$SWARMSIM`
 /// in it is the swarmsim executable under test.

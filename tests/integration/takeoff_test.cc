@@ -13,16 +13,6 @@
 namespace swarmsim::testing {
 namespace {
 
-std::vector<nlohmann::json> Events(const std::string& out, const std::string& kind) {
-  std::vector<nlohmann::json> found;
-  std::istringstream lines(ReadFile(out + "/events.jsonl"));
-  for (std::string line; std::getline(lines, line);) {
-    nlohmann::json e = nlohmann::json::parse(line);
-    if (e["kind"] == kind) found.push_back(e);
-  }
-  return found;
-}
-
 // Last truth position of every UAV in trajectories.csv.
 std::map<int, std::array<double, 3>> FinalPositions(const std::string& out) {
   std::map<int, std::array<double, 3>> last;
