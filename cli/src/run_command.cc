@@ -184,6 +184,7 @@ void Run::Launch() {
   if (shm_bus_.empty()) {
     transport_ = std::make_unique<cosim::LcmTransport>(url_, cosim::LcmTransport::Role::kCoordinator);
   } else {
+    cosim::ShmTransport::RemoveAbandoned();  // left by runs whose coordinator was killed
     transport_ = std::make_unique<cosim::ShmTransport>(shm_bus_, cosim::ShmTransport::Role::kCoordinator);
   }
   if (options_.bus_loss > 0) {

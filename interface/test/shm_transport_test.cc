@@ -131,6 +131,25 @@ TEST(ShmTransport, TheCoordinatorRemovesTheSegment) {
   EXPECT_THROW(ShmTransport(name, ShmTransport::Role::kParticipant), std::runtime_error);
 }
 
+// A coordinator that dies without its destructor (SIGKILL) leaves its segment;
+// the next coordinator removes it, and leaves the segments of live ones alone.
+TEST(ShmTransport, AbandonedSegmentsAreRemoved) {
+  const std::string live = UniqueName("live");
+  const std::string dead = UniqueName("dead");
+  ShmTransport mine(live, ShmTransport::Role::kCoordinator, 1 << 16);
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    new ShmTransport(dead, ShmTransport::Role::kCoordinator, 1 << 16);  // never destroyed
+    ::_exit(0);
+  }
+  ASSERT_EQ(::waitpid(child, nullptr, 0), child);
+  ASSERT_NO_THROW(ShmTransport(dead, ShmTransport::Role::kParticipant));  // still there
+  EXPECT_GE(ShmTransport::RemoveAbandoned(), 1);
+  EXPECT_THROW(ShmTransport(dead, ShmTransport::Role::kParticipant), std::runtime_error);
+  EXPECT_NO_THROW(ShmTransport(live, ShmTransport::Role::kParticipant));
+}
+
 // A child process answers every STEP with a data message and a READY; the
 // parent sleeps in Poll and must be woken by each READY, 1000 round trips, and
 // must find the data that came before it.

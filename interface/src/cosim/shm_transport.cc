@@ -8,8 +8,11 @@
 #include <sys/syscall.h>
 #include <unistd.h>
 
+#include <signal.h>
+
 #include <atomic>
 #include <cerrno>
+#include <filesystem>
 #include <cstring>
 #include <regex>
 #include <stdexcept>
@@ -42,6 +45,7 @@ struct Header {
   std::atomic<std::uint64_t> magic;     // kMagic once the creator has set the segment up
   std::uint64_t ring_bytes;
   std::int32_t creator_pid;
+  std::uint64_t creator_pid_namespace;  // inode of the creator's PID namespace (its pid means nothing elsewhere)
   pthread_mutex_t write_lock;           // process-shared, robust
   std::atomic<std::uint64_t> reserved;  // end of the record being written (absolute offset)
   std::atomic<std::uint64_t> committed;  // end of the last complete record (absolute offset)
@@ -56,6 +60,12 @@ struct RecordHeader {
   std::uint32_t padding;      // 1 for a padding record (skips to the ring's end)
 };
 static_assert(sizeof(RecordHeader) == kAlign);
+
+// Inode of this process's PID namespace (0 if /proc does not say).
+std::uint64_t PidNamespace() {
+  struct stat st {};
+  return ::stat("/proc/self/ns/pid", &st) == 0 ? static_cast<std::uint64_t>(st.st_ino) : 0;
+}
 
 std::size_t AlignUp(std::size_t n) { return (n + kAlign - 1) / kAlign * kAlign; }
 
@@ -251,6 +261,7 @@ ShmTransport::ShmTransport(const std::string& name, Role role, std::size_t ring_
     // A fresh tmpfs file is zero-filled: the atomics and slots start at 0.
     m.header->ring_bytes = ring_bytes;
     m.header->creator_pid = static_cast<std::int32_t>(::getpid());
+    m.header->creator_pid_namespace = PidNamespace();
     pthread_mutexattr_t attr;
     pthread_mutexattr_init(&attr);
     pthread_mutexattr_setpshared(&attr, PTHREAD_PROCESS_SHARED);
@@ -358,6 +369,35 @@ int ShmTransport::Poll(std::chrono::microseconds timeout) {
     Futex(&s.wake, FUTEX_WAIT, seen, &wait);
     s.sleeping.store(0, std::memory_order_relaxed);
   }
+}
+
+int ShmTransport::RemoveAbandoned() {
+  int removed = 0;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator("/dev/shm", error)) {
+    const std::string name = entry.path().filename().string();
+    if (!name.starts_with("swarmsim-")) continue;
+    const int fd = ::shm_open(SegmentPath(name).c_str(), O_RDONLY, 0);
+    if (fd < 0) continue;
+    struct stat st {};
+    pid_t creator = 0;
+    if (::fstat(fd, &st) == 0 && static_cast<std::size_t>(st.st_size) >= sizeof(Header)) {
+      void* base = ::mmap(nullptr, sizeof(Header), PROT_READ, MAP_SHARED, fd, 0);
+      if (base != MAP_FAILED) {
+        const Header* h = static_cast<const Header*>(base);
+        if (h->magic.load(std::memory_order_acquire) == kMagic && h->creator_pid_namespace == PidNamespace()) {
+          creator = h->creator_pid;
+        }
+        ::munmap(base, sizeof(Header));
+      }
+    }
+    ::close(fd);
+    // A segment still being set up (no magic yet) or made in another PID namespace: left alone.
+    if (creator > 0 && ::kill(creator, 0) != 0 && errno == ESRCH && ::shm_unlink(SegmentPath(name).c_str()) == 0) {
+      ++removed;
+    }
+  }
+  return removed;
 }
 
 std::uint64_t ShmTransport::overrun_count() const { return impl_->overruns; }

@@ -43,6 +43,10 @@ class ShmTransport final : public Transport {
   void Subscribe(const std::string& channel) override;
   int Poll(std::chrono::microseconds timeout) override;
 
+  /// Removes the segments in /dev/shm ("swarmsim-*") whose creating process has
+  /// died without removing them (a coordinator killed by SIGKILL). Returns how many.
+  static int RemoveAbandoned();
+
   /// Messages this reader lost because the ring overtook it (for tests and logs).
   std::uint64_t overrun_count() const;
 
