@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "swarmsim/agent/commands.h"
 #include "swarmsim/uav_state_t.hpp"
 
 namespace swarmsim::heartbeat {
@@ -15,12 +16,6 @@ std::vector<std::uint8_t> Encode(std::int32_t id, std::int32_t seq, int size) {
   std::memcpy(data.data(), &id, sizeof id);
   std::memcpy(data.data() + sizeof id, &seq, sizeof seq);
   return data;
-}
-
-uav_command_t Command(std::int8_t kind) {
-  uav_command_t c{};
-  c.kind = kind;
-  return c;
 }
 
 }  // namespace
@@ -45,9 +40,9 @@ void HeartbeatAgent::Step(const agent::Tick& tick, agent::Actions& act) {
       if (own.t_ns >= 0 && own.owned && own.mode == uav_state_t::MODE_HOLD) {
         phase_ = Phase::kClimbing;  // handed over in the air by an earlier phase
       } else if (own.t_ns >= 0 && own.owned) {
-        uav_command_t takeoff = Command(uav_command_t::TAKEOFF);
+        uav_command_t takeoff = agent::SimpleCommand(uav_command_t::TAKEOFF);
         takeoff.altitude_m = params_.takeoff_altitude_m;
-        act.Command(tick.t_begin_ns, Command(uav_command_t::ARM));
+        act.Command(tick.t_begin_ns, agent::SimpleCommand(uav_command_t::ARM));
         act.Command(tick.t_begin_ns, takeoff);
         phase_ = Phase::kClimbing;
       }
@@ -68,7 +63,7 @@ void HeartbeatAgent::Step(const agent::Tick& tick, agent::Actions& act) {
         next_beat_ns_ += params_.period_ns;
       }
       if (tick.t_begin_ns >= land_at_ns_) {
-        act.Command(tick.t_begin_ns, Command(uav_command_t::LAND));
+        act.Command(tick.t_begin_ns, agent::SimpleCommand(uav_command_t::LAND));
         act.Event(tick.t_begin_ns, "land_sent", {{"heartbeats_sent", sent_}});
         phase_ = Phase::kLanding;
       }

@@ -3,24 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "swarmsim/agent/commands.h"
 #include "swarmsim/uav_state_t.hpp"
 
 namespace swarmsim::muscop {
 
 namespace {
-
-uav_command_t Simple(std::int8_t kind) {
-  uav_command_t c{};
-  c.kind = kind;
-  return c;
-}
-
-uav_command_t Goto(const Enu& target, double speed_mps) {
-  uav_command_t c = Simple(uav_command_t::GOTO);
-  for (int i = 0; i < 3; ++i) c.target_m[i] = target[static_cast<std::size_t>(i)];
-  c.speed_mps = speed_mps;
-  return c;
-}
 
 double Seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
 
@@ -52,7 +40,7 @@ void MuscopAgent::FlyTo(std::int64_t t_ns, const Enu& target, agent::Actions& ac
     command_ns_ = t_ns;
     terrain_->FlyTo(target);
   } else {
-    Command(t_ns, Goto(target, params_.speed_mps), act);
+    Command(t_ns, agent::GotoCommand(target, params_.speed_mps), act);
   }
 }
 
@@ -240,9 +228,9 @@ void MuscopAgent::StartFlight(std::int64_t t_ns, agent::Actions& act) {
   current_ = 0;
   const Enu& wp0 = waypoints_m_.front();
   if (params_.start == Start::kGround) {
-    uav_command_t takeoff = Simple(uav_command_t::TAKEOFF);
+    uav_command_t takeoff = agent::SimpleCommand(uav_command_t::TAKEOFF);
     takeoff.altitude_m = -AltitudeError(wp0);
-    Command(t_ns, Simple(uav_command_t::ARM), act);
+    Command(t_ns, agent::SimpleCommand(uav_command_t::ARM), act);
     Command(t_ns, takeoff, act);
     stage_ = Stage::kClimb;
   } else {
@@ -350,7 +338,7 @@ void MuscopAgent::Leave(const agent::Tick& tick, agent::Actions& act) {
     stage_ = Stage::kToLanding;
   } else {
     if (terrain_) terrain_->Stop();
-    Command(t, Simple(uav_command_t::LAND), act);
+    Command(t, agent::SimpleCommand(uav_command_t::LAND), act);
     stage_ = Stage::kLanding;
   }
   act.Event(t, "muscop_landing", {{"master", master_},
@@ -363,7 +351,7 @@ void MuscopAgent::Land(const agent::Tick& tick, agent::Actions& act) {
   if (stage_ == Stage::kToLanding) {
     if (!Reached(tick, landing_target_m_)) return;
     if (terrain_) terrain_->Stop();
-    Command(t, Simple(uav_command_t::LAND), act);
+    Command(t, agent::SimpleCommand(uav_command_t::LAND), act);
     stage_ = Stage::kLanding;
     return;
   }

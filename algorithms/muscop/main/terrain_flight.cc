@@ -3,7 +3,7 @@
 #include <cmath>
 #include <utility>
 
-#include "swarmsim/uav_command_t.hpp"
+#include "swarmsim/agent/commands.h"
 
 namespace swarmsim::muscop {
 
@@ -27,10 +27,7 @@ void TerrainFlight::Step(const agent::Tick& tick, agent::Actions& act) {
   const auto& p = tick.own.position_m;
   const terrain::FollowStep step =
       terrain::FollowUpdate(params_, *dem_, p, {target_m_[0], target_m_[1]}, target_m_[2], state_);
-  uav_command_t c{};
-  c.kind = uav_command_t::VELOCITY;
-  for (int i = 0; i < 3; ++i) c.velocity_mps[i] = step.velocity_mps[static_cast<std::size_t>(i)];
-  act.Command(next_update_ns_, c);
+  act.Command(next_update_ns_, agent::VelocityCommand(step.velocity_mps));
   next_update_ns_ += period_ns_;
   // Figures, one sample per update (the thesis measures every 200 ms).
   const double error_m = GroundM(p[0], p[1]) + target_m_[2] - p[2];

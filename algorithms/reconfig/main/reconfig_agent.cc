@@ -3,25 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "swarmsim/agent/commands.h"
 #include "swarmsim/uav_state_t.hpp"
 
 namespace swarmsim::reconfig {
 namespace {
-
-uav_command_t Simple(std::int8_t kind) {
-  uav_command_t c{};
-  c.kind = kind;
-  return c;
-}
-
-uav_command_t Goto(const Vec3& target, double speed_mps) {
-  uav_command_t c = Simple(uav_command_t::GOTO);
-  c.target_m[0] = target.x;
-  c.target_m[1] = target.y;
-  c.target_m[2] = target.z;
-  c.speed_mps = speed_mps;
-  return c;
-}
 
 double Seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
 
@@ -91,7 +77,7 @@ void ReconfigAgent::Begin(const agent::Tick& tick, agent::Actions& act) {
     pass_on_["resume_waypoint"] = pending_->detail["resume_waypoint"];
   }
   phase_ = Phase::kGather;
-  Command(tick.t_begin_ns, Simple(uav_command_t::HOLD), act);
+  Command(tick.t_begin_ns, agent::SimpleCommand(uav_command_t::HOLD), act);
   act.Event(tick.t_begin_ns, "reconfig_start", {{"master", master_}, {"uavs", candidates_.size()}});
 }
 
@@ -176,7 +162,10 @@ void ReconfigAgent::StartStage(std::uint8_t stage, std::int64_t t_ns, agent::Act
   const Vec3 slot{target_m_.x, target_m_.y, start_m_.z};
   const Vec3 goal = stage == 1 ? start_m_ + up : stage == 2 ? slot + up : slot;
   goal_m_ = goal;
-  Command(t_ns, Goto(goal, stage == 2 ? params_.speed_mps : params_.vertical_speed_mps), act);
+  Command(t_ns,
+          agent::GotoCommand({goal.x, goal.y, goal.z},
+                             stage == 2 ? params_.speed_mps : params_.vertical_speed_mps),
+          act);
   act.Event(t_ns, "reconfig_stage_start", {{"stage", StageName(static_cast<Stage>(stage - 1))}});
   if (IsMaster()) {
     stage_acked_ = {};
@@ -244,7 +233,7 @@ void ReconfigAgent::Finish(const agent::Tick& tick, agent::Actions& act) {
   const std::int64_t t = tick.t_begin_ns;
   if (t < leave_ns_) return;
   if (params_.next_module.empty()) {
-    Command(t, Simple(uav_command_t::LAND), act);
+    Command(t, agent::SimpleCommand(uav_command_t::LAND), act);
     phase_ = Phase::kLanding;
     return;
   }

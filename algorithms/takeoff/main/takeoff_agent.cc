@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "swarmsim/agent/commands.h"
 #include "swarmsim/formation/ground_layout.h"
 #include "swarmsim/formation/groups.h"
 #include "swarmsim/uav_state_t.hpp"
@@ -19,16 +20,6 @@ double ThreadCpuSeconds() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
-}
-
-uav_command_t Goto(const Vec3& target, double speed_mps) {
-  uav_command_t c{};
-  c.kind = uav_command_t::GOTO;
-  c.target_m[0] = target.x;
-  c.target_m[1] = target.y;
-  c.target_m[2] = target.z;
-  c.speed_mps = speed_mps;
-  return c;
 }
 
 }  // namespace
@@ -212,12 +203,12 @@ void TakeoffAgent::Fly(const agent::Tick& tick, agent::Actions& act) {
       if (!Reached(own, path_.vertex[1])) return;
       at_sa1_reported_ = true;
       if (master_) at_sa1_.insert(id_);
-      act.Command(t, Goto(path_.vertex[2], params_.speed_mps));
+      act.Command(t, agent::GotoCommand({path_.vertex[2].x, path_.vertex[2].y, path_.vertex[2].z}, params_.speed_mps));
       stage_ = Stage::kDiagonal;
       break;
     case Stage::kDiagonal:
       if (!Reached(own, path_.vertex[2])) return;
-      act.Command(t, Goto(path_.vertex[3], params_.speed_mps));
+      act.Command(t, agent::GotoCommand({path_.vertex[3].x, path_.vertex[3].y, path_.vertex[3].z}, params_.speed_mps));
       stage_ = Stage::kFinal;
       break;
     case Stage::kFinal:
