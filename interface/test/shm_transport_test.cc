@@ -45,9 +45,9 @@ TEST(ShmTransport, DeliversSubscribedChannelsOnlyInOrder) {
   participant.Subscribe("SWARMSIM/r1/STEP");
   participant.Subscribe("SWARMSIM/r1/DATA.*");
   coordinator.Publish("SWARMSIM/r1/STEP", Bytes(10, 1));
-  coordinator.Publish("SWARMSIM/r1/READY", Bytes(10, 2));      // not subscribed
-  coordinator.Publish("SWARMSIM/r1/DATA_A", Bytes(0, 3));      // empty payload
-  coordinator.Publish("SWARMSIM/r2/STEP", Bytes(10, 4));       // another run
+  coordinator.Publish("SWARMSIM/r1/READY", Bytes(10, 2));  // not subscribed
+  coordinator.Publish("SWARMSIM/r1/DATA_A", Bytes(0, 3));  // empty payload
+  coordinator.Publish("SWARMSIM/r2/STEP", Bytes(10, 4));   // another run
   coordinator.Publish("SWARMSIM/r1/DATA_B", Bytes(5000, 5));
   EXPECT_EQ(participant.Poll(0us), 3);
   ASSERT_EQ(got.size(), 3u);
@@ -70,7 +70,8 @@ TEST(ShmTransport, WrapsAroundTheRingWithoutLosingBytes) {
   // 200 messages of odd sizes through a 64 KiB ring, read every few messages.
   std::size_t expected = 0;
   for (int k = 0; k < 200; ++k) {
-    coordinator.Publish("C" + std::to_string(k), Bytes(997 + 13 * (k % 7), static_cast<std::uint8_t>(k)));
+    coordinator.Publish("C" + std::to_string(k),
+                        Bytes(997 + 13 * (k % 7), static_cast<std::uint8_t>(k)));
     if (k % 5 == 4) expected += participant.Poll(0us);
   }
   expected += participant.Poll(0us);
@@ -114,14 +115,16 @@ TEST(ShmTransport, ErrorsNameTheSegment) {
     ShmTransport twice(name, ShmTransport::Role::kCoordinator, 1 << 16);
     FAIL() << "created the same segment twice";
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), "cannot create the shared-memory bus /dev/shm/" + name + ": File exists");
+    EXPECT_EQ(std::string(e.what()),
+              "cannot create the shared-memory bus /dev/shm/" + name + ": File exists");
   }
   try {
     coordinator.Publish("BIG", Bytes(20000, 0));
     FAIL() << "published more than a quarter of the ring";
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "message of 20000 bytes on BIG does not fit the shared-memory bus (ring 65536 bytes)");
+    EXPECT_EQ(
+        std::string(e.what()),
+        "message of 20000 bytes on BIG does not fit the shared-memory bus (ring 65536 bytes)");
   }
 }
 

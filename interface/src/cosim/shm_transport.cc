@@ -3,17 +3,17 @@
 #include <fcntl.h>
 #include <linux/futex.h>
 #include <pthread.h>
+#include <signal.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
 #include <sys/syscall.h>
 #include <unistd.h>
 
-#include <signal.h>
-
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
-#include <filesystem>
 #include <cstring>
+#include <filesystem>
 #include <regex>
 #include <stdexcept>
 #include <unordered_map>
@@ -42,12 +42,13 @@ struct ReaderSlot {
 };
 
 struct Header {
-  std::atomic<std::uint64_t> magic;     // kMagic once the creator has set the segment up
+  std::atomic<std::uint64_t> magic;  // kMagic once the creator has set the segment up
   std::uint64_t ring_bytes;
   std::int32_t creator_pid;
-  std::uint64_t creator_pid_namespace;  // inode of the creator's PID namespace (its pid means nothing elsewhere)
-  pthread_mutex_t write_lock;           // process-shared, robust
-  std::atomic<std::uint64_t> reserved;  // end of the record being written (absolute offset)
+  std::uint64_t creator_pid_namespace;   // inode of the creator's PID namespace (its pid means
+                                         // nothing elsewhere)
+  pthread_mutex_t write_lock;            // process-shared, robust
+  std::atomic<std::uint64_t> reserved;   // end of the record being written (absolute offset)
   std::atomic<std::uint64_t> committed;  // end of the last complete record (absolute offset)
   ReaderSlot slots[ShmTransport::kMaxReaders];
 };
@@ -57,7 +58,7 @@ struct RecordHeader {
   std::uint32_t total;        // bytes including this header and padding
   std::uint32_t channel_len;  // 0 for a padding record
   std::uint32_t data_len;
-  std::uint32_t padding;      // 1 for a padding record (skips to the ring's end)
+  std::uint32_t padding;  // 1 for a padding record (skips to the ring's end)
 };
 static_assert(sizeof(RecordHeader) == kAlign);
 
@@ -72,16 +73,21 @@ std::size_t AlignUp(std::size_t n) { return (n + kAlign - 1) / kAlign * kAlign; 
 std::string SegmentPath(const std::string& name) { return "/" + name; }
 
 std::runtime_error SystemError(const std::string& what, const std::string& name) {
-  return std::runtime_error(what + " shared-memory bus /dev/shm/" + name + ": " + std::strerror(errno));
+  return std::runtime_error(what + " shared-memory bus /dev/shm/" + name + ": " +
+                            std::strerror(errno));
 }
 
 long Futex(std::atomic<std::uint32_t>* word, int op, std::uint32_t value, const timespec* timeout) {
-  return ::syscall(SYS_futex, reinterpret_cast<std::uint32_t*>(word), op, value, timeout, nullptr, 0);
+  return ::syscall(SYS_futex, reinterpret_cast<std::uint32_t*>(word), op, value, timeout, nullptr,
+                   0);
 }
 
-// Full-name match of an LCM channel pattern (LCM anchors its regular expressions).
-bool Matches(const std::regex& pattern, std::string_view channel) {
-  return std::regex_match(channel.begin(), channel.end(), pattern);
+// True if one of the LCM channel patterns matches the whole name (LCM anchors its
+// regular expressions).
+bool MatchesAny(const std::vector<std::regex>& patterns, std::string_view channel) {
+  return std::any_of(patterns.begin(), patterns.end(), [&](const std::regex& pattern) {
+    return std::regex_match(channel.begin(), channel.end(), pattern);
+  });
 }
 
 // Only the lockstep's control messages wake a sleeping reader. Data of step k
@@ -91,7 +97,8 @@ bool Matches(const std::regex& pattern, std::string_view channel) {
 // per step went from 210 to 140-150 us per step without those wakes). A resent
 // message is found at the requester's next poll (its retry interval).
 bool WakesReaders(std::string_view channel) {
-  for (const std::string_view control : {channels::kStep, channels::kReady, channels::kHello, channels::kResend}) {
+  for (const std::string_view control :
+       {channels::kStep, channels::kReady, channels::kHello, channels::kResend}) {
     if (channel.size() > control.size() && channel.ends_with(control) &&
         channel[channel.size() - control.size() - 1] == '/') {
       return true;
@@ -129,11 +136,13 @@ struct ShmTransport::Impl {
   ReaderSlot& slot() { return header->slots[slot_index]; }
 
   bool SlotWants(int k, const std::string& channel, std::vector<SlotMatch>& cache);
+  // Wakes the sleeping readers subscribed to `channel` (a control channel, WakesReaders).
   void WakeSubscribers(const std::string& channel);
   int Drain();
 };
 
-bool ShmTransport::Impl::SlotWants(int k, const std::string& channel, std::vector<SlotMatch>& cache) {
+bool ShmTransport::Impl::SlotWants(int k, const std::string& channel,
+                                   std::vector<SlotMatch>& cache) {
   ReaderSlot& s = header->slots[k];
   const std::uint32_t generation = s.generation.load(std::memory_order_acquire);
   if (generation % 2 == 1) return true;  // being written: wake to be safe
@@ -149,14 +158,12 @@ bool ShmTransport::Impl::SlotWants(int k, const std::string& channel, std::vecto
     foreign_patterns[k] = std::move(patterns);
     foreign_generation[k] = generation;
   }
-  bool wants = false;
-  for (const std::regex& pattern : foreign_patterns[k]) wants = wants || Matches(pattern, channel);
+  const bool wants = MatchesAny(foreign_patterns[k], channel);
   m = {generation, wants};
   return wants;
 }
 
 void ShmTransport::Impl::WakeSubscribers(const std::string& channel) {
-  if (!WakesReaders(channel)) return;
   std::vector<SlotMatch>& cache = slot_matches.try_emplace(channel, kMaxReaders).first->second;
   for (int k = 0; k < kMaxReaders; ++k) {
     ReaderSlot& s = header->slots[k];
@@ -204,11 +211,10 @@ int ShmTransport::Impl::Drain() {
       continue;
     }
     auto [it, fresh] = wanted.try_emplace(channel, false);
-    if (fresh) {
-      for (const std::regex& pattern : subscriptions) it->second = it->second || Matches(pattern, channel);
-    }
+    if (fresh) it->second = MatchesAny(subscriptions, channel);
     if (it->second && handler) {
-      scratch.assign(at + sizeof rh + rh.channel_len, at + sizeof rh + rh.channel_len + rh.data_len);
+      scratch.assign(at + sizeof rh + rh.channel_len,
+                     at + sizeof rh + rh.channel_len + rh.data_len);
       if (!intact()) {
         overrun();
         continue;
@@ -272,7 +278,8 @@ ShmTransport::ShmTransport(const std::string& name, Role role, std::size_t ring_
   } else if (m.header->magic.load(std::memory_order_acquire) != kMagic ||
              AlignUp(sizeof(Header)) + m.header->ring_bytes != m.mapped_bytes) {
     ::munmap(base, m.mapped_bytes);
-    throw std::runtime_error("shared-memory bus /dev/shm/" + name + " is not a swarmsim bus (or not ready)");
+    throw std::runtime_error("shared-memory bus /dev/shm/" + name +
+                             " is not a swarmsim bus (or not ready)");
   }
   for (int k = 0; k < kMaxReaders && m.slot_index < 0; ++k) {
     std::uint32_t expected = 0;
@@ -303,9 +310,9 @@ void ShmTransport::Publish(std::string_view channel, std::span<const std::uint8_
   Header& h = *m.header;
   const std::size_t need = AlignUp(sizeof(RecordHeader) + channel.size() + data.size());
   if (need > h.ring_bytes / 4) {
-    throw std::runtime_error("message of " + std::to_string(data.size()) + " bytes on " + std::string(channel) +
-                             " does not fit the shared-memory bus (ring " + std::to_string(h.ring_bytes) +
-                             " bytes)");
+    throw std::runtime_error("message of " + std::to_string(data.size()) + " bytes on " +
+                             std::string(channel) + " does not fit the shared-memory bus (ring " +
+                             std::to_string(h.ring_bytes) + " bytes)");
   }
   if (pthread_mutex_lock(&h.write_lock) == EOWNERDEAD) {
     // A writer died holding the lock; its record was never committed.
@@ -321,14 +328,15 @@ void ShmTransport::Publish(std::string_view channel, std::span<const std::uint8_
     pos += to_end;
   }
   std::uint8_t* at = m.ring + pos % h.ring_bytes;
-  const RecordHeader rh{static_cast<std::uint32_t>(need), static_cast<std::uint32_t>(channel.size()),
+  const RecordHeader rh{static_cast<std::uint32_t>(need),
+                        static_cast<std::uint32_t>(channel.size()),
                         static_cast<std::uint32_t>(data.size()), 0};
   std::memcpy(at, &rh, sizeof rh);
   std::memcpy(at + sizeof rh, channel.data(), channel.size());
   if (!data.empty()) std::memcpy(at + sizeof rh + channel.size(), data.data(), data.size());
   h.committed.store(pos + need, std::memory_order_seq_cst);
   pthread_mutex_unlock(&h.write_lock);
-  m.WakeSubscribers(std::string(channel));
+  if (WakesReaders(channel)) m.WakeSubscribers(std::string(channel));
 }
 
 void ShmTransport::SetHandler(Handler handler) { impl_->handler = std::move(handler); }
@@ -336,8 +344,10 @@ void ShmTransport::SetHandler(Handler handler) { impl_->handler = std::move(hand
 void ShmTransport::Subscribe(const std::string& channel) {
   Impl& m = *impl_;
   ReaderSlot& s = m.slot();
-  if (s.pattern_count >= static_cast<std::uint32_t>(kMaxPatterns) || channel.size() >= kPatternBytes) {
-    throw std::runtime_error("shared-memory bus: too many or too long subscriptions (" + channel + ")");
+  if (s.pattern_count >= static_cast<std::uint32_t>(kMaxPatterns) ||
+      channel.size() >= kPatternBytes) {
+    throw std::runtime_error("shared-memory bus: too many or too long subscriptions (" + channel +
+                             ")");
   }
   m.subscriptions.emplace_back(channel);
   m.wanted.clear();
@@ -365,7 +375,8 @@ int ShmTransport::Poll(std::chrono::microseconds timeout) {
       return 0;
     }
     const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(left).count();
-    const timespec wait{static_cast<time_t>(ns / 1'000'000'000), static_cast<long>(ns % 1'000'000'000)};
+    const timespec wait{static_cast<time_t>(ns / 1'000'000'000),
+                        static_cast<long>(ns % 1'000'000'000)};
     Futex(&s.wake, FUTEX_WAIT, seen, &wait);
     s.sleeping.store(0, std::memory_order_relaxed);
   }
@@ -385,7 +396,8 @@ int ShmTransport::RemoveAbandoned() {
       void* base = ::mmap(nullptr, sizeof(Header), PROT_READ, MAP_SHARED, fd, 0);
       if (base != MAP_FAILED) {
         const Header* h = static_cast<const Header*>(base);
-        if (h->magic.load(std::memory_order_acquire) == kMagic && h->creator_pid_namespace == PidNamespace()) {
+        if (h->magic.load(std::memory_order_acquire) == kMagic &&
+            h->creator_pid_namespace == PidNamespace()) {
           creator = h->creator_pid;
         }
         ::munmap(base, sizeof(Header));
@@ -393,7 +405,8 @@ int ShmTransport::RemoveAbandoned() {
     }
     ::close(fd);
     // A segment still being set up (no magic yet) or made in another PID namespace: left alone.
-    if (creator > 0 && ::kill(creator, 0) != 0 && errno == ESRCH && ::shm_unlink(SegmentPath(name).c_str()) == 0) {
+    if (creator > 0 && ::kill(creator, 0) != 0 && errno == ESRCH &&
+        ::shm_unlink(SegmentPath(name).c_str()) == 0) {
       ++removed;
     }
   }
