@@ -234,5 +234,37 @@ TEST(ShmTransport, DataAloneDoesNotWakeASleeper) {
   ::waitpid(child, nullptr, 0);
 }
 
+// PollFor(n) sleeps through the first n - 1 control messages and wakes at the
+// n-th: the coordinator waiting for four READYs wakes once, not four times.
+TEST(ShmTransport, PollForWakesAtTheNthControlMessage) {
+  const std::string name = UniqueName("pollfor");
+  ShmTransport parent(name, ShmTransport::Role::kCoordinator, 1 << 20);
+  std::vector<Received> got;
+  Collect(parent, got);
+  parent.Subscribe("R/READY");
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    {
+      ShmTransport sender(name, ShmTransport::Role::kParticipant);
+      ::usleep(50'000);  // let the parent fall asleep
+      sender.Publish("R/READY", Bytes(4, 1));
+      sender.Publish("R/READY", Bytes(4, 2));
+      ::usleep(200'000);
+      sender.Publish("R/READY", Bytes(4, 3));
+    }
+    ::_exit(0);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const int n = parent.PollFor(5s, 3);
+  const auto waited = std::chrono::steady_clock::now() - start;
+  EXPECT_EQ(n, 3);
+  ASSERT_EQ(got.size(), 3u);
+  EXPECT_EQ(got[2].data, Bytes(4, 3));
+  EXPECT_GE(waited, 250ms);  // the first two did not wake it
+  EXPECT_LT(waited, 4s);     // the third did
+  ::waitpid(child, nullptr, 0);
+}
+
 }  // namespace
 }  // namespace swarmsim::cosim

@@ -36,8 +36,9 @@ Coordinator::Coordinator(CoordinatorOptions options, Transport& transport)
   } else {
     for (const std::string& channel : options_.observe) transport_.Subscribe(prefix_ + channel);
   }
-  transport_.SetHandler(
-      [this](std::string_view channel, std::span<const std::uint8_t> data) { OnMessage(channel, data); });
+  transport_.SetHandler([this](std::string_view channel, std::span<const std::uint8_t> data) {
+    OnMessage(channel, data);
+  });
 }
 
 const std::string& Coordinator::NameOf(std::int32_t id) const {
@@ -56,7 +57,8 @@ void Coordinator::OnMessage(std::string_view channel, std::span<const std::uint8
     if (DecodeAs(data, &hello)) pids_[hello.sender] = hello.pid;
   } else if (name == channels::kReady) {
     cosim_ready_t ready;
-    if (DecodeAs(data, &ready) && ready.step == current_step_) readies_.try_emplace(ready.sender, ready);
+    if (DecodeAs(data, &ready) && ready.step == current_step_)
+      readies_.try_emplace(ready.sender, ready);
   } else if (name != channels::kStep && name != channels::kResend) {
     Message message{std::string(name), {}, {}};
     if (!inbox_.Watches(message.channel)) return;
@@ -66,8 +68,8 @@ void Coordinator::OnMessage(std::string_view channel, std::span<const std::uint8
   }
 }
 
-void Coordinator::PollOnce(std::chrono::microseconds timeout) {
-  transport_.Poll(timeout);
+void Coordinator::PollOnce(std::chrono::microseconds timeout, int control_messages) {
+  transport_.PollFor(timeout, control_messages);
   if (on_poll) on_poll();
 }
 
@@ -102,7 +104,10 @@ void Coordinator::WaitForReadies(const Window& window, std::int8_t command,
   auto retry = options_.retry_interval;
   auto next_retry = sent + retry;
   while (readies_.size() < options_.participants.size()) {
-    PollOnce(std::chrono::microseconds(500));
+    // Asleep until every missing READY can be in (on the shared-memory bus: one
+    // wake-up per step instead of one per participant).
+    PollOnce(std::chrono::microseconds(500),
+             static_cast<int>(options_.participants.size() - readies_.size()));
     auto now = Clock::now();
     if (now - sent > options_.participant_timeout) {
       for (const ParticipantInfo& p : options_.participants) {
@@ -139,8 +144,8 @@ void Coordinator::WaitForData(std::int64_t step, const Manifest& manifest) {
 
 void Coordinator::Pace(std::int64_t t_ns, Clock::time_point wall_start) {
   if (options_.realtime_factor <= 0) return;
-  auto due = wall_start + std::chrono::nanoseconds(
-                              static_cast<std::int64_t>(t_ns / options_.realtime_factor));
+  auto due = wall_start +
+             std::chrono::nanoseconds(static_cast<std::int64_t>(t_ns / options_.realtime_factor));
   while (Clock::now() < due) {
     auto left = std::chrono::duration_cast<std::chrono::microseconds>(due - Clock::now());
     PollOnce(std::min(left, std::chrono::microseconds(50'000)));
@@ -150,13 +155,14 @@ void Coordinator::Pace(std::int64_t t_ns, Clock::time_point wall_start) {
 RunResult Coordinator::Run() {
   WaitForHellos();
   RunResult result;
-  const std::int64_t last_step = std::max<std::int64_t>(
-      1, (options_.end_ns + options_.step_ns - 1) / options_.step_ns) - 1;
+  const std::int64_t last_step =
+      std::max<std::int64_t>(1, (options_.end_ns + options_.step_ns - 1) / options_.step_ns) - 1;
   auto wall_start = Clock::now();
   Manifest previous;
   bool finish_now = false;
   for (std::int64_t k = 0;; ++k) {
-    Window window{k, k * options_.step_ns, (k + 1) * options_.step_ns, k == last_step || finish_now};
+    Window window{k, k * options_.step_ns, (k + 1) * options_.step_ns,
+                  k == last_step || finish_now};
     std::int8_t command = window.final ? cosim_step_t::FINISH : cosim_step_t::RUN;
     Pace(window.t_begin_ns, wall_start);
     current_step_ = k;

@@ -24,4 +24,8 @@ void LossyTransport::SetHandler(Handler handler) {
 
 int LossyTransport::Poll(std::chrono::microseconds timeout) { return inner_->Poll(timeout); }
 
+int LossyTransport::PollFor(std::chrono::microseconds timeout, int control_messages) {
+  return inner_->PollFor(timeout, control_messages);
+}
+
 }  // namespace swarmsim::cosim

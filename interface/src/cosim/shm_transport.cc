@@ -36,6 +36,8 @@ struct ReaderSlot {
   std::atomic<std::uint32_t> in_use;      // 0 free, 1 taken (claimed by compare-exchange)
   std::atomic<std::uint32_t> wake;        // futex word, bumped by publishers
   std::atomic<std::uint32_t> sleeping;    // 1 while the owner waits on `wake`
+  std::atomic<std::uint32_t> sleep_base;  // `wake` when the owner went to sleep
+  std::atomic<std::uint32_t> wake_after;  // wake the sleeper at `wake` - sleep_base >= this
   std::atomic<std::uint32_t> generation;  // bumped when the patterns change; odd while writing
   std::uint32_t pattern_count;
   char patterns[kMaxPatterns][kPatternBytes];
@@ -107,6 +109,20 @@ bool WakesReaders(std::string_view channel) {
   return false;
 }
 
+// Takes the ring's write lock. A writer holds it for one copy (microseconds),
+// so a contending writer first retries for about as long before it sleeps in
+// the kernel (a sleep and wake-up cost more than the wait). Returns what
+// pthread_mutex_lock returns (EOWNERDEAD included).
+int LockWriter(pthread_mutex_t* lock) {
+  constexpr int kTries = 200;
+  for (int i = 0; i < kTries; ++i) {
+    const int result = pthread_mutex_trylock(lock);
+    if (result != EBUSY) return result;
+    __builtin_ia32_pause();
+  }
+  return pthread_mutex_lock(lock);
+}
+
 }  // namespace
 
 struct ShmTransport::Impl {
@@ -169,8 +185,12 @@ void ShmTransport::Impl::WakeSubscribers(const std::string& channel) {
     ReaderSlot& s = header->slots[k];
     if (k == slot_index || s.in_use.load(std::memory_order_acquire) == 0) continue;
     if (!SlotWants(k, channel, cache)) continue;
-    s.wake.fetch_add(1, std::memory_order_seq_cst);
-    if (s.sleeping.load(std::memory_order_seq_cst) != 0) Futex(&s.wake, FUTEX_WAKE, 1, nullptr);
+    const std::uint32_t woken = s.wake.fetch_add(1, std::memory_order_seq_cst) + 1;
+    if (s.sleeping.load(std::memory_order_seq_cst) != 0 &&
+        woken - s.sleep_base.load(std::memory_order_seq_cst) >=
+            s.wake_after.load(std::memory_order_seq_cst)) {
+      Futex(&s.wake, FUTEX_WAKE, 1, nullptr);
+    }
   }
 }
 
@@ -255,7 +275,8 @@ ShmTransport::ShmTransport(const std::string& name, Role role, std::size_t ring_
     }
     m.mapped_bytes = static_cast<std::size_t>(st.st_size);
   }
-  void* base = ::mmap(nullptr, m.mapped_bytes, PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0);
+  void* base =
+      ::mmap(nullptr, m.mapped_bytes, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_POPULATE, fd, 0);
   ::close(fd);
   if (base == MAP_FAILED) {
     if (m.owner) ::shm_unlink(path.c_str());
@@ -314,7 +335,7 @@ void ShmTransport::Publish(std::string_view channel, std::span<const std::uint8_
                              std::string(channel) + " does not fit the shared-memory bus (ring " +
                              std::to_string(h.ring_bytes) + " bytes)");
   }
-  if (pthread_mutex_lock(&h.write_lock) == EOWNERDEAD) {
+  if (LockWriter(&h.write_lock) == EOWNERDEAD) {
     // A writer died holding the lock; its record was never committed.
     pthread_mutex_consistent(&h.write_lock);
   }
@@ -357,13 +378,18 @@ void ShmTransport::Subscribe(const std::string& channel) {
   s.generation.fetch_add(1, std::memory_order_acq_rel);
 }
 
-int ShmTransport::Poll(std::chrono::microseconds timeout) {
+int ShmTransport::Poll(std::chrono::microseconds timeout) { return PollFor(timeout, 1); }
+
+int ShmTransport::PollFor(std::chrono::microseconds timeout, int control_messages) {
   Impl& m = *impl_;
   ReaderSlot& s = m.slot();
   const auto deadline = std::chrono::steady_clock::now() + timeout;
+  s.wake_after.store(static_cast<std::uint32_t>(std::max(control_messages, 1)),
+                     std::memory_order_seq_cst);
   while (true) {
     if (const int n = m.Drain(); n > 0) return n;
     const std::uint32_t seen = s.wake.load(std::memory_order_seq_cst);
+    s.sleep_base.store(seen, std::memory_order_seq_cst);
     s.sleeping.store(1, std::memory_order_seq_cst);
     if (m.header->committed.load(std::memory_order_seq_cst) != m.cursor) {
       s.sleeping.store(0, std::memory_order_relaxed);

@@ -29,17 +29,17 @@ struct ParticipantInfo {
 
 /// Settings of the coordinator.
 struct CoordinatorOptions {
-  std::string run_id;                         ///< run id carried by every channel
-  std::vector<ParticipantInfo> participants;  ///< everyone who must answer READY
-  std::int64_t step_ns = 10'000'000;          ///< exchange step [ns]
-  std::int64_t end_ns = 0;                    ///< sim time at which the run ends [ns]
-  bool end_when_done = true;                  ///< end early once every finisher is done
+  std::string run_id;                                   ///< run id carried by every channel
+  std::vector<ParticipantInfo> participants;            ///< everyone who must answer READY
+  std::int64_t step_ns = 10'000'000;                    ///< exchange step [ns]
+  std::int64_t end_ns = 0;                              ///< sim time at which the run ends [ns]
+  bool end_when_done = true;                            ///< end early once every finisher is done
   std::chrono::milliseconds participant_timeout{3000};  ///< silence that fails the run
   std::chrono::milliseconds startup_timeout{30000};     ///< time to wait for every HELLO
   std::chrono::microseconds retry_interval{2000};       ///< first re-publication delay (doubles)
-  double realtime_factor = 0;                 ///< >0: hold sim time to wall time x factor
-  std::vector<std::string> observe;           ///< data channels handed to on_step
-  bool observe_all = false;                   ///< hand every data channel to on_step
+  double realtime_factor = 0;                           ///< >0: hold sim time to wall time x factor
+  std::vector<std::string> observe;                     ///< data channels handed to on_step
+  bool observe_all = false;                             ///< hand every data channel to on_step
 };
 
 /// The run cannot go on; `participant` names who is to blame ("" if nobody).
@@ -52,9 +52,9 @@ class RunFailure : public std::runtime_error {
 
 /// How a run ended.
 struct RunResult {
-  std::int64_t steps = 0;       ///< steps completed
-  std::int64_t sim_end_ns = 0;  ///< sim time reached [ns]
-  bool ended_early = false;     ///< every finisher reported done before end_ns
+  std::int64_t steps = 0;                        ///< steps completed
+  std::int64_t sim_end_ns = 0;                   ///< sim time reached [ns]
+  bool ended_early = false;                      ///< every finisher reported done before end_ns
   std::map<std::int32_t, std::int64_t> busy_ns;  ///< model wall time per participant id [ns]
 };
 
@@ -86,7 +86,9 @@ class Coordinator {
   void WaitForData(std::int64_t step, const Manifest& manifest);
   void Pace(std::int64_t t_ns, std::chrono::steady_clock::time_point wall_start);
   const std::string& NameOf(std::int32_t id) const;
-  void PollOnce(std::chrono::microseconds timeout);
+  // One poll of the bus (sleeping until `control_messages` control messages may
+  // have come, see Transport::PollFor), then on_poll.
+  void PollOnce(std::chrono::microseconds timeout, int control_messages = 1);
 
   CoordinatorOptions options_;
   Transport& transport_;

@@ -19,9 +19,9 @@ using Manifest = std::vector<cosim_count_t>;
 
 /// Sequence numbers missing from one (sender, channel) of a step.
 struct Missing {
-  std::int32_t sender;              ///< participant id that published them
-  std::string channel;              ///< short channel name
-  std::vector<std::int32_t> seqs;   ///< missing sequence numbers, ascending
+  std::int32_t sender;             ///< participant id that published them
+  std::string channel;             ///< short channel name
+  std::vector<std::int32_t> seqs;  ///< missing sequence numbers, ascending
 };
 
 /// The messages of one step, per channel, in input order.

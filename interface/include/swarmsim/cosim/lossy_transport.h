@@ -19,6 +19,7 @@ class LossyTransport final : public Transport {
   void SetHandler(Handler handler) override;
   void Subscribe(const std::string& channel) override { inner_->Subscribe(channel); }
   int Poll(std::chrono::microseconds timeout) override;
+  int PollFor(std::chrono::microseconds timeout, int control_messages) override;
 
   /// Messages dropped so far.
   std::int64_t dropped() const { return dropped_; }

@@ -12,9 +12,9 @@ namespace swarmsim::cosim {
 
 /// One data message as it travels between participants.
 struct Message {
-  std::string channel;             ///< short channel name (without the run prefix)
-  cosim_header_t header;           ///< envelope decoded from the bytes
-  std::vector<std::uint8_t> bytes; ///< the whole LCM-encoded message (fingerprint first)
+  std::string channel;              ///< short channel name (without the run prefix)
+  cosim_header_t header;            ///< envelope decoded from the bytes
+  std::vector<std::uint8_t> bytes;  ///< the whole LCM-encoded message (fingerprint first)
 
   /// Decodes the message as LCM type T; throws std::runtime_error if it is not a T.
   template <class T>

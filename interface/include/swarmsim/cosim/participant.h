@@ -47,9 +47,9 @@ class Model {
 
 /// Settings of one participant process.
 struct ParticipantOptions {
-  std::string name;            ///< as in the scenario, e.g. "engine"
-  std::int32_t id = 1;         ///< participant id, >= 1 (0 is the coordinator)
-  std::string run_id;          ///< run id carried by every channel name
+  std::string name;     ///< as in the scenario, e.g. "engine"
+  std::int32_t id = 1;  ///< participant id, >= 1 (0 is the coordinator)
+  std::string run_id;   ///< run id carried by every channel name
   /// Silence of the coordinator after which the participant gives up.
   std::chrono::milliseconds coordinator_timeout{10000};
   /// First delay before a resend request is repeated (it doubles up to 100 ms).

@@ -1,7 +1,8 @@
 // The main() shared by every participant program (engine, netsim, modules):
 // command-line options, the transport, the resolved scenario, error reporting.
 //
-//   swarmsim-<x> (--shm-bus NAME | --lcm-url URL) --run-id ID --id N --name NAME --scenario FILE --out DIR
+//   swarmsim-<x> (--shm-bus NAME | --lcm-url URL) --run-id ID --id N --name NAME --scenario FILE
+//   --out DIR
 //                [--module-index I] [--bus-loss P]
 //
 // The coordinator (`swarmsim run`) passes these; users do not start participants by hand.
@@ -18,10 +19,10 @@ namespace swarmsim::cosim {
 
 /// What a participant program knows when it builds its model.
 struct ParticipantContext {
-  ParticipantOptions options;    ///< name, id, run id
-  scenario::Scenario scenario;   ///< the resolved scenario of the run
-  std::string out_dir;           ///< the run's output folder (files may be written here)
-  int module_index = -1;         ///< index in `modules:` for algorithm modules, else -1
+  ParticipantOptions options;   ///< name, id, run id
+  scenario::Scenario scenario;  ///< the resolved scenario of the run
+  std::string out_dir;          ///< the run's output folder (files may be written here)
+  int module_index = -1;        ///< index in `modules:` for algorithm modules, else -1
 };
 
 /// Builds the model of a participant program.

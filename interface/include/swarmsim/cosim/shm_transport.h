@@ -22,7 +22,8 @@ class ShmTransport final : public Transport {
   /// Who creates the segment.
   enum class Role { kParticipant, kCoordinator };
 
-  /// Default ring size [bytes] (tmpfs pages are only allocated when touched).
+  /// Default ring size [bytes]. Every process maps it whole up front (MAP_POPULATE), so
+  /// a run takes no page faults on the bus; a 4096 x 4096 camera frame still fits.
   static constexpr std::size_t kDefaultRingBytes = std::size_t{64} << 20;
   /// Most readers (processes) one segment serves.
   static constexpr int kMaxReaders = 64;
@@ -42,6 +43,9 @@ class ShmTransport final : public Transport {
   /// `channel` is an LCM-style regular expression matched against whole channel names.
   void Subscribe(const std::string& channel) override;
   int Poll(std::chrono::microseconds timeout) override;
+  /// Sleeps until `control_messages` control messages for this reader have been
+  /// published since it went to sleep (not at the first), or `timeout` passes.
+  int PollFor(std::chrono::microseconds timeout, int control_messages) override;
 
   /// Removes the segments in /dev/shm ("swarmsim-*") whose creating process has
   /// died without removing them (a coordinator killed by SIGKILL). Returns how many.

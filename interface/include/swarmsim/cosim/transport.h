@@ -34,6 +34,15 @@ class Transport {
   /// Waits at most `timeout` for a message, then dispatches every pending one to the
   /// handler. Returns the number dispatched (0 on timeout).
   virtual int Poll(std::chrono::microseconds timeout) = 0;
+
+  /// Poll() for a caller that cannot progress before `control_messages` more
+  /// lockstep control messages (STEP, READY, HELLO, RESEND) arrive: a transport
+  /// may sleep until that many are published or `timeout` passes. Returns the
+  /// number dispatched, as Poll() does.
+  virtual int PollFor(std::chrono::microseconds timeout, int control_messages) {
+    (void)control_messages;
+    return Poll(timeout);
+  }
 };
 
 }  // namespace swarmsim::cosim
