@@ -34,6 +34,7 @@ swarmsim_add_library(cosim
     src/cosim/memory_transport.cc
     src/cosim/lcm_transport.cc
     src/cosim/shm_transport.cc
+    src/cosim/cpu_placement.cc
     src/cosim/lossy_transport.cc
     src/cosim/inbox.cc
     src/cosim/outbox.cc
@@ -54,7 +55,7 @@ swarmsim_add_library(participant_main
   DEPS swarmsim::cosim swarmsim::scenario CLI11::CLI11)
 
 swarmsim_add_test(cosim_test
-  SOURCES test/inbox_test.cc test/participant_test.cc test/shm_transport_test.cc
+  SOURCES test/inbox_test.cc test/participant_test.cc test/shm_transport_test.cc test/cpu_placement_test.cc
   DEPS swarmsim::cosim)
 swarmsim_add_test(scenario_test
   SOURCES test/scenario_test.cc

@@ -32,6 +32,9 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--quiet,-q", run.quiet, "no progress line and no summary");
   run_cmd->add_option("--transport", run.transport, "override cosim.transport: auto, shm (shared memory) or lcm")
       ->check(CLI::IsMember({"auto", "shm", "lcm"}));
+  run_cmd->add_option("--cpu-affinity", run.cpu_affinity,
+                      "override cosim.cpu_affinity: auto (pin processes by their measured work) or none")
+      ->check(CLI::IsMember({"auto", "none"}));
 
   std::string validate_path;
   bool print_resolved = false;

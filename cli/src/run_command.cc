@@ -9,9 +9,11 @@
 #include <cerrno>
 #include <csignal>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <random>
 
 #include "launcher.h"
@@ -19,6 +21,7 @@
 #include "run_outputs.h"
 #include "run_summary.h"
 #include "swarmsim/cosim/coordinator.h"
+#include "swarmsim/cosim/cpu_placement.h"
 #include "swarmsim/cosim/lcm_transport.h"
 #include "swarmsim/cosim/lossy_transport.h"
 #include "swarmsim/cosim/shm_transport.h"
@@ -134,6 +137,7 @@ class Run {
   void Launch();
   void Drive();
   void Shutdown(cosim::Coordinator* coordinator);
+  void UpdatePlacement(const cosim::Coordinator& coordinator, std::int64_t steps);
   int Fail(const std::string& status, const std::string& who, const std::string& why);
   void WriteSummary();
 
@@ -149,7 +153,34 @@ class Run {
   RunReport report_;
   Clock::time_point wall_start_;
   bool stopping_ = false;
+  std::optional<cosim::LoadPlacement> placement_;  // cosim.cpu_affinity: auto, once every HELLO is in
+  Clock::time_point next_placement_;                // when to look at the measured work again
+  std::int64_t outputs_work_ns_ = 0;                // wall time spent writing the outputs [ns]
 };
+
+// cosim.cpu_affinity: auto. The first call (first step) records where the work
+// counters stand; 0.25 s later, and every 2 s after, the processes are placed by
+// the work each did per step since the last look: the participants' model time
+// (READY busy_ns) and the coordinator's time writing the outputs. The bus's own
+// cost is left out: it is what pinning adds to, not what it can overlap.
+void Run::UpdatePlacement(const cosim::Coordinator& coordinator, std::int64_t steps) {
+  const auto now = Clock::now();
+  if (placement_ && now < next_placement_) return;
+  std::vector<std::int64_t> work{outputs_work_ns_};
+  for (const Participant& p : participants_) {
+    auto busy = coordinator.busy_ns().find(p.id);
+    work.push_back(busy == coordinator.busy_ns().end() ? 0 : busy->second);
+  }
+  if (!placement_) {
+    std::vector<pid_t> pids{0};
+    for (const Participant& p : participants_) pids.push_back(static_cast<pid_t>(coordinator.pids().at(p.id)));
+    placement_.emplace(std::move(pids), cosim::AllowedCpus());
+    next_placement_ = now + std::chrono::milliseconds(250);
+  } else {
+    next_placement_ = now + std::chrono::seconds(2);
+  }
+  placement_->Update(work, steps);
+}
 
 void Run::Prepare() {
   fs::create_directories(out_dir_ + "/logs");
@@ -233,12 +264,16 @@ void Run::Drive() {
                                           co.step_ns);
 
   cosim::Coordinator coordinator(co, *transport_);
+  const bool cpu_affinity = cosim["cpu_affinity"].as<std::string>() == "auto";
   Progress progress(co.end_ns, !options_.quiet && ::isatty(STDERR_FILENO));
   coordinator.on_step = [&](const cosim::Window& window, const cosim::Inputs& inputs) {
+    const auto outputs_start = Clock::now();
     outputs_->OnStep(window, inputs);
+    outputs_work_ns_ += std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - outputs_start).count();
     report_.steps = window.step + 1;
     report_.sim_time_s = static_cast<double>(window.t_end_ns) * 1e-9;
     progress.Update(window.t_end_ns);
+    if (cpu_affinity) UpdatePlacement(coordinator, window.step + 1);
   };
   coordinator.on_poll = [&] {
     if (g_signal != 0) throw cosim::RunFailure("", std::string("interrupted by ") + strsignal(g_signal));
@@ -271,6 +306,12 @@ void Run::Shutdown(cosim::Coordinator* coordinator) {
   if (stopping_) return;
   stopping_ = true;
   report_.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start_).count();
+  if (placement_) {
+    for (std::size_t i = 0; i < placement_->placement().size(); ++i) {
+      const int cpu = placement_->placement()[i];
+      if (cpu >= 0) report_.cpus.emplace_back(i == 0 ? "swarmsim" : participants_[i - 1].name, cpu);
+    }
+  }
   coordinator->Stop([&] { return launcher_.AllExited(); }, std::chrono::milliseconds(1000));
   launcher_.TerminateAll(500);
   outputs_->Finish();
@@ -329,6 +370,7 @@ int RunScenario(const RunOptions& options) {
   }
   if (options.seed) s.resolved["seed"] = *options.seed;
   if (!options.transport.empty()) s.resolved["cosim"]["transport"] = options.transport;
+  if (!options.cpu_affinity.empty()) s.resolved["cosim"]["cpu_affinity"] = options.cpu_affinity;
   std::string out = options.out_dir.empty() ? "runs/" + fs::path(options.scenario_path).stem().string()
                                             : options.out_dir;
   struct sigaction action {};

@@ -17,6 +17,7 @@ struct RunOptions {
   double bus_loss = 0;                 ///< testing: fraction of bus messages every process drops
   bool quiet = false;                  ///< no progress line, no summary
   std::string transport;               ///< overrides cosim.transport ("" = the scenario's)
+  std::string cpu_affinity;            ///< overrides cosim.cpu_affinity ("" = the scenario's)
 };
 
 /// Runs one scenario. Returns the process exit code: 0 done, 1 the run failed,

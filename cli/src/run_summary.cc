@@ -73,6 +73,9 @@ void WriteRunJson(const std::string& path, const RunReport& r) {
     participants.push_back({{"id", p.id}, {"name", p.name}, {"program", p.program}, {"busy_s", p.busy_s}});
   }
   j["participants"] = participants;
+  nlohmann::ordered_json cpus = nlohmann::ordered_json::object();
+  for (const auto& [name, cpu] : r.cpus) cpus[name] = cpu;
+  j["cpus"] = cpus;
   nlohmann::ordered_json metrics;
   metrics["events"] = r.events;
   for (const auto& [name, text] : r.participant_metrics) {

@@ -5,6 +5,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace swarmsim::cli {
@@ -34,6 +35,7 @@ struct RunReport {
   double step_s = 0;               ///< exchange step [s]
   bool ended_early = false;        ///< every module reported done before duration_s
   std::vector<ParticipantReport> participants;
+  std::vector<std::pair<std::string, int>> cpus;  ///< process name -> pinned CPU (empty: not pinned)
   std::map<std::string, std::string> participant_metrics;  ///< METRICS JSON by participant name
   std::int64_t events = 0;         ///< lines in events.jsonl
 };

@@ -34,7 +34,7 @@ TEST(Scenario, ResolvedYamlRoundTripsExactly) {
 TEST(Scenario, UnknownKeyNamesFileLineAndAllowedKeys) {
   EXPECT_EQ(ErrorOf("seed: 3\ncosim:\n  stepms: 5\n"),
             "bad.yaml:3: cosim.stepms: unknown key (allowed: step_ms, timeout_s, "
-            "startup_timeout_s, end_when_done, transport)");
+            "startup_timeout_s, end_when_done, transport, cpu_affinity)");
 }
 
 TEST(Scenario, WrongTypeIsRejected) {

@@ -43,6 +43,9 @@ def test_local_sweep_runs_every_point_and_seed(local_table):
     # Each run isolated: its own folder and its own run id.
     run_ids = {json.loads((Path(d) / "run.json").read_text())["run_id"] for d in table["dir"]}
     assert len(run_ids) == 20 and table["dir"].nunique() == 20
+    # Two runs at a time: each leaves CPU placement to the scheduler (docs/cosim.md).
+    resolved = yaml.safe_load((Path(table["dir"][0]) / "scenario.resolved.yaml").read_text())
+    assert resolved["cosim"]["cpu_affinity"] == "none"
     # The aggregated table, in both formats.
     csv, parquet = pd.read_csv(out / "results.csv"), pd.read_parquet(out / "results.parquet")
     assert len(csv) == len(parquet) == 20

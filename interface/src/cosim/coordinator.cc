@@ -177,7 +177,7 @@ RunResult Coordinator::Run() {
       for (std::int32_t i = 0; i < ready.n_channels; ++i) {
         manifest.push_back(cosim_count_t{id, ready.channels[i], ready.counts[i]});
       }
-      result.busy_ns[id] += ready.busy_ns;
+      busy_ns_[id] += ready.busy_ns;
     }
     for (const ParticipantInfo& p : options_.participants) {
       if (!p.finisher) continue;
@@ -190,6 +190,7 @@ RunResult Coordinator::Run() {
     result.steps = k + 1;
     result.sim_end_ns = window.t_end_ns;
     if (window.final) {
+      result.busy_ns = busy_ns_;
       result.ended_early = k < last_step;
       return result;
     }

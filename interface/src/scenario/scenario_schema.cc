@@ -17,7 +17,11 @@ std::shared_ptr<Schema> CosimSchema() {
       .Bool("end_when_done", true, "end the run early once every algorithm module is done")
       .Enum("transport", "auto", {"auto", "shm", "lcm"},
             "bus between the processes: shared memory (this host), LCM over UDP multicast, or "
-            "auto = shm unless a Python module takes part (Python participants speak LCM)");
+            "auto = shm unless a Python module takes part (Python participants speak LCM)")
+      .Enum("cpu_affinity", "auto", {"auto", "none"},
+            "auto = pin the coordinator and the participants to the CPUs the run may use, balanced "
+            "by their measured work per step, once the steps hold real work (wall time only, never "
+            "results); none = leave placement to the scheduler (for several runs at once)");
   return s;
 }
 

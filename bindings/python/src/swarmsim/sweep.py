@@ -190,6 +190,10 @@ def run_task(task: Dict[str, Any]) -> Dict[str, Any]:
         yaml.safe_dump(task["scenario"], f, sort_keys=False)
     cmd = [task.get("cli") or find_cli(), "run", str(scenario_path), "--out", str(run_dir),
            "--seed", str(task["seed"]), "--quiet"]
+    if task.get("shared_cpus"):
+        # Several runs share this machine: each pinning itself over every CPU would stack
+        # all their coordinators on the first one. The scheduler places them instead.
+        cmd += ["--cpu-affinity", "none"]
     env = dict(os.environ)
     if task.get("python"):
         env.setdefault("SWARMSIM_PYTHON", task["python"])
@@ -284,9 +288,14 @@ def run_sweep(sweep: Union[Sweep, PathLike], *, out: Optional[PathLike] = None, 
     scheduler = scheduler or sweep.scheduler
     try:
         if scheduler:
+            for t in pending:
+                t["shared_cpus"] = True  # a Dask worker may run several at once
             _run_dask(pending, scheduler, rows, bar)
         else:
-            _run_local(pending, workers or sweep.workers or os.cpu_count() or 1, rows, bar)
+            local_workers = workers or sweep.workers or os.cpu_count() or 1
+            for t in pending:
+                t["shared_cpus"] = min(local_workers, len(pending)) > 1
+            _run_local(pending, local_workers, rows, bar)
     finally:
         bar.finish()
         # Every run has a row, also those an interruption left undone (status from their

@@ -78,6 +78,9 @@ class Coordinator {
   /// Process id each participant reported in its HELLO, by id.
   const std::map<std::int32_t, std::int64_t>& pids() const { return pids_; }
 
+  /// Model wall time of each participant so far, by id [ns] (READY's busy_ns summed).
+  const std::map<std::int32_t, std::int64_t>& busy_ns() const { return busy_ns_; }
+
  private:
   void OnMessage(std::string_view channel, std::span<const std::uint8_t> data);
   void WaitForHellos();
@@ -95,6 +98,7 @@ class Coordinator {
   std::string prefix_;
   Inbox inbox_;
   std::map<std::int32_t, std::int64_t> pids_;
+  std::map<std::int32_t, std::int64_t> busy_ns_;  // model wall time so far, by participant id
   std::int64_t current_step_ = -1;
   std::map<std::int32_t, cosim_ready_t> readies_;
 };

@@ -1,0 +1,64 @@
+// Where the processes of a run execute. A run is a chain of short steps in
+// which every participant works and then waits for the slowest. Left to
+// itself, the scheduler wakes them all on the CPU that just went idle and runs
+// them one after another there (measured on 2 vCPUs: the 100-UAV MUSCOP bench
+// kept one CPU 35 % idle). Pinning them to different CPUs lets their steps
+// overlap, but a wake-up across CPUs costs more than one on the same CPU, so
+// pinning only pays when the steps hold real work. LoadPlacement decides from
+// the measured work. Placement changes wall time only, never a result.
+#pragma once
+
+#include <sys/types.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace swarmsim::cosim {
+
+/// The CPUs this process may run on (its affinity mask), ascending.
+std::vector<int> AllowedCpus();
+
+/// Pins process `pid` (0 = this process) to `cpu`, or lets it run on any of
+/// `AllowedCpus()` for `cpu` < 0. False if the system refused.
+bool PinToCpu(pid_t pid, int cpu);
+
+/// CPU of each process for the given work per step [ns]: longest first onto
+/// the least loaded CPU of `cpus` (LPT), ties to the lower index.
+std::vector<int> BalancedPlacement(const std::vector<std::int64_t>& work_ns,
+                                   const std::vector<int>& cpus);
+
+/// The largest total work on one CPU under `placement` [ns].
+std::int64_t Makespan(const std::vector<std::int64_t>& work_ns, const std::vector<int>& placement);
+
+/// Pins the processes of a run by their measured work and re-pins when the
+/// work moves. Process 0 is the coordinator (this process).
+class LoadPlacement {
+ public:
+  /// Below this much work per step in the busiest process [ns], the processes
+  /// are left to the scheduler: same-CPU wake-ups are then worth more.
+  static constexpr std::int64_t kMinWorkNs = 40'000;
+
+  /// `pids[i]` of process i (pids[0] = 0, this process), placed over `cpus`.
+  LoadPlacement(std::vector<pid_t> pids, std::vector<int> cpus);
+
+  /// Feeds each process's cumulative work so far [ns] after `steps` steps. The
+  /// first call only records them. Later calls re-place the processes by the
+  /// work per step since the previous call if that shortens the busiest CPU's
+  /// by more than 10 % (or unpin them under kMinWorkNs). Returns true if it
+  /// changed anything.
+  bool Update(const std::vector<std::int64_t>& total_work_ns, std::int64_t steps);
+
+  /// The current CPU of each process (-1: not pinned).
+  const std::vector<int>& placement() const { return placement_; }
+
+ private:
+  void Apply(const std::vector<int>& placement);
+
+  std::vector<pid_t> pids_;
+  std::vector<int> cpus_;
+  std::vector<int> placement_;
+  std::vector<std::int64_t> last_work_ns_;
+  std::int64_t last_steps_ = -1;  // -1: no call yet
+};
+
+}  // namespace swarmsim::cosim

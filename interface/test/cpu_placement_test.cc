@@ -1,0 +1,47 @@
+// Placing a run's processes on CPUs by their measured work.
+#include "swarmsim/cosim/cpu_placement.h"
+
+#include <gtest/gtest.h>
+
+namespace swarmsim::cosim {
+namespace {
+
+// The 100-UAV MUSCOP bench's work per step [ns]: coordinator, engine, netsim, muscop.
+const std::vector<std::int64_t> kMuscopWork{17'000, 130'000, 250'000, 170'000};
+
+TEST(CpuPlacement, LongestWorkFirstOntoTheLeastLoadedCpu) {
+  // netsim alone with the coordinator, engine and muscop together: the
+  // placement measured fastest (27x against 18x unpinned).
+  EXPECT_EQ(BalancedPlacement(kMuscopWork, {0, 1}), (std::vector<int>{0, 1, 0, 1}));
+  EXPECT_EQ(Makespan(kMuscopWork, {0, 1, 0, 1}), 300'000);
+  EXPECT_EQ(Makespan(kMuscopWork, {0, 0, 1, 1}), 420'000);
+  // More CPUs than processes: one each, in the order of the CPU list.
+  EXPECT_EQ(BalancedPlacement(kMuscopWork, {4, 6, 7, 9, 11}), (std::vector<int>{9, 7, 4, 6}));
+  EXPECT_EQ(BalancedPlacement(kMuscopWork, {}), (std::vector<int>(4, -1)));
+}
+
+TEST(CpuPlacement, PinsOnlyWhenTheStepsHoldWorkAndKeepsAGoodPlacement) {
+  const std::vector<int> cpus = AllowedCpus();
+  if (cpus.size() < 2) GTEST_SKIP() << "needs two CPUs";
+  // Every "process" is this one (pid 0): the test sees the decisions, not the effect.
+  LoadPlacement placement({0, 0, 0, 0}, {cpus[0], cpus[1]});
+  const auto after = [](std::int64_t steps, const std::vector<std::int64_t>& per_step) {
+    std::vector<std::int64_t> total;
+    for (std::int64_t w : per_step) total.push_back(w * steps);
+    return total;
+  };
+  EXPECT_FALSE(placement.Update(after(100, kMuscopWork), 100));  // first look: a baseline only
+  EXPECT_EQ(placement.placement(), (std::vector<int>(4, -1)));
+  EXPECT_TRUE(placement.Update(after(200, kMuscopWork), 200));
+  EXPECT_EQ(placement.placement(), (std::vector<int>{cpus[0], cpus[1], cpus[0], cpus[1]}));
+  EXPECT_FALSE(placement.Update(after(300, kMuscopWork), 300));  // same work: stays
+  // Idle participants (the lockstep bench): back to the scheduler.
+  std::vector<std::int64_t> total = after(300, kMuscopWork);
+  for (std::int64_t& w : total) w += 2'000 * 100;
+  EXPECT_TRUE(placement.Update(total, 400));
+  EXPECT_EQ(placement.placement(), (std::vector<int>(4, -1)));
+  PinToCpu(0, -1);
+}
+
+}  // namespace
+}  // namespace swarmsim::cosim
