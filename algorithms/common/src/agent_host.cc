@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "swarmsim/interface/channels.h"
 #include "swarmsim/camera_control_t.hpp"
+#include "swarmsim/interface/channels.h"
 #include "swarmsim/phase_t.hpp"
 #include "swarmsim/radio_rx_batch_t.hpp"
 #include "swarmsim/radio_tx_batch_t.hpp"
@@ -26,17 +26,26 @@ void Actions::Event(std::int64_t t_ns, std::string kind, nlohmann::json detail) 
   events_.push_back({t_ns, std::move(kind), std::move(detail)});
 }
 
-void Actions::Hand(std::int64_t t_ns, HandOver hand_over) { hand_overs_.emplace_back(t_ns, std::move(hand_over)); }
+void Actions::Hand(std::int64_t t_ns, HandOver hand_over) {
+  hand_overs_.emplace_back(t_ns, std::move(hand_over));
+}
 
 void Actions::Camera(std::int64_t t_ns, bool on) { camera_switches_.emplace_back(t_ns, on); }
 
 AgentHost::AgentHost(std::string module, std::vector<std::unique_ptr<Agent>> agents, bool camera)
-    : module_(std::move(module)), agents_(std::move(agents)), own_(agents_.size()), camera_(camera) {
+    : module_(std::move(module)),
+      agents_(std::move(agents)),
+      own_(agents_.size()),
+      camera_(camera),
+      received_(agents_.size()),
+      handed_(agents_.size()),
+      frames_(agents_.size()) {
   for (std::size_t i = 0; i < own_.size(); ++i) own_[i].id = static_cast<std::int32_t>(i);
 }
 
 std::vector<std::string> AgentHost::Subscriptions() const {
-  std::vector<std::string> channels = {std::string(channels::kSwarmState), std::string(channels::kRadioRx),
+  std::vector<std::string> channels = {std::string(channels::kSwarmState),
+                                       std::string(channels::kRadioRx),
                                        std::string(channels::kPhase)};
   if (camera_) channels.emplace_back(channels::kCamera);
   return channels;
@@ -45,7 +54,8 @@ std::vector<std::string> AgentHost::Subscriptions() const {
 void AgentHost::Step(const cosim::Window& window, const cosim::Inputs& inputs, cosim::Outbox& out) {
   // Only the estimate crosses into the agents' view.
   for (const cosim::Message& m : inputs.On(std::string(channels::kSwarmState))) {
-    swarm_state_t state = m.Decode<swarm_state_t>();
+    m.DecodeInto(&state_);
+    const swarm_state_t& state = state_;
     for (const uav_state_t& uav : state.uavs) {
       if (uav.id < 0 || static_cast<std::size_t>(uav.id) >= own_.size()) continue;
       OwnState& own = own_[static_cast<std::size_t>(uav.id)];
@@ -60,30 +70,36 @@ void AgentHost::Step(const cosim::Window& window, const cosim::Inputs& inputs, c
       own.owned = uav.owner == module_;
     }
   }
-  std::vector<std::vector<Received>> received(agents_.size());
-  for (const cosim::Message& m : inputs.On(std::string(channels::kRadioRx))) {
-    radio_rx_batch_t batch = m.Decode<radio_rx_batch_t>();
-    for (radio_reception_t& rx : batch.receptions) {
+  for (auto& inbox : received_) inbox.clear();
+  for (auto& hand_overs : handed_) hand_overs.clear();
+  for (auto& uav_frames : frames_) uav_frames.clear();
+  const std::vector<cosim::Message>& rx_messages = inputs.On(std::string(channels::kRadioRx));
+  if (rx_batches_.size() < rx_messages.size()) rx_batches_.resize(rx_messages.size());
+  for (std::size_t k = 0; k < rx_messages.size(); ++k) {
+    rx_messages[k].DecodeInto(&rx_batches_[k]);
+    for (const radio_reception_t& rx : rx_batches_[k].receptions) {
       if (rx.dst < 0 || static_cast<std::size_t>(rx.dst) >= agents_.size()) continue;
-      received[static_cast<std::size_t>(rx.dst)].push_back(
-          {rx.src, rx.t_tx_ns, rx.t_rx_ns, std::move(rx.data)});
+      received_[static_cast<std::size_t>(rx.dst)].push_back(
+          {rx.src, rx.t_tx_ns, rx.t_rx_ns, rx.data});
     }
   }
 
-  std::vector<std::vector<HandOver>> handed(agents_.size());
   for (const cosim::Message& m : inputs.On(std::string(channels::kPhase))) {
     phase_t phase = m.Decode<phase_t>();
-    if (phase.to_module != module_ || phase.uav < 0 || static_cast<std::size_t>(phase.uav) >= agents_.size()) continue;
-    HandOver h{phase.to_module, {phase.slot_m[0], phase.slot_m[1], phase.slot_m[2]}, phase.master_candidates,
+    if (phase.to_module != module_ || phase.uav < 0 ||
+        static_cast<std::size_t>(phase.uav) >= agents_.size())
+      continue;
+    HandOver h{phase.to_module,
+               {phase.slot_m[0], phase.slot_m[1], phase.slot_m[2]},
+               phase.master_candidates,
                nlohmann::json::parse(phase.detail, nullptr, false)};
-    handed[static_cast<std::size_t>(phase.uav)].push_back(std::move(h));
+    handed_[static_cast<std::size_t>(phase.uav)].push_back(std::move(h));
   }
 
-  std::vector<std::vector<camera_frame_t>> frames(agents_.size());
   for (const cosim::Message& m : inputs.On(std::string(channels::kCamera))) {
     camera_frame_t frame = m.Decode<camera_frame_t>();
     if (frame.uav < 0 || static_cast<std::size_t>(frame.uav) >= agents_.size()) continue;
-    frames[static_cast<std::size_t>(frame.uav)].push_back(std::move(frame));
+    frames_[static_cast<std::size_t>(frame.uav)].push_back(std::move(frame));
   }
 
   radio_tx_batch_t tx;
@@ -91,12 +107,13 @@ void AgentHost::Step(const cosim::Window& window, const cosim::Inputs& inputs, c
   sim_event_batch_t events;
   events.source = module_;
   for (std::size_t i = 0; i < agents_.size(); ++i) {
-    auto& inbox = received[i];
+    auto& inbox = received_[i];
     std::stable_sort(inbox.begin(), inbox.end(), [](const Received& a, const Received& b) {
       return a.t_rx_ns != b.t_rx_ns ? a.t_rx_ns < b.t_rx_ns : a.src < b.src;
     });
     Actions act;
-    agents_[i]->Step(Tick{window.t_begin_ns, window.t_end_ns, own_[i], inbox, handed[i], frames[i]}, act);
+    agents_[i]->Step(
+        Tick{window.t_begin_ns, window.t_end_ns, own_[i], inbox, handed_[i], frames_[i]}, act);
     const auto uav = static_cast<std::int32_t>(i);
     for (auto& p : act.packets_) {
       radio_packet_t packet;
@@ -125,7 +142,8 @@ void AgentHost::Step(const cosim::Window& window, const cosim::Inputs& inputs, c
       phase.n_candidates = static_cast<std::int32_t>(h.master_candidates.size());
       phase.detail = h.detail.dump();
       out.Publish(channels::kPhase, t_ns, phase);
-      events.events.push_back(sim_event_t{t_ns, uav, "hand_over", nlohmann::json{{"to", h.to_module}}.dump()});
+      events.events.push_back(
+          sim_event_t{t_ns, uav, "hand_over", nlohmann::json{{"to", h.to_module}}.dump()});
     }
     for (const auto& [t_ns, on] : act.camera_switches_) {
       camera_control_t control;

@@ -15,7 +15,7 @@ void Put(std::vector<std::uint8_t>& out, T value) {
 }
 
 template <class T>
-void Get(const std::vector<std::uint8_t>& in, std::size_t& pos, T* value) {
+void Get(std::span<const std::uint8_t> in, std::size_t& pos, T* value) {
   std::memcpy(value, in.data() + pos, sizeof(T));
   pos += sizeof(T);
 }
@@ -46,7 +46,7 @@ std::vector<std::uint8_t> Encode(const Message& m) {
   return out;
 }
 
-std::optional<Message> Decode(const std::vector<std::uint8_t>& data) {
+std::optional<Message> Decode(std::span<const std::uint8_t> data) {
   if (data.size() != kSize) return std::nullopt;
   std::size_t pos = 0;
   std::uint8_t type = 0;

@@ -10,6 +10,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -45,6 +46,6 @@ struct Message {
 std::vector<std::uint8_t> Encode(const Message& message);
 
 /// Decodes a payload; nullopt if it is not a well-formed MUSCOP message.
-std::optional<Message> Decode(const std::vector<std::uint8_t>& data);
+std::optional<Message> Decode(std::span<const std::uint8_t> data);
 
 }  // namespace swarmsim::muscop

@@ -16,7 +16,7 @@ void Put(std::vector<std::uint8_t>& out, T value) {
 }
 
 template <typename T>
-T Get(const std::vector<std::uint8_t>& in, std::size_t& pos) {
+T Get(std::span<const std::uint8_t> in, std::size_t& pos) {
   T value;
   std::memcpy(&value, in.data() + pos, sizeof(T));
   pos += sizeof(T);
@@ -71,7 +71,7 @@ std::vector<std::uint8_t> Encode(const Message& m) {
   return out;
 }
 
-std::optional<Message> Decode(const std::vector<std::uint8_t>& data) {
+std::optional<Message> Decode(std::span<const std::uint8_t> data) {
   if (data.size() < kHeader || data[0] != kMagic) return std::nullopt;
   const std::uint8_t type = data[1];
   if (type < 1 || type > kMessageTypes) return std::nullopt;

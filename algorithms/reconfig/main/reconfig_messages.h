@@ -14,6 +14,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -50,6 +51,6 @@ struct Message {
 std::vector<std::uint8_t> Encode(const Message& message);
 
 /// Decodes a payload; nullopt if it is not a well-formed reconfiguration message.
-std::optional<Message> Decode(const std::vector<std::uint8_t>& data);
+std::optional<Message> Decode(std::span<const std::uint8_t> data);
 
 }  // namespace swarmsim::reconfig

@@ -21,7 +21,7 @@ class Writer {
 
 class Reader {
  public:
-  explicit Reader(const std::vector<std::uint8_t>& bytes) : bytes_(bytes) {}
+  explicit Reader(std::span<const std::uint8_t> bytes) : bytes_(bytes) {}
   template <class T>
   bool Get(T* value) {
     if (pos_ + sizeof(T) > bytes_.size()) return false;
@@ -32,7 +32,7 @@ class Reader {
   bool AtEnd() const { return pos_ == bytes_.size(); }
 
  private:
-  const std::vector<std::uint8_t>& bytes_;
+  std::span<const std::uint8_t> bytes_;
   std::size_t pos_ = 0;
 };
 
@@ -68,7 +68,7 @@ std::vector<std::uint8_t> Encode(const Message& m) {
   return w.Take();
 }
 
-std::optional<Message> Decode(const std::vector<std::uint8_t>& data) {
+std::optional<Message> Decode(std::span<const std::uint8_t> data) {
   Reader r(data);
   Message m;
   std::uint8_t type = 0;

@@ -11,6 +11,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 namespace swarmsim::takeoff {
@@ -46,6 +47,6 @@ inline constexpr int kEntriesPerChunk = 40;
 std::vector<std::uint8_t> Encode(const Message& message);
 
 /// Decodes a payload; nullopt if it is not a well-formed take-off message.
-std::optional<Message> Decode(const std::vector<std::uint8_t>& data);
+std::optional<Message> Decode(std::span<const std::uint8_t> data);
 
 }  // namespace swarmsim::takeoff

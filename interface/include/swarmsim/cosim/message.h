@@ -25,6 +25,15 @@ struct Message {
     }
     return value;
   }
+
+  /// Decode() into `value`, reusing its storage (a long-lived value then stops
+  /// allocating once its vectors have grown to size).
+  template <class T>
+  void DecodeInto(T* value) const {
+    if (value->decode(bytes.data(), 0, static_cast<int>(bytes.size())) < 0) {
+      throw std::runtime_error("message on " + channel + " is not a " + T::getTypeName());
+    }
+  }
 };
 
 /// Reads the envelope of an encoded data message (every data type starts with a

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -34,7 +35,7 @@ struct Received {
   std::int32_t src;                 ///< sending UAV id
   std::int64_t t_tx_ns;             ///< when the sender enqueued it [ns]
   std::int64_t t_rx_ns;             ///< when its reception ended [ns]
-  std::vector<std::uint8_t> data;   ///< payload
+  std::span<const std::uint8_t> data;  ///< payload (valid during the tick)
 };
 
 /// Handing the UAV to the next phase's module (thesis: the take-off hands over to MUSCOP).

@@ -12,6 +12,8 @@
 
 #include "swarmsim/agent/agent.h"
 #include "swarmsim/cosim/participant.h"
+#include "swarmsim/radio_rx_batch_t.hpp"
+#include "swarmsim/swarm_state_t.hpp"
 
 namespace swarmsim::agent {
 
@@ -37,6 +39,13 @@ class AgentHost : public cosim::Model {
   std::vector<std::unique_ptr<Agent>> agents_;
   std::vector<OwnState> own_;
   bool camera_ = false;  // subscribes to CAMERA
+  // Per-step scratch, kept so that a step allocates only when the traffic grows:
+  // the decoded inputs and each UAV's share of them.
+  swarm_state_t state_;
+  std::vector<radio_rx_batch_t> rx_batches_;
+  std::vector<std::vector<Received>> received_;
+  std::vector<std::vector<HandOver>> handed_;
+  std::vector<std::vector<camera_frame_t>> frames_;
 };
 
 }  // namespace swarmsim::agent
