@@ -83,7 +83,7 @@ std::uint64_t FileChecksum(const std::string& path) {
 TEST(SyntheticDem, GeneratedFilesHaveTheirRecordedChecksums) {
   const std::string path = ::testing::TempDir() + "/synthetic_checksum.asc";
   SyntheticDemSpec rural = FullSizeSpec(SyntheticTerrain::kRuralHills);
-  rural.x_min_m = 1300;  // the stretch of tests/integration/terrain_test.cc
+  rural.x_min_m = 1300;  // a window of the rough centre of the hill
   rural.x_max_m = 2000;
   rural.y_min_m = -60;
   rural.y_max_m = 60;

@@ -1,6 +1,8 @@
 # Thesis §7.3.2 scenario B (mountain, Tables 7.5-7.6, Fig. 7.14) on the synthetic
 # mountain DEM (docs/terrain.md): one UAV flies the 6193 m mission 20 m above the
-# ground with terrain following, look-ahead 4 m (the thesis's best for this scenario).
+# ground with terrain following, look-ahead 4 m (the thesis's best for this scenario),
+# at the thesis's mission speed of 12.2 m/s (its Table 7.6 flies the 6193 m in 507 s
+# without the adjustment; max_v_hor = 15 m/s is the cap, docs/results-ch7.md).
 # DEM: bench/terrain/results.py dems (or build/bin/swarmsim-dem mountain -o
 # scenarios/terrain/dems/mountain.asc).
 name: terrain_mountain_tf
@@ -22,4 +24,4 @@ modules:
       waypoints:  # up_m: above the ground
         - {east_m: 50, north_m: 0, up_m: 20}
         - {east_m: 6243, north_m: 0, up_m: 20}
-      terrain_following: {enabled: true, look_ahead_m: 4}
+      terrain_following: {enabled: true, max_horizontal_mps: 12.2, look_ahead_m: 4}

@@ -1,5 +1,5 @@
 # Scenario A without the adjustment (thesis Table 7.4, left column): the same 3238 m
-# at 15 m/s on go-to legs at one altitude, 20 m above the highest ground of the path
+# at 10 m/s on go-to legs at one altitude, 20 m above the highest ground of the path
 # (212.2 m), so that only the altitude changes differ from rural_tf.yaml.
 name: terrain_rural_flat
 seed: 1
@@ -17,7 +17,7 @@ modules:
   - module: muscop
     params:
       start: ground
-      speed_mps: 15
+      speed_mps: 10
       waypoints:  # up_m: absolute (ENU z)
         - {east_m: 50, north_m: 0, up_m: 233}
         - {east_m: 3288, north_m: 0, up_m: 233}

@@ -1,5 +1,5 @@
 # Scenario A flown by a MUSCOP swarm: 3 UAVs side by side 40 m apart (north-south),
-# each following the ground under itself, look-ahead 8 m.
+# each following the ground under itself, look-ahead 8 m, at 10 m/s as rural_tf.yaml.
 name: terrain_rural_swarm_tf
 seed: 1
 duration_s: 1200
@@ -20,4 +20,4 @@ modules:
         - {east_m: 50, north_m: 0, up_m: 20}
         - {east_m: 1700, north_m: 0, up_m: 20}
         - {east_m: 3288, north_m: 0, up_m: 20}
-      terrain_following: {enabled: true, look_ahead_m: 8}
+      terrain_following: {enabled: true, max_horizontal_mps: 10, look_ahead_m: 8}

@@ -1,6 +1,8 @@
 # Thesis §7.3.2 scenario A (rural hills, Tables 7.3-7.4, Fig. 7.13) on the synthetic
 # rural DEM (docs/terrain.md): one UAV flies the 3238 m mission 20 m above the ground
-# with terrain following, look-ahead 8 m (the thesis's best for this scenario).
+# with terrain following, look-ahead 8 m (the thesis's best for this scenario), at the
+# thesis's mission speed of 10 m/s (its Table 7.4 flies the 3238 m in 324 s without the
+# adjustment; max_v_hor = 15 m/s is the cap, docs/results-ch7.md).
 # The DEM is generated, not shipped: bench/terrain/results.py dems (or
 # build/bin/swarmsim-dem rural-hills -o scenarios/terrain/dems/rural-hills.asc).
 name: terrain_rural_tf
@@ -22,4 +24,4 @@ modules:
       waypoints:  # up_m: above the ground
         - {east_m: 50, north_m: 0, up_m: 20}
         - {east_m: 3288, north_m: 0, up_m: 20}
-      terrain_following: {enabled: true, look_ahead_m: 8}
+      terrain_following: {enabled: true, max_horizontal_mps: 10, look_ahead_m: 8}

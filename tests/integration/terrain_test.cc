@@ -1,7 +1,8 @@
 // Terrain following (thesis §7.2) inside a MUSCOP mission, through engine (ODE
-// heightfield of the DEM, crash detection), netsim and the MUSCOP agents, on a
-// 600 m stretch of the synthetic rural DEM written by `swarmsim-dem`. Judged on the
-// engine's truth: the true height above the ground of every UAV, every 200 ms.
+// heightfield of the DEM, crash detection), netsim and the MUSCOP agents: the full
+// 3238 m mission of the thesis's scenario A over the synthetic rural DEM written by
+// `swarmsim-dem`, at the thesis's 10 m/s. Judged on the engine's truth: the true height
+// above the ground of every UAV, every 200 ms.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -22,7 +23,7 @@ namespace fs = std::filesystem;
 
 constexpr double kHeightAglM = 20.0;
 
-// The stretch and the three scenarios, in one folder (the scenarios name the DEM relatively).
+// The DEM and the three scenarios, in one folder (the scenarios name the DEM relatively).
 const std::string& Folder() {
   static const std::string dir = [] {
     // One folder per test program run: ctest runs each test in its own process, maybe in parallel.
@@ -30,7 +31,7 @@ const std::string& Folder() {
                                    ::testing::UnitTest::GetInstance()->current_test_info()->name());
     const CommandResult r =
         Shell(std::string(SWARMSIM_BIN_DIR) + "/swarmsim-dem rural-hills -o " + d +
-              "/terrain_rural_window.asc --x-min 1300 --x-max 2000 --y-min -60 --y-max 60");
+              "/terrain_rural_window.asc --y-min -60 --y-max 60");
     EXPECT_EQ(r.exit_code, 0) << r.output;
     for (const char* s :
          {"terrain_rural_tf.yaml", "terrain_rural_flat.yaml", "terrain_rural_no_tf.yaml"})
@@ -111,7 +112,7 @@ TEST(Terrain, EveryUavHoldsItsHeightAboveTheGroundWithin5mAtLeast99PercentOfTheT
   const auto legs = Legs(tf, dem);
   ASSERT_EQ(legs.size(), 2u);
   for (const auto& [uav, leg] : legs) {
-    ASSERT_GT(leg.agl_error_m.size(), 150u) << "uav " << uav;  // >= 30 s at 5 Hz
+    ASSERT_GT(leg.agl_error_m.size(), 1500u) << "uav " << uav;  // >= 300 s at 5 Hz
     int within = 0;
     double lowest = 1e9;
     for (double e : leg.agl_error_m) {
@@ -124,10 +125,10 @@ TEST(Terrain, EveryUavHoldsItsHeightAboveTheGroundWithin5mAtLeast99PercentOfTheT
   // The agents' own figures (on their estimates) agree.
   EXPECT_GE(tf.metrics["muscop"]["terrain"]["within_5m"].get<double>(), 0.99);
   EXPECT_LT(std::fabs(tf.metrics["muscop"]["terrain"]["error_mean_m"].get<double>()), 1.0);
-  // Each UAV climbed with its own ground: 45-90 m up and down for a ~50 m rise.
+  // Each UAV climbed and descended with its own ground (thesis: 583 m).
   for (const auto& a : tf.metrics["muscop"]["agents"]) {
-    EXPECT_GT(a["terrain"]["vertical_distance_m"].get<double>(), 45.0);
-    EXPECT_LT(a["terrain"]["vertical_distance_m"].get<double>(), 90.0);
+    EXPECT_GT(a["terrain"]["vertical_distance_m"].get<double>(), 450.0);
+    EXPECT_LT(a["terrain"]["vertical_distance_m"].get<double>(), 650.0);
   }
 }
 
@@ -139,7 +140,7 @@ TEST(Terrain, FollowingTheGroundCostsLessThan10PercentFlightTime) {
   for (const auto& [uav, leg] : tf) {
     const Leg& base = flat.at(uav);
     const double tf_s = leg.end_s - leg.start_s, base_s = base.end_s - base.start_s;
-    EXPECT_GT(base_s, 40.0);  // 600 m at <= 15 m/s
+    EXPECT_GT(base_s, 323.8);  // 3238 m at <= 10 m/s
     EXPECT_GT(tf_s, base_s);
     EXPECT_LT(tf_s, 1.10 * base_s)
         << "uav " << uav << ": " << tf_s << " s against " << base_s << " s";
@@ -147,14 +148,20 @@ TEST(Terrain, FollowingTheGroundCostsLessThan10PercentFlightTime) {
   }
 }
 
-TEST(Terrain, WithoutTerrainFollowingTheSameMissionEndsInAGroundCollision) {
+// At 10 m/s the UAVs meet the slope below the engine's crash speed (3 m/s): they hit
+// the hill and stay pressed against it, short of the last waypoint.
+TEST(Terrain, WithoutTerrainFollowingTheSameMissionRunsIntoTheHill) {
   const TerrainRun& low = RunOf("terrain_rural_no_tf");
-  EXPECT_GE(low.metrics["engine"]["crashes"].get<int>(), 1);
-  int terrain_crashes = 0;
-  for (const auto& e : Events(low.out))
-    terrain_crashes += e["kind"] == "crash" && e["with"] == "terrain";
-  EXPECT_GE(terrain_crashes, 1);
-  EXPECT_GE(low.metrics["muscop"]["uavs_out_of_mission"].get<int>(), 1);
+  std::map<int, int> terrain_hits;
+  for (const auto& e : Events(low.out)) {
+    if ((e["kind"] == "crash" || e["kind"] == "collision") && e["with"] == "terrain") {
+      ++terrain_hits[e["uav"].get<int>()];
+      EXPECT_LT(e["x_m"].get<double>(), 1000.0);  // the first slope above 91 m
+    }
+    EXPECT_FALSE(e["kind"] == "muscop_waypoint_reached" && e["waypoint"] == 1) << e.dump();
+  }
+  EXPECT_EQ(terrain_hits.size(), 2u);
+  EXPECT_EQ(low.metrics["muscop"]["uavs_landed"], 0);
 }
 
 TEST(Terrain, TheSameScenarioFliesBitForBitTheSameAgain) {

@@ -1,11 +1,11 @@
 # The mission of terrain_rural_tf.yaml without the adjustment (thesis Table 7.4,
-# "without adjustment"): go-to legs at 15 m/s at one altitude, 20 m above the highest
-# ground of the stretch (210.4 m), so that only the altitude changes differ.
+# "without adjustment"): go-to legs at 10 m/s at one altitude, 20 m above the highest
+# ground of the path (212.2 m), so that only the altitude changes differ.
 name: terrain_rural_flat
 seed: 3
-duration_s: 300
+duration_s: 600
 cosim: {timeout_s: 30}
-uavs: {count: 2, layout: linear, spacing_m: 20, heading_deg: 90, center_m: [1350, 0, 0]}
+uavs: {count: 2, layout: linear, spacing_m: 20, heading_deg: 90, center_m: [50, 0, 0]}
 world: {dem: terrain_rural_window.asc}
 engine:
   climb_mps: 5
@@ -17,7 +17,7 @@ modules:
   - module: muscop
     params:
       start: ground
-      speed_mps: 15
+      speed_mps: 10
       waypoints:  # up_m: absolute (ENU z)
-        - {east_m: 1350, north_m: 0, up_m: 230}
-        - {east_m: 1950, north_m: 0, up_m: 230}
+        - {east_m: 50, north_m: 0, up_m: 233}
+        - {east_m: 3288, north_m: 0, up_m: 233}

@@ -1,11 +1,11 @@
 # The mission of terrain_rural_tf.yaml as a plain autopilot flies it (thesis Fig. 7.7):
-# a constant altitude 20 m above the take-off ground (161.7 m) while the ground rises
-# ~50 m: the UAVs fly into the hill.
+# a constant altitude 20 m above the take-off ground (70.8 m) while the ground rises
+# to 212 m: the UAVs fly into the hill.
 name: terrain_rural_no_tf
 seed: 3
-duration_s: 300
+duration_s: 600
 cosim: {timeout_s: 30}
-uavs: {count: 2, layout: linear, spacing_m: 20, heading_deg: 90, center_m: [1350, 0, 0]}
+uavs: {count: 2, layout: linear, spacing_m: 20, heading_deg: 90, center_m: [50, 0, 0]}
 world: {dem: terrain_rural_window.asc}
 engine:
   climb_mps: 5
@@ -17,7 +17,7 @@ modules:
   - module: muscop
     params:
       start: ground
-      speed_mps: 15
+      speed_mps: 10
       waypoints:  # up_m: absolute (ENU z)
-        - {east_m: 1350, north_m: 0, up_m: 182}
-        - {east_m: 1950, north_m: 0, up_m: 182}
+        - {east_m: 50, north_m: 0, up_m: 91}
+        - {east_m: 3288, north_m: 0, up_m: 91}

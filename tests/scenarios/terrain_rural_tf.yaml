@@ -1,12 +1,13 @@
-# Terrain following in a MUSCOP mission (thesis §7.2) on a 600 m stretch of the
-# synthetic rural DEM, next to this file when it runs (tests/integration/terrain_test.cc
-# writes it: swarmsim-dem rural-hills --x-min 1300 --x-max 2000 --y-min -60 --y-max 60).
-# The ground rises ~50 m; 2 UAVs side by side, 20 m apart, hold 20 m above it.
+# Terrain following in a MUSCOP mission (thesis §7.2): scenario A, the full 3238 m
+# mission over the synthetic rural DEM, next to this file when it runs
+# (tests/integration/terrain_test.cc writes it: swarmsim-dem rural-hills --y-min -60
+# --y-max 60). 2 UAVs side by side, 20 m apart, hold 20 m above the ground at the
+# thesis's mission speed of 10 m/s (scenarios/terrain/rural_tf.yaml, docs/results-ch7.md).
 name: terrain_rural_tf
 seed: 3
-duration_s: 300
+duration_s: 600
 cosim: {timeout_s: 30}
-uavs: {count: 2, layout: linear, spacing_m: 20, heading_deg: 90, center_m: [1350, 0, 0]}
+uavs: {count: 2, layout: linear, spacing_m: 20, heading_deg: 90, center_m: [50, 0, 0]}
 world: {dem: terrain_rural_window.asc}
 engine:
   climb_mps: 5    # the follower commands up to 5 m/s (thesis max_v_ver)
@@ -19,6 +20,6 @@ modules:
     params:
       start: ground
       waypoints:  # up_m: above the ground
-        - {east_m: 1350, north_m: 0, up_m: 20}
-        - {east_m: 1950, north_m: 0, up_m: 20}
-      terrain_following: {enabled: true, look_ahead_m: 8}
+        - {east_m: 50, north_m: 0, up_m: 20}
+        - {east_m: 3288, north_m: 0, up_m: 20}
+      terrain_following: {enabled: true, max_horizontal_mps: 10, look_ahead_m: 8}
