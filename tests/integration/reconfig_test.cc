@@ -145,5 +145,60 @@ TEST(Reconfig, MuscopHandsTheSwarmOverMidMissionAndFliesOnInTheNewFormation) {
   EXPECT_EQ(within(at[2], 11.0), 6);  // a mesh: the centre has six
 }
 
+// A `module: python` ground station sends `reconfigure` on the bus at 55.5 s; the swarm
+// hovers in its line until then and the master plans in the very next step.
+TEST(Reconfig, ACommandOnTheBusStartsTheReconfigurationRightAfterItWasSent) {
+  const ReconfigRun r = RunReconfig("command_linear_to_mesh_d");
+  const auto& m = r.run["metrics"]["reconfig"];
+  EXPECT_TRUE(r.run["ended_early"].get<bool>());
+  EXPECT_DOUBLE_EQ(m["command_sent_s"].get<double>(), 55.5);
+  EXPECT_GT(m["trigger_s"].get<double>(), 55.5);
+  EXPECT_LE(m["trigger_s"].get<double>(), 55.5 + 0.0101);  // one 10 ms step: the lockstep's delivery
+  const auto plans = Events(r.out, "reconfig_plan");
+  ASSERT_EQ(plans.size(), 1u);
+  EXPECT_GT(plans[0]["t_s"].get<double>(), 55.5);
+  EXPECT_LT(Events(r.out, "reconfig_start").back()["t_s"].get<double>(), 50.0);  // it waited, hovering
+  ASSERT_EQ(Events(r.out, "command_received").size(), 1u);
+  EXPECT_EQ(r.run["metrics"]["engine"]["near_misses"], 0);  // approach D: no pair under 5 m
+  EXPECT_EQ(m["uavs_finished"], 9);
+  const ReconfigRun again = RunReconfig("command_linear_to_mesh_d", "_again");
+  EXPECT_EQ(ReadFile(again.out + "/events.jsonl"), ReadFile(r.out + "/events.jsonl"));
+  EXPECT_EQ(ReadFile(again.out + "/trajectories.csv"), ReadFile(r.out + "/trajectories.csv"));
+}
+
+// The command reaches MUSCOP in the step after the master released waypoint 2, before the
+// slaves heard the release: the master hands itself over on its way to waypoint 2, the
+// slaves at waypoint 1. They reconfigure together and fly on in the mesh, none left behind.
+TEST(Reconfig, ACommandMidMissionTakesAlongSlavesThatHaveNotHeardTheLatestRelease) {
+  const ReconfigRun r = RunReconfig("muscop_command");
+  const auto& metrics = r.run["metrics"];
+  EXPECT_TRUE(r.run["ended_early"].get<bool>());
+  const auto handed = Events(r.out, "muscop_reconfigure");
+  ASSERT_EQ(handed.size(), 9u);
+  std::set<int> waypoints;
+  for (const auto& e : handed) {
+    EXPECT_EQ(e["t_ns"], handed.front()["t_ns"]);
+    EXPECT_GT(e["t_s"].get<double>(), 63.25);
+    waypoints.insert(e["waypoint"].get<int>());
+  }
+  EXPECT_EQ(waypoints, (std::set<int>{1, 2}));  // the master had released 2, the slaves not heard it
+  EXPECT_EQ(metrics["reconfig"]["uavs_finished"], 9);
+  EXPECT_EQ(metrics["engine"]["near_misses"], 0);
+  EXPECT_EQ(metrics["engine"]["commands_rejected_not_owner"], 0);
+  EXPECT_EQ(metrics["muscop"]["uavs_landed"], 9);
+  std::vector<std::array<double, 2>> at2;
+  for (const auto& e : Events(r.out, "muscop_waypoint_reached")) {
+    if (e["waypoint"] == 2) at2.push_back({e["position_m"][0], e["position_m"][1]});
+  }
+  ASSERT_EQ(at2.size(), 9u);
+  int most = 0;  // neighbours within 11 m: the mesh's centre has six
+  for (const auto& a : at2) {
+    int n = 0;
+    for (const auto& b : at2) n += &a != &b && std::hypot(a[0] - b[0], a[1] - b[1]) < 11.0;
+    most = std::max(most, n);
+  }
+  EXPECT_EQ(most, 6);
+}
+
 }  // namespace
 }  // namespace swarmsim::testing

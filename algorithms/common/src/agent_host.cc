@@ -8,6 +8,7 @@
 #include "swarmsim/radio_rx_batch_t.hpp"
 #include "swarmsim/radio_tx_batch_t.hpp"
 #include "swarmsim/sim_event_batch_t.hpp"
+#include "swarmsim/swarm_command_t.hpp"
 #include "swarmsim/swarm_state_t.hpp"
 #include "swarmsim/uav_command_batch_t.hpp"
 
@@ -30,14 +31,16 @@ void Actions::Hand(std::int64_t t_ns, HandOver hand_over) { hand_overs_.emplace_
 
 void Actions::Camera(std::int64_t t_ns, bool on) { camera_switches_.emplace_back(t_ns, on); }
 
-AgentHost::AgentHost(std::string module, std::vector<std::unique_ptr<Agent>> agents, bool camera)
-    : module_(std::move(module)), agents_(std::move(agents)), own_(agents_.size()), camera_(camera) {
+AgentHost::AgentHost(std::string module, std::vector<std::unique_ptr<Agent>> agents, bool camera,
+                     std::vector<std::string> bus_commands)
+    : module_(std::move(module)), agents_(std::move(agents)), own_(agents_.size()), camera_(camera),
+      bus_commands_(std::move(bus_commands)) {
   for (std::size_t i = 0; i < own_.size(); ++i) own_[i].id = static_cast<std::int32_t>(i);
 }
 
 std::vector<std::string> AgentHost::Subscriptions() const {
   std::vector<std::string> channels = {std::string(channels::kSwarmState), std::string(channels::kRadioRx),
-                                       std::string(channels::kPhase)};
+                                       std::string(channels::kPhase), std::string(channels::kSwarmCommand)};
   if (camera_) channels.emplace_back(channels::kCamera);
   return channels;
 }
@@ -90,13 +93,39 @@ void AgentHost::Step(const cosim::Window& window, const cosim::Inputs& inputs, c
   uav_command_batch_t commands;
   sim_event_batch_t events;
   events.source = module_;
+
+  // Bus commands: the same for every agent, in input order (time, sender).
+  std::vector<BusCommand> bus_commands;
+  for (const cosim::Message& m : inputs.On(std::string(channels::kSwarmCommand))) {
+    swarm_command_t c = m.Decode<swarm_command_t>();
+    if (c.module != module_) continue;
+    nlohmann::json params = nlohmann::json::parse(c.params, nullptr, false);
+    const bool known = std::find(bus_commands_.begin(), bus_commands_.end(), c.command) != bus_commands_.end();
+    if (!known || !params.is_object()) {
+      events.events.push_back(sim_event_t{
+          window.t_begin_ns, -1, "command_rejected",
+          nlohmann::json{{"command", c.command},
+                         {"sent_s", static_cast<double>(c.header.t_ns) * 1e-9},
+                         {"reason", !known ? "module '" + module_ + "' takes no command '" + c.command + "'"
+                                           : std::string("params is not a JSON object")},
+                         {"allowed", bus_commands_}}
+              .dump()});
+      continue;
+    }
+    events.events.push_back(sim_event_t{
+        window.t_begin_ns, -1, "command_received",
+        nlohmann::json{{"command", c.command}, {"sent_s", static_cast<double>(c.header.t_ns) * 1e-9}, {"params", params}}
+            .dump()});
+    bus_commands.push_back({c.header.t_ns, std::move(c.command), std::move(params)});
+  }
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     auto& inbox = received[i];
     std::stable_sort(inbox.begin(), inbox.end(), [](const Received& a, const Received& b) {
       return a.t_rx_ns != b.t_rx_ns ? a.t_rx_ns < b.t_rx_ns : a.src < b.src;
     });
     Actions act;
-    agents_[i]->Step(Tick{window.t_begin_ns, window.t_end_ns, own_[i], inbox, handed[i], frames[i]}, act);
+    agents_[i]->Step(
+        Tick{window.t_begin_ns, window.t_end_ns, own_[i], inbox, handed[i], frames[i], bus_commands}, act);
     const auto uav = static_cast<std::int32_t>(i);
     for (auto& p : act.packets_) {
       radio_packet_t packet;

@@ -168,6 +168,11 @@ int main(int argc, char** argv) {
     const muscop::MuscopParams params = ParamsOf(context);
     std::vector<std::unique_ptr<agent::Agent>> agents;
     for (int i = 0; i < params.uav_count; ++i) agents.push_back(std::make_unique<muscop::MuscopAgent>(params));
-    return std::make_unique<MuscopHost>(context.options.name, std::move(agents));
+    // A "reconfigure" bus command needs the module it hands the swarm to.
+    std::vector<std::string> bus_commands;
+    for (const YAML::Node& m : context.scenario.resolved["modules"]) {
+      if (m["name"].as<std::string>() == params.reconfigure_module) bus_commands = {"reconfigure"};
+    }
+    return std::make_unique<MuscopHost>(context.options.name, std::move(agents), false, std::move(bus_commands));
   });
 }

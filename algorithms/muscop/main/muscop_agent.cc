@@ -306,15 +306,7 @@ void MuscopAgent::Leave(const agent::Tick& tick, agent::Actions& act) {
       current_ + 1 < static_cast<int>(waypoints_m_.size())) {
     reconfigured_ = true;
     ++current_;
-    agent::HandOver h;
-    h.to_module = params_.reconfigure_module;
-    h.master_candidates = live_->Alive();
-    std::stable_partition(h.master_candidates.begin(), h.master_candidates.end(),
-                          [this](std::int32_t uav) { return uav == master_; });
-    h.detail = {{"resume_waypoint", current_}};
-    if (terrain_) terrain_->Stop();  // the reconfiguration flies the UAV now
-    act.Hand(t, std::move(h));
-    stage_ = Stage::kReconfiguring;
+    HandToReconfiguration(t, current_, act);
     return;
   }
   if (current_ + 1 < static_cast<int>(waypoints_m_.size())) {
@@ -361,6 +353,63 @@ void MuscopAgent::Land(const agent::Tick& tick, agent::Actions& act) {
   act.Event(t, "muscop_landed", {{"position_m", {position_m_[0], position_m_[1]}}});
 }
 
+void MuscopAgent::HandToReconfiguration(std::int64_t t_ns, int resume_waypoint, agent::Actions& act) {
+  agent::HandOver h;
+  h.to_module = params_.reconfigure_module;
+  h.master_candidates = live_->Alive();
+  std::stable_partition(h.master_candidates.begin(), h.master_candidates.end(),
+                        [this](std::int32_t uav) { return uav == master_; });
+  h.detail = {{"resume_waypoint", resume_waypoint}};
+  if (terrain_) terrain_->Stop();  // the reconfiguration flies the UAV now
+  act.Hand(t_ns, std::move(h));
+  stage_ = Stage::kReconfiguring;
+}
+
+// "reconfigure" commands from the bus: the same for every UAV of the module, in the same step.
+void MuscopAgent::TakeCommands(const agent::Tick& tick, agent::Actions& act) {
+  for (const agent::BusCommand& c : tick.commands) {
+    const char* ignored = nullptr;
+    if (stage_ == Stage::kReconfiguring) {
+      ignored = "the swarm is reconfiguring";
+    } else if (stage_ == Stage::kToLanding || stage_ == Stage::kLanding) {
+      ignored = "the swarm is landing";
+    } else if (commanded_ns_ >= 0) {
+      ignored = "a reconfiguration is already pending";
+    }
+    if (ignored) {
+      act.Event(tick.t_begin_ns, "muscop_command_ignored",
+                {{"command", c.command}, {"sent_s", Seconds(c.t_ns)}, {"reason", ignored}});
+    } else {
+      commanded_ns_ = c.t_ns;
+    }
+  }
+}
+
+// Hands the UAV to the reconfiguration at once, hovering, where it is. Every UAV of the
+// module got the command at the same moment, so they all go, whatever MUSCOP state each is
+// in: a slave that has not yet heard the master's latest release comes back to the waypoint
+// it was at, and the release it then hears sends it on (docs/reconfig.md). Before waypoint 0
+// the command waits (the slaves must hear the master's release of waypoint 0). Held at the
+// last waypoint, it waits five beacon periods, in which a slave hears the master's landing
+// release if there was one: then this UAV lands like the master and drops the command.
+void MuscopAgent::ReconfigureOnCommand(const agent::Tick& tick, agent::Actions& act) {
+  const std::int64_t t = tick.t_begin_ns;
+  if (stage_ == Stage::kToLanding || stage_ == Stage::kLanding) {
+    act.Event(t, "muscop_command_ignored",
+              {{"command", "reconfigure"}, {"sent_s", Seconds(commanded_ns_)}, {"reason", "the swarm is landing"}});
+    commanded_ns_ = -1;
+    return;
+  }
+  const bool flying = (stage_ == Stage::kFly && last_reached_ >= 0) || stage_ == Stage::kAtWaypoint;
+  if (!flying) return;
+  const bool at_last = stage_ == Stage::kAtWaypoint && current_ + 1 == static_cast<int>(waypoints_m_.size());
+  if (at_last && t < std::max(commanded_ns_, arrived_ns_) + 5 * params_.beacon_period_ns) return;
+  act.Event(t, "muscop_reconfigure",
+            {{"waypoint", current_}, {"sent_s", Seconds(commanded_ns_)}, {"master", master_}});
+  commanded_ns_ = -1;
+  HandToReconfiguration(t, current_, act);
+}
+
 // Back from the reconfiguration: the new slot and candidates, on to the released waypoint.
 void MuscopAgent::Resume(const agent::Tick& tick, agent::Actions& act) {
   if (!tick.handed_over.empty()) pending_ = tick.handed_over.back();
@@ -400,6 +449,8 @@ void MuscopAgent::Step(const agent::Tick& tick, agent::Actions& act) {
   for (const agent::Received& rx : tick.received) {
     if (auto m = Decode(rx.data)) Handle(rx, *m);
   }
+  TakeCommands(tick, act);
+  if (commanded_ns_ >= 0) ReconfigureOnCommand(tick, act);
   if (stage_ == Stage::kStart) Begin(tick, act);
   if (stage_ == Stage::kDiscovery) Discover(tick, act);
   if (stage_ == Stage::kSetup) Setup(tick, act);

@@ -17,7 +17,9 @@
 //   reconfiguration (thesis §7.1): at waypoint `reconfigure_at_waypoint`, once the
 //   next waypoint is released, every UAV hands itself to the reconfiguration
 //   module; it comes back with a new slot and master-candidate order and flies
-//   on to the released waypoint in the new formation.
+//   on to the released waypoint in the new formation. A "reconfigure" command on
+//   the bus (docs/reconfig.md) hands every UAV over at once, hovering, and it
+//   comes back to the waypoint it was flying to or holding at.
 // Every UAV broadcasts its current message every beacon period, and at once on
 // a state change. A UAV whose aircraft failed (motor, battery, GNSS) goes silent.
 #pragma once
@@ -94,6 +96,9 @@ class MuscopAgent : public agent::Agent {
   void Leave(const agent::Tick& tick, agent::Actions& act);
   void Land(const agent::Tick& tick, agent::Actions& act);
   void Resume(const agent::Tick& tick, agent::Actions& act);
+  void TakeCommands(const agent::Tick& tick, agent::Actions& act);
+  void ReconfigureOnCommand(const agent::Tick& tick, agent::Actions& act);
+  void HandToReconfiguration(std::int64_t t_ns, int resume_waypoint, agent::Actions& act);
   bool IsMaster() const;
   std::optional<Message> Current() const;
   void Send(std::int64_t t_ns, const Message& m, agent::Actions& act);
@@ -138,6 +143,7 @@ class MuscopAgent : public agent::Agent {
   int master_changes_ = 0;
   std::string out_reason_;
   bool reconfigured_ = false;                    // handed to the reconfiguration module once
+  std::int64_t commanded_ns_ = -1;               // a "reconfigure" bus command pending since [ns]
 
   std::optional<TerrainFlight> terrain_;  // set when terrain following is on
 

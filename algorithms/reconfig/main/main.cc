@@ -20,7 +20,7 @@ class ReconfigHost : public agent::AgentHost {
     int finished = 0;
     for (const auto& a : metrics["agents"]) {
       if (a.contains("plan")) {
-        for (const char* key : {"plan", "stage_s", "targets_s", "total_s", "trigger_s"})
+        for (const char* key : {"plan", "stage_s", "targets_s", "total_s", "trigger_s", "command_sent_s"})
           metrics[key] = a[key];
       }
       finished += a["finished"].get<bool>();
@@ -46,6 +46,7 @@ reconfig::ReconfigAgentParams ParamsOf(const cosim::ParticipantContext& context)
   params.collision_distance_m = p["collision_distance_m"].as<double>();
   params.beacon_period_ns = std::llround(p["beacon_period_ms"].as<double>() * 1e6);
   params.trigger_ns = std::llround(p["trigger_time_s"].as<double>() * 1e9);
+  params.trigger_on_command = p["trigger"].as<std::string>() == "command";
   params.next_module = p["next_module"].as<std::string>();
   return params;
 }
@@ -59,6 +60,9 @@ int main(int argc, char** argv) {
         std::vector<std::unique_ptr<agent::Agent>> agents;
         for (int i = 0; i < params.uav_count; ++i)
           agents.push_back(std::make_unique<reconfig::ReconfigAgent>(params));
-        return std::make_unique<ReconfigHost>(context.options.name, std::move(agents));
+        std::vector<std::string> bus_commands;
+        if (params.trigger_on_command) bus_commands = {"reconfigure"};
+        return std::make_unique<ReconfigHost>(context.options.name, std::move(agents), false,
+                                              std::move(bus_commands));
       });
 }

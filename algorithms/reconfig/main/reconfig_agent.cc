@@ -88,7 +88,7 @@ void ReconfigAgent::Analyse(const agent::Tick& tick, agent::Actions& act) {
   for (std::int32_t uav : candidates_) {
     if (!positions_m_.count(uav)) return;
   }
-  if (t < params_.trigger_ns) return;
+  if (t < params_.trigger_ns || (params_.trigger_on_command && commanded_ns_ < 0)) return;
   trigger_ns_ = t;
   std::vector<Vec3> start;
   std::vector<std::int32_t> ids;
@@ -287,6 +287,8 @@ void ReconfigAgent::Beacon(const agent::Tick& tick, agent::Actions& act) {
 
 void ReconfigAgent::Step(const agent::Tick& tick, agent::Actions& act) {
   const agent::OwnState& own = tick.own;
+  // The first "reconfigure" command counts (the host passes on no other).
+  if (commanded_ns_ < 0 && !tick.commands.empty()) commanded_ns_ = tick.commands.front().t_ns;
   if (own.t_ns < 0 || phase_ == Phase::kDone) return;
   if (!started_) {
     started_ = true;
@@ -355,6 +357,7 @@ nlohmann::json ReconfigAgent::Metrics() const {
     m["targets_s"] = targets_done_ns_ >= 0 ? Seconds(targets_done_ns_ - planned_ns_) : -1.0;
     m["total_s"] = done_ns_ >= 0 ? Seconds(done_ns_ - trigger_ns_) : -1.0;
     m["trigger_s"] = trigger_ns_ >= 0 ? Seconds(trigger_ns_) : -1.0;
+    m["command_sent_s"] = commanded_ns_ >= 0 ? Seconds(commanded_ns_) : -1.0;
   }
   return m;
 }

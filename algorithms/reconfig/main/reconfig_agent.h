@@ -3,7 +3,8 @@
 //   1. hand-over: a module (take-off, MUSCOP) hands the UAV over with the
 //      master-candidate order; the first candidate is the master; every slave
 //      broadcasts Ready with its GNSS position;
-//   2. analysis: once every UAV is heard (and the trigger time has come) the
+//   2. analysis: once every UAV is heard (and the trigger time has come, or with
+//      trigger_on_command the "reconfigure" command on the bus has arrived) the
 //      master assigns the slots of the new formation, centred on the swarm's
 //      current centroid (KMA or random, approaches A-D), and the layers
 //      (Algorithm 7.1); it sends each slave its Target (x, y, Δz) until the
@@ -47,6 +48,7 @@ struct ReconfigAgentParams {
   double collision_distance_m = 5.0;            ///< planned pairs closer than this are counted [m]
   std::int64_t beacon_period_ns = 200'000'000;  ///< repetition period of every message [ns]
   std::int64_t trigger_ns = 0;                  ///< the master plans no earlier than this time [ns]
+  bool trigger_on_command = false;              ///< the master plans only after a "reconfigure" bus command
   std::int64_t done_broadcast_ns =
       2'000'000'000;        ///< Stage 4 is repeated this long; then every UAV leaves [ns]
   std::string next_module;  ///< module the UAVs are handed to ("" = land)
@@ -114,6 +116,7 @@ class ReconfigAgent : public agent::Agent {
   std::set<std::int32_t> target_acked_;
   std::set<std::int32_t> stage_acked_;
   std::int64_t trigger_ns_ = -1, planned_ns_ = -1, targets_done_ns_ = -1, done_ns_ = -1;
+  std::int64_t commanded_ns_ = -1;  // when the "reconfigure" bus command was sent [ns]
   std::array<double, kStages> stage_s_{-1, -1, -1};  // Stage s sent -> every ack in [s]
   nlohmann::json plan_metrics_ = nlohmann::json::object();
 

@@ -418,6 +418,9 @@ std::shared_ptr<Schema> ReconfigParams() {
       .Double("collision_distance_m", 5.0, 0.1, 1000.0, "planned pairs closer than this are potential collisions [m]")
       .Double("beacon_period_ms", 200.0, 10.0, 10000.0, "repetition period of every message [ms]")
       .Double("trigger_time_s", 0.0, 0.0, 1e7, "the master starts the analysis no earlier than this [s]")
+      .Enum("trigger", "time", {"time", "command"},
+            "time: at trigger_time_s; command: also not before a \"reconfigure\" command on the bus "
+            "(from a module: python, docs/reconfig.md)")
       .String("next_module", "", "module the UAVs are handed to in their new slots (\"\" = land there)");
   return s;
 }

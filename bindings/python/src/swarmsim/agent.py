@@ -11,7 +11,7 @@ inputs, and everything between UAVs crosses netsim.
                 act.arm(tick.t_begin_ns); act.takeoff(tick.t_begin_ns, 20.0)
                 ...
 
-Subscribes: SWARM_STATE, RADIO_RX. Publishes: COMMANDS, RADIO_TX, EVENTS.
+Subscribes: SWARM_STATE, RADIO_RX. Publishes: COMMANDS, RADIO_TX, EVENTS, SWARM_COMMAND.
 """
 from __future__ import annotations
 
@@ -20,6 +20,7 @@ from dataclasses import dataclass
 from typing import Any, Dict, List, Sequence
 
 from swarmsim import cosim
+from swarmsim.commands import check_command, command_message
 from swarmsim.lcmtypes import (radio_packet_t, radio_rx_batch_t, radio_tx_batch_t, sim_event_batch_t,
                                sim_event_t, swarm_state_t, uav_command_batch_t, uav_command_t, uav_state_t)
 
@@ -73,6 +74,7 @@ class Actions:
         self.packets: List[tuple] = []    # (t_ns, dst, data)
         self.commands: List[uav_command_t] = []
         self.events: List[tuple] = []     # (t_ns, kind, detail)
+        self.module_commands: List[tuple] = []  # (t_ns, module, command, params)
 
     def send(self, t_ns: int, data: bytes, dst: int = -1) -> None:
         """Broadcasts `data` at `t_ns` (clamped into the window), or to UAV `dst` if >= 0."""
@@ -110,6 +112,14 @@ class Actions:
     def land(self, t_ns: int, **kw) -> None:
         self.command(t_ns, uav_command_t.LAND, **kw)
 
+    def module_command(self, t_ns: int, module: str, command: str, **params: Any) -> None:
+        """Sends `command` (e.g. "reconfigure") to module `module` (its scenario name) over the
+        bus at `t_ns` (clamped into the window): a ground-station broadcast that every agent
+        of that module sees at the same simulation time, one step later. The host checks it
+        against the scenario (`swarmsim.commands.check_command`) and logs a `command_sent`
+        event. `params`: JSON-able parameters of the command."""
+        self.module_commands.append((int(t_ns), str(module), str(command), params))
+
     def event(self, t_ns: int, kind: str, **detail: Any) -> None:
         """Logs event `kind` with fields `detail` (JSON-able values) at `t_ns`."""
         self.events.append((int(t_ns), str(kind), detail))
@@ -140,11 +150,12 @@ def _dump(detail: Dict[str, Any]) -> str:
 class AgentHost(cosim.Model):
     """A module's agents as one participant model: `agents[i]` drives UAV i."""
 
-    def __init__(self, module: str, agents: Sequence[Agent], summarise=None):
+    def __init__(self, module: str, agents: Sequence[Agent], summarise=None, scenario=None):
         self.module = module
         self.agents = list(agents)
         self.own = [OwnState(id=i) for i in range(len(self.agents))]
         self._summarise = summarise  # optional callable(metrics dict) adding module-wide metrics
+        self._scenario = scenario    # the resolved scenario, to check module commands against
 
     def subscriptions(self) -> List[str]:
         return [cosim.SWARM_STATE, cosim.RADIO_RX]
@@ -198,6 +209,15 @@ class AgentHost(cosim.Model):
             for t_ns, kind, detail in act.events:
                 e = sim_event_t()
                 e.t_ns, e.uav, e.kind, e.detail = t_ns, i, kind, _dump(detail)
+                events.events.append(e)
+            for t_ns, module, command, params in act.module_commands:
+                if self._scenario is not None:
+                    check_command(self._scenario, module, command)
+                t_ns = min(max(t_ns, window.t_begin_ns), window.t_end_ns - 1)
+                out.publish(cosim.SWARM_COMMAND, t_ns, command_message(module, command, params))
+                e = sim_event_t()
+                e.t_ns, e.uav, e.kind = t_ns, -1, "command_sent"
+                e.detail = _dump({"module": module, "command": command, "params": params})
                 events.events.append(e)
         if tx.packets:
             tx.n_packets = len(tx.packets)

@@ -95,7 +95,8 @@ def build_model(script_module, context: Context) -> cosim.Model:
         raise AttributeError(f"{script_module.__name__} defines none of make_model, make_agents, Agent")
     summarise = getattr(script_module, "summarise", None)
     return AgentHost(context.name, agents,
-                     summarise=(lambda m: summarise(m, context)) if summarise else None)
+                     summarise=(lambda m: summarise(m, context)) if summarise else None,
+                     scenario=context.scenario)
 
 
 def parse_args(argv):

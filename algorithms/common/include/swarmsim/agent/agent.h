@@ -45,6 +45,14 @@ struct HandOver {
   nlohmann::json detail = nlohmann::json::object();  ///< phase-specific data for the next module
 };
 
+/// A command to the agent's module from the bus (swarm_command_t, e.g. from a Python module):
+/// every agent of the module gets it in the same tick.
+struct BusCommand {
+  std::int64_t t_ns = 0;  ///< when it was sent [ns]
+  std::string command;    ///< what to do, one the module accepts (AgentHost)
+  nlohmann::json params = nlohmann::json::object();  ///< its parameters
+};
+
 /// What an agent does in one window; collected by the host.
 class Actions {
  public:
@@ -86,6 +94,7 @@ struct Tick {
   const std::vector<Received>& received;  ///< receptions since the last tick, by time
   const std::vector<HandOver>& handed_over;  ///< hand-overs of this UAV to this module since the last tick
   const std::vector<camera_frame_t>& frames;  ///< own camera's frames since the last tick, by time (camera hosts)
+  const std::vector<BusCommand>& commands;    ///< bus commands to this module since the last tick, by time
 };
 
 /// The behaviour of one UAV.

@@ -2,7 +2,7 @@
 // participant. It splits the swarm state (estimates only) and the receptions
 // by UAV, steps the agents in id order, and batches what they do.
 //
-// Subscribes: SWARM_STATE, RADIO_RX, PHASE (+ CAMERA for a camera host).
+// Subscribes: SWARM_STATE, RADIO_RX, PHASE, SWARM_COMMAND (+ CAMERA for a camera host).
 // Publishes: COMMANDS, RADIO_TX, EVENTS, PHASE (+ CAMERA_CONTROL).
 #pragma once
 
@@ -19,8 +19,11 @@ namespace swarmsim::agent {
 class AgentHost : public cosim::Model {
  public:
   /// `module` is the module's name (the command owner); `agents[i]` drives UAV i;
-  /// with `camera` the agents also get their UAV's camera frames.
-  AgentHost(std::string module, std::vector<std::unique_ptr<Agent>> agents, bool camera = false);
+  /// with `camera` the agents also get their UAV's camera frames. `bus_commands` are the
+  /// SWARM_COMMAND commands the module takes; any other command to it is not passed on
+  /// but logged as a `command_rejected` event.
+  AgentHost(std::string module, std::vector<std::unique_ptr<Agent>> agents, bool camera = false,
+            std::vector<std::string> bus_commands = {});
 
   std::vector<std::string> Subscriptions() const override;
   void Step(const cosim::Window& window, const cosim::Inputs& inputs, cosim::Outbox& out) override;
@@ -37,6 +40,7 @@ class AgentHost : public cosim::Model {
   std::vector<std::unique_ptr<Agent>> agents_;
   std::vector<OwnState> own_;
   bool camera_ = false;  // subscribes to CAMERA
+  std::vector<std::string> bus_commands_;  // SWARM_COMMAND commands passed on to the agents
 };
 
 }  // namespace swarmsim::agent
