@@ -80,6 +80,20 @@ TEST(Scenario, PythonModulesNeedAScriptAndTakeAnyArgs) {
   EXPECT_EQ(s.resolved["modules"][0]["name"].as<std::string>(), "python");
 }
 
+TEST(Scenario, AReconfigurationTriggeredByACommandNeedsAPythonSender) {
+  EXPECT_EQ(ErrorOf("modules:\n  - module: takeoff\n  - module: reconfig\n    params:\n"
+                    "      trigger: command\n"),
+            "bad.yaml:5: modules[1].params.trigger: 'command' needs a sender: add a module: python "
+            "that calls act.module_command (docs/python.md)");
+  EXPECT_EQ(ErrorOf("modules:\n  - module: reconfig\n    params: {trigger: radio}\n"),
+            "bad.yaml:3: modules[0].params.trigger: 'radio' is not one of: time, command");
+  Scenario s = LoadFromString(
+      "modules:\n  - module: reconfig\n    params: {trigger: command}\n"
+      "  - module: python\n    params: {script: station.py}\n",
+      "ok.yaml");
+  EXPECT_EQ(s.resolved["modules"][0]["params"]["trigger"].as<std::string>(), "command");
+}
+
 TEST(Scenario, TerrainFollowingNeedsADem) {
   EXPECT_EQ(ErrorOf("modules:\n  - module: muscop\n    params:\n      waypoints: [{east_m: 1}]\n"
                     "      terrain_following: {enabled: true}\n"),
