@@ -2,3 +2,6 @@
 swarmsim_add_library(agent
   SOURCES src/agent_host.cc
   DEPS swarmsim::cosim)
+swarmsim_add_test(agent_host_test
+  SOURCES test/agent_host_test.cc
+  DEPS swarmsim::agent)
