@@ -153,11 +153,13 @@ TEST(Reconfig, ACommandOnTheBusStartsTheReconfigurationRightAfterItWasSent) {
   EXPECT_TRUE(r.run["ended_early"].get<bool>());
   EXPECT_DOUBLE_EQ(m["command_sent_s"].get<double>(), 55.5);
   EXPECT_GT(m["trigger_s"].get<double>(), 55.5);
-  EXPECT_LE(m["trigger_s"].get<double>(), 55.5 + 0.0101);  // one 10 ms step: the lockstep's delivery
+  EXPECT_LE(m["trigger_s"].get<double>(),
+            55.5 + 0.0101);  // one 10 ms step: the lockstep's delivery
   const auto plans = Events(r.out, "reconfig_plan");
   ASSERT_EQ(plans.size(), 1u);
   EXPECT_GT(plans[0]["t_s"].get<double>(), 55.5);
-  EXPECT_LT(Events(r.out, "reconfig_start").back()["t_s"].get<double>(), 50.0);  // it waited, hovering
+  EXPECT_LT(Events(r.out, "reconfig_start").back()["t_s"].get<double>(),
+            50.0);  // it waited, hovering
   ASSERT_EQ(Events(r.out, "command_received").size(), 1u);
   EXPECT_EQ(r.run["metrics"]["engine"]["near_misses"], 0);  // approach D: no pair under 5 m
   EXPECT_EQ(m["uavs_finished"], 9);
@@ -181,7 +183,8 @@ TEST(Reconfig, ACommandMidMissionTakesAlongSlavesThatHaveNotHeardTheLatestReleas
     EXPECT_GT(e["t_s"].get<double>(), 63.25);
     waypoints.insert(e["waypoint"].get<int>());
   }
-  EXPECT_EQ(waypoints, (std::set<int>{1, 2}));  // the master had released 2, the slaves not heard it
+  EXPECT_EQ(waypoints,
+            (std::set<int>{1, 2}));  // the master had released 2, the slaves not heard it
   EXPECT_EQ(metrics["reconfig"]["uavs_finished"], 9);
   EXPECT_EQ(metrics["engine"]["near_misses"], 0);
   EXPECT_EQ(metrics["engine"]["commands_rejected_not_owner"], 0);

@@ -29,9 +29,8 @@ const std::string& Folder() {
     // One folder per test program run: ctest runs each test in its own process, maybe in parallel.
     const std::string d = FreshDir(std::string("terrain_") +
                                    ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    const CommandResult r =
-        Shell(std::string(SWARMSIM_BIN_DIR) + "/swarmsim-dem rural-hills -o " + d +
-              "/terrain_rural_window.asc --y-min -60 --y-max 60");
+    const CommandResult r = Shell(std::string(SWARMSIM_BIN_DIR) + "/swarmsim-dem rural-hills -o " +
+                                  d + "/terrain_rural_window.asc --y-min -60 --y-max 60");
     EXPECT_EQ(r.exit_code, 0) << r.output;
     for (const char* s :
          {"terrain_rural_tf.yaml", "terrain_rural_flat.yaml", "terrain_rural_no_tf.yaml"})

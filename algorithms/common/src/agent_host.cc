@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "swarmsim/interface/channels.h"
 #include "swarmsim/camera_control_t.hpp"
+#include "swarmsim/interface/channels.h"
 #include "swarmsim/phase_t.hpp"
 #include "swarmsim/radio_rx_batch_t.hpp"
 #include "swarmsim/radio_tx_batch_t.hpp"
@@ -33,14 +33,18 @@ void Actions::Camera(std::int64_t t_ns, bool on) { camera_switches_.emplace_back
 
 AgentHost::AgentHost(std::string module, std::vector<std::unique_ptr<Agent>> agents, bool camera,
                      std::vector<std::string> bus_commands)
-    : module_(std::move(module)), agents_(std::move(agents)), own_(agents_.size()), camera_(camera),
+    : module_(std::move(module)),
+      agents_(std::move(agents)),
+      own_(agents_.size()),
+      camera_(camera),
       bus_commands_(std::move(bus_commands)) {
   for (std::size_t i = 0; i < own_.size(); ++i) own_[i].id = static_cast<std::int32_t>(i);
 }
 
 std::vector<std::string> AgentHost::Subscriptions() const {
-  std::vector<std::string> channels = {std::string(channels::kSwarmState), std::string(channels::kRadioRx),
-                                       std::string(channels::kPhase), std::string(channels::kSwarmCommand)};
+  std::vector<std::string> channels = {
+      std::string(channels::kSwarmState), std::string(channels::kRadioRx),
+      std::string(channels::kPhase), std::string(channels::kSwarmCommand)};
   if (camera_) channels.emplace_back(channels::kCamera);
   return channels;
 }
@@ -100,22 +104,26 @@ void AgentHost::Step(const cosim::Window& window, const cosim::Inputs& inputs, c
     swarm_command_t c = m.Decode<swarm_command_t>();
     if (c.module != module_) continue;
     nlohmann::json params = nlohmann::json::parse(c.params, nullptr, false);
-    const bool known = std::find(bus_commands_.begin(), bus_commands_.end(), c.command) != bus_commands_.end();
+    const bool known =
+        std::find(bus_commands_.begin(), bus_commands_.end(), c.command) != bus_commands_.end();
     if (!known || !params.is_object()) {
       events.events.push_back(sim_event_t{
           window.t_begin_ns, -1, "command_rejected",
-          nlohmann::json{{"command", c.command},
-                         {"sent_s", static_cast<double>(c.header.t_ns) * 1e-9},
-                         {"reason", !known ? "module '" + module_ + "' takes no command '" + c.command + "'"
-                                           : std::string("params is not a JSON object")},
-                         {"allowed", bus_commands_}}
+          nlohmann::json{
+              {"command", c.command},
+              {"sent_s", static_cast<double>(c.header.t_ns) * 1e-9},
+              {"reason", !known ? "module '" + module_ + "' takes no command '" + c.command + "'"
+                                : std::string("params is not a JSON object")},
+              {"allowed", bus_commands_}}
               .dump()});
       continue;
     }
-    events.events.push_back(sim_event_t{
-        window.t_begin_ns, -1, "command_received",
-        nlohmann::json{{"command", c.command}, {"sent_s", static_cast<double>(c.header.t_ns) * 1e-9}, {"params", params}}
-            .dump()});
+    events.events.push_back(
+        sim_event_t{window.t_begin_ns, -1, "command_received",
+                    nlohmann::json{{"command", c.command},
+                                   {"sent_s", static_cast<double>(c.header.t_ns) * 1e-9},
+                                   {"params", params}}
+                        .dump()});
     bus_commands.push_back({c.header.t_ns, std::move(c.command), std::move(params)});
   }
   for (std::size_t i = 0; i < agents_.size(); ++i) {
@@ -124,8 +132,9 @@ void AgentHost::Step(const cosim::Window& window, const cosim::Inputs& inputs, c
       return a.t_rx_ns != b.t_rx_ns ? a.t_rx_ns < b.t_rx_ns : a.src < b.src;
     });
     Actions act;
-    agents_[i]->Step(
-        Tick{window.t_begin_ns, window.t_end_ns, own_[i], inbox, handed[i], frames[i], bus_commands}, act);
+    agents_[i]->Step(Tick{window.t_begin_ns, window.t_end_ns, own_[i], inbox, handed[i], frames[i],
+                          bus_commands},
+                     act);
     const auto uav = static_cast<std::int32_t>(i);
     for (auto& p : act.packets_) {
       radio_packet_t packet;

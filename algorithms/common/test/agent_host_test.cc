@@ -64,14 +64,17 @@ TEST(AgentHost, BusCommandsToTheModuleReachEveryAgentInTheSameTickOthersAreLogge
   }
   AgentHost host("muscop", std::move(agents), false, {"reconfigure"});
   const auto subscriptions = host.Subscriptions();
-  EXPECT_NE(std::find(subscriptions.begin(), subscriptions.end(), std::string(channels::kSwarmCommand)),
-            subscriptions.end());
+  EXPECT_NE(
+      std::find(subscriptions.begin(), subscriptions.end(), std::string(channels::kSwarmCommand)),
+      subscriptions.end());
 
   cosim::Inbox inbox(2);
   inbox.Watch(std::string(channels::kSwarmCommand));
-  ASSERT_TRUE(inbox.Add(CommandMessage(0, 45'000'000, "muscop", "reconfigure", R"({"why":"test"})")));
+  ASSERT_TRUE(
+      inbox.Add(CommandMessage(0, 45'000'000, "muscop", "reconfigure", R"({"why":"test"})")));
   ASSERT_TRUE(inbox.Add(CommandMessage(1, 45'000'000, "muscop", "dance")));
-  ASSERT_TRUE(inbox.Add(CommandMessage(2, 45'000'000, "reconfig", "reconfigure")));  // another module's
+  ASSERT_TRUE(
+      inbox.Add(CommandMessage(2, 45'000'000, "reconfig", "reconfigure")));  // another module's
   const cosim::Inputs inputs = inbox.Take(4);
   RecordingTransport transport;
   cosim::Outbox out(transport, "run", 2);
@@ -87,7 +90,9 @@ TEST(AgentHost, BusCommandsToTheModuleReachEveryAgentInTheSameTickOthersAreLogge
   ASSERT_EQ(transport.sent.size(), 1u);
   EXPECT_EQ(transport.sent[0].first, "SWARMSIM/run/EVENTS");
   sim_event_batch_t events;
-  ASSERT_GE(events.decode(transport.sent[0].second.data(), 0, static_cast<int>(transport.sent[0].second.size())), 0);
+  ASSERT_GE(events.decode(transport.sent[0].second.data(), 0,
+                          static_cast<int>(transport.sent[0].second.size())),
+            0);
   ASSERT_EQ(events.events.size(), 2u);
   EXPECT_EQ(events.events[0].kind, "command_received");
   EXPECT_EQ(events.events[0].uav, -1);

@@ -173,6 +173,7 @@ int main(int argc, char** argv) {
     for (const YAML::Node& m : context.scenario.resolved["modules"]) {
       if (m["name"].as<std::string>() == params.reconfigure_module) bus_commands = {"reconfigure"};
     }
-    return std::make_unique<MuscopHost>(context.options.name, std::move(agents), false, std::move(bus_commands));
+    return std::make_unique<MuscopHost>(context.options.name, std::move(agents), false,
+                                        std::move(bus_commands));
   });
 }

@@ -353,7 +353,8 @@ void MuscopAgent::Land(const agent::Tick& tick, agent::Actions& act) {
   act.Event(t, "muscop_landed", {{"position_m", {position_m_[0], position_m_[1]}}});
 }
 
-void MuscopAgent::HandToReconfiguration(std::int64_t t_ns, int resume_waypoint, agent::Actions& act) {
+void MuscopAgent::HandToReconfiguration(std::int64_t t_ns, int resume_waypoint,
+                                        agent::Actions& act) {
   agent::HandOver h;
   h.to_module = params_.reconfigure_module;
   h.master_candidates = live_->Alive();
@@ -396,13 +397,16 @@ void MuscopAgent::ReconfigureOnCommand(const agent::Tick& tick, agent::Actions& 
   const std::int64_t t = tick.t_begin_ns;
   if (stage_ == Stage::kToLanding || stage_ == Stage::kLanding) {
     act.Event(t, "muscop_command_ignored",
-              {{"command", "reconfigure"}, {"sent_s", Seconds(commanded_ns_)}, {"reason", "the swarm is landing"}});
+              {{"command", "reconfigure"},
+               {"sent_s", Seconds(commanded_ns_)},
+               {"reason", "the swarm is landing"}});
     commanded_ns_ = -1;
     return;
   }
   const bool flying = (stage_ == Stage::kFly && last_reached_ >= 0) || stage_ == Stage::kAtWaypoint;
   if (!flying) return;
-  const bool at_last = stage_ == Stage::kAtWaypoint && current_ + 1 == static_cast<int>(waypoints_m_.size());
+  const bool at_last =
+      stage_ == Stage::kAtWaypoint && current_ + 1 == static_cast<int>(waypoints_m_.size());
   if (at_last && t < std::max(commanded_ns_, arrived_ns_) + 5 * params_.beacon_period_ns) return;
   act.Event(t, "muscop_reconfigure",
             {{"waypoint", current_}, {"sent_s", Seconds(commanded_ns_)}, {"master", master_}});

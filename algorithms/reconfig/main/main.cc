@@ -20,7 +20,8 @@ class ReconfigHost : public agent::AgentHost {
     int finished = 0;
     for (const auto& a : metrics["agents"]) {
       if (a.contains("plan")) {
-        for (const char* key : {"plan", "stage_s", "targets_s", "total_s", "trigger_s", "command_sent_s"})
+        for (const char* key :
+             {"plan", "stage_s", "targets_s", "total_s", "trigger_s", "command_sent_s"})
           metrics[key] = a[key];
       }
       finished += a["finished"].get<bool>();

@@ -48,7 +48,7 @@ struct ReconfigAgentParams {
   double collision_distance_m = 5.0;            ///< planned pairs closer than this are counted [m]
   std::int64_t beacon_period_ns = 200'000'000;  ///< repetition period of every message [ns]
   std::int64_t trigger_ns = 0;                  ///< the master plans no earlier than this time [ns]
-  bool trigger_on_command = false;              ///< the master plans only after a "reconfigure" bus command
+  bool trigger_on_command = false;  ///< the master plans only after a "reconfigure" bus command
   std::int64_t done_broadcast_ns =
       2'000'000'000;        ///< Stage 4 is repeated this long; then every UAV leaves [ns]
   std::string next_module;  ///< module the UAVs are handed to ("" = land)

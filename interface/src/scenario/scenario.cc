@@ -39,16 +39,19 @@ void CheckTerrainFollowing(const YAML::Node& root, const Scenario& s, std::vecto
 }
 
 // A reconfiguration triggered by a bus command needs a module that can send one.
-void CheckCommandTriggers(const YAML::Node& root, const Scenario& s, std::vector<std::string>& errors) {
+void CheckCommandTriggers(const YAML::Node& root, const Scenario& s,
+                          std::vector<std::string>& errors) {
   const YAML::Node& modules = s.resolved["modules"];
   bool sender = false;
   for (const YAML::Node& m : modules) sender = sender || m["module"].as<std::string>() == "python";
   for (std::size_t i = 0; i < modules.size(); ++i) {
     const YAML::Node trigger = modules[i]["params"]["trigger"];
-    if (sender || modules[i]["module"].as<std::string>() != "reconfig" || trigger.as<std::string>() != "command")
+    if (sender || modules[i]["module"].as<std::string>() != "reconfig" ||
+        trigger.as<std::string>() != "command")
       continue;
     const YAML::Node at = root["modules"][i]["params"]["trigger"];
-    errors.push_back(s.path + ":" + std::to_string(at.Mark().line + 1) + ": modules[" + std::to_string(i) +
+    errors.push_back(s.path + ":" + std::to_string(at.Mark().line + 1) + ": modules[" +
+                     std::to_string(i) +
                      "].params.trigger: 'command' needs a sender: add a module: python that calls "
                      "act.module_command (docs/python.md)");
   }

@@ -24,7 +24,7 @@ inline constexpr std::string_view kFaults = "FAULTS";           ///< fault_t, mo
 inline constexpr std::string_view kPhase = "PHASE";             ///< phase_t, modules
 inline constexpr std::string_view kCamera = "CAMERA";           ///< camera_frame_t, engine
 inline constexpr std::string_view kCameraControl = "CAMERA_CONTROL";  ///< camera_control_t, modules
-inline constexpr std::string_view kSwarmCommand = "SWARM_COMMAND";    ///< swarm_command_t, user modules
+inline constexpr std::string_view kSwarmCommand = "SWARM_COMMAND";  ///< swarm_command_t, python
 inline constexpr std::string_view kMetrics = "METRICS";         ///< metrics_t, everyone, FINISH step
 
 /// Prefix of every channel of run `run_id`: "SWARMSIM/<run_id>/".

@@ -94,7 +94,7 @@ struct Tick {
   const std::vector<Received>& received;  ///< receptions since the last tick, by time
   const std::vector<HandOver>& handed_over;  ///< hand-overs of this UAV to this module since the last tick
   const std::vector<camera_frame_t>& frames;  ///< own camera's frames since the last tick, by time (camera hosts)
-  const std::vector<BusCommand>& commands;    ///< bus commands to this module since the last tick, by time
+  const std::vector<BusCommand>& commands;    ///< bus commands to this module since the last tick
 };
 
 /// The behaviour of one UAV.
