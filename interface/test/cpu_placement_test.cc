@@ -10,13 +10,14 @@ namespace {
 const std::vector<std::int64_t> kMuscopWork{17'000, 130'000, 250'000, 170'000};
 
 TEST(CpuPlacement, LongestWorkFirstOntoTheLeastLoadedCpu) {
-  // netsim alone with the coordinator, engine and muscop together: the
-  // placement measured fastest (27x against 18x unpinned).
-  EXPECT_EQ(BalancedPlacement(kMuscopWork, {0, 1}), (std::vector<int>{0, 1, 0, 1}));
-  EXPECT_EQ(Makespan(kMuscopWork, {0, 1, 0, 1}), 300'000);
+  // netsim alone, engine and muscop together with the coordinator: the
+  // placement measured fastest.
+  EXPECT_EQ(BalancedPlacement(kMuscopWork, {0, 1}), (std::vector<int>{1, 1, 0, 1}));
+  EXPECT_EQ(Makespan(kMuscopWork, {1, 1, 0, 1}), 300'000);
   EXPECT_EQ(Makespan(kMuscopWork, {0, 0, 1, 1}), 420'000);
-  // More CPUs than processes: one each, in the order of the CPU list.
-  EXPECT_EQ(BalancedPlacement(kMuscopWork, {4, 6, 7, 9, 11}), (std::vector<int>{9, 7, 4, 6}));
+  // More CPUs than participants: one each, in the order of the CPU list; the
+  // coordinator with the least loaded of them.
+  EXPECT_EQ(BalancedPlacement(kMuscopWork, {4, 6, 7, 9, 11}), (std::vector<int>{7, 7, 4, 6}));
   EXPECT_EQ(BalancedPlacement(kMuscopWork, {}), (std::vector<int>(4, -1)));
 }
 
@@ -33,7 +34,7 @@ TEST(CpuPlacement, PinsOnlyWhenTheStepsHoldWorkAndKeepsAGoodPlacement) {
   EXPECT_FALSE(placement.Update(after(100, kMuscopWork), 100));  // first look: a baseline only
   EXPECT_EQ(placement.placement(), (std::vector<int>(4, -1)));
   EXPECT_TRUE(placement.Update(after(200, kMuscopWork), 200));
-  EXPECT_EQ(placement.placement(), (std::vector<int>{cpus[0], cpus[1], cpus[0], cpus[1]}));
+  EXPECT_EQ(placement.placement(), (std::vector<int>{cpus[1], cpus[1], cpus[0], cpus[1]}));
   EXPECT_FALSE(placement.Update(after(300, kMuscopWork), 300));  // same work: stays
   // Idle participants (the lockstep bench): back to the scheduler.
   std::vector<std::int64_t> total = after(300, kMuscopWork);

@@ -32,24 +32,33 @@ bool PinToCpu(pid_t pid, int cpu) {
 std::vector<int> BalancedPlacement(const std::vector<std::int64_t>& work_ns,
                                    const std::vector<int>& cpus) {
   std::vector<int> placement(work_ns.size(), -1);
-  if (cpus.empty()) return placement;
-  std::vector<std::size_t> order(work_ns.size());
-  std::iota(order.begin(), order.end(), 0);
+  if (cpus.empty() || work_ns.empty()) return placement;
+  std::vector<std::size_t> order(work_ns.size() - 1);
+  std::iota(order.begin(), order.end(), 1);
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return work_ns[a] > work_ns[b]; });
   std::vector<std::int64_t> load(cpus.size(), 0);
+  std::vector<int> count(cpus.size(), 0);
   for (std::size_t process : order) {
     const auto least =
         static_cast<std::size_t>(std::min_element(load.begin(), load.end()) - load.begin());
     placement[process] = cpus[least];
     load[least] += work_ns[process];
+    ++count[least];
   }
+  std::size_t crowded = 0;
+  for (std::size_t c = 1; c < cpus.size(); ++c) {
+    if (count[c] > count[crowded] || (count[c] == count[crowded] && load[c] < load[crowded])) {
+      crowded = c;
+    }
+  }
+  placement[0] = cpus[crowded];
   return placement;
 }
 
 std::int64_t Makespan(const std::vector<std::int64_t>& work_ns, const std::vector<int>& placement) {
   std::vector<std::pair<int, std::int64_t>> per_cpu;
-  for (std::size_t i = 0; i < work_ns.size() && i < placement.size(); ++i) {
+  for (std::size_t i = 1; i < work_ns.size() && i < placement.size(); ++i) {
     auto it = std::find_if(per_cpu.begin(), per_cpu.end(),
                            [&](const auto& c) { return c.first == placement[i]; });
     if (it == per_cpu.end()) {

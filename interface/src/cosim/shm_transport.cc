@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <linux/futex.h>
 #include <pthread.h>
+#include <sched.h>
 #include <signal.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
@@ -25,23 +26,35 @@ namespace swarmsim::cosim {
 
 namespace {
 
-constexpr std::uint64_t kMagic = 0x53574D53484D3031ULL;  // "SWMSHM01"
+constexpr std::uint64_t kMagic = 0x53574D53484D3032ULL;  // "SWMSHM02"
 constexpr int kMaxPatterns = 32;
 constexpr std::size_t kPatternBytes = 192;
 constexpr std::size_t kAlign = 16;
+// A waiting reader spins while the bus carried a message within this long [ns]
+// (see SpinForMessage).
+constexpr std::int64_t kQuietNs = 20'000;
+// A sched_yield that took longer than this [ns] ran another process: stop spinning.
+constexpr std::int64_t kYieldTookOverNs = 5'000;
 
 // One process's place in the segment. The owner writes its patterns before it
 // first sleeps; publishers read them to decide whom to wake.
 struct ReaderSlot {
   std::atomic<std::uint32_t> in_use;      // 0 free, 1 taken (claimed by compare-exchange)
   std::atomic<std::uint32_t> wake;        // futex word, bumped by publishers
-  std::atomic<std::uint32_t> sleeping;    // 1 while the owner waits on `wake`
+  std::atomic<std::uint32_t> sleeping;    // kAwake, kAsleep (waits on `wake`) or kWoken
   std::atomic<std::uint32_t> sleep_base;  // `wake` when the owner went to sleep
   std::atomic<std::uint32_t> wake_after;  // wake the sleeper at `wake` - sleep_base >= this
+  std::atomic<std::uint32_t> spinning;    // 1 while the owner spins before sleeping
+  std::atomic<std::int32_t> cpu;          // the CPU the owner last ran on
   std::atomic<std::uint32_t> generation;  // bumped when the patterns change; odd while writing
   std::uint32_t pattern_count;
   char patterns[kMaxPatterns][kPatternBytes];
 };
+
+// ReaderSlot::sleeping. A publisher that wakes a sleeper marks it kWoken first,
+// so that no second publisher wakes it again and spinners on its CPU see that
+// it is about to run (SpinForMessage).
+constexpr std::uint32_t kAwake = 0, kAsleep = 1, kWoken = 2;
 
 struct Header {
   std::atomic<std::uint64_t> magic;  // kMagic once the creator has set the segment up
@@ -150,6 +163,12 @@ struct ShmTransport::Impl {
   std::vector<std::uint32_t> foreign_generation = std::vector<std::uint32_t>(kMaxReaders, 1);
 
   ReaderSlot& slot() { return header->slots[slot_index]; }
+  // Before sleeping in the kernel: yields the CPU in a loop while the bus is
+  // active and the CPU otherwise idle, draining the ring. Returns the number
+  // of messages dispatched meanwhile.
+  int SpinForMessage(std::chrono::steady_clock::time_point deadline);
+  // True if another process of the run is awake (working or spinning) on `cpu`.
+  bool CpuWantedByOthers(int cpu) const;
 
   bool SlotWants(int k, const std::string& channel, std::vector<SlotMatch>& cache);
   // Wakes the sleeping readers subscribed to `channel` (a control channel, WakesReaders).
@@ -186,12 +205,61 @@ void ShmTransport::Impl::WakeSubscribers(const std::string& channel) {
     if (k == slot_index || s.in_use.load(std::memory_order_acquire) == 0) continue;
     if (!SlotWants(k, channel, cache)) continue;
     const std::uint32_t woken = s.wake.fetch_add(1, std::memory_order_seq_cst) + 1;
-    if (s.sleeping.load(std::memory_order_seq_cst) != 0 &&
+    std::uint32_t asleep = kAsleep;
+    if (s.sleeping.load(std::memory_order_seq_cst) == kAsleep &&
         woken - s.sleep_base.load(std::memory_order_seq_cst) >=
-            s.wake_after.load(std::memory_order_seq_cst)) {
+            s.wake_after.load(std::memory_order_seq_cst) &&
+        s.sleeping.compare_exchange_strong(asleep, kWoken, std::memory_order_seq_cst)) {
       Futex(&s.wake, FUTEX_WAKE, 1, nullptr);
     }
   }
+}
+
+// A sleep and its wake-up cost tens of microseconds on a VM (the sleeper's
+// CPU halts, the waker sends it an interrupt), more than a short lockstep
+// wait itself: the lockstep bench's idle step went from ~150 to ~35 us by
+// spinning first. A spin only pays while this CPU has nothing else to do,
+// though: next to a process that works (netsim, in the 100-UAV bench) it
+// halved the run's speed, since sched_yield does not hand over the whole CPU.
+// (a yield by a process that slept a lot hands the CPU back to itself until
+// its run time catches up). So the reader spins, yielding, while the bus is
+// active (a message at most kQuietNs ago) and only while every other process
+// of the run on its CPU sleeps (the slots say who is awake where: one spinner
+// per CPU is enough to keep it from halting); it also stops when a yield took
+// long, i.e. some other program ran.
+int ShmTransport::Impl::SpinForMessage(std::chrono::steady_clock::time_point deadline) {
+  using std::chrono::steady_clock;
+  ReaderSlot& own = slot();
+  const int cpu = ::sched_getcpu();
+  own.cpu.store(cpu, std::memory_order_relaxed);
+  own.spinning.store(1, std::memory_order_seq_cst);
+  int dispatched = 0;
+  auto now = steady_clock::now();
+  auto quiet_until = now + std::chrono::nanoseconds(kQuietNs);
+  while (now < quiet_until && now < deadline && !CpuWantedByOthers(cpu)) {
+    if (header->committed.load(std::memory_order_acquire) != cursor) {
+      if ((dispatched = Drain()) > 0) break;
+      quiet_until = steady_clock::now() + std::chrono::nanoseconds(kQuietNs);  // others' traffic
+    }
+    const auto before = steady_clock::now();
+    ::sched_yield();
+    now = steady_clock::now();
+    if (now - before > std::chrono::nanoseconds(kYieldTookOverNs)) break;
+  }
+  own.spinning.store(0, std::memory_order_relaxed);
+  return dispatched;
+}
+
+bool ShmTransport::Impl::CpuWantedByOthers(int cpu) const {
+  for (int k = 0; k < kMaxReaders; ++k) {
+    const ReaderSlot& s = header->slots[k];
+    if (k == slot_index || s.in_use.load(std::memory_order_relaxed) == 0) continue;
+    if (s.cpu.load(std::memory_order_relaxed) == cpu &&
+        s.sleeping.load(std::memory_order_acquire) != kAsleep) {
+      return true;
+    }
+  }
+  return false;
 }
 
 int ShmTransport::Impl::Drain() {
@@ -314,7 +382,9 @@ ShmTransport::ShmTransport(const std::string& name, Role role, std::size_t ring_
   ReaderSlot& s = m.slot();
   s.generation.fetch_add(1);  // odd: writing
   s.pattern_count = 0;
-  s.sleeping.store(0);
+  s.sleeping.store(kAwake);
+  s.spinning.store(0);
+  s.cpu.store(::sched_getcpu());
   s.generation.fetch_add(1);
   m.cursor = m.header->committed.load(std::memory_order_acquire);
 }
@@ -388,23 +458,25 @@ int ShmTransport::PollFor(std::chrono::microseconds timeout, int control_message
                      std::memory_order_seq_cst);
   while (true) {
     if (const int n = m.Drain(); n > 0) return n;
+    if (const int n = m.SpinForMessage(deadline); n > 0) return n;
     const std::uint32_t seen = s.wake.load(std::memory_order_seq_cst);
     s.sleep_base.store(seen, std::memory_order_seq_cst);
-    s.sleeping.store(1, std::memory_order_seq_cst);
+    s.sleeping.store(kAsleep, std::memory_order_seq_cst);
     if (m.header->committed.load(std::memory_order_seq_cst) != m.cursor) {
-      s.sleeping.store(0, std::memory_order_relaxed);
+      s.sleeping.store(kAwake, std::memory_order_relaxed);
       continue;
     }
     const auto left = deadline - std::chrono::steady_clock::now();
     if (left <= std::chrono::nanoseconds::zero()) {
-      s.sleeping.store(0, std::memory_order_relaxed);
+      s.sleeping.store(kAwake, std::memory_order_relaxed);
       return 0;
     }
     const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(left).count();
     const timespec wait{static_cast<time_t>(ns / 1'000'000'000),
                         static_cast<long>(ns % 1'000'000'000)};
     Futex(&s.wake, FUTEX_WAIT, seen, &wait);
-    s.sleeping.store(0, std::memory_order_relaxed);
+    s.cpu.store(::sched_getcpu(), std::memory_order_relaxed);
+    s.sleeping.store(kAwake, std::memory_order_seq_cst);
   }
 }
 

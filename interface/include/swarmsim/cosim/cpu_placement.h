@@ -22,12 +22,18 @@ std::vector<int> AllowedCpus();
 /// `AllowedCpus()` for `cpu` < 0. False if the system refused.
 bool PinToCpu(pid_t pid, int cpu);
 
-/// CPU of each process for the given work per step [ns]: longest first onto
-/// the least loaded CPU of `cpus` (LPT), ties to the lower index.
+/// CPU of each process for the given work per step [ns]; process 0 is the
+/// coordinator. The participants go longest first onto the least loaded CPU
+/// of `cpus` (LPT, ties to the lower index). The coordinator works between
+/// the steps, not beside them, so it is not balanced: it goes to the CPU
+/// holding the most participants (ties: the less loaded), where most of the
+/// wake-ups of its STEP stay on its own CPU (measured on the 100-UAV MUSCOP
+/// bench: 22-25x there, 20x next to netsim alone).
 std::vector<int> BalancedPlacement(const std::vector<std::int64_t>& work_ns,
                                    const std::vector<int>& cpus);
 
-/// The largest total work on one CPU under `placement` [ns].
+/// The largest total participant work on one CPU under `placement` [ns]
+/// (process 0, the coordinator, left out as in BalancedPlacement).
 std::int64_t Makespan(const std::vector<std::int64_t>& work_ns, const std::vector<int>& placement);
 
 /// Pins the processes of a run by their measured work and re-pins when the
