@@ -111,7 +111,7 @@ int main(int argc, char** argv) {
     if (window.step == 0) start = std::chrono::steady_clock::now();  // exclude start-up
     if (affinity == "auto" &&
         (window.step == 0 || window.step == 1000)) {  // as swarmsim run: look, then place
-      std::vector<std::int64_t> work{0};              // the coordinator writes no outputs here
+      std::vector<std::int64_t> work{0};              // the coordinator's work is not balanced
       for (int i = 1; i <= participants; ++i)
         work.push_back(coordinator.busy_ns().count(i) ? coordinator.busy_ns().at(i) : 0);
       placement.Update(work, window.step + 1);

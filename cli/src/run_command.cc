@@ -5,8 +5,8 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <chrono>
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstring>
 #include <ctime>
@@ -80,11 +80,14 @@ std::string PythonInterpreter(const std::string& bin) {
   const fs::path venv = fs::path(bin) / ".." / ".." / ".venv" / "bin" / "python";
   // Not canonical: a venv interpreter is a symlink that must be started through the venv.
   if (fs::exists(venv)) return venv.lexically_normal().string();
-  throw std::runtime_error("module: python needs an interpreter with the swarmsim package: set SWARMSIM_PYTHON "
-                           "or run scripts/setup-deps.sh (creates " + venv.lexically_normal().string() + ")");
+  throw std::runtime_error(
+      "module: python needs an interpreter with the swarmsim package: set SWARMSIM_PYTHON "
+      "or run scripts/setup-deps.sh (creates " +
+      venv.lexically_normal().string() + ")");
 }
 
-// `params.script` of a python module: a .py path relative to the scenario file, or a dotted module name.
+// `params.script` of a python module: a .py path relative to the scenario file, or a dotted module
+// name.
 std::string PythonScript(const scenario::Scenario& s, const YAML::Node& module) {
   const std::string script = module["params"]["script"].as<std::string>();
   if (script.find('/') == std::string::npos && !script.ends_with(".py")) return script;
@@ -118,7 +121,8 @@ bool UsesSharedMemory(const scenario::Scenario& s, const std::vector<Participant
   bool python = false;
   for (const Participant& p : participants) python = python || !p.leading_args.empty();
   if (transport == "shm" && python) {
-    throw std::runtime_error(s.path + ": cosim.transport: shm cannot carry a `module: python` participant "
+    throw std::runtime_error(s.path +
+                             ": cosim.transport: shm cannot carry a `module: python` participant "
                              "(the Python package speaks LCM); use auto or lcm");
   }
   return transport == "shm" || (transport == "auto" && !python);
@@ -153,27 +157,28 @@ class Run {
   RunReport report_;
   Clock::time_point wall_start_;
   bool stopping_ = false;
-  std::optional<cosim::LoadPlacement> placement_;  // cosim.cpu_affinity: auto, once every HELLO is in
-  Clock::time_point next_placement_;                // when to look at the measured work again
-  std::int64_t outputs_work_ns_ = 0;                // wall time spent writing the outputs [ns]
+  std::optional<cosim::LoadPlacement>
+      placement_;                     // cosim.cpu_affinity: auto, once every HELLO is in
+  Clock::time_point next_placement_;  // when to look at the measured work again
 };
 
 // cosim.cpu_affinity: auto. The first call (first step) records where the work
 // counters stand; 0.25 s later, and every 2 s after, the processes are placed by
-// the work each did per step since the last look: the participants' model time
-// (READY busy_ns) and the coordinator's time writing the outputs. The bus's own
-// cost is left out: it is what pinning adds to, not what it can overlap.
+// the work each participant did per step since the last look: its model time
+// (READY busy_ns). The bus's own cost is left out: it is what pinning adds to,
+// not what it can overlap.
 void Run::UpdatePlacement(const cosim::Coordinator& coordinator, std::int64_t steps) {
   const auto now = Clock::now();
   if (placement_ && now < next_placement_) return;
-  std::vector<std::int64_t> work{outputs_work_ns_};
+  std::vector<std::int64_t> work{0};  // the coordinator's work is not balanced (BalancedPlacement)
   for (const Participant& p : participants_) {
     auto busy = coordinator.busy_ns().find(p.id);
     work.push_back(busy == coordinator.busy_ns().end() ? 0 : busy->second);
   }
   if (!placement_) {
     std::vector<pid_t> pids{0};
-    for (const Participant& p : participants_) pids.push_back(static_cast<pid_t>(coordinator.pids().at(p.id)));
+    for (const Participant& p : participants_)
+      pids.push_back(static_cast<pid_t>(coordinator.pids().at(p.id)));
     placement_.emplace(std::move(pids), cosim::AllowedCpus());
     next_placement_ = now + std::chrono::milliseconds(250);
   } else {
@@ -184,7 +189,8 @@ void Run::UpdatePlacement(const cosim::Coordinator& coordinator, std::int64_t st
 
 void Run::Prepare() {
   fs::create_directories(out_dir_ + "/logs");
-  for (const char* stale : {"run.json", "events.jsonl", "trajectories.csv", "radio.csv", "lcm.log"}) {
+  for (const char* stale :
+       {"run.json", "events.jsonl", "trajectories.csv", "radio.csv", "lcm.log"}) {
     fs::remove(out_dir_ + "/" + stale);
   }
   const std::string resolved_path = out_dir_ + "/scenario.resolved.yaml";
@@ -195,7 +201,8 @@ void Run::Prepare() {
     shm_bus_ = "swarmsim-" + run_id_;
     report_.bus = "shm://" + shm_bus_;
   } else {
-    // SWARMSIM_LCM_PORT pins the port (runs then share a multicast group; the run id keeps them apart).
+    // SWARMSIM_LCM_PORT pins the port (runs then share a multicast group; the run id keeps them
+    // apart).
     const char* pinned = std::getenv("SWARMSIM_LCM_PORT");
     const int port = pinned ? std::stoi(pinned) : FreeUdpPort();
     url_ = "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0";
@@ -207,27 +214,33 @@ void Run::Prepare() {
   report_.seed = scenario_.seed();
   report_.uav_count = scenario_.uav_count();
   report_.step_s = static_cast<double>(scenario_.step_ns()) * 1e-9;
-  for (const Participant& p : participants_) report_.participants.push_back({p.id, p.name, p.program, 0});
+  for (const Participant& p : participants_)
+    report_.participants.push_back({p.id, p.name, p.program, 0});
   WriteSummary();
 }
 
 void Run::Launch() {
   if (shm_bus_.empty()) {
-    transport_ = std::make_unique<cosim::LcmTransport>(url_, cosim::LcmTransport::Role::kCoordinator);
+    transport_ =
+        std::make_unique<cosim::LcmTransport>(url_, cosim::LcmTransport::Role::kCoordinator);
   } else {
     cosim::ShmTransport::RemoveAbandoned();  // left by runs whose coordinator was killed
-    transport_ = std::make_unique<cosim::ShmTransport>(shm_bus_, cosim::ShmTransport::Role::kCoordinator);
+    transport_ =
+        std::make_unique<cosim::ShmTransport>(shm_bus_, cosim::ShmTransport::Role::kCoordinator);
   }
   if (options_.bus_loss > 0) {
-    transport_ = std::make_unique<cosim::LossyTransport>(std::move(transport_), options_.bus_loss, 1);
+    transport_ =
+        std::make_unique<cosim::LossyTransport>(std::move(transport_), options_.bus_loss, 1);
   }
   const double timeout_s = scenario_.resolved["cosim"]["timeout_s"].as<double>();
   for (const Participant& p : participants_) {
     ChildSpec spec{p.name, p.program, p.leading_args, out_dir_ + "/logs/" + p.name + ".log"};
-    spec.args.insert(spec.args.end(),
-                   {shm_bus_.empty() ? "--lcm-url" : "--shm-bus", shm_bus_.empty() ? url_ : shm_bus_, "--run-id", run_id_, "--id", std::to_string(p.id), "--name", p.name,
-                    "--scenario", out_dir_ + "/scenario.resolved.yaml", "--out", out_dir_,
-                    "--coordinator-timeout", std::to_string(std::max(10.0, 2.5 * timeout_s))});
+    spec.args.insert(
+        spec.args.end(),
+        {shm_bus_.empty() ? "--lcm-url" : "--shm-bus", shm_bus_.empty() ? url_ : shm_bus_,
+         "--run-id", run_id_, "--id", std::to_string(p.id), "--name", p.name, "--scenario",
+         out_dir_ + "/scenario.resolved.yaml", "--out", out_dir_, "--coordinator-timeout",
+         std::to_string(std::max(10.0, 2.5 * timeout_s))});
     if (p.module_index >= 0) {
       spec.args.push_back("--module-index");
       spec.args.push_back(std::to_string(p.module_index));
@@ -252,31 +265,32 @@ void Run::Drive() {
   co.step_ns = scenario_.step_ns();
   co.end_ns = scenario_.duration_ns();
   co.end_when_done = cosim["end_when_done"].as<bool>();
-  co.participant_timeout = std::chrono::milliseconds(std::llround(cosim["timeout_s"].as<double>() * 1000));
-  co.startup_timeout = std::chrono::milliseconds(std::llround(cosim["startup_timeout_s"].as<double>() * 1000));
+  co.participant_timeout =
+      std::chrono::milliseconds(std::llround(cosim["timeout_s"].as<double>() * 1000));
+  co.startup_timeout =
+      std::chrono::milliseconds(std::llround(cosim["startup_timeout_s"].as<double>() * 1000));
   co.realtime_factor = options_.realtime_factor;
   const YAML::Node out = scenario_.resolved["outputs"];
   const bool lcm_log = out["lcm_log"].as<bool>();
   co.observe_all = lcm_log;
   co.observe = {std::string(channels::kEvents), std::string(channels::kSwarmState),
                 std::string(channels::kMetrics)};
-  outputs_ = std::make_unique<RunOutputs>(out_dir_, out["trajectory_rate_hz"].as<double>(), lcm_log, names,
-                                          co.step_ns);
+  outputs_ = std::make_unique<RunOutputs>(out_dir_, out["trajectory_rate_hz"].as<double>(), lcm_log,
+                                          names, co.step_ns);
 
   cosim::Coordinator coordinator(co, *transport_);
   const bool cpu_affinity = cosim["cpu_affinity"].as<std::string>() == "auto";
   Progress progress(co.end_ns, !options_.quiet && ::isatty(STDERR_FILENO));
   coordinator.on_step = [&](const cosim::Window& window, const cosim::Inputs& inputs) {
-    const auto outputs_start = Clock::now();
     outputs_->OnStep(window, inputs);
-    outputs_work_ns_ += std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - outputs_start).count();
     report_.steps = window.step + 1;
     report_.sim_time_s = static_cast<double>(window.t_end_ns) * 1e-9;
     progress.Update(window.t_end_ns);
     if (cpu_affinity) UpdatePlacement(coordinator, window.step + 1);
   };
   coordinator.on_poll = [&] {
-    if (g_signal != 0) throw cosim::RunFailure("", std::string("interrupted by ") + strsignal(g_signal));
+    if (g_signal != 0)
+      throw cosim::RunFailure("", std::string("interrupted by ") + strsignal(g_signal));
     if (auto exit = launcher_.Reap()) {
       throw cosim::RunFailure(exit->name, exit->name + " " + exit->how);
     }
@@ -328,7 +342,8 @@ int Run::Fail(const std::string& status, const std::string& who, const std::stri
   WriteSummary();
   std::cerr << "swarmsim: run " << status << ": " << why << "\n";
   if (!who.empty()) {
-    std::cerr << "swarmsim: last lines of " << out_dir_ << "/logs/" << who << ".log:\n" << launcher_.Tail(who, 15);
+    std::cerr << "swarmsim: last lines of " << out_dir_ << "/logs/" << who << ".log:\n"
+              << launcher_.Tail(who, 15);
   }
   std::cerr << "swarmsim: what was written so far is in " << out_dir_ << "\n";
   return status == "interrupted" ? 130 : 1;
@@ -350,10 +365,12 @@ int Run::Execute() {
   WriteSummary();
   if (!options_.quiet) {
     const double rtf = report_.wall_time_s > 0 ? report_.sim_time_s / report_.wall_time_s : 0;
-    std::printf("swarmsim: %d UAVs, %.1f s simulated in %.2f s (%.1fx real time)%s\n", report_.uav_count,
-                report_.sim_time_s, report_.wall_time_s, rtf, report_.ended_early ? ", every module done" : "");
-    std::printf("swarmsim: outputs in %s/ (run.json, events.jsonl, trajectories.csv, radio.csv%s)\n",
-                out_dir_.c_str(), scenario_.resolved["outputs"]["lcm_log"].as<bool>() ? ", lcm.log" : "");
+    std::printf("swarmsim: %d UAVs, %.1f s simulated in %.2f s (%.1fx real time)%s\n",
+                report_.uav_count, report_.sim_time_s, report_.wall_time_s, rtf,
+                report_.ended_early ? ", every module done" : "");
+    std::printf(
+        "swarmsim: outputs in %s/ (run.json, events.jsonl, trajectories.csv, radio.csv%s)\n",
+        out_dir_.c_str(), scenario_.resolved["outputs"]["lcm_log"].as<bool>() ? ", lcm.log" : "");
   }
   return 0;
 }
@@ -371,8 +388,9 @@ int RunScenario(const RunOptions& options) {
   if (options.seed) s.resolved["seed"] = *options.seed;
   if (!options.transport.empty()) s.resolved["cosim"]["transport"] = options.transport;
   if (!options.cpu_affinity.empty()) s.resolved["cosim"]["cpu_affinity"] = options.cpu_affinity;
-  std::string out = options.out_dir.empty() ? "runs/" + fs::path(options.scenario_path).stem().string()
-                                            : options.out_dir;
+  std::string out = options.out_dir.empty()
+                        ? "runs/" + fs::path(options.scenario_path).stem().string()
+                        : options.out_dir;
   struct sigaction action {};
   action.sa_handler = OnSignal;
   ::sigaction(SIGINT, &action, nullptr);
@@ -404,7 +422,8 @@ int ValidateScenario(const std::string& scenario_path, bool print_resolved) {
       std::cout << scenario::ToYaml(s);
     } else {
       std::cout << scenario_path << ": valid (" << s.uav_count() << " UAVs, "
-                << s.resolved["duration_s"].as<double>() << " s, " << s.resolved["modules"].size() << " module(s))\n";
+                << s.resolved["duration_s"].as<double>() << " s, " << s.resolved["modules"].size()
+                << " module(s))\n";
     }
     return 0;
   } catch (const scenario::ScenarioError& e) {

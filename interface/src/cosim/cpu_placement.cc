@@ -79,8 +79,10 @@ LoadPlacement::LoadPlacement(std::vector<pid_t> pids, std::vector<int> cpus)
       last_work_ns_(pids_.size(), 0) {}
 
 bool LoadPlacement::Update(const std::vector<std::int64_t>& total_work_ns, std::int64_t steps) {
-  if (total_work_ns.size() != pids_.size() || steps <= last_steps_ || cpus_.size() < 2)
+  if (total_work_ns.size() != pids_.size() || pids_.size() < 2 || steps <= last_steps_ ||
+      cpus_.size() < 2) {
     return false;
+  }
   if (last_steps_ < 0) {  // the first call: where the counters stand
     last_work_ns_ = total_work_ns;
     last_steps_ = steps;
@@ -94,7 +96,7 @@ bool LoadPlacement::Update(const std::vector<std::int64_t>& total_work_ns, std::
   last_steps_ = steps;
   const bool pinned =
       std::any_of(placement_.begin(), placement_.end(), [](int cpu) { return cpu >= 0; });
-  if (*std::max_element(per_step.begin(), per_step.end()) < kMinWorkNs) {
+  if (*std::max_element(per_step.begin() + 1, per_step.end()) < kMinWorkNs) {
     if (!pinned) return false;
     Apply(std::vector<int>(pids_.size(), -1));
     return true;

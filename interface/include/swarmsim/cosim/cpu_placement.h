@@ -40,14 +40,15 @@ std::int64_t Makespan(const std::vector<std::int64_t>& work_ns, const std::vecto
 /// work moves. Process 0 is the coordinator (this process).
 class LoadPlacement {
  public:
-  /// Below this much work per step in the busiest process [ns], the processes
-  /// are left to the scheduler: same-CPU wake-ups are then worth more.
+  /// Below this much work per step in the busiest participant [ns], the
+  /// processes are left to the scheduler: same-CPU wake-ups are then worth more.
   static constexpr std::int64_t kMinWorkNs = 40'000;
 
   /// `pids[i]` of process i (pids[0] = 0, this process), placed over `cpus`.
   LoadPlacement(std::vector<pid_t> pids, std::vector<int> cpus);
 
-  /// Feeds each process's cumulative work so far [ns] after `steps` steps. The
+  /// Feeds each process's cumulative work so far [ns] after `steps` steps
+  /// (process 0's, the coordinator's, is not used: see BalancedPlacement). The
   /// first call only records them. Later calls re-place the processes by the
   /// work per step since the previous call if that shortens the busiest CPU's
   /// by more than 10 % (or unpin them under kMinWorkNs). Returns true if it
