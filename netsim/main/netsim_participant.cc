@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <tuple>
 #include <fstream>
+#include <tuple>
 
 #include "swarmsim/fault_t.hpp"
 #include "swarmsim/interface/channels.h"
@@ -42,10 +42,12 @@ NetsimParticipant::NetsimParticipant(std::unique_ptr<Network> network, std::stri
 }
 
 std::vector<std::string> NetsimParticipant::Subscriptions() const {
-  return {std::string(channels::kRadioTx), std::string(channels::kSwarmState), std::string(channels::kFaults)};
+  return {std::string(channels::kRadioTx), std::string(channels::kSwarmState),
+          std::string(channels::kFaults)};
 }
 
-void NetsimParticipant::Step(const cosim::Window& window, const cosim::Inputs& inputs, cosim::Outbox& out) {
+void NetsimParticipant::Step(const cosim::Window& window, const cosim::Inputs& inputs,
+                             cosim::Outbox& out) {
   const int n = network_->NodeCount();
   const std::int64_t dt = window.t_end_ns - window.t_begin_ns;
   // The inputs are those of the previous window [t_begin - dt, t_begin).
@@ -73,7 +75,8 @@ void NetsimParticipant::Step(const cosim::Window& window, const cosim::Inputs& i
   }
   std::optional<std::vector<Vec3>> latest;
   for (const cosim::Message& m : inputs.On(std::string(channels::kSwarmState))) {
-    latest = PositionsOf(m.Decode<swarm_state_t>(), n);
+    m.DecodeInto(&state_);
+    latest = PositionsOf(state_, n);
   }
   // The window runs with the positions at its start (the state published one step earlier);
   // the very first window has only the state at its end.
@@ -89,8 +92,9 @@ void NetsimParticipant::Step(const cosim::Window& window, const cosim::Inputs& i
   }
 }
 
-void NetsimParticipant::Run(std::int64_t t_begin_ns, std::int64_t t_end_ns, std::vector<Pending> pending,
-                            cosim::Outbox& out, std::int64_t publish_ns) {
+void NetsimParticipant::Run(std::int64_t t_begin_ns, std::int64_t t_end_ns,
+                            std::vector<Pending> pending, cosim::Outbox& out,
+                            std::int64_t publish_ns) {
   std::sort(pending.begin(), pending.end(), [](const Pending& a, const Pending& b) {
     return std::tie(a.t_ns, a.order, a.uav, a.index) < std::tie(b.t_ns, b.order, b.uav, b.index);
   });
@@ -104,12 +108,18 @@ void NetsimParticipant::Run(std::int64_t t_begin_ns, std::int64_t t_end_ns, std:
     sent.emplace_back(seq, p.t_ns);
     while (!sent.empty() && sent.front().second < t_begin_ns - kSentMemoryNs) sent.pop_front();
   }
-  radio_rx_batch_t batch;
-  for (const Delivery& d : network_->AdvanceTo(t_end_ns)) {
+  std::vector<Delivery>& deliveries = deliveries_;
+  deliveries.clear();
+  network_->AdvanceTo(t_end_ns, deliveries);
+  radio_rx_batch_t& batch = rx_batch_;
+  batch.receptions.resize(deliveries.size());  // keeps each reception's payload storage
+  for (std::size_t k = 0; k < deliveries.size(); ++k) {
+    const Delivery& d = deliveries[k];
     const auto& sent = sent_at_[static_cast<std::size_t>(d.sender)];
-    auto it = std::lower_bound(sent.begin(), sent.end(), d.seq,
-                               [](const auto& entry, std::uint64_t seq) { return entry.first < seq; });
-    radio_reception_t rx;
+    auto it =
+        std::lower_bound(sent.begin(), sent.end(), d.seq,
+                         [](const auto& entry, std::uint64_t seq) { return entry.first < seq; });
+    radio_reception_t& rx = batch.receptions[k];
     rx.t_tx_ns = it != sent.end() && it->first == d.seq ? it->second : d.t_rx_ns;
     rx.t_rx_ns = d.t_rx_ns;
     rx.src = d.sender;
@@ -118,7 +128,6 @@ void NetsimParticipant::Run(std::int64_t t_begin_ns, std::int64_t t_end_ns, std:
     rx.sinr_db = std::isfinite(d.sinr_db) ? d.sinr_db : 0.0;
     rx.data.assign(d.Bytes().begin(), d.Bytes().end());
     rx.size = static_cast<std::int32_t>(rx.data.size());
-    batch.receptions.push_back(std::move(rx));
   }
   if (!batch.receptions.empty()) {
     batch.n_receptions = static_cast<std::int32_t>(batch.receptions.size());
@@ -128,7 +137,8 @@ void NetsimParticipant::Run(std::int64_t t_begin_ns, std::int64_t t_end_ns, std:
 
 nlohmann::json NetsimParticipant::Metrics() const {
   Statistics stats = network_->GetStatistics();
-  std::uint64_t enqueued = 0, sent = 0, queue_full = 0, delivered = 0, range = 0, sinr = 0, busy = 0, off = 0;
+  std::uint64_t enqueued = 0, sent = 0, queue_full = 0, delivered = 0, range = 0, sinr = 0,
+                busy = 0, off = 0;
   double delay_ns = 0;
   for (const NodeStats& s : stats.nodes) {
     enqueued += s.enqueued;
@@ -139,7 +149,8 @@ nlohmann::json NetsimParticipant::Metrics() const {
     sinr += s.rx.lost_sinr;
     busy += s.rx.lost_rx_busy_tx;
     off += s.rx.lost_radio_off;
-    delay_ns += static_cast<double>(s.rx.queueing_ns + s.rx.access_ns + s.rx.airtime_ns + s.rx.propagation_ns);
+    delay_ns += static_cast<double>(s.rx.queueing_ns + s.rx.access_ns + s.rx.airtime_ns +
+                                    s.rx.propagation_ns);
   }
   const std::uint64_t heard = delivered + range + sinr + busy + off;
   return {{"model", model_name_},
@@ -151,7 +162,8 @@ nlohmann::json NetsimParticipant::Metrics() const {
           {"lost_sinr", sinr},
           {"lost_rx_busy_tx", busy},
           {"lost_radio_off", off},
-          {"delivery_ratio", heard > 0 ? static_cast<double>(delivered) / static_cast<double>(heard) : 0.0},
+          {"delivery_ratio",
+           heard > 0 ? static_cast<double>(delivered) / static_cast<double>(heard) : 0.0},
           {"mean_delay_ms", delivered > 0 ? delay_ns / static_cast<double>(delivered) / 1e6 : 0.0},
           {"events", network_->EventCount()}};
 }

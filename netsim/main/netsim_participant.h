@@ -16,6 +16,8 @@
 
 #include "swarmsim/cosim/participant.h"
 #include "swarmsim/netsim/network.h"
+#include "swarmsim/radio_rx_batch_t.hpp"
+#include "swarmsim/swarm_state_t.hpp"
 
 namespace swarmsim::netsim {
 
@@ -31,8 +33,8 @@ class NetsimParticipant : public cosim::Model {
  public:
   /// `network` is owned and runs channel model `model_name`; `switches` are the scenario's
   /// radio faults; radio.csv goes to `radio_csv`.
-  NetsimParticipant(std::unique_ptr<Network> network, std::string model_name, std::vector<RadioSwitch> switches,
-                    std::string radio_csv);
+  NetsimParticipant(std::unique_ptr<Network> network, std::string model_name,
+                    std::vector<RadioSwitch> switches, std::string radio_csv);
 
   std::vector<std::string> Subscriptions() const override;
   void Step(const cosim::Window& window, const cosim::Inputs& inputs, cosim::Outbox& out) override;
@@ -57,6 +59,10 @@ class NetsimParticipant : public cosim::Model {
   std::string radio_csv_;
   std::optional<std::vector<Vec3>> positions_;  // swarm truth at the start of the next window
   std::vector<std::deque<std::pair<std::uint64_t, std::int64_t>>> sent_at_;  // per UAV: (seq, t_tx)
+  // Kept between steps so that decoding and publishing reuse their storage.
+  swarm_state_t state_;
+  std::vector<Delivery> deliveries_;
+  radio_rx_batch_t rx_batch_;
 };
 
 }  // namespace swarmsim::netsim
