@@ -31,6 +31,8 @@ std::uint32_t MissionFingerprint(const Mission& mission) {
 
 MuscopAgent::MuscopAgent(const MuscopParams& params)
     : params_(params), fingerprint_(MissionFingerprint(params.mission)),
+      positions_m_(static_cast<std::size_t>(std::max(params.uav_count, 1))),
+      reached_(static_cast<std::size_t>(std::max(params.uav_count, 1)), kNoReport),
       wait_s_(params.mission.waypoints_m.size(), -1.0) {
   if (params.terrain_following) terrain_.emplace(*params.terrain_following, params.dem);
 }
@@ -126,9 +128,21 @@ void MuscopAgent::Beacon(const agent::Tick& tick, agent::Actions& act) {
   }
 }
 
+void MuscopAgent::Locate(std::int32_t uav, const std::array<double, 3>& position_m) {
+  auto& slot = positions_m_[static_cast<std::size_t>(uav)];
+  if (!slot) ++positions_heard_;
+  slot = position_m;
+}
+
+void MuscopAgent::Report(std::int32_t uav, int waypoint) {
+  int& r = reached_[static_cast<std::size_t>(uav)];
+  r = std::max(r == kNoReport ? 0 : r, waypoint);
+}
+
 void MuscopAgent::Handle(const agent::Received& rx, const Message& m) {
+  if (m.sender < 0 || static_cast<std::size_t>(m.sender) >= positions_m_.size()) return;  // not of this swarm
   ++received_[static_cast<std::size_t>(m.type) - 1];
-  positions_m_[m.sender] = {m.position_m[0], m.position_m[1], m.position_m[2]};
+  Locate(m.sender, {m.position_m[0], m.position_m[1], m.position_m[2]});
   if (live_) live_->Heard(m.sender, rx.t_rx_ns);
   switch (m.type) {
     case MessageType::kHello:
@@ -146,13 +160,13 @@ void MuscopAgent::Handle(const agent::Received& rx, const Message& m) {
       rtf_acked_.insert(m.sender);
       break;
     case MessageType::kReachWaypointAck:
-      reached_[m.sender] = std::max(reached_[m.sender], static_cast<int>(m.waypoint));
+      Report(m.sender, m.waypoint);
       break;
     case MessageType::kMoveToWaypoint:
       // Accepted from any UAV still considered alive: in a connected sub-swarm that is its master.
       if (m.waypoint >= 0 && (!live_ || live_->IsAlive(m.sender))) {
         released_ = std::max(released_, static_cast<int>(m.waypoint));
-        reached_[m.sender] = std::max(reached_[m.sender], static_cast<int>(m.waypoint) - 1);
+        Report(m.sender, m.waypoint - 1);
       }
       break;
   }
@@ -161,7 +175,7 @@ void MuscopAgent::Handle(const agent::Received& rx, const Message& m) {
 void MuscopAgent::Begin(const agent::Tick& tick, agent::Actions& act) {
   if (params_.start == Start::kGround) {
     stage_ = Stage::kDiscovery;
-    positions_m_[id_] = position_m_;
+    Locate(id_, position_m_);
     act.Event(tick.t_begin_ns, "muscop_start", {{"start", "ground"}});
     return;
   }
@@ -181,32 +195,37 @@ void MuscopAgent::Begin(const agent::Tick& tick, agent::Actions& act) {
 }
 
 void MuscopAgent::Discover(const agent::Tick& tick, agent::Actions& act) {
-  const bool everyone = static_cast<int>(positions_m_.size()) >= params_.uav_count;
+  const bool everyone = positions_heard_ >= params_.uav_count;
   if (!everyone && tick.t_begin_ns - t_start_ns_ < params_.discovery_timeout_ns) return;
   // Slots: offsets from the centroid of the announced ground positions; candidates by
   // horizontal distance to it rounded to whole metres (so that GNSS noise cannot reorder
   // symmetric UAVs), ties by id. Every UAV computes the same from the same values.
   double cx = 0, cy = 0;
-  for (const auto& [uav, p] : positions_m_) {
-    cx += p[0];
-    cy += p[1];
+  for (const auto& p : positions_m_) {
+    if (!p) continue;
+    cx += (*p)[0];
+    cy += (*p)[1];
   }
-  cx /= static_cast<double>(positions_m_.size());
-  cy /= static_cast<double>(positions_m_.size());
+  cx /= static_cast<double>(positions_heard_);
+  cy /= static_cast<double>(positions_heard_);
   std::vector<std::pair<double, std::int32_t>> by_distance;
-  for (const auto& [uav, p] : positions_m_) by_distance.emplace_back(std::round(std::hypot(p[0] - cx, p[1] - cy)), uav);
+  for (std::size_t uav = 0; uav < positions_m_.size(); ++uav) {
+    if (const auto& p = positions_m_[uav]) {
+      by_distance.emplace_back(std::round(std::hypot((*p)[0] - cx, (*p)[1] - cy)), static_cast<std::int32_t>(uav));
+    }
+  }
   std::sort(by_distance.begin(), by_distance.end());
   candidates_.clear();
   for (const auto& [d, uav] : by_distance) candidates_.push_back(uav);
   master_ = candidates_.front();
-  const auto& own = positions_m_.at(id_);
+  const auto& own = *positions_m_[static_cast<std::size_t>(id_)];
   slot_m_ = {own[0] - cx, own[1] - cy, 0.0};
   waypoints_m_ = OwnWaypoints(params_.mission, slot_m_);
   data_acked_.insert(id_);
   rtf_acked_.insert(id_);
   stage_ = Stage::kSetup;
   act.Event(tick.t_begin_ns, "muscop_discovered",
-            {{"heard", positions_m_.size()}, {"master", master_}, {"slot_m", {slot_m_[0], slot_m_[1], slot_m_[2]}}});
+            {{"heard", positions_heard_}, {"master", master_}, {"slot_m", {slot_m_[0], slot_m_[1], slot_m_[2]}}});
 }
 
 void MuscopAgent::Setup(const agent::Tick& tick, agent::Actions& act) {
@@ -279,8 +298,8 @@ void MuscopAgent::AtWaypoint(const agent::Tick& tick, agent::Actions& act) {
     bool all = true;
     for (std::int32_t uav : live_->Alive()) {
       if (uav == id_) continue;
-      const auto r = reached_.find(uav);
-      if (r == reached_.end() || r->second < current_) {
+      const int r = reached_[static_cast<std::size_t>(uav)];
+      if (r == kNoReport || r < current_) {
         all = false;
         break;
       }
@@ -318,9 +337,11 @@ void MuscopAgent::Leave(const agent::Tick& tick, agent::Actions& act) {
   // The end of the mission: land (the thesis: slaves near their current master).
   land_ns_ = t;
   landing_target_m_ = {position_m_[0], position_m_[1], position_m_[2]};
-  const auto master_at = positions_m_.find(master_);
-  if (!IsMaster() && params_.land_at == LandAt::kNearMaster && master_at != positions_m_.end()) {
-    const auto& mp = master_at->second;
+  const std::optional<std::array<double, 3>> master_at =
+      master_ >= 0 && static_cast<std::size_t>(master_) < positions_m_.size() ? positions_m_[static_cast<std::size_t>(master_)]
+                                                                             : std::nullopt;
+  if (!IsMaster() && params_.land_at == LandAt::kNearMaster && master_at) {
+    const auto& mp = *master_at;
     for (int i = 0; i < 2; ++i) {
       const auto k = static_cast<std::size_t>(i);
       landing_target_m_[k] = mp[k] + params_.landing_scale * (position_m_[k] - mp[k]);

@@ -26,6 +26,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -86,6 +87,8 @@ class MuscopAgent : public agent::Agent {
  private:
   enum class Stage { kStart, kDiscovery, kSetup, kClimb, kFly, kAtWaypoint, kToLanding, kLanding, kReconfiguring, kDone, kOutOfMission };
 
+  static constexpr int kNoReport = std::numeric_limits<int>::min();  // reached_: no report yet
+
   void Begin(const agent::Tick& tick, agent::Actions& act);
   void Discover(const agent::Tick& tick, agent::Actions& act);
   void Handle(const agent::Received& rx, const Message& m);
@@ -100,6 +103,8 @@ class MuscopAgent : public agent::Agent {
   void ReconfigureOnCommand(const agent::Tick& tick, agent::Actions& act);
   void HandToReconfiguration(std::int64_t t_ns, int resume_waypoint, agent::Actions& act);
   bool IsMaster() const;
+  void Locate(std::int32_t uav, const std::array<double, 3>& position_m);  // into positions_m_
+  void Report(std::int32_t uav, int waypoint);  // raises reached_[uav] to waypoint (from 0)
   std::optional<Message> Current() const;
   void Send(std::int64_t t_ns, const Message& m, agent::Actions& act);
   void Beacon(const agent::Tick& tick, agent::Actions& act);
@@ -124,7 +129,8 @@ class MuscopAgent : public agent::Agent {
   std::vector<Enu> waypoints_m_;                 // own mission
   std::optional<Liveness> live_;                 // from the start of the flight
   std::int32_t master_ = -1;                     // current master, as this UAV sees it
-  std::map<std::int32_t, std::array<double, 3>> positions_m_;  // last reported, by UAV
+  std::vector<std::optional<std::array<double, 3>>> positions_m_;  // last reported, by UAV id
+  int positions_heard_ = 0;                                          // UAVs in positions_m_
 
   // Setup.
   bool data_heard_ = false, rtf_heard_ = false;
@@ -134,7 +140,7 @@ class MuscopAgent : public agent::Agent {
   int current_ = 0;                              // waypoint flown to / held
   int released_ = -1;                            // highest MoveToWaypoint known
   int last_reached_ = -1;                        // own last reached waypoint
-  std::map<std::int32_t, int> reached_;          // last reported waypoint, by UAV
+  std::vector<int> reached_;                     // last reported waypoint by UAV id (kNoReport: none)
   std::vector<double> wait_s_;                   // per waypoint, -1 = not waited
   std::int64_t arrived_ns_ = 0;
   std::int64_t flight_start_ns_ = -1, land_ns_ = -1, landed_ns_ = -1;

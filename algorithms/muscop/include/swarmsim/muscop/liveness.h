@@ -6,7 +6,7 @@
 #pragma once
 
 #include <cstdint>
-#include <map>
+#include <limits>
 #include <vector>
 
 namespace swarmsim::muscop {
@@ -38,7 +38,9 @@ class Liveness {
  private:
   std::int32_t self_;
   std::vector<std::int32_t> candidates_;
-  std::map<std::int32_t, std::int64_t> last_heard_ns_;  // others only
+  static constexpr std::int64_t kNotTracked = std::numeric_limits<std::int64_t>::min();
+  std::vector<std::int64_t>
+      last_heard_ns_;  // by UAV id; kNotTracked for self, dropped and non-candidates
 };
 
 }  // namespace swarmsim::muscop
