@@ -30,7 +30,8 @@ std::uint32_t MissionFingerprint(const Mission& mission) {
 }
 
 MuscopAgent::MuscopAgent(const MuscopParams& params)
-    : params_(params), fingerprint_(MissionFingerprint(params.mission)),
+    : params_(params),
+      fingerprint_(MissionFingerprint(params.mission)),
       positions_m_(static_cast<std::size_t>(std::max(params.uav_count, 1))),
       reached_(static_cast<std::size_t>(std::max(params.uav_count, 1)), kNoReport),
       wait_s_(params.mission.waypoints_m.size(), -1.0) {
@@ -140,7 +141,8 @@ void MuscopAgent::Report(std::int32_t uav, int waypoint) {
 }
 
 void MuscopAgent::Handle(const agent::Received& rx, const Message& m) {
-  if (m.sender < 0 || static_cast<std::size_t>(m.sender) >= positions_m_.size()) return;  // not of this swarm
+  if (m.sender < 0 || static_cast<std::size_t>(m.sender) >= positions_m_.size())
+    return;  // not of this swarm
   ++received_[static_cast<std::size_t>(m.type) - 1];
   Locate(m.sender, {m.position_m[0], m.position_m[1], m.position_m[2]});
   if (live_) live_->Heard(m.sender, rx.t_rx_ns);
@@ -211,7 +213,8 @@ void MuscopAgent::Discover(const agent::Tick& tick, agent::Actions& act) {
   std::vector<std::pair<double, std::int32_t>> by_distance;
   for (std::size_t uav = 0; uav < positions_m_.size(); ++uav) {
     if (const auto& p = positions_m_[uav]) {
-      by_distance.emplace_back(std::round(std::hypot((*p)[0] - cx, (*p)[1] - cy)), static_cast<std::int32_t>(uav));
+      by_distance.emplace_back(std::round(std::hypot((*p)[0] - cx, (*p)[1] - cy)),
+                               static_cast<std::int32_t>(uav));
     }
   }
   std::sort(by_distance.begin(), by_distance.end());
@@ -225,7 +228,9 @@ void MuscopAgent::Discover(const agent::Tick& tick, agent::Actions& act) {
   rtf_acked_.insert(id_);
   stage_ = Stage::kSetup;
   act.Event(tick.t_begin_ns, "muscop_discovered",
-            {{"heard", positions_heard_}, {"master", master_}, {"slot_m", {slot_m_[0], slot_m_[1], slot_m_[2]}}});
+            {{"heard", positions_heard_},
+             {"master", master_},
+             {"slot_m", {slot_m_[0], slot_m_[1], slot_m_[2]}}});
 }
 
 void MuscopAgent::Setup(const agent::Tick& tick, agent::Actions& act) {
@@ -338,8 +343,9 @@ void MuscopAgent::Leave(const agent::Tick& tick, agent::Actions& act) {
   land_ns_ = t;
   landing_target_m_ = {position_m_[0], position_m_[1], position_m_[2]};
   const std::optional<std::array<double, 3>> master_at =
-      master_ >= 0 && static_cast<std::size_t>(master_) < positions_m_.size() ? positions_m_[static_cast<std::size_t>(master_)]
-                                                                             : std::nullopt;
+      master_ >= 0 && static_cast<std::size_t>(master_) < positions_m_.size()
+          ? positions_m_[static_cast<std::size_t>(master_)]
+          : std::nullopt;
   if (!IsMaster() && params_.land_at == LandAt::kNearMaster && master_at) {
     const auto& mp = *master_at;
     for (int i = 0; i < 2; ++i) {

@@ -35,10 +35,10 @@
 #include <vector>
 
 #include "muscop_messages.h"
-#include "terrain_flight.h"
 #include "swarmsim/agent/agent.h"
 #include "swarmsim/muscop/liveness.h"
 #include "swarmsim/muscop/mission.h"
+#include "terrain_flight.h"
 
 namespace swarmsim::muscop {
 
@@ -130,7 +130,7 @@ class MuscopAgent : public agent::Agent {
   std::optional<Liveness> live_;                 // from the start of the flight
   std::int32_t master_ = -1;                     // current master, as this UAV sees it
   std::vector<std::optional<std::array<double, 3>>> positions_m_;  // last reported, by UAV id
-  int positions_heard_ = 0;                                          // UAVs in positions_m_
+  int positions_heard_ = 0;                                        // UAVs in positions_m_
 
   // Setup.
   bool data_heard_ = false, rtf_heard_ = false;
@@ -140,7 +140,7 @@ class MuscopAgent : public agent::Agent {
   int current_ = 0;                              // waypoint flown to / held
   int released_ = -1;                            // highest MoveToWaypoint known
   int last_reached_ = -1;                        // own last reached waypoint
-  std::vector<int> reached_;                     // last reported waypoint by UAV id (kNoReport: none)
+  std::vector<int> reached_;  // last reported waypoint by UAV id (kNoReport: none)
   std::vector<double> wait_s_;                   // per waypoint, -1 = not waited
   std::int64_t arrived_ns_ = 0;
   std::int64_t flight_start_ns_ = -1, land_ns_ = -1, landed_ns_ = -1;
