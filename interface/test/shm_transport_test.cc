@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,19 @@ void Collect(ShmTransport& t, std::vector<Received>& into) {
     into.push_back({std::string(channel), {data.begin(), data.end()}});
   });
 }
+
+// A coordinator-side bus of 1 MiB named after `what`, collecting `channels`
+// (an LCM regular expression) into `got`.
+struct Listener {
+  Listener(const char* what, const std::string& channels)
+      : name(UniqueName(what)), bus(name, ShmTransport::Role::kCoordinator, 1 << 20) {
+    Collect(bus, got);
+    bus.Subscribe(channels);
+  }
+  std::string name;
+  ShmTransport bus;
+  std::vector<Received> got;
+};
 
 TEST(ShmTransport, DeliversSubscribedChannelsOnlyInOrder) {
   const std::string name = UniqueName("order");
@@ -157,11 +171,10 @@ TEST(ShmTransport, AbandonedSegmentsAreRemoved) {
 // parent sleeps in Poll and must be woken by each READY, 1000 round trips, and
 // must find the data that came before it.
 TEST(ShmTransport, ControlMessagesWakeASleepingProcessAndDataComesWithThem) {
-  const std::string name = UniqueName("pingpong");
-  ShmTransport parent(name, ShmTransport::Role::kCoordinator, 1 << 20);
-  std::vector<Received> got;
-  Collect(parent, got);
-  parent.Subscribe("R/READY|R/HELLO|R/DATA");
+  Listener listener("pingpong", "R/READY|R/HELLO|R/DATA");
+  const std::string& name = listener.name;
+  ShmTransport& parent = listener.bus;
+  std::vector<Received>& got = listener.got;
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
@@ -206,28 +219,33 @@ TEST(ShmTransport, ControlMessagesWakeASleepingProcessAndDataComesWithThem) {
   EXPECT_EQ(WEXITSTATUS(status), 0);
 }
 
-// Data alone does not wake a sleeper (it waits for the lockstep's next control
-// message), but the next poll delivers it.
-TEST(ShmTransport, DataAloneDoesNotWakeASleeper) {
-  const std::string name = UniqueName("nowake");
-  ShmTransport parent(name, ShmTransport::Role::kCoordinator, 1 << 20);
-  std::vector<Received> got;
-  Collect(parent, got);
-  parent.Subscribe("R/DATA");
+// Forks a process that joins bus `name`, waits 50 ms (for the parent to fall
+// asleep), then runs `send` on it and exits.
+pid_t SendLater(const std::string& name, const std::function<void(ShmTransport&)>& send) {
   const pid_t child = ::fork();
-  ASSERT_GE(child, 0);
   if (child == 0) {
     {
       ShmTransport sender(name, ShmTransport::Role::kParticipant);
-      ::usleep(50'000);  // let the parent fall asleep
-      sender.Publish("R/DATA", Bytes(10, 1));
+      ::usleep(50'000);
+      send(sender);
     }
     ::_exit(0);
   }
+  return child;
+}
+
+// Data alone does not wake a sleeper (it waits for the lockstep's next control
+// message), but the next poll delivers it.
+TEST(ShmTransport, DataAloneDoesNotWakeASleeper) {
+  Listener listener("nowake", "R/DATA");
+  const std::string& name = listener.name;
+  ShmTransport& parent = listener.bus;
+  std::vector<Received>& got = listener.got;
+  const pid_t child = SendLater(name, [](ShmTransport& t) { t.Publish("R/DATA", Bytes(10, 1)); });
+  ASSERT_GE(child, 0);
   const auto start = std::chrono::steady_clock::now();
-  const int n = parent.Poll(400ms);
+  EXPECT_EQ(parent.Poll(400ms), 1);
   const auto waited = std::chrono::steady_clock::now() - start;
-  EXPECT_EQ(n, 1);
   ASSERT_EQ(got.size(), 1u);
   EXPECT_EQ(got[0].data, Bytes(10, 1));
   EXPECT_GE(waited, 400ms);  // slept its whole timeout: nothing woke it
@@ -237,28 +255,20 @@ TEST(ShmTransport, DataAloneDoesNotWakeASleeper) {
 // PollFor(n) sleeps through the first n - 1 control messages and wakes at the
 // n-th: the coordinator waiting for four READYs wakes once, not four times.
 TEST(ShmTransport, PollForWakesAtTheNthControlMessage) {
-  const std::string name = UniqueName("pollfor");
-  ShmTransport parent(name, ShmTransport::Role::kCoordinator, 1 << 20);
-  std::vector<Received> got;
-  Collect(parent, got);
-  parent.Subscribe("R/READY");
-  const pid_t child = ::fork();
+  Listener listener("pollfor", "R/READY");
+  const std::string& name = listener.name;
+  ShmTransport& parent = listener.bus;
+  std::vector<Received>& got = listener.got;
+  const pid_t child = SendLater(name, [](ShmTransport& t) {
+    t.Publish("R/READY", Bytes(4, 1));
+    t.Publish("R/READY", Bytes(4, 2));
+    ::usleep(200'000);
+    t.Publish("R/READY", Bytes(4, 3));
+  });
   ASSERT_GE(child, 0);
-  if (child == 0) {
-    {
-      ShmTransport sender(name, ShmTransport::Role::kParticipant);
-      ::usleep(50'000);  // let the parent fall asleep
-      sender.Publish("R/READY", Bytes(4, 1));
-      sender.Publish("R/READY", Bytes(4, 2));
-      ::usleep(200'000);
-      sender.Publish("R/READY", Bytes(4, 3));
-    }
-    ::_exit(0);
-  }
   const auto start = std::chrono::steady_clock::now();
-  const int n = parent.PollFor(5s, 3);
+  EXPECT_EQ(parent.PollFor(5s, 3), 3);
   const auto waited = std::chrono::steady_clock::now() - start;
-  EXPECT_EQ(n, 3);
   ASSERT_EQ(got.size(), 3u);
   EXPECT_EQ(got[2].data, Bytes(4, 3));
   EXPECT_GE(waited, 250ms);  // the first two did not wake it
