@@ -44,7 +44,6 @@ struct ReaderSlot {
   std::atomic<std::uint32_t> sleeping;    // kAwake, kAsleep (waits on `wake`) or kWoken
   std::atomic<std::uint32_t> sleep_base;  // `wake` when the owner went to sleep
   std::atomic<std::uint32_t> wake_after;  // wake the sleeper at `wake` - sleep_base >= this
-  std::atomic<std::uint32_t> spinning;    // 1 while the owner spins before sleeping
   std::atomic<std::int32_t> cpu;          // the CPU the owner last ran on
   std::atomic<std::uint32_t> generation;  // bumped when the patterns change; odd while writing
   std::uint32_t pattern_count;
@@ -167,7 +166,7 @@ struct ShmTransport::Impl {
   // active and the CPU otherwise idle, draining the ring. Returns the number
   // of messages dispatched meanwhile.
   int SpinForMessage(std::chrono::steady_clock::time_point deadline);
-  // True if another process of the run is awake (working or spinning) on `cpu`.
+  // True if another process of the run is not asleep on `cpu` (works, spins or was woken).
   bool CpuWantedByOthers(int cpu) const;
 
   bool SlotWants(int k, const std::string& channel, std::vector<SlotMatch>& cache);
@@ -217,22 +216,21 @@ void ShmTransport::Impl::WakeSubscribers(const std::string& channel) {
 
 // A sleep and its wake-up cost tens of microseconds on a VM (the sleeper's
 // CPU halts, the waker sends it an interrupt), more than a short lockstep
-// wait itself: the lockstep bench's idle step went from ~150 to ~35 us by
-// spinning first. A spin only pays while this CPU has nothing else to do,
+// wait itself: the lockstep bench's step (4 x 10 KB) went from ~150 to ~75 us
+// by spinning first. A spin only pays while this CPU has nothing else to do,
 // though: next to a process that works (netsim, in the 100-UAV bench) it
-// halved the run's speed, since sched_yield does not hand over the whole CPU.
-// (a yield by a process that slept a lot hands the CPU back to itself until
-// its run time catches up). So the reader spins, yielding, while the bus is
-// active (a message at most kQuietNs ago) and only while every other process
-// of the run on its CPU sleeps (the slots say who is awake where: one spinner
-// per CPU is enough to keep it from halting); it also stops when a yield took
-// long, i.e. some other program ran.
+// halved the run's speed, because sched_yield by a process that has run less
+// than the others hands the CPU straight back to it. So the reader spins,
+// yielding, while the bus is active (a message at most kQuietNs ago) and only
+// while every other process of the run on its CPU sleeps (the slots say who
+// is awake where; a spinner counts as awake, so one spinner per CPU is enough
+// to keep it from halting); it also stops when a yield took long, i.e. some
+// other program ran.
 int ShmTransport::Impl::SpinForMessage(std::chrono::steady_clock::time_point deadline) {
   using std::chrono::steady_clock;
   ReaderSlot& own = slot();
   const int cpu = ::sched_getcpu();
   own.cpu.store(cpu, std::memory_order_relaxed);
-  own.spinning.store(1, std::memory_order_seq_cst);
   int dispatched = 0;
   auto now = steady_clock::now();
   auto quiet_until = now + std::chrono::nanoseconds(kQuietNs);
@@ -246,7 +244,6 @@ int ShmTransport::Impl::SpinForMessage(std::chrono::steady_clock::time_point dea
     now = steady_clock::now();
     if (now - before > std::chrono::nanoseconds(kYieldTookOverNs)) break;
   }
-  own.spinning.store(0, std::memory_order_relaxed);
   return dispatched;
 }
 
@@ -383,7 +380,6 @@ ShmTransport::ShmTransport(const std::string& name, Role role, std::size_t ring_
   s.generation.fetch_add(1);  // odd: writing
   s.pattern_count = 0;
   s.sleeping.store(kAwake);
-  s.spinning.store(0);
   s.cpu.store(::sched_getcpu());
   s.generation.fetch_add(1);
   m.cursor = m.header->committed.load(std::memory_order_acquire);
