@@ -104,17 +104,14 @@ int main(int argc, char** argv) {
   options.end_when_done = false;
   cosim::Coordinator coordinator(options, *transport);
   std::chrono::steady_clock::time_point start;
-  std::vector<pid_t> pids{0};
-  pids.insert(pids.end(), children.begin(), children.end());
-  cosim::LoadPlacement placement(pids, cosim::AllowedCpus());
+  std::vector<cosim::LoadPlacement::Process> processes;
+  for (int i = 1; i <= participants; ++i)
+    processes.push_back({i, children[static_cast<std::size_t>(i - 1)]});
+  cosim::LoadPlacement placement(std::move(processes), cosim::AllowedCpus());
   coordinator.on_step = [&](const cosim::Window& window, const cosim::Inputs&) {
-    if (window.step == 0) start = std::chrono::steady_clock::now();  // exclude start-up
-    if (affinity == "auto" &&
-        (window.step == 0 || window.step == 1000)) {  // as swarmsim run: look, then place
-      std::vector<std::int64_t> work{0};              // the coordinator's work is not balanced
-      for (int i = 1; i <= participants; ++i)
-        work.push_back(coordinator.busy_ns().count(i) ? coordinator.busy_ns().at(i) : 0);
-      placement.Update(work, window.step + 1);
+    if (window.step == 0) start = std::chrono::steady_clock::now();         // exclude start-up
+    if (affinity == "auto" && (window.step == 0 || window.step == 1000)) {  // as swarmsim run
+      placement.Update(coordinator.busy_ns(), window.step + 1);
     }
   };
   coordinator.Run();

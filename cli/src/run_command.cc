@@ -9,7 +9,6 @@
 #include <chrono>
 #include <csignal>
 #include <cstring>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -170,21 +169,17 @@ class Run {
 void Run::UpdatePlacement(const cosim::Coordinator& coordinator, std::int64_t steps) {
   const auto now = Clock::now();
   if (placement_ && now < next_placement_) return;
-  std::vector<std::int64_t> work{0};  // the coordinator's work is not balanced (BalancedPlacement)
-  for (const Participant& p : participants_) {
-    auto busy = coordinator.busy_ns().find(p.id);
-    work.push_back(busy == coordinator.busy_ns().end() ? 0 : busy->second);
-  }
   if (!placement_) {
-    std::vector<pid_t> pids{0};
-    for (const Participant& p : participants_)
-      pids.push_back(static_cast<pid_t>(coordinator.pids().at(p.id)));
-    placement_.emplace(std::move(pids), cosim::AllowedCpus());
+    std::vector<cosim::LoadPlacement::Process> processes;
+    for (const Participant& p : participants_) {
+      processes.push_back({p.id, static_cast<pid_t>(coordinator.pids().at(p.id))});
+    }
+    placement_.emplace(std::move(processes), cosim::AllowedCpus());
     next_placement_ = now + std::chrono::milliseconds(250);
   } else {
     next_placement_ = now + std::chrono::seconds(2);
   }
-  placement_->Update(work, steps);
+  placement_->Update(coordinator.busy_ns(), steps);
 }
 
 void Run::Prepare() {

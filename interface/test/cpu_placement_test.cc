@@ -6,8 +6,8 @@
 namespace swarmsim::cosim {
 namespace {
 
-// The 100-UAV MUSCOP bench's work per step [ns]: coordinator, engine, netsim, muscop.
-const std::vector<std::int64_t> kMuscopWork{17'000, 130'000, 250'000, 170'000};
+// The 100-UAV MUSCOP bench's work per step [ns]: engine, netsim, muscop.
+const std::vector<std::int64_t> kMuscopWork{130'000, 250'000, 170'000};
 
 TEST(CpuPlacement, LongestWorkFirstOntoTheLeastLoadedCpu) {
   // netsim alone, engine and muscop together with the coordinator: the
@@ -24,12 +24,15 @@ TEST(CpuPlacement, LongestWorkFirstOntoTheLeastLoadedCpu) {
 TEST(CpuPlacement, PinsOnlyWhenTheStepsHoldWorkAndKeepsAGoodPlacement) {
   const std::vector<int> cpus = AllowedCpus();
   if (cpus.size() < 2) GTEST_SKIP() << "needs two CPUs";
-  // Every "process" is this one (pid 0): the test sees the decisions, not the effect.
-  LoadPlacement placement({0, 0, 0, 0}, {cpus[0], cpus[1]});
+  // Every participant "process" is this one (pid 0): the test sees the
+  // decisions, not the effect. Ids 1, 2, 3 as on the bus.
+  LoadPlacement placement({{1, 0}, {2, 0}, {3, 0}}, {cpus[0], cpus[1]});
   const auto after = [](std::int64_t steps, const std::vector<std::int64_t>& per_step) {
-    std::vector<std::int64_t> total;
-    for (std::int64_t w : per_step) total.push_back(w * steps);
-    return total;
+    std::map<std::int32_t, std::int64_t> busy_ns;
+    for (std::size_t j = 0; j < per_step.size(); ++j) {
+      busy_ns[static_cast<std::int32_t>(j + 1)] = per_step[j] * steps;
+    }
+    return busy_ns;
   };
   EXPECT_FALSE(placement.Update(after(100, kMuscopWork), 100));  // first look: a baseline only
   EXPECT_EQ(placement.placement(), (std::vector<int>(4, -1)));
@@ -37,8 +40,8 @@ TEST(CpuPlacement, PinsOnlyWhenTheStepsHoldWorkAndKeepsAGoodPlacement) {
   EXPECT_EQ(placement.placement(), (std::vector<int>{cpus[1], cpus[1], cpus[0], cpus[1]}));
   EXPECT_FALSE(placement.Update(after(300, kMuscopWork), 300));  // same work: stays
   // Idle participants (the lockstep bench): back to the scheduler.
-  std::vector<std::int64_t> total = after(300, kMuscopWork);
-  for (std::int64_t& w : total) w += 2'000 * 100;
+  std::map<std::int32_t, std::int64_t> total = after(300, kMuscopWork);
+  for (auto& [id, w] : total) w += 2'000 * 100;
   EXPECT_TRUE(placement.Update(total, 400));
   EXPECT_EQ(placement.placement(), (std::vector<int>(4, -1)));
   PinToCpu(0, -1);

@@ -31,19 +31,19 @@ bool PinToCpu(pid_t pid, int cpu) {
 
 std::vector<int> BalancedPlacement(const std::vector<std::int64_t>& work_ns,
                                    const std::vector<int>& cpus) {
-  std::vector<int> placement(work_ns.size(), -1);
-  if (cpus.empty() || work_ns.empty()) return placement;
-  std::vector<std::size_t> order(work_ns.size() - 1);
-  std::iota(order.begin(), order.end(), 1);
+  std::vector<int> placement(work_ns.size() + 1, -1);
+  if (cpus.empty()) return placement;
+  std::vector<std::size_t> order(work_ns.size());
+  std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return work_ns[a] > work_ns[b]; });
   std::vector<std::int64_t> load(cpus.size(), 0);
   std::vector<int> count(cpus.size(), 0);
-  for (std::size_t process : order) {
+  for (std::size_t j : order) {
     const auto least =
         static_cast<std::size_t>(std::min_element(load.begin(), load.end()) - load.begin());
-    placement[process] = cpus[least];
-    load[least] += work_ns[process];
+    placement[1 + j] = cpus[least];
+    load[least] += work_ns[j];
     ++count[least];
   }
   std::size_t crowded = 0;
@@ -58,13 +58,14 @@ std::vector<int> BalancedPlacement(const std::vector<std::int64_t>& work_ns,
 
 std::int64_t Makespan(const std::vector<std::int64_t>& work_ns, const std::vector<int>& placement) {
   std::vector<std::pair<int, std::int64_t>> per_cpu;
-  for (std::size_t i = 1; i < work_ns.size() && i < placement.size(); ++i) {
-    auto it = std::find_if(per_cpu.begin(), per_cpu.end(),
-                           [&](const auto& c) { return c.first == placement[i]; });
+  for (std::size_t j = 0; j < work_ns.size() && 1 + j < placement.size(); ++j) {
+    const int cpu = placement[1 + j];
+    auto it =
+        std::find_if(per_cpu.begin(), per_cpu.end(), [&](const auto& c) { return c.first == cpu; });
     if (it == per_cpu.end()) {
-      per_cpu.emplace_back(placement[i], work_ns[i]);
+      per_cpu.emplace_back(cpu, work_ns[j]);
     } else {
-      it->second += work_ns[i];
+      it->second += work_ns[j];
     }
   }
   std::int64_t most = 0;
@@ -72,45 +73,49 @@ std::int64_t Makespan(const std::vector<std::int64_t>& work_ns, const std::vecto
   return most;
 }
 
-LoadPlacement::LoadPlacement(std::vector<pid_t> pids, std::vector<int> cpus)
-    : pids_(std::move(pids)),
+LoadPlacement::LoadPlacement(std::vector<Process> participants, std::vector<int> cpus)
+    : participants_(std::move(participants)),
       cpus_(std::move(cpus)),
-      placement_(pids_.size(), -1),
-      last_work_ns_(pids_.size(), 0) {}
+      placement_(participants_.size() + 1, -1),
+      last_work_ns_(participants_.size(), 0) {}
 
-bool LoadPlacement::Update(const std::vector<std::int64_t>& total_work_ns, std::int64_t steps) {
-  if (total_work_ns.size() != pids_.size() || pids_.size() < 2 || steps <= last_steps_ ||
-      cpus_.size() < 2) {
-    return false;
+bool LoadPlacement::Update(const std::map<std::int32_t, std::int64_t>& busy_ns,
+                           std::int64_t steps) {
+  if (participants_.empty() || steps <= last_steps_ || cpus_.size() < 2) return false;
+  std::vector<std::int64_t> total(participants_.size(), 0);
+  for (std::size_t j = 0; j < participants_.size(); ++j) {
+    if (auto it = busy_ns.find(participants_[j].id); it != busy_ns.end()) total[j] = it->second;
   }
   if (last_steps_ < 0) {  // the first call: where the counters stand
-    last_work_ns_ = total_work_ns;
+    last_work_ns_ = total;
     last_steps_ = steps;
     return false;
   }
-  std::vector<std::int64_t> per_step(pids_.size());
-  for (std::size_t i = 0; i < per_step.size(); ++i) {
-    per_step[i] = (total_work_ns[i] - last_work_ns_[i]) / (steps - last_steps_);
+  std::vector<std::int64_t> per_step(total.size());
+  for (std::size_t j = 0; j < per_step.size(); ++j) {
+    per_step[j] = (total[j] - last_work_ns_[j]) / (steps - last_steps_);
   }
-  last_work_ns_ = total_work_ns;
+  last_work_ns_ = std::move(total);
   last_steps_ = steps;
   const bool pinned =
       std::any_of(placement_.begin(), placement_.end(), [](int cpu) { return cpu >= 0; });
-  if (*std::max_element(per_step.begin() + 1, per_step.end()) < kMinWorkNs) {
+  if (*std::max_element(per_step.begin(), per_step.end()) < kMinWorkNs) {
     if (!pinned) return false;
-    Apply(std::vector<int>(pids_.size(), -1));
+    Apply(std::vector<int>(placement_.size(), -1));
     return true;
   }
   std::vector<int> balanced = BalancedPlacement(per_step, cpus_);
-  if (pinned && Makespan(per_step, balanced) * 10 >= Makespan(per_step, placement_) * 9)
+  if (pinned && Makespan(per_step, balanced) * 10 >= Makespan(per_step, placement_) * 9) {
     return false;
+  }
   Apply(balanced);
   return true;
 }
 
 void LoadPlacement::Apply(const std::vector<int>& placement) {
-  for (std::size_t i = 0; i < pids_.size(); ++i) {
-    placement_[i] = PinToCpu(pids_[i], placement[i]) ? placement[i] : -1;
+  for (std::size_t i = 0; i < placement_.size(); ++i) {
+    const pid_t pid = i == 0 ? 0 : participants_[i - 1].pid;
+    placement_[i] = PinToCpu(pid, placement[i]) ? placement[i] : -1;
   }
 }
 

@@ -11,6 +11,7 @@
 #include <sys/types.h>
 
 #include <cstdint>
+#include <map>
 #include <vector>
 
 namespace swarmsim::cosim {
@@ -22,8 +23,9 @@ std::vector<int> AllowedCpus();
 /// `AllowedCpus()` for `cpu` < 0. False if the system refused.
 bool PinToCpu(pid_t pid, int cpu);
 
-/// CPU of each process for the given work per step [ns]; process 0 is the
-/// coordinator. The participants go longest first onto the least loaded CPU
+/// CPU of the coordinator (index 0) and of each participant (index 1 + j) for
+/// participant j's work per step `work_ns[j]` [ns]. The participants go
+/// longest first onto the least loaded CPU
 /// of `cpus` (LPT, ties to the lower index). The coordinator works between
 /// the steps, not beside them, so it is not balanced: it goes to the CPU
 /// holding the most participants (ties: the less loaded), where most of the
@@ -32,36 +34,43 @@ bool PinToCpu(pid_t pid, int cpu);
 std::vector<int> BalancedPlacement(const std::vector<std::int64_t>& work_ns,
                                    const std::vector<int>& cpus);
 
-/// The largest total participant work on one CPU under `placement` [ns]
-/// (process 0, the coordinator, left out as in BalancedPlacement).
+/// The largest total participant work on one CPU under `placement` (laid out
+/// as BalancedPlacement's) [ns].
 std::int64_t Makespan(const std::vector<std::int64_t>& work_ns, const std::vector<int>& placement);
 
-/// Pins the processes of a run by their measured work and re-pins when the
-/// work moves. Process 0 is the coordinator (this process).
+/// Pins the processes of a run by their participants' measured work and
+/// re-pins when the work moves. The coordinator is this process.
 class LoadPlacement {
  public:
   /// Below this much work per step in the busiest participant [ns], the
   /// processes are left to the scheduler: same-CPU wake-ups are then worth more.
   static constexpr std::int64_t kMinWorkNs = 40'000;
 
-  /// `pids[i]` of process i (pids[0] = 0, this process), placed over `cpus`.
-  LoadPlacement(std::vector<pid_t> pids, std::vector<int> cpus);
+  /// One participant: its id on the bus and its process.
+  struct Process {
+    std::int32_t id;
+    pid_t pid;
+  };
 
-  /// Feeds each process's cumulative work so far [ns] after `steps` steps
-  /// (process 0's, the coordinator's, is not used: see BalancedPlacement). The
+  /// The run's participants, placed with the coordinator over `cpus`.
+  LoadPlacement(std::vector<Process> participants, std::vector<int> cpus);
+
+  /// Feeds each participant's cumulative model time so far by id [ns] after
+  /// `steps` steps (Coordinator::busy_ns(); a missing id counts as 0). The
   /// first call only records them. Later calls re-place the processes by the
   /// work per step since the previous call if that shortens the busiest CPU's
   /// by more than 10 % (or unpin them under kMinWorkNs). Returns true if it
   /// changed anything.
-  bool Update(const std::vector<std::int64_t>& total_work_ns, std::int64_t steps);
+  bool Update(const std::map<std::int32_t, std::int64_t>& busy_ns, std::int64_t steps);
 
-  /// The current CPU of each process (-1: not pinned).
+  /// The current CPU of the coordinator (index 0) and of each participant
+  /// (index 1 + j, in the constructor's order); -1: not pinned.
   const std::vector<int>& placement() const { return placement_; }
 
  private:
   void Apply(const std::vector<int>& placement);
 
-  std::vector<pid_t> pids_;
+  std::vector<Process> participants_;
   std::vector<int> cpus_;
   std::vector<int> placement_;
   std::vector<std::int64_t> last_work_ns_;
