@@ -27,6 +27,7 @@ import pandas as pd  # noqa: E402
 import yaml  # noqa: E402
 
 import swarmsim  # noqa: E402
+from swarmsim.plot import save_figure  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 SCENARIOS = ROOT / "scenarios" / "muscop"
@@ -64,11 +65,7 @@ def run_all(jobs: dict[str, dict | Path], runs: Path, workers: int) -> dict[str,
 
 
 def save(fig, out: Path, name: str) -> None:
-    out.mkdir(parents=True, exist_ok=True)
-    fig.tight_layout()
-    fig.savefig(out / name, dpi=100)
-    plt.close(fig)
-    print(out / name)
+    print(save_figure(fig, out / name, dpi=100))
 
 
 def muscop(r: dict) -> dict:

@@ -17,15 +17,13 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
 
+from swarmsim.plot import save_figure  # noqa: E402
+
 NONE = 65  # "no number of sectors up to 64 separates the UAVs", drawn above the axis limit
 
 
 def save(fig, out: Path, name: str) -> None:
-    out.mkdir(parents=True, exist_ok=True)
-    fig.tight_layout()
-    fig.savefig(out / name, dpi=100)
-    plt.close(fig)
-    print(out / name)
+    print(save_figure(fig, out / name, dpi=100))
 
 
 def table7_1(csv: Path) -> None:

@@ -18,15 +18,13 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
 
+from swarmsim.plot import save_figure  # noqa: E402
+
 SHAPES = ["circle", "linear", "matrix"]
 
 
 def save(fig, out: Path, name: str) -> None:
-    out.mkdir(parents=True, exist_ok=True)
-    fig.tight_layout()
-    fig.savefig(out / name, dpi=100)
-    plt.close(fig)
-    print(out / name)
+    print(save_figure(fig, out / name, dpi=100))
 
 
 def assignment(df: pd.DataFrame, out: Path) -> None:

@@ -19,6 +19,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
 
+from swarmsim.plot import save_figure  # noqa: E402
+
 HEIGHT_AGL_M = 20.0    # the missions' wanted height above the ground
 MAX_VERTICAL_MPS = 5.0  # thesis max_v_ver
 FIGURES = {"rural": ("fig7_13.png", "Fig. 7.13: scenario A (rural hills), look-ahead 8 m"),
@@ -45,11 +47,7 @@ def figure(terrain: str, csv: Path, out: Path) -> None:
     for ax in (a, b, c):
         ax.grid(alpha=0.3)
     fig.suptitle(title)
-    fig.tight_layout()
-    out.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out / name, dpi=100)
-    plt.close(fig)
-    print(out / name)
+    print(save_figure(fig, out / name, dpi=100))
 
 
 def main() -> None:

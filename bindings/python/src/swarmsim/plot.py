@@ -34,11 +34,13 @@ def _result(run) -> Result:
     return run if isinstance(run, Result) else Result(run)
 
 
-def _save(fig, path: PathLike) -> Path:
+def save_figure(fig, path: PathLike, dpi: int = 110) -> Path:
+    """Lays out `fig`, writes it to `path` (folders made as needed; the suffix picks the
+    format) at `dpi`, closes it and returns the path. Also used by the bench/ result scripts."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=dpi)
     plt.close(fig)
     return path
 
@@ -67,7 +69,7 @@ def trajectories_xy(run, path: PathLike) -> Path:
     if tr["uav"].nunique() <= 12:
         ax.legend(fontsize=7, loc="best")
     ax.set_title(_title(r, "trajectories"), fontsize=9)
-    return _save(fig, path)
+    return save_figure(fig, path)
 
 
 def altitude(run, path: PathLike) -> Path:
@@ -81,7 +83,7 @@ def altitude(run, path: PathLike) -> Path:
     ax.set_ylabel("altitude z [m]")
     ax.grid(alpha=0.3)
     ax.set_title(_title(r, "altitude"), fontsize=9)
-    return _save(fig, path)
+    return save_figure(fig, path)
 
 
 def link_distances(r: Result) -> pd.DataFrame:
@@ -114,7 +116,7 @@ def delivery(run, path: PathLike) -> Path:
     ax.set_ylim(-0.05, 1.05)
     ax.grid(alpha=0.3)
     ax.set_title(_title(r, "delivery ratio per link"), fontsize=9)
-    return _save(fig, path)
+    return save_figure(fig, path)
 
 
 def delay(run, path: PathLike) -> Path:
@@ -129,7 +131,7 @@ def delay(run, path: PathLike) -> Path:
     ax.set_ylabel("links")
     ax.grid(alpha=0.3)
     ax.set_title(_title(r, "delay distribution"), fontsize=9)
-    return _save(fig, path)
+    return save_figure(fig, path)
 
 
 def timeline(run, path: PathLike, kinds: Optional[List[str]] = None) -> Path:
@@ -149,7 +151,7 @@ def timeline(run, path: PathLike, kinds: Optional[List[str]] = None) -> Path:
     if not ev.empty:
         ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.0, 0.5))
     ax.set_title(_title(r, "event timeline"), fontsize=9)
-    return _save(fig, path)
+    return save_figure(fig, path)
 
 
 def plot_run(run, out_dir: Optional[PathLike] = None, fmt: str = "png") -> List[Path]:
