@@ -14,6 +14,6 @@ swarmsim_add_executable(camera_bench SOURCES vision/camera_bench.cc
 # The thesis's §7.3.1 PD tuning on the engine (docs/results-ch7.md, "Terrain following").
 swarmsim_add_executable(results_terrain_step SOURCES terrain/step_response.cc DEPS swarmsim::terrain_tuning)
 swarmsim_add_executable(results_terrain_profile SOURCES terrain/profile.cc
-                        DEPS swarmsim::dem nlohmann_json::nlohmann_json)
+                        DEPS swarmsim::world nlohmann_json::nlohmann_json)
 # The thesis's §7.1 reconfiguration planning experiments (docs/results-ch7.md).
 swarmsim_add_executable(results_reconfig SOURCES results_reconfig.cc DEPS swarmsim::reconfig swarmsim::formation)

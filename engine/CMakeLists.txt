@@ -15,8 +15,11 @@ swarmsim_add_library(engine
     src/swarm_step.cc
     src/terrain.cc
     src/validation.cc
-  DEPS swarmsim::dem)
+  DEPS swarmsim::world)
 target_link_libraries(swarmsim_engine PRIVATE PkgConfig::ODE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared)
+
+# The scenario's `engine:` section, for the scenario catalogue.
+swarmsim_add_library(engine_section SOURCES src/scenario_section.cc DEPS swarmsim::vision_scenario)
 
 # Tests of internal pieces see the private headers in src/.
 # swarmsim_engine_test(foo) builds test/foo_test.cc as engine_foo_test.
@@ -44,13 +47,5 @@ swarmsim_engine_test(determinism)
 # The participant process: the library on the bus.
 swarmsim_add_executable(swarmsim-engine
   SOURCES main/engine_participant.cc main/engine_config_from_scenario.cc
-          main/ground_layout_from_scenario.cc main/camera_publisher.cc main/main.cc
-  DEPS swarmsim::engine swarmsim::netsim swarmsim::participant_main swarmsim::formation
-       swarmsim::vision_scenario)
-swarmsim_add_test(engine_ground_layout_from_scenario_test
-  SOURCES test/ground_layout_from_scenario_test.cc main/ground_layout_from_scenario.cc
-  DEPS swarmsim::scenario swarmsim::formation)
-if(TARGET engine_ground_layout_from_scenario_test)
-  target_include_directories(engine_ground_layout_from_scenario_test PRIVATE
-                             ${CMAKE_CURRENT_SOURCE_DIR}/main)
-endif()
+          main/camera_publisher.cc main/main.cc
+  DEPS swarmsim::engine swarmsim::participant_main swarmsim::vision_scenario)

@@ -40,15 +40,14 @@ swarmsim_add_library(cosim
     src/cosim/outbox.cc
     src/cosim/participant.cc
     src/cosim/coordinator.cc
-  DEPS swarmsim::interface nlohmann_json::nlohmann_json Threads::Threads)
+  DEPS swarmsim::interface swarmsim::core nlohmann_json::nlohmann_json Threads::Threads)
 
 swarmsim_add_library(scenario
   SOURCES
-    src/scenario/schema.cc
-    src/scenario/scenario_schema.cc
     src/scenario/scenario.cc
-    src/scenario/schema_markdown.cc
-  DEPS yaml-cpp nlohmann_json::nlohmann_json)
+    src/scenario/catalogue.cc
+    src/scenario/run_params.cc
+  DEPS swarmsim::core)
 
 swarmsim_add_library(participant_main
   SOURCES src/cosim/participant_main.cc
@@ -57,6 +56,6 @@ swarmsim_add_library(participant_main
 swarmsim_add_test(cosim_test
   SOURCES test/inbox_test.cc test/participant_test.cc test/shm_transport_test.cc test/cpu_placement_test.cc
   DEPS swarmsim::cosim)
-swarmsim_add_test(scenario_test
-  SOURCES test/scenario_test.cc
+swarmsim_add_test(scenario_catalogue_test
+  SOURCES test/catalogue_test.cc
   DEPS swarmsim::scenario)

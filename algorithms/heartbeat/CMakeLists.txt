@@ -5,3 +5,6 @@ swarmsim_add_library(heartbeat
 swarmsim_add_executable(swarmsim-heartbeat
   SOURCES src/main.cc
   DEPS swarmsim::heartbeat swarmsim::participant_main)
+
+# The `module: heartbeat` descriptor (parameters, checks, bus commands), for the scenario catalogue.
+swarmsim_add_library(heartbeat_descriptor SOURCES src/descriptor.cc DEPS swarmsim::scenario)

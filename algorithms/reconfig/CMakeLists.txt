@@ -14,3 +14,6 @@ swarmsim_add_executable(swarmsim-reconfig SOURCES main/main.cc DEPS swarmsim::re
 swarmsim_add_test(reconfig_messages_test SOURCES test/messages_test.cc DEPS swarmsim::reconfig_agent)
 swarmsim_add_test(reconfig_thesis_results_test SOURCES test/thesis_results_test.cc
                   DEPS swarmsim::reconfig swarmsim::formation)
+
+# The `module: reconfig` descriptor (parameters, checks, bus commands), for the scenario catalogue.
+swarmsim_add_library(reconfig_descriptor SOURCES src/descriptor.cc DEPS swarmsim::scenario)

@@ -17,3 +17,6 @@ swarmsim_add_library(takeoff_agent
   DEPS swarmsim::takeoff swarmsim::assignment swarmsim::formation swarmsim::agent)
 target_include_directories(swarmsim_takeoff_agent PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/main)
 swarmsim_add_executable(swarmsim-takeoff SOURCES main/main.cc DEPS swarmsim::takeoff_agent swarmsim::participant_main)
+
+# The `module: takeoff` descriptor (parameters, checks, bus commands), for the scenario catalogue.
+swarmsim_add_library(takeoff_descriptor SOURCES src/descriptor.cc DEPS swarmsim::scenario)

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "swarmsim/terrain/dem.h"
+#include "swarmsim/world/dem.h"
 
 namespace {
 
@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string run = argv[1];
-  const swarmsim::terrain::DemGrid dem = swarmsim::terrain::LoadEsriAsciiGrid(argv[2]);
+  const swarmsim::world::DemGrid dem = swarmsim::world::LoadEsriAsciiGrid(argv[2]);
   const double wanted_m = argc > 3 ? std::stod(argv[3]) : 20.0;
   const double every_s = argc > 4 ? std::stod(argv[4]) : 1.0;
   double start_s = -1, end_s = -1;
@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
   while (std::getline(rows, line)) {
     const std::vector<double> f = Cells(line);
     if (f[1] != 0 || f[0] < start_s || f[0] > end_s) continue;
-    const double ground = swarmsim::terrain::HeightAt(dem, f[2], f[3]), agl = f[4] - ground;
+    const double ground = swarmsim::world::HeightAt(dem, f[2], f[3]), agl = f[4] - ground;
     const double error = wanted_m - agl;  // eq. 7.3: reference minus altitude
     ++n;
     sum += error;

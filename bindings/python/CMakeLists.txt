@@ -25,7 +25,7 @@ pybind11_add_module(swarmsim_python_core MODULE
   core/module.cc core/arrays.cc core/formation_bindings.cc core/assignment_bindings.cc
   core/takeoff_bindings.cc core/netsim_bindings.cc core/terrain_bindings.cc)
 target_link_libraries(swarmsim_python_core PRIVATE
-  swarmsim::formation swarmsim::assignment swarmsim::takeoff swarmsim::netsim swarmsim::dem)
+  swarmsim::formation swarmsim::assignment swarmsim::takeoff swarmsim::netsim swarmsim::world)
 set_target_properties(swarmsim_python_core PROPERTIES
   OUTPUT_NAME core
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/src/swarmsim)

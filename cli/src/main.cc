@@ -1,11 +1,10 @@
 // swarmsim: validate and run co-simulation scenarios.
 #include <CLI/CLI.hpp>
-
 #include <iostream>
 #include <string_view>
 
 #include "run_command.h"
-#include "swarmsim/scenario/scenario.h"
+#include "swarmsim/cli/catalogue.h"
 #include "swarmsim/interface/version.h"
 
 int main(int argc, char** argv) {
@@ -13,40 +12,63 @@ int main(int argc, char** argv) {
   if (argc > 1 && (std::string_view(argv[1]) == "sweep" || std::string_view(argv[1]) == "plot")) {
     return swarmsim::cli::DelegateToPython(argc, argv);
   }
-  CLI::App app{"swarmsim: deterministic co-simulation of UAV swarms\n"
-               "(also `swarmsim sweep SWEEP.yaml` and `swarmsim plot RUN_DIR`, from the Python package: "
-               "docs/python.md)"};
+  CLI::App app{
+      "swarmsim: deterministic co-simulation of UAV swarms\n"
+      "(also `swarmsim sweep SWEEP.yaml` and `swarmsim plot RUN_DIR`, from the Python package: "
+      "docs/python.md)"};
   app.set_version_flag("--version", swarmsim::kVersion);
   app.require_subcommand(1);
 
   swarmsim::cli::RunOptions run;
   std::uint64_t seed = 0;
   CLI::App* run_cmd = app.add_subcommand("run", "run a scenario and write its outputs");
-  run_cmd->add_option("scenario", run.scenario_path, "scenario YAML file")->required()->check(CLI::ExistingFile);
+  run_cmd->add_option("scenario", run.scenario_path, "scenario YAML file")
+      ->required()
+      ->check(CLI::ExistingFile);
   run_cmd->add_option("--out", run.out_dir, "output folder (default: runs/<scenario name>)");
   CLI::Option* seed_opt = run_cmd->add_option("--seed", seed, "override the scenario's seed");
-  run_cmd->add_option("--realtime", run.realtime_factor, "hold sim time to wall time x FACTOR (default: as fast as possible)")
+  run_cmd
+      ->add_option("--realtime", run.realtime_factor,
+                   "hold sim time to wall time x FACTOR (default: as fast as possible)")
       ->check(CLI::PositiveNumber);
-  run_cmd->add_option("--bus-loss", run.bus_loss, "testing: drop this fraction of bus messages in every process")
+  run_cmd
+      ->add_option("--bus-loss", run.bus_loss,
+                   "testing: drop this fraction of bus messages in every process")
       ->check(CLI::Range(0.0, 0.9));
   run_cmd->add_flag("--quiet,-q", run.quiet, "no progress line and no summary");
-  run_cmd->add_option("--transport", run.transport, "override cosim.transport: auto, shm (shared memory) or lcm")
+  run_cmd
+      ->add_option("--transport", run.transport,
+                   "override cosim.transport: auto, shm (shared memory) or lcm")
       ->check(CLI::IsMember({"auto", "shm", "lcm"}));
-  run_cmd->add_option("--cpu-affinity", run.cpu_affinity,
-                      "override cosim.cpu_affinity: auto (pin processes by their measured work) or none")
+  run_cmd
+      ->add_option(
+          "--cpu-affinity", run.cpu_affinity,
+          "override cosim.cpu_affinity: auto (pin processes by their measured work) or none")
       ->check(CLI::IsMember({"auto", "none"}));
 
   std::string validate_path;
   bool print_resolved = false;
   CLI::App* validate_cmd = app.add_subcommand("validate", "check a scenario without running it");
-  validate_cmd->add_option("scenario", validate_path, "scenario YAML file")->required()->check(CLI::ExistingFile);
-  validate_cmd->add_flag("--resolved", print_resolved, "print the scenario with every default filled in");
+  validate_cmd->add_option("scenario", validate_path, "scenario YAML file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  validate_cmd->add_flag("--resolved", print_resolved,
+                         "print the scenario with every default filled in");
 
-  CLI::App* schema_cmd = app.add_subcommand("schema", "print every scenario key as Markdown (docs/scenario.md)");
+  bool schema_json = false;
+  CLI::App* schema_cmd = app.add_subcommand(
+      "schema",
+      "print every scenario key as Markdown (docs/scenario.md), or with --json every "
+      "section and module as JSON");
+  schema_cmd->add_flag("--json", schema_json, "JSON: the schema and every module's descriptor");
 
   CLI11_PARSE(app, argc, argv);
   if (*schema_cmd) {
-    std::cout << swarmsim::scenario::ScenarioMarkdown();
+    if (schema_json) {
+      std::cout << swarmsim::cli::ScenarioCatalogue().Json().dump(1) << "\n";
+    } else {
+      std::cout << swarmsim::cli::ScenarioCatalogue().Markdown();
+    }
     return 0;
   }
   if (*run_cmd) {

@@ -19,6 +19,8 @@
 #include "progress.h"
 #include "run_outputs.h"
 #include "run_summary.h"
+#include "swarmsim/cli/catalogue.h"
+#include "swarmsim/cli/python_module.h"
 #include "swarmsim/cosim/coordinator.h"
 #include "swarmsim/cosim/cpu_placement.h"
 #include "swarmsim/cosim/lcm_transport.h"
@@ -72,41 +74,20 @@ struct Participant {
   std::vector<std::string> leading_args = {};  // before the usual flags (python modules)
 };
 
-// The interpreter of `module: python`: $SWARMSIM_PYTHON, else the source tree's
-// .venv/bin/python (the tree holding the build folder holding bin/).
-std::string PythonInterpreter(const std::string& bin) {
-  if (const char* env = std::getenv("SWARMSIM_PYTHON"); env && *env) return env;
-  const fs::path venv = fs::path(bin) / ".." / ".." / ".venv" / "bin" / "python";
-  // Not canonical: a venv interpreter is a symlink that must be started through the venv.
-  if (fs::exists(venv)) return venv.lexically_normal().string();
-  throw std::runtime_error(
-      "module: python needs an interpreter with the swarmsim package: set SWARMSIM_PYTHON "
-      "or run scripts/setup-deps.sh (creates " +
-      venv.lexically_normal().string() + ")");
-}
-
-// `params.script` of a python module: a .py path relative to the scenario file, or a dotted module
-// name.
-std::string PythonScript(const scenario::Scenario& s, const YAML::Node& module) {
-  const std::string script = module["params"]["script"].as<std::string>();
-  if (script.find('/') == std::string::npos && !script.ends_with(".py")) return script;
-  fs::path path(script);
-  if (path.is_relative()) path = fs::absolute(fs::path(s.path).parent_path()) / path;
-  return path.lexically_normal().string();
-}
-
 std::vector<Participant> ParticipantsOf(const scenario::Scenario& s) {
   const std::string bin = ExecutableDir();
   std::vector<Participant> list{{1, "engine", bin + "/swarmsim-engine", -1, false},
                                 {2, "netsim", bin + "/swarmsim-netsim", -1, false}};
   const YAML::Node modules = s.resolved["modules"];
   for (std::size_t i = 0; i < modules.size(); ++i) {
-    const std::string module = modules[i]["module"].as<std::string>();
+    const scenario::ModuleDescriptor& m =
+        *ScenarioCatalogue().Module(modules[i]["module"].as<std::string>());
     Participant p{static_cast<std::int32_t>(3 + i), modules[i]["name"].as<std::string>(),
-                  bin + "/swarmsim-" + module, static_cast<int>(i), true};
-    if (module == "python") {
-      p.program = PythonInterpreter(bin);
-      p.leading_args = {"-m", "swarmsim.module", PythonScript(s, modules[i])};
+                  bin + "/" + m.program, static_cast<int>(i), true};
+    if (m.launch) {
+      const scenario::Launch launch = m.launch(modules[i], s.path, bin);
+      p.program = launch.program;
+      p.leading_args = launch.leading_args;
     }
     list.push_back(std::move(p));
   }
@@ -224,8 +205,8 @@ void Run::Launch() {
         std::make_unique<cosim::ShmTransport>(shm_bus_, cosim::ShmTransport::Role::kCoordinator);
   }
   if (options_.bus_loss > 0) {
-    transport_ =
-        std::make_unique<cosim::LossyTransport>(std::move(transport_), options_.bus_loss, 1);
+    transport_ = std::make_unique<cosim::LossyTransport>(std::move(transport_), options_.bus_loss,
+                                                         scenario_.seed(), 0);
   }
   const double timeout_s = scenario_.resolved["cosim"]["timeout_s"].as<double>();
   for (const Participant& p : participants_) {
@@ -375,7 +356,7 @@ int Run::Execute() {
 int RunScenario(const RunOptions& options) {
   scenario::Scenario s;
   try {
-    s = scenario::Load(options.scenario_path);
+    s = ScenarioCatalogue().Load(options.scenario_path);
   } catch (const scenario::ScenarioError& e) {
     std::cerr << e.what() << "\n";
     return 2;
@@ -396,7 +377,7 @@ int RunScenario(const RunOptions& options) {
 
 int DelegateToPython(int argc, char** argv) {
   try {
-    const std::string python = PythonInterpreter(ExecutableDir());
+    const std::string python = cli::PythonInterpreter(ExecutableDir());
     std::vector<std::string> args{python, "-m", "swarmsim"};
     for (int i = 1; i < argc; ++i) args.emplace_back(argv[i]);
     std::vector<char*> cargs;
@@ -412,7 +393,7 @@ int DelegateToPython(int argc, char** argv) {
 
 int ValidateScenario(const std::string& scenario_path, bool print_resolved) {
   try {
-    scenario::Scenario s = scenario::Load(scenario_path);
+    scenario::Scenario s = ScenarioCatalogue().Load(scenario_path);
     if (print_resolved) {
       std::cout << scenario::ToYaml(s);
     } else {

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "ground_layout_from_scenario.h"
-#include "swarmsim/netsim/geojson.h"
+#include "swarmsim/scenario/run_params.h"
+#include "swarmsim/world/world.h"
 
 namespace swarmsim::engine {
 
@@ -12,40 +12,21 @@ namespace {
 
 double Get(const YAML::Node& n, const char* key) { return n[key].as<double>(); }
 
-std::vector<Building> LoadBuildings(const YAML::Node& world, const YAML::Node& origin) {
-  const std::string path = world["buildings"].as<std::string>();
-  if (path.empty()) return {};
-  netsim::GeoJsonOptions options;
-  options.wgs84 = world["buildings_wgs84"].as<bool>();
-  options.origin_lat_deg = Get(origin, "lat_deg");
-  options.origin_lon_deg = Get(origin, "lon_deg");
-  options.level_height_m = Get(world, "level_height_m");
-  std::vector<Building> buildings;
-  for (const netsim::Building& b : netsim::LoadGeoJsonBuildings(path, options)) {
-    Building out;
-    for (const netsim::Vec2& p : b.footprint) out.footprint_m.push_back({p.x, p.y});
-    out.height_m = b.height_m;
-    buildings.push_back(std::move(out));
-  }
-  return buildings;
-}
-
-Fault FaultOf(const YAML::Node& f) {
+Fault FaultOf(const scenario::FaultParams& f) {
   Fault fault;
-  const std::string kind = f["kind"].as<std::string>();
-  fault.type = kind == "motor_failure" ? FaultType::kMotorFailure
-               : kind == "battery_depleted" ? FaultType::kBatteryDrain
-                                            : FaultType::kGnssLoss;
+  fault.type = f.kind == scenario::FaultKind::kMotorFailure      ? FaultType::kMotorFailure
+               : f.kind == scenario::FaultKind::kBatteryDepleted ? FaultType::kBatteryDrain
+                                                                 : FaultType::kGnssLoss;
   fault.motor = -1;
-  fault.uav = f["uav"].as<int>();
-  if (Get(f, "at_s") >= 0) {
+  fault.uav = f.uav;
+  if (f.at_s >= 0) {
     fault.trigger = FaultTrigger::kAtTime;
-    fault.at_ns = std::llround(Get(f, "at_s") * 1e9);
+    fault.at_ns = SecondsToNs(f.at_s);
   } else {
     fault.trigger = FaultTrigger::kNearWaypoint;
-    fault.distance_m = Get(f, "near_waypoint_m");
-    fault.goto_index = f["goto_index"].as<int>();
-    fault.goto_module = f["goto_module"].as<std::string>();
+    fault.distance_m = f.near_waypoint_m;
+    fault.goto_index = f.goto_index;
+    fault.goto_module = f.goto_module;
   }
   return fault;
 }
@@ -80,13 +61,12 @@ EngineConfig EngineConfigFromScenario(const scenario::Scenario& scenario) {
   c.battery.cutoff_voltage_v = Get(battery, "cutoff_v");
   c.world.crash_speed_m_s = Get(e, "crash_speed_mps");
   c.world.near_miss_distance_m = Get(e, "near_miss_m");
-  const YAML::Node world = scenario.resolved["world"];
-  const std::string dem = world["dem"].as<std::string>();
-  if (!dem.empty()) c.world.dem = LoadEsriAsciiGrid(dem);
-  c.world.buildings = LoadBuildings(world, scenario.resolved["origin"]);
-  for (const YAML::Node& f : scenario.resolved["faults"]) {
-    const std::string kind = f["kind"].as<std::string>();
-    if (kind != "radio_off" && kind != "radio_on") c.faults.push_back(FaultOf(f));
+  world::World w = world::LoadWorld(world::WorldTable().Bind(scenario.resolved["world"]),
+                                    world::OriginTable().Bind(scenario.resolved["origin"]));
+  c.world.dem = std::move(w.dem);
+  c.world.buildings = std::move(w.buildings);
+  for (const scenario::FaultParams& f : scenario::FaultsOf(scenario)) {
+    if (!scenario::IsRadioFault(f.kind)) c.faults.push_back(FaultOf(f));
   }
   return c;
 }
@@ -95,10 +75,10 @@ std::vector<UavSpec> UavSpecsFromScenario(const scenario::Scenario& scenario) {
   const YAML::Node modules = scenario.resolved["modules"];
   const std::string owner = modules.size() > 0 ? modules[0]["name"].as<std::string>() : "";
   std::vector<UavSpec> specs;
-  for (const auto& p : GroundPositionsFromScenario(scenario)) {
+  for (const swarmsim::Vec3& p : scenario.initial_positions()) {
     UavSpec spec;
     // z at or below the ground means "on the ground": the engine rests the UAV on the terrain.
-    spec.position_m = Vec3{p[0], p[1], -1e6};
+    spec.position_m = Vec3{p.x(), p.y(), -1e6};
     spec.owner = owner;
     specs.push_back(spec);
   }

@@ -426,8 +426,8 @@ void OdeWorld::Step(double dt_s) {
   dJointGroupEmpty(im.contacts);
 }
 
-std::vector<int> TriangulatePolygon(const std::vector<std::array<double, 2>>& in) {
-  std::vector<std::array<double, 2>> poly = in;
+std::vector<int> TriangulatePolygon(const std::vector<Vec2>& in) {
+  std::vector<Vec2> poly = in;
   std::vector<int> idx(poly.size());
   for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = static_cast<int>(i);
   double area2 = 0.0;

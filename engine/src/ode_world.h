@@ -31,8 +31,8 @@ struct Contact {
 
 // Contact surface parameters.
 struct ContactParams {
-  double friction = 1.0;  // Coulomb mu
-  double bounce = 0.1;    // restitution
+  double friction = 1.0;   // Coulomb mu
+  double bounce = 0.1;     // restitution
   double rolling_m = 0.1;  // rolling and spinning friction (ODE rho, rhoN), m: the landing gear's
                            // footprint that keeps a landed sphere body from rolling in the wind
 };
@@ -71,6 +71,6 @@ class OdeWorld {
 
 // Triangulates a simple polygon (ear clipping); returns index triples into
 // `polygon`, counter-clockwise. Exposed for tests.
-std::vector<int> TriangulatePolygon(const std::vector<std::array<double, 2>>& polygon);
+std::vector<int> TriangulatePolygon(const std::vector<Vec2>& polygon);
 
 }  // namespace swarmsim::engine

@@ -7,7 +7,7 @@
 namespace swarmsim::engine {
 
 Terrain::Terrain(const WorldParams& world) : flat_m_(world.ground_height_m), dem_(world.dem) {
-  if (dem_.ncols > 0) min_m_ = terrain::MinHeightM(dem_);
+  if (dem_.ncols > 0) min_m_ = world::MinHeightM(dem_);
   for (const Building& b : world.buildings) {
     Roof r{b.footprint_m, 1e300, 1e300, -1e300, -1e300, b.base_m + b.height_m};
     for (const auto& v : b.footprint_m) {
@@ -39,7 +39,7 @@ double Terrain::SurfaceBelowM(double x, double y, double z_max) const {
 
 double Terrain::HeightM(double x, double y) const {
   if (dem_.ncols == 0) return flat_m_;
-  return terrain::Contains(dem_, x, y) ? terrain::HeightAt(dem_, x, y) : min_m_;
+  return world::Contains(dem_, x, y) ? world::HeightAt(dem_, x, y) : min_m_;
 }
 
 }  // namespace swarmsim::engine

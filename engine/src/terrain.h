@@ -19,7 +19,7 @@ class Terrain {
 
  private:
   struct Roof {
-    std::vector<std::array<double, 2>> polygon;
+    std::vector<Vec2> polygon;
     double min_x, min_y, max_x, max_y, top_m;
   };
   std::vector<Roof> roofs_;

@@ -175,7 +175,7 @@ TEST(OdeWorld, BuildingMeshStopsABody) {
 }
 
 TEST(OdeWorld, TriangulatesNonConvexFootprints) {
-  const std::vector<std::array<double, 2>> l = {{0, 0}, {10, 0}, {10, 10}, {5, 10}, {5, 5}, {0, 5}};
+  const std::vector<Vec2> l = {{0, 0}, {10, 0}, {10, 10}, {5, 10}, {5, 5}, {0, 5}};
   const std::vector<int> t = TriangulatePolygon(l);
   ASSERT_EQ(t.size(), 3u * 4u);
   double area = 0;
@@ -196,7 +196,7 @@ TEST(Dem, TerrainSamplesTheLoadedGrid) {
     f << "ncols 3\nnrows 2\nxllcorner 10\nyllcorner 20\ncellsize 5\nNODATA_value -9999\n1 2 3\n4 "
          "-9999 6\n";
   }
-  const DemGrid g = LoadEsriAsciiGrid(path);
+  const DemGrid g = world::LoadEsriAsciiGrid(path);
   EXPECT_EQ(g.ncols, 3);
   EXPECT_EQ(g.nrows, 2);
   EXPECT_DOUBLE_EQ(g.heights_m[4], 1.0);  // NODATA -> minimum
@@ -204,7 +204,8 @@ TEST(Dem, TerrainSamplesTheLoadedGrid) {
   wp.dem = g;
   EXPECT_DOUBLE_EQ(Terrain(wp).HeightM(10, 20), 4.0);  // south-west sample is row 1
   EXPECT_DOUBLE_EQ(Terrain(wp).HeightM(20, 25), 3.0);  // north-east
-  EXPECT_DOUBLE_EQ(Terrain(wp).HeightM(100, 100), 1.0);  // outside: the minimum, as the ground plane
+  EXPECT_DOUBLE_EQ(Terrain(wp).HeightM(100, 100),
+                   1.0);  // outside: the minimum, as the ground plane
 }
 
 }  // namespace

@@ -66,7 +66,7 @@ Outcome RunSwarm(double drop_fraction, bool end_when_done) {
   std::vector<std::unique_ptr<EchoModel>> models;
   for (int i = 0; i <= kParticipants; ++i) {
     std::unique_ptr<Transport> t = bus.Connect();
-    if (drop_fraction > 0) t = std::make_unique<LossyTransport>(std::move(t), drop_fraction, 77 + i);
+    if (drop_fraction > 0) t = std::make_unique<LossyTransport>(std::move(t), drop_fraction, 77, i);
     transports.push_back(std::move(t));
   }
   std::vector<std::thread> threads;
@@ -80,7 +80,8 @@ Outcome RunSwarm(double drop_fraction, bool end_when_done) {
   }
   CoordinatorOptions options;
   options.run_id = "test";
-  for (int i = 1; i <= kParticipants; ++i) options.participants.push_back({i, "p" + std::to_string(i), true});
+  for (int i = 1; i <= kParticipants; ++i)
+    options.participants.push_back({i, "p" + std::to_string(i), true});
   options.step_ns = kStepNs;
   options.end_ns = 100 * kStepNs;
   options.end_when_done = end_when_done;

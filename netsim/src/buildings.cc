@@ -14,7 +14,7 @@ Buildings::Buildings(std::vector<Building> buildings, double cell_m)
   double min_x = 1e300, min_y = 1e300, max_x = -1e300, max_y = -1e300;
   for (std::size_t i = 0; i < buildings_.size(); ++i) {
     const Building& b = buildings_[i];
-    if (b.footprint.size() < 3) {
+    if (b.footprint_m.size() < 3) {
       throw std::invalid_argument("buildings[" + std::to_string(i) +
                                   "]: footprint has fewer than 3 vertices, needs >= 3");
     }
@@ -22,18 +22,18 @@ Buildings::Buildings(std::vector<Building> buildings, double cell_m)
       throw std::invalid_argument("buildings[" + std::to_string(i) + "]: height_m must be >= 0");
     }
     Box box{1e300, 1e300, -1e300, -1e300};
-    for (const Vec2& v : b.footprint) {
-      box.min_x = std::min(box.min_x, v.x);
-      box.min_y = std::min(box.min_y, v.y);
-      box.max_x = std::max(box.max_x, v.x);
-      box.max_y = std::max(box.max_y, v.y);
+    for (const Vec2& v : b.footprint_m) {
+      box.min_x = std::min(box.min_x, v.x());
+      box.min_y = std::min(box.min_y, v.y());
+      box.max_x = std::max(box.max_x, v.x());
+      box.max_y = std::max(box.max_y, v.y());
     }
     boxes_.push_back(box);
     min_x = std::min(min_x, box.min_x);
     min_y = std::min(min_y, box.min_y);
     max_x = std::max(max_x, box.max_x);
     max_y = std::max(max_y, box.max_y);
-    max_height_m_ = std::max(max_height_m_, b.height_m);
+    max_height_m_ = std::max(max_height_m_, b.roof_m());
   }
   origin_x_ = min_x;
   origin_y_ = min_y;
@@ -61,7 +61,7 @@ Buildings::Buildings(std::vector<Building> buildings, double cell_m)
   cell_max_height_.assign(cells.size(), 0.0);
   for (std::size_t c = 0; c < cells.size(); ++c)
     for (std::uint32_t i : cells[c])
-      cell_max_height_[c] = std::max(cell_max_height_[c], buildings_[i].height_m);
+      cell_max_height_[c] = std::max(cell_max_height_[c], buildings_[i].roof_m());
 }
 
 void Buildings::TraceOne(std::size_t i, const Vec3& a, const Vec3& b, double length_m,
@@ -81,20 +81,20 @@ void Buildings::TraceOne(std::size_t i, const Vec3& a, const Vec3& b, double len
   };
   if (!clip(a.x, dx, box.min_x, box.max_x) || !clip(a.y, dy, box.min_y, box.max_y)) return;
   // The ray is above the roof wherever it is over the box.
-  if (std::min(a.z + t_lo * dz, a.z + t_hi * dz) >= bld.height_m) return;
+  if (std::min(a.z + t_lo * dz, a.z + t_hi * dz) >= bld.roof_m()) return;
   // Parameters t in [0, 1] where the 2-D segment crosses footprint edges.
   constexpr int kMaxInline = 64;
   double inline_ts[kMaxInline];
   std::vector<double> many;
   int n = 0;
-  const std::size_t nv = bld.footprint.size();
+  const std::size_t nv = bld.footprint_m.size();
   for (std::size_t k = 0; k < nv; ++k) {
-    const Vec2 p = bld.footprint[k];
-    const Vec2 q = bld.footprint[(k + 1) % nv];
-    const double ex = q.x - p.x, ey = q.y - p.y;
+    const Vec2 p = bld.footprint_m[k];
+    const Vec2 q = bld.footprint_m[(k + 1) % nv];
+    const double ex = q.x() - p.x(), ey = q.y() - p.y();
     const double denom = dx * ey - dy * ex;
     if (denom == 0.0) continue;  // parallel: grazing contact is not a crossing
-    const double wx = p.x - a.x, wy = p.y - a.y;
+    const double wx = p.x() - a.x, wy = p.y() - a.y;
     const double num_t = wx * ey - wy * ex, num_s = wx * dy - wy * dx;
     // t = num_t / denom in [0, 1] and s = num_s / denom in [0, 1], without dividing.
     if (denom > 0 ? (num_t < 0 || num_t > denom || num_s < 0 || num_s > denom)
@@ -146,19 +146,20 @@ void Buildings::TraceOne(std::size_t i, const Vec3& a, const Vec3& b, double len
     const double x = a.x + t * dx, y = a.y + t * dy;
     bool in = false;
     for (std::size_t k = 0, j = nv - 1; k < nv; j = k++) {
-      const Vec2 p = bld.footprint[k], q = bld.footprint[j];
-      if ((p.y > y) != (q.y > y) && x < (q.x - p.x) * (y - p.y) / (q.y - p.y) + p.x) in = !in;
+      const Vec2 p = bld.footprint_m[k], q = bld.footprint_m[j];
+      if ((p.y() > y) != (q.y() > y) && x < (q.x() - p.x()) * (y - p.y()) / (q.y() - p.y()) + p.x())
+        in = !in;
       // Distance from (x, y) to the edge p-q.
-      const double ex = q.x - p.x, ey = q.y - p.y;
+      const double ex = q.x() - p.x(), ey = q.y() - p.y();
       const double len2 = ex * ex + ey * ey;
-      double f = len2 > 0 ? ((x - p.x) * ex + (y - p.y) * ey) / len2 : 0.0;
+      double f = len2 > 0 ? ((x - p.x()) * ex + (y - p.y()) * ey) / len2 : 0.0;
       f = std::clamp(f, 0.0, 1.0);
-      const double cx = p.x + f * ex - x, cy = p.y + f * ey - y;
+      const double cx = p.x() + f * ex - x, cy = p.y() + f * ey - y;
       if (cx * cx + cy * cy <= kEdgeM * kEdgeM) return false;
     }
     return in;
   };
-  const double h = bld.height_m;
+  const double h = bld.roof_m();
   const auto below = [&](double t) { return a.z + t * dz < h; };
   // Length of [t0, t1] where the ray is below the roof.
   const auto below_len = [&](double t0, double t1) {

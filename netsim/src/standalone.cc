@@ -10,8 +10,8 @@
 #include <stdexcept>
 
 #include "swarmsim/netsim/config_yaml.h"
-#include "swarmsim/netsim/geojson.h"
 #include "swarmsim/netsim/random.h"
+#include "swarmsim/world/geojson.h"
 
 namespace swarmsim::netsim {
 
@@ -158,7 +158,7 @@ StandaloneScenario LoadStandaloneScenario(const std::string& traffic_yaml_path,
       else if (key == "radio")
         sc.config = ParseChannelConfig(v, traffic_yaml_path);
       else if (key == "buildings")
-        sc.buildings = LoadGeoJsonBuildings(v.as<std::string>());
+        sc.buildings = world::LoadGeoJsonBuildings(v.as<std::string>());
       else if (key == "traffic") {
         for (const auto& f : v) {
           TrafficFlow flow;

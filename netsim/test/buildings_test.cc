@@ -12,7 +12,7 @@ namespace swarmsim::netsim {
 namespace {
 
 Building Box(double x0, double y0, double x1, double y1, double h) {
-  return Building{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, h};
+  return Building{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, 0.0, h};
 }
 
 TEST(Buildings, BelowTheRoofCostsNineDbPerWallAndPointFourPerMetre) {
@@ -61,6 +61,7 @@ TEST(Buildings, GridTraversalFindsWhatABruteForceSearchFinds) {
     // Irregular pentagons, some concave.
     city.push_back(Building{
         {{x, y}, {x + w, y + 3}, {x + w * 0.6, y + h * 0.4}, {x + w, y + h}, {x - 2, y + h}},
+        0.0,
         5 + 40 * rng.Uniform01()});
   }
   const Buildings indexed(city, 25.0);
@@ -86,6 +87,7 @@ TEST(Buildings, GrazingContactsCostNothingWhateverTheCellSize) {
   for (double x = -100; x < 740; x += 60) {
     for (double y = -100; y < 740; y += 60) {
       city.push_back(Building{{{x, y}, {x + 20, y}, {x + 20, y + 20}, {x, y + 20}},
+                              0.0,
                               25.0 + 20.0 * ((k++ * 7) % 10) / 10.0});
     }
   }

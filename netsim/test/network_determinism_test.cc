@@ -31,8 +31,8 @@ Outcome Scenario(ChannelConfig c, std::uint64_t seed, double extent_m = 1600) {
   std::vector<Building> city;
   for (int i = 0; i < 30; ++i) {
     const double x = extent_m * layout.Uniform01(), y = extent_m * layout.Uniform01();
-    city.push_back(Building{{{x, y}, {x + 30, y}, {x + 30, y + 20}, {x, y + 20}},
-                            15 + 30 * layout.Uniform01()});
+    city.push_back(Building{
+        {{x, y}, {x + 30, y}, {x + 30, y + 20}, {x, y + 20}}, 0.0, 15 + 30 * layout.Uniform01()});
   }
   Network net(c, n, seed, Buildings(city));
   std::vector<testing::Tx> txs;

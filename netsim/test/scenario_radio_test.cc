@@ -1,15 +1,25 @@
-// The scenario's `radio:` section (interface/src/scenario/scenario_schema.cc) and
-// netsim's ChannelConfig agree: an empty scenario resolves to the library's defaults.
+// The scenario's `radio:` section (scenario_section.cc) and netsim's ChannelConfig
+// agree: an empty scenario resolves to the library's defaults.
 #include <gtest/gtest.h>
 
 #include "swarmsim/netsim/config_yaml.h"
-#include "swarmsim/scenario/scenario.h"
+#include "swarmsim/netsim/scenario_section.h"
+#include "swarmsim/scenario/catalogue.h"
 
 namespace swarmsim::netsim {
 namespace {
 
+const scenario::Catalogue& RadioOnly() {
+  static scenario::Catalogue* c = [] {
+    auto* catalogue = new scenario::Catalogue;
+    catalogue->AddSection("radio", RadioSectionSchema(), "radio");
+    return catalogue;
+  }();
+  return *c;
+}
+
 TEST(ScenarioRadio, ResolvedDefaultsAreTheLibraryDefaults) {
-  scenario::Scenario s = scenario::LoadFromString("{}", "empty.yaml");
+  scenario::Scenario s = RadioOnly().LoadFromString("{}", "empty.yaml");
   const ChannelConfig c = ParseChannelConfig(s.resolved["radio"], "empty.yaml: radio");
   const ChannelConfig d;
   EXPECT_EQ(c.model, d.model);
@@ -72,7 +82,7 @@ TEST(ScenarioRadio, ResolvedDefaultsAreTheLibraryDefaults) {
 }
 
 TEST(ScenarioRadio, JammerDefaultsAreTheLibraryDefaults) {
-  scenario::Scenario s = scenario::LoadFromString("radio: {jammers: [{x_m: 5}]}", "j.yaml");
+  scenario::Scenario s = RadioOnly().LoadFromString("radio: {jammers: [{x_m: 5}]}", "j.yaml");
   const ChannelConfig c = ParseChannelConfig(s.resolved["radio"], "j.yaml: radio");
   const JammerConfig d;
   ASSERT_EQ(c.jammers.size(), 1u);

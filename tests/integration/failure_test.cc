@@ -1,10 +1,10 @@
 // What a user sees when a run goes wrong: a dead or hung participant, Ctrl-C,
 // a bad scenario. The run stops quickly, names the culprit, keeps its outputs.
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
 
 #include <chrono>
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
@@ -38,7 +38,8 @@ struct Interrupted {
 Interrupted RunAndBreak(const std::string& name, const std::string& program, int signal_to_send) {
   std::string out = FreshDir(name);
   std::string log = out + "/../" + name + ".out";
-  int pid = SwarmsimInBackground("run " + TestScenario("long_hover.yaml") + " --quiet --out " + out, log);
+  int pid =
+      SwarmsimInBackground("run " + TestScenario("long_hover.yaml") + " --quiet --out " + out, log);
   int victim = program.empty() ? -1 : ParticipantPid(program, out);
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   auto fault_at = Clock::now();
@@ -58,7 +59,9 @@ TEST(Failure, KilledParticipantStopsTheRunAndIsNamed) {
   Interrupted r = RunAndBreak("killed", "swarmsim-netsim", SIGKILL);
   EXPECT_EQ(r.exit_code, 1) << r.log;
   EXPECT_LT(r.seconds_after_fault, 5.0);
-  EXPECT_NE(r.log.find("swarmsim: run failed: netsim was killed by signal 9 (Killed)"), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("swarmsim: run failed: netsim was killed by signal 9 (Killed)"),
+            std::string::npos)
+      << r.log;
   EXPECT_NE(r.log.find("last lines of"), std::string::npos) << r.log;
   EXPECT_EQ(r.run["status"], "failed");
   EXPECT_EQ(r.run["failure"]["participant"], "netsim");
@@ -70,7 +73,8 @@ TEST(Failure, HungParticipantStopsTheRunWithinFiveSeconds) {
   Interrupted r = RunAndBreak("hung", "swarmsim-engine", SIGSTOP);
   EXPECT_EQ(r.exit_code, 1) << r.log;
   EXPECT_LT(r.seconds_after_fault, 5.0);
-  EXPECT_NE(r.log.find("swarmsim: run failed: engine did not finish step"), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("swarmsim: run failed: engine did not finish step"), std::string::npos)
+      << r.log;
   EXPECT_NE(r.log.find("within 2.0 s"), std::string::npos) << r.log;
   EXPECT_EQ(r.run["failure"]["participant"], "engine");
   ExpectReadableEvents(r.out);
@@ -80,7 +84,8 @@ TEST(Failure, InterruptStopsCleanly) {
   Interrupted r = RunAndBreak("interrupt", "", SIGINT);
   EXPECT_EQ(r.exit_code, 130) << r.log;
   EXPECT_LT(r.seconds_after_fault, 5.0);
-  EXPECT_NE(r.log.find("swarmsim: run interrupted: interrupted by Interrupt"), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("swarmsim: run interrupted: interrupted by Interrupt"), std::string::npos)
+      << r.log;
   EXPECT_EQ(r.run["status"], "interrupted");
 }
 
@@ -88,7 +93,9 @@ TEST(BadInput, UnknownKeyIsRejectedWithFileAndLine) {
   std::string path = TestScenario("bad_unknown_key.yaml");
   CommandResult r = Swarmsim("run " + path + " --quiet --out " + FreshDir("bad"));
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.output, path + ":4: uavs.colour: unknown key (allowed: count, layout, spacing_m, center_m, heading_deg, clusters)\n");
+  EXPECT_EQ(r.output, path +
+                          ":4: uavs.colour: unknown key (allowed: count, layout, spacing_m, "
+                          "center_m, heading_deg, clusters, positions_m)\n");
 }
 
 TEST(BadInput, EveryWrongValueIsReported) {
@@ -102,8 +109,8 @@ TEST(BadInput, EveryWrongValueIsReported) {
 
 TEST(Netsim, StandaloneRunsTheChannelWithoutTheOtherProcesses) {
   const std::string data = std::string(SWARMSIM_SOURCE_DIR) + "/netsim/test/data/";
-  CommandResult r = Shell(std::string(SWARMSIM_BIN_DIR) + "/swarmsim-netsim standalone " + data + "traffic.yaml " +
-                          data + "positions.csv --csv -");
+  CommandResult r = Shell(std::string(SWARMSIM_BIN_DIR) + "/swarmsim-netsim standalone " + data +
+                          "traffic.yaml " + data + "positions.csv --csv -");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("nodes 4  sim 2.000 s"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("\nkind,sender,receiver,"), std::string::npos) << r.output;
@@ -117,11 +124,13 @@ TEST(Docs, ScenarioReferenceIsCurrent) {
   CommandResult r = Swarmsim("schema");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_EQ(r.output, ReadFile(std::string(SWARMSIM_SOURCE_DIR) + "/docs/scenario.md"))
-      << "docs/scenario.md is stale: regenerate it with `build/bin/swarmsim schema > docs/scenario.md`";
+      << "docs/scenario.md is stale: regenerate it with `build/bin/swarmsim schema > "
+         "docs/scenario.md`";
 }
 
 TEST(BadInput, ValidScenarioIsSummarised) {
-  CommandResult r = Swarmsim("validate " + std::string(SWARMSIM_SOURCE_DIR) + "/scenarios/quickstart.yaml");
+  CommandResult r =
+      Swarmsim("validate " + std::string(SWARMSIM_SOURCE_DIR) + "/scenarios/quickstart.yaml");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.output.find("valid (10 UAVs, 120 s, 1 module(s))"), std::string::npos) << r.output;
 }

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "run_helpers.h"
-#include "swarmsim/terrain/dem.h"
+#include "swarmsim/world/dem.h"
 
 namespace swarmsim::testing {
 namespace {
@@ -71,7 +71,7 @@ struct Leg {
   std::vector<double> agl_error_m;  // true height above the ground minus the wanted 20 m
 };
 
-std::map<int, Leg> Legs(const TerrainRun& run, const terrain::DemGrid& dem) {
+std::map<int, Leg> Legs(const TerrainRun& run, const world::DemGrid& dem) {
   std::map<int, Leg> legs;
   for (const auto& e : Events(run.out)) {
     if (e["kind"] == "muscop_wait_end" && e["waypoint"] == 0)
@@ -93,21 +93,19 @@ std::map<int, Leg> Legs(const TerrainRun& run, const terrain::DemGrid& dem) {
     if (!energy_at_start.count(static_cast<int>(f[1])))
       energy_at_start[static_cast<int>(f[1])] = f.back();
     leg.energy_wh = f.back() - energy_at_start[static_cast<int>(f[1])];
-    leg.agl_error_m.push_back(f[4] - terrain::HeightAt(dem, f[2], f[3]) - kHeightAglM);
+    leg.agl_error_m.push_back(f[4] - world::HeightAt(dem, f[2], f[3]) - kHeightAglM);
   }
   return legs;
 }
 
-terrain::DemGrid Dem() {
-  return terrain::LoadEsriAsciiGrid(Folder() + "/terrain_rural_window.asc");
-}
+world::DemGrid Dem() { return world::LoadEsriAsciiGrid(Folder() + "/terrain_rural_window.asc"); }
 
 TEST(Terrain, EveryUavHoldsItsHeightAboveTheGroundWithin5mAtLeast99PercentOfTheTime) {
   const TerrainRun& tf = RunOf("terrain_rural_tf");
   EXPECT_EQ(tf.metrics["engine"]["crashes"], 0);
   EXPECT_EQ(tf.metrics["engine"]["collisions"], 0);
   EXPECT_EQ(tf.metrics["muscop"]["uavs_landed"], 2);
-  const terrain::DemGrid dem = Dem();
+  const world::DemGrid dem = Dem();
   const auto legs = Legs(tf, dem);
   ASSERT_EQ(legs.size(), 2u);
   for (const auto& [uav, leg] : legs) {
@@ -132,7 +130,7 @@ TEST(Terrain, EveryUavHoldsItsHeightAboveTheGroundWithin5mAtLeast99PercentOfTheT
 }
 
 TEST(Terrain, FollowingTheGroundCostsLessThan10PercentFlightTime) {
-  const terrain::DemGrid dem = Dem();
+  const world::DemGrid dem = Dem();
   const auto tf = Legs(RunOf("terrain_rural_tf"), dem);
   const auto flat = Legs(RunOf("terrain_rural_flat"), dem);
   EXPECT_EQ(RunOf("terrain_rural_flat").metrics["engine"]["crashes"], 0);

@@ -43,28 +43,17 @@ std::vector<Vec3> MakeFormation(const FormationParams& p) {
   return out;
 }
 
-std::string_view ShapeName(Shape shape) {
-  switch (shape) {
-    case Shape::kLinear:
-      return "linear";
-    case Shape::kCircle:
-      return "circle";
-    case Shape::kMatrix:
-      return "matrix";
-    case Shape::kMesh:
-      return "mesh";
-    case Shape::kRandom:
-      return "random";
-  }
-  return "unknown";
+const EnumTable<Shape>& ShapeNames() {
+  static const EnumTable<Shape> table{{Shape::kLinear, "linear"},
+                                      {Shape::kCircle, "circle"},
+                                      {Shape::kMatrix, "matrix"},
+                                      {Shape::kMesh, "mesh"},
+                                      {Shape::kRandom, "random"}};
+  return table;
 }
 
-Shape ParseShape(std::string_view name) {
-  for (Shape s : {Shape::kLinear, Shape::kCircle, Shape::kMatrix, Shape::kMesh, Shape::kRandom}) {
-    if (ShapeName(s) == name) return s;
-  }
-  throw std::invalid_argument("formation: shape: '" + std::string(name) +
-                              "' is unknown, allowed: linear, circle, matrix, mesh, random");
-}
+std::string_view ShapeName(Shape shape) { return ShapeNames().Name(shape); }
+
+Shape ParseShape(std::string_view name) { return ShapeNames().Parse(name, "formation: shape"); }
 
 }  // namespace swarmsim::formation

@@ -134,9 +134,8 @@ TEST(Formation, RejectsBadInput) {
     ParseShape("square");
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(
-        e.what(),
-        "formation: shape: 'square' is unknown, allowed: linear, circle, matrix, mesh, random");
+    EXPECT_STREQ(e.what(),
+                 "formation: shape: 'square' is not one of: linear, circle, matrix, mesh, random");
   }
 }
 

@@ -9,6 +9,7 @@
 #include "muscop_agent.h"
 #include "swarmsim/agent/agent_host.h"
 #include "swarmsim/cosim/participant_main.h"
+#include "swarmsim/world/world_params.h"
 
 namespace {
 
@@ -49,7 +50,8 @@ class MuscopHost : public agent::AgentHost {
       if (ls > end_s) end_s = ls;
       landed += a["landed_s"].get<double>() >= 0;
       changes += a["master_changes"].get<int>();
-      for (const auto& [type, count] : a["sent"].items()) sent[type] = sent.value(type, 0) + count.get<int>();
+      for (const auto& [type, count] : a["sent"].items())
+        sent[type] = sent.value(type, 0) + count.get<int>();
       for (const auto& [type, count] : a["received"].items())
         received[type] = received.value(type, 0) + count.get<int>();
       if (!a["out_of_mission"].get<std::string>().empty()) {
@@ -59,7 +61,8 @@ class MuscopHost : public agent::AgentHost {
       }
     }
     nlohmann::json sub_swarms = nlohmann::json::array();
-    for (const auto& [master, members] : groups) sub_swarms.push_back({{"master", master}, {"uavs", members}});
+    for (const auto& [master, members] : groups)
+      sub_swarms.push_back({{"master", master}, {"uavs", members}});
     metrics["mission_time_s"] = start_s >= 0 && end_s >= 0 ? end_s - start_s : -1.0;
     metrics["uavs_landed"] = landed;
     metrics["uavs_out_of_mission"] = out;
@@ -88,10 +91,11 @@ class MuscopHost : public agent::AgentHost {
     }
     if (uavs == 0) return;
     const double mean = n > 0 ? sum / n : 0.0;
-    metrics["terrain"] = {{"error_mean_m", mean},
-                          {"error_sigma_m", n > 1 ? std::sqrt(std::max(0.0, (sq - n * mean * mean) / (n - 1))) : 0.0},
-                          {"within_5m", n > 0 ? within / n : 0.0},
-                          {"vertical_distance_m", vertical / uavs}};
+    metrics["terrain"] = {
+        {"error_mean_m", mean},
+        {"error_sigma_m", n > 1 ? std::sqrt(std::max(0.0, (sq - n * mean * mean) / (n - 1))) : 0.0},
+        {"within_5m", n > 0 ? within / n : 0.0},
+        {"vertical_distance_m", vertical / uavs}};
   }
 };
 
@@ -103,25 +107,28 @@ std::string ReadText(const std::string& path) {
   return text.str();
 }
 
-muscop::Mission MissionOf(const YAML::Node& p, const muscop::Origin& origin) {
+muscop::Mission MissionOf(const YAML::Node& p, const geodesy::LocalFrame& frame) {
   const std::string file = p["mission_file"].as<std::string>();
   const YAML::Node list = p["waypoints"];
   if (!file.empty() && list.size() > 0)
     throw std::runtime_error("muscop: give either `waypoints` or `mission_file`, not both");
   if (!file.empty()) {
     try {
-      return muscop::ParseQgcWpl(ReadText(file), origin);
+      return muscop::ParseQgcWpl(ReadText(file), frame);
     } catch (const std::invalid_argument& e) {
       throw std::runtime_error("muscop: mission_file " + file + ": " + e.what());
     }
   }
-  if (list.size() == 0) throw std::runtime_error("muscop: the mission is empty: give `waypoints` or `mission_file`");
+  if (list.size() == 0)
+    throw std::runtime_error("muscop: the mission is empty: give `waypoints` or `mission_file`");
   const bool wgs84 = p["waypoint_frame"].as<std::string>() == "wgs84";
   muscop::Mission mission;
   for (const YAML::Node& w : list) {
     mission.waypoints_m.push_back(
-        wgs84 ? muscop::Wgs84ToEnu(origin, w["lat_deg"].as<double>(), w["lon_deg"].as<double>(), w["alt_m"].as<double>())
-              : muscop::Enu{w["east_m"].as<double>(), w["north_m"].as<double>(), w["up_m"].as<double>()});
+        wgs84 ? muscop::WaypointEnu(frame, w["lat_deg"].as<double>(), w["lon_deg"].as<double>(),
+                                    w["alt_m"].as<double>())
+              : muscop::Enu{w["east_m"].as<double>(), w["north_m"].as<double>(),
+                            w["up_m"].as<double>()});
   }
   return mission;
 }
@@ -131,14 +138,16 @@ muscop::MuscopParams ParamsOf(const cosim::ParticipantContext& context) {
   const YAML::Node o = context.scenario.resolved["origin"];
   muscop::MuscopParams params;
   params.uav_count = context.scenario.uav_count();
-  params.mission = MissionOf(p, {o["lat_deg"].as<double>(), o["lon_deg"].as<double>()});
+  params.mission = MissionOf(p, geodesy::LocalFrame(world::OriginTable().Bind(o).point()));
   params.speed_mps = p["speed_mps"].as<double>();
   params.beacon_period_ns = std::llround(p["beacon_period_ms"].as<double>() * 1e6);
   params.time_to_live_ns = std::llround(p["time_to_live_s"].as<double>() * 1e9);
   params.arrival_tolerance_m = p["arrival_tolerance_m"].as<double>();
-  params.start = p["start"].as<std::string>() == "ground" ? muscop::Start::kGround : muscop::Start::kHandOver;
+  params.start =
+      p["start"].as<std::string>() == "ground" ? muscop::Start::kGround : muscop::Start::kHandOver;
   params.discovery_timeout_ns = std::llround(p["discovery_timeout_s"].as<double>() * 1e9);
-  params.land_at = p["land_at"].as<std::string>() == "own_slot" ? muscop::LandAt::kOwnSlot : muscop::LandAt::kNearMaster;
+  params.land_at = p["land_at"].as<std::string>() == "own_slot" ? muscop::LandAt::kOwnSlot
+                                                                : muscop::LandAt::kNearMaster;
   params.landing_scale = p["landing_scale"].as<double>();
   params.reconfigure_at_waypoint = p["reconfigure_at_waypoint"].as<int>();
   params.reconfigure_module = p["reconfigure_module"].as<std::string>();
@@ -155,8 +164,8 @@ muscop::MuscopParams ParamsOf(const cosim::ParticipantContext& context) {
     f.brake_decel_mps2 = tf["brake_decel_mps2"].as<double>();
     params.terrain_following = f;
     // The same file as the engine's terrain (the scenario checks that there is one).
-    params.dem = std::make_shared<const terrain::DemGrid>(
-        terrain::LoadEsriAsciiGrid(context.scenario.resolved["world"]["dem"].as<std::string>()));
+    params.dem = std::make_shared<const world::DemGrid>(
+        world::LoadEsriAsciiGrid(context.scenario.resolved["world"]["dem"].as<std::string>()));
   }
   return params;
 }
@@ -164,16 +173,19 @@ muscop::MuscopParams ParamsOf(const cosim::ParticipantContext& context) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return cosim::ParticipantMain(argc, argv, "swarmsim-muscop", [](const cosim::ParticipantContext& context) {
-    const muscop::MuscopParams params = ParamsOf(context);
-    std::vector<std::unique_ptr<agent::Agent>> agents;
-    for (int i = 0; i < params.uav_count; ++i) agents.push_back(std::make_unique<muscop::MuscopAgent>(params));
-    // A "reconfigure" bus command needs the module it hands the swarm to.
-    std::vector<std::string> bus_commands;
-    for (const YAML::Node& m : context.scenario.resolved["modules"]) {
-      if (m["name"].as<std::string>() == params.reconfigure_module) bus_commands = {"reconfigure"};
-    }
-    return std::make_unique<MuscopHost>(context.options.name, std::move(agents), false,
-                                        std::move(bus_commands));
-  });
+  return cosim::ParticipantMain(
+      argc, argv, "swarmsim-muscop", [](const cosim::ParticipantContext& context) {
+        const muscop::MuscopParams params = ParamsOf(context);
+        std::vector<std::unique_ptr<agent::Agent>> agents;
+        for (int i = 0; i < params.uav_count; ++i)
+          agents.push_back(std::make_unique<muscop::MuscopAgent>(params));
+        // A "reconfigure" bus command needs the module it hands the swarm to.
+        std::vector<std::string> bus_commands;
+        for (const YAML::Node& m : context.scenario.resolved["modules"]) {
+          if (m["name"].as<std::string>() == params.reconfigure_module)
+            bus_commands = {"reconfigure"};
+        }
+        return std::make_unique<MuscopHost>(context.options.name, std::move(agents), false,
+                                            std::move(bus_commands));
+      });
 }

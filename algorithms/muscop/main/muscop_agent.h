@@ -50,23 +50,25 @@ enum class LandAt { kNearMaster, kOwnSlot };
 
 /// Parameters of the MUSCOP module (scenario `modules[i].params` of module `muscop`).
 struct MuscopParams {
-  int uav_count = 1;                                   ///< swarm size
-  Mission mission;                                     ///< the user's mission (formation centre)
-  double speed_mps = 10.0;                             ///< mission speed between waypoints [m/s]
-  std::int64_t beacon_period_ns = 200'000'000;         ///< broadcast period [ns] (thesis: 200 ms)
-  std::int64_t time_to_live_ns = 5'000'000'000;        ///< silence after which a UAV is dropped [ns]
-  double arrival_tolerance_m = 1.5;                    ///< estimate this close to a waypoint = reached [m]
-  Start start = Start::kHandOver;                      ///< hand-over from take-off, or ground start
-  std::int64_t discovery_timeout_ns = 20'000'000'000;  ///< ground start: set up with whoever was heard [ns]
-  LandAt land_at = LandAt::kNearMaster;                ///< where the slaves land
-  double landing_scale = 0.2;                          ///< near master: slaves land at this fraction of their offset
-  int reconfigure_at_waypoint = -1;                    ///< hand the swarm to `reconfigure_module` when waypoint k+1
-                                                       ///< is released (thesis §7.1; -1 = never)
-  std::string reconfigure_module = "reconfig";         ///< module that reconfigures and hands the swarm back
+  int uav_count = 1;                             ///< swarm size
+  Mission mission;                               ///< the user's mission (formation centre)
+  double speed_mps = 10.0;                       ///< mission speed between waypoints [m/s]
+  std::int64_t beacon_period_ns = 200'000'000;   ///< broadcast period [ns] (thesis: 200 ms)
+  std::int64_t time_to_live_ns = 5'000'000'000;  ///< silence after which a UAV is dropped [ns]
+  double arrival_tolerance_m = 1.5;  ///< estimate this close to a waypoint = reached [m]
+  Start start = Start::kHandOver;    ///< hand-over from take-off, or ground start
+  std::int64_t discovery_timeout_ns =
+      20'000'000'000;                    ///< ground start: set up with whoever was heard [ns]
+  LandAt land_at = LandAt::kNearMaster;  ///< where the slaves land
+  double landing_scale = 0.2;        ///< near master: slaves land at this fraction of their offset
+  int reconfigure_at_waypoint = -1;  ///< hand the swarm to `reconfigure_module` when waypoint k+1
+                                     ///< is released (thesis §7.1; -1 = never)
+  std::string reconfigure_module =
+      "reconfig";  ///< module that reconfigures and hands the swarm back
   /// Terrain following (thesis §7.2, docs/terrain.md): set = every leg is flown by
   /// TerrainFlight and a waypoint's z is its height above the ground of `dem`.
   std::optional<terrain::FollowParams> terrain_following;
-  std::shared_ptr<const terrain::DemGrid> dem;         ///< the map for terrain following (world.dem)
+  std::shared_ptr<const world::DemGrid> dem;  ///< the map for terrain following (world.dem)
 };
 
 /// Fingerprint of a mission (FNV-1a over the waypoints at cm resolution).
@@ -85,7 +87,19 @@ class MuscopAgent : public agent::Agent {
   nlohmann::json Metrics() const override;
 
  private:
-  enum class Stage { kStart, kDiscovery, kSetup, kClimb, kFly, kAtWaypoint, kToLanding, kLanding, kReconfiguring, kDone, kOutOfMission };
+  enum class Stage {
+    kStart,
+    kDiscovery,
+    kSetup,
+    kClimb,
+    kFly,
+    kAtWaypoint,
+    kToLanding,
+    kLanding,
+    kReconfiguring,
+    kDone,
+    kOutOfMission
+  };
 
   static constexpr int kNoReport = std::numeric_limits<int>::min();  // reached_: no report yet
 
@@ -110,8 +124,10 @@ class MuscopAgent : public agent::Agent {
   void Beacon(const agent::Tick& tick, agent::Actions& act);
   void Command(std::int64_t t_ns, uav_command_t command, agent::Actions& act);
   bool Reached(const agent::Tick& tick, const Enu& target) const;
-  void FlyTo(std::int64_t t_ns, const Enu& target, agent::Actions& act);  // go-to, or terrain following
-  double AltitudeError(const Enu& target) const;  // own z minus the target's, absolute or above ground
+  void FlyTo(std::int64_t t_ns, const Enu& target,
+             agent::Actions& act);  // go-to, or terrain following
+  double AltitudeError(
+      const Enu& target) const;  // own z minus the target's, absolute or above ground
 
   MuscopParams params_;
   std::uint32_t fingerprint_ = 0;
@@ -120,15 +136,15 @@ class MuscopAgent : public agent::Agent {
   std::int64_t t_start_ns_ = 0;
   std::int64_t next_beacon_ns_ = 0;
   std::int64_t command_ns_ = -1'000'000'000;  // when the last autopilot command was sent
-  std::array<double, 3> position_m_{};  // latest own estimate
+  std::array<double, 3> position_m_{};        // latest own estimate
 
   // Formation and roles.
-  std::optional<agent::HandOver> pending_;       // hand-over received, not yet owned
-  Enu slot_m_{};                                 // offset from the formation centre
-  std::vector<std::int32_t> candidates_;         // master candidates (setup order)
-  std::vector<Enu> waypoints_m_;                 // own mission
-  std::optional<Liveness> live_;                 // from the start of the flight
-  std::int32_t master_ = -1;                     // current master, as this UAV sees it
+  std::optional<agent::HandOver> pending_;  // hand-over received, not yet owned
+  Enu slot_m_{};                            // offset from the formation centre
+  std::vector<std::int32_t> candidates_;    // master candidates (setup order)
+  std::vector<Enu> waypoints_m_;            // own mission
+  std::optional<Liveness> live_;            // from the start of the flight
+  std::int32_t master_ = -1;                // current master, as this UAV sees it
   std::vector<std::optional<std::array<double, 3>>> positions_m_;  // last reported, by UAV id
   int positions_heard_ = 0;                                        // UAVs in positions_m_
 
@@ -137,19 +153,19 @@ class MuscopAgent : public agent::Agent {
   std::set<std::int32_t> data_acked_, rtf_acked_;
 
   // Flight.
-  int current_ = 0;                              // waypoint flown to / held
-  int released_ = -1;                            // highest MoveToWaypoint known
-  int last_reached_ = -1;                        // own last reached waypoint
-  std::vector<int> reached_;  // last reported waypoint by UAV id (kNoReport: none)
-  std::vector<double> wait_s_;                   // per waypoint, -1 = not waited
+  int current_ = 0;             // waypoint flown to / held
+  int released_ = -1;           // highest MoveToWaypoint known
+  int last_reached_ = -1;       // own last reached waypoint
+  std::vector<int> reached_;    // last reported waypoint by UAV id (kNoReport: none)
+  std::vector<double> wait_s_;  // per waypoint, -1 = not waited
   std::int64_t arrived_ns_ = 0;
   std::int64_t flight_start_ns_ = -1, land_ns_ = -1, landed_ns_ = -1;
   Enu landing_target_m_{};
   std::vector<std::int32_t> dropped_;
   int master_changes_ = 0;
   std::string out_reason_;
-  bool reconfigured_ = false;                    // handed to the reconfiguration module once
-  std::int64_t commanded_ns_ = -1;               // a "reconfigure" bus command pending since [ns]
+  bool reconfigured_ = false;       // handed to the reconfiguration module once
+  std::int64_t commanded_ns_ = -1;  // a "reconfigure" bus command pending since [ns]
 
   std::optional<TerrainFlight> terrain_;  // set when terrain following is on
 

@@ -8,11 +8,11 @@
 namespace swarmsim::muscop {
 
 TerrainFlight::TerrainFlight(const terrain::FollowParams& params,
-                             std::shared_ptr<const terrain::DemGrid> dem)
+                             std::shared_ptr<const world::DemGrid> dem)
     : params_(params), dem_(std::move(dem)), period_ns_(std::llround(params.period_s * 1e9)) {}
 
 double TerrainFlight::GroundM(double x_m, double y_m) const {
-  return terrain::HeightAt(*dem_, x_m, y_m);
+  return world::HeightAt(*dem_, x_m, y_m);
 }
 
 void TerrainFlight::FlyTo(const Enu& target_m) {

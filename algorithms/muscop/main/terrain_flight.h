@@ -11,8 +11,8 @@
 
 #include "swarmsim/agent/agent.h"
 #include "swarmsim/muscop/mission.h"
-#include "swarmsim/terrain/dem.h"
 #include "swarmsim/terrain/follower.h"
+#include "swarmsim/world/dem.h"
 
 namespace swarmsim::muscop {
 
@@ -20,7 +20,7 @@ namespace swarmsim::muscop {
 class TerrainFlight {
  public:
   /// `dem` must not be null; it is shared by the agents of the process (read-only).
-  TerrainFlight(const terrain::FollowParams& params, std::shared_ptr<const terrain::DemGrid> dem);
+  TerrainFlight(const terrain::FollowParams& params, std::shared_ptr<const world::DemGrid> dem);
 
   /// Ground height under (x, y) on the map [m].
   double GroundM(double x_m, double y_m) const;
@@ -42,7 +42,7 @@ class TerrainFlight {
 
  private:
   terrain::FollowParams params_;
-  std::shared_ptr<const terrain::DemGrid> dem_;
+  std::shared_ptr<const world::DemGrid> dem_;
   terrain::FollowState state_;
   Enu target_m_{};
   bool active_ = false;

@@ -7,20 +7,13 @@
 
 namespace swarmsim::muscop {
 
-Enu Wgs84ToEnu(const Origin& origin, double lat_deg, double lon_deg, double alt_rel_m) {
-  constexpr double kA = 6378137.0;             // WGS84 semi-major axis [m]
-  constexpr double kE2 = 6.69437999014e-3;     // first eccentricity squared
-  const double lat0 = origin.lat_deg * std::numbers::pi / 180.0;
-  const double s = std::sin(lat0);
-  const double w = std::sqrt(1.0 - kE2 * s * s);
-  const double n_m = kA / w;                   // prime vertical radius
-  const double m_m = kA * (1.0 - kE2) / (w * w * w);  // meridian radius
-  const double dlat = (lat_deg - origin.lat_deg) * std::numbers::pi / 180.0;
-  const double dlon = (lon_deg - origin.lon_deg) * std::numbers::pi / 180.0;
-  return {dlon * n_m * std::cos(lat0), dlat * m_m, alt_rel_m};
+Enu WaypointEnu(const geodesy::LocalFrame& frame, double lat_deg, double lon_deg,
+                double alt_rel_m) {
+  const Vec2 xy = frame.ToEnuXy(lat_deg, lon_deg);
+  return {xy.x(), xy.y(), alt_rel_m};
 }
 
-Mission ParseQgcWpl(const std::string& text, const Origin& origin) {
+Mission ParseQgcWpl(const std::string& text, const geodesy::LocalFrame& frame) {
   std::istringstream lines(text);
   std::string line;
   int n = 0;
@@ -49,20 +42,22 @@ Mission ParseQgcWpl(const std::string& text, const Origin& origin) {
     if (ended) fail("item after LAND/RTL");
     switch (command) {
       case 16:  // NAV_WAYPOINT
-        mission.waypoints_m.push_back(Wgs84ToEnu(origin, lat, lon, alt));
+        mission.waypoints_m.push_back(WaypointEnu(frame, lat, lon, alt));
         break;
       case 22:  // NAV_TAKEOFF: a waypoint above the take-off point
         if (lat == 0 && lon == 0) {
-          if (!mission.waypoints_m.empty()) mission.waypoints_m.push_back({mission.waypoints_m.back()[0],
-                                                                            mission.waypoints_m.back()[1], alt});
+          if (!mission.waypoints_m.empty())
+            mission.waypoints_m.push_back(
+                {mission.waypoints_m.back()[0], mission.waypoints_m.back()[1], alt});
         } else {
-          mission.waypoints_m.push_back(Wgs84ToEnu(origin, lat, lon, alt));
+          mission.waypoints_m.push_back(WaypointEnu(frame, lat, lon, alt));
         }
         break;
       case 21:  // NAV_LAND
         if (!(lat == 0 && lon == 0)) {
-          Enu p = Wgs84ToEnu(origin, lat, lon, alt);
-          if (!mission.waypoints_m.empty()) p[2] = mission.waypoints_m.back()[2];  // land from cruise altitude
+          Enu p = WaypointEnu(frame, lat, lon, alt);
+          if (!mission.waypoints_m.empty())
+            p[2] = mission.waypoints_m.back()[2];  // land from cruise altitude
           mission.waypoints_m.push_back(p);
         }
         ended = true;
@@ -83,7 +78,8 @@ Mission ParseQgcWpl(const std::string& text, const Origin& origin) {
 std::vector<Enu> OwnWaypoints(const Mission& mission, const Enu& slot_m) {
   std::vector<Enu> own;
   own.reserve(mission.waypoints_m.size());
-  for (const Enu& w : mission.waypoints_m) own.push_back({w[0] + slot_m[0], w[1] + slot_m[1], w[2] + slot_m[2]});
+  for (const Enu& w : mission.waypoints_m)
+    own.push_back({w[0] + slot_m[0], w[1] + slot_m[1], w[2] + slot_m[2]});
   return own;
 }
 

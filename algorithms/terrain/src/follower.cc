@@ -15,7 +15,7 @@ double VerticalSpeed(const FollowParams& p, double error_m, FollowState& state) 
   return std::clamp(v, -p.max_vertical_mps, p.max_vertical_mps);
 }
 
-FollowStep FollowUpdate(const FollowParams& p, const DemGrid& dem,
+FollowStep FollowUpdate(const FollowParams& p, const world::DemGrid& dem,
                         const std::array<double, 3>& position, const std::array<double, 2>& target,
                         double height_agl_m, FollowState& state) {
   FollowStep out;
@@ -26,7 +26,7 @@ FollowStep FollowUpdate(const FollowParams& p, const DemGrid& dem,
                dy = distance > 1e-6 ? uy / distance : 0.0;
   const double ahead = std::min(p.look_ahead_m, distance);
   out.reference_m =
-      HeightAt(dem, position[0] + ahead * dx, position[1] + ahead * dy) + height_agl_m;
+      world::HeightAt(dem, position[0] + ahead * dx, position[1] + ahead * dy) + height_agl_m;
   out.error_m = out.reference_m - position[2];
   const double vz = VerticalSpeed(p, out.error_m, state);
   out.horizontal_stopped = std::fabs(vz) > p.stop_fraction * p.max_vertical_mps;

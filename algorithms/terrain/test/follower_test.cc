@@ -9,8 +9,8 @@ namespace swarmsim::terrain {
 namespace {
 
 // A flat DEM at `height_m`, 200 m square around the origin, 2 m cells.
-DemGrid Flat(double height_m) {
-  DemGrid g;
+world::DemGrid Flat(double height_m) {
+  world::DemGrid g;
   g.ncols = g.nrows = 101;
   g.xll_m = g.yll_m = -100;
   g.cell_size_m = 2;
@@ -19,8 +19,8 @@ DemGrid Flat(double height_m) {
 }
 
 // A DEM rising to the east with `slope` (dz/dx), 2 m cells, x in [-100, 300].
-DemGrid Ramp(double slope) {
-  DemGrid g;
+world::DemGrid Ramp(double slope) {
+  world::DemGrid g;
   g.ncols = 201;
   g.nrows = 11;
   g.xll_m = -100;

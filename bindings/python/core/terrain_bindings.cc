@@ -7,8 +7,8 @@
 
 #include "arrays.h"
 #include "bindings.h"
-#include "swarmsim/terrain/dem.h"
-#include "swarmsim/terrain/synthetic.h"
+#include "swarmsim/world/dem.h"
+#include "swarmsim/world/synthetic_dem.h"
 
 namespace swarmsim::python {
 
@@ -16,7 +16,7 @@ using namespace pybind11::literals;
 
 namespace {
 
-using terrain::DemGrid;
+using world::DemGrid;
 
 // A grid from an (nrows, ncols) array of heights [m], row 0 the northernmost.
 DemGrid MakeGrid(const py::handle& heights_m, double xll_m, double yll_m, double cell_size_m) {
@@ -80,14 +80,13 @@ void BindTerrain(py::module_& m) {
            "A grid from an (nrows, ncols) array (at least 2 x 2), its south-west sample at "
            "(xll_m, yll_m) [m] and the sample spacing [m].")
       .def_static(
-          "load", [](const std::string& path) { return terrain::LoadEsriAsciiGrid(path); },
-          "path"_a,
+          "load", [](const std::string& path) { return world::LoadEsriAsciiGrid(path); }, "path"_a,
           "Reads an ESRI ASCII grid (.asc); NODATA cells become the lowest valid height. "
           "RuntimeError 'path:line: what' for a bad file.")
       .def(
           "save",
           [](const DemGrid& g, const std::string& path, int decimals) {
-            terrain::WriteEsriAsciiGrid(g, path, decimals);
+            world::WriteEsriAsciiGrid(g, path, decimals);
           },
           "path"_a, "decimals"_a = 2, "Writes the grid as an ESRI ASCII grid.")
       .def_readonly("ncols", &DemGrid::ncols, "Samples along x (east).")
@@ -104,12 +103,12 @@ void BindTerrain(py::module_& m) {
             return out;
           },
           "(nrows, ncols) float64 copy of the heights [m], row 0 the northernmost.")
-      .def_property_readonly("min_height_m", &terrain::MinHeightM, "Lowest sample [m].")
+      .def_property_readonly("min_height_m", &world::MinHeightM, "Lowest sample [m].")
       .def(
           "height_at",
           [](const DemGrid& g, const py::object& x_m, const py::object& y_m) {
             return MapXy<double>(x_m, y_m,
-                                 [&g](double x, double y) { return terrain::HeightAt(g, x, y); });
+                                 [&g](double x, double y) { return world::HeightAt(g, x, y); });
           },
           "x_m"_a, "y_m"_a,
           "Ground height [m] at (x_m, y_m) [m], numbers or arrays (broadcast): bilinear between "
@@ -118,7 +117,7 @@ void BindTerrain(py::module_& m) {
           "contains",
           [](const DemGrid& g, const py::object& x_m, const py::object& y_m) {
             return MapXy<bool>(x_m, y_m,
-                               [&g](double x, double y) { return terrain::Contains(g, x, y); });
+                               [&g](double x, double y) { return world::Contains(g, x, y); });
           },
           "x_m"_a, "y_m"_a,
           "True where (x_m, y_m) [m] lies on the sampled extent (edges included).")
@@ -135,8 +134,8 @@ void BindTerrain(py::module_& m) {
       "synthetic_dem",
       [](const std::string& terrain_name, std::uint64_t seed, double x_min_m, double x_max_m,
          double y_min_m, double y_max_m, double cell_size_m) {
-        return terrain::GenerateSyntheticDem(
-            {.terrain = terrain::ParseSyntheticTerrain(terrain_name),
+        return world::GenerateSyntheticDem(
+            {.terrain = world::SyntheticTerrainNames().Parse(terrain_name, "terrain"),
              .seed = seed,
              .x_min_m = x_min_m,
              .x_max_m = x_max_m,
@@ -152,10 +151,10 @@ void BindTerrain(py::module_& m) {
   m.def(
       "full_size_dem",
       [](const std::string& terrain_name, std::uint64_t seed) {
-        terrain::SyntheticDemSpec spec =
-            terrain::FullSizeSpec(terrain::ParseSyntheticTerrain(terrain_name));
+        world::SyntheticDemSpec spec =
+            world::FullSizeSpec(world::SyntheticTerrainNames().Parse(terrain_name, "terrain"));
         spec.seed = seed;
-        return terrain::GenerateSyntheticDem(spec);
+        return world::GenerateSyntheticDem(spec);
       },
       "terrain"_a, "seed"_a = 1,
       "The full-size window of a landscape at 2 m (rural 3.5 km x 400 m, mountain 6.5 km x "
@@ -165,9 +164,10 @@ void BindTerrain(py::module_& m) {
       "synthetic_height_m",
       [](const std::string& terrain_name, std::uint64_t seed, const py::object& x_m,
          const py::object& y_m) {
-        const terrain::SyntheticTerrain t = terrain::ParseSyntheticTerrain(terrain_name);
+        const world::SyntheticTerrain t =
+            world::SyntheticTerrainNames().Parse(terrain_name, "terrain");
         return MapXy<double>(
-            x_m, y_m, [&](double x, double y) { return terrain::SyntheticHeightM(t, seed, x, y); });
+            x_m, y_m, [&](double x, double y) { return world::SyntheticHeightM(t, seed, x, y); });
       },
       "terrain"_a, "seed"_a, "x_m"_a, "y_m"_a,
       "The synthetic landscape's height [m] at world (x_m, y_m) [m], numbers or arrays.");

@@ -181,7 +181,7 @@ POINTS = "an (n, 3) array of real numbers (x, y, z in m)"
     (lambda: terrain.Dem(np.zeros((2, 2))).height_at(np.zeros(3), np.zeros(2)),
      "y_m: shape (2,) does not broadcast against x_m's (3,)"),
     (lambda: terrain.Dem(np.zeros((2, 2))).height_at("a", 0.0), "x_m: expected real numbers, got dtype <U1"),
-    (lambda: terrain.synthetic_height_m("alps", 1, 0.0, 0.0), "terrain: unknown 'alps', allowed rural-hills, mountain"),
+    (lambda: terrain.synthetic_height_m("alps", 1, 0.0, 0.0), "terrain: 'alps' is not one of: rural-hills, mountain"),
 ])
 def test_bad_input_is_a_value_error_naming_the_parameter(call, message):
     with pytest.raises(ValueError, match=f"^{re.escape(message)}$"):

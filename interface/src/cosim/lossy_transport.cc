@@ -2,9 +2,16 @@
 
 namespace swarmsim::cosim {
 
+namespace {
+// What the bus's stream draws (one purpose: the drops).
+enum class BusPurpose : std::uint32_t { kDrop = 1 };
+}  // namespace
+
 LossyTransport::LossyTransport(std::unique_ptr<Transport> inner, double drop_fraction,
-                               std::uint64_t seed)
-    : inner_(std::move(inner)), drop_fraction_(drop_fraction), rng_(seed) {}
+                               std::uint64_t seed, std::int32_t id)
+    : inner_(std::move(inner)),
+      drop_fraction_(drop_fraction),
+      rng_(seed, StreamComponent::kBus, BusPurpose::kDrop, static_cast<std::uint64_t>(id)) {}
 
 void LossyTransport::Publish(std::string_view channel, std::span<const std::uint8_t> data) {
   inner_->Publish(channel, data);
@@ -13,8 +20,7 @@ void LossyTransport::Publish(std::string_view channel, std::span<const std::uint
 void LossyTransport::SetHandler(Handler handler) {
   inner_->SetHandler([this, handler = std::move(handler)](std::string_view channel,
                                                           std::span<const std::uint8_t> data) {
-    double u = static_cast<double>(rng_() >> 11) * 0x1.0p-53;
-    if (u < drop_fraction_) {
+    if (rng_.Uniform() < drop_fraction_) {
       ++dropped_;
       return;
     }

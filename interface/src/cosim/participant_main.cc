@@ -12,7 +12,8 @@
 
 namespace swarmsim::cosim {
 
-int ParticipantMain(int argc, char** argv, const std::string& program, const ModelFactory& factory) {
+int ParticipantMain(int argc, char** argv, const std::string& program,
+                    const ModelFactory& factory) {
   // A participant never outlives its coordinator.
   ::prctl(PR_SET_PDEATHSIG, SIGTERM);
   CLI::App app{program + ": a swarmsim co-simulation participant, started by `swarmsim run`"};
@@ -37,7 +38,7 @@ int ParticipantMain(int argc, char** argv, const std::string& program, const Mod
     ParticipantContext context{
         ParticipantOptions{name, id, run_id,
                            std::chrono::milliseconds(static_cast<long>(timeout_s * 1000))},
-        scenario::Load(scenario_path), out_dir, module_index};
+        scenario::LoadResolved(scenario_path), out_dir, module_index};
     std::unique_ptr<Model> model = factory(context);
     std::unique_ptr<Transport> transport;
     if (!shm_bus.empty()) {
@@ -47,7 +48,7 @@ int ParticipantMain(int argc, char** argv, const std::string& program, const Mod
     }
     if (bus_loss > 0) {
       transport = std::make_unique<LossyTransport>(std::move(transport), bus_loss,
-                                                   static_cast<std::uint64_t>(id) * 7919u);
+                                                   context.scenario.seed(), id);
     }
     Participant participant(context.options, *transport);
     participant.Run(*model);

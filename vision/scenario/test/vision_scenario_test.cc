@@ -5,8 +5,24 @@
 
 #include <numbers>
 
+#include "swarmsim/scenario/catalogue.h"
+#include "swarmsim/world/world_params.h"
+
 namespace swarmsim::vision {
 namespace {
+
+const scenario::Catalogue& WorldAndEngine() {
+  static scenario::Catalogue* c = [] {
+    auto* catalogue = new scenario::Catalogue;
+    catalogue->AddSection("world", world::WorldTable().schema(), "world")
+        .AddSection("engine",
+                    std::make_shared<params::Schema>(
+                        params::Schema().Map("camera", CameraSectionSchema(), "camera")),
+                    "engine");
+    return catalogue;
+  }();
+  return *c;
+}
 
 constexpr const char* kScenario = R"(
 engine:
@@ -18,7 +34,7 @@ world:
 )";
 
 TEST(VisionScenario, PadsGetConsecutiveTagIdsLargestFirstAndTheSmallestAtTheLandingPoint) {
-  const auto pads = PadsFromScenario(scenario::LoadFromString(kScenario, "pads.yaml"));
+  const auto pads = PadsFromScenario(WorldAndEngine().LoadFromString(kScenario, "pads.yaml"));
   ASSERT_EQ(pads.size(), 2u);
   ASSERT_EQ(pads[0].markers.size(), 2u);
   EXPECT_EQ(pads[0].markers[0].tag_id, 0);
@@ -43,7 +59,7 @@ TEST(VisionScenario, PadsGetConsecutiveTagIdsLargestFirstAndTheSmallestAtTheLand
 
 TEST(VisionScenario, CameraKeysBecomeCameraParams) {
   const camera::CameraParams c =
-      CameraParamsFromScenario(scenario::LoadFromString(kScenario, "cam.yaml"));
+      CameraParamsFromScenario(WorldAndEngine().LoadFromString(kScenario, "cam.yaml"));
   EXPECT_EQ(c.width_px, 320);
   EXPECT_EQ(c.height_px, 240);
   EXPECT_DOUBLE_EQ(c.hfov_deg, 60.0);
@@ -54,8 +70,8 @@ TEST(VisionScenario, CameraKeysBecomeCameraParams) {
 }
 
 TEST(VisionScenario, MarkerSizesMustDecrease) {
-  const auto bad =
-      scenario::LoadFromString("world: {pads: [{x_m: 0, y_m: 0, big_size_m: 0.1}]}", "bad.yaml");
+  const auto bad = WorldAndEngine().LoadFromString(
+      "world: {pads: [{x_m: 0, y_m: 0, big_size_m: 0.1}]}", "bad.yaml");
   try {
     PadsFromScenario(bad);
     FAIL() << "accepted a big marker smaller than the small one";

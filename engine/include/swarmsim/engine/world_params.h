@@ -5,20 +5,14 @@
 #include <string>
 #include <vector>
 
-#include "swarmsim/terrain/dem.h"
+#include "swarmsim/world/building.h"
+#include "swarmsim/world/dem.h"
 
 namespace swarmsim::engine {
 
-// The DEM grid and its reader live in the shared DEM library (swarmsim/terrain/dem.h).
-using terrain::DemGrid;
-using terrain::LoadEsriAsciiGrid;
-
-// A building: footprint polygon extruded from base to base + height.
-struct Building {
-  std::vector<std::array<double, 2>> footprint_m;  // (x, y) ENU vertices, either winding, >= 3
-  double base_m = 0.0;                             // z of the footprint
-  double height_m = 10.0;                          // extrusion height above base
-};
+// The world's DEM grid and building type (swarmsim/world).
+using world::Building;
+using world::DemGrid;
 
 // Terrain, buildings and collision rules.
 struct WorldParams {

@@ -3,8 +3,8 @@
 #pragma once
 
 #include <memory>
-#include <random>
 
+#include "swarmsim/core/random.h"
 #include "swarmsim/cosim/transport.h"
 
 namespace swarmsim::cosim {
@@ -12,8 +12,10 @@ namespace swarmsim::cosim {
 /// Wraps another transport and drops each received message with probability `drop_fraction`.
 class LossyTransport final : public Transport {
  public:
-  /// `inner` is owned; `seed` makes the drop pattern repeatable.
-  LossyTransport(std::unique_ptr<Transport> inner, double drop_fraction, std::uint64_t seed);
+  /// `inner` is owned; the drops come from stream (`seed`, bus, participant `id`), so the
+  /// pattern is repeatable.
+  LossyTransport(std::unique_ptr<Transport> inner, double drop_fraction, std::uint64_t seed,
+                 std::int32_t id);
 
   void Publish(std::string_view channel, std::span<const std::uint8_t> data) override;
   void SetHandler(Handler handler) override;
@@ -27,7 +29,7 @@ class LossyTransport final : public Transport {
  private:
   std::unique_ptr<Transport> inner_;
   double drop_fraction_;
-  std::mt19937_64 rng_;
+  RandomStream rng_;
   std::int64_t dropped_ = 0;
 };
 

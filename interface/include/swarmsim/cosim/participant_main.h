@@ -23,6 +23,11 @@ struct ParticipantContext {
   scenario::Scenario scenario;  ///< the resolved scenario of the run
   std::string out_dir;          ///< the run's output folder (files may be written here)
   int module_index = -1;        ///< index in `modules:` for algorithm modules, else -1
+
+  /// This module's entry of `modules:` (algorithm modules only; aborts otherwise).
+  YAML::Node module_entry() const { return scenario.module(module_index); }
+  /// This module's `params:` (algorithm modules only).
+  YAML::Node module_params() const { return module_entry()["params"]; }
 };
 
 /// Builds the model of a participant program.

@@ -14,20 +14,12 @@
 
 #include "swarmsim/netsim/config.h"
 #include "swarmsim/netsim/vec3.h"
+#include "swarmsim/world/building.h"
 
 namespace swarmsim::netsim {
 
-// A 2-D point in local ENU metres.
-struct Vec2 {
-  double x = 0;  // east, m
-  double y = 0;  // north, m
-};
-
-// One building.
-struct Building {
-  std::vector<Vec2> footprint;  // simple polygon, >= 3 vertices, either orientation, not closed
-  double height_m = 0;          // roof height above the ground, m
-};
+// The world's building type (swarmsim/world/building.h).
+using world::Building;
 
 // What a ray crosses below the roofs.
 struct Obstruction {

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "swarmsim/core/enum_table.h"
 #include "swarmsim/geometry/vec3.h"
 
 namespace swarmsim::formation {
@@ -47,6 +48,9 @@ std::vector<Vec3> MakeFormation(const FormationParams& params);
 // formation axis, y to its left, z = 0), m. Same validation as MakeFormation.
 std::vector<Vec3> FormationOffsets(Shape shape, int count, double min_distance_m,
                                    std::uint64_t seed);
+
+// Names of the shapes as scenarios write them.
+const EnumTable<Shape>& ShapeNames();
 
 // The formation's name as used in scenario files: "linear", "circle",
 // "matrix", "mesh", "random".

@@ -7,25 +7,21 @@
 #include <string>
 #include <vector>
 
+#include "swarmsim/core/geodesy.h"
+
 namespace swarmsim::muscop {
 
 /// A point in local ENU metres from the scenario origin.
 using Enu = std::array<double, 3>;
-
-/// WGS84 origin of the local ENU frame.
-struct Origin {
-  double lat_deg = 0;  ///< latitude [deg]
-  double lon_deg = 0;  ///< longitude [deg]
-};
 
 /// The user's mission: waypoints visited in order, the last one is where the swarm lands.
 struct Mission {
   std::vector<Enu> waypoints_m;  ///< formation-centre waypoints, ENU [m]; z above the origin
 };
 
-/// Converts a WGS84 point to local ENU around `origin` (local tangent plane, WGS84 radii
-/// of curvature at the origin: under 1 cm error over a few km). `alt_rel_m` is kept as up.
-Enu Wgs84ToEnu(const Origin& origin, double lat_deg, double lon_deg, double alt_rel_m);
+/// A WGS84 waypoint in the scenario's ENU frame (swarmsim/core/geodesy.h: x, y on the
+/// ellipsoid, up = `alt_rel_m` above the origin).
+Enu WaypointEnu(const geodesy::LocalFrame& frame, double lat_deg, double lon_deg, double alt_rel_m);
 
 /// Parses a `QGC WPL 110` file's text: NAV_WAYPOINT (16) and TAKEOFF (22) items become
 /// waypoints (a take-off item with lat = lon = 0 is placed at the previous waypoint or, first,
@@ -33,7 +29,7 @@ Enu Wgs84ToEnu(const Origin& origin, double lat_deg, double lon_deg, double alt_
 /// ends it. Item 0 (the home position) is skipped. Altitudes are relative (frame 3).
 /// Throws std::invalid_argument "line N: what is wrong" on a malformed file or an
 /// unsupported command.
-Mission ParseQgcWpl(const std::string& text, const Origin& origin);
+Mission ParseQgcWpl(const std::string& text, const geodesy::LocalFrame& frame);
 
 /// One UAV's waypoints: every mission waypoint plus the UAV's formation offset `slot_m`
 /// (x, y added; z of the offset added too, normally 0).

@@ -7,7 +7,7 @@
 
 #include <array>
 
-#include "swarmsim/terrain/dem.h"
+#include "swarmsim/world/dem.h"
 
 namespace swarmsim::terrain {
 
@@ -39,7 +39,7 @@ struct FollowStep {
 
 // One controller update for a UAV at `position_m` (ENU) flying toward
 // `target_xy_m` at `height_agl_m` above the ground of `dem`. Updates `state`.
-FollowStep FollowUpdate(const FollowParams& params, const DemGrid& dem,
+FollowStep FollowUpdate(const FollowParams& params, const world::DemGrid& dem,
                         const std::array<double, 3>& position_m,
                         const std::array<double, 2>& target_xy_m, double height_agl_m,
                         FollowState& state);

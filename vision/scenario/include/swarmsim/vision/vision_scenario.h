@@ -11,6 +11,9 @@
 
 namespace swarmsim::vision {
 
+/// The schema of `engine.camera`.
+std::shared_ptr<const params::Schema> CameraSectionSchema();
+
 /// world.pads, pad k = entry k; tag ids are given out in list order, largest
 /// marker first (pad 0 two_marker: ids 0, 1; then pad 1 three_marker: 2, 3, 4).
 std::vector<fiducial::PadSpec> PadsFromScenario(const scenario::Scenario& scenario);

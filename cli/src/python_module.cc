@@ -1,0 +1,74 @@
+#include "swarmsim/cli/python_module.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+
+#include "swarmsim/core/params.h"
+
+namespace swarmsim::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct PythonParams {
+  std::string script;  // a .py file (relative to the scenario file) or a dotted module name
+  YAML::Node args;     // free-form map handed to the script as context.args
+};
+
+const params::Table<PythonParams>& PythonTable() {
+  using P = PythonParams;
+  static const auto table =
+      params::Table<P>()
+          .Text("script", &P::script,
+                "the agent module: a .py file (relative to the scenario file) or a dotted module "
+                "name")
+          .Required()
+          .Free("args", &P::args, "free-form map handed to the script as `context.args`");
+  return table;
+}
+
+// `params.script`: a .py path relative to the scenario file, or a dotted module name.
+std::string ScriptPath(const std::string& script, const std::string& scenario_path) {
+  if (script.find('/') == std::string::npos && !script.ends_with(".py")) return script;
+  fs::path path(script);
+  if (path.is_relative()) path = fs::absolute(fs::path(scenario_path).parent_path()) / path;
+  return path.lexically_normal().string();
+}
+
+}  // namespace
+
+std::string PythonInterpreter(const std::string& bin_dir) {
+  if (const char* env = std::getenv("SWARMSIM_PYTHON"); env && *env) return env;
+  // The source tree holding the build folder holding bin/.
+  const fs::path venv = fs::path(bin_dir) / ".." / ".." / ".venv" / "bin" / "python";
+  // Not canonical: a venv interpreter is a symlink that must be started through the venv.
+  if (fs::exists(venv)) return venv.lexically_normal().string();
+  throw std::runtime_error(
+      "module: python needs an interpreter with the swarmsim package: set SWARMSIM_PYTHON "
+      "or run scripts/setup-deps.sh (creates " +
+      venv.lexically_normal().string() + ")");
+}
+
+const scenario::ModuleDescriptor& PythonModuleDescriptor() {
+  static const scenario::ModuleDescriptor descriptor = [] {
+    scenario::ModuleDescriptor d;
+    d.name = "python";
+    d.doc = "A module written in Python, run by `python -m swarmsim.module` (docs/python.md).";
+    d.program = "python";
+    d.params = PythonTable().schema();
+    d.sends_commands = true;
+    d.launch = [](const YAML::Node& entry, const std::string& scenario_path,
+                  const std::string& bin_dir) {
+      return scenario::Launch{
+          PythonInterpreter(bin_dir),
+          {"-m", "swarmsim.module",
+           ScriptPath(entry["params"]["script"].as<std::string>(), scenario_path)}};
+    };
+    return d;
+  }();
+  return descriptor;
+}
+
+}  // namespace swarmsim::cli

@@ -1,0 +1,178 @@
+// The whole scenario catalogue: every section and module, as `swarmsim validate` sees it.
+#include "swarmsim/cli/catalogue.h"
+
+#include <gtest/gtest.h>
+
+namespace swarmsim::scenario {
+namespace {
+
+Scenario LoadFromString(const std::string& text, const std::string& path) {
+  return cli::ScenarioCatalogue().LoadFromString(text, path);
+}
+
+std::string ErrorOf(const std::string& text) {
+  try {
+    LoadFromString(text, "bad.yaml");
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(Scenario, EmptyFileResolvesToDefaults) {
+  Scenario s = LoadFromString("{}", "empty.yaml");
+  EXPECT_EQ(s.seed(), 1u);
+  EXPECT_EQ(s.step_ns(), 10'000'000);
+  EXPECT_EQ(s.duration_ns(), 60'000'000'000);
+  EXPECT_EQ(s.uav_count(), 10);
+  EXPECT_EQ(s.resolved["radio"]["model"].as<std::string>(), "dcf_80211");
+  EXPECT_EQ(s.resolved["outputs"]["trajectory_rate_hz"].as<double>(), 10.0);
+  EXPECT_EQ(s.initial_positions().size(), 10u);
+}
+
+TEST(Scenario, ResolvedYamlRoundTripsExactly) {
+  Scenario s = LoadFromString("duration_s: 12.3456789012345\nuavs: {count: 3}\n", "a.yaml");
+  Scenario again = LoadFromString(ToYaml(s), "a.resolved.yaml");
+  EXPECT_EQ(ToYaml(s), ToYaml(again));
+  EXPECT_EQ(again.resolved["duration_s"].as<double>(), 12.3456789012345);
+}
+
+TEST(Scenario, UnknownKeyNamesFileLineAndAllowedKeys) {
+  EXPECT_EQ(ErrorOf("seed: 3\ncosim:\n  stepms: 5\n"),
+            "bad.yaml:3: cosim.stepms: unknown key (allowed: step_ms, timeout_s, "
+            "startup_timeout_s, end_when_done, transport, cpu_affinity)");
+}
+
+TEST(Scenario, WrongTypeIsRejected) {
+  EXPECT_EQ(ErrorOf("uavs:\n  count: many\n"), "bad.yaml:2: uavs.count: expected an integer, got 'many'");
+  EXPECT_EQ(ErrorOf("duration_s: [1, 2]\n"), "bad.yaml:1: duration_s: expected a number, got a list");
+}
+
+TEST(Scenario, OutOfRangeIsRejected) {
+  EXPECT_EQ(ErrorOf("cosim: {step_ms: 0}\n"), "bad.yaml:1: cosim.step_ms: 0 is out of range [0.1, 1000]");
+}
+
+TEST(Scenario, BadEnumListsChoices) {
+  EXPECT_EQ(ErrorOf("\nradio:\n  model: telepathy\n"),
+            "bad.yaml:3: radio.model: 'telepathy' is not one of: ideal, range, ardusim_80211a, dcf_80211");
+}
+
+TEST(Scenario, EveryErrorIsReportedOnItsOwnLine) {
+  EXPECT_EQ(ErrorOf("seed: -1\nuavs: {count: 0}\n"),
+            "bad.yaml:1: seed: -1 is out of range [0, 9.2e+18]\n"
+            "bad.yaml:2: uavs.count: 0 is out of range [1, 100000]");
+}
+
+TEST(Scenario, ModulesAreCheckedAgainstTheirOwnParameters) {
+  EXPECT_EQ(ErrorOf("modules:\n  - module: heartbeat\n    params: {period: 5}\n"),
+            "bad.yaml:3: modules[0].params.period: unknown key (allowed: takeoff_altitude_m, "
+            "period_ms, payload_bytes, hover_s)");
+  EXPECT_EQ(ErrorOf("modules:\n  - module: dance\n"),
+            "bad.yaml:2: modules[0].module: 'dance' is not one of: heartbeat, landing, muscop, python, reconfig, takeoff");
+  EXPECT_EQ(ErrorOf("modules:\n  - params: {}\n"), "bad.yaml:2: modules[0].module: missing (required)");
+}
+
+TEST(Scenario, PythonModulesNeedAScriptAndTakeAnyArgs) {
+  EXPECT_EQ(ErrorOf("modules:\n  - module: python\n    params: {args: {a: 1}}\n"),
+            "bad.yaml:3: modules[0].params.script: missing (required)");
+  Scenario s = LoadFromString(
+      "modules:\n  - module: python\n    params:\n      script: agents/w.py\n"
+      "      args: {speed_mps: 3, names: [a, b], nested: {k: v}}\n",
+      "ok.yaml");
+  const YAML::Node params = s.resolved["modules"][0]["params"];
+  EXPECT_EQ(params["script"].as<std::string>(), "agents/w.py");
+  EXPECT_EQ(params["args"]["names"][1].as<std::string>(), "b");
+  EXPECT_EQ(params["args"]["nested"]["k"].as<std::string>(), "v");
+  EXPECT_EQ(s.resolved["modules"][0]["name"].as<std::string>(), "python");
+}
+
+TEST(Scenario, AReconfigurationTriggeredByACommandNeedsAPythonSender) {
+  EXPECT_EQ(ErrorOf("modules:\n  - module: takeoff\n  - module: reconfig\n    params:\n"
+                    "      trigger: command\n"),
+            "bad.yaml:5: modules[1].params.trigger: 'command' needs a sender: add a module: python "
+            "that calls act.module_command (docs/python.md)");
+  EXPECT_EQ(ErrorOf("modules:\n  - module: reconfig\n    params: {trigger: radio}\n"),
+            "bad.yaml:3: modules[0].params.trigger: 'radio' is not one of: time, command");
+  Scenario s = LoadFromString(
+      "modules:\n  - module: reconfig\n    params: {trigger: command}\n"
+      "  - module: python\n    params: {script: station.py}\n",
+      "ok.yaml");
+  EXPECT_EQ(s.resolved["modules"][0]["params"]["trigger"].as<std::string>(), "command");
+}
+
+TEST(Scenario, TerrainFollowingNeedsADem) {
+  EXPECT_EQ(ErrorOf("modules:\n  - module: muscop\n    params:\n      waypoints: [{east_m: 1}]\n"
+                    "      terrain_following: {enabled: true}\n"),
+            "bad.yaml:5: modules[0].params.terrain_following.enabled: needs a terrain: set world.dem");
+  const YAML::Node tf = LoadFromString("modules:\n  - module: muscop\n    params:\n      waypoints: [{east_m: 1}]\n",
+                                       "ok.yaml")
+                            .resolved["modules"][0]["params"]["terrain_following"];
+  EXPECT_FALSE(tf["enabled"].as<bool>());
+  EXPECT_EQ(tf["look_ahead_m"].as<double>(), 8.0);  // thesis: 8 m rural, 4 m mountain
+  EXPECT_EQ(tf["kp"].as<double>(), 1.5);
+  EXPECT_EQ(tf["kd"].as<double>(), 1.9);
+}
+
+TEST(Scenario, DuplicateModuleNamesAreRejected) {
+  EXPECT_EQ(ErrorOf("modules:\n  - module: heartbeat\n  - module: heartbeat\n"),
+            "bad.yaml:3: modules[1].name: 'heartbeat' is already taken; give each module a unique name");
+}
+
+TEST(Scenario, FaultsNeedAnExistingUavAndOneTrigger) {
+  EXPECT_EQ(ErrorOf("uavs: {count: 2}\nfaults:\n  - {uav: 2, kind: gnss_loss, at_s: 5}\n"),
+            "bad.yaml:3: faults[0].uav: no UAV 2 (uavs.count is 2)");
+  EXPECT_EQ(ErrorOf("faults:\n  - uav: 0\n    kind: motor_failure\n"),
+            "bad.yaml:2: faults[0].at_s: give exactly one of at_s and near_waypoint_m");
+  EXPECT_EQ(ErrorOf("faults:\n  - {uav: 0, kind: radio_off, near_waypoint_m: 15}\n"),
+            "bad.yaml:2: faults[0].near_waypoint_m: radio faults take at_s only");
+  EXPECT_EQ(ErrorOf("modules:\n  - module: heartbeat\nfaults:\n"
+                    "  - {uav: 0, kind: gnss_loss, near_waypoint_m: 15, goto_index: 2, goto_module: muscop}\n"),
+            "bad.yaml:4: faults[0].goto_module: no module named 'muscop' in modules");
+}
+
+TEST(Scenario, DataFilesMustExistAndBecomeAbsolute) {
+  EXPECT_EQ(ErrorOf("world: {dem: nowhere.asc}\n"),
+            "bad.yaml:1: world.dem: no such file 'nowhere.asc' (relative paths start at the input file's folder)");
+  Scenario s = LoadFromString("world: {buildings: catalogue_test.cc}\n", "cli/test/x.yaml");
+  const std::string path = s.resolved["world"]["buildings"].as<std::string>();
+  EXPECT_EQ(path.front(), '/');
+  EXPECT_TRUE(path.ends_with("cli/test/catalogue_test.cc")) << path;
+}
+
+TEST(Scenario, SyntaxErrorHasALine) {
+  EXPECT_EQ(ErrorOf("seed: 1\ncosim: {step_ms: 10\n"),
+            "bad.yaml:3: (syntax): end of map flow not found");
+}
+
+TEST(Scenario, GridLayoutIsCentredWithTheRequestedSpacing) {
+  Scenario s = LoadFromString("uavs: {count: 4, spacing_m: 10, center_m: [100, 0, 0]}", "g.yaml");
+  const std::vector<Vec3> p = s.initial_positions();
+  ASSERT_EQ(p.size(), 4u);
+  EXPECT_EQ(p[0], Vec3(95, -5, 0));
+  EXPECT_EQ(p[3], Vec3(105, 5, 0));
+}
+
+TEST(Scenario, GivenPositionsAreKeptAndMustCoverEveryUav) {
+  Scenario s = LoadFromString("uavs: {count: 2, positions_m: [[1, 2, 3], [4, 5, 6]]}", "p.yaml");
+  EXPECT_EQ(s.initial_positions()[1], Vec3(4, 5, 6));
+  EXPECT_EQ(ErrorOf("uavs:\n  count: 3\n  positions_m: [[1, 2, 3]]\n"),
+            "bad.yaml:3: uavs.positions_m: 1 positions for uavs.count 3 UAVs; give one per UAV or none");
+}
+
+TEST(Scenario, FormationLayoutErrorsNameTheirKey) {
+  EXPECT_EQ(ErrorOf("uavs:\n  count: 5\n  layout: two_clusters\n  clusters: {small_count: 5}\n"),
+            "bad.yaml:4: uavs.clusters.small_count: 5 is not allowed, it must be below uavs.count (5)");
+}
+
+TEST(Scenario, TheSchemaJsonListsEveryModuleWithItsCommands) {
+  const nlohmann::json j = cli::ScenarioCatalogue().Json();
+  std::vector<std::string> names;
+  for (const auto& m : j["modules"]) names.push_back(m["name"]);
+  EXPECT_EQ(names, (std::vector<std::string>{"heartbeat", "landing", "muscop", "python", "reconfig",
+                                             "takeoff"}));
+  EXPECT_EQ(j["modules"][2]["commands"][0]["name"], "reconfigure");
+  EXPECT_TRUE(j["modules"][3]["sends_commands"].get<bool>());
+}
+
+}  // namespace
+}  // namespace swarmsim::scenario

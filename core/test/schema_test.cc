@@ -1,0 +1,87 @@
+#include "swarmsim/core/schema.h"
+
+#include <gtest/gtest.h>
+
+namespace swarmsim::params {
+namespace {
+
+std::shared_ptr<Schema> Radio() {
+  auto inner = std::make_shared<Schema>();
+  inner->Double("range_m", 800.0, 0.0, 1e6, "maximum distance");
+  auto s = std::make_shared<Schema>();
+  s->Enum("model", "range", {"ideal", "range"}, "which model")
+      .Int("queue_packets", 500, 1, 1e6, "queue limit")
+      .Bool("capture", false, "capture")
+      .Map("range", inner, "range model");
+  return s;
+}
+
+std::vector<std::string> ErrorsOf(const std::string& yaml) {
+  std::vector<std::string> errors;
+  Radio()->Resolve(ParseYaml(yaml, "x.yaml"), {"x.yaml", "radio"}, errors);
+  return errors;
+}
+
+TEST(Schema, FillsEveryDefault) {
+  std::vector<std::string> errors;
+  const YAML::Node out =
+      Radio()->Resolve(ParseYaml("model: ideal", "x.yaml"), {"x.yaml", ""}, errors);
+  ASSERT_TRUE(errors.empty());
+  EXPECT_EQ(out["model"].as<std::string>(), "ideal");
+  EXPECT_EQ(out["queue_packets"].as<int>(), 500);
+  EXPECT_EQ(out["range"]["range_m"].as<double>(), 800.0);
+}
+
+TEST(Schema, ReportsFileLineKeyProblem) {
+  EXPECT_EQ(ErrorsOf("model: fm\n"),
+            std::vector<std::string>{"x.yaml:1: radio.model: 'fm' is not one of: ideal, range"});
+  EXPECT_EQ(
+      ErrorsOf("queue_packets: 0\n"),
+      std::vector<std::string>{"x.yaml:1: radio.queue_packets: 0 is out of range [1, 1e+06]"});
+  EXPECT_EQ(
+      ErrorsOf("\ncapture: maybe\n"),
+      std::vector<std::string>{"x.yaml:2: radio.capture: expected true or false, got 'maybe'"});
+  EXPECT_EQ(
+      ErrorsOf("range: {range_m: .nan}\n"),
+      std::vector<std::string>{"x.yaml:1: radio.range.range_m: expected a number, got '.nan'"});
+  EXPECT_EQ(
+      ErrorsOf("colour: red\n"),
+      std::vector<std::string>{
+          "x.yaml:1: radio.colour: unknown key (allowed: model, queue_packets, capture, range)"});
+}
+
+TEST(Schema, UnitsComeFromTheKeys) {
+  EXPECT_EQ(UnitOfKey("range_m"), "m");
+  EXPECT_EQ(UnitOfKey("period_ms"), "ms");
+  EXPECT_EQ(UnitOfKey("speed_mps"), "m/s");
+  EXPECT_EQ(UnitOfKey("accel_mps2"), "m/s^2");
+  EXPECT_EQ(UnitOfKey("loss_a_per_m2"), "1/m^2");
+  EXPECT_EQ(UnitOfKey("tx_power_dbm"), "dBm");
+  EXPECT_EQ(UnitOfKey("queue_packets"), "packets");
+  EXPECT_EQ(UnitOfKey("count"), "");
+  EXPECT_EQ(Radio()->Find("range")->element->Find("range_m")->unit, "m");
+}
+
+TEST(Schema, SyntaxErrorsAndUnreadableFilesHaveOneLine) {
+  try {
+    ParseYaml("a: [1, 2\n", "bad.yaml");
+    FAIL();
+  } catch (const ValidationError& e) {
+    ASSERT_EQ(e.errors().size(), 1u);
+    EXPECT_EQ(e.errors()[0].rfind("bad.yaml:", 0), 0u);
+    EXPECT_NE(e.errors()[0].find("(syntax)"), std::string::npos);
+  }
+  EXPECT_THROW(LoadYamlFile("/nonexistent/x.yaml"), ValidationError);
+  EXPECT_THROW(LoadYamlFile("/tmp"), ValidationError);  // a folder is not a file
+}
+
+TEST(Schema, JsonCarriesEveryDeclaration) {
+  const nlohmann::json j = SchemaJson(*Radio());
+  ASSERT_EQ(j["fields"].size(), 4u);
+  EXPECT_EQ(j["fields"][0]["choices"], (nlohmann::json{"ideal", "range"}));
+  EXPECT_EQ(j["fields"][1]["default"], 500);
+  EXPECT_EQ(j["fields"][3]["element"]["fields"][0]["unit"], "m");
+}
+
+}  // namespace
+}  // namespace swarmsim::params

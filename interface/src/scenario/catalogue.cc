@@ -1,0 +1,214 @@
+#include "swarmsim/scenario/catalogue.h"
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace swarmsim::scenario {
+
+namespace {
+
+// The written node at dotted key `key` ("a.b[2].c"), or the nearest written parent.
+YAML::Node WrittenAt(const YAML::Node& root, const std::string& key) {
+  YAML::Node at = root;
+  std::size_t i = 0;
+  while (i < key.size()) {
+    std::size_t end = key.find_first_of(".[", i);
+    if (end == std::string::npos) end = key.size();
+    const std::string name = key.substr(i, end - i);
+    YAML::Node next;
+    if (!name.empty()) {
+      if (!at.IsMap() || !at[name]) return at;
+      next = at[name];
+      at = next;
+    }
+    i = end;
+    if (i < key.size() && key[i] == '[') {
+      const std::size_t close = key.find(']', i);
+      const std::size_t index = std::stoul(key.substr(i + 1, close - i - 1));
+      if (!at.IsSequence() || index >= at.size()) return at;
+      next = at[index];
+      at = next;
+      i = close + 1;
+    }
+    if (i < key.size() && key[i] == '.') ++i;
+  }
+  return at;
+}
+
+}  // namespace
+
+void CheckContext::Error(const std::string& key, const std::string& problem) {
+  errors_.push_back(params::Location(path_, WrittenAt(written_, key)) + ": " + key + ": " +
+                    problem);
+}
+
+std::vector<std::string> AcceptedCommands(const ModuleDescriptor& descriptor,
+                                          const YAML::Node& scenario, const YAML::Node& entry) {
+  std::vector<std::string> names;
+  for (const CommandSpec& c : descriptor.commands) {
+    if (!c.refusal || c.refusal(scenario, entry).empty()) names.push_back(c.name);
+  }
+  return names;
+}
+
+Catalogue& Catalogue::AddKeys(std::shared_ptr<const params::Schema> schema) {
+  for (const params::Field& f : schema->fields()) root_.Add(f);
+  Rebuild();
+  return *this;
+}
+
+Catalogue& Catalogue::AddSection(std::string key, std::shared_ptr<const params::Schema> schema,
+                                 std::string doc) {
+  root_.Map(std::move(key), std::move(schema), std::move(doc));
+  Rebuild();
+  return *this;
+}
+
+Catalogue& Catalogue::AddList(std::string key, std::shared_ptr<const params::Schema> element,
+                              std::string doc) {
+  root_.List(std::move(key), std::move(element), std::move(doc));
+  Rebuild();
+  return *this;
+}
+
+Catalogue& Catalogue::AddModule(ModuleDescriptor module) {
+  modules_.push_back(std::move(module));
+  Rebuild();
+  return *this;
+}
+
+Catalogue& Catalogue::AddCheck(ScenarioHook check) {
+  checks_.push_back(std::move(check));
+  return *this;
+}
+
+Catalogue& Catalogue::AddResolver(ScenarioHook resolver) {
+  resolvers_.push_back(std::move(resolver));
+  return *this;
+}
+
+const ModuleDescriptor* Catalogue::Module(const std::string& name) const {
+  for (const ModuleDescriptor& m : modules_) {
+    if (m.name == name) return &m;
+  }
+  return nullptr;
+}
+
+std::shared_ptr<const params::Schema> Catalogue::ModuleEntry(const std::string& name) const {
+  std::vector<std::string> names;
+  for (const ModuleDescriptor& m : modules_) names.push_back(m.name);
+  auto s = std::make_shared<params::Schema>();
+  s->Enum("module", std::nullopt, names, "algorithm module")
+      .String("name", name, "participant name in logs and run.json (default: the module)");
+  const ModuleDescriptor* m = Module(name);
+  if (m != nullptr) {
+    s->Map("params", m->params, "module parameters");
+  } else {
+    // The module itself is wrong (reported); its parameters cannot be checked.
+    params::Field f = params::MakeField("params", params::Kind::kAny, "module parameters");
+    f.default_value = YAML::Node(YAML::NodeType::Map);
+    s->Add(std::move(f));
+  }
+  return s;
+}
+
+void Catalogue::Rebuild() {
+  full_ = root_;
+  params::Field modules =
+      params::MakeField("modules", params::Kind::kList, "algorithm modules, one participant each");
+  modules.default_value = YAML::Node(YAML::NodeType::Sequence);
+  modules.select = [this](const YAML::Node& entry) {
+    std::string name;
+    if (entry.IsMap() && entry["module"] && entry["module"].IsScalar())
+      name = entry["module"].Scalar();
+    return ModuleEntry(name);
+  };
+  full_.Add(std::move(modules));
+}
+
+const params::Schema& Catalogue::schema() const { return full_; }
+
+Scenario Catalogue::Resolve(const YAML::Node& root, const std::string& path) const {
+  std::vector<std::string> errors;
+  Scenario s{path, full_.Resolve(root, {path, ""}, errors)};
+  if (!errors.empty()) throw ScenarioError(std::move(errors));
+  CheckContext context(*this, path, root, s.resolved, errors);
+  // Module names are unique and never those of the engine or the channel.
+  std::set<std::string> names;
+  const YAML::Node modules = s.resolved["modules"];
+  for (std::size_t i = 0; i < modules.size(); ++i) {
+    const std::string name = modules[i]["name"].as<std::string>();
+    if (name == "engine" || name == "netsim" || !names.insert(name).second) {
+      context.Error("modules[" + std::to_string(i) + "].name",
+                    "'" + name + "' is already taken; give each module a unique name");
+    }
+  }
+  for (const ScenarioHook& check : checks_) {
+    if (!context.failed()) check(context);
+  }
+  for (std::size_t i = 0; i < modules.size() && !context.failed(); ++i) {
+    const ModuleDescriptor* m = Module(modules[i]["module"].as<std::string>());
+    if (m != nullptr && m->check) m->check(context, static_cast<int>(i));
+  }
+  for (const ScenarioHook& resolver : resolvers_) {
+    if (!context.failed()) resolver(context);
+  }
+  if (!errors.empty()) throw ScenarioError(std::move(errors));
+  return s;
+}
+
+Scenario Catalogue::Load(const std::string& path) const {
+  return Resolve(params::LoadYamlFile(path), path);
+}
+
+Scenario Catalogue::LoadFromString(const std::string& text, const std::string& path) const {
+  return Resolve(params::ParseYaml(text, path), path);
+}
+
+std::string Catalogue::Markdown() const {
+  std::string text =
+      "# Scenario reference\n\n"
+      "A scenario is a YAML file. Every key is optional unless marked required; `swarmsim "
+      "validate`\n"
+      "rejects unknown keys, wrong types and out-of-range values with `file:line: key: "
+      "problem`, and\n"
+      "`swarmsim run` writes the scenario with every default filled in to "
+      "`scenario.resolved.yaml`.\n"
+      "Units are in the key names (`_m`, `_s`, `_ms`, `_hz`, `_mps`, ...) and in the unit "
+      "column;\npositions are local ENU metres from the origin.\n\n"
+      "This page is generated by `swarmsim schema` (a test checks that it is current).\n";
+  text += params::SchemaTables(root_, "");
+  for (const ModuleDescriptor& m : modules_) {
+    text += "\n## Module `" + m.name + "`\n\n" + m.doc + "\n";
+    if (!m.commands.empty()) {
+      text += "\nBus commands it takes (`swarm_command_t`):\n\n";
+      for (const CommandSpec& c : m.commands) text += "- `" + c.name + "`: " + c.doc + "\n";
+    }
+    text += params::SchemaTables(*ModuleEntry(m.name), "modules[] (module: " + m.name + ")");
+  }
+  return text;
+}
+
+nlohmann::json Catalogue::Json() const {
+  static const char* kKinds[] = {"count", "time", "rate", "value"};
+  nlohmann::json modules = nlohmann::json::array();
+  for (const ModuleDescriptor& m : modules_) {
+    nlohmann::json commands = nlohmann::json::array();
+    for (const CommandSpec& c : m.commands) commands.push_back({{"name", c.name}, {"doc", c.doc}});
+    nlohmann::json metrics = nlohmann::json::array();
+    for (const MetricSpec& k : m.metrics)
+      metrics.push_back(
+          {{"key", k.key}, {"kind", kKinds[static_cast<int>(k.kind)]}, {"doc", k.doc}});
+    modules.push_back({{"name", m.name},
+                       {"program", m.program},
+                       {"doc", m.doc},
+                       {"params", params::SchemaJson(*m.params)},
+                       {"commands", commands},
+                       {"sends_commands", m.sends_commands},
+                       {"metrics", metrics}});
+  }
+  return {{"schema", params::SchemaJson(root_)}, {"modules", modules}};
+}
+
+}  // namespace swarmsim::scenario

@@ -1,0 +1,20 @@
+#include "swarmsim/world/world.h"
+
+#include "swarmsim/world/geojson.h"
+
+namespace swarmsim::world {
+
+World LoadWorld(const WorldParams& params, const OriginParams& origin) {
+  World w;
+  if (!params.dem.empty()) w.dem = LoadEsriAsciiGrid(params.dem);
+  if (!params.buildings.empty()) {
+    GeoJsonOptions options;
+    if (params.buildings_wgs84) options.frame = geodesy::LocalFrame(origin.point());
+    options.level_height_m = params.level_height_m;
+    w.buildings = LoadGeoJsonBuildings(params.buildings, options);
+  }
+  w.pads = params.pads;
+  return w;
+}
+
+}  // namespace swarmsim::world
