@@ -44,8 +44,10 @@ swarmsim_engine_test(swarm)
 swarmsim_engine_test(faults)
 swarmsim_engine_test(determinism)
 
-# The participant process: the library on the bus.
-swarmsim_add_executable(swarmsim-engine
-  SOURCES main/engine_participant.cc main/engine_config_from_scenario.cc
-          main/camera_publisher.cc main/main.cc
-  DEPS swarmsim::engine swarmsim::participant_main swarmsim::vision_scenario)
+# The engine on the bus (swarmsim/engine/participant.h), and its program.
+swarmsim_add_library(engine_participant
+  SOURCES src/participant/engine_participant.cc src/participant/engine_config_from_scenario.cc
+          src/participant/camera_publisher.cc src/participant/make_engine_model.cc
+  DEPS swarmsim::engine swarmsim::cosim swarmsim::scenario swarmsim::vision_scenario)
+swarmsim_add_executable(swarmsim-engine SOURCES src/main.cc
+  DEPS swarmsim::engine_participant swarmsim::participant_main)

@@ -25,10 +25,13 @@ foreach(t random event_queue phy error_model network_dcf propagation buildings n
   swarmsim_add_test(netsim_${t}_test SOURCES test/${t}_test.cc DEPS swarmsim::netsim yaml-cpp)
 endforeach()
 
-# The participant process: the library on the bus.
-swarmsim_add_executable(swarmsim-netsim
-  SOURCES main/netsim_participant.cc main/standalone_command.cc main/main.cc
-  DEPS swarmsim::netsim swarmsim::participant_main CLI11::CLI11)
+# The channel on the bus (swarmsim/netsim/participant.h), and its program.
+swarmsim_add_library(netsim_participant
+  SOURCES src/participant/netsim_participant.cc src/participant/make_netsim_model.cc
+          src/participant/standalone_command.cc
+  DEPS swarmsim::netsim swarmsim::cosim swarmsim::scenario CLI11::CLI11)
+swarmsim_add_executable(swarmsim-netsim SOURCES src/main.cc
+  DEPS swarmsim::netsim_participant swarmsim::participant_main)
 
 swarmsim_add_test(netsim_scenario_radio_test SOURCES test/scenario_radio_test.cc
                   DEPS swarmsim::netsim swarmsim::netsim_section swarmsim::scenario)

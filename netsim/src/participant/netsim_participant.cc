@@ -86,7 +86,7 @@ void NetsimParticipant::Step(const cosim::Window& window, const cosim::Inputs& i
     Run(from_ns, window.t_begin_ns, std::move(pending), out, window.t_begin_ns);
   }
   if (latest) positions_ = std::move(latest);
-  if (window.final) {
+  if (window.final && !radio_csv_.empty()) {
     std::ofstream csv(radio_csv_);
     WriteStatisticsCsv(csv, network_->GetStatistics());
   }
