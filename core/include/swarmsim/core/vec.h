@@ -3,7 +3,7 @@
 // inline and never allocate, so they serve the per-UAV hot loops as well as
 // plain structs do.
 //
-// Frames (ARCHITECTURE.md): world = local ENU (x east, y north, z up) in metres
+// Frames (docs/engine.md): world = local ENU (x east, y north, z up) in metres
 // from the scenario origin; body = FLU (x forward, y left, z up). The unit of a
 // vector is given by the name of the variable or field that holds it.
 #pragma once

@@ -1,4 +1,4 @@
-// A co-simulation participant: the STEP/READY lockstep of ARCHITECTURE.md §3.
+// A co-simulation participant: the STEP/READY lockstep (docs/cosim.md).
 //
 // On STEP k the participant makes sure it holds every message that the others
 // published in step k-1 on the channels it reads (asking for resends of what
