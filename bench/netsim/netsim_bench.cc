@@ -21,7 +21,7 @@ std::vector<Building> City(double extent_m) {
   for (double x = -100; x < extent_m + 100; x += 60) {
     for (double y = -100; y < extent_m + 100; y += 60) {
       const double h = 25.0 + 20.0 * ((k++ * 7) % 10) / 10.0;
-      city.push_back(Building{{{x, y}, {x + 20, y}, {x + 20, y + 20}, {x, y + 20}}, h});
+      city.push_back(Building{{{x, y}, {x + 20, y}, {x + 20, y + 20}, {x, y + 20}}, 0.0, h});
     }
   }
   return city;
