@@ -1,17 +1,25 @@
 # netsim: the discrete-event 802.11 channel library (docs/netsim.md).
 swarmsim_add_library(netsim
   SOURCES
+    src/ardusim_channel.cc
     src/buildings.cc
+    src/channel.cc
     src/config.cc
     src/config_yaml.cc
-    src/dcf.cc
+    src/counters.cc
+    src/dcf_channel.cc
+    src/dcf_mac.cc
     src/error_model.cc
+    src/frame.cc
+    src/kernel.cc
+    src/latency_channel.cc
     src/network.cc
     src/node_grid.cc
+    src/ofdm_phy.cc
     src/phy.cc
     src/propagation.cc
+    src/propagation_loss.cc
     src/random.cc
-    src/simple_models.cc
     src/standalone.cc
     src/statistics.cc
   DEPS swarmsim::world nlohmann_json::nlohmann_json yaml-cpp)

@@ -1,0 +1,210 @@
+#include "dcf_channel.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "swarmsim/core/check.h"
+#include "swarmsim/netsim/propagation.h"
+
+namespace swarmsim::netsim {
+
+DcfChannel::DcfChannel(const ChannelConfig& config, Kernel& kernel, Buildings buildings)
+    : config_(config), kernel_(kernel), buildings_(std::move(buildings)) {
+  const DcfParams& d = config_.dcf;
+  const PropagationParams& p = config_.propagation;
+  const PhyTiming timing = TimingOf(d.standard);
+  phy_config_ = OfdmPhyConfig{d.standard,
+                              timing,
+                              ModeOf(d.standard, d.rate_bps),
+                              BasicModeOf(d.standard),
+                              d.mac_overhead_bytes,
+                              DbmToMw(NoiseDbm(timing.bandwidth_hz, d.noise_figure_db)),
+                              DbmToMw(d.cca_energy_dbm),
+                              d.capture,
+                              d.capture_threshold_db,
+                              d.capture_window_ns};
+  const TimeNs aifs_ns = AifsNs(d.standard, d.aifsn);
+  mac_config_ =
+      DcfMacConfig{timing.slot_ns, aifs_ns, EifsNs(d.standard) - AifsNs(d.standard, 2) + aifs_ns,
+                   d.cw_min >= 0 ? d.cw_min : timing.cw_min, d.queue_packets};
+  sync_dbm_ = std::max(d.sensitivity_dbm, d.preamble_detection_dbm);
+  floor_dbm_ = d.interference_floor_dbm;
+  loss_ = MakeLossChain(config_, buildings_, kernel_.seed);
+  for (const PropagationLoss* m = loss_.get(); m != nullptr; m = m->next()) {
+    if (m->Random() && random_loss_ == nullptr) random_loss_ = m;
+    margin_db_ += m->CullingMarginDb();
+  }
+  node_cull_range_m_ =
+      MaxRangeM(p, d.tx_power_dbm + d.tx_gain_dbi + d.rx_gain_dbi + margin_db_ - floor_dbm_);
+  const int n = kernel_.node_count;
+  phys_.reserve(static_cast<std::size_t>(n));
+  macs_.reserve(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    phys_.emplace_back(i, phy_config_, kernel_, *this, scratch_);
+    macs_.emplace_back(i, mac_config_, kernel_, phys_.back());
+  }
+  for (int i = 0; i < n; ++i) phys_[i].SetListener(&macs_[i]);
+  neighbours_.resize(static_cast<std::size_t>(n) + config_.jammers.size());
+  for (std::size_t j = 0; j < config_.jammers.size(); ++j) {
+    const JammerConfig& jc = config_.jammers[j];
+    jammer_positions_m_.push_back(Vec3{jc.x_m, jc.y_m, jc.z_m});
+    jammer_cull_range_m_.push_back(
+        MaxRangeM(p, jc.tx_power_dbm + d.rx_gain_dbi + margin_db_ - floor_dbm_));
+    if (jc.start_ns < jc.stop_ns) {
+      kernel_.queue.Schedule(jc.start_ns,
+                             Event{EventKind::kJammerOn, static_cast<std::int32_t>(n + j)});
+    }
+  }
+  grid_.Build(kernel_.positions, config_.culling.grid_cell_m);
+}
+
+void DcfChannel::Enqueue(TimeNs t, int node, std::uint32_t frame) { macs_[node].Enqueue(t, frame); }
+
+void DcfChannel::SetRadio(TimeNs t, int node, bool on) {
+  if (on)
+    phys_[node].TurnOn(t);
+  else
+    phys_[node].TurnOff(t);
+}
+
+void DcfChannel::Handle(TimeNs t, const Event& e) {
+  switch (e.kind) {
+    case EventKind::kAccess:
+      macs_[e.node].Access(t);
+      return;
+    case EventKind::kTxEnd:
+      phys_[e.node].TxEnd(t, e.frame);
+      return;
+    case EventKind::kRxStart:
+      phys_[e.node].RxStart(t, e.frame, e.power_mw, e.link);
+      return;
+    case EventKind::kRxEnd:
+      phys_[e.node].RxEnd(t, e.frame);
+      return;
+    case EventKind::kJammerOn:
+      JammerOn(t, e.node);
+      return;
+    default:
+      SWARMSIM_DEMAND_MSG(false, "not a dcf_80211 event");
+  }
+}
+
+void DcfChannel::PositionsChanged() { grid_.Build(kernel_.positions, config_.culling.grid_cell_m); }
+
+std::size_t DcfChannel::MaxPayloadBytes() const {
+  return static_cast<std::size_t>(std::max(0, 4095 - config_.dcf.mac_overhead_bytes));
+}
+
+TimeNs DcfChannel::OpenBusyNs(int node, TimeNs now_ns) const {
+  return phys_[node].OpenBusyNs(now_ns);
+}
+
+const Vec3& DcfChannel::PositionOf(int node) const {
+  return node < kernel_.node_count ? kernel_.positions[node]
+                                   : jammer_positions_m_[node - kernel_.node_count];
+}
+
+double DcfChannel::TxPowerDbm(int sender) const {
+  return sender < kernel_.node_count ? config_.dcf.tx_power_dbm + config_.dcf.tx_gain_dbi
+                                     : config_.jammers[sender - kernel_.node_count].tx_power_dbm;
+}
+
+double DcfChannel::CullRangeOf(int sender) const {
+  return sender < kernel_.node_count ? node_cull_range_m_
+                                     : jammer_cull_range_m_[sender - kernel_.node_count];
+}
+
+double DcfChannel::MeanDbm(int sender, int receiver, double distance_m, double cutoff_dbm) const {
+  LinkSample link;
+  link.tx = sender;
+  link.rx = receiver;
+  link.tx_position_m = &PositionOf(sender);
+  link.rx_position_m = &PositionOf(receiver);
+  link.distance_m = distance_m;
+  link.cutoff_dbm = cutoff_dbm;
+  return loss_->RxPowerDbm(TxPowerDbm(sender) + config_.dcf.rx_gain_dbi, link, random_loss_);
+}
+
+double DcfChannel::MeanRxPowerDbm(int sender, int receiver) const {
+  return MeanDbm(sender, receiver, Distance(PositionOf(sender), PositionOf(receiver)), -INFINITY);
+}
+
+std::vector<DcfChannel::Neighbour>& DcfChannel::NeighboursOf(int sender) {
+  Neighbours& cache = neighbours_[sender];
+  if (cache.epoch == kernel_.position_epoch) return cache.list;
+  cache.epoch = kernel_.position_epoch;
+  std::vector<Neighbour>& list = cache.list;
+  list.clear();
+  // With culling, receivers whose mean power + margin is below the floor are
+  // dropped, so their building search may stop early; without culling every
+  // receiver gets its exact mean power.
+  const double cutoff_dbm = config_.culling.enabled ? floor_dbm_ - margin_db_ : -INFINITY;
+  const Vec3& s = PositionOf(sender);
+  const auto add = [&](int r) {
+    if (r == sender) return;
+    const double dist = Distance(s, kernel_.positions[r]);
+    const double mean = MeanDbm(sender, r, dist, cutoff_dbm);
+    const auto prop = static_cast<TimeNs>(std::llround(dist / kSpeedOfLightMps * 1e9));
+    list.push_back(Neighbour{r, mean, prop, dist, DbmToMw(mean), nullptr});
+  };
+  if (config_.culling.enabled) {
+    candidates_.clear();
+    grid_.Query(s, std::min(CullRangeOf(sender), 1e7), candidates_);
+    for (int r : candidates_) add(r);
+    // Receivers that cannot reach the floor even with the margin.
+    std::erase_if(list, [&](const Neighbour& nb) { return nb.mean_dbm + margin_db_ < floor_dbm_; });
+  } else {
+    for (int r = 0; r < kernel_.node_count; ++r) add(r);
+  }
+  return list;
+}
+
+void DcfChannel::Radiate(TimeNs t, std::uint32_t slot) {
+  Frame& f = kernel_.frames[slot];
+  const int s = f.sender;
+  for (Neighbour& nb : NeighboursOf(s)) {
+    double dbm = nb.mean_dbm;
+    if (random_loss_ != nullptr) {
+      LinkSample link;
+      link.tx = s;
+      link.rx = nb.node;
+      link.tx_position_m = &PositionOf(s);
+      link.rx_position_m = &kernel_.positions[nb.node];
+      link.distance_m = nb.distance_m;
+      link.t_ns = t;
+      link.frame_uid = f.uid;
+      dbm = random_loss_->RxPowerDbm(dbm, link);
+    }
+    if (dbm < floor_dbm_) continue;
+    const double mw = random_loss_ != nullptr ? DbmToMw(dbm) : nb.mean_mw;
+    const TimeNs start = t + nb.prop_ns;
+    phys_[nb.node].AddSignal(t, Signal{f.uid, start, start + f.duration_ns, mw});
+    if (dbm >= sync_dbm_) {
+      kernel_.frames.AddRef(slot, 2);
+      if (nb.link == nullptr && !f.jammer) nb.link = &kernel_.counters.Link(s, nb.node);
+      RxCounters* link = f.jammer ? nullptr : nb.link;
+      kernel_.queue.Schedule(start, Event{EventKind::kRxStart, nb.node, slot, mw, link});
+      kernel_.queue.Schedule(start + f.duration_ns,
+                             Event{EventKind::kRxEnd, nb.node, slot, mw, link});
+    } else if (!f.jammer) {
+      ++kernel_.counters.Node(nb.node).rx.lost_range;  // heard as interference only
+    }
+  }
+}
+
+void DcfChannel::JammerOn(TimeNs t, int jammer) {
+  const JammerConfig& jc = config_.jammers[jammer - kernel_.node_count];
+  const std::uint32_t slot = kernel_.frames.New();
+  Frame& f = kernel_.frames[slot];
+  f.sender = jammer;
+  f.jammer = true;
+  f.enqueue_ns = f.head_ns = f.tx_start_ns = t;
+  f.duration_ns = std::max<TimeNs>(
+      1, static_cast<TimeNs>(std::llround(jc.duty_cycle * static_cast<double>(jc.period_ns))));
+  Radiate(t, slot);
+  kernel_.frames.Release(slot);
+  if (t + jc.period_ns < jc.stop_ns)
+    kernel_.queue.Schedule(t + jc.period_ns, Event{EventKind::kJammerOn, jammer});
+}
+
+}  // namespace swarmsim::netsim
