@@ -19,7 +19,6 @@ swarmsim_add_library(netsim
     src/phy.cc
     src/propagation.cc
     src/propagation_loss.cc
-    src/random.cc
     src/standalone.cc
     src/statistics.cc
   DEPS swarmsim::world nlohmann_json::nlohmann_json yaml-cpp)
@@ -28,7 +27,7 @@ swarmsim_add_library(netsim
 swarmsim_add_library(netsim_section SOURCES src/scenario_section.cc DEPS swarmsim::core)
 
 
-foreach(t random event_queue phy error_model network_dcf propagation buildings network_simple network_determinism standalone
+foreach(t event_queue phy error_model network_dcf propagation buildings network_simple network_determinism standalone
     )
   swarmsim_add_test(netsim_${t}_test SOURCES test/${t}_test.cc DEPS swarmsim::netsim yaml-cpp)
 endforeach()

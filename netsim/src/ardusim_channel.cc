@@ -4,8 +4,9 @@
 #include <cmath>
 
 #include "swarmsim/core/check.h"
+#include "swarmsim/core/random.h"
 #include "swarmsim/netsim/phy.h"
-#include "swarmsim/netsim/random.h"
+#include "swarmsim/netsim/streams.h"
 
 namespace swarmsim::netsim {
 
@@ -136,10 +137,10 @@ void ArdusimChannel::End(TimeNs t, std::uint32_t slot) {
         if (a.uid != f.uid && a.start_ns < end && a.end_ns > start) collided = true;
       }
     }
-    Rng rng(
-        StreamKey(kernel_.seed, f.uid, RandomPurpose::kArdusimLoss, static_cast<std::uint64_t>(r)));
+    RandomStream draw(kernel_.seed, StreamComponent::kNetsim, NetsimPurpose::kArdusimLoss,
+                      static_cast<std::uint64_t>(r), f.uid);
     const double loss = std::min(1.0, params_.loss_a_per_m2 * d * d + params_.loss_b_per_m * d);
-    const bool lost_draw = rng.Uniform01() < loss;
+    const bool lost_draw = draw.Uniform() < loss;
     if (collided || lost_draw) {
       kernel_.counters.CountLost(f.sender, r, &RxCounters::lost_sinr);
       continue;

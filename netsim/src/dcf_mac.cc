@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "swarmsim/netsim/streams.h"
+
 namespace swarmsim::netsim {
 
 DcfMac::DcfMac(int node, const DcfMacConfig& config, Kernel& kernel, OfdmPhy& phy)
@@ -9,8 +11,8 @@ DcfMac::DcfMac(int node, const DcfMacConfig& config, Kernel& kernel, OfdmPhy& ph
       config_(config),
       kernel_(kernel),
       phy_(phy),
-      backoff_rng_(
-          StreamKey(kernel.seed, static_cast<std::uint64_t>(node), RandomPurpose::kBackoff)) {}
+      backoff_rng_(kernel.seed, StreamComponent::kNetsim, NetsimPurpose::kBackoff,
+                   static_cast<std::uint64_t>(node)) {}
 
 int DcfMac::DrawBackoff() {
   return static_cast<int>(backoff_rng_.UniformInt(static_cast<std::uint64_t>(config_.cw_min) + 1));

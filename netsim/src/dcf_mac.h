@@ -14,7 +14,7 @@
 #include "kernel.h"
 #include "ofdm_phy.h"
 #include "phy_listener.h"
-#include "swarmsim/netsim/random.h"
+#include "swarmsim/core/random.h"
 
 namespace swarmsim::netsim {
 
@@ -58,7 +58,7 @@ class DcfMac final : public PhyListener {
   const DcfMacConfig& config_;
   Kernel& kernel_;
   OfdmPhy& phy_;
-  Rng backoff_rng_;
+  RandomStream backoff_rng_;           // stream (backoff, node)
   std::deque<std::uint32_t> queue_;    // frames waiting, head first
   std::uint32_t in_flight_ = 0;        // frame the PHY is sending
   int backoff_ = -1;                   // remaining slots; -1: no backoff running

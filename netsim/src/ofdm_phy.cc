@@ -3,9 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "swarmsim/core/random.h"
 #include "swarmsim/netsim/error_model.h"
 #include "swarmsim/netsim/propagation.h"
-#include "swarmsim/netsim/random.h"
+#include "swarmsim/netsim/streams.h"
 
 namespace swarmsim::netsim {
 
@@ -152,9 +153,9 @@ void OfdmPhy::RxEnd(TimeNs t, std::uint32_t slot) {
       const OfdmMode& mode = b <= data_start ? config_.basic_mode : config_.mode;
       psr *= ChunkSuccessRate(mode, sinr, secs * static_cast<double>(mode.rate_bps));
     }
-    Rng rng(StreamKey(kernel_.seed, f.uid, RandomPurpose::kPacketError,
-                      static_cast<std::uint64_t>(node_)));
-    if (rng.Uniform01() < psr) {
+    RandomStream draw(kernel_.seed, StreamComponent::kNetsim, NetsimPurpose::kPacketError,
+                      static_cast<std::uint64_t>(node_), f.uid);
+    if (draw.Uniform() < psr) {
       listener_->NotifyRxEndOk(t, Reception{slot, s0 - f.tx_start_ns, MwToDbm(synced_power_mw_),
                                             10.0 * std::log10(min_sinr), synced_link_});
     } else {

@@ -2,8 +2,9 @@
 
 #include <algorithm>
 
+#include "swarmsim/core/random.h"
 #include "swarmsim/netsim/propagation.h"
-#include "swarmsim/netsim/random.h"
+#include "swarmsim/netsim/streams.h"
 
 namespace swarmsim::netsim {
 
@@ -36,8 +37,9 @@ double ShadowingLoss::DoRxPowerDbm(double in_dbm, const LinkSample& link) const 
   const auto lo = static_cast<std::uint64_t>(std::min(link.tx, link.rx));
   const auto hi = static_cast<std::uint64_t>(std::max(link.tx, link.rx));
   const auto block = static_cast<std::uint64_t>(link.t_ns / coherence_ns_);
-  Rng rng(StreamKey(seed_, (lo << 32) | hi, RandomPurpose::kShadowing, block));
-  return in_dbm + sigma_db_ * rng.Normal();
+  RandomStream draw(seed_, StreamComponent::kNetsim, NetsimPurpose::kShadowing, (lo << 32) | hi,
+                    block);
+  return in_dbm + sigma_db_ * draw.Normal();
 }
 
 double NakagamiFading::DoRxPowerDbm(double in_dbm, const LinkSample& link) const {
@@ -45,9 +47,9 @@ double NakagamiFading::DoRxPowerDbm(double in_dbm, const LinkSample& link) const
   const double m = link.distance_m < p.nakagami_d1_m   ? p.nakagami_m0
                    : link.distance_m < p.nakagami_d2_m ? p.nakagami_m1
                                                        : p.nakagami_m2;
-  Rng rng(StreamKey(seed_, link.frame_uid, RandomPurpose::kFading,
-                    static_cast<std::uint64_t>(link.rx)));
-  return in_dbm + 10.0 * std::log10(rng.Gamma(m) / m);
+  RandomStream draw(seed_, StreamComponent::kNetsim, NetsimPurpose::kFading,
+                    static_cast<std::uint64_t>(link.rx), link.frame_uid);
+  return in_dbm + 10.0 * std::log10(draw.Gamma(m) / m);
 }
 
 std::unique_ptr<PropagationLoss> MakeLossChain(const ChannelConfig& config,

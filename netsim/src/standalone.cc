@@ -9,8 +9,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "swarmsim/core/random.h"
 #include "swarmsim/netsim/config_yaml.h"
-#include "swarmsim/netsim/random.h"
+#include "swarmsim/netsim/streams.h"
 #include "swarmsim/world/geojson.h"
 
 namespace swarmsim::netsim {
@@ -42,9 +43,10 @@ StandaloneResult RunStandalone(const StandaloneScenario& sc) {
       if (n < 0 || n >= sc.node_count)
         throw std::invalid_argument("traffic[" + std::to_string(f) +
                                     "].nodes: " + std::to_string(n) + " is not a node");
-      Rng rng(StreamKey(sc.seed, static_cast<std::uint64_t>(n), RandomPurpose::kTraffic, f));
+      RandomStream phase_draw(sc.seed, StreamComponent::kNetsim, NetsimPurpose::kTraffic,
+                              static_cast<std::uint64_t>(n), f);
       const TimeNs phase =
-          static_cast<TimeNs>(rng.UniformInt(static_cast<std::uint64_t>(period[f])));
+          static_cast<TimeNs>(phase_draw.UniformInt(static_cast<std::uint64_t>(period[f])));
       sends.push(Next{flow.start_ns + phase, f, n});
     }
   }

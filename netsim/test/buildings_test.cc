@@ -4,8 +4,8 @@
 
 #include <cmath>
 
+#include "swarmsim/core/random.h"
 #include "swarmsim/netsim/network.h"
-#include "swarmsim/netsim/random.h"
 #include "test_util.h"
 
 namespace swarmsim::netsim {
@@ -53,23 +53,23 @@ TEST(Buildings, IndexFindsEveryBuildingOnALongRay) {
 }
 
 TEST(Buildings, GridTraversalFindsWhatABruteForceSearchFinds) {
-  Rng rng(3);
+  RandomStream rng(3);
   std::vector<Building> city;
   for (int i = 0; i < 300; ++i) {
-    const double x = 1000 * rng.Uniform01(), y = 1000 * rng.Uniform01();
-    const double w = 5 + 30 * rng.Uniform01(), h = 5 + 30 * rng.Uniform01();
+    const double x = 1000 * rng.Uniform(), y = 1000 * rng.Uniform();
+    const double w = 5 + 30 * rng.Uniform(), h = 5 + 30 * rng.Uniform();
     // Irregular pentagons, some concave.
     city.push_back(Building{
         {{x, y}, {x + w, y + 3}, {x + w * 0.6, y + h * 0.4}, {x + w, y + h}, {x - 2, y + h}},
         0.0,
-        5 + 40 * rng.Uniform01()});
+        5 + 40 * rng.Uniform()});
   }
   const Buildings indexed(city, 25.0);
   const Buildings brute(city, 1e7);  // one cell: every building is a candidate
   int obstructed = 0;
   for (int k = 0; k < 3000; ++k) {
-    const Vec3 a{1100 * rng.Uniform01() - 50, 1100 * rng.Uniform01() - 50, 50 * rng.Uniform01()};
-    const Vec3 b{1100 * rng.Uniform01() - 50, 1100 * rng.Uniform01() - 50, 50 * rng.Uniform01()};
+    const Vec3 a{1100 * rng.Uniform() - 50, 1100 * rng.Uniform() - 50, 50 * rng.Uniform()};
+    const Vec3 b{1100 * rng.Uniform() - 50, 1100 * rng.Uniform() - 50, 50 * rng.Uniform()};
     const Obstruction x = indexed.Trace(a, b), y = brute.Trace(a, b);
     ASSERT_EQ(x.walls, y.walls) << k;
     ASSERT_NEAR(x.inside_m, y.inside_m, 1e-9) << k;

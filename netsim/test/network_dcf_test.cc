@@ -4,9 +4,9 @@
 
 #include <cmath>
 
+#include "swarmsim/core/random.h"
 #include "swarmsim/netsim/error_model.h"
 #include "swarmsim/netsim/network.h"
-#include "swarmsim/netsim/random.h"
 #include "test_util.h"
 
 namespace swarmsim::netsim {
@@ -61,7 +61,7 @@ TEST(Dcf, HiddenTerminalsCollideAtTheReceiverBetweenThem) {
   Network net(c, 3, 5);
   const std::vector<Vec3> pos = {{-100, 0, 30}, {0, 0, 30}, {100, 0, 30}};
   net.SetPositions(0, pos);
-  Rng rng(99);
+  RandomStream rng(99);
   const int n = 10000;
   const TimeNs period = 10 * kMillisecondNs;
   const TimeNs airtime = 208'000;

@@ -4,8 +4,8 @@
 #include <bit>
 #include <sstream>
 
+#include "swarmsim/core/random.h"
 #include "swarmsim/netsim/network.h"
-#include "swarmsim/netsim/random.h"
 #include "test_util.h"
 
 namespace swarmsim::netsim {
@@ -21,18 +21,18 @@ struct Outcome {
 // 10 ms window.
 Outcome Scenario(ChannelConfig c, std::uint64_t seed, double extent_m = 1600) {
   const int n = 80;
-  Rng layout(1234);
+  RandomStream layout(1234);
   std::vector<Vec3> pos(n), vel(n);
   for (int i = 0; i < n; ++i) {
-    pos[i] = Vec3{extent_m * layout.Uniform01(), extent_m * layout.Uniform01(),
-                  10 + 50 * layout.Uniform01()};
-    vel[i] = Vec3{10 * layout.Uniform01() - 5, 10 * layout.Uniform01() - 5, 0};
+    pos[i] =
+        Vec3{extent_m * layout.Uniform(), extent_m * layout.Uniform(), 10 + 50 * layout.Uniform()};
+    vel[i] = Vec3{10 * layout.Uniform() - 5, 10 * layout.Uniform() - 5, 0};
   }
   std::vector<Building> city;
   for (int i = 0; i < 30; ++i) {
-    const double x = extent_m * layout.Uniform01(), y = extent_m * layout.Uniform01();
+    const double x = extent_m * layout.Uniform(), y = extent_m * layout.Uniform();
     city.push_back(Building{
-        {{x, y}, {x + 30, y}, {x + 30, y + 20}, {x, y + 20}}, 0.0, 15 + 30 * layout.Uniform01()});
+        {{x, y}, {x + 30, y}, {x + 30, y + 20}, {x, y + 20}}, 0.0, 15 + 30 * layout.Uniform()});
   }
   Network net(c, n, seed, Buildings(city));
   std::vector<testing::Tx> txs;

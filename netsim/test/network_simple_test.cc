@@ -85,6 +85,7 @@ TEST(Ardusim, QueueOverflowDropsAndCounts) {
 TEST(Ardusim, CarrierSensingSerialisesAndCollisionDetectionDrops) {
   ChannelConfig c;
   c.model = ChannelModel::kArdusim80211a;
+  c.ardusim.loss_a_per_m2 = c.ardusim.loss_b_per_m = 0;  // only the medium loses frames
   const std::vector<Vec3> pos = {{0, 0, 0}, {10, 0, 0}, {20, 0, 0}};
   std::vector<Tx> txs;
   Periodic(txs, 0, kMillisecondNs, 10 * kMillisecondNs, 100);
