@@ -11,6 +11,8 @@
 #include "swarmsim/netsim/standalone.h"
 
 using namespace swarmsim::netsim;
+using swarmsim::TimeNs;
+using swarmsim::Vec3;
 
 namespace {
 
@@ -55,7 +57,7 @@ int main(int argc, char** argv) {
         sc.node_count = n;
         sc.seed = 1;
         const double d = duration_s > 0 ? duration_s : n <= 100 ? 20.0 : n <= 300 ? 10.0 : 4.0;
-        sc.duration_ns = static_cast<TimeNs>(d * 1e9);
+        sc.duration_ns = swarmsim::SecondsToNs(d);
         const int side = static_cast<int>(std::ceil(std::sqrt(n)));
         const TimeNs windows = moving ? sc.duration_ns / sc.window_ns : 1;
         for (TimeNs w = 0; w < windows; ++w) {

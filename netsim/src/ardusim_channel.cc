@@ -74,7 +74,7 @@ void ArdusimChannel::Try(TimeNs t, int n) {
     for (std::uint32_t other : active_tx_) {
       const Frame& o = kernel_.frames[other];
       if (o.tx_start_ns + o.duration_ns > t &&
-          Distance(kernel_.positions[o.sender], pos) <= params_.max_range_m) {
+          (kernel_.positions[o.sender] - pos).norm() <= params_.max_range_m) {
         busy_until = std::max(busy_until, o.tx_start_ns + o.duration_ns);
       }
     }
@@ -95,7 +95,7 @@ void ArdusimChannel::Try(TimeNs t, int n) {
   const auto bytes = static_cast<std::int64_t>(f.payload->size());
   for (int r = 0; r < kernel_.node_count; ++r) {
     if (r == n) continue;
-    const double d = Distance(pos, kernel_.positions[r]);
+    const double d = (pos - kernel_.positions[r]).norm();
     if (d > params_.max_range_m) {
       kernel_.counters.CountLost(n, r, &RxCounters::lost_range);
       continue;

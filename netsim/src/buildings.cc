@@ -68,7 +68,7 @@ void Buildings::TraceOne(std::size_t i, const Vec3& a, const Vec3& b, double len
                          Obstruction& out) const {
   const Building& bld = buildings_[i];
   const Box& box = boxes_[i];
-  const double dx = b.x - a.x, dy = b.y - a.y, dz = b.z - a.z;
+  const double dx = b.x() - a.x(), dy = b.y() - a.y(), dz = b.z() - a.z();
   // Clip the 2-D segment to the footprint's box (slab method): [t_lo, t_hi].
   double t_lo = 0.0, t_hi = 1.0;
   const auto clip = [&](double p0, double d, double lo, double hi) {
@@ -79,9 +79,9 @@ void Buildings::TraceOne(std::size_t i, const Vec3& a, const Vec3& b, double len
     t_hi = std::min(t_hi, t1);
     return t_lo <= t_hi;
   };
-  if (!clip(a.x, dx, box.min_x, box.max_x) || !clip(a.y, dy, box.min_y, box.max_y)) return;
+  if (!clip(a.x(), dx, box.min_x, box.max_x) || !clip(a.y(), dy, box.min_y, box.max_y)) return;
   // The ray is above the roof wherever it is over the box.
-  if (std::min(a.z + t_lo * dz, a.z + t_hi * dz) >= bld.roof_m()) return;
+  if (std::min(a.z() + t_lo * dz, a.z() + t_hi * dz) >= bld.roof_m()) return;
   // Parameters t in [0, 1] where the 2-D segment crosses footprint edges.
   constexpr int kMaxInline = 64;
   double inline_ts[kMaxInline];
@@ -94,7 +94,7 @@ void Buildings::TraceOne(std::size_t i, const Vec3& a, const Vec3& b, double len
     const double ex = q.x() - p.x(), ey = q.y() - p.y();
     const double denom = dx * ey - dy * ex;
     if (denom == 0.0) continue;  // parallel: grazing contact is not a crossing
-    const double wx = p.x() - a.x, wy = p.y() - a.y;
+    const double wx = p.x() - a.x(), wy = p.y() - a.y();
     const double num_t = wx * ey - wy * ex, num_s = wx * dy - wy * dx;
     // t = num_t / denom in [0, 1] and s = num_s / denom in [0, 1], without dividing.
     if (denom > 0 ? (num_t < 0 || num_t > denom || num_s < 0 || num_s > denom)
@@ -109,7 +109,7 @@ void Buildings::TraceOne(std::size_t i, const Vec3& a, const Vec3& b, double len
     }
   }
   const bool start_in_box =
-      a.x >= box.min_x && a.x <= box.max_x && a.y >= box.min_y && a.y <= box.max_y;
+      a.x() >= box.min_x && a.x() <= box.max_x && a.y() >= box.min_y && a.y() <= box.max_y;
   if (n == 0 && !start_in_box) return;  // no crossing, start outside: a miss
   // Boundary points 0 = u_0 < u_1 < ... < u_m = 1 along the segment, merging
   // crossings closer than kMergeT (a vertex hit yields two equal crossings).
@@ -143,7 +143,7 @@ void Buildings::TraceOne(std::size_t i, const Vec3& a, const Vec3& b, double len
   u[kept - 1] = 1.0;
   constexpr double kEdgeM = 1e-6;
   const auto strictly_inside = [&](double t) {
-    const double x = a.x + t * dx, y = a.y + t * dy;
+    const double x = a.x() + t * dx, y = a.y() + t * dy;
     bool in = false;
     for (std::size_t k = 0, j = nv - 1; k < nv; j = k++) {
       const Vec2 p = bld.footprint_m[k], q = bld.footprint_m[j];
@@ -160,14 +160,14 @@ void Buildings::TraceOne(std::size_t i, const Vec3& a, const Vec3& b, double len
     return in;
   };
   const double h = bld.roof_m();
-  const auto below = [&](double t) { return a.z + t * dz < h; };
+  const auto below = [&](double t) { return a.z() + t * dz < h; };
   // Length of [t0, t1] where the ray is below the roof.
   const auto below_len = [&](double t0, double t1) {
     double lo = t0, hi = t1;
     if (dz == 0.0) {
-      if (a.z >= h) return 0.0;
+      if (a.z() >= h) return 0.0;
     } else {
-      const double t_roof = (h - a.z) / dz;  // where z(t) = h
+      const double t_roof = (h - a.z()) / dz;  // where z(t) = h
       if (dz > 0)
         hi = std::min(hi, t_roof);
       else
@@ -192,8 +192,8 @@ Obstruction Buildings::TraceUntil(const Vec3& a, const Vec3& b, const BuildingPa
                                   double stop_db) const {
   Obstruction out;
   bool stopped = false;
-  if (buildings_.empty() || std::min(a.z, b.z) >= max_height_m_) return out;
-  const double length_m = Distance(a, b);
+  if (buildings_.empty() || std::min(a.z(), b.z()) >= max_height_m_) return out;
+  const double length_m = (a - b).norm();
   ++query_;
   if (query_ == 0) {
     std::fill(stamp_.begin(), stamp_.end(), 0);
@@ -201,12 +201,12 @@ Obstruction Buildings::TraceUntil(const Vec3& a, const Vec3& b, const BuildingPa
   }
   // Visit exactly the grid cells the 2-D segment passes (Amanatides & Woo);
   // a building the segment crosses overlaps one of them.
-  const double dz = b.z - a.z;
+  const double dz = b.z() - a.z();
   const auto visit = [&](int x, int y, double t0, double t1) {
     if (stopped || x < 0 || y < 0 || x >= cells_x_ || y >= cells_y_) return;
     const std::size_t c = static_cast<std::size_t>(y) * cells_x_ + x;
     // Skip a cell whose tallest building is below the ray over the cell.
-    if (std::min(a.z + t0 * dz, a.z + t1 * dz) >= cell_max_height_[c]) return;
+    if (std::min(a.z() + t0 * dz, a.z() + t1 * dz) >= cell_max_height_[c]) return;
     for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
       const std::uint32_t i = cell_items_[k];
       if (stamp_[i] == query_) continue;
@@ -220,8 +220,8 @@ Obstruction Buildings::TraceUntil(const Vec3& a, const Vec3& b, const BuildingPa
       }
     }
   };
-  const double ax = (a.x - origin_x_) / cell_m_, ay = (a.y - origin_y_) / cell_m_;
-  const double bx = (b.x - origin_x_) / cell_m_, by = (b.y - origin_y_) / cell_m_;
+  const double ax = (a.x() - origin_x_) / cell_m_, ay = (a.y() - origin_y_) / cell_m_;
+  const double bx = (b.x() - origin_x_) / cell_m_, by = (b.y() - origin_y_) / cell_m_;
   int cx = static_cast<int>(std::floor(ax)), cy = static_cast<int>(std::floor(ay));
   const int ex = static_cast<int>(std::floor(bx)), ey = static_cast<int>(std::floor(by));
   const double ddx = bx - ax, ddy = by - ay;

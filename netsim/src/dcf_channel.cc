@@ -126,7 +126,7 @@ double DcfChannel::MeanDbm(int sender, int receiver, double distance_m, double c
 }
 
 double DcfChannel::MeanRxPowerDbm(int sender, int receiver) const {
-  return MeanDbm(sender, receiver, Distance(PositionOf(sender), PositionOf(receiver)), -INFINITY);
+  return MeanDbm(sender, receiver, (PositionOf(sender) - PositionOf(receiver)).norm(), -INFINITY);
 }
 
 std::vector<DcfChannel::Neighbour>& DcfChannel::NeighboursOf(int sender) {
@@ -142,9 +142,9 @@ std::vector<DcfChannel::Neighbour>& DcfChannel::NeighboursOf(int sender) {
   const Vec3& s = PositionOf(sender);
   const auto add = [&](int r) {
     if (r == sender) return;
-    const double dist = Distance(s, kernel_.positions[r]);
+    const double dist = (s - kernel_.positions[r]).norm();
     const double mean = MeanDbm(sender, r, dist, cutoff_dbm);
-    const auto prop = static_cast<TimeNs>(std::llround(dist / kSpeedOfLightMps * 1e9));
+    const TimeNs prop = SecondsToNs(dist / kSpeedOfLightMps);
     list.push_back(Neighbour{r, mean, prop, dist, DbmToMw(mean), nullptr});
   };
   if (config_.culling.enabled) {

@@ -58,15 +58,15 @@ class DcfMac final : public PhyListener {
   const DcfMacConfig& config_;
   Kernel& kernel_;
   OfdmPhy& phy_;
-  RandomStream backoff_rng_;           // stream (backoff, node)
-  std::deque<std::uint32_t> queue_;    // frames waiting, head first
-  std::uint32_t in_flight_ = 0;        // frame the PHY is sending
-  int backoff_ = -1;                   // remaining slots; -1: no backoff running
-  bool draw_on_busy_ = false;          // draw a backoff if busy before the IFS ends
-  EventHandle access_;                 // pending kAccess
-  TimeNs idle_since_ns_ = -kSecondNs;  // medium idle since
-  TimeNs ifs_ns_ = 0;                  // IFS of the current idle period
-  bool use_eifs_ = false;              // the last locked frame had errors
+  RandomStream backoff_rng_;         // stream (backoff, node)
+  std::deque<std::uint32_t> queue_;  // frames waiting, head first
+  std::uint32_t in_flight_ = 0;      // frame the PHY is sending
+  int backoff_ = -1;                 // remaining slots; -1: no backoff running
+  bool draw_on_busy_ = false;        // draw a backoff if busy before the IFS ends
+  EventHandle access_;               // pending kAccess
+  TimeNs idle_since_ns_ = -kNsPerS;  // medium idle since
+  TimeNs ifs_ns_ = 0;                // IFS of the current idle period
+  bool use_eifs_ = false;            // the last locked frame had errors
 };
 
 }  // namespace swarmsim::netsim

@@ -69,9 +69,9 @@ double FramePacketErrorRate(PhyStandard standard, const OfdmMode& mode, std::int
   const PhyTiming t = TimingOf(standard);
   const TimeNs duration = FrameDurationNs(standard, mode, psdu_bytes);
   const OfdmMode basic = BasicModeOf(standard);
-  const double header_bits = static_cast<double>(t.signal_ns) * 1e-9 * basic.rate_bps;
+  const double header_bits = NsToSeconds(t.signal_ns) * static_cast<double>(basic.rate_bps);
   const double data_bits =
-      static_cast<double>(duration - t.preamble_ns - t.signal_ns) * 1e-9 * mode.rate_bps;
+      NsToSeconds(duration - t.preamble_ns - t.signal_ns) * static_cast<double>(mode.rate_bps);
   return 1.0 - ChunkSuccessRate(basic, sinr, header_bits) * ChunkSuccessRate(mode, sinr, data_bits);
 }
 

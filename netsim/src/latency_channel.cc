@@ -27,7 +27,7 @@ void LatencyChannel::Enqueue(TimeNs t, int n, std::uint32_t slot) {
   const Vec3& p = kernel_.positions[n];
   for (int r = 0; r < kernel_.node_count; ++r) {
     if (r == n) continue;
-    const double d = Distance(p, kernel_.positions[r]);
+    const double d = (p - kernel_.positions[r]).norm();
     if (d > range_m_) {
       kernel_.counters.CountLost(n, r, &RxCounters::lost_range);
       continue;

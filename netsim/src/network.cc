@@ -129,7 +129,7 @@ void Network::SetPositions(TimeNs t_ns, std::span<const Vec3> positions_enu_m) {
   }
   for (std::size_t i = 0; i < positions_enu_m.size(); ++i) {
     const Vec3& p = positions_enu_m[i];
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) {
       throw std::invalid_argument("SetPositions: position of node " + std::to_string(i) +
                                   " is not finite");
     }

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "swarmsim/netsim/vec3.h"
+#include "swarmsim/core/vec.h"
 
 namespace swarmsim::netsim {
 

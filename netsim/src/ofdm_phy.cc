@@ -149,7 +149,7 @@ void OfdmPhy::RxEnd(TimeNs t, std::uint32_t slot) {
       const double sinr = synced_power_mw_ / (config_.noise_mw + interference_mw);
       min_sinr = std::min(min_sinr, sinr);
       if (b <= header_start) continue;  // preamble: detection only
-      const double secs = static_cast<double>(b - a) * 1e-9;
+      const double secs = NsToSeconds(b - a);
       const OfdmMode& mode = b <= data_start ? config_.basic_mode : config_.mode;
       psr *= ChunkSuccessRate(mode, sinr, secs * static_cast<double>(mode.rate_bps));
     }

@@ -45,8 +45,8 @@ double PathLossAtDistanceDb(const PropagationParams& p, double d_m, double heigh
 }
 
 double PathLossDb(const PropagationParams& p, const Vec3& tx, const Vec3& rx) {
-  return PathLossAtDistanceDb(p, Distance(tx, rx), tx.z + p.antenna_height_m,
-                              rx.z + p.antenna_height_m);
+  return PathLossAtDistanceDb(p, (tx - rx).norm(), tx.z() + p.antenna_height_m,
+                              rx.z() + p.antenna_height_m);
 }
 
 double MaxRangeM(const PropagationParams& p, double budget_db) {

@@ -23,8 +23,8 @@ double PropagationLoss::RxPowerDbm(double in_dbm, const LinkSample& link,
 
 double PathLoss::DoRxPowerDbm(double in_dbm, const LinkSample& link) const {
   return in_dbm - PathLossAtDistanceDb(params_, link.distance_m,
-                                       link.tx_position_m->z + params_.antenna_height_m,
-                                       link.rx_position_m->z + params_.antenna_height_m);
+                                       link.tx_position_m->z() + params_.antenna_height_m,
+                                       link.rx_position_m->z() + params_.antenna_height_m);
 }
 
 double BuildingLoss::DoRxPowerDbm(double in_dbm, const LinkSample& link) const {

@@ -35,7 +35,7 @@ StandaloneResult RunStandalone(const StandaloneScenario& sc) {
     const TrafficFlow& flow = sc.traffic[f];
     if (!(flow.rate_hz > 0))
       throw std::invalid_argument("traffic[" + std::to_string(f) + "].rate_hz: must be > 0");
-    period[f] = std::llround(1e9 / flow.rate_hz);
+    period[f] = SecondsToNs(1.0 / flow.rate_hz);
     std::vector<int> nodes = flow.nodes;
     if (nodes.empty())
       for (int n = 0; n < sc.node_count; ++n) nodes.push_back(n);
@@ -115,7 +115,7 @@ std::vector<PositionSample> LoadPositionsCsv(const std::string& path, int* node_
       p.node = static_cast<int>(v[0]);
       p.position_enu_m = Vec3{v[1], v[2], v[3]};
     } else if (v.size() == 5) {
-      p.t_ns = std::llround(v[0] * 1e9);
+      p.t_ns = SecondsToNs(v[0]);
       p.node = static_cast<int>(v[1]);
       p.position_enu_m = Vec3{v[2], v[3], v[4]};
     } else {
@@ -154,9 +154,9 @@ StandaloneScenario LoadStandaloneScenario(const std::string& traffic_yaml_path,
       if (key == "seed")
         sc.seed = v.as<std::uint64_t>();
       else if (key == "duration_s")
-        sc.duration_ns = std::llround(v.as<double>() * 1e9);
+        sc.duration_ns = SecondsToNs(v.as<double>());
       else if (key == "window_ms")
-        sc.window_ns = std::llround(v.as<double>() * 1e6);
+        sc.window_ns = MillisToNs(v.as<double>());
       else if (key == "radio")
         sc.config = ParseChannelConfig(v, traffic_yaml_path);
       else if (key == "buildings")
@@ -174,7 +174,7 @@ StandaloneScenario LoadStandaloneScenario(const std::string& traffic_yaml_path,
             else if (k == "rate_hz")
               flow.rate_hz = fk.second.as<double>();
             else if (k == "start_s")
-              flow.start_ns = std::llround(fk.second.as<double>() * 1e9);
+              flow.start_ns = SecondsToNs(fk.second.as<double>());
             else
               throw std::invalid_argument(at(fk.first, "traffic." + k) +
                                           ": unknown key, allowed: nodes, bytes, rate_hz, start_s");

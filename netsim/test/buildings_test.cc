@@ -103,7 +103,7 @@ TEST(Buildings, GrazingContactsCostNothingWhateverTheCellSize) {
       for (int j = 0; j < 32; ++j) {
         const Vec3 a{20.0 * i, 20.0 * j, 30}, c{20.0 * j, 20.0 * ((i * 7 + j) % 32), 30};
         const Obstruction x = b.Trace(a, c), y = ref.Trace(a, c);
-        ASSERT_EQ(x.walls, y.walls) << "cell " << cell << " from " << a.x << "," << a.y;
+        ASSERT_EQ(x.walls, y.walls) << "cell " << cell << " from " << a.x() << "," << a.y();
         ASSERT_NEAR(x.inside_m, y.inside_m, 1e-9);
         compared += y.walls > 0;
       }
@@ -123,7 +123,7 @@ TEST(Buildings, NetworkLinkBudgetIncludesTheBuilding) {
     city.SetPositions(city.Now(), pos);
     open.AdvanceTo(open.Now() + 1);
     city.AdvanceTo(city.Now() + 1);
-    const double expected = pos[0].z < 20 ? 26.0 : 0.0;
+    const double expected = pos[0].z() < 20 ? 26.0 : 0.0;
     EXPECT_NEAR(open.MeanRxPowerDbm(0, 1) - city.MeanRxPowerDbm(0, 1), expected, 1e-9);
   }
   // 60 m apart, below the roof the 26 dB push the link (-74.0 dBm in the
@@ -135,10 +135,10 @@ TEST(Buildings, NetworkLinkBudgetIncludesTheBuilding) {
   Network above(c, 2, 1, Buildings({Box(-10, -10, 10, 10, 20)}));
   above.SetPositions(0, std::vector<Vec3>{{-30, 0, 30}, {30, 0, 30}});
   std::vector<testing::Tx> txs;
-  testing::Periodic(txs, 0, kMillisecondNs, 10 * kMillisecondNs, 100);
-  EXPECT_EQ(testing::Drive(below, txs, kSecondNs + kMillisecondNs).size(), 0u);
+  testing::Periodic(txs, 0, kNsPerMs, 10 * kNsPerMs, 100);
+  EXPECT_EQ(testing::Drive(below, txs, kNsPerS + kNsPerMs).size(), 0u);
   EXPECT_EQ(below.GetStatistics().nodes[1].rx.lost_range, 100u);
-  EXPECT_EQ(testing::Drive(above, txs, kSecondNs + kMillisecondNs).size(), 100u);
+  EXPECT_EQ(testing::Drive(above, txs, kNsPerS + kNsPerMs).size(), 100u);
 }
 
 }  // namespace

@@ -37,8 +37,8 @@ TEST(Dcf, DeliveryRatioAgainstDistanceMatchesAnalyticPer) {
   net.SetPositions(0, pos);
   const int n = 10000;
   std::vector<Tx> txs;
-  Periodic(txs, 0, kMillisecondNs, 10 * kMillisecondNs, n);
-  const auto ds = Drive(net, txs, n * 10 * kMillisecondNs + kMillisecondNs);
+  Periodic(txs, 0, kNsPerMs, 10 * kNsPerMs, n);
+  const auto ds = Drive(net, txs, n * 10 * kNsPerMs + kNsPerMs);
   const OfdmMode mode = ModeOf(c.dcf.standard, c.dcf.rate_bps);
   bool spans_low = false, spans_high = false;
   for (int i = 0; i < receivers; ++i) {
@@ -46,7 +46,7 @@ TEST(Dcf, DeliveryRatioAgainstDistanceMatchesAnalyticPer) {
     const double per = FramePacketErrorRate(c.dcf.standard, mode, 136, snr);
     const double measured = 1.0 - static_cast<double>(Count(ds, 0, 1 + i)) / n;
     std::printf("  snr %.2f dB  d %.1f m  analytic PER %.4f  measured %.4f\n", 10 * std::log10(snr),
-                Distance(pos[0], pos[1 + i]), per, measured);
+                (pos[0] - pos[1 + i]).norm(), per, measured);
     EXPECT_NEAR(measured, per, 0.02) << "receiver " << i;
     spans_low |= per < 0.02;
     spans_high |= per > 0.98;
@@ -63,7 +63,7 @@ TEST(Dcf, HiddenTerminalsCollideAtTheReceiverBetweenThem) {
   net.SetPositions(0, pos);
   RandomStream rng(99);
   const int n = 10000;
-  const TimeNs period = 10 * kMillisecondNs;
+  const TimeNs period = 10 * kNsPerMs;
   const TimeNs airtime = 208'000;
   std::vector<Tx> txs;
   int overlaps = 0;
@@ -96,7 +96,7 @@ TEST(Dcf, NodesInCarrierSenseRangeDeferAndCollideOnlyOnEqualBackoff) {
   const std::vector<Vec3> pos = {{-50, 0, 30}, {0, 20, 30}, {50, 0, 30}};  // A, C, B
   net.SetPositions(0, pos);
   const int n = 10000;
-  const TimeNs period = 10 * kMillisecondNs;
+  const TimeNs period = 10 * kNsPerMs;
   std::vector<Tx> txs;
   Periodic(txs, 1, 0, period, n, 1000);
   Periodic(txs, 0, 100'000, period, n);
@@ -127,14 +127,13 @@ TimeNs IfsAfterFrameFrom(double distance_ar_m) {
   Network net(c, 3, 4);
   const std::vector<Vec3> pos = {{distance_ar_m, 0, 30}, {0, 0, 30}, {0, 10, 30}};  // A, R, C
   net.SetPositions(0, pos);
-  const auto ds = Drive(net, {Tx{kMillisecondNs, 0, 100}, Tx{kMillisecondNs + 100'000, 1, 100}},
-                        20 * kMillisecondNs);
+  const auto ds = Drive(net, {Tx{kNsPerMs, 0, 100}, Tx{kNsPerMs + 100'000, 1, 100}}, 20 * kNsPerMs);
   const auto prop = [&](int a, int b) {
-    return static_cast<TimeNs>(std::llround(Distance(pos[a], pos[b]) / kSpeedOfLightMps * 1e9));
+    return SecondsToNs((pos[a] - pos[b]).norm() / kSpeedOfLightMps);
   };
   for (const Delivery& d : ds) {
     if (d.sender == 1 && d.receiver == 2) {
-      const TimeNs a_end_at_r = kMillisecondNs + prop(0, 1) + 208'000;
+      const TimeNs a_end_at_r = kNsPerMs + prop(0, 1) + 208'000;
       const TimeNs r_start = d.t_rx_ns - 208'000 - prop(1, 2);
       return r_start - a_end_at_r;
     }
@@ -159,9 +158,9 @@ TEST(Dcf, CaptureSwitchesToAStrongerFrameOnlyWhenEnabled) {
     Network net(c, 3, 4);
     net.SetPositions(0, std::vector<Vec3>{{-100, 0, 30}, {0, 0, 30}, {21.5, 0, 30}});
     std::vector<Tx> txs;
-    Periodic(txs, 0, kMillisecondNs, 10 * kMillisecondNs, 100);
-    Periodic(txs, 2, kMillisecondNs + 5'000, 10 * kMillisecondNs, 100);
-    const auto ds = Drive(net, txs, kSecondNs + kMillisecondNs);
+    Periodic(txs, 0, kNsPerMs, 10 * kNsPerMs, 100);
+    Periodic(txs, 2, kNsPerMs + 5'000, 10 * kNsPerMs, 100);
+    const auto ds = Drive(net, txs, kNsPerS + kNsPerMs);
     EXPECT_EQ(Count(ds, 0, 1), 0) << "capture " << capture;
     EXPECT_EQ(Count(ds, 2, 1), capture ? 100 : 0) << "capture " << capture;
   }
@@ -174,10 +173,10 @@ TEST(Dcf, Ieee80211pTimingEndToEnd) {
   c.propagation.frequency_hz = 5.9e9;
   Network net(c, 2, 1);
   net.SetPositions(0, std::vector<Vec3>{{0, 0, 10}, {30, 0, 10}});
-  const auto ds = Drive(net, {Tx{5 * kMillisecondNs, 0, 100}}, 20 * kMillisecondNs);
+  const auto ds = Drive(net, {Tx{5 * kNsPerMs, 0, 100}}, 20 * kNsPerMs);
   ASSERT_EQ(ds.size(), 1u);
   // Idle medium: sent at once; 40 us + 8 us * ceil(1110 / 48) = 232 us, + 100 ns for 30 m.
-  EXPECT_EQ(ds[0].t_rx_ns, 5 * kMillisecondNs + 232'000 + 100);
+  EXPECT_EQ(ds[0].t_rx_ns, 5 * kNsPerMs + 232'000 + 100);
 }
 
 // Received powers of `n` frames over a 20 m link (SNR about 45 dB, so even
@@ -186,8 +185,8 @@ std::vector<double> RxPowersDbm(const ChannelConfig& c, int n, double* mean_dbm)
   Network net(c, 2, 17);
   net.SetPositions(0, std::vector<Vec3>{{0, 0, 10}, {20, 0, 10}});
   std::vector<Tx> txs;
-  Periodic(txs, 0, kMillisecondNs, 10 * kMillisecondNs, n);
-  const auto ds = Drive(net, txs, n * 10 * kMillisecondNs + kMillisecondNs);
+  Periodic(txs, 0, kNsPerMs, 10 * kNsPerMs, n);
+  const auto ds = Drive(net, txs, n * 10 * kNsPerMs + kNsPerMs);
   *mean_dbm = net.MeanRxPowerDbm(0, 1);
   std::vector<double> out;
   for (const Delivery& d : ds) out.push_back(d.rx_power_dbm);
@@ -216,7 +215,7 @@ TEST(Dcf, NakagamiFadingHasUnitMeanGainAndVarianceOneOverM) {
 TEST(Dcf, ShadowingHasTheConfiguredSigmaAndCoherence) {
   ChannelConfig c = DcfConfig();
   c.propagation.shadowing_sigma_db = 6.0;
-  c.propagation.shadowing_coherence_ns = 10 * kMillisecondNs;  // a new draw every frame
+  c.propagation.shadowing_coherence_ns = 10 * kNsPerMs;  // a new draw every frame
   double mean_dbm = 0;
   const int n = 20000;
   const auto p = RxPowersDbm(c, n, &mean_dbm);
@@ -231,7 +230,7 @@ TEST(Dcf, ShadowingHasTheConfiguredSigmaAndCoherence) {
   EXPECT_NEAR(mean, 0.0, 0.15);
   EXPECT_NEAR(sd, 6.0, 0.15);
   // With the default 1 s coherence the 100 frames of one second share a draw.
-  c.propagation.shadowing_coherence_ns = kSecondNs;
+  c.propagation.shadowing_coherence_ns = kNsPerS;
   const auto q = RxPowersDbm(c, 300, &mean_dbm);
   ASSERT_EQ(q.size(), 300u);
   EXPECT_EQ(q[0], q[98]);
@@ -245,7 +244,7 @@ TEST(Dcf, QueueOverflowDropsAndCounts) {
   net.SetPositions(0, std::vector<Vec3>{{0, 0, 10}, {30, 0, 10}});
   std::vector<Tx> txs;
   for (int i = 0; i < 50; ++i) txs.push_back(Tx{0, 0, 100});
-  const auto ds = Drive(net, txs, 100 * kMillisecondNs);
+  const auto ds = Drive(net, txs, 100 * kNsPerMs);
   const Statistics s = net.GetStatistics();
   EXPECT_EQ(s.nodes[0].enqueued, 10u);
   EXPECT_EQ(s.nodes[0].lost_queue_full, 40u);
@@ -270,7 +269,7 @@ JamResult RunJammer(double duty) {
   j.z_m = 20;
   j.tx_power_dbm = 0;
   j.duty_cycle = duty;
-  j.period_ns = 100 * kMillisecondNs;
+  j.period_ns = 100 * kNsPerMs;
   c.jammers.push_back(j);
   Network net(c, 2, 8);
   net.SetPositions(0, std::vector<Vec3>{a, r});
@@ -279,8 +278,8 @@ JamResult RunJammer(double duty) {
                                 PathLossDb(c.propagation, Vec3{j.x_m, j.y_m, j.z_m}, r));
   const int n = 10000;
   std::vector<Tx> txs;
-  Periodic(txs, 0, kMillisecondNs, 10 * kMillisecondNs, n);  // never straddles an on/off edge
-  const auto ds = Drive(net, txs, n * 10 * kMillisecondNs + kMillisecondNs);
+  Periodic(txs, 0, kNsPerMs, 10 * kNsPerMs, n);  // never straddles an on/off edge
+  const auto ds = Drive(net, txs, n * 10 * kNsPerMs + kNsPerMs);
   // After Drive: positions apply when the kernel runs.
   const double sig_mw = DbmToMw(net.MeanRxPowerDbm(0, 1));
   const double sinr = sig_mw / (noise_mw + jam_mw);
@@ -307,15 +306,15 @@ TEST(Dcf, RadioOffLosesFramesAndCountsThem) {
   ChannelConfig c = DcfConfig();
   Network net(c, 2, 3);
   net.SetPositions(0, std::vector<Vec3>{{0, 0, 10}, {30, 0, 10}});
-  net.SetRadioEnabled(kSecondNs, 1, false);
-  net.SetRadioEnabled(2 * kSecondNs, 1, true);
+  net.SetRadioEnabled(kNsPerS, 1, false);
+  net.SetRadioEnabled(2 * kNsPerS, 1, true);
   std::vector<Tx> txs;
-  Periodic(txs, 0, kMillisecondNs, 10 * kMillisecondNs, 300);
-  const auto ds = Drive(net, txs, 3 * kSecondNs);
+  Periodic(txs, 0, kNsPerMs, 10 * kNsPerMs, 300);
+  const auto ds = Drive(net, txs, 3 * kNsPerS);
   const Statistics s = net.GetStatistics();
   EXPECT_EQ(Count(ds, 0, 1), 200);
   EXPECT_EQ(s.nodes[1].rx.lost_radio_off, 100u);
-  for (const Delivery& d : ds) EXPECT_FALSE(d.t_rx_ns > kSecondNs && d.t_rx_ns < 2 * kSecondNs);
+  for (const Delivery& d : ds) EXPECT_FALSE(d.t_rx_ns > kNsPerS && d.t_rx_ns < 2 * kNsPerS);
 }
 
 }  // namespace

@@ -37,19 +37,19 @@ Outcome Scenario(ChannelConfig c, std::uint64_t seed, double extent_m = 1600) {
   Network net(c, n, seed, Buildings(city));
   std::vector<testing::Tx> txs;
   for (int i = 0; i < n; ++i) {
-    testing::Periodic(txs, i, static_cast<TimeNs>(layout.UniformInt(100'000'000)),
-                      100 * kMillisecondNs, 40);
+    testing::Periodic(txs, i, static_cast<TimeNs>(layout.UniformInt(100'000'000)), 100 * kNsPerMs,
+                      40);
   }
   std::stable_sort(txs.begin(), txs.end(),
                    [](const auto& a, const auto& b) { return a.t_ns < b.t_ns; });
   Outcome run;
   std::size_t k = 0;
-  const TimeNs dt = 10 * kMillisecondNs;
-  for (TimeNs t = 0; t < 4 * kSecondNs; t += dt) {
+  const TimeNs dt = 10 * kNsPerMs;
+  for (TimeNs t = 0; t < 4 * kNsPerS; t += dt) {
     net.SetPositions(t, pos);
     for (int i = 0; i < n; ++i) {
-      pos[i].x += vel[i].x * 0.01;
-      pos[i].y += vel[i].y * 0.01;
+      pos[i].x() += vel[i].x() * 0.01;
+      pos[i].y() += vel[i].y() * 0.01;
     }
     while (k < txs.size() && txs[k].t_ns < t + dt) {
       net.Transmit(txs[k].t_ns, txs[k].node,

@@ -20,11 +20,11 @@ TEST(Ideal, EveryPacketToEveryOtherNodeAfterTheLatency) {
   Network net(c, 4, 1);
   net.SetPositions(0, std::vector<Vec3>{{0, 0, 0}, {1e5, 0, 0}, {0, 1e6, 0}, {5, 5, 5}});
   net.Transmit(1234, 2, {1, 2, 3});
-  const auto ds = net.AdvanceTo(10 * kMillisecondNs);
+  const auto ds = net.AdvanceTo(10 * kNsPerMs);
   ASSERT_EQ(ds.size(), 3u);
   for (const Delivery& d : ds) {
     EXPECT_EQ(d.sender, 2);
-    EXPECT_EQ(d.t_rx_ns, 1234 + kMillisecondNs);
+    EXPECT_EQ(d.t_rx_ns, 1234 + kNsPerMs);
     EXPECT_EQ(d.payload->size(), 3u);
   }
   EXPECT_EQ(ds[0].receiver, 0);  // ordered by receiver at equal times
@@ -37,7 +37,7 @@ TEST(Range, DeliversWithinTheRangeOnly) {
   Network net(c, 3, 1);
   net.SetPositions(0, std::vector<Vec3>{{0, 0, 0}, {799.9, 0, 0}, {0, 0, 800.1}});
   net.Transmit(0, 0, {0});
-  const auto ds = net.AdvanceTo(10 * kMillisecondNs);
+  const auto ds = net.AdvanceTo(10 * kNsPerMs);
   ASSERT_EQ(ds.size(), 1u);
   EXPECT_EQ(ds[0].receiver, 1);
   EXPECT_EQ(net.GetStatistics().nodes[2].rx.lost_range, 1u);
@@ -56,8 +56,8 @@ TEST(Ardusim, LossAtHundredFiveHundredThousandMetresMatchesThePolynomial) {
   net.SetPositions(0, pos);
   const int n = 40000;
   std::vector<Tx> txs;
-  Periodic(txs, 0, kMillisecondNs, 10 * kMillisecondNs, n, 80);
-  const auto ds = Drive(net, txs, n * 10 * kMillisecondNs + kMillisecondNs);
+  Periodic(txs, 0, kNsPerMs, 10 * kNsPerMs, n, 80);
+  const auto ds = Drive(net, txs, n * 10 * kNsPerMs + kNsPerMs);
   for (int i = 0; i < 4; ++i) {
     const double d = ds_m[i];
     const double expected = std::min(1.0, 5.335e-7 * d * d + 3.395e-5 * d);
@@ -66,7 +66,7 @@ TEST(Ardusim, LossAtHundredFiveHundredThousandMetresMatchesThePolynomial) {
     EXPECT_NEAR(measured, expected, 0.01);
   }
   // Airtime of 80 B: 20 + 4 * ceil(141/3) = 208 us.
-  EXPECT_EQ(ds[0].t_rx_ns, kMillisecondNs + 208'000);
+  EXPECT_EQ(ds[0].t_rx_ns, kNsPerMs + 208'000);
 }
 
 TEST(Ardusim, QueueOverflowDropsAndCounts) {
@@ -76,7 +76,7 @@ TEST(Ardusim, QueueOverflowDropsAndCounts) {
   net.SetPositions(0, std::vector<Vec3>{{0, 0, 0}, {10, 0, 0}});
   std::vector<Tx> txs;
   for (int i = 0; i < 400; ++i) txs.push_back(Tx{0, 0, 100});
-  Drive(net, txs, kSecondNs);
+  Drive(net, txs, kNsPerS);
   const Statistics s = net.GetStatistics();
   EXPECT_EQ(s.nodes[0].lost_queue_full, 49u);  // one on the air + 350 queued
   EXPECT_EQ(s.nodes[0].sent, 351u);
@@ -88,19 +88,19 @@ TEST(Ardusim, CarrierSensingSerialisesAndCollisionDetectionDrops) {
   c.ardusim.loss_a_per_m2 = c.ardusim.loss_b_per_m = 0;  // only the medium loses frames
   const std::vector<Vec3> pos = {{0, 0, 0}, {10, 0, 0}, {20, 0, 0}};
   std::vector<Tx> txs;
-  Periodic(txs, 0, kMillisecondNs, 10 * kMillisecondNs, 100);
-  Periodic(txs, 2, kMillisecondNs + 50'000, 10 * kMillisecondNs, 100);
+  Periodic(txs, 0, kNsPerMs, 10 * kNsPerMs, 100);
+  Periodic(txs, 2, kNsPerMs + 50'000, 10 * kNsPerMs, 100);
   {
     Network net(c, 3, 1);
     net.SetPositions(0, pos);
-    const auto ds = Drive(net, txs, 2 * kSecondNs);
+    const auto ds = Drive(net, txs, 2 * kNsPerS);
     EXPECT_EQ(Count(ds, 0, 1) + Count(ds, 2, 1), 200);  // node 2 waits for node 0
   }
   c.ardusim.carrier_sensing = false;
   {
     Network net(c, 3, 1);
     net.SetPositions(0, pos);
-    const auto ds = Drive(net, txs, 2 * kSecondNs);
+    const auto ds = Drive(net, txs, 2 * kNsPerS);
     EXPECT_EQ(Count(ds, 0, 1) + Count(ds, 2, 1), 0);  // overlapping at node 1
     EXPECT_EQ(net.GetStatistics().nodes[1].rx.lost_sinr, 200u);
   }

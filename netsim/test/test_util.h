@@ -23,8 +23,8 @@ inline std::vector<Delivery> Drive(Network& net, std::vector<Tx> txs, TimeNs end
                    [](const Tx& a, const Tx& b) { return a.t_ns < b.t_ns; });
   std::vector<Delivery> out;
   std::size_t i = 0;
-  for (TimeNs t = net.Now(); t < end_ns; t += 10 * kMillisecondNs) {
-    const TimeNs t_end = std::min(end_ns, t + 10 * kMillisecondNs);
+  for (TimeNs t = net.Now(); t < end_ns; t += 10 * kNsPerMs) {
+    const TimeNs t_end = std::min(end_ns, t + 10 * kNsPerMs);
     while (i < txs.size() && txs[i].t_ns < t_end) {
       net.Transmit(txs[i].t_ns, txs[i].node, std::vector<std::uint8_t>(txs[i].bytes, 0xab));
       ++i;

@@ -54,17 +54,16 @@ TEST_F(SharedCasesChannel, FrameDurationsAndInterFrameSpaces) {
   for (const json& c : doc_.at("frame_durations")) {
     const PhyStandard s = Standard(c.at("standard"));
     EXPECT_EQ(netsim::FrameDurationNs(s, netsim::ModeOf(s, c.at("rate_bps")), c.at("psdu_bytes")),
-              c.at("duration_ns").get<netsim::TimeNs>())
+              c.at("duration_ns").get<TimeNs>())
         << c.dump();
   }
   for (const json& c : doc_.at("inter_frame_spaces")) {
     const PhyStandard s = Standard(c.at("standard"));
-    EXPECT_EQ(netsim::AifsNs(s, c.at("aifsn")), c.at("aifs_ns").get<netsim::TimeNs>());
-    EXPECT_EQ(netsim::EifsNs(s), c.at("eifs_ns").get<netsim::TimeNs>());
+    EXPECT_EQ(netsim::AifsNs(s, c.at("aifsn")), c.at("aifs_ns").get<TimeNs>());
+    EXPECT_EQ(netsim::EifsNs(s), c.at("eifs_ns").get<TimeNs>());
   }
   for (const json& c : doc_.at("ardusim_airtimes")) {
-    EXPECT_EQ(netsim::ArdusimAirtimeNs(c.at("payload_bytes")),
-              c.at("airtime_ns").get<netsim::TimeNs>());
+    EXPECT_EQ(netsim::ArdusimAirtimeNs(c.at("payload_bytes")), c.at("airtime_ns").get<TimeNs>());
   }
 }
 

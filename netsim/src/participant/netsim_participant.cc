@@ -19,11 +19,10 @@ namespace {
 constexpr std::int64_t kSentMemoryNs = 60'000'000'000;
 
 std::vector<Vec3> PositionsOf(const swarm_state_t& state, int n) {
-  std::vector<Vec3> positions(static_cast<std::size_t>(n));
+  std::vector<Vec3> positions(static_cast<std::size_t>(n), Vec3::Zero());
   for (const uav_state_t& u : state.uavs) {
     if (u.id < 0 || u.id >= n) continue;
-    positions[static_cast<std::size_t>(u.id)] =
-        Vec3{u.truth.position_m[0], u.truth.position_m[1], u.truth.position_m[2]};
+    positions[static_cast<std::size_t>(u.id)] = ToVec3(u.truth.position_m);
   }
   return positions;
 }

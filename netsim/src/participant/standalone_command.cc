@@ -11,7 +11,8 @@
 namespace swarmsim::netsim {
 
 int StandaloneCommand(int argc, char** argv) {
-  CLI::App app{"swarmsim-netsim standalone: run the channel alone from positions and a traffic description"};
+  CLI::App app{
+      "swarmsim-netsim standalone: run the channel alone from positions and a traffic description"};
   std::string traffic, positions, csv;
   app.add_option("traffic", traffic, "traffic description YAML")->required();
   app.add_option("positions", positions, "positions CSV (node,x_m,y_m,z_m)")->required();
@@ -23,7 +24,7 @@ int StandaloneCommand(int argc, char** argv) {
     const auto r = swarmsim::netsim::RunStandalone(scenario);
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double sim_s = static_cast<double>(scenario.duration_ns) * 1e-9;
+    const double sim_s = NsToSeconds(scenario.duration_ns);
     std::printf("nodes %d  sim %.3f s  wall %.3f s  real-time factor %.2f\n", scenario.node_count,
                 sim_s, wall_s, sim_s / wall_s);
     std::printf("transmissions %llu  deliveries %llu  events %llu (%.0f /s)  hash %016llx\n",

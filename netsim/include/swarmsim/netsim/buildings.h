@@ -12,8 +12,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "swarmsim/core/vec.h"
 #include "swarmsim/netsim/config.h"
-#include "swarmsim/netsim/vec3.h"
 #include "swarmsim/world/building.h"
 
 namespace swarmsim::netsim {

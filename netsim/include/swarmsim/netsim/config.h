@@ -8,8 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include "swarmsim/core/time.h"
 #include "swarmsim/netsim/phy.h"
-#include "swarmsim/netsim/time.h"
 
 namespace swarmsim::netsim {
 
@@ -39,13 +39,13 @@ PathLossModel ParsePathLossName(std::string_view name);
 
 // `ideal` parameters.
 struct IdealParams {
-  TimeNs latency_ns = kMillisecondNs;  // fixed sender-to-receiver latency
+  TimeNs latency_ns = kNsPerMs;  // fixed sender-to-receiver latency
 };
 
 // `range` parameters.
 struct RangeParams {
-  double range_m = 800.0;              // maximum 3-D distance of a delivery
-  TimeNs latency_ns = kMillisecondNs;  // fixed latency of a delivery
+  double range_m = 800.0;        // maximum 3-D distance of a delivery
+  TimeNs latency_ns = kNsPerMs;  // fixed latency of a delivery
 };
 
 // `ardusim_80211a` parameters (ArduSim, thesis section 3.4).
@@ -75,7 +75,7 @@ struct PropagationParams {
   double three_log_n2 = 3.8;                          // exponent beyond d2
   double antenna_height_m = 0.0;                      // added to z for two-ray ground
   double shadowing_sigma_db = 0.0;                    // log-normal shadowing; 0 = off
-  TimeNs shadowing_coherence_ns = kSecondNs;          // a link keeps one draw this long
+  TimeNs shadowing_coherence_ns = kNsPerS;            // a link keeps one draw this long
   bool nakagami = false;                              // Nakagami-m fast fading per frame
   double nakagami_d1_m = 80.0;                        // Nakagami: m0 below d1, m
   double nakagami_d2_m = 200.0;                       // m1 in [d1, d2), m2 beyond, m
@@ -114,12 +114,12 @@ struct BuildingParams {
 
 // A jammer: a fixed node emitting noise (dcf_80211 only).
 struct JammerConfig {
-  double x_m = 0, y_m = 0, z_m = 0;         // position, local ENU metres
-  double tx_power_dbm = 20.0;               // radiated power (gain 0 dBi)
-  double duty_cycle = 1.0;                  // fraction of each period it is on, (0, 1]
-  TimeNs period_ns = 100 * kMillisecondNs;  // on/off period
-  TimeNs start_ns = 0;                      // first switch-on
-  TimeNs stop_ns = kNeverNs;                // no switch-on at or after this
+  double x_m = 0, y_m = 0, z_m = 0;   // position, local ENU metres
+  double tx_power_dbm = 20.0;         // radiated power (gain 0 dBi)
+  double duty_cycle = 1.0;            // fraction of each period it is on, (0, 1]
+  TimeNs period_ns = 100 * kNsPerMs;  // on/off period
+  TimeNs start_ns = 0;                // first switch-on
+  TimeNs stop_ns = kNeverNs;          // no switch-on at or after this
 };
 
 // Culling of receivers that cannot hear a transmission.

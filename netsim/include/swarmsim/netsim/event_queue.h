@@ -10,7 +10,7 @@
 #include <unordered_set>
 #include <vector>
 
-#include "swarmsim/netsim/time.h"
+#include "swarmsim/core/time.h"
 
 namespace swarmsim::netsim {
 

@@ -24,11 +24,11 @@
 #include <span>
 #include <vector>
 
+#include "swarmsim/core/time.h"
+#include "swarmsim/core/vec.h"
 #include "swarmsim/netsim/buildings.h"
 #include "swarmsim/netsim/config.h"
 #include "swarmsim/netsim/statistics.h"
-#include "swarmsim/netsim/time.h"
-#include "swarmsim/netsim/vec3.h"
 
 namespace swarmsim::netsim {
 

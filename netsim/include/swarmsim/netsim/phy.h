@@ -12,7 +12,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "swarmsim/netsim/time.h"
+#include "swarmsim/core/time.h"
 
 namespace swarmsim::netsim {
 

@@ -1,10 +1,13 @@
 // Deterministic path loss and its inverse (the maximum range for culling).
 #pragma once
 
+#include "swarmsim/core/vec.h"
 #include "swarmsim/netsim/config.h"
-#include "swarmsim/netsim/vec3.h"
 
 namespace swarmsim::netsim {
+
+/// Speed of light in vacuum [m/s] (propagation delay = distance / c).
+inline constexpr double kSpeedOfLightMps = 299'792'458.0;
 
 // Path loss in dB from `tx` to `rx` (both ENU metres) for `p` (no shadowing,
 // fading or buildings). Distances below p.min_distance_m count as that.

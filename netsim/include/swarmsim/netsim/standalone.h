@@ -37,21 +37,21 @@ struct TrafficFlow {
 
 // Position of one node from a time on.
 struct PositionSample {
-  TimeNs t_ns = 0;      // from this time
-  int node = 0;         // node index
-  Vec3 position_enu_m;  // local ENU metres
+  TimeNs t_ns = 0;                     // from this time
+  int node = 0;                        // node index
+  Vec3 position_enu_m = Vec3::Zero();  // local ENU metres
 };
 
 // Everything a standalone run needs.
 struct StandaloneScenario {
-  ChannelConfig config;                    // the channel
-  int node_count = 0;                      // radios
-  std::uint64_t seed = 1;                  // scenario seed
-  TimeNs duration_ns = 10 * kSecondNs;     // simulated time
-  TimeNs window_ns = 10 * kMillisecondNs;  // co-simulation window
-  std::vector<PositionSample> positions;   // sorted by time; every node at t = 0
-  std::vector<TrafficFlow> traffic;        // flows
-  std::vector<Building> buildings;         // may be empty
+  ChannelConfig config;                   // the channel
+  int node_count = 0;                     // radios
+  std::uint64_t seed = 1;                 // scenario seed
+  TimeNs duration_ns = 10 * kNsPerS;      // simulated time
+  TimeNs window_ns = 10 * kNsPerMs;       // co-simulation window
+  std::vector<PositionSample> positions;  // sorted by time; every node at t = 0
+  std::vector<TrafficFlow> traffic;       // flows
+  std::vector<Building> buildings;        // may be empty
 };
 
 // What a standalone run produced.

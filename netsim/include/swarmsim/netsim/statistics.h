@@ -23,7 +23,7 @@
 #include <ostream>
 #include <vector>
 
-#include "swarmsim/netsim/time.h"
+#include "swarmsim/core/time.h"
 
 namespace swarmsim::netsim {
 
