@@ -4,8 +4,8 @@
 
 #include <cmath>
 
+#include "swarmsim/core/random.h"
 #include "swarmsim/netsim/network.h"
-#include "swarmsim/netsim/random.h"
 #include "test_util.h"
 
 namespace swarmsim::netsim {
@@ -53,23 +53,23 @@ TEST(Buildings, IndexFindsEveryBuildingOnALongRay) {
 }
 
 TEST(Buildings, GridTraversalFindsWhatABruteForceSearchFinds) {
-  Rng rng(3);
+  RandomStream rng(3);
   std::vector<Building> city;
   for (int i = 0; i < 300; ++i) {
-    const double x = 1000 * rng.Uniform01(), y = 1000 * rng.Uniform01();
-    const double w = 5 + 30 * rng.Uniform01(), h = 5 + 30 * rng.Uniform01();
+    const double x = 1000 * rng.Uniform(), y = 1000 * rng.Uniform();
+    const double w = 5 + 30 * rng.Uniform(), h = 5 + 30 * rng.Uniform();
     // Irregular pentagons, some concave.
     city.push_back(Building{
         {{x, y}, {x + w, y + 3}, {x + w * 0.6, y + h * 0.4}, {x + w, y + h}, {x - 2, y + h}},
         0.0,
-        5 + 40 * rng.Uniform01()});
+        5 + 40 * rng.Uniform()});
   }
   const Buildings indexed(city, 25.0);
   const Buildings brute(city, 1e7);  // one cell: every building is a candidate
   int obstructed = 0;
   for (int k = 0; k < 3000; ++k) {
-    const Vec3 a{1100 * rng.Uniform01() - 50, 1100 * rng.Uniform01() - 50, 50 * rng.Uniform01()};
-    const Vec3 b{1100 * rng.Uniform01() - 50, 1100 * rng.Uniform01() - 50, 50 * rng.Uniform01()};
+    const Vec3 a{1100 * rng.Uniform() - 50, 1100 * rng.Uniform() - 50, 50 * rng.Uniform()};
+    const Vec3 b{1100 * rng.Uniform() - 50, 1100 * rng.Uniform() - 50, 50 * rng.Uniform()};
     const Obstruction x = indexed.Trace(a, b), y = brute.Trace(a, b);
     ASSERT_EQ(x.walls, y.walls) << k;
     ASSERT_NEAR(x.inside_m, y.inside_m, 1e-9) << k;
@@ -103,7 +103,7 @@ TEST(Buildings, GrazingContactsCostNothingWhateverTheCellSize) {
       for (int j = 0; j < 32; ++j) {
         const Vec3 a{20.0 * i, 20.0 * j, 30}, c{20.0 * j, 20.0 * ((i * 7 + j) % 32), 30};
         const Obstruction x = b.Trace(a, c), y = ref.Trace(a, c);
-        ASSERT_EQ(x.walls, y.walls) << "cell " << cell << " from " << a.x << "," << a.y;
+        ASSERT_EQ(x.walls, y.walls) << "cell " << cell << " from " << a.x() << "," << a.y();
         ASSERT_NEAR(x.inside_m, y.inside_m, 1e-9);
         compared += y.walls > 0;
       }
@@ -123,7 +123,7 @@ TEST(Buildings, NetworkLinkBudgetIncludesTheBuilding) {
     city.SetPositions(city.Now(), pos);
     open.AdvanceTo(open.Now() + 1);
     city.AdvanceTo(city.Now() + 1);
-    const double expected = pos[0].z < 20 ? 26.0 : 0.0;
+    const double expected = pos[0].z() < 20 ? 26.0 : 0.0;
     EXPECT_NEAR(open.MeanRxPowerDbm(0, 1) - city.MeanRxPowerDbm(0, 1), expected, 1e-9);
   }
   // 60 m apart, below the roof the 26 dB push the link (-74.0 dBm in the
@@ -135,10 +135,10 @@ TEST(Buildings, NetworkLinkBudgetIncludesTheBuilding) {
   Network above(c, 2, 1, Buildings({Box(-10, -10, 10, 10, 20)}));
   above.SetPositions(0, std::vector<Vec3>{{-30, 0, 30}, {30, 0, 30}});
   std::vector<testing::Tx> txs;
-  testing::Periodic(txs, 0, kMillisecondNs, 10 * kMillisecondNs, 100);
-  EXPECT_EQ(testing::Drive(below, txs, kSecondNs + kMillisecondNs).size(), 0u);
+  testing::Periodic(txs, 0, kNsPerMs, 10 * kNsPerMs, 100);
+  EXPECT_EQ(testing::Drive(below, txs, kNsPerS + kNsPerMs).size(), 0u);
   EXPECT_EQ(below.GetStatistics().nodes[1].rx.lost_range, 100u);
-  EXPECT_EQ(testing::Drive(above, txs, kSecondNs + kMillisecondNs).size(), 100u);
+  EXPECT_EQ(testing::Drive(above, txs, kNsPerS + kNsPerMs).size(), 100u);
 }
 
 }  // namespace
