@@ -16,6 +16,9 @@ swarmsim_add_library(engine
     src/terrain.cc
     src/validation.cc
   DEPS swarmsim::world)
+# -O3: the per-UAV step relies on GCC inlining Eigen's quaternion rotation and small
+# solves, which it does not at -O2 (18 % slower per UAV-step). Results are the same.
+target_compile_options(swarmsim_engine PRIVATE -O3)
 target_link_libraries(swarmsim_engine PRIVATE PkgConfig::ODE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared)
 
 # The scenario's `engine:` section, for the scenario catalogue.

@@ -34,7 +34,8 @@ Result RunOnce(int n, double sim_s) {
   const int side = static_cast<int>(std::ceil(std::sqrt(n)));
   for (int i = 0; i < n; ++i) {
     UavSpec s;
-    s.position_m = {10.0 * (i % side), 10.0 * (i / side), 20.0};  // airborne, 10 m grid
+    s.position_m =
+        swarmsim::Vec3(10.0 * (i % side), 10.0 * (i / side), 20.0);  // airborne, 10 m grid
     s.owner = "bench";
     specs.push_back(s);
   }
@@ -43,7 +44,7 @@ Result RunOnce(int n, double sim_s) {
   for (int i = 0; i < n; ++i) {
     Command g;
     g.type = CommandType::kGoto;
-    g.target_m = {specs[i].position_m.x + 200.0, specs[i].position_m.y, 20.0};
+    g.target_m = swarmsim::Vec3(specs[i].position_m.x() + 200.0, specs[i].position_m.y(), 20.0);
     g.speed_m_s = 10.0;
     swarm.ApplyCommand("bench", i, g);
   }

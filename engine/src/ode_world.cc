@@ -3,18 +3,26 @@
 
 #include <ode/ode.h>
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <deque>
 #include <mutex>
 #include <stdexcept>
 
-#include "vec_math.h"
-
 namespace swarmsim::engine {
 namespace {
 
 constexpr int kMaxContactsPerPair = 4;
+
+// The ODE boundary: ODE holds vectors as dReal[3] and quaternions as (w, x, y, z).
+Vec3 FromOde(const dReal* v) { return Vec3(v[0], v[1], v[2]); }
+Quat QuatFromOde(const dReal* q) { return Quat(q[0], q[1], q[2], q[3]); }
+void SetOdePose(dBodyID b, const Vec3& p, const Quat& q) {
+  dBodySetPosition(b, p.x(), p.y(), p.z());
+  const dQuaternion dq = {q.w(), q.x(), q.y(), q.z()};
+  dBodySetQuaternion(b, dq);
+}
 
 // ODE's global initialisation, done once per process.
 void InitOdeOnce() {
@@ -42,52 +50,37 @@ struct Mesh {
 // per-island QuickStep overhead is ~0.24 us per body per step, more than a
 // third of the per-UAV budget); bodies with contacts are handed to ODE.
 struct BodyData {
-  Vec3 p, v;         // world position, velocity
-  Quat q;            // attitude
-  Vec3 w;            // world angular velocity
-  Vec3 force_world;  // accumulated for the next step (gravity excluded)
-  Vec3 torque_body;  // accumulated for the next step
+  Vec3 p = Vec3::Zero(), v = Vec3::Zero();  // world position, velocity
+  Quat q = Quat::Identity();                // attitude
+  Vec3 w = Vec3::Zero();                    // world angular velocity
+  Vec3 force_world = Vec3::Zero();          // accumulated for the next step (gravity excluded)
+  Vec3 torque_body = Vec3::Zero();          // accumulated for the next step
   double mass = 1.0;
-  Vec3 inertia;          // principal, body axes
-  bool resting = false;  // disabled: not moved by anyone
-  bool contact = false;  // has contact joints this step: ODE integrates it
+  Vec3 inertia = Vec3::Ones();  // principal, body axes
+  bool resting = false;         // disabled: not moved by anyone
+  bool contact = false;         // has contact joints this step: ODE integrates it
 };
 
 // Semi-implicit Euler of a free rigid body, as ODE's stepper: velocities
 // first (gyroscopic term implicit, one Newton step in body axes as ODE's
 // dBodySetGyroscopicMode), then position and quaternion (dq = w q dt / 2).
 void IntegrateFree(BodyData& b, double g, double h) {
-  b.v += h * ((1.0 / b.mass) * b.force_world + Vec3{0.0, 0.0, -g});
-  Vec3 wb = RotateInverse(b.q, b.w);
-  const Vec3 in = b.inertia;
-  const Vec3 l = Hadamard(in, wb);
+  b.v += h * ((1.0 / b.mass) * b.force_world - g * Vec3::UnitZ());
+  Vec3 wb = b.q.conjugate() * b.w;
+  const Vec3& in = b.inertia;
+  const Vec3 l = in.cwiseProduct(wb);
   // J = I + h (skew(wb) I - skew(L)); solve J d = -h (wb x L).
-  const double j[3][3] = {{in.x, h * (-wb.z * in.y + l.z), h * (wb.y * in.z - l.y)},
-                          {h * (wb.z * in.x - l.z), in.y, h * (-wb.x * in.z + l.x)},
-                          {h * (-wb.y * in.x + l.y), h * (wb.x * in.y - l.x), in.z}};
-  const Vec3 rhs = -h * Cross(wb, l);
-  const double det = j[0][0] * (j[1][1] * j[2][2] - j[1][2] * j[2][1]) -
-                     j[0][1] * (j[1][0] * j[2][2] - j[1][2] * j[2][0]) +
-                     j[0][2] * (j[1][0] * j[2][1] - j[1][1] * j[2][0]);
-  const double dx = (rhs.x * (j[1][1] * j[2][2] - j[1][2] * j[2][1]) -
-                     j[0][1] * (rhs.y * j[2][2] - j[1][2] * rhs.z) +
-                     j[0][2] * (rhs.y * j[2][1] - j[1][1] * rhs.z)) /
-                    det;
-  const double dy = (j[0][0] * (rhs.y * j[2][2] - j[1][2] * rhs.z) -
-                     rhs.x * (j[1][0] * j[2][2] - j[1][2] * j[2][0]) +
-                     j[0][2] * (j[1][0] * rhs.z - rhs.y * j[2][0])) /
-                    det;
-  const double dz = (j[0][0] * (j[1][1] * rhs.z - rhs.y * j[2][1]) -
-                     j[0][1] * (j[1][0] * rhs.z - rhs.y * j[2][0]) +
-                     rhs.x * (j[1][0] * j[2][1] - j[1][1] * j[2][0])) /
-                    det;
-  wb += Vec3{dx, dy, dz};
-  wb += h * Vec3{b.torque_body.x / in.x, b.torque_body.y / in.y, b.torque_body.z / in.z};
-  b.w = Rotate(b.q, wb);
+  Mat3 j;
+  j << in.x(), h * (-wb.z() * in.y() + l.z()), h * (wb.y() * in.z() - l.y()),  //
+      h * (wb.z() * in.x() - l.z()), in.y(), h * (-wb.x() * in.z() + l.x()),   //
+      h * (-wb.y() * in.x() + l.y()), h * (wb.x() * in.y() - l.x()), in.z();
+  wb += j.inverse() * (-h * wb.cross(l));
+  wb += h * b.torque_body.cwiseQuotient(in);
+  b.w = b.q * wb;
   b.p += h * b.v;
-  const Quat dq = Quat{0.0, b.w.x, b.w.y, b.w.z} * b.q;
-  b.q = Normalized({b.q.w + 0.5 * h * dq.w, b.q.x + 0.5 * h * dq.x, b.q.y + 0.5 * h * dq.y,
-                    b.q.z + 0.5 * h * dq.z});
+  const Quat dq = Quat(0.0, b.w.x(), b.w.y(), b.w.z()) * b.q;
+  b.q.coeffs() += 0.5 * h * dq.coeffs();
+  b.q.normalize();
 }
 
 struct RawContact {
@@ -197,16 +190,15 @@ OdeWorld::OdeWorld(double gravity_m_s2, int iterations, ContactParams contact, i
 
 OdeWorld::~OdeWorld() = default;
 
-int OdeWorld::AddBody(double mass_kg, Vec3 inertia, double radius_m, Vec3 p, Quat q) {
+int OdeWorld::AddBody(double mass_kg, const Vec3& inertia, double radius_m, const Vec3& p,
+                      const Quat& q) {
   const int index = static_cast<int>(impl_->bodies.size());
   dBodyID b = dBodyCreate(impl_->world);
   dMass m;
   dMassSetZero(&m);
-  dMassSetParameters(&m, mass_kg, 0, 0, 0, inertia.x, inertia.y, inertia.z, 0, 0, 0);
+  dMassSetParameters(&m, mass_kg, 0, 0, 0, inertia.x(), inertia.y(), inertia.z(), 0, 0, 0);
   dBodySetMass(b, &m);
-  dBodySetPosition(b, p.x, p.y, p.z);
-  const dQuaternion dq = {q.w, q.x, q.y, q.z};
-  dBodySetQuaternion(b, dq);
+  SetOdePose(b, p, q);
   dBodySetGyroscopicMode(b, 1);
   dGeomID g = dCreateSphere(impl_->uav_space, radius_m);
   dGeomSetBody(g, b);
@@ -216,7 +208,7 @@ int OdeWorld::AddBody(double mass_kg, Vec3 inertia, double radius_m, Vec3 p, Qua
   impl_->geoms.push_back(g);
   BodyData d;
   d.p = p;
-  d.q = Normalized(q);
+  d.q = q.normalized();
   d.mass = mass_kg;
   d.inertia = inertia;
   impl_->data.push_back(d);
@@ -300,17 +292,14 @@ void OdeWorld::SetState(int i, const BodyState& s) {
   BodyData& d = impl_->data[i];
   d.p = s.position_m;
   d.v = s.velocity_m_s;
-  d.q = Normalized(s.attitude);
+  d.q = s.attitude.normalized();
   d.w = s.angular_rate_rad_s;
-  dBodyID b = impl_->bodies[i];
-  dBodySetPosition(b, d.p.x, d.p.y, d.p.z);
-  const dQuaternion q = {d.q.w, d.q.x, d.q.y, d.q.z};
-  dBodySetQuaternion(b, q);
+  SetOdePose(impl_->bodies[i], d.p, d.q);
 }
 
-void OdeWorld::AddForces(int i, Vec3 fb, Vec3 tb, Vec3 fw) {
+void OdeWorld::AddForces(int i, const Vec3& fb, const Vec3& tb, const Vec3& fw) {
   BodyData& d = impl_->data[i];
-  d.force_world += Rotate(d.q, fb) + fw;
+  d.force_world += d.q * fb + fw;
   d.torque_body += tb;
 }
 
@@ -318,10 +307,10 @@ void OdeWorld::SetEnabled(int i, bool enabled) {
   BodyData& d = impl_->data[i];
   d.resting = !enabled;
   if (!enabled) {
-    d.v = {};
-    d.w = {};
-    d.force_world = {};
-    d.torque_body = {};
+    d.v.setZero();
+    d.w.setZero();
+    d.force_world.setZero();
+    d.torque_body.setZero();
   }
 }
 
@@ -364,11 +353,8 @@ const std::vector<Contact>& OdeWorld::Collide() {
     c.geom = r.geom;
     dJointID j = dJointCreateContact(im.world, im.contacts, &c);
     dJointAttach(j, r.b1, r.b2);
-    im.sorted.push_back({r.uav,
-                         static_cast<ObstacleKind>(r.kind),
-                         r.other,
-                         {r.geom.normal[0], r.geom.normal[1], r.geom.normal[2]},
-                         {r.geom.pos[0], r.geom.pos[1], r.geom.pos[2]}});
+    im.sorted.push_back({r.uav, static_cast<ObstacleKind>(r.kind), r.other, FromOde(r.geom.normal),
+                         FromOde(r.geom.pos)});
   }
   return im.sorted;
 }
@@ -385,23 +371,19 @@ void OdeWorld::Step(double dt_s) {
       // Hand the body to ODE for this step: state in, forces in.
       any_contact = true;
       dBodyEnable(b);
-      dBodySetPosition(b, d.p.x, d.p.y, d.p.z);
-      const dQuaternion q = {d.q.w, d.q.x, d.q.y, d.q.z};
-      dBodySetQuaternion(b, q);
-      dBodySetLinearVel(b, d.v.x, d.v.y, d.v.z);
-      dBodySetAngularVel(b, d.w.x, d.w.y, d.w.z);
-      dBodySetForce(b, d.force_world.x, d.force_world.y, d.force_world.z);
+      SetOdePose(b, d.p, d.q);
+      dBodySetLinearVel(b, d.v.x(), d.v.y(), d.v.z());
+      dBodySetAngularVel(b, d.w.x(), d.w.y(), d.w.z());
+      dBodySetForce(b, d.force_world.x(), d.force_world.y(), d.force_world.z());
       dBodySetTorque(b, 0, 0, 0);
-      dBodyAddRelTorque(b, d.torque_body.x, d.torque_body.y, d.torque_body.z);
+      dBodyAddRelTorque(b, d.torque_body.x(), d.torque_body.y(), d.torque_body.z());
     } else {
       if (dBodyIsEnabled(b)) dBodyDisable(b);
       IntegrateFree(d, im.gravity, dt_s);
-      dBodySetPosition(b, d.p.x, d.p.y, d.p.z);  // moves the geom for the next collision pass
-      const dQuaternion q = {d.q.w, d.q.x, d.q.y, d.q.z};
-      dBodySetQuaternion(b, q);
+      SetOdePose(b, d.p, d.q);  // moves the geom for the next collision pass
     }
-    d.force_world = {};
-    d.torque_body = {};
+    d.force_world.setZero();
+    d.torque_body.setZero();
   }
   if (any_contact) {
     // ODE's QuickStep shuffles constraints with a process-global generator; give
@@ -413,14 +395,10 @@ void OdeWorld::Step(double dt_s) {
       BodyData& d = im.data[i];
       if (d.resting || !d.contact) continue;
       dBodyID b = im.bodies[i];
-      const dReal* p = dBodyGetPosition(b);
-      const dReal* v = dBodyGetLinearVel(b);
-      const dReal* q = dBodyGetQuaternion(b);
-      const dReal* w = dBodyGetAngularVel(b);
-      d.p = {p[0], p[1], p[2]};
-      d.v = {v[0], v[1], v[2]};
-      d.q = {q[0], q[1], q[2], q[3]};
-      d.w = {w[0], w[1], w[2]};
+      d.p = FromOde(dBodyGetPosition(b));
+      d.v = FromOde(dBodyGetLinearVel(b));
+      d.q = QuatFromOde(dBodyGetQuaternion(b));
+      d.w = FromOde(dBodyGetAngularVel(b));
     }
   }
   dJointGroupEmpty(im.contacts);

@@ -6,18 +6,18 @@
 #include <memory>
 #include <vector>
 
+#include "swarmsim/core/vec.h"
 #include "swarmsim/engine/event.h"
-#include "swarmsim/engine/types.h"
 #include "swarmsim/engine/world_params.h"
 
 namespace swarmsim::engine {
 
 // Position, velocity and rates of one body, as ODE holds them.
 struct BodyState {
-  Vec3 position_m;          // ENU, m
-  Vec3 velocity_m_s;        // ENU, m/s
-  Quat attitude;            // body -> world
-  Vec3 angular_rate_rad_s;  // world frame, rad/s
+  Vec3 position_m = Vec3::Zero();          // ENU, m
+  Vec3 velocity_m_s = Vec3::Zero();        // ENU, m/s
+  Quat attitude = Quat::Identity();        // body -> world
+  Vec3 angular_rate_rad_s = Vec3::Zero();  // world frame, rad/s
 };
 
 // One UAV contact found by the collision pass (UAV always the first party).
@@ -25,8 +25,8 @@ struct Contact {
   int uav = 0;                                 // UAV index
   ObstacleKind kind = ObstacleKind::kTerrain;  // partner kind
   int other = -1;                              // partner UAV or building index, -1 for terrain
-  Vec3 normal;                                 // unit normal, direction that separates the UAV
-  Vec3 position_m;                             // contact point
+  Vec3 normal = Vec3::Zero();                  // unit normal, direction that separates the UAV
+  Vec3 position_m = Vec3::Zero();              // contact point
 };
 
 // Contact surface parameters.
@@ -45,7 +45,8 @@ class OdeWorld {
   OdeWorld& operator=(const OdeWorld&) = delete;
 
   // Adds a rigid body with a collision sphere; returns its index (0, 1, ...).
-  int AddBody(double mass_kg, Vec3 inertia_kg_m2, double radius_m, Vec3 position_m, Quat attitude);
+  int AddBody(double mass_kg, const Vec3& inertia_kg_m2, double radius_m, const Vec3& position_m,
+              const Quat& attitude);
   // Static geometry.
   void AddGroundPlane(double height_m);
   void AddHeightfield(const DemGrid& dem);
@@ -54,7 +55,8 @@ class OdeWorld {
   BodyState State(int body) const;
   void SetState(int body, const BodyState& state);
   // Accumulates force/torque in the body frame and force in the world frame for the next step.
-  void AddForces(int body, Vec3 force_body_n, Vec3 torque_body_nm, Vec3 force_world_n);
+  void AddForces(int body, const Vec3& force_body_n, const Vec3& torque_body_nm,
+                 const Vec3& force_world_n);
   void SetEnabled(int body, bool enabled);
   bool Enabled(int body) const;
 

@@ -24,9 +24,9 @@ void ProximityGrid::FindPairs(const std::vector<Vec3>& pts, const std::vector<st
   const double inv = 1.0 / d;
   for (int i = 0; i < static_cast<int>(pts.size()); ++i) {
     if (!active[i]) continue;
-    const auto cx = static_cast<std::int64_t>(std::floor(pts[i].x * inv));
-    const auto cy = static_cast<std::int64_t>(std::floor(pts[i].y * inv));
-    const auto cz = static_cast<std::int64_t>(std::floor(pts[i].z * inv));
+    const auto cx = static_cast<std::int64_t>(std::floor(pts[i].x() * inv));
+    const auto cy = static_cast<std::int64_t>(std::floor(pts[i].y() * inv));
+    const auto cz = static_cast<std::int64_t>(std::floor(pts[i].z() * inv));
     cells_.emplace_back(Key(cx, cy, cz), i);
   }
   std::sort(cells_.begin(), cells_.end());
@@ -69,7 +69,8 @@ void ProximityGrid::FindPairs(const std::vector<Vec3>& pts, const std::vector<st
           if (z > cz + 1) break;
           const int j = cells_[k].second;
           if (j <= i) continue;
-          const double ex = pts[j].x - pts[i].x, ey = pts[j].y - pts[i].y, ez = pts[j].z - pts[i].z;
+          const double ex = pts[j].x() - pts[i].x(), ey = pts[j].y() - pts[i].y(),
+                       ez = pts[j].z() - pts[i].z();
           const double r2 = ex * ex + ey * ey + ez * ez;
           if (r2 < d2) out.push_back({i, j, std::sqrt(r2)});
         }

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "swarmsim/engine/types.h"
+#include "swarmsim/core/vec.h"
 
 namespace swarmsim::engine {
 

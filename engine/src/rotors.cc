@@ -1,42 +1,12 @@
 // Rotor forces, motor lag and the saturating mixer.
 #include "rotors.h"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace swarmsim::engine {
-namespace {
-
-// Inverts a 4x4 matrix by Gauss-Jordan elimination with partial pivoting.
-bool Invert4(std::array<std::array<double, 4>, 4> a, std::array<std::array<double, 4>, 4>& inv) {
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) inv[i][j] = (i == j) ? 1.0 : 0.0;
-  for (int c = 0; c < 4; ++c) {
-    int p = c;
-    for (int r = c + 1; r < 4; ++r)
-      if (std::fabs(a[r][c]) > std::fabs(a[p][c])) p = r;
-    if (std::fabs(a[p][c]) < 1e-12) return false;
-    std::swap(a[p], a[c]);
-    std::swap(inv[p], inv[c]);
-    const double d = a[c][c];
-    for (int j = 0; j < 4; ++j) {
-      a[c][j] /= d;
-      inv[c][j] /= d;
-    }
-    for (int r = 0; r < 4; ++r) {
-      if (r == c) continue;
-      const double f = a[r][c];
-      for (int j = 0; j < 4; ++j) {
-        a[r][j] -= f * a[c][j];
-        inv[r][j] -= f * inv[c][j];
-      }
-    }
-  }
-  return true;
-}
-
-}  // namespace
 
 RotorModel MakeRotorModel(const VehicleParams& p, double dt_s) {
   RotorModel m;
@@ -54,29 +24,19 @@ RotorModel MakeRotorModel(const VehicleParams& p, double dt_s) {
   m.thrust_min_n = m.kf * m.w_idle * m.w_idle;
   m.thrust_max_n = m.kf * m.w_max * m.w_max;
   // Allocation A (4 x n): [thrust; roll; pitch; yaw] = A * rotor thrusts.
-  std::array<std::array<double, kMaxRotors>, 4> a{};
+  Eigen::Matrix<double, 4, Eigen::Dynamic, Eigen::ColMajor, 4, kMaxRotors> a(4, m.count);
   for (int i = 0; i < m.count; ++i) {
-    m.x_m[i] = p.rotors[i].position_m.x;
-    m.y_m[i] = p.rotors[i].position_m.y;
+    m.x_m[i] = p.rotors[i].position_m.x();
+    m.y_m[i] = p.rotors[i].position_m.y();
     m.spin[i] = p.rotors[i].spin >= 0 ? 1.0 : -1.0;
-    a[0][i] = 1.0;
-    a[1][i] = m.y_m[i];
-    a[2][i] = -m.x_m[i];
-    a[3][i] = -m.spin[i] * m.km;
+    a.col(i) << 1.0, m.y_m[i], -m.x_m[i], -m.spin[i] * m.km;
   }
-  std::array<std::array<double, 4>, 4> aat{}, inv{};
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c)
-      for (int i = 0; i < m.count; ++i) aat[r][c] += a[r][i] * a[c][i];
-  if (!Invert4(aat, inv))
+  // The mixer is the pseudo-inverse A^T (A A^T)^-1.
+  const Eigen::FullPivLU<Eigen::Matrix4d> aat(a * a.transpose());
+  if (aat.rank() < 4)
     throw std::invalid_argument(
         "vehicle.rotors: layout cannot produce independent roll, pitch, yaw");
-  for (int i = 0; i < m.count; ++i)
-    for (int c = 0; c < 4; ++c) {
-      double s = 0.0;
-      for (int r = 0; r < 4; ++r) s += a[r][i] * inv[r][c];
-      m.mix[i][c] = s;
-    }
+  m.mix.topRows(m.count) = a.transpose() * aat.inverse();
   return m;
 }
 
@@ -91,7 +51,7 @@ void StepMotors(const RotorModel& m, const double* w_cmd, RotorState& s) {
   }
 }
 
-RotorWrench ComputeRotorWrench(const RotorModel& m, const RotorState& s, Vec3 v_air) {
+RotorWrench ComputeRotorWrench(const RotorModel& m, const RotorState& s, const Vec3& v_air) {
   RotorWrench out;
   double thrust = 0.0, tx = 0.0, ty = 0.0, tz = 0.0, wsum = 0.0, power = 0.0;
   for (int i = 0; i < m.count; ++i) {
@@ -104,19 +64,20 @@ RotorWrench ComputeRotorWrench(const RotorModel& m, const RotorState& s, Vec3 v_
     wsum += w;
     power += m.km * f * w;
   }
-  out.force_body_n = {-m.rotor_drag * wsum * v_air.x, -m.rotor_drag * wsum * v_air.y, thrust};
-  out.torque_body_nm = {tx, ty, tz};
+  out.force_body_n =
+      Vec3(-m.rotor_drag * wsum * v_air.x(), -m.rotor_drag * wsum * v_air.y(), thrust);
+  out.torque_body_nm = Vec3(tx, ty, tz);
   out.shaft_power_w = power;
   return out;
 }
 
-void Mix(const RotorModel& m, double thrust_n, Vec3 torque, double* w_cmd) {
+void Mix(const RotorModel& m, double thrust_n, const Vec3& torque, double* w_cmd) {
   const int n = m.count;
   std::array<double, kMaxRotors> rp{}, yaw{}, att{};
   double rp_lo = 1e300, rp_hi = -1e300;
   for (int i = 0; i < n; ++i) {
-    rp[i] = m.mix[i][1] * torque.x + m.mix[i][2] * torque.y;
-    yaw[i] = m.mix[i][3] * torque.z;
+    rp[i] = m.mix(i, 1) * torque.x() + m.mix(i, 2) * torque.y();
+    yaw[i] = m.mix(i, 3) * torque.z();
     rp_lo = std::min(rp_lo, rp[i]);
     rp_hi = std::max(rp_hi, rp[i]);
   }

@@ -5,7 +5,6 @@
 #include <stdexcept>
 
 #include "swarm_impl.h"
-#include "vec_math.h"
 
 namespace swarmsim::engine {
 
@@ -38,7 +37,8 @@ Swarm::Impl::Impl(const EngineConfig& cfg, const std::vector<UavSpec>& specs, st
   ode = std::make_unique<OdeWorld>(
       config.gravity_m_s2, config.ode_iterations,
       ContactParams{config.world.contact_friction, config.world.contact_bounce,
-                    config.world.contact_rolling_m}, n);
+                    config.world.contact_rolling_m},
+      n);
   terrain = std::make_unique<Terrain>(config.world);
   if (config.world.dem.ncols > 0) {
     ode->AddHeightfield(config.world.dem);
@@ -58,8 +58,8 @@ Swarm::Impl::Impl(const EngineConfig& cfg, const std::vector<UavSpec>& specs, st
   gm_baro = MakeSmoothGaussMarkov(sp.baro_sigma_m, sp.baro_time_constant_s, smooth_s, sensor_dt_s);
   gm_vel = MakeGaussMarkov(sp.velocity_sigma_m_s, sp.velocity_time_constant_s, sensor_dt_s);
   const auto& w = config.wind;
-  mean_wind_m_s = {-w.mean_speed_m_s * std::sin(w.from_direction_rad),
-                   -w.mean_speed_m_s * std::cos(w.from_direction_rad), 0.0};
+  mean_wind_m_s = Vec3(-w.mean_speed_m_s * std::sin(w.from_direction_rad),
+                       -w.mean_speed_m_s * std::cos(w.from_direction_rad), 0.0);
   turb_sigma_h = w.turbulence_sigma_horizontal_m_s >= 0.0
                      ? w.turbulence_sigma_horizontal_m_s
                      : 0.1 * w.mean_speed_m_s / std::pow(0.204, 0.4);
@@ -82,22 +82,23 @@ Swarm::Impl::Impl(const EngineConfig& cfg, const std::vector<UavSpec>& specs, st
     SmoothGaussMarkovInit(gm_gnss_h, u.gnss_state[1], u.gnss_rng);
     SmoothGaussMarkovInit(gm_gnss_v, u.gnss_state[2], u.gnss_rng);
     SmoothGaussMarkovInit(gm_baro, u.baro_state, u.baro_rng);
-    u.gnss_next_m = {u.gnss_state[0].e2, u.gnss_state[1].e2, u.gnss_state[2].e2};
+    u.gnss_next_m = Vec3(u.gnss_state[0].e2, u.gnss_state[1].e2, u.gnss_state[2].e2);
     u.baro_next_m = u.baro_state.e2;
-    u.vel_next_m_s = {GaussMarkovInit(gm_vel, u.vel_rng), GaussMarkovInit(gm_vel, u.vel_rng),
-                      GaussMarkovInit(gm_vel, u.vel_rng)};
+    // One draw per axis, x first (the order of the stream).
+    for (int axis = 0; axis < 3; ++axis) u.vel_next_m_s[axis] = GaussMarkovInit(gm_vel, u.vel_rng);
     u.gnss_error_m = u.gnss_next_m;
     u.baro_error_m = u.baro_next_m;
     u.velocity_error_m_s = u.vel_next_m_s;
-    u.gust_m_s = {turb_sigma_h * u.wind_rng.Normal(), turb_sigma_h * u.wind_rng.Normal(),
-                  turb_sigma_v * u.wind_rng.Normal()};
+    for (int axis = 0; axis < 3; ++axis)
+      u.gust_m_s[axis] = (axis < 2 ? turb_sigma_h : turb_sigma_v) * u.wind_rng.Normal();
     // On the ground or a roof if z is at most 5 cm above resting height there.
-    const double rest_z = terrain->SurfaceBelowM(s.position_m.x, s.position_m.y, s.position_m.z) +
-                          vm.params.collision_radius_m;
+    const double rest_z =
+        terrain->SurfaceBelowM(s.position_m.x(), s.position_m.y(), s.position_m.z()) +
+        vm.params.collision_radius_m;
     Vec3 p = s.position_m;
-    const bool on_ground = p.z <= rest_z + 0.05;
-    if (on_ground) p.z = rest_z;
-    const Quat q = YawQuat(s.yaw_rad);
+    const bool on_ground = p.z() <= rest_z + 0.05;
+    if (on_ground) p.z() = rest_z;
+    const Quat q = YawRotation(s.yaw_rad);
     ode->AddBody(vm.params.mass_kg, vm.params.inertia_kg_m2, vm.params.collision_radius_m, p, q);
     u.truth = ode->State(i);
     u.ap.yaw_sp_rad = s.yaw_rad;
@@ -202,7 +203,7 @@ UavState Swarm::Impl::MakeTruth(int i) const {
   s.velocity_m_s = u.truth.velocity_m_s;
   s.attitude = u.truth.attitude;
   s.angular_rate_rad_s = u.rate_body_rad_s;
-  s.gnss_altitude_m = u.truth.position_m.z;
+  s.gnss_altitude_m = u.truth.position_m.z();
   s.gnss_fix = true;
   s.battery_voltage_v = battery->TerminalVoltage(i);
   s.battery_soc = battery->Soc(i);
@@ -218,7 +219,7 @@ UavState Swarm::Impl::MakeEstimate(int i) const {
   UavState s = MakeTruth(i);
   s.position_m = u.est_position_m;
   s.velocity_m_s = u.est_velocity_m_s;
-  s.gnss_altitude_m = u.gnss_fix ? u.truth.position_m.z + u.gnss_error_m.z : u.last_fix_m.z;
+  s.gnss_altitude_m = u.gnss_fix ? u.truth.position_m.z() + u.gnss_error_m.z() : u.last_fix_m.z();
   s.gnss_fix = u.gnss_fix;
   return s;
 }

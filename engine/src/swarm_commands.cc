@@ -4,7 +4,6 @@
 #include <string>
 
 #include "swarm_impl.h"
-#include "vec_math.h"
 
 namespace swarmsim::engine {
 
@@ -15,7 +14,6 @@ std::string Num(double v) {
   if (!s.empty() && s.back() == '.') s.pop_back();
   return s;
 }
-bool Finite(Vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 }  // namespace
 
 CommandResult Swarm::Impl::Apply(std::string_view module, UavIndex i, const Command& c) {
@@ -72,7 +70,7 @@ CommandResult Swarm::Impl::Apply(std::string_view module, UavIndex i, const Comm
       if (!u.armed) return reject(RejectReason::kNotArmed, "goto: not armed");
       if (!airborne)
         return reject(RejectReason::kNotAirborne, "goto: on the ground; take off first");
-      if (!Finite(c.target_m))
+      if (!c.target_m.allFinite())
         return reject(RejectReason::kInvalidArgument, "goto: target_m must be finite");
       if (!(c.speed_m_s > 0.0) || c.speed_m_s > ap.max_horizontal_speed_m_s)
         return reject(RejectReason::kInvalidArgument, "goto: speed_m_s " + Num(c.speed_m_s) +
@@ -83,8 +81,9 @@ CommandResult Swarm::Impl::Apply(std::string_view module, UavIndex i, const Comm
       if (!u.armed) return reject(RejectReason::kNotArmed, "velocity: not armed");
       if (!airborne)
         return reject(RejectReason::kNotAirborne, "velocity: on the ground; take off first");
-      if (!Finite(c.velocity_m_s) || NormXy(c.velocity_m_s) > ap.max_horizontal_speed_m_s ||
-          c.velocity_m_s.z > ap.max_climb_rate_m_s || -c.velocity_m_s.z > ap.max_descent_rate_m_s)
+      if (!c.velocity_m_s.allFinite() || NormXy(c.velocity_m_s) > ap.max_horizontal_speed_m_s ||
+          c.velocity_m_s.z() > ap.max_climb_rate_m_s ||
+          -c.velocity_m_s.z() > ap.max_descent_rate_m_s)
         return reject(RejectReason::kInvalidArgument,
                       "velocity: allowed |v_xy| <= " + Num(ap.max_horizontal_speed_m_s) + ", -" +
                           Num(ap.max_descent_rate_m_s) +
@@ -129,10 +128,10 @@ CommandResult Swarm::Impl::Apply(std::string_view module, UavIndex i, const Comm
       u.touched_down = false;
       ResetCarrot(Nav(u), u.ap);  // climb from where the UAV believes it is
       const Vec3 nav_p = Nav(u).position_m;
-      const double surface = terrain->SurfaceBelowM(p.x, p.y, p.z);  // ground or roof under it
-      const double target_z = nav_p.z - (p.z - surface) + c.altitude_m;
-      StartPath(vm.autopilot, {nav_p.x, nav_p.y, target_z}, ap.max_climb_rate_m_s, u.ap);
-      u.goto_target_m = {nav_p.x, nav_p.y, target_z};
+      const double surface = terrain->SurfaceBelowM(p.x(), p.y(), p.z());  // ground or roof
+      const Vec3 target(nav_p.x(), nav_p.y(), nav_p.z() - (p.z() - surface) + c.altitude_m);
+      StartPath(vm.autopilot, target, ap.max_climb_rate_m_s, u.ap);
+      u.goto_target_m = target;
       u.mode = FlightMode::kTakeoff;
       break;
     }
@@ -151,12 +150,12 @@ CommandResult Swarm::Impl::Apply(std::string_view module, UavIndex i, const Comm
       CompleteCommand(i, u);
       break;
     case CommandType::kHold:
-      StartVelocity({}, u.ap);
+      StartVelocity(Vec3::Zero(), u.ap);
       u.mode = FlightMode::kHold;
       CompleteCommand(i, u);
       break;
     case CommandType::kLand:
-      StartVelocity({0.0, 0.0, -ap.max_descent_rate_m_s}, u.ap);
+      StartVelocity(Vec3(0.0, 0.0, -ap.max_descent_rate_m_s), u.ap);
       u.mode = FlightMode::kLand;
       u.touched_down = false;
       break;
@@ -171,13 +170,13 @@ void Swarm::Impl::UpdateMode(int i, Uav& u) {
   switch (u.mode) {
     case FlightMode::kTakeoff:
       if (PathDone(u.ap) &&
-          std::fabs(nav.position_m.z - u.goto_target_m.z) < ap.takeoff_tolerance_m) {
+          std::fabs(nav.position_m.z() - u.goto_target_m.z()) < ap.takeoff_tolerance_m) {
         u.mode = FlightMode::kHold;
         if (u.has_command) CompleteCommand(i, u);
       }
       break;
     case FlightMode::kGoto:
-      if (PathDone(u.ap) && Norm(nav.position_m - u.goto_target_m) < ap.waypoint_radius_m) {
+      if (PathDone(u.ap) && (nav.position_m - u.goto_target_m).norm() < ap.waypoint_radius_m) {
         u.mode = FlightMode::kHold;
         ++u.goto_arrivals;
         ++u.module_arrivals[u.goto_module];
@@ -197,11 +196,12 @@ void Swarm::Impl::UpdateMode(int i, Uav& u) {
         break;
       }
       const VehicleModel& vm = vehicles[u.vehicle];
-      const Vec3 p = u.truth.position_m;  // downward rangefinder: ground or roof
-      const double agl = p.z - vm.params.collision_radius_m - terrain->SurfaceBelowM(p.x, p.y, p.z);
+      const Vec3& p = u.truth.position_m;  // downward rangefinder: ground or roof
+      const double agl =
+          p.z() - vm.params.collision_radius_m - terrain->SurfaceBelowM(p.x(), p.y(), p.z());
       const double vz =
           agl > ap.land_final_altitude_m ? -ap.max_descent_rate_m_s : -ap.land_final_speed_m_s;
-      StartVelocity({0.0, 0.0, vz}, u.ap);
+      StartVelocity(Vec3(0.0, 0.0, vz), u.ap);
       break;
     }
     default:
@@ -267,7 +267,7 @@ void Swarm::Impl::FireDueFaults() {
           const int index = any_module ? u.goto_count : count_in(u.module_gotos);
           due = u.goto_active && (any_module || u.goto_module == f.goto_module) &&
                 (f.goto_index <= 0 || index == f.goto_index) &&
-                Norm(u.truth.position_m - u.goto_target_m) <= f.distance_m;
+                (u.truth.position_m - u.goto_target_m).norm() <= f.distance_m;
         } else {  // on arrival: when the autopilot completes the go-to (N-th, or any)
           due = (any_module ? u.goto_arrivals : count_in(u.module_arrivals)) >=
                 std::max(1, f.goto_index);
@@ -275,7 +275,7 @@ void Swarm::Impl::FireDueFaults() {
         break;
       }
       case FaultTrigger::kNearPosition:
-        due = Norm(u.truth.position_m - f.position_m) <= f.distance_m;
+        due = (u.truth.position_m - f.position_m).norm() <= f.distance_m;
         break;
     }
     if (due) {
@@ -310,7 +310,7 @@ void Swarm::Impl::FireFault(const Fault& f) {
         AbortCommand(f.uav, u, "gnss lost: failsafe land");
         u.mode = FlightMode::kLand;
         u.touched_down = false;
-        StartVelocity({0.0, 0.0, -config.autopilot.max_descent_rate_m_s}, u.ap);
+        StartVelocity(Vec3(0.0, 0.0, -config.autopilot.max_descent_rate_m_s), u.ap);
       }
       break;
   }

@@ -43,32 +43,33 @@ struct Uav {
   bool has_command = false;
   std::uint64_t command_id = 0;
   CommandType command = CommandType::kHold;
-  Vec3 goto_target_m;
+  Vec3 goto_target_m = Vec3::Zero();
   bool goto_active = false;
-  int goto_count = 0;     // go-to commands accepted so far (fault trigger goto_index)
-  int goto_arrivals = 0;  // go-to commands completed so far (fault trigger at 0 m)
-  std::string goto_module;                     // module that issued the active (or last) go-to
+  int goto_count = 0;       // go-to commands accepted so far (fault trigger goto_index)
+  int goto_arrivals = 0;    // go-to commands completed so far (fault trigger at 0 m)
+  std::string goto_module;  // module that issued the active (or last) go-to
   std::map<std::string, int> module_gotos;     // go-tos accepted per issuing module
   std::map<std::string, int> module_arrivals;  // go-tos completed, per issuing module
   // Truth (cached from ODE at the start of each tick).
   BodyState truth;
-  Vec3 rate_body_rad_s;
+  Vec3 rate_body_rad_s = Vec3::Zero();
   // Control.
   AutopilotState ap;
   RotorState rotor_state;
   double electrical_power_w = 0.0;
   // Sensors and wind.
   Rng gnss_rng, baro_rng, vel_rng, wind_rng;
-  Vec3 gnss_error_m, velocity_error_m_s;  // interpolated errors used this tick
+  Vec3 gnss_error_m = Vec3::Zero(), velocity_error_m_s = Vec3::Zero();  // interpolated, this tick
   double baro_error_m = 0.0;
-  Vec3 gnss_prev_m, gnss_next_m, vel_prev_m_s, vel_next_m_s;  // sensor-rate samples
-  SmoothGaussMarkovState gnss_state[3], baro_state;           // smoothed GM states
+  Vec3 gnss_prev_m = Vec3::Zero(), gnss_next_m = Vec3::Zero();  // sensor-rate samples
+  Vec3 vel_prev_m_s = Vec3::Zero(), vel_next_m_s = Vec3::Zero();
+  SmoothGaussMarkovState gnss_state[3], baro_state;  // smoothed GM states
   double baro_prev_m = 0.0, baro_next_m = 0.0;
   double energy_accum_j = 0.0;  // electrical energy since the last battery update
   bool gnss_fix = true;
-  Vec3 last_fix_m;
-  Vec3 gust_m_s;
-  Vec3 est_position_m, est_velocity_m_s;  // estimate, refreshed every tick
+  Vec3 last_fix_m = Vec3::Zero();
+  Vec3 gust_m_s = Vec3::Zero();
+  Vec3 est_position_m = Vec3::Zero(), est_velocity_m_s = Vec3::Zero();  // estimate, every tick
   // Contacts of the previous tick: keys (kind << 24 | other+1), sorted.
   std::vector<std::uint32_t> contacts, new_contacts;
   // Metrics.
@@ -99,7 +100,7 @@ struct Swarm::Impl {
   std::unique_ptr<Terrain> terrain;
   SmoothGaussMarkovModel gm_gnss_h, gm_gnss_v, gm_baro;
   GaussMarkovModel gm_vel;
-  Vec3 mean_wind_m_s;
+  Vec3 mean_wind_m_s = Vec3::Zero();
   double turb_sigma_h = 0.0, turb_sigma_v = 0.0;
   std::vector<PendingFault> faults;
   std::vector<Event> events;

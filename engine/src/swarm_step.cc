@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "swarm_impl.h"
-#include "vec_math.h"
 
 namespace swarmsim::engine {
 
@@ -25,8 +24,8 @@ void Swarm::Impl::Tick() {
     if (ode->Enabled(i)) {
       const Vec3 before = u.truth.position_m;
       u.truth = ode->State(i);
-      u.rate_body_rad_s = RotateInverse(u.truth.attitude, u.truth.angular_rate_rad_s);
-      u.metrics.distance_flown_m += Norm(u.truth.position_m - before);
+      u.rate_body_rad_s = u.truth.attitude.conjugate() * u.truth.angular_rate_rad_s;
+      u.metrics.distance_flown_m += (u.truth.position_m - before).norm();
     }
     UpdateSensorsAndWind(i, u);
   }
@@ -42,40 +41,37 @@ void Swarm::Impl::Tick() {
 }
 
 void Swarm::Impl::UpdateSensorsAndWind(int /*i*/, Uav& u) {
-  const Vec3 p = u.truth.position_m;
+  const Vec3& p = u.truth.position_m;
   // Sensor errors: Gauss-Markov samples at the sensor rate, interpolated per tick.
   const int phase = static_cast<int>(tick % sensor_every_ticks);
   if (phase == 0) {
     u.gnss_prev_m = u.gnss_next_m;
     u.baro_prev_m = u.baro_next_m;
     u.vel_prev_m_s = u.vel_next_m_s;
-    u.gnss_next_m.x = SmoothGaussMarkovStep(gm_gnss_h, u.gnss_state[0], u.gnss_rng);
-    u.gnss_next_m.y = SmoothGaussMarkovStep(gm_gnss_h, u.gnss_state[1], u.gnss_rng);
-    u.gnss_next_m.z = SmoothGaussMarkovStep(gm_gnss_v, u.gnss_state[2], u.gnss_rng);
+    u.gnss_next_m.x() = SmoothGaussMarkovStep(gm_gnss_h, u.gnss_state[0], u.gnss_rng);
+    u.gnss_next_m.y() = SmoothGaussMarkovStep(gm_gnss_h, u.gnss_state[1], u.gnss_rng);
+    u.gnss_next_m.z() = SmoothGaussMarkovStep(gm_gnss_v, u.gnss_state[2], u.gnss_rng);
     u.baro_next_m = SmoothGaussMarkovStep(gm_baro, u.baro_state, u.baro_rng);
-    u.vel_next_m_s.x = GaussMarkovStep(gm_vel, u.vel_next_m_s.x, u.vel_rng);
-    u.vel_next_m_s.y = GaussMarkovStep(gm_vel, u.vel_next_m_s.y, u.vel_rng);
-    u.vel_next_m_s.z = GaussMarkovStep(gm_vel, u.vel_next_m_s.z, u.vel_rng);
+    for (int axis = 0; axis < 3; ++axis)
+      u.vel_next_m_s[axis] = GaussMarkovStep(gm_vel, u.vel_next_m_s[axis], u.vel_rng);
   }
   const double f = static_cast<double>(phase) / sensor_every_ticks;
   u.gnss_error_m = u.gnss_prev_m + f * (u.gnss_next_m - u.gnss_prev_m);
   u.baro_error_m = u.baro_prev_m + f * (u.baro_next_m - u.baro_prev_m);
   u.velocity_error_m_s = u.vel_prev_m_s + f * (u.vel_next_m_s - u.vel_prev_m_s);
-  if (u.gnss_fix) {
-    u.last_fix_m = {p.x + u.gnss_error_m.x, p.y + u.gnss_error_m.y, p.z + u.gnss_error_m.z};
-  }
-  u.est_position_m = {u.last_fix_m.x, u.last_fix_m.y, p.z + u.baro_error_m};
+  if (u.gnss_fix) u.last_fix_m = p + u.gnss_error_m;
+  u.est_position_m = Vec3(u.last_fix_m.x(), u.last_fix_m.y(), p.z() + u.baro_error_m);
   u.est_velocity_m_s = u.truth.velocity_m_s + u.velocity_error_m_s;
   // Turbulence: first-order Dryden form, correlation length L at airspeed V.
   if ((turb_sigma_h > 0.0 || turb_sigma_v > 0.0) && tick % wind_every_ticks == 0) {
-    const double airspeed = std::max(1.0, Norm(u.truth.velocity_m_s - mean_wind_m_s));
+    const double airspeed = std::max(1.0, (u.truth.velocity_m_s - mean_wind_m_s).norm());
     const double ah = std::exp(-airspeed * wind_dt_s / config.wind.length_horizontal_m);
     const double av = std::exp(-airspeed * wind_dt_s / config.wind.length_vertical_m);
     const double gh = turb_sigma_h * std::sqrt(1.0 - ah * ah);
     const double gv = turb_sigma_v * std::sqrt(1.0 - av * av);
-    u.gust_m_s.x = ah * u.gust_m_s.x + gh * u.wind_rng.Normal();
-    u.gust_m_s.y = ah * u.gust_m_s.y + gh * u.wind_rng.Normal();
-    u.gust_m_s.z = av * u.gust_m_s.z + gv * u.wind_rng.Normal();
+    u.gust_m_s.x() = ah * u.gust_m_s.x() + gh * u.wind_rng.Normal();
+    u.gust_m_s.y() = ah * u.gust_m_s.y() + gh * u.wind_rng.Normal();
+    u.gust_m_s.z() = av * u.gust_m_s.z() + gv * u.wind_rng.Normal();
   }
 }
 
@@ -101,8 +97,8 @@ void Swarm::Impl::ControlAndForces(int i, Uav& u) {
   if (ode->Enabled(i)) {
     const Vec3 v_air = u.truth.velocity_m_s - (mean_wind_m_s + u.gust_m_s);
     const RotorWrench wr =
-        ComputeRotorWrench(rm, u.rotor_state, RotateInverse(u.truth.attitude, v_air));
-    const Vec3 drag = (-vm.autopilot.drag_quadratic_n_s2_m2 * Norm(v_air)) * v_air;
+        ComputeRotorWrench(rm, u.rotor_state, u.truth.attitude.conjugate() * v_air);
+    const Vec3 drag = (-vm.autopilot.drag_quadratic_n_s2_m2 * v_air.norm()) * v_air;
     ode->AddForces(i, wr.force_body_n, wr.torque_body_nm, drag);
     shaft_w = wr.shaft_power_w;
   } else {
@@ -135,12 +131,12 @@ void Swarm::Impl::HandleContacts(const std::vector<Contact>& contacts) {
     if (is_new) {
       Vec3 v_rel = ua.truth.velocity_m_s;
       if (pair) v_rel -= uavs[c.other].truth.velocity_m_s;
-      const double speed = std::max(0.0, -Dot(v_rel, c.normal));
+      const double speed = std::max(0.0, -v_rel.dot(c.normal));
       const bool gentle = speed <= crash;
       // A touchdown is a gentle landing-mode contact with ground or a roof from above.
       constexpr double kMinUpNormal = 0.7;  // contact normal within ~45 deg of vertical
       if (!pair && ua.mode == FlightMode::kLand && !ua.failed && gentle &&
-          c.normal.z > kMinUpNormal) {
+          c.normal.z() > kMinUpNormal) {
         if (ua.touched_down) {  // a small bounce before the auto-disarm: same touchdown
           k = end;
           continue;
@@ -197,7 +193,7 @@ void Swarm::Impl::HandleContacts(const std::vector<Contact>& contacts) {
       if (IsStaticKey(key)) u.in_terrain_contact = true;
     // Wreckage and unpowered parked bodies come to rest: freeze them.
     if ((u.failed || (u.landed && !u.armed)) && u.in_terrain_contact && ode->Enabled(i) &&
-        Norm(u.truth.velocity_m_s) < 0.2 && Norm(u.truth.angular_rate_rad_s) < 0.5) {
+        u.truth.velocity_m_s.norm() < 0.2 && u.truth.angular_rate_rad_s.norm() < 0.5) {
       ode->SetEnabled(i, false);
       u.truth = ode->State(i);
       u.landed = true;

@@ -48,9 +48,9 @@ void ValidateConfig(const EngineConfig& c, const std::vector<UavSpec>& specs) {
     const auto& v = c.vehicles[i];
     const std::string p = "engine.vehicles[" + std::to_string(i) + "].";
     k.Positive(p + "mass_kg", v.mass_kg);
-    k.Positive(p + "inertia_kg_m2.x", v.inertia_kg_m2.x);
-    k.Positive(p + "inertia_kg_m2.y", v.inertia_kg_m2.y);
-    k.Positive(p + "inertia_kg_m2.z", v.inertia_kg_m2.z);
+    k.Positive(p + "inertia_kg_m2.x", v.inertia_kg_m2.x());
+    k.Positive(p + "inertia_kg_m2.y", v.inertia_kg_m2.y());
+    k.Positive(p + "inertia_kg_m2.z", v.inertia_kg_m2.z());
     k.Range(p + "rotors (count)", static_cast<double>(v.rotors.size()), 4, kMaxRotors);
     k.Positive(p + "thrust_coefficient_n_s2", v.thrust_coefficient_n_s2);
     k.Positive(p + "moment_constant_m", v.moment_constant_m);
@@ -126,9 +126,9 @@ void ValidateConfig(const EngineConfig& c, const std::vector<UavSpec>& specs) {
   }
   for (std::size_t i = 0; i < specs.size(); ++i) {
     const std::string p = "uavs[" + std::to_string(i) + "].";
-    k.Finite(p + "position_m.x", specs[i].position_m.x);
-    k.Finite(p + "position_m.y", specs[i].position_m.y);
-    k.Finite(p + "position_m.z", specs[i].position_m.z);
+    k.Finite(p + "position_m.x", specs[i].position_m.x());
+    k.Finite(p + "position_m.y", specs[i].position_m.y());
+    k.Finite(p + "position_m.z", specs[i].position_m.z());
     k.Range(p + "vehicle", specs[i].vehicle, 0, static_cast<double>(c.vehicles.size()) - 1);
   }
   for (std::size_t i = 0; i < c.faults.size(); ++i) {

@@ -7,7 +7,6 @@
 
 #include "swarm_impl.h"
 #include "test_util.h"
-#include "vec_math.h"
 
 namespace swarmsim::engine {
 namespace {
@@ -27,13 +26,13 @@ TEST(Guidance, PathProfileRespectsSpeedAndAccelerationAndStopsAtTheEnd) {
   while (!PathDone(s) && steps < 10000) {
     nav.position_m = s.sp.p_m;  // perfect tracking
     UpdateGuidance(m, nav, s);
-    v_max = std::max(v_max, Norm(s.sp.v_m_s));
-    a_max = std::max(a_max, Norm(s.sp.a_m_s2));
+    v_max = std::max(v_max, s.sp.v_m_s.norm());
+    a_max = std::max(a_max, s.sp.a_m_s2.norm());
     ++steps;
   }
   EXPECT_TRUE(PathDone(s));
-  EXPECT_NEAR(s.sp.p_m.x, 60.0, 1e-9);
-  EXPECT_EQ(Norm(s.sp.v_m_s), 0.0);
+  EXPECT_NEAR(s.sp.p_m.x(), 60.0, 1e-9);
+  EXPECT_EQ(s.sp.v_m_s.norm(), 0.0);
   EXPECT_NEAR(v_max, 12.0, 1e-9);
   EXPECT_LE(a_max, 2.5 * 1.05);
   // Trapezoid: 60 m at 12 m/s with 2.5 m/s^2 takes 60/12 + 12/2.5 = 9.8 s.
@@ -59,7 +58,7 @@ TEST(Controller, HoverAtTheSetPointNeedsWeightAndNoTorque) {
   UpdatePositionLoop(m, nav, s);
   const ControlOutput out = UpdateAttitudeLoop(m, nav, s);
   EXPECT_NEAR(out.thrust_n, 1.5 * 9.80665, 1e-9);
-  EXPECT_NEAR(Norm(out.torque_body_nm), 0.0, 1e-12);
+  EXPECT_NEAR(out.torque_body_nm.norm(), 0.0, 1e-12);
 }
 
 TEST(Controller, TiltIsLimited) {
@@ -67,14 +66,14 @@ TEST(Controller, TiltIsLimited) {
   AutopilotState s;
   NavState nav;
   ResetCarrot(nav, s);
-  s.sp.p_m = {1000, 0, 0};  // huge error
+  s.sp.p_m = Vec3(1000, 0, 0);  // huge error
   UpdatePositionLoop(m, nav, s);
   const Vec3 f = s.thrust_vector_n;
-  EXPECT_NEAR(std::atan2(NormXy(f), f.z), AutopilotParams{}.max_tilt_rad, 1e-9);
+  EXPECT_NEAR(std::atan2(NormXy(f), f.z()), AutopilotParams{}.max_tilt_rad, 1e-9);
   const ControlOutput out = UpdateAttitudeLoop(m, nav, s);
-  EXPECT_LT(out.torque_body_nm.y, 0.0 + 1e9);  // finite
-  EXPECT_TRUE(std::isfinite(out.torque_body_nm.y));
-  EXPECT_GT(std::fabs(out.torque_body_nm.y), 0.01);  // pitches towards +x
+  EXPECT_LT(out.torque_body_nm.y(), 0.0 + 1e9);  // finite
+  EXPECT_TRUE(std::isfinite(out.torque_body_nm.y()));
+  EXPECT_GT(std::fabs(out.torque_body_nm.y()), 0.01);  // pitches towards +x
 }
 
 TEST(Validation, RejectsBadConfigWithKeyAndAllowedRange) {

@@ -20,19 +20,19 @@ struct Hash {
     for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ULL;
   }
   void Double(double v) { Bytes(&v, sizeof v); }
-  void Vec(Vec3 v) {
-    Double(v.x);
-    Double(v.y);
-    Double(v.z);
+  void Vec(const Vec3& v) {
+    Double(v.x());
+    Double(v.y());
+    Double(v.z());
   }
   void State(const UavState& s) {
     Bytes(&s.t_ns, sizeof s.t_ns);
     Vec(s.position_m);
     Vec(s.velocity_m_s);
-    Double(s.attitude.w);
-    Double(s.attitude.x);
-    Double(s.attitude.y);
-    Double(s.attitude.z);
+    Double(s.attitude.w());
+    Double(s.attitude.x());
+    Double(s.attitude.y());
+    Double(s.attitude.z());
     Vec(s.angular_rate_rad_s);
     Double(s.battery_voltage_v);
     Double(s.energy_used_wh);

@@ -100,7 +100,7 @@ TEST(Faults, GnssLossTriggersAFailsafeLanding) {
   EXPECT_FALSE(s.Estimate(0).gnss_fix);
   EXPECT_FALSE(s.Truth(0).armed);
   EXPECT_TRUE(s.Truth(0).landed);
-  EXPECT_LT(std::hypot(s.Truth(0).position_m.x, s.Truth(0).position_m.y),
+  EXPECT_LT(std::hypot(s.Truth(0).position_m.x(), s.Truth(0).position_m.y()),
             3.0);  // no position hold, little drift
 }
 
@@ -186,9 +186,9 @@ TEST(Faults, AFallingUavDriftsDownwind) {
     const Event* crash = Find(ev, EventType::kCrash);
     ASSERT_NE(crash, nullptr);
     std::printf("fall from 50 m in 10 m/s wind from %.2f rad: hit ground at (%.2f, %.2f)\n",
-                from_rad, crash->position_m.x, crash->position_m.y);
-    const double downwind = from_rad == 0.0 ? -crash->position_m.y : -crash->position_m.x;
-    const double cross = from_rad == 0.0 ? crash->position_m.x : crash->position_m.y;
+                from_rad, crash->position_m.x(), crash->position_m.y());
+    const double downwind = from_rad == 0.0 ? -crash->position_m.y() : -crash->position_m.x();
+    const double cross = from_rad == 0.0 ? crash->position_m.x() : crash->position_m.y();
     EXPECT_GT(downwind, 2.0);
     EXPECT_LT(std::fabs(cross), 0.5 * downwind);
   }
@@ -199,7 +199,7 @@ TEST(Faults, NearPositionTriggerAndInvalidFaults) {
   Fault f;
   f.type = FaultType::kGnssLoss;
   f.trigger = FaultTrigger::kNearPosition;
-  f.position_m = {50, 0, 20};
+  f.position_m = Vec3(50, 0, 20);
   f.distance_m = 10.0;
   s.InjectFault(f);
   ASSERT_TRUE(s.ApplyCommand("test", 0, Goto({100, 0, 20}, 5.0, 9)).accepted);
@@ -207,7 +207,7 @@ TEST(Faults, NearPositionTriggerAndInvalidFaults) {
   const Event* fault = Find(ev, EventType::kFault);
   ASSERT_NE(fault, nullptr);
   EXPECT_EQ(fault->fault, FaultType::kGnssLoss);
-  EXPECT_NEAR(fault->position_m.x, 40.0, 0.1);
+  EXPECT_NEAR(fault->position_m.x(), 40.0, 0.1);
   const Event* aborted = Find(ev, EventType::kCommandAborted);
   ASSERT_NE(aborted, nullptr);
   EXPECT_EQ(aborted->command_id, 9u);

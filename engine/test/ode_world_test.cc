@@ -10,30 +10,29 @@
 #include <fstream>
 
 #include "terrain.h"
-#include "vec_math.h"
 
 namespace swarmsim::engine {
 namespace {
 
 constexpr double kDt = 0.004;
-const Vec3 kInertia{0.029, 0.029, 0.055};
+const Vec3 kInertia(0.029, 0.029, 0.055);
 
 Vec3 AngularMomentumWorld(const BodyState& s) {
-  const Vec3 wb = RotateInverse(s.attitude, s.angular_rate_rad_s);
-  return Rotate(s.attitude, Hadamard(kInertia, wb));
+  const Vec3 wb = s.attitude.conjugate() * s.angular_rate_rad_s;
+  return s.attitude * kInertia.cwiseProduct(wb);
 }
 
 double RotationalEnergy(const BodyState& s) {
-  const Vec3 wb = RotateInverse(s.attitude, s.angular_rate_rad_s);
-  return 0.5 * Dot(wb, Hadamard(kInertia, wb));
+  const Vec3 wb = s.attitude.conjugate() * s.angular_rate_rad_s;
+  return 0.5 * wb.dot(kInertia.cwiseProduct(wb));
 }
 
 TEST(OdeWorld, FreeBodyConservesMomentumAndEnergyWithoutGravity) {
   OdeWorld w(0.0, 10, {}, 1);
-  w.AddBody(1.5, kInertia, 0.25, {0, 0, 100}, {});
+  w.AddBody(1.5, kInertia, 0.25, {0, 0, 100}, Quat::Identity());
   BodyState s = w.State(0);
-  s.velocity_m_s = {1.0, -2.0, 0.5};
-  s.angular_rate_rad_s = {0.3, 2.0, 0.7};  // spin mostly about an unstable axis: tumbles
+  s.velocity_m_s = Vec3(1.0, -2.0, 0.5);
+  s.angular_rate_rad_s = Vec3(0.3, 2.0, 0.7);  // spin mostly about an unstable axis: tumbles
   w.SetState(0, s);
   const Vec3 l0 = AngularMomentumWorld(w.State(0));
   const double e0 = RotationalEnergy(w.State(0));
@@ -41,13 +40,13 @@ TEST(OdeWorld, FreeBodyConservesMomentumAndEnergyWithoutGravity) {
   for (int k = 0; k < 2500; ++k) {  // 10 s
     w.Step(kDt);
     const BodyState b = w.State(0);
-    ASSERT_EQ(b.velocity_m_s.x, 1.0);  // no force: linear momentum exactly constant
-    ASSERT_EQ(b.velocity_m_s.y, -2.0);
-    worst_l = std::max(worst_l, Norm(AngularMomentumWorld(b) - l0) / Norm(l0));
+    ASSERT_EQ(b.velocity_m_s.x(), 1.0);  // no force: linear momentum exactly constant
+    ASSERT_EQ(b.velocity_m_s.y(), -2.0);
+    worst_l = std::max(worst_l, (AngularMomentumWorld(b) - l0).norm() / (l0).norm());
     worst_e = std::max(worst_e, std::fabs(RotationalEnergy(b) - e0) / e0);
   }
   std::printf("free tumbling body 10 s: max |dL|/|L| %.4g, max |dE|/E %.4g\n", worst_l, worst_e);
-  EXPECT_NEAR(w.State(0).position_m.x, 10.0, 1e-9);
+  EXPECT_NEAR(w.State(0).position_m.x(), 10.0, 1e-9);
   EXPECT_LT(worst_l, 0.01);
   EXPECT_LT(worst_e, 0.02);
 }
@@ -56,17 +55,17 @@ TEST(OdeWorld, FreeBodyConservesMomentumAndEnergyWithoutGravity) {
 // integrator and ODE's dWorldQuickStep, same force, torque and initial spin.
 double OwnVersusOde(double dt, double* dp) {
   OdeWorld ours(9.80665, 10, {}, 1);
-  ours.AddBody(1.5, kInertia, 0.25, {0, 0, 100}, {});
+  ours.AddBody(1.5, kInertia, 0.25, {0, 0, 100}, Quat::Identity());
   BodyState s0 = ours.State(0);
-  s0.velocity_m_s = {3, 1, -2};
-  s0.angular_rate_rad_s = {0.5, 1.5, -0.8};
+  s0.velocity_m_s = Vec3(3, 1, -2);
+  s0.angular_rate_rad_s = Vec3(0.5, 1.5, -0.8);
   ours.SetState(0, s0);
   dWorldID w = dWorldCreate();
   dWorldSetGravity(w, 0, 0, -9.80665);
   dBodyID b = dBodyCreate(w);
   dMass m;
   dMassSetZero(&m);
-  dMassSetParameters(&m, 1.5, 0, 0, 0, kInertia.x, kInertia.y, kInertia.z, 0, 0, 0);
+  dMassSetParameters(&m, 1.5, 0, 0, 0, kInertia.x(), kInertia.y(), kInertia.z(), 0, 0, 0);
   dBodySetMass(b, &m);
   dBodySetPosition(b, 0, 0, 100);
   dBodySetLinearVel(b, 3, 1, -2);
@@ -83,8 +82,8 @@ double OwnVersusOde(double dt, double* dp) {
   const BodyState s = ours.State(0);
   const dReal* p = dBodyGetPosition(b);
   const dReal* av = dBodyGetAngularVel(b);
-  *dp = Norm(s.position_m - Vec3{p[0], p[1], p[2]});
-  const double dw = Norm(s.angular_rate_rad_s - Vec3{av[0], av[1], av[2]});
+  *dp = (s.position_m - Vec3(p[0], p[1], p[2])).norm();
+  const double dw = (s.angular_rate_rad_s - Vec3(av[0], av[1], av[2])).norm();
   dWorldDestroy(w);
   return dw;
 }
@@ -109,14 +108,14 @@ TEST(OdeWorld, OwnFreeFlightIntegratorConvergesToOdeQuickStep) {
 TEST(OdeWorld, FreeFallConservesEnergy) {
   const double g = 9.80665;
   OdeWorld w(g, 10, {}, 1);
-  w.AddBody(1.5, kInertia, 0.25, {0, 0, 1000}, {});
+  w.AddBody(1.5, kInertia, 0.25, {0, 0, 1000}, Quat::Identity());
   double e = 0, ke = 0;
   for (int k = 1; k <= 750; ++k) {  // 3 s
     w.Step(kDt);
     const BodyState b = w.State(0);
-    ke = 0.5 * b.velocity_m_s.z * b.velocity_m_s.z;
-    e = ke + g * (b.position_m.z - 1000.0);
-    ASSERT_NEAR(b.velocity_m_s.z, -g * k * kDt, 1e-9);
+    ke = 0.5 * b.velocity_m_s.z() * b.velocity_m_s.z();
+    e = ke + g * (b.position_m.z() - 1000.0);
+    ASSERT_NEAR(b.velocity_m_s.z(), -g * k * kDt, 1e-9);
   }
   std::printf("free fall 3 s: energy error / KE %.4g (semi-implicit Euler theory dt/t = %.4g)\n",
               std::fabs(e) / ke, kDt / 3.0);
@@ -143,17 +142,18 @@ TEST(OdeWorld, BodyRestsOnASlopedHeightfieldWhereTheTerrainSaysItIs) {
   EXPECT_NEAR(terrain.HeightM(30, 150), 1.5 + 5.0, 1e-9);
   OdeWorld w(9.80665, 20, {1.0, 0.0}, 1);
   w.AddHeightfield(dem);
-  w.AddBody(1.5, kInertia, 0.25, {30, 150, 20}, {});
+  w.AddBody(1.5, kInertia, 0.25, {30, 150, 20}, Quat::Identity());
   for (int k = 0; k < 1500; ++k) {
     w.Collide();
     w.Step(kDt);
   }
   const BodyState b = w.State(0);
   const double slope_norm_z = 1.0 / std::sqrt(1 + 0.05 * 0.05 + 0.1 * 0.1);
-  std::printf("sphere on DEM at (%.2f, %.2f, %.3f), terrain %.3f\n", b.position_m.x, b.position_m.y,
-              b.position_m.z, terrain.HeightM(b.position_m.x, b.position_m.y));
-  EXPECT_NEAR(b.position_m.z - terrain.HeightM(b.position_m.x, b.position_m.y), 0.25 / slope_norm_z,
-              0.05);
+  std::printf("sphere on DEM at (%.2f, %.2f, %.3f), terrain %.3f\n", b.position_m.x(),
+              b.position_m.y(), b.position_m.z(),
+              terrain.HeightM(b.position_m.x(), b.position_m.y()));
+  EXPECT_NEAR(b.position_m.z() - terrain.HeightM(b.position_m.x(), b.position_m.y()),
+              0.25 / slope_norm_z, 0.05);
 }
 
 TEST(OdeWorld, BuildingMeshStopsABody) {
@@ -163,7 +163,7 @@ TEST(OdeWorld, BuildingMeshStopsABody) {
   b.footprint_m = {{0, 0}, {10, 0}, {10, 10}, {5, 10}, {5, 5}, {0, 5}};  // L shape, CCW
   b.height_m = 12;
   w.AddBuilding(b, 3);
-  w.AddBody(1.5, kInertia, 0.25, {2.5, 2.5, 20}, {});  // above the L's lower arm
+  w.AddBody(1.5, kInertia, 0.25, {2.5, 2.5, 20}, Quat::Identity());  // above the L's lower arm
   bool hit = false;
   for (int k = 0; k < 1000; ++k) {
     for (const Contact& c : w.Collide())
@@ -171,7 +171,7 @@ TEST(OdeWorld, BuildingMeshStopsABody) {
     w.Step(kDt);
   }
   EXPECT_TRUE(hit);
-  EXPECT_NEAR(w.State(0).position_m.z, 12.25, 0.05);  // resting on the roof
+  EXPECT_NEAR(w.State(0).position_m.z(), 12.25, 0.05);  // resting on the roof
 }
 
 TEST(OdeWorld, TriangulatesNonConvexFootprints) {

@@ -25,8 +25,7 @@ TEST(ProximityGrid, FindsExactlyThePairsBruteForceFinds) {
   for (int i = 0; i < 1500; ++i)
     for (int j = i + 1; j < 1500; ++j) {
       if (!active[i] || !active[j]) continue;
-      const double dx = pts[j].x - pts[i].x, dy = pts[j].y - pts[i].y, dz = pts[j].z - pts[i].z;
-      const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+      const double r = (pts[j] - pts[i]).norm();
       if (r < 5.0) want.push_back({i, j, r});
     }
   ASSERT_GT(want.size(), 100u);

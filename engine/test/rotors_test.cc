@@ -14,7 +14,7 @@ namespace {
 RotorWrench Settle(const RotorModel& m, const double* w_cmd) {
   RotorState s;
   for (int k = 0; k < 2000; ++k) StepMotors(m, w_cmd, s);
-  return ComputeRotorWrench(m, s, {});
+  return ComputeRotorWrench(m, s, Vec3::Zero());
 }
 
 TEST(Rotors, HoverThrustGivesEqualSpeedsAndNoTorque) {
@@ -22,27 +22,27 @@ TEST(Rotors, HoverThrustGivesEqualSpeedsAndNoTorque) {
   const RotorModel m = MakeRotorModel(v, 0.004);
   double w[kMaxRotors];
   const double weight = v.mass_kg * 9.80665;
-  Mix(m, weight, {}, w);
+  Mix(m, weight, Vec3::Zero(), w);
   const double w_hover = std::sqrt(weight / (4 * v.thrust_coefficient_n_s2));
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(w[i], w_hover, 1e-9);
   EXPECT_NEAR(w_hover, 656.0, 1.0);  // Iris hover speed
   const RotorWrench r = Settle(m, w);
-  EXPECT_NEAR(r.force_body_n.z, weight, 1e-6);
-  EXPECT_NEAR(r.torque_body_nm.x, 0.0, 1e-9);
-  EXPECT_NEAR(r.torque_body_nm.z, 0.0, 1e-9);
+  EXPECT_NEAR(r.force_body_n.z(), weight, 1e-6);
+  EXPECT_NEAR(r.torque_body_nm.x(), 0.0, 1e-9);
+  EXPECT_NEAR(r.torque_body_nm.z(), 0.0, 1e-9);
 }
 
 TEST(Rotors, MixerRoundTripsTorquesForEveryPreset) {
   for (const VehicleParams& v : {IrisQuadXParams(), HexaXParams()}) {
     const RotorModel m = MakeRotorModel(v, 0.004);
     double w[kMaxRotors];
-    const Vec3 tau{0.3, -0.2, 0.05};
+    const Vec3 tau(0.3, -0.2, 0.05);
     Mix(m, v.mass_kg * 9.8, tau, w);
     const RotorWrench r = Settle(m, w);
-    EXPECT_NEAR(r.torque_body_nm.x, tau.x, 1e-6) << v.name;
-    EXPECT_NEAR(r.torque_body_nm.y, tau.y, 1e-6) << v.name;
-    EXPECT_NEAR(r.torque_body_nm.z, tau.z, 1e-6) << v.name;
-    EXPECT_NEAR(r.force_body_n.z, v.mass_kg * 9.8, 1e-6) << v.name;
+    EXPECT_NEAR(r.torque_body_nm.x(), tau.x(), 1e-6) << v.name;
+    EXPECT_NEAR(r.torque_body_nm.y(), tau.y(), 1e-6) << v.name;
+    EXPECT_NEAR(r.torque_body_nm.z(), tau.z(), 1e-6) << v.name;
+    EXPECT_NEAR(r.force_body_n.z(), v.mass_kg * 9.8, 1e-6) << v.name;
   }
 }
 
@@ -53,14 +53,14 @@ TEST(Rotors, SaturationKeepsRollAndGivesUpThrustThenYaw) {
   const double max_thrust = 4 * m.thrust_max_n;
   Mix(m, max_thrust, {1.0, 0.0, 0.5}, w);  // full thrust + roll + yaw: cannot all fit
   const RotorWrench r = Settle(m, w);
-  EXPECT_NEAR(r.torque_body_nm.x, 1.0, 1e-6);  // roll kept
-  EXPECT_LT(r.force_body_n.z, max_thrust);     // thrust given up
+  EXPECT_NEAR(r.torque_body_nm.x(), 1.0, 1e-6);  // roll kept
+  EXPECT_LT(r.force_body_n.z(), max_thrust);     // thrust given up
   for (int i = 0; i < 4; ++i) EXPECT_LE(w[i], m.w_max + 1e-9);
   Mix(m, 0.5 * max_thrust, {0.0, 0.0, 50.0}, w);  // impossible yaw: scaled, thrust kept
   const RotorWrench y = Settle(m, w);
-  EXPECT_NEAR(y.force_body_n.z, 0.5 * max_thrust, 1e-6);
-  EXPECT_GT(y.torque_body_nm.z, 0.3);  // ~ 4 km (Fmax - Fmin) / 2 = 0.33 N m available
-  EXPECT_LT(y.torque_body_nm.z, 50.0);
+  EXPECT_NEAR(y.force_body_n.z(), 0.5 * max_thrust, 1e-6);
+  EXPECT_GT(y.torque_body_nm.z(), 0.3);  // ~ 4 km (Fmax - Fmin) / 2 = 0.33 N m available
+  EXPECT_LT(y.torque_body_nm.z(), 50.0);
 }
 
 TEST(Rotors, MotorLagFollowsTheTimeConstants) {

@@ -62,7 +62,7 @@ TEST(SwarmGoto, HundredMetresAtTenMetresPerSecond) {
   std::int64_t done_ns = -1;
   Fly(s, 25.0, [&] {
     max_speed =
-        std::max(max_speed, std::hypot(s.Truth(0).velocity_m_s.x, s.Truth(0).velocity_m_s.y));
+        std::max(max_speed, std::hypot(s.Truth(0).velocity_m_s.x(), s.Truth(0).velocity_m_s.y()));
     for (const auto& e : s.DrainEvents())
       if (e.type == EventType::kCommandCompleted && e.command_id == 42) done_ns = e.t_ns;
   });
@@ -91,7 +91,7 @@ StepResponse MeasureStep(Swarm& s, const Command& c, int axis, double from, doub
   StepResponse r;
   Fly(s, seconds, [&] {
     const Vec3 p = s.Truth(0).position_m;
-    const double x = axis == 0 ? p.x : p.z;
+    const double x = axis == 0 ? p.x() : p.z();
     const double t = s.TimeNs() * 1e-9;
     const double frac = (x - from) / span;
     if (t10 < 0 && frac >= 0.1) t10 = t;
@@ -116,7 +116,7 @@ TEST(SwarmGoto, HundredMetresInCrossAndHeadWindWithTurbulence) {
     double max_speed = 0.0;
     Fly(s, 25.0, [&] {
       max_speed =
-          std::max(max_speed, std::hypot(s.Truth(0).velocity_m_s.x, s.Truth(0).velocity_m_s.y));
+          std::max(max_speed, std::hypot(s.Truth(0).velocity_m_s.x(), s.Truth(0).velocity_m_s.y()));
     });
     const double err = Dist(s.Truth(0).position_m, {100, 0, 20});
     std::printf(
@@ -167,7 +167,7 @@ TEST(SwarmTakeoffLand, TakesOffLandsSoftlyAndDisarms) {
   for (const auto& e : ev)
     if (e.type == EventType::kCommandCompleted && e.command_id == 2) done = &e;
   ASSERT_NE(done, nullptr) << "take-off never completed";
-  EXPECT_NEAR(s.Truth(0).position_m.z, 12.0, 0.3);
+  EXPECT_NEAR(s.Truth(0).position_m.z(), 12.0, 0.3);
   EXPECT_EQ(Count(ev, EventType::kCollision), 0);
   ev.clear();
   ASSERT_TRUE(s.ApplyCommand("test", 0, Cmd(CommandType::kLand, 3)).accepted);
@@ -177,7 +177,7 @@ TEST(SwarmTakeoffLand, TakesOffLandsSoftlyAndDisarms) {
   const Event* td = Find(ev, EventType::kTouchdown);
   ASSERT_NE(td, nullptr);
   std::printf("landing: touchdown speed %.4f m/s at t=%.2f s, final z %.4f m\n", td->speed_m_s,
-              td->t_ns * 1e-9, s.Truth(0).position_m.z);
+              td->t_ns * 1e-9, s.Truth(0).position_m.z());
   EXPECT_LT(td->speed_m_s, 0.5);
   EXPECT_EQ(Count(ev, EventType::kCrash), 0);
   EXPECT_EQ(Count(ev, EventType::kCollision), 0);
@@ -189,8 +189,8 @@ TEST(SwarmTakeoffLand, TakesOffLandsSoftlyAndDisarms) {
   EXPECT_FALSE(t.armed);
   EXPECT_TRUE(t.landed);
   EXPECT_EQ(t.mode, FlightMode::kDisarmed);
-  EXPECT_NEAR(t.position_m.z, 0.25, 0.05);  // resting on its collision sphere
-  EXPECT_NEAR(t.position_m.x, 5.0, 0.3);
+  EXPECT_NEAR(t.position_m.z(), 0.25, 0.05);  // resting on its collision sphere
+  EXPECT_NEAR(t.position_m.x(), 5.0, 0.3);
   EXPECT_EQ(Count(ev, EventType::kTouchdown), 1);
   // And again: re-arm, take off, no spurious ground collision.
   ev.clear();
@@ -199,7 +199,7 @@ TEST(SwarmTakeoffLand, TakesOffLandsSoftlyAndDisarms) {
   Fly(s, 10.0, [&] {
     for (auto& e : s.DrainEvents()) ev.push_back(e);
   });
-  EXPECT_NEAR(s.Truth(0).position_m.z, 12.0, 0.3);
+  EXPECT_NEAR(s.Truth(0).position_m.z(), 12.0, 0.3);
   EXPECT_EQ(Count(ev, EventType::kCollision), 0);
 }
 
@@ -258,10 +258,10 @@ TEST(SwarmWorld, FlyingIntoABuildingIsACollisionAndACrash) {
   ASSERT_NE(col, nullptr);
   EXPECT_EQ(col->obstacle, ObstacleKind::kBuilding);
   EXPECT_EQ(col->obstacle_index, 0);
-  EXPECT_NEAR(col->position_m.x, 20.0 - 0.25, 0.2);
+  EXPECT_NEAR(col->position_m.x(), 20.0 - 0.25, 0.2);
   std::printf("building impact at %.2f m/s\n", col->speed_m_s);
   EXPECT_NE(Find(ev, EventType::kCrash), nullptr);
-  EXPECT_LT(s.Truth(0).position_m.x, 20.0);  // did not pass through
+  EXPECT_LT(s.Truth(0).position_m.x(), 20.0);  // did not pass through
   EXPECT_EQ(s.Metrics(0).collisions, 1 + 0 * Count(ev, EventType::kCollision));
   EXPECT_TRUE(s.Metrics(0).failed);
 }
@@ -303,13 +303,13 @@ TEST(SwarmWorld, TakesOffFromAndLandsOnDemTerrain) {
       dem.heights_m.push_back(20.0 + 0.1 * x + 0.05 * y);  // a hillside
     }
   Swarm s(c, {Spec({-50, 0, 0})}, 1);  // z below the ground: placed on it
-  EXPECT_NEAR(s.Truth(0).position_m.z, s.TerrainHeightM(-50, 0) + 0.25, 1e-9);
+  EXPECT_NEAR(s.Truth(0).position_m.z(), s.TerrainHeightM(-50, 0) + 0.25, 1e-9);
   ASSERT_TRUE(s.ApplyCommand("test", 0, Cmd(CommandType::kArm)).accepted);
   Command to = Cmd(CommandType::kTakeoff, 2);
   to.altitude_m = 10;
   ASSERT_TRUE(s.ApplyCommand("test", 0, to).accepted);
   Fly(s, 8.0);
-  EXPECT_NEAR(s.Truth(0).position_m.z, s.TerrainHeightM(-50, 0) + 10.0,
+  EXPECT_NEAR(s.Truth(0).position_m.z(), s.TerrainHeightM(-50, 0) + 10.0,
               0.3);  // above the ground, not the origin
   ASSERT_TRUE(
       s.ApplyCommand("test", 0, Goto({50, 0, 35}, 8.0, 3)).accepted);  // terrain there is 25 m
@@ -324,7 +324,8 @@ TEST(SwarmWorld, TakesOffFromAndLandsOnDemTerrain) {
   EXPECT_EQ(td->obstacle, ObstacleKind::kTerrain);
   EXPECT_LT(td->speed_m_s, 0.5);
   EXPECT_TRUE(s.Truth(0).landed);
-  EXPECT_NEAR(s.Truth(0).position_m.z - s.TerrainHeightM(s.Truth(0).position_m.x, 0), 0.25, 0.05);
+  EXPECT_NEAR(s.Truth(0).position_m.z() - s.TerrainHeightM(s.Truth(0).position_m.x(), 0), 0.25,
+              0.05);
 }
 
 TEST(SwarmWorld, LandingOnARoofIsATouchdownNotACollision) {
@@ -344,7 +345,7 @@ TEST(SwarmWorld, LandingOnARoofIsATouchdownNotACollision) {
   EXPECT_EQ(td->obstacle, ObstacleKind::kBuilding);
   EXPECT_LT(td->speed_m_s, 0.5);  // the slow final descent starts 10 m above the roof
   EXPECT_EQ(Count(ev, EventType::kCollision), 0);
-  EXPECT_NEAR(s.Truth(0).position_m.z, 15.25, 0.05);
+  EXPECT_NEAR(s.Truth(0).position_m.z(), 15.25, 0.05);
   EXPECT_FALSE(s.Truth(0).armed);
   // Take off again from the roof: the altitude is above the roof.
   ASSERT_TRUE(s.ApplyCommand("test", 0, Cmd(CommandType::kArm, 7)).accepted);
@@ -352,7 +353,7 @@ TEST(SwarmWorld, LandingOnARoofIsATouchdownNotACollision) {
   to.altitude_m = 5.0;
   ASSERT_TRUE(s.ApplyCommand("test", 0, to).accepted);
   Fly(s, 8.0);
-  EXPECT_NEAR(s.Truth(0).position_m.z, 20.0, 0.3);
+  EXPECT_NEAR(s.Truth(0).position_m.z(), 20.0, 0.3);
 }
 
 TEST(SwarmWorld, UavsCanStartOnARoof) {
@@ -363,11 +364,11 @@ TEST(SwarmWorld, UavsCanStartOnARoof) {
   c.world.buildings = {b};
   Swarm s(c, {Spec({2, 2, 12}), Spec({2, 8, 12})}, 1);  // (2, 8) is outside the L: in the air
   EXPECT_TRUE(s.Truth(0).landed);
-  EXPECT_NEAR(s.Truth(0).position_m.z, 12.25, 1e-9);
+  EXPECT_NEAR(s.Truth(0).position_m.z(), 12.25, 1e-9);
   EXPECT_FALSE(s.Truth(1).landed);
   Fly(s, 2.0);
-  EXPECT_NEAR(s.Truth(0).position_m.z, 12.25, 0.01);
-  EXPECT_NEAR(s.Truth(1).position_m.z, 12.0, 0.05);  // hovering where it was put
+  EXPECT_NEAR(s.Truth(0).position_m.z(), 12.25, 0.01);
+  EXPECT_NEAR(s.Truth(1).position_m.z(), 12.0, 0.05);  // hovering where it was put
 }
 
 TEST(SwarmSensors, EstimateErrorsHaveTheConfiguredSigma) {
@@ -379,9 +380,9 @@ TEST(SwarmSensors, EstimateErrorsHaveTheConfiguredSigma) {
   double ex = 0, ez = 0, eb = 0;
   for (int i = 0; i < 400; ++i) {
     const UavState t = s.Truth(i), e = s.Estimate(i);
-    ex += (e.position_m.x - t.position_m.x) * (e.position_m.x - t.position_m.x);
-    eb += (e.position_m.z - t.position_m.z) * (e.position_m.z - t.position_m.z);
-    ez += (e.gnss_altitude_m - t.position_m.z) * (e.gnss_altitude_m - t.position_m.z);
+    ex += (e.position_m.x() - t.position_m.x()) * (e.position_m.x() - t.position_m.x());
+    eb += (e.position_m.z() - t.position_m.z()) * (e.position_m.z() - t.position_m.z());
+    ez += (e.gnss_altitude_m - t.position_m.z()) * (e.gnss_altitude_m - t.position_m.z());
   }
   const double sx = std::sqrt(ex / 400), sb = std::sqrt(eb / 400), sz = std::sqrt(ez / 400);
   std::printf("estimate error std over 400 UAVs: x %.3f m, baro %.3f m, gnss z %.3f m\n", sx, sb,
@@ -389,10 +390,6 @@ TEST(SwarmSensors, EstimateErrorsHaveTheConfiguredSigma) {
   EXPECT_NEAR(sx, 1.5, 0.15);
   EXPECT_NEAR(sb, 0.5, 0.05);
   EXPECT_NEAR(sz, 3.0, 0.3);
-}
-
-double YawOf(const Quat& q) {
-  return std::atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z));
 }
 
 TEST(SwarmCommands, YawSetPointIsReachedWithoutLosingPosition) {
@@ -416,25 +413,26 @@ TEST(SwarmCommands, YawSetPointIsReachedWithoutLosingPosition) {
 TEST(SwarmCommands, VelocitySetPointIsTrackedAndHoldBrakes) {
   Swarm s(IdealConfig(), {Spec({0, 0, 10})}, 1);
   Command v = Cmd(CommandType::kVelocity, 1);
-  v.velocity_m_s = {3.0, -2.0, 1.0};
+  v.velocity_m_s = Vec3(3.0, -2.0, 1.0);
   ASSERT_TRUE(s.ApplyCommand("test", 0, v).accepted);
   Fly(s, 8.0);
   const Vec3 vel = s.Truth(0).velocity_m_s;
-  std::printf("velocity set-point (3,-2,1): flown (%.3f, %.3f, %.3f) m/s\n", vel.x, vel.y, vel.z);
-  EXPECT_NEAR(vel.x, 3.0, 0.1);
-  EXPECT_NEAR(vel.y, -2.0, 0.1);
-  EXPECT_NEAR(vel.z, 1.0, 0.1);
-  v.velocity_m_s = {0, 0, 3.0};  // above the 2.5 m/s climb limit
+  std::printf("velocity set-point (3,-2,1): flown (%.3f, %.3f, %.3f) m/s\n", vel.x(), vel.y(),
+              vel.z());
+  EXPECT_NEAR(vel.x(), 3.0, 0.1);
+  EXPECT_NEAR(vel.y(), -2.0, 0.1);
+  EXPECT_NEAR(vel.z(), 1.0, 0.1);
+  v.velocity_m_s = Vec3(0, 0, 3.0);  // above the 2.5 m/s climb limit
   EXPECT_EQ(s.ApplyCommand("test", 0, v).reason, RejectReason::kInvalidArgument);
   const Vec3 p0 = s.Truth(0).position_m;
   ASSERT_TRUE(s.ApplyCommand("test", 0, Cmd(CommandType::kHold, 2)).accepted);
   Fly(s, 10.0);
   // Braking at 2.5 m/s^2 from 3.6 m/s horizontally takes ~2.6 m.
   const Vec3 p1 = s.Truth(0).position_m;
-  const double stop = std::hypot(p1.x - p0.x, p1.y - p0.y);
+  const double stop = std::hypot(p1.x() - p0.x(), p1.y() - p0.y());
   std::printf("hold from 3.6 m/s: stopped after %.3f m, speed %.4f m/s\n", stop,
-              Speed(s.Truth(0).velocity_m_s));
-  EXPECT_LT(Speed(s.Truth(0).velocity_m_s), 0.05);
+              s.Truth(0).velocity_m_s.norm());
+  EXPECT_LT(s.Truth(0).velocity_m_s.norm(), 0.05);
   EXPECT_GT(stop, 2.0);
   EXPECT_LT(stop, 4.0);
 }
@@ -482,7 +480,7 @@ TEST(SwarmSensors, WithDefaultGnssNoiseAndWindTheMissionStillFliesWithinBounds) 
   double max_speed = 0;
   Fly(s, 25.0, [&] {
     max_speed =
-        std::max(max_speed, std::hypot(s.Truth(0).velocity_m_s.x, s.Truth(0).velocity_m_s.y));
+        std::max(max_speed, std::hypot(s.Truth(0).velocity_m_s.x(), s.Truth(0).velocity_m_s.y()));
   });
   const double est_err = Dist(s.Estimate(0).position_m, {100, 0, 20});
   const double truth_err = Dist(s.Truth(0).position_m, {100, 0, 20});

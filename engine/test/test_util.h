@@ -6,6 +6,7 @@
 #include <functional>
 #include <vector>
 
+#include "swarmsim/core/time.h"
 #include "swarmsim/engine/swarm.h"
 
 namespace swarmsim::engine::testing {
@@ -22,7 +23,7 @@ inline EngineConfig IdealConfig() {
   return c;
 }
 
-inline UavSpec Spec(Vec3 p, std::string owner = "test") {
+inline UavSpec Spec(const Vec3& p, std::string owner = "test") {
   UavSpec s;
   s.position_m = p;
   s.owner = std::move(owner);
@@ -36,7 +37,7 @@ inline Command Cmd(CommandType type, std::uint64_t id = 1) {
   return c;
 }
 
-inline Command Goto(Vec3 target, double speed, std::uint64_t id = 1) {
+inline Command Goto(const Vec3& target, double speed, std::uint64_t id = 1) {
   Command c = Cmd(CommandType::kGoto, id);
   c.target_m = target;
   c.speed_m_s = speed;
@@ -54,12 +55,7 @@ inline void Fly(Swarm& s, double seconds, const std::function<void()>& each = {}
   }
 }
 
-inline double Dist(Vec3 a, Vec3 b) {
-  return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) +
-                   (a.z - b.z) * (a.z - b.z));
-}
-
-inline double Speed(Vec3 v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); }
+inline double Dist(const Vec3& a, const Vec3& b) { return (a - b).norm(); }
 
 inline const Event* Find(const std::vector<Event>& ev, EventType type, int uav = -1) {
   for (const auto& e : ev)

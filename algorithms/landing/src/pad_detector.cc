@@ -64,10 +64,10 @@ std::vector<MarkerFix> PadDetector::Detect(const std::uint8_t* pixels,
     // tag, i.e. pad +x and pad -y.
     const auto& r = obs.r_cam_tag;
     const double ox = -e.marker.offset_x_m, oy = e.marker.offset_y_m;  // in tag axes
-    const engine::Vec3 off_cam{r[0] * ox + r[1] * oy, r[3] * ox + r[4] * oy, r[6] * ox + r[7] * oy};
-    fix.landing_point_body_m =
-        camera::CameraToBody({fix.marker_cam_m.x + off_cam.x, fix.marker_cam_m.y + off_cam.y,
-                              fix.marker_cam_m.z + off_cam.z});
+    const Vec3 off_cam{r[0] * ox + r[1] * oy, r[3] * ox + r[4] * oy, r[6] * ox + r[7] * oy};
+    fix.landing_point_body_m = camera::CameraToBody({fix.marker_cam_m.x() + off_cam.x(),
+                                                     fix.marker_cam_m.y() + off_cam.y(),
+                                                     fix.marker_cam_m.z() + off_cam.z()});
     fixes.push_back(fix);
   }
   return fixes;

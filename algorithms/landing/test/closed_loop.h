@@ -60,11 +60,11 @@ inline Outcome RunLanding(Strategy strategy, std::uint64_t seed, double camera_r
     swarm.Step(t);
     const engine::UavState truth = swarm.Truth(0);
     if (truth.landed && out.touchdown_error_m > 1e8) {
-      out.touchdown_error_m = std::hypot(truth.position_m.x, truth.position_m.y);
+      out.touchdown_error_m = std::hypot(truth.position_m.x(), truth.position_m.y());
     }
     if (truth.landed && !truth.armed) {
       out.landed = true;
-      out.error_m = std::hypot(truth.position_m.x, truth.position_m.y);
+      out.error_m = std::hypot(truth.position_m.x(), truth.position_m.y());
       const std::int64_t from =
           agent.Counters().first_detection_ns >= 0 ? agent.Counters().first_detection_ns : 0;
       out.time_s = static_cast<double>(t - from) * 1e-9;
@@ -74,9 +74,9 @@ inline Outcome RunLanding(Strategy strategy, std::uint64_t seed, double camera_r
       const engine::UavState e = swarm.Estimate(0);
       std::printf(
           "final t %.2f truth (%.3f %.3f %.3f) v (%.2f %.2f %.2f) est (%.3f %.3f %.3f) landed %d\n",
-          t * 1e-9, truth.position_m.x, truth.position_m.y, truth.position_m.z,
-          truth.velocity_m_s.x, truth.velocity_m_s.y, truth.velocity_m_s.z, e.position_m.x,
-          e.position_m.y, e.position_m.z, truth.landed);
+          t * 1e-9, truth.position_m.x(), truth.position_m.y(), truth.position_m.z(),
+          truth.velocity_m_s.x(), truth.velocity_m_s.y(), truth.velocity_m_s.z(), e.position_m.x(),
+          e.position_m.y(), e.position_m.z(), truth.landed);
     }
     std::optional<engine::Command> cmd;
     if (strategy == Strategy::kGpsOnly) {
@@ -90,10 +90,10 @@ inline Outcome RunLanding(Strategy strategy, std::uint64_t seed, double camera_r
     if (cmd && std::getenv("LANDING_TRACE") && strategy != Strategy::kGpsOnly) {
       std::printf(
           "t %.2f truth (%.2f %.2f %.2f) est z %.2f phase %s ref %d cmd %d v (%.2f %.2f %.2f)\n",
-          t * 1e-9, truth.position_m.x, truth.position_m.y, truth.position_m.z,
-          swarm.Estimate(0).position_m.z, PhaseName(agent.CurrentPhase()), agent.ReferenceTag(),
-          static_cast<int>(cmd->type), cmd->velocity_m_s.x, cmd->velocity_m_s.y,
-          cmd->velocity_m_s.z);
+          t * 1e-9, truth.position_m.x(), truth.position_m.y(), truth.position_m.z(),
+          swarm.Estimate(0).position_m.z(), PhaseName(agent.CurrentPhase()), agent.ReferenceTag(),
+          static_cast<int>(cmd->type), cmd->velocity_m_s.x(), cmd->velocity_m_s.y(),
+          cmd->velocity_m_s.z());
     }
     if (cmd) {
       const engine::CommandResult r = swarm.ApplyCommand("landing", 0, *cmd);

@@ -15,7 +15,7 @@
 namespace swarmsim::landing {
 namespace {
 
-engine::Quat YawTilt(double yaw, double roll, double pitch) {
+Quat YawTilt(double yaw, double roll, double pitch) {
   // q = yaw(z) * pitch(y) * roll(x)
   const double cy = std::cos(yaw / 2), sy = std::sin(yaw / 2);
   const double cp = std::cos(pitch / 2), sp = std::sin(pitch / 2);
@@ -25,9 +25,9 @@ engine::Quat YawTilt(double yaw, double roll, double pitch) {
 }
 
 // Truth landing point (world) in body axes of a UAV at p with attitude q.
-engine::Vec3 BodyOffset(const engine::Vec3& p, const engine::Quat& q, const engine::Vec3& target) {
+Vec3 BodyOffset(const Vec3& p, const Quat& q, const Vec3& target) {
   const camera::Mat3 r = camera::RotationFromQuat(q);
-  const double d[3] = {target.x - p.x, target.y - p.y, target.z - p.z};
+  const double d[3] = {target.x() - p.x(), target.y() - p.y(), target.z() - p.z()};
   return {r[0] * d[0] + r[3] * d[1] + r[6] * d[2], r[1] * d[0] + r[4] * d[1] + r[7] * d[2],
           r[2] * d[0] + r[5] * d[1] + r[8] * d[2]};
 }
@@ -51,8 +51,8 @@ TEST(PadDetector, TwoMarkerPadDetectedFrom30mTo0p5m) {
     camera::CameraState state = camera::MakeCameraState(42, 0);
     camera::Frame frame;
     for (double h : heights) {
-      const engine::Vec3 p{0.02, -0.01, h};
-      const engine::Quat q = YawTilt(1.0, 0.03, -0.02);
+      const Vec3 p{0.02, -0.01, h};
+      const Quat q = YawTilt(1.0, 0.03, -0.02);
       camera::RenderFrame(cam, scene, p, q, &state, &frame);
       ++frames;
       const std::vector<MarkerFix> fixes = detector.Detect(frame.pixels.data(), frame.intrinsics);
@@ -67,10 +67,10 @@ TEST(PadDetector, TwoMarkerPadDetectedFrom30mTo0p5m) {
       const int i = SelectSmallestMarker(fixes, 0);
       ASSERT_GE(i, 0) << "nothing detected at h " << h << " pad yaw " << pad_yaw;
       EXPECT_EQ(fixes[i].pad_id, 0);
-      const engine::Vec3 truth = BodyOffset(p, q, {0, 0, 0});
-      const engine::Vec3& est = fixes[i].landing_point_body_m;
-      const double eh = std::hypot(est.x - truth.x, est.y - truth.y);
-      const double ez = std::abs(est.z - truth.z);
+      const Vec3 truth = BodyOffset(p, q, {0, 0, 0});
+      const Vec3& est = fixes[i].landing_point_body_m;
+      const double eh = std::hypot(est.x() - truth.x(), est.y() - truth.y());
+      const double ez = std::abs(est.z() - truth.z());
       EXPECT_LE(eh, 0.005 + 0.002 * h) << "h " << h << " tag " << fixes[i].tag_id;
       EXPECT_LE(ez, 0.01 + 0.06 * h) << "h " << h << " tag " << fixes[i].tag_id;
       if (eh > worst_h) worst_h = eh, worst_h_at = h;
@@ -121,8 +121,8 @@ TEST(PadDetector, DetectedCornersMatchTheProjection) {
   const camera::Scene scene(camera::GroundParams{}, {pad}, 3);
   camera::CameraState st = camera::MakeCameraState(3, 0);
   camera::Frame f;
-  const engine::Vec3 p{0, 0, 5};
-  const engine::Quat q = YawTilt(0.2, 0.05, 0.04);
+  const Vec3 p{0, 0, 5};
+  const Quat q = YawTilt(0.2, 0.05, 0.04);
   camera::RenderFrame(cam, scene, p, q, &st, &f);
   fiducial::TagDetector det(fiducial::DetectorParams{}, {{9, 0.56}});
   const auto obs = det.Detect(f.pixels.data(), 640, 480, 640, f.intrinsics);

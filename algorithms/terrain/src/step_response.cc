@@ -25,7 +25,7 @@ StepResponse RunStepResponse(const FollowParams& p, double step_m, double durati
   const std::int64_t period = std::llround(p.period_s * 1e9);
   std::int64_t t = 0;
   while (t < 40'000'000'000) swarm.Step(t += period);  // climbed and settled at 20 m
-  const double z0 = swarm.Estimate(0).position_m.z;
+  const double z0 = swarm.Estimate(0).position_m.z();
   FollowState state;
   StepResponse r;
   r.step_m = step_m;
@@ -34,10 +34,11 @@ StepResponse RunStepResponse(const FollowParams& p, double step_m, double durati
   for (int k = 0; k < updates; ++k) {
     engine::Command v;
     v.type = engine::CommandType::kVelocity;
-    v.velocity_m_s = {0, 0, VerticalSpeed(p, z0 + step_m - swarm.Estimate(0).position_m.z, state)};
+    v.velocity_m_s =
+        Vec3(0, 0, VerticalSpeed(p, z0 + step_m - swarm.Estimate(0).position_m.z(), state));
     swarm.ApplyCommand("terrain", 0, v);
     swarm.Step(t += period);
-    const double rise = swarm.Truth(0).position_m.z - z0;
+    const double rise = swarm.Truth(0).position_m.z() - z0;
     r.rise_m.push_back(rise);
     peak = std::max(peak, rise);
     if (r.rise_s < 0 && rise >= 0.9 * step_m) r.rise_s = (k + 1) * p.period_s;

@@ -37,10 +37,10 @@ void CameraPublisher::Render(const Swarm& swarm, std::int64_t t_ns,
     const UavState estimate = swarm.Estimate(i);
     camera_frame_t m;
     m.uav = i;
-    m.attitude_wxyz[0] = estimate.attitude.w;
-    m.attitude_wxyz[1] = estimate.attitude.x;
-    m.attitude_wxyz[2] = estimate.attitude.y;
-    m.attitude_wxyz[3] = estimate.attitude.z;
+    m.attitude_wxyz[0] = estimate.attitude.w();
+    m.attitude_wxyz[1] = estimate.attitude.x();
+    m.attitude_wxyz[2] = estimate.attitude.y();
+    m.attitude_wxyz[3] = estimate.attitude.z();
     m.width = frame_.intrinsics.width_px;
     m.height = frame_.intrinsics.height_px;
     m.fx = frame_.intrinsics.fx;

@@ -75,10 +75,10 @@ std::vector<UavSpec> UavSpecsFromScenario(const scenario::Scenario& scenario) {
   const YAML::Node modules = scenario.resolved["modules"];
   const std::string owner = modules.size() > 0 ? modules[0]["name"].as<std::string>() : "";
   std::vector<UavSpec> specs;
-  for (const swarmsim::Vec3& p : scenario.initial_positions()) {
+  for (const Vec3& p : scenario.initial_positions()) {
     UavSpec spec;
     // z at or below the ground means "on the ground": the engine rests the UAV on the terrain.
-    spec.position_m = Vec3{p.x(), p.y(), -1e6};
+    spec.position_m = Vec3(p.x(), p.y(), -1e6);
     spec.owner = owner;
     specs.push_back(spec);
   }

@@ -18,46 +18,48 @@ namespace {
 
 std::int8_t ModeOf(FlightMode mode) {
   switch (mode) {
-    case FlightMode::kDisarmed: return uav_state_t::MODE_DISARMED;
-    case FlightMode::kIdle: return uav_state_t::MODE_ARMED;
-    case FlightMode::kTakeoff: return uav_state_t::MODE_TAKEOFF;
-    case FlightMode::kGoto: return uav_state_t::MODE_GOTO;
-    case FlightMode::kVelocity: return uav_state_t::MODE_VELOCITY;
-    case FlightMode::kHold: return uav_state_t::MODE_HOLD;
-    case FlightMode::kLand: return uav_state_t::MODE_LAND;
-    case FlightMode::kFailed: return uav_state_t::MODE_FAILED;
+    case FlightMode::kDisarmed:
+      return uav_state_t::MODE_DISARMED;
+    case FlightMode::kIdle:
+      return uav_state_t::MODE_ARMED;
+    case FlightMode::kTakeoff:
+      return uav_state_t::MODE_TAKEOFF;
+    case FlightMode::kGoto:
+      return uav_state_t::MODE_GOTO;
+    case FlightMode::kVelocity:
+      return uav_state_t::MODE_VELOCITY;
+    case FlightMode::kHold:
+      return uav_state_t::MODE_HOLD;
+    case FlightMode::kLand:
+      return uav_state_t::MODE_LAND;
+    case FlightMode::kFailed:
+      return uav_state_t::MODE_FAILED;
   }
   return uav_state_t::MODE_FAILED;
 }
 
 Command CommandOf(const uav_command_t& c) {
-  static constexpr CommandType kTypes[] = {CommandType::kArm,      CommandType::kTakeoff, CommandType::kGoto,
-                                           CommandType::kVelocity, CommandType::kHold,    CommandType::kLand,
-                                           CommandType::kDisarm};
+  static constexpr CommandType kTypes[] = {
+      CommandType::kArm,  CommandType::kTakeoff, CommandType::kGoto,  CommandType::kVelocity,
+      CommandType::kHold, CommandType::kLand,    CommandType::kDisarm};
   Command command;
   command.type = kTypes[c.kind];
   command.id = static_cast<std::uint64_t>(c.command_id);
   command.altitude_m = c.altitude_m;
-  command.target_m = Vec3{c.target_m[0], c.target_m[1], c.target_m[2]};
+  command.target_m = ToVec3(c.target_m);
   command.speed_m_s = c.speed_mps;
-  command.velocity_m_s = Vec3{c.velocity_mps[0], c.velocity_mps[1], c.velocity_mps[2]};
+  command.velocity_m_s = ToVec3(c.velocity_mps);
   return command;
 }
 
 void Fill(const UavState& s, uav_kinematics_t& k) {
-  k.position_m[0] = s.position_m.x;
-  k.position_m[1] = s.position_m.y;
-  k.position_m[2] = s.position_m.z;
-  k.velocity_mps[0] = s.velocity_m_s.x;
-  k.velocity_mps[1] = s.velocity_m_s.y;
-  k.velocity_mps[2] = s.velocity_m_s.z;
-  k.attitude_wxyz[0] = s.attitude.w;
-  k.attitude_wxyz[1] = s.attitude.x;
-  k.attitude_wxyz[2] = s.attitude.y;
-  k.attitude_wxyz[3] = s.attitude.z;
-  k.angular_rate_rps[0] = s.angular_rate_rad_s.x;
-  k.angular_rate_rps[1] = s.angular_rate_rad_s.y;
-  k.angular_rate_rps[2] = s.angular_rate_rad_s.z;
+  CopyTo(s.position_m, k.position_m);
+  CopyTo(s.velocity_m_s, k.velocity_mps);
+  k.attitude_wxyz[0] = s.attitude.w();
+  k.attitude_wxyz[1] = s.attitude.x();
+  k.attitude_wxyz[2] = s.attitude.y();
+  k.attitude_wxyz[3] = s.attitude.z();
+  CopyTo(s.angular_rate_rad_s, k.angular_rate_rps);
 }
 
 nlohmann::json Detail(const Event& e) {
@@ -93,16 +95,17 @@ nlohmann::json Detail(const Event& e) {
     default:
       break;
   }
-  d["x_m"] = e.position_m.x;
-  d["y_m"] = e.position_m.y;
-  d["z_m"] = e.position_m.z;
+  d["x_m"] = e.position_m.x();
+  d["y_m"] = e.position_m.y();
+  d["z_m"] = e.position_m.z();
   if (!e.detail.empty()) d["detail"] = e.detail;
   return d;
 }
 
 }  // namespace
 
-EngineParticipant::EngineParticipant(std::unique_ptr<Swarm> swarm, std::unique_ptr<CameraPublisher> cameras,
+EngineParticipant::EngineParticipant(std::unique_ptr<Swarm> swarm,
+                                     std::unique_ptr<CameraPublisher> cameras,
                                      std::vector<fiducial::PadSpec> pads)
     : swarm_(std::move(swarm)),
       cameras_(std::move(cameras)),
@@ -110,13 +113,15 @@ EngineParticipant::EngineParticipant(std::unique_ptr<Swarm> swarm, std::unique_p
       flown_(static_cast<std::size_t>(swarm_->Size()), false) {}
 
 std::vector<std::string> EngineParticipant::Subscriptions() const {
-  std::vector<std::string> channels = {std::string(channels::kCommands), std::string(channels::kFaults),
+  std::vector<std::string> channels = {std::string(channels::kCommands),
+                                       std::string(channels::kFaults),
                                        std::string(channels::kPhase)};
   if (cameras_) channels.emplace_back(channels::kCameraControl);
   return channels;
 }
 
-void EngineParticipant::Step(const cosim::Window& window, const cosim::Inputs& inputs, cosim::Outbox& out) {
+void EngineParticipant::Step(const cosim::Window& window, const cosim::Inputs& inputs,
+                             cosim::Outbox& out) {
   sim_event_batch_t events;
   events.source = "engine";
   for (const cosim::Message& m : inputs.On(std::string(channels::kPhase))) {
@@ -180,7 +185,7 @@ void EngineParticipant::Step(const cosim::Window& window, const cosim::Inputs& i
     s.id = i;
     Fill(truth, s.truth);
     Fill(estimate, s.estimate);
-    s.baro_altitude_m = estimate.position_m.z;
+    s.baro_altitude_m = estimate.position_m.z();
     s.battery_v = truth.battery_voltage_v;
     s.battery_soc = truth.battery_soc;
     s.energy_used_wh = truth.energy_used_wh;
@@ -215,15 +220,16 @@ nlohmann::json EngineParticipant::Metrics() const {
   }
   const double min_sep = swarm_->MinSeparationM();
   nlohmann::json metrics = {{"model", "ode_rigid_body"},
-          {"energy_wh", energy},
-          {"distance_flown_m", distance},
-          {"collisions", collisions},
-          {"crashes", crashes},
-          {"near_misses", near_misses},
-          {"min_separation_m", std::isfinite(min_sep) ? nlohmann::json(min_sep) : nlohmann::json(nullptr)},
-          {"commands_rejected_not_owner", rejected_owner},
-          {"failed_uavs", failed},
-          {"bad_fault_messages", bad_faults_}};
+                            {"energy_wh", energy},
+                            {"distance_flown_m", distance},
+                            {"collisions", collisions},
+                            {"crashes", crashes},
+                            {"near_misses", near_misses},
+                            {"min_separation_m", std::isfinite(min_sep) ? nlohmann::json(min_sep)
+                                                                        : nlohmann::json(nullptr)},
+                            {"commands_rejected_not_owner", rejected_owner},
+                            {"failed_uavs", failed},
+                            {"bad_fault_messages", bad_faults_}};
   if (cameras_) metrics["camera_frames"] = cameras_->FramesRendered();
   if (!pads_.empty()) metrics["landing"] = LandingErrors();
   return metrics;
@@ -261,12 +267,13 @@ nlohmann::json EngineParticipant::LandingErrors() const {
     double best = std::numeric_limits<double>::infinity();
     int best_pad = -1;
     for (const fiducial::PadSpec& p : pads_) {
-      const double d = std::hypot(truth.position_m.x - p.x_m, truth.position_m.y - p.y_m);
+      const double d = std::hypot(truth.position_m.x() - p.x_m, truth.position_m.y() - p.y_m);
       if (d < best) best = d, best_pad = p.pad_id;
     }
     error.push_back(best);
     pad.push_back(best_pad);
-    on_pad.push_back(OnBoard(pads_[static_cast<std::size_t>(best_pad)], truth.position_m.x, truth.position_m.y));
+    on_pad.push_back(OnBoard(pads_[static_cast<std::size_t>(best_pad)], truth.position_m.x(),
+                             truth.position_m.y()));
   }
   return {{"error_m", error}, {"pad", pad}, {"on_pad", on_pad}};
 }

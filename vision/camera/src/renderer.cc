@@ -36,13 +36,13 @@ RayBasis MakeRayBasis(const CameraPose& pose, const fiducial::Intrinsics& k) {
 }
 
 // Ground point hit by the ray of pixel (u, v); false if the ray misses the ground.
-inline bool GroundHit(const RayBasis& b, const engine::Vec3& c, double h, double u, double v,
-                      double* x, double* y) {
+inline bool GroundHit(const RayBasis& b, const Vec3& c, double h, double u, double v, double* x,
+                      double* y) {
   const double dz = b.d0[2] + b.du[2] * u + b.dv[2] * v;
-  if (!(dz < -1e-12) || c.z <= h) return false;
-  const double t = (h - c.z) / dz;
-  *x = c.x + t * (b.d0[0] + b.du[0] * u + b.dv[0] * v);
-  *y = c.y + t * (b.d0[1] + b.du[1] * u + b.dv[1] * v);
+  if (!(dz < -1e-12) || c.z() <= h) return false;
+  const double t = (h - c.z()) / dz;
+  *x = c.x() + t * (b.d0[0] + b.du[0] * u + b.dv[0] * v);
+  *y = c.y() + t * (b.d0[1] + b.du[1] * u + b.dv[1] * v);
   return true;
 }
 
@@ -54,12 +54,12 @@ void RenderGround(const Scene& scene, const CameraPose& pose, const fiducial::In
   constexpr int kGridPx = 8;
   constexpr double kCoarseSpacingPx = 48.0;
   const double h = scene.Ground().height_m;
-  const engine::Vec3& c = pose.position_m;
+  const Vec3& c = pose.position_m;
   const RayBasis b = MakeRayBasis(pose, k);
   // Pixel footprint on the ground at the image centre (distance along the
   // optical axis / f); the texture keeps octaves coarser than ~2 of them.
   const double axis_z = pose.world_from_camera[8];
-  const double depth = axis_z < -1e-6 ? (h - c.z) / axis_z : std::max(c.z - h, 0.01);
+  const double depth = axis_z < -1e-6 ? (h - c.z()) / axis_z : std::max(c.z() - h, 0.01);
   const double footprint = std::max(depth, 0.01) / k.fx;
   float weights[Scene::kOctaves];
   scene.OctaveWeights(footprint, weights);
@@ -90,9 +90,9 @@ void RenderGround(const Scene& scene, const CameraPose& pose, const fiducial::In
     for (int i = 0; i < 3; ++i) d[i] = b.d0[i] + b.dv[i] * v;
     for (int u = 0; u < img->cols; ++u) {
       float value = base[u];
-      if (any_fine && d[2] < -1e-12 && c.z > h) {
-        const double t = (h - c.z) / d[2];
-        value += scene.GroundDetail(c.x + t * d[0], c.y + t * d[1], fine);
+      if (any_fine && d[2] < -1e-12 && c.z() > h) {
+        const double t = (h - c.z()) / d[2];
+        value += scene.GroundDetail(c.x() + t * d[0], c.y() + t * d[1], fine);
       }
       row[u] = std::clamp(value, 0.02f, 0.98f);
       for (int i = 0; i < 3; ++i) d[i] += b.du[i];
@@ -104,7 +104,8 @@ void RenderGround(const Scene& scene, const CameraPose& pose, const fiducial::In
 cv::Matx33d GroundToImage(const CameraPose& pose, const fiducial::Intrinsics& k, double z) {
   const Mat3& r = pose.world_from_camera;  // camera -> world; rows of R^T are its columns
   const cv::Matx33d rt(r[0], r[3], r[6], r[1], r[4], r[7], r[2], r[5], r[8]);
-  const cv::Vec3d t = rt * cv::Vec3d(-pose.position_m.x, -pose.position_m.y, z - pose.position_m.z);
+  const cv::Vec3d t =
+      rt * cv::Vec3d(-pose.position_m.x(), -pose.position_m.y(), z - pose.position_m.z());
   const cv::Matx33d ext(rt(0, 0), rt(0, 1), t[0], rt(1, 0), rt(1, 1), t[1], rt(2, 0), rt(2, 1),
                         t[2]);
   const cv::Matx33d kk(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
@@ -121,8 +122,7 @@ void DrawQuad(const SceneQuad& q, const CameraPose& pose, const fiducial::Intrin
   for (int i = 0; i < 4; ++i) {
     const double lx = (i == 0 || i == 3) ? -q.half_width_x_m : q.half_width_x_m;
     const double ly = (i < 2) ? -q.half_width_y_m : q.half_width_y_m;
-    const engine::Vec3 corner{q.center_x_m + c * lx - s * ly, q.center_y_m + s * lx + c * ly,
-                              q.z_m};
+    const Vec3 corner{q.center_x_m + c * lx - s * ly, q.center_y_m + s * lx + c * ly, q.z_m};
     double u = 0.0, v = 0.0;
     if (!ProjectWorldPoint(pose, k, corner, &u, &v)) {
       all_in_front = false;
@@ -171,14 +171,14 @@ void DrawQuad(const SceneQuad& q, const CameraPose& pose, const fiducial::Intrin
 }
 
 // Darkens the disc of the UAV's shadow on the ground plane.
-void DrawShadow(const CameraParams& params, const Scene& scene, const engine::Vec3& body_m,
+void DrawShadow(const CameraParams& params, const Scene& scene, const Vec3& body_m,
                 const CameraPose& pose, const fiducial::Intrinsics& k, cv::Mat* img) {
   const double h = scene.Ground().height_m;
-  if (body_m.z <= h) return;
+  if (body_m.z() <= h) return;
   const double el = params.sun_elevation_deg * std::numbers::pi / 180.0;
   const double az = params.sun_azimuth_deg * std::numbers::pi / 180.0;
-  const double run = (body_m.z - h) / std::tan(el);  // horizontal shift of the shadow, m
-  const double sx = body_m.x - run * std::cos(az), sy = body_m.y - run * std::sin(az);
+  const double run = (body_m.z() - h) / std::tan(el);  // horizontal shift of the shadow, m
+  const double sx = body_m.x() - run * std::cos(az), sy = body_m.y() - run * std::sin(az);
   const double r = params.shadow_radius_m;
   const RayBasis b = MakeRayBasis(pose, k);
   const auto factor = static_cast<float>(params.shadow_factor);
@@ -200,8 +200,8 @@ CameraState MakeCameraState(std::uint64_t scenario_seed, std::uint32_t uav) {
   return st;
 }
 
-void RenderFrame(const CameraParams& params, const Scene& scene, const engine::Vec3& position_m,
-                 const engine::Quat& attitude, CameraState* state, Frame* frame) {
+void RenderFrame(const CameraParams& params, const Scene& scene, const Vec3& position_m,
+                 const Quat& attitude, CameraState* state, Frame* frame) {
   const fiducial::Intrinsics k = MakeIntrinsics(params);
   const CameraPose pose = CameraPoseOf(params, position_m, attitude);
   cv::Mat img(k.height_px, k.width_px, CV_32F);

@@ -18,7 +18,7 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-engine::Quat YawPitchRoll(double yaw, double pitch, double roll) {
+Quat YawPitchRoll(double yaw, double pitch, double roll) {
   const double cy = std::cos(yaw / 2), sy = std::sin(yaw / 2);
   const double cp = std::cos(pitch / 2), sp = std::sin(pitch / 2);
   const double cr = std::cos(roll / 2), sr = std::sin(roll / 2);
@@ -45,8 +45,8 @@ fiducial::PadSpec OneMarkerPad(double x, double y, double yaw) {
 }
 
 // World corners of the black border of that marker (size 0.56 m).
-std::array<engine::Vec3, 4> BorderCorners(const fiducial::PadSpec& pad) {
-  std::array<engine::Vec3, 4> out;
+std::array<Vec3, 4> BorderCorners(const fiducial::PadSpec& pad) {
+  std::array<Vec3, 4> out;
   const double c = std::cos(pad.yaw_rad), s = std::sin(pad.yaw_rad), h = 0.28;
   const double lx[4] = {-h, h, h, -h}, ly[4] = {-h, -h, h, h};
   for (int i = 0; i < 4; ++i) {
@@ -122,14 +122,14 @@ std::array<std::array<double, 2>, 4> MeasureCorners(
 }
 
 // Body position at `height` m whose optical axis (attitude q) passes through `target`.
-engine::Vec3 LookingAt(const engine::Quat& q, const engine::Vec3& target, double height) {
+Vec3 LookingAt(const Quat& q, const Vec3& target, double height) {
   const Mat3 r = RotationFromQuat(q);
   const double ax = -r[2], ay = -r[5], az = -r[8];  // body -z in world
   const double t = height / -az;
-  return {target.x - t * ax, target.y - t * ay, target.z + height};
+  return {target.x() - t * ax, target.y() - t * ay, target.z() + height};
 }
 
-double MaxCornerErrorPx(const CameraParams& cam, const engine::Vec3& p, const engine::Quat& q,
+double MaxCornerErrorPx(const CameraParams& cam, const Vec3& p, const Quat& q,
                         const fiducial::PadSpec& pad) {
   const Scene scene(GroundParams{}, {pad}, 1);
   CameraState st = MakeCameraState(1, 0);
@@ -162,7 +162,7 @@ TEST(CameraModel, NadirProjectionIsThePinholeFormula) {
   EXPECT_DOUBLE_EQ(k.cx, 319.5);
   EXPECT_DOUBLE_EQ(k.cy, 239.5);
   // Nadir, yaw 0 (nose east): image up = east, image right = south.
-  const CameraPose pose = CameraPoseOf(cam, {10, 20, 5}, {});
+  const CameraPose pose = CameraPoseOf(cam, {10, 20, 5}, Quat::Identity());
   double u = 0, v = 0;
   ASSERT_TRUE(ProjectWorldPoint(pose, k, {11.0, 19.5, 0.0}, &u, &v));
   EXPECT_NEAR(u, k.cx + k.fx * 0.5 / 5.0, 1e-9);
@@ -178,11 +178,11 @@ TEST(Renderer, MarkerCornersWherePinholeSaysNadir) {
 
 TEST(Renderer, MarkerCornersWherePinholeSaysTilted) {
   const fiducial::PadSpec pad = OneMarkerPad(1.5, 2.0, -0.8);
-  const engine::Quat q1 = YawPitchRoll(0.7, -15 * kDeg, 10 * kDeg);
+  const Quat q1 = YawPitchRoll(0.7, -15 * kDeg, 10 * kDeg);
   EXPECT_LT(MaxCornerErrorPx(CleanCamera(), LookingAt(q1, {1.3, 2.1, 0}, 8), q1, pad), 1.0);
-  const engine::Quat q2 = YawPitchRoll(-2.0, 25 * kDeg, -20 * kDeg);
+  const Quat q2 = YawPitchRoll(-2.0, 25 * kDeg, -20 * kDeg);
   EXPECT_LT(MaxCornerErrorPx(CleanCamera(), LookingAt(q2, {1.6, 1.9, 0}, 4), q2, pad), 1.0);
-  const engine::Quat q3 = YawPitchRoll(2.5, 35 * kDeg, 0);  // the autopilot's tilt limit
+  const Quat q3 = YawPitchRoll(2.5, 35 * kDeg, 0);  // the autopilot's tilt limit
   EXPECT_LT(MaxCornerErrorPx(CleanCamera(), LookingAt(q3, {1.5, 2.0, 0}, 12), q3, pad), 1.0);
 }
 

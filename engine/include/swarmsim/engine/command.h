@@ -5,7 +5,7 @@
 #include <limits>
 #include <string>
 
-#include "swarmsim/engine/types.h"
+#include "swarmsim/core/vec.h"
 
 namespace swarmsim::engine {
 
@@ -25,9 +25,9 @@ struct Command {
   CommandType type = CommandType::kHold;  // what to do
   std::uint64_t id = 0;                   // caller's id, echoed in events
   double altitude_m = 0.0;                // kTakeoff: height above ground, > 0
-  Vec3 target_m;                          // kGoto: ENU target position, m
+  Vec3 target_m = Vec3::Zero();           // kGoto: ENU target position, m
   double speed_m_s = 0.0;                 // kGoto: cruise speed, 0 < s <= limit
-  Vec3 velocity_m_s;                      // kVelocity: ENU velocity set-point
+  Vec3 velocity_m_s = Vec3::Zero();       // kVelocity: ENU velocity set-point
   double yaw_rad =
       std::numeric_limits<double>::quiet_NaN();  // heading (ENU, from +x CCW); NaN = keep
 };

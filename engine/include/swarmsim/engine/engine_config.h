@@ -33,7 +33,8 @@ struct EngineConfig {
 
 // Initial conditions and ownership of one UAV.
 struct UavSpec {
-  Vec3 position_m;       // ENU start; z at or below ground+radius = on the ground, else hovering
+  Vec3 position_m =
+      Vec3::Zero();      // ENU start; z at or below ground+radius = on the ground, else hovering
   double yaw_rad = 0.0;  // initial heading, rad (ENU, CCW from +x)
   std::string owner;     // module that may command it initially
   int vehicle = 0;       // index into EngineConfig::vehicles

@@ -5,9 +5,10 @@
 #include <cstdint>
 #include <string>
 
+#include "swarmsim/core/vec.h"
 #include "swarmsim/engine/command.h"
 #include "swarmsim/engine/fault.h"
-#include "swarmsim/engine/types.h"
+#include "swarmsim/engine/uav_index.h"
 
 namespace swarmsim::engine {
 
@@ -47,7 +48,7 @@ struct Event {
   RejectReason reason = RejectReason::kNone;    // kCommandRejected: why
   FaultType fault = FaultType::kMotorFailure;   // kFault: which
   double speed_m_s = 0.0;                       // impact / touchdown speed, m/s
-  Vec3 position_m;                              // truth position at the event, ENU m
+  Vec3 position_m = Vec3::Zero();               // truth position at the event, ENU m
   std::string detail;                           // human-readable detail, may be empty
 };
 

@@ -4,7 +4,8 @@
 #include <cstdint>
 #include <string>
 
-#include "swarmsim/engine/types.h"
+#include "swarmsim/core/vec.h"
+#include "swarmsim/engine/uav_index.h"
 
 namespace swarmsim::engine {
 
@@ -18,7 +19,8 @@ enum class FaultType : std::uint8_t {
 // When it fails.
 enum class FaultTrigger : std::uint8_t {
   kAtTime,        // at sim time at_ns (or the next physics tick)
-  kNearWaypoint,  // when within distance_m of the active go-to target (0 = when the go-to completes)
+  kNearWaypoint,  // when within distance_m of the active go-to target (0 = when the go-to
+                  // completes)
   kNearPosition,  // when within distance_m of position_m
 };
 
@@ -30,9 +32,10 @@ struct Fault {
   int motor = 0;                                 // kMotorFailure: rotor index, -1 = all rotors
   std::int64_t at_ns = 0;                        // kAtTime: sim time, ns
   double distance_m = 0.0;  // kNearWaypoint / kNearPosition: trigger distance, m
-  int goto_index = 0;       // kNearWaypoint: only the UAV's N-th go-to (from 1); 0 = any (at 0 m: the first)
-  std::string goto_module;  // kNearWaypoint: count only this module's go-tos ("" = all)
-  Vec3 position_m;          // kNearPosition: ENU point, m
+  int goto_index =
+      0;  // kNearWaypoint: only the UAV's N-th go-to (from 1); 0 = any (at 0 m: the first)
+  std::string goto_module;         // kNearWaypoint: count only this module's go-tos ("" = all)
+  Vec3 position_m = Vec3::Zero();  // kNearPosition: ENU point, m
 };
 
 // Lower-case names ("motor_failure", "battery_drain", "gnss_loss").

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <limits>
 
-#include "swarmsim/engine/types.h"
+#include "swarmsim/core/vec.h"
 
 namespace swarmsim::engine {
 
@@ -26,10 +26,10 @@ const char* FlightModeName(FlightMode mode);
 // Kinematics, battery and status of one UAV at one instant.
 struct UavState {
   std::int64_t t_ns = 0;                    // sim time of the state (last physics tick), ns
-  Vec3 position_m;                          // ENU position (estimate: GNSS x,y and baro z), m
-  Vec3 velocity_m_s;                        // ENU velocity, m/s
-  Quat attitude;                            // body FLU -> world ENU
-  Vec3 angular_rate_rad_s;                  // body-frame angular rate, rad/s
+  Vec3 position_m = Vec3::Zero();           // ENU position (estimate: GNSS x,y and baro z), m
+  Vec3 velocity_m_s = Vec3::Zero();         // ENU velocity, m/s
+  Quat attitude = Quat::Identity();         // body FLU -> world ENU
+  Vec3 angular_rate_rad_s = Vec3::Zero();   // body-frame angular rate, rad/s
   double gnss_altitude_m = 0.0;             // estimate: GNSS altitude (z), m; truth: z
   bool gnss_fix = true;                     // estimate: false after a GNSS loss
   double battery_voltage_v = 0.0;           // terminal voltage, V

@@ -14,7 +14,7 @@
 // Threading: a Swarm is used from one thread at a time; several Swarms may
 // live in one process (each keeps its own ODE random state), but ODE's global
 // initialisation means they must not be stepped concurrently.
-// Units and frames: see types.h; equations and defaults: docs/engine.md.
+// Units and frames: see swarmsim/core/vec.h; equations and defaults: docs/engine.md.
 #pragma once
 
 #include <cstdint>
@@ -28,6 +28,7 @@
 #include "swarmsim/engine/event.h"
 #include "swarmsim/engine/fault.h"
 #include "swarmsim/engine/state.h"
+#include "swarmsim/engine/uav_index.h"
 
 namespace swarmsim::engine {
 

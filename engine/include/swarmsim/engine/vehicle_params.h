@@ -4,14 +4,14 @@
 #include <string>
 #include <vector>
 
-#include "swarmsim/engine/types.h"
+#include "swarmsim/core/vec.h"
 
 namespace swarmsim::engine {
 
 // One rotor of a multirotor.
 struct RotorParams {
-  Vec3 position_m;  // hub position in the body FLU frame, m (z ignored)
-  int spin = 1;     // +1 counter-clockwise seen from above, -1 clockwise
+  Vec3 position_m = Vec3::Zero();  // hub position in the body FLU frame, m (z ignored)
+  int spin = 1;                    // +1 counter-clockwise seen from above, -1 clockwise
 };
 
 // Rigid body, rotors, motors, drag and power of one airframe. Defaults are the

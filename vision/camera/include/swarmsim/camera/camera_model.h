@@ -9,7 +9,7 @@
 #include <array>
 
 #include "swarmsim/camera/camera_params.h"
-#include "swarmsim/engine/types.h"
+#include "swarmsim/core/vec.h"
 #include "swarmsim/fiducial/intrinsics.h"
 
 namespace swarmsim::camera {
@@ -18,24 +18,23 @@ namespace swarmsim::camera {
 using Mat3 = std::array<double, 9>;
 
 // Rotation of a unit quaternion (body -> world) as a matrix.
-Mat3 RotationFromQuat(const engine::Quat& q);
+Mat3 RotationFromQuat(const Quat& q);
 
 // A vector in camera axes expressed in body axes (FLU).
-engine::Vec3 CameraToBody(const engine::Vec3& v_cam);
+Vec3 CameraToBody(const Vec3& v_cam);
 
 // Pose of the camera in the world.
 struct CameraPose {
-  engine::Vec3 position_m;   // camera centre, ENU, m
-  Mat3 world_from_camera{};  // rotation camera axes -> ENU
+  Vec3 position_m = Vec3::Zero();  // camera centre, ENU, m
+  Mat3 world_from_camera{};        // rotation camera axes -> ENU
 };
 
 // Camera pose of a body at `position_m` (ENU, m) with `attitude` (body -> ENU).
-CameraPose CameraPoseOf(const CameraParams& params, const engine::Vec3& position_m,
-                        const engine::Quat& attitude);
+CameraPose CameraPoseOf(const CameraParams& params, const Vec3& position_m, const Quat& attitude);
 
 // Pinhole projection of a world point; false (u, v untouched) if the point is
 // not in front of the camera (depth <= 1 mm). u, v in pixels, may lie outside the image.
 bool ProjectWorldPoint(const CameraPose& pose, const fiducial::Intrinsics& intr,
-                       const engine::Vec3& world_m, double* u, double* v);
+                       const Vec3& world_m, double* u, double* v);
 
 }  // namespace swarmsim::camera

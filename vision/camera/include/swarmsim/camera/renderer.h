@@ -8,8 +8,8 @@
 
 #include "swarmsim/camera/camera_params.h"
 #include "swarmsim/camera/scene.h"
+#include "swarmsim/core/vec.h"
 #include "swarmsim/engine/random.h"
-#include "swarmsim/engine/types.h"
 #include "swarmsim/fiducial/intrinsics.h"
 
 namespace swarmsim::camera {
@@ -33,7 +33,7 @@ struct Frame {
 // Renders the view of the body at `position_m` (ENU, m) with `attitude` (body
 // -> ENU) into `frame` (resized as needed). `params` must be valid
 // (ValidateCameraParams). Pixels whose ray misses the ground show a uniform sky.
-void RenderFrame(const CameraParams& params, const Scene& scene, const engine::Vec3& position_m,
-                 const engine::Quat& attitude, CameraState* state, Frame* frame);
+void RenderFrame(const CameraParams& params, const Scene& scene, const Vec3& position_m,
+                 const Quat& attitude, CameraState* state, Frame* frame);
 
 }  // namespace swarmsim::camera
