@@ -1,7 +1,7 @@
 # landing: pad detection and marker selection for vision landing (thesis ch. 8).
 # See docs/landing.md.
 swarmsim_add_library(landing SOURCES src/pad_detector.cc src/landing_agent.cc
-                     DEPS swarmsim::fiducial swarmsim::camera)
+                     DEPS swarmsim::fiducial swarmsim::camera swarmsim::engine)
 swarmsim_add_test(landing_pad_detector_test SOURCES test/pad_detector_test.cc
                   DEPS swarmsim::landing swarmsim::camera)
 swarmsim_add_test(landing_agent_test SOURCES test/landing_agent_test.cc

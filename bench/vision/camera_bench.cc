@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "swarmsim/camera/renderer.h"
-#include "swarmsim/camera_frame_t.hpp"
 #include "swarmsim/camera/scene.h"
+#include "swarmsim/camera_frame_t.hpp"
 #include "swarmsim/landing/pad_detector.h"
 
 namespace {
@@ -40,22 +40,23 @@ int main(int argc, char** argv) {
   det_params.quad_decimate = argc > 2 ? std::atof(argv[2]) : 1.0;
   const bool three = argc > 4 && std::atoi(argv[4]) == 3;
   const std::vector<fiducial::PadSpec> pads =
-      three ? std::vector<fiducial::PadSpec>{
-                  fiducial::SideBySidePad(0, 0, 0, 0, 0,
-                                          {fiducial::kBigMarkerSizeM, fiducial::kSmallMarkerSizeM,
-                                           fiducial::kTinyMarkerSizeM},
-                                          0.04),
-                  fiducial::TwoMarkerPad(2, 4, 0)}
-            : std::vector<fiducial::PadSpec>{fiducial::TwoMarkerPad(0, 0, 0), fiducial::TwoMarkerPad(1, 4, 0)};
+      three ? std::vector<fiducial::PadSpec>{fiducial::SideBySidePad(0, 0, Vec3::Zero(), 0,
+                                                                     {fiducial::kBigMarkerSizeM,
+                                                                      fiducial::kSmallMarkerSizeM,
+                                                                      fiducial::kTinyMarkerSizeM},
+                                                                     0.04),
+                                             fiducial::TwoMarkerPad(2, {4, 0, 0})}
+            : std::vector<fiducial::PadSpec>{fiducial::TwoMarkerPad(0, Vec3::Zero()),
+                                             fiducial::TwoMarkerPad(1, {4, 0, 0})};
   const int smallest_tag = pads[0].markers.back().tag_id;
   const camera::Scene scene(camera::GroundParams{}, pads, 1);
   landing::PadDetector detector(det_params, pads);
   camera::CameraState st = camera::MakeCameraState(1, 0);
   camera::Frame f;
-  std::printf("quad_decimate %.1f, shadow %d, markers %d\n", det_params.quad_decimate, cam.shadow ? 1 : 0,
-              three ? 3 : 2);
-  std::printf("%8s %12s %12s %12s %10s %10s\n", "alt_m", "render_ms", "detect_ms", "bus_ms", "detected",
-              "smallest");
+  std::printf("quad_decimate %.1f, shadow %d, markers %d\n", det_params.quad_decimate,
+              cam.shadow ? 1 : 0, three ? 3 : 2);
+  std::printf("%8s %12s %12s %12s %10s %10s\n", "alt_m", "render_ms", "detect_ms", "bus_ms",
+              "detected", "smallest");
   double all_r = 0, all_d = 0, all_b = 0;
   int n_all = 0;
   for (double h : {30.0, 20.0, 10.0, 5.0, 2.0, 1.0, 0.5, 0.3}) {
@@ -63,11 +64,9 @@ int main(int argc, char** argv) {
     int found = 0, smallest = 0;
     for (int i = 0; i < frames; ++i) {
       const double yaw = 0.1 * i;
-      const engine::Quat q{std::cos(yaw / 2), 0.01, -0.01, std::sin(yaw / 2)};
-      const double n = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
-      const engine::Quat qn{q.w / n, q.x / n, q.y / n, q.z / n};
+      const Quat q = Quat(std::cos(yaw / 2), 0.01, -0.01, std::sin(yaw / 2)).normalized();
       const double t0 = CpuMs();
-      camera::RenderFrame(cam, scene, {0.01, 0.0, h}, qn, &st, &f);
+      camera::RenderFrame(cam, scene, {0.01, 0.0, h}, q, &st, &f);
       const double t1 = CpuMs();
       const auto fixes = detector.Detect(f.pixels.data(), f.intrinsics);
       const double t2 = CpuMs();
@@ -85,8 +84,8 @@ int main(int argc, char** argv) {
       found += !fixes.empty();
       for (const auto& fix : fixes) smallest += fix.tag_id == smallest_tag;
     }
-    std::printf("%8.1f %12.2f %12.2f %12.2f %7d/%d %7d/%d\n", h, tr / frames, td / frames, tb / frames, found,
-                frames, smallest, frames);
+    std::printf("%8.1f %12.2f %12.2f %12.2f %7d/%d %7d/%d\n", h, tr / frames, td / frames,
+                tb / frames, found, frames, smallest, frames);
     all_r += tr, all_d += td, all_b += tb, n_all += frames;
   }
   std::printf("%8s %12.2f %12.2f %12.2f\n", "mean", all_r / n_all, all_d / n_all, all_b / n_all);

@@ -37,7 +37,8 @@ LandingModuleAgent::LandingModuleAgent(std::shared_ptr<const LandingModuleParams
     : params_(std::move(params)),
       pad_(params_->pads.at(static_cast<std::size_t>(pad))),
       landing_(params_->landing),
-      logic_(params_->strategy, pad_.pad_id, pad_.x_m, pad_.y_m, pad_.z_m),
+      logic_(params_->strategy, pad_.pad_id, pad_.position_m.x(), pad_.position_m.y(),
+             pad_.position_m.z()),
       detector_high_(params_->detector, params_->pads),
       detector_low_(LowDetector(*params_), params_->pads) {
   if (landing_.handover_below_m < 0.0) {
@@ -55,7 +56,7 @@ void LandingModuleAgent::Step(const agent::Tick& tick, agent::Actions& act) {
   const agent::OwnState& own = tick.own;
   const std::int64_t t = tick.t_begin_ns;
   if (own.t_ns < 0 || !own.owned || stage_ == Stage::kDone) return;
-  const double target_z = pad_.z_m + params_->altitude_m;
+  const double target_z = pad_.position_m.z() + params_->altitude_m;
   switch (stage_) {
     case Stage::kStart:
       if (params_->start_on_ground && own.mode == uav_state_t::MODE_DISARMED) {
@@ -77,8 +78,8 @@ void LandingModuleAgent::Step(const agent::Tick& tick, agent::Actions& act) {
       if (climbing) return;
       uav_command_t go{};
       go.kind = uav_command_t::GOTO;
-      go.target_m[0] = pad_.x_m;
-      go.target_m[1] = pad_.y_m;
+      go.target_m[0] = pad_.position_m.x();
+      go.target_m[1] = pad_.position_m.y();
       go.target_m[2] = target_z;
       go.speed_mps = params_->speed_mps;
       act.Command(t, go);
@@ -90,9 +91,10 @@ void LandingModuleAgent::Step(const agent::Tick& tick, agent::Actions& act) {
       // The go-to completes (HOLD) within 1 m of the target on the estimate.
       // (The state must be younger than the command's round trip: two windows.)
       const std::int64_t round_trip_ns = 2 * (tick.t_end_ns - tick.t_begin_ns);
-      const bool arrived =
-          own.t_ns >= approach_ns_ + round_trip_ns && own.mode == uav_state_t::MODE_HOLD &&
-          std::hypot(own.position_m[0] - pad_.x_m, own.position_m[1] - pad_.y_m) < 1.5;
+      const bool arrived = own.t_ns >= approach_ns_ + round_trip_ns &&
+                           own.mode == uav_state_t::MODE_HOLD &&
+                           std::hypot(own.position_m[0] - pad_.position_m.x(),
+                                      own.position_m[1] - pad_.position_m.y()) < 1.5;
       if (!arrived) return;
       act.Event(t, "landing_start",
                 {{"strategy", StrategyName(params_->strategy)}, {"pad", pad_.pad_id}});
@@ -145,8 +147,9 @@ void LandingModuleAgent::OnFrame(const agent::Tick& tick, const camera_frame_t& 
   intr.cx = frame.cx;
   intr.cy = frame.cy;
   // Height above the pad: vision's last, else the estimate's.
-  const double height_m = logic_.Counters().first_detection_ns >= 0 ? logic_.LastOffsetM()[2]
-                                                                    : est.position_m.z - pad_.z_m;
+  const double height_m = logic_.Counters().first_detection_ns >= 0
+                              ? logic_.LastOffsetM()[2]
+                              : est.position_m.z - pad_.position_m.z();
   PadDetector& detector = height_m < params_->low_below_m ? detector_low_ : detector_high_;
   const std::vector<MarkerFix> fixes = detector.Detect(frame.pixels.data(), intr);
   const std::optional<engine::Command> cmd = logic_.Step(landing_, est, fixes);

@@ -5,10 +5,13 @@
 #include <cmath>
 #include <numbers>
 
-#include "swarmsim/camera/camera_model.h"
-
 namespace swarmsim::landing {
 namespace {
+
+// The landing point `b` (body axes) in level ENU axes at the UAV: attitude * b.
+Vec3 Level(const engine::Quat& attitude, const Vec3& b) {
+  return Quat(attitude.w, attitude.x, attitude.y, attitude.z) * b;
+}
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
@@ -99,9 +102,7 @@ std::optional<engine::Command> LandingAgent::Step(const LandingParams& p,
   // Height for the activation levels: vision's if any marker of the pad is seen.
   for (const MarkerFix& f : fixes) {
     if (f.pad_id == pad_id_) {
-      const camera::Mat3 r = camera::RotationFromQuat(est.attitude);
-      const engine::Vec3& b = f.landing_point_body_m;
-      height_m = -(r[6] * b.x + r[7] * b.y + r[8] * b.z);
+      height_m = -Level(est.attitude, f.landing_point_body_m).z();
       break;
     }
   }
@@ -154,11 +155,8 @@ std::optional<engine::Command> LandingAgent::Step(const LandingParams& p,
   reference_tag_ = tag;
   phase_ = Phase::kTracking;
   // P(x, y, z): the landing point in a level frame (ENU axes at the UAV).
-  const camera::Mat3 r = camera::RotationFromQuat(est.attitude);
-  const engine::Vec3& b = ref->landing_point_body_m;
-  const double x = r[0] * b.x + r[1] * b.y + r[2] * b.z;
-  const double y = r[3] * b.x + r[4] * b.y + r[5] * b.z;
-  const double z = -(r[6] * b.x + r[7] * b.y + r[8] * b.z);
+  const Vec3 level = Level(est.attitude, ref->landing_point_body_m);
+  const double x = level.x(), y = level.y(), z = -level.z();
   last_height_m_ = z;
   last_x_m_ = x;
   last_y_m_ = y;

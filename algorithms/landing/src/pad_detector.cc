@@ -6,7 +6,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "swarmsim/camera/camera_model.h"
+#include "swarmsim/camera/mounting.h"
+#include "swarmsim/core/check.h"
 
 namespace swarmsim::landing {
 namespace {
@@ -26,17 +27,15 @@ PadDetector::PadDetector(const fiducial::DetectorParams& params,
     : detector_(params, Sizes(pads)) {
   std::map<int, Entry> by_id;
   for (const auto& pad : pads) {
-    if (pad.family != params.family) {
-      throw std::invalid_argument("pad " + std::to_string(pad.pad_id) + ": family " +
-                                  FamilyName(pad.family) + "; allowed: the detector's family " +
-                                  FamilyName(params.family));
-    }
+    const std::string where = "pad " + std::to_string(pad.pad_id);
+    SWARMSIM_THROW_UNLESS(pad.family == params.family,
+                          where + ": family " + fiducial::FamilyNames().Name(pad.family) +
+                              "; allowed: the detector's family " +
+                              fiducial::FamilyNames().Name(params.family));
     for (const auto& m : pad.markers) {
-      if (!by_id.emplace(m.tag_id, Entry{pad.pad_id, m}).second) {
-        throw std::invalid_argument("pad " + std::to_string(pad.pad_id) + ": tag " +
-                                    std::to_string(m.tag_id) +
-                                    " used twice; allowed: each tag once");
-      }
+      const bool first_use = by_id.emplace(m.tag_id, Entry{pad.pad_id, m}).second;
+      SWARMSIM_THROW_UNLESS(first_use, where + ": tag " + std::to_string(m.tag_id) +
+                                           " used twice; allowed: each tag once");
     }
   }
   catalogue_.assign(by_id.begin(), by_id.end());
@@ -57,17 +56,13 @@ std::vector<MarkerFix> PadDetector::Detect(const std::uint8_t* pixels,
     fix.size_m = obs.size_m;
     fix.decision_margin = obs.decision_margin;
     fix.pose_error = obs.pose_error;
-    fix.marker_cam_m = {obs.t_cam_m[0], obs.t_cam_m[1], obs.t_cam_m[2]};
+    fix.marker_cam_m = obs.t_cam_m;
     fix.marker_body_m = camera::CameraToBody(fix.marker_cam_m);
     // Landing point = marker centre - offset, the offset taken along the
     // marker's own axes. AprilTag's tag frame: x right, y down on the printed
     // tag, i.e. pad +x and pad -y.
-    const auto& r = obs.r_cam_tag;
-    const double ox = -e.marker.offset_x_m, oy = e.marker.offset_y_m;  // in tag axes
-    const engine::Vec3 off_cam{r[0] * ox + r[1] * oy, r[3] * ox + r[4] * oy, r[6] * ox + r[7] * oy};
-    fix.landing_point_body_m =
-        camera::CameraToBody({fix.marker_cam_m.x + off_cam.x, fix.marker_cam_m.y + off_cam.y,
-                              fix.marker_cam_m.z + off_cam.z});
+    const Vec3 offset_tag(-e.marker.offset_m.x(), e.marker.offset_m.y(), 0.0);
+    fix.landing_point_body_m = camera::CameraToBody(fix.marker_cam_m + obs.r_cam_tag * offset_tag);
     fixes.push_back(fix);
   }
   return fixes;

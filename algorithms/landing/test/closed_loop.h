@@ -41,7 +41,7 @@ inline Outcome RunLanding(Strategy strategy, std::uint64_t seed, double camera_r
   spec.position_m = {0.8, -0.6, start_z_m};  // over the pad's coordinates (GPS approach done)
   spec.owner = "landing";
   engine::Swarm swarm(cfg, {spec}, seed);
-  const std::vector<fiducial::PadSpec> pads = {fiducial::TwoMarkerPad(0, 0.0, 0.0, 0.3)};
+  const std::vector<fiducial::PadSpec> pads = {fiducial::TwoMarkerPad(0, Vec3::Zero(), 0.3)};
   camera::CameraParams cam;
   cam.rate_hz = camera_rate_hz;
   const camera::Scene scene(camera::GroundParams{}, pads, seed);
@@ -83,7 +83,10 @@ inline Outcome RunLanding(Strategy strategy, std::uint64_t seed, double camera_r
       cmd = agent.Step(params, swarm.Estimate(0), {});
     } else if (t >= next_frame) {
       next_frame += period;
-      camera::RenderFrame(cam, scene, truth.position_m, truth.attitude, &cam_state, &frame);
+      const engine::Quat& q = truth.attitude;
+      camera::RenderFrame(cam, scene,
+                          Vec3(truth.position_m.x, truth.position_m.y, truth.position_m.z),
+                          Quat(q.w, q.x, q.y, q.z), &cam_state, &frame);
       cmd = agent.Step(params, swarm.Estimate(0),
                        detector.Detect(frame.pixels.data(), frame.intrinsics));
     }

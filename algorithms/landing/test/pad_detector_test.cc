@@ -6,30 +6,24 @@
 
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 
 #include "swarmsim/camera/camera_model.h"
 #include "swarmsim/camera/renderer.h"
 #include "swarmsim/camera/scene.h"
+#include "swarmsim/core/angles.h"
 
 namespace swarmsim::landing {
 namespace {
 
-engine::Quat YawTilt(double yaw, double roll, double pitch) {
-  // q = yaw(z) * pitch(y) * roll(x)
-  const double cy = std::cos(yaw / 2), sy = std::sin(yaw / 2);
-  const double cp = std::cos(pitch / 2), sp = std::sin(pitch / 2);
-  const double cr = std::cos(roll / 2), sr = std::sin(roll / 2);
-  return {cr * cp * cy + sr * sp * sy, sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy,
-          cr * cp * sy - sr * sp * cy};
+// q = yaw(z) * pitch(y) * roll(x) [rad].
+Quat YawTilt(double yaw, double roll, double pitch) {
+  return YawRotation(yaw) * Quat(Eigen::AngleAxisd(pitch, Vec3::UnitY())) *
+         Quat(Eigen::AngleAxisd(roll, Vec3::UnitX()));
 }
 
 // Truth landing point (world) in body axes of a UAV at p with attitude q.
-engine::Vec3 BodyOffset(const engine::Vec3& p, const engine::Quat& q, const engine::Vec3& target) {
-  const camera::Mat3 r = camera::RotationFromQuat(q);
-  const double d[3] = {target.x - p.x, target.y - p.y, target.z - p.z};
-  return {r[0] * d[0] + r[3] * d[1] + r[6] * d[2], r[1] * d[0] + r[4] * d[1] + r[7] * d[2],
-          r[2] * d[0] + r[5] * d[1] + r[8] * d[2]};
+Vec3 BodyOffset(const Vec3& p, const Quat& q, const Vec3& target) {
+  return q.conjugate() * (target - p);
 }
 
 // Default camera (640x480, 45 deg HFOV, noise, blur, exposure changes), the
@@ -43,16 +37,16 @@ TEST(PadDetector, TwoMarkerPadDetectedFrom30mTo0p5m) {
                             4,  3,  2.5, 2,  1.5, 1.2, 1.0, 0.8, 0.65, 0.5};
   double worst_h = 0, worst_h_at = 0, worst_z_rel = 0, worst_z_at = 0;
   int frames = 0;
-  for (double pad_yaw : {0.0, 0.4, std::numbers::pi / 4}) {
-    const std::vector<fiducial::PadSpec> pads = {fiducial::TwoMarkerPad(0, 0.0, 0.0, pad_yaw),
-                                                 fiducial::TwoMarkerPad(1, 6.0, 2.0, 1.0)};
+  for (double pad_yaw : {0.0, 0.4, kPi / 4}) {
+    const std::vector<fiducial::PadSpec> pads = {fiducial::TwoMarkerPad(0, Vec3::Zero(), pad_yaw),
+                                                 fiducial::TwoMarkerPad(1, {6.0, 2.0, 0.0}, 1.0)};
     const camera::Scene scene(camera::GroundParams{}, pads, 42);
     PadDetector detector(fiducial::DetectorParams{}, pads);
     camera::CameraState state = camera::MakeCameraState(42, 0);
     camera::Frame frame;
     for (double h : heights) {
-      const engine::Vec3 p{0.02, -0.01, h};
-      const engine::Quat q = YawTilt(1.0, 0.03, -0.02);
+      const Vec3 p(0.02, -0.01, h);
+      const Quat q = YawTilt(1.0, 0.03, -0.02);
       camera::RenderFrame(cam, scene, p, q, &state, &frame);
       ++frames;
       const std::vector<MarkerFix> fixes = detector.Detect(frame.pixels.data(), frame.intrinsics);
@@ -67,10 +61,9 @@ TEST(PadDetector, TwoMarkerPadDetectedFrom30mTo0p5m) {
       const int i = SelectSmallestMarker(fixes, 0);
       ASSERT_GE(i, 0) << "nothing detected at h " << h << " pad yaw " << pad_yaw;
       EXPECT_EQ(fixes[i].pad_id, 0);
-      const engine::Vec3 truth = BodyOffset(p, q, {0, 0, 0});
-      const engine::Vec3& est = fixes[i].landing_point_body_m;
-      const double eh = std::hypot(est.x - truth.x, est.y - truth.y);
-      const double ez = std::abs(est.z - truth.z);
+      const Vec3 error = fixes[i].landing_point_body_m - BodyOffset(p, q, Vec3::Zero());
+      const double eh = NormXy(error);
+      const double ez = std::abs(error.z());
       EXPECT_LE(eh, 0.005 + 0.002 * h) << "h " << h << " tag " << fixes[i].tag_id;
       EXPECT_LE(ez, 0.01 + 0.06 * h) << "h " << h << " tag " << fixes[i].tag_id;
       if (eh > worst_h) worst_h = eh, worst_h_at = h;
@@ -96,7 +89,7 @@ TEST(PadDetector, SelectsSmallestMarkerOfTheTargetPad) {
 }
 
 TEST(PadDetector, RejectsPadsOfAnotherFamilyAndReusedTags) {
-  std::vector<fiducial::PadSpec> pads = {fiducial::TwoMarkerPad(0, 0, 0)};
+  std::vector<fiducial::PadSpec> pads = {fiducial::TwoMarkerPad(0, Vec3::Zero())};
   pads[0].family = fiducial::FamilyId::kTagCustom48h12;
   try {
     PadDetector d(fiducial::DetectorParams{}, pads);
@@ -104,7 +97,7 @@ TEST(PadDetector, RejectsPadsOfAnotherFamilyAndReusedTags) {
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "pad 0: family tagCustom48h12; allowed: the detector's family tag36h11");
   }
-  pads = {fiducial::TwoMarkerPad(0, 0, 0), fiducial::TwoMarkerPad(0, 3, 0)};
+  pads = {fiducial::TwoMarkerPad(0, Vec3::Zero()), fiducial::TwoMarkerPad(0, {3, 0, 0})};
   EXPECT_THROW(PadDetector(fiducial::DetectorParams{}, pads), std::invalid_argument);
 }
 
@@ -114,37 +107,36 @@ TEST(PadDetector, DetectedCornersMatchTheProjection) {
   cam.blur_sigma_px = 0.0;
   cam.exposure_step = 0.0;
   fiducial::PadSpec pad;
-  pad.x_m = 0.3;
-  pad.y_m = -0.2;
+  pad.position_m = {0.3, -0.2, 0.0};
   pad.yaw_rad = 0.5;
-  pad.markers = {{9, 0.56, 0.0, 0.0}};
+  pad.markers = {{9, 0.56, Vec2::Zero()}};
   const camera::Scene scene(camera::GroundParams{}, {pad}, 3);
   camera::CameraState st = camera::MakeCameraState(3, 0);
   camera::Frame f;
-  const engine::Vec3 p{0, 0, 5};
-  const engine::Quat q = YawTilt(0.2, 0.05, 0.04);
+  const Vec3 p(0, 0, 5);
+  const Quat q = YawTilt(0.2, 0.05, 0.04);
   camera::RenderFrame(cam, scene, p, q, &st, &f);
   fiducial::TagDetector det(fiducial::DetectorParams{}, {{9, 0.56}});
   const auto obs = det.Detect(f.pixels.data(), 640, 480, 640, f.intrinsics);
   ASSERT_EQ(obs.size(), 1u);
   const camera::CameraPose pose = camera::CameraPoseOf(cam, p, q);
-  double mean_du = 0, mean_dv = 0, worst = 0;
-  const double c = std::cos(pad.yaw_rad), s = std::sin(pad.yaw_rad);
-  for (const auto& corner : obs[0].corners_px) {
-    double best = 1e9, bu = 0, bv = 0;
+  Vec2 mean = Vec2::Zero();
+  double worst = 0;
+  for (const Vec2& corner : obs[0].corners_px) {
+    Vec2 nearest = Vec2::Constant(1e9);
     for (int i = 0; i < 4; ++i) {
-      const double lx = (i == 0 || i == 3) ? -0.28 : 0.28, ly = i < 2 ? -0.28 : 0.28;
-      double u = 0, v = 0;
-      ASSERT_TRUE(camera::ProjectWorldPoint(
-          pose, f.intrinsics, {pad.x_m + c * lx - s * ly, pad.y_m + s * lx + c * ly, 0}, &u, &v));
-      const double d = std::hypot(corner[0] - u, corner[1] - v);
-      if (d < best) best = d, bu = corner[0] - u, bv = corner[1] - v;
+      const Vec2 on_pad((i == 0 || i == 3) ? -0.28 : 0.28, i < 2 ? -0.28 : 0.28);
+      Vec3 world;
+      world << fiducial::PadToWorld(pad, on_pad), 0.0;
+      const std::optional<Vec2> uv = camera::ProjectWorldPoint(pose, f.intrinsics, world);
+      ASSERT_TRUE(uv.has_value());
+      if ((corner - *uv).norm() < nearest.norm()) nearest = corner - *uv;
     }
-    mean_du += bu / 4, mean_dv += bv / 4;
-    worst = std::max(worst, best);
+    mean += nearest / 4;
+    worst = std::max(worst, nearest.norm());
   }
-  std::printf("AprilTag corner - projection: mean (%.3f, %.3f) px, worst %.3f px\n", mean_du,
-              mean_dv, worst);
+  std::printf("AprilTag corner - projection: mean (%.3f, %.3f) px, worst %.3f px\n", mean.x(),
+              mean.y(), worst);
   EXPECT_LT(worst, 0.5);
 }
 

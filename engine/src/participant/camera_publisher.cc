@@ -31,8 +31,11 @@ void CameraPublisher::Render(const Swarm& swarm, std::int64_t t_ns,
     if (trigger_ == CameraTrigger::kOnRequest && !on_[static_cast<std::size_t>(i)]) continue;
     const UavState truth = swarm.Truth(i);
     if (truth.landed || truth.mode == FlightMode::kFailed) continue;
-    camera::RenderFrame(params_, scene_, truth.position_m, truth.attitude,
-                        &states_[static_cast<std::size_t>(i)], &frame_);
+    const engine::Vec3& p = truth.position_m;
+    const engine::Quat& q = truth.attitude;
+    camera::RenderFrame(params_, scene_, swarmsim::Vec3(p.x, p.y, p.z),
+                        swarmsim::Quat(q.w, q.x, q.y, q.z), &states_[static_cast<std::size_t>(i)],
+                        &frame_);
     ++frames_rendered_;
     const UavState estimate = swarm.Estimate(i);
     camera_frame_t m;

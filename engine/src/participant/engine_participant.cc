@@ -229,24 +229,6 @@ nlohmann::json EngineParticipant::Metrics() const {
   return metrics;
 }
 
-namespace {
-
-// `x`, `y` (ENU, m) lies on the pad's white board: the rectangle of its markers'
-// outer rings grown by the board margin, in the pad frame.
-bool OnBoard(const fiducial::PadSpec& p, double x, double y) {
-  const double c = std::cos(p.yaw_rad), s = std::sin(p.yaw_rad);
-  const double px = c * (x - p.x_m) + s * (y - p.y_m), py = -s * (x - p.x_m) + c * (y - p.y_m);
-  double lo_x = 1e300, hi_x = -1e300, lo_y = 1e300, hi_y = -1e300;
-  for (const fiducial::MarkerSpec& m : p.markers) {
-    const double h = fiducial::MarkerOuterWidthM(p.family, m.size_m) / 2.0 + p.board_margin_m;
-    lo_x = std::min(lo_x, m.offset_x_m - h), hi_x = std::max(hi_x, m.offset_x_m + h);
-    lo_y = std::min(lo_y, m.offset_y_m - h), hi_y = std::max(hi_y, m.offset_y_m + h);
-  }
-  return px >= lo_x && px <= hi_x && py >= lo_y && py <= hi_y;
-}
-
-}  // namespace
-
 nlohmann::json EngineParticipant::LandingErrors() const {
   nlohmann::json error = nlohmann::json::array(), pad = nlohmann::json::array(),
                  on_pad = nlohmann::json::array();
@@ -260,13 +242,14 @@ nlohmann::json EngineParticipant::LandingErrors() const {
     }
     double best = std::numeric_limits<double>::infinity();
     int best_pad = -1;
+    const swarmsim::Vec2 xy(truth.position_m.x, truth.position_m.y);
     for (const fiducial::PadSpec& p : pads_) {
-      const double d = std::hypot(truth.position_m.x - p.x_m, truth.position_m.y - p.y_m);
+      const double d = (xy - p.position_m.head<2>()).norm();
       if (d < best) best = d, best_pad = p.pad_id;
     }
     error.push_back(best);
     pad.push_back(best_pad);
-    on_pad.push_back(OnBoard(pads_[static_cast<std::size_t>(best_pad)], truth.position_m.x, truth.position_m.y));
+    on_pad.push_back(fiducial::OnBoard(pads_[static_cast<std::size_t>(best_pad)], xy));
   }
   return {{"error_m", error}, {"pad", pad}, {"on_pad", on_pad}};
 }

@@ -2,10 +2,11 @@
 #include "swarmsim/camera/camera_params.h"
 
 #include <cmath>
-#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+
+#include "swarmsim/core/angles.h"
 
 namespace swarmsim::camera {
 namespace {
@@ -44,13 +45,13 @@ fiducial::Intrinsics MakeIntrinsics(const CameraParams& p) {
   fiducial::Intrinsics k;
   k.width_px = p.width_px;
   k.height_px = p.height_px;
-  k.fx = (p.width_px / 2.0) / std::tan(p.hfov_deg * std::numbers::pi / 360.0);
+  k.fx = (p.width_px / 2.0) / std::tan(DegToRad(p.hfov_deg) / 2.0);
   k.fy = k.fx;
   k.cx = (p.width_px - 1) / 2.0;
   k.cy = (p.height_px - 1) / 2.0;
   return k;
 }
 
-std::int64_t FramePeriodNs(const CameraParams& p) { return std::llround(1e9 / p.rate_hz); }
+TimeNs FramePeriodNs(const CameraParams& p) { return SecondsToNs(1.0 / p.rate_hz); }
 
 }  // namespace swarmsim::camera

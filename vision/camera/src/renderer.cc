@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 
 #include "swarmsim/camera/camera_model.h"
+#include "swarmsim/camera/streams.h"
+#include "swarmsim/core/angles.h"
 
 namespace swarmsim::camera {
 namespace {
@@ -17,32 +19,25 @@ constexpr float kSkyReflectance = 0.85f;        // rays that miss the ground
 constexpr double kSupersampleBudgetPx = 2.5e5;  // max supersampled pixels per quad
 
 // World ray direction of pixel (u, v) for the camera (not normalised; its
-// camera-z component is 1): d = R * ((u - cx)/fx, (v - cy)/fy, 1).
+// camera-z component is 1): d = R * ((u - cx)/fx, (v - cy)/fy, 1) = d0 + u du + v dv.
 struct RayBasis {
-  double du[3];  // d(d)/du
-  double dv[3];  // d(d)/dv
-  double d0[3];  // d at pixel (0, 0)
+  Vec3 du;  // d(d)/du
+  Vec3 dv;  // d(d)/dv
+  Vec3 d0;  // d at pixel (0, 0)
 };
 
 RayBasis MakeRayBasis(const CameraPose& pose, const fiducial::Intrinsics& k) {
   const Mat3& r = pose.world_from_camera;
-  RayBasis b;
-  for (int i = 0; i < 3; ++i) {
-    b.du[i] = r[i * 3] / k.fx;
-    b.dv[i] = r[i * 3 + 1] / k.fy;
-    b.d0[i] = r[i * 3 + 2] - r[i * 3] * k.cx / k.fx - r[i * 3 + 1] * k.cy / k.fy;
-  }
-  return b;
+  return {r.col(0) / k.fx, r.col(1) / k.fy,
+          r.col(2) - r.col(0) * k.cx / k.fx - r.col(1) * k.cy / k.fy};
 }
 
-// Ground point hit by the ray of pixel (u, v); false if the ray misses the ground.
-inline bool GroundHit(const RayBasis& b, const engine::Vec3& c, double h, double u, double v,
-                      double* x, double* y) {
-  const double dz = b.d0[2] + b.du[2] * u + b.dv[2] * v;
-  if (!(dz < -1e-12) || c.z <= h) return false;
-  const double t = (h - c.z) / dz;
-  *x = c.x + t * (b.d0[0] + b.du[0] * u + b.dv[0] * v);
-  *y = c.y + t * (b.d0[1] + b.du[1] * u + b.dv[1] * v);
+// Ground point (x, y) hit by the ray of pixel (u, v) from camera centre `c` on the
+// plane z = h; false if the ray misses the ground.
+inline bool GroundHit(const RayBasis& b, const Vec3& c, double h, double u, double v, Vec2* xy) {
+  const Vec3 d = b.d0 + b.du * u + b.dv * v;
+  if (!(d.z() < -1e-12) || c.z() <= h) return false;
+  *xy = c.head<2>() + (h - c.z()) / d.z() * d.head<2>();
   return true;
 }
 
@@ -54,12 +49,12 @@ void RenderGround(const Scene& scene, const CameraPose& pose, const fiducial::In
   constexpr int kGridPx = 8;
   constexpr double kCoarseSpacingPx = 48.0;
   const double h = scene.Ground().height_m;
-  const engine::Vec3& c = pose.position_m;
+  const Vec3& c = pose.position_m;
   const RayBasis b = MakeRayBasis(pose, k);
   // Pixel footprint on the ground at the image centre (distance along the
   // optical axis / f); the texture keeps octaves coarser than ~2 of them.
-  const double axis_z = pose.world_from_camera[8];
-  const double depth = axis_z < -1e-6 ? (h - c.z) / axis_z : std::max(c.z - h, 0.01);
+  const double axis_z = pose.world_from_camera(2, 2);
+  const double depth = axis_z < -1e-6 ? (h - c.z()) / axis_z : std::max(c.z() - h, 0.01);
   const double footprint = std::max(depth, 0.01) / k.fx;
   float weights[Scene::kOctaves];
   scene.OctaveWeights(footprint, weights);
@@ -72,10 +67,10 @@ void RenderGround(const Scene& scene, const CameraPose& pose, const fiducial::In
   cv::Mat grid(gh, gw, CV_32F);
   for (int i = 0; i < gh; ++i) {
     for (int j = 0; j < gw; ++j) {
-      double x = 0, y = 0;
+      Vec2 xy;
       const double u = (j + 0.5) * kGridPx - 0.5, v = (i + 0.5) * kGridPx - 0.5;
-      grid.at<float>(i, j) = GroundHit(b, c, h, u, v, &x, &y)
-                                 ? scene.GroundReflectance(x, y, coarse, /*clamp=*/false)
+      grid.at<float>(i, j) = GroundHit(b, c, h, u, v, &xy)
+                                 ? scene.GroundReflectance(xy.x(), xy.y(), coarse, /*clamp=*/false)
                                  : kSkyReflectance;
     }
   }
@@ -86,57 +81,64 @@ void RenderGround(const Scene& scene, const CameraPose& pose, const fiducial::In
   for (int v = 0; v < img->rows; ++v) {
     float* row = img->ptr<float>(v);
     const float* base = up.ptr<float>(v);
-    double d[3];
-    for (int i = 0; i < 3; ++i) d[i] = b.d0[i] + b.dv[i] * v;
+    Vec3 d = b.d0 + b.dv * v;
     for (int u = 0; u < img->cols; ++u) {
       float value = base[u];
-      if (any_fine && d[2] < -1e-12 && c.z > h) {
-        const double t = (h - c.z) / d[2];
-        value += scene.GroundDetail(c.x + t * d[0], c.y + t * d[1], fine);
+      if (any_fine && d.z() < -1e-12 && c.z() > h) {
+        const double t = (h - c.z()) / d.z();
+        value += scene.GroundDetail(c.x() + t * d.x(), c.y() + t * d.y(), fine);
       }
       row[u] = std::clamp(value, 0.02f, 0.98f);
-      for (int i = 0; i < 3; ++i) d[i] += b.du[i];
+      d += b.du;
     }
   }
 }
 
-// Homography ground (X, Y, 1) at height z -> pixel (u, v, 1).
-cv::Matx33d GroundToImage(const CameraPose& pose, const fiducial::Intrinsics& k, double z) {
-  const Mat3& r = pose.world_from_camera;  // camera -> world; rows of R^T are its columns
-  const cv::Matx33d rt(r[0], r[3], r[6], r[1], r[4], r[7], r[2], r[5], r[8]);
-  const cv::Vec3d t = rt * cv::Vec3d(-pose.position_m.x, -pose.position_m.y, z - pose.position_m.z);
-  const cv::Matx33d ext(rt(0, 0), rt(0, 1), t[0], rt(1, 0), rt(1, 1), t[1], rt(2, 0), rt(2, 1),
-                        t[2]);
-  const cv::Matx33d kk(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
-  return kk * ext;
+// Homography ground (X, Y, 1) at height z -> pixel (u, v, 1): K [r1 r2 t] of the
+// camera-from-world transform.
+Mat3 GroundToImage(const CameraPose& pose, const fiducial::Intrinsics& k, double z) {
+  const Mat3 camera_from_world = pose.world_from_camera.transpose();
+  Mat3 extrinsic;
+  extrinsic << camera_from_world.col(0), camera_from_world.col(1),
+      camera_from_world * (Vec3(0.0, 0.0, z) - pose.position_m);
+  Mat3 intrinsic;
+  intrinsic << k.fx, 0, k.cx,  //
+      0, k.fy, k.cy,           //
+      0, 0, 1;
+  return intrinsic * extrinsic;
+}
+
+// `m` as an OpenCV matrix (row-major).
+cv::Matx33d ToCv(const Mat3& m) {
+  return {m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1), m(2, 2)};
 }
 
 // Draws one quad: nearest-neighbour warp of its cell bitmap into a
 // supersampled copy of its bounding box, area-averaged back (anti-aliasing).
 void DrawQuad(const SceneQuad& q, const CameraPose& pose, const fiducial::Intrinsics& k,
               int max_supersample, cv::Mat* img) {
-  const double c = std::cos(q.yaw_rad), s = std::sin(q.yaw_rad);
-  double lo_u = 1e300, hi_u = -1e300, lo_v = 1e300, hi_v = -1e300;
+  const Eigen::Rotation2Dd world_from_quad(q.yaw_rad);
+  Vec2 lo = Vec2::Constant(1e300), hi = Vec2::Constant(-1e300);  // image bounds, pixels
   bool all_in_front = true;
   for (int i = 0; i < 4; ++i) {
-    const double lx = (i == 0 || i == 3) ? -q.half_width_x_m : q.half_width_x_m;
-    const double ly = (i < 2) ? -q.half_width_y_m : q.half_width_y_m;
-    const engine::Vec3 corner{q.center_x_m + c * lx - s * ly, q.center_y_m + s * lx + c * ly,
-                              q.z_m};
-    double u = 0.0, v = 0.0;
-    if (!ProjectWorldPoint(pose, k, corner, &u, &v)) {
+    const Vec2 corner_quad((i == 0 || i == 3) ? -q.half_size_m.x() : q.half_size_m.x(),
+                           i < 2 ? -q.half_size_m.y() : q.half_size_m.y());
+    Vec3 corner;
+    corner << q.center_m.head<2>() + world_from_quad * corner_quad, q.center_m.z();
+    const std::optional<Vec2> uv = ProjectWorldPoint(pose, k, corner);
+    if (!uv) {
       all_in_front = false;
       break;
     }
-    lo_u = std::min(lo_u, u), hi_u = std::max(hi_u, u);
-    lo_v = std::min(lo_v, v), hi_v = std::max(hi_v, v);
+    lo = lo.cwiseMin(*uv);
+    hi = hi.cwiseMax(*uv);
   }
   int x0 = 0, y0 = 0, x1 = img->cols, y1 = img->rows;  // ROI [x0, x1) x [y0, y1)
   if (all_in_front) {
-    x0 = std::max(0, static_cast<int>(std::floor(lo_u)) - 1);
-    y0 = std::max(0, static_cast<int>(std::floor(lo_v)) - 1);
-    x1 = std::min(img->cols, static_cast<int>(std::ceil(hi_u)) + 2);
-    y1 = std::min(img->rows, static_cast<int>(std::ceil(hi_v)) + 2);
+    x0 = std::max(0, static_cast<int>(std::floor(lo.x())) - 1);
+    y0 = std::max(0, static_cast<int>(std::floor(lo.y())) - 1);
+    x1 = std::min(img->cols, static_cast<int>(std::ceil(hi.x())) + 2);
+    y1 = std::min(img->rows, static_cast<int>(std::ceil(hi.y())) + 2);
   }
   if (x1 <= x0 || y1 <= y0) return;
   const int w = x1 - x0, h = y1 - y0;
@@ -144,21 +146,28 @@ void DrawQuad(const SceneQuad& q, const CameraPose& pose, const fiducial::Intrin
                             max_supersample);
   // dst (xs, ys) in the supersampled ROI -> image pixel (u, v).
   const double o = 0.5 / ss - 0.5;
-  const cv::Matx33d from_ss(1.0 / ss, 0, o + x0, 0, 1.0 / ss, o + y0, 0, 0, 1);
-  // ground (X, Y) -> bitmap pixel (column, row), pixel centres at integers.
+  Mat3 image_from_ss;
+  image_from_ss << 1.0 / ss, 0, o + x0,  //
+      0, 1.0 / ss, o + y0,               //
+      0, 0, 1;
+  // ground (X, Y) -> quad frame -> bitmap pixel (column, row), pixel centres at integers.
+  const Eigen::Matrix2d quad_from_world = world_from_quad.toRotationMatrix().transpose();
+  Mat3 quad_from_ground = Mat3::Identity();
+  quad_from_ground.topLeftCorner<2, 2>() = quad_from_world;
+  quad_from_ground.topRightCorner<2, 1>() = -quad_from_world * q.center_m.head<2>();
   const int n = q.bitmap_cells;
-  const double sx = n / (2.0 * q.half_width_x_m), sy = n / (2.0 * q.half_width_y_m);
-  const double ex = -(c * q.center_x_m + s * q.center_y_m);
-  const double ey = -(-s * q.center_x_m + c * q.center_y_m);
-  const cv::Matx33d to_tex(sx * c, sx * s, sx * (ex + q.half_width_x_m) - 0.5,   //
-                           sy * s, -sy * c, sy * (q.half_width_y_m - ey) - 0.5,  //
-                           0, 0, 1);
-  const cv::Matx33d map = to_tex * GroundToImage(pose, k, q.z_m).inv() * from_ss;
+  const double sx = n / (2.0 * q.half_size_m.x()), sy = n / (2.0 * q.half_size_m.y());
+  Mat3 cell_from_quad;
+  cell_from_quad << sx, 0, sx * q.half_size_m.x() - 0.5,  //
+      0, -sy, sy * q.half_size_m.y() - 0.5,               //
+      0, 0, 1;
+  const Mat3 map = cell_from_quad * quad_from_ground *
+                   GroundToImage(pose, k, q.center_m.z()).inverse() * image_from_ss;
   // Channel 0: reflectance, channel 1: coverage (1 inside the quad, 0 outside).
   cv::Mat src(n, n, CV_32FC2);
   for (int i = 0; i < n * n; ++i) src.at<cv::Vec2f>(i / n, i % n) = {q.bitmap[i], 1.0f};
   cv::Mat warped;
-  cv::warpPerspective(src, warped, cv::Mat(map), cv::Size(w * ss, h * ss),
+  cv::warpPerspective(src, warped, cv::Mat(ToCv(map)), cv::Size(w * ss, h * ss),
                       cv::INTER_NEAREST | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT,
                       cv::Scalar(0, 0));
   if (ss > 1) cv::resize(warped, warped, cv::Size(w, h), 0, 0, cv::INTER_AREA);
@@ -171,23 +180,23 @@ void DrawQuad(const SceneQuad& q, const CameraPose& pose, const fiducial::Intrin
 }
 
 // Darkens the disc of the UAV's shadow on the ground plane.
-void DrawShadow(const CameraParams& params, const Scene& scene, const engine::Vec3& body_m,
+void DrawShadow(const CameraParams& params, const Scene& scene, const Vec3& body_m,
                 const CameraPose& pose, const fiducial::Intrinsics& k, cv::Mat* img) {
   const double h = scene.Ground().height_m;
-  if (body_m.z <= h) return;
-  const double el = params.sun_elevation_deg * std::numbers::pi / 180.0;
-  const double az = params.sun_azimuth_deg * std::numbers::pi / 180.0;
-  const double run = (body_m.z - h) / std::tan(el);  // horizontal shift of the shadow, m
-  const double sx = body_m.x - run * std::cos(az), sy = body_m.y - run * std::sin(az);
-  const double r = params.shadow_radius_m;
+  if (body_m.z() <= h) return;
+  const double elevation = DegToRad(params.sun_elevation_deg);
+  const double azimuth = DegToRad(params.sun_azimuth_deg);
+  const double run = (body_m.z() - h) / std::tan(elevation);  // horizontal shift of the shadow, m
+  const Vec2 centre = body_m.head<2>() - run * Vec2(std::cos(azimuth), std::sin(azimuth));
+  const double r2 = params.shadow_radius_m * params.shadow_radius_m;
   const RayBasis b = MakeRayBasis(pose, k);
   const auto factor = static_cast<float>(params.shadow_factor);
   for (int v = 0; v < img->rows; ++v) {
     float* row = img->ptr<float>(v);
     for (int u = 0; u < img->cols; ++u) {
-      double x = 0, y = 0;
-      if (!GroundHit(b, pose.position_m, h, u, v, &x, &y)) continue;
-      if ((x - sx) * (x - sx) + (y - sy) * (y - sy) < r * r) row[u] *= factor;
+      Vec2 xy;
+      if (!GroundHit(b, pose.position_m, h, u, v, &xy)) continue;
+      if ((xy - centre).squaredNorm() < r2) row[u] *= factor;
     }
   }
 }
@@ -196,12 +205,12 @@ void DrawShadow(const CameraParams& params, const Scene& scene, const engine::Ve
 
 CameraState MakeCameraState(std::uint64_t scenario_seed, std::uint32_t uav) {
   CameraState st;
-  st.rng = engine::Rng(engine::StreamSeed(scenario_seed, engine::StreamId::kCamera, uav));
+  st.rng = RandomStream(scenario_seed, StreamComponent::kVision, VisionPurpose::kCameraNoise, uav);
   return st;
 }
 
-void RenderFrame(const CameraParams& params, const Scene& scene, const engine::Vec3& position_m,
-                 const engine::Quat& attitude, CameraState* state, Frame* frame) {
+void RenderFrame(const CameraParams& params, const Scene& scene, const Vec3& position_m,
+                 const Quat& attitude, CameraState* state, Frame* frame) {
   const fiducial::Intrinsics k = MakeIntrinsics(params);
   const CameraPose pose = CameraPoseOf(params, position_m, attitude);
   cv::Mat img(k.height_px, k.width_px, CV_32F);

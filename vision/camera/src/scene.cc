@@ -7,7 +7,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "swarmsim/engine/random.h"
+#include "swarmsim/camera/streams.h"
+#include "swarmsim/core/check.h"
+#include "swarmsim/core/random.h"
 
 namespace swarmsim::camera {
 namespace {
@@ -20,45 +22,29 @@ constexpr double kAmplitude[Scene::kOctaves] = {0.30, 0.22, 0.18, 0.12, 0.10, 0.
 
 Scene::Scene(const GroundParams& ground, std::vector<fiducial::PadSpec> pads, std::uint64_t seed)
     : ground_(ground), pads_(std::move(pads)) {
-  engine::Rng rng(engine::StreamSeed(seed, engine::StreamId::kGround, 0));
+  RandomStream rng(seed, StreamComponent::kVision, VisionPurpose::kGroundTexture, 0);
   lattice_.resize(static_cast<std::size_t>(kOctaves) * kLatticeSize * kLatticeSize);
-  for (float& v : lattice_) v = static_cast<float>(2.0 * rng.Uniform() - 1.0);
+  for (float& v : lattice_) v = static_cast<float>(rng.Uniform(-1.0, 1.0));
 
   std::set<std::pair<int, int>> used;  // (family, tag id)
   for (std::size_t i = 0; i < pads_.size(); ++i) {
     const fiducial::PadSpec& pad = pads_[i];
     const std::string where = "pads[" + std::to_string(i) + "]";
-    if (pad.markers.empty())
-      throw std::invalid_argument(where + ".markers: empty; allowed >= 1 marker");
+    SWARMSIM_THROW_UNLESS(!pad.markers.empty(), where + ".markers: empty; allowed >= 1 marker");
     const fiducial::TagFamily family(pad.family);
-    const double c = std::cos(pad.yaw_rad), s = std::sin(pad.yaw_rad);
-    auto to_world_x = [&](double px, double py) { return pad.x_m + c * px - s * py; };
-    auto to_world_y = [&](double px, double py) { return pad.y_m + s * px + c * py; };
-    double lo_x = 1e300, hi_x = -1e300, lo_y = 1e300, hi_y = -1e300;
     std::vector<SceneQuad> markers;
     for (const fiducial::MarkerSpec& m : pad.markers) {
-      if (!(m.size_m > 0.0)) {
-        throw std::invalid_argument(where + ": tag " + std::to_string(m.tag_id) +
-                                    " size_m: " + std::to_string(m.size_m) + "; allowed > 0");
-      }
-      if (!used.insert({static_cast<int>(pad.family), m.tag_id}).second) {
-        throw std::invalid_argument(where + ": tag " + std::to_string(m.tag_id) +
-                                    " used twice; allowed: each tag id once per family");
-      }
+      const std::string tag = where + ": tag " + std::to_string(m.tag_id);
+      SWARMSIM_THROW_UNLESS(m.size_m > 0.0,
+                            tag + " size_m: " + std::to_string(m.size_m) + "; allowed > 0");
+      const bool first_use = used.insert({static_cast<int>(pad.family), m.tag_id}).second;
+      SWARMSIM_THROW_UNLESS(first_use, tag + " used twice; allowed: each tag id once per family");
       const fiducial::TagBitmap bm = family.Bitmap(m.tag_id);  // throws out_of_range
-      const double half = fiducial::MarkerOuterWidthM(pad.family, m.size_m) / 2.0;
-      lo_x = std::min(lo_x, m.offset_x_m - half);
-      hi_x = std::max(hi_x, m.offset_x_m + half);
-      lo_y = std::min(lo_y, m.offset_y_m - half);
-      hi_y = std::max(hi_y, m.offset_y_m + half);
       SceneQuad q;
       q.pad_index = static_cast<int>(i);
-      q.center_x_m = to_world_x(m.offset_x_m, m.offset_y_m);
-      q.center_y_m = to_world_y(m.offset_x_m, m.offset_y_m);
-      q.z_m = pad.z_m;
+      q.center_m << fiducial::PadToWorld(pad, m.offset_m), pad.position_m.z();
       q.yaw_rad = pad.yaw_rad;
-      q.half_width_x_m = half;
-      q.half_width_y_m = half;
+      q.half_size_m = Vec2::Constant(fiducial::MarkerOuterWidthM(pad.family, m.size_m) / 2.0);
       q.bitmap_cells = bm.width_cells;
       q.bitmap.resize(bm.pixels.size());
       for (std::size_t k = 0; k < bm.pixels.size(); ++k) {
@@ -66,15 +52,12 @@ Scene::Scene(const GroundParams& ground, std::vector<fiducial::PadSpec> pads, st
       }
       markers.push_back(std::move(q));
     }
+    const fiducial::PadBoard pad_board = fiducial::BoardOf(pad);
     SceneQuad board;
     board.pad_index = static_cast<int>(i);
-    const double bx = (lo_x + hi_x) / 2.0, by = (lo_y + hi_y) / 2.0;
-    board.center_x_m = to_world_x(bx, by);
-    board.center_y_m = to_world_y(bx, by);
-    board.z_m = pad.z_m;
+    board.center_m << fiducial::PadToWorld(pad, pad_board.center_m), pad.position_m.z();
     board.yaw_rad = pad.yaw_rad;
-    board.half_width_x_m = (hi_x - lo_x) / 2.0 + pad.board_margin_m;
-    board.half_width_y_m = (hi_y - lo_y) / 2.0 + pad.board_margin_m;
+    board.half_size_m = pad_board.half_size_m;
     board.bitmap_cells = 1;
     board.bitmap = {static_cast<float>(ground_.paper_white)};
     quads_.push_back(std::move(board));

@@ -7,23 +7,19 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <stdexcept>
 
 #include "swarmsim/camera/camera_model.h"
 #include "swarmsim/camera/scene.h"
+#include "swarmsim/core/angles.h"
 
 namespace swarmsim::camera {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
-
-engine::Quat YawPitchRoll(double yaw, double pitch, double roll) {
-  const double cy = std::cos(yaw / 2), sy = std::sin(yaw / 2);
-  const double cp = std::cos(pitch / 2), sp = std::sin(pitch / 2);
-  const double cr = std::cos(roll / 2), sr = std::sin(roll / 2);
-  return {cr * cp * cy + sr * sp * sy, sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy,
-          cr * cp * sy - sr * sp * cy};
+// Attitude yaw (z), then pitch (y), then roll (x) [rad].
+Quat YawPitchRoll(double yaw, double pitch, double roll) {
+  return YawRotation(yaw) * Quat(Eigen::AngleAxisd(pitch, Vec3::UnitY())) *
+         Quat(Eigen::AngleAxisd(roll, Vec3::UnitX()));
 }
 
 CameraParams CleanCamera() {
@@ -37,21 +33,18 @@ CameraParams CleanCamera() {
 // A pad with one 0.56 m marker centred on (x, y).
 fiducial::PadSpec OneMarkerPad(double x, double y, double yaw) {
   fiducial::PadSpec pad;
-  pad.x_m = x;
-  pad.y_m = y;
+  pad.position_m = {x, y, 0.0};
   pad.yaw_rad = yaw;
-  pad.markers = {{5, 0.56, 0.0, 0.0}};
+  pad.markers = {{5, 0.56, Vec2::Zero()}};
   return pad;
 }
 
 // World corners of the black border of that marker (size 0.56 m).
-std::array<engine::Vec3, 4> BorderCorners(const fiducial::PadSpec& pad) {
-  std::array<engine::Vec3, 4> out;
-  const double c = std::cos(pad.yaw_rad), s = std::sin(pad.yaw_rad), h = 0.28;
-  const double lx[4] = {-h, h, h, -h}, ly[4] = {-h, -h, h, h};
-  for (int i = 0; i < 4; ++i) {
-    out[i] = {pad.x_m + c * lx[i] - s * ly[i], pad.y_m + s * lx[i] + c * ly[i], 0.0};
-  }
+std::array<Vec3, 4> BorderCorners(const fiducial::PadSpec& pad) {
+  std::array<Vec3, 4> out;
+  const double h = 0.28;
+  const Vec2 corners[4] = {{-h, -h}, {h, -h}, {h, h}, {-h, h}};
+  for (int i = 0; i < 4; ++i) out[i] << fiducial::PadToWorld(pad, corners[i]), 0.0;
   return out;
 }
 
@@ -67,8 +60,7 @@ double Bilinear(const Frame& f, double u, double v) {
 // Measures the image corners of the black border: sub-pixel edge points along
 // each projected edge (50 % crossing between the white ring and the black
 // border), a least-squares line per edge, intersections of adjacent lines.
-std::array<std::array<double, 2>, 4> MeasureCorners(
-    const Frame& f, const std::array<std::array<double, 2>, 4>& guess) {
+std::array<Vec2, 4> MeasureCorners(const Frame& f, const std::array<Vec2, 4>& guess) {
   const double mid = (0.92 + 0.06) / 2 * 255.0;
   double line[4][3];  // a u + b v = c
   for (int e = 0; e < 4; ++e) {
@@ -111,46 +103,45 @@ std::array<std::array<double, 2>, 4> MeasureCorners(
     const double a = -std::sin(ang), b = std::cos(ang);
     line[e][0] = a, line[e][1] = b, line[e][2] = a * mu + b * mv;
   }
-  std::array<std::array<double, 2>, 4> out;
+  std::array<Vec2, 4> out;
   for (int i = 0; i < 4; ++i) {
     const double* l1 = line[(i + 3) % 4];
     const double* l2 = line[i];
-    const double det = l1[0] * l2[1] - l1[1] * l2[0];
-    out[i] = {(l1[2] * l2[1] - l1[1] * l2[2]) / det, (l1[0] * l2[2] - l1[2] * l2[0]) / det};
+    Eigen::Matrix2d a;
+    a << l1[0], l1[1], l2[0], l2[1];
+    out[i] = a.inverse() * Vec2(l1[2], l2[2]);
   }
   return out;
 }
 
 // Body position at `height` m whose optical axis (attitude q) passes through `target`.
-engine::Vec3 LookingAt(const engine::Quat& q, const engine::Vec3& target, double height) {
-  const Mat3 r = RotationFromQuat(q);
-  const double ax = -r[2], ay = -r[5], az = -r[8];  // body -z in world
-  const double t = height / -az;
-  return {target.x - t * ax, target.y - t * ay, target.z + height};
+Vec3 LookingAt(const Quat& q, const Vec3& target, double height) {
+  const Vec3 axis = q * -Vec3::UnitZ();  // body -z in world
+  return target - height / -axis.z() * axis;
 }
 
-double MaxCornerErrorPx(const CameraParams& cam, const engine::Vec3& p, const engine::Quat& q,
+double MaxCornerErrorPx(const CameraParams& cam, const Vec3& p, const Quat& q,
                         const fiducial::PadSpec& pad) {
   const Scene scene(GroundParams{}, {pad}, 1);
   CameraState st = MakeCameraState(1, 0);
   Frame f;
   RenderFrame(cam, scene, p, q, &st, &f);
   const CameraPose pose = CameraPoseOf(cam, p, q);
-  std::array<std::array<double, 2>, 4> proj;
+  std::array<Vec2, 4> proj;
   const auto corners = BorderCorners(pad);
   for (int i = 0; i < 4; ++i) {
-    EXPECT_TRUE(ProjectWorldPoint(pose, f.intrinsics, corners[i], &proj[i][0], &proj[i][1]));
+    const std::optional<Vec2> uv = ProjectWorldPoint(pose, f.intrinsics, corners[i]);
+    EXPECT_TRUE(uv.has_value());
+    proj[i] = uv.value_or(Vec2::Zero());
   }
   for (int i = 0; i < 4; ++i) {
-    EXPECT_TRUE(proj[i][0] > 5 && proj[i][0] < f.intrinsics.width_px - 6 && proj[i][1] > 5 &&
-                proj[i][1] < f.intrinsics.height_px - 6)
-        << "corner " << i << " at (" << proj[i][0] << ", " << proj[i][1] << ") is not in the image";
+    EXPECT_TRUE(proj[i].x() > 5 && proj[i].x() < f.intrinsics.width_px - 6 && proj[i].y() > 5 &&
+                proj[i].y() < f.intrinsics.height_px - 6)
+        << "corner " << i << " at (" << proj[i].transpose() << ") is not in the image";
   }
   const auto meas = MeasureCorners(f, proj);
   double worst = 0.0;
-  for (int i = 0; i < 4; ++i) {
-    worst = std::max(worst, std::hypot(meas[i][0] - proj[i][0], meas[i][1] - proj[i][1]));
-  }
+  for (int i = 0; i < 4; ++i) worst = std::max(worst, (meas[i] - proj[i]).norm());
   std::printf("max corner error %.3f px\n", worst);
   return worst;
 }
@@ -158,37 +149,37 @@ double MaxCornerErrorPx(const CameraParams& cam, const engine::Vec3& p, const en
 TEST(CameraModel, NadirProjectionIsThePinholeFormula) {
   const CameraParams cam;
   const fiducial::Intrinsics k = MakeIntrinsics(cam);
-  EXPECT_NEAR(k.fx, 320.0 / std::tan(22.5 * kDeg), 1e-9);
+  EXPECT_NEAR(k.fx, 320.0 / std::tan(DegToRad(22.5)), 1e-9);
   EXPECT_DOUBLE_EQ(k.cx, 319.5);
   EXPECT_DOUBLE_EQ(k.cy, 239.5);
   // Nadir, yaw 0 (nose east): image up = east, image right = south.
-  const CameraPose pose = CameraPoseOf(cam, {10, 20, 5}, {});
-  double u = 0, v = 0;
-  ASSERT_TRUE(ProjectWorldPoint(pose, k, {11.0, 19.5, 0.0}, &u, &v));
-  EXPECT_NEAR(u, k.cx + k.fx * 0.5 / 5.0, 1e-9);
-  EXPECT_NEAR(v, k.cy - k.fy * 1.0 / 5.0, 1e-9);
-  EXPECT_FALSE(ProjectWorldPoint(pose, k, {10, 20, 6}, &u, &v));  // above the camera
+  const CameraPose pose = CameraPoseOf(cam, {10, 20, 5}, Quat::Identity());
+  const std::optional<Vec2> uv = ProjectWorldPoint(pose, k, {11.0, 19.5, 0.0});
+  ASSERT_TRUE(uv.has_value());
+  EXPECT_NEAR(uv->x(), k.cx + k.fx * 0.5 / 5.0, 1e-9);
+  EXPECT_NEAR(uv->y(), k.cy - k.fy * 1.0 / 5.0, 1e-9);
+  EXPECT_FALSE(ProjectWorldPoint(pose, k, {10, 20, 6}).has_value());  // above the camera
 }
 
 TEST(Renderer, MarkerCornersWherePinholeSaysNadir) {
   const fiducial::PadSpec pad = OneMarkerPad(0.7, -0.4, 0.3);
-  EXPECT_LT(MaxCornerErrorPx(CleanCamera(), {0, 0, 6}, {}, pad), 1.0);
+  EXPECT_LT(MaxCornerErrorPx(CleanCamera(), {0, 0, 6}, Quat::Identity(), pad), 1.0);
   EXPECT_LT(MaxCornerErrorPx(CleanCamera(), {0.2, 0.1, 15}, YawPitchRoll(2.0, 0, 0), pad), 1.0);
 }
 
 TEST(Renderer, MarkerCornersWherePinholeSaysTilted) {
   const fiducial::PadSpec pad = OneMarkerPad(1.5, 2.0, -0.8);
-  const engine::Quat q1 = YawPitchRoll(0.7, -15 * kDeg, 10 * kDeg);
+  const Quat q1 = YawPitchRoll(0.7, DegToRad(-15), DegToRad(10));
   EXPECT_LT(MaxCornerErrorPx(CleanCamera(), LookingAt(q1, {1.3, 2.1, 0}, 8), q1, pad), 1.0);
-  const engine::Quat q2 = YawPitchRoll(-2.0, 25 * kDeg, -20 * kDeg);
+  const Quat q2 = YawPitchRoll(-2.0, DegToRad(25), DegToRad(-20));
   EXPECT_LT(MaxCornerErrorPx(CleanCamera(), LookingAt(q2, {1.6, 1.9, 0}, 4), q2, pad), 1.0);
-  const engine::Quat q3 = YawPitchRoll(2.5, 35 * kDeg, 0);  // the autopilot's tilt limit
+  const Quat q3 = YawPitchRoll(2.5, DegToRad(35), 0);  // the autopilot's tilt limit
   EXPECT_LT(MaxCornerErrorPx(CleanCamera(), LookingAt(q3, {1.5, 2.0, 0}, 12), q3, pad), 1.0);
 }
 
 TEST(Renderer, SameSeedSameBytesOtherSeedOtherBytes) {
-  const std::vector<fiducial::PadSpec> pads = {fiducial::TwoMarkerPad(0, 0, 0),
-                                               fiducial::TwoMarkerPad(1, 3, 1)};
+  const std::vector<fiducial::PadSpec> pads = {fiducial::TwoMarkerPad(0, {0, 0, 0}),
+                                               fiducial::TwoMarkerPad(1, {3, 1, 0})};
   CameraParams cam;
   cam.shadow = true;
   auto render = [&](std::uint64_t seed) {
@@ -218,9 +209,9 @@ TEST(Renderer, ShadowDarkensThePadBelow) {
   cam.sun_elevation_deg = 90.0;  // shadow straight below
   CameraState st = MakeCameraState(1, 0);
   Frame lit, shaded;
-  RenderFrame(cam, scene, {0.0, 0.0, 1.5}, {}, &st, &lit);
+  RenderFrame(cam, scene, {0.0, 0.0, 1.5}, Quat::Identity(), &st, &lit);
   cam.shadow = true;
-  RenderFrame(cam, scene, {0.0, 0.0, 1.5}, {}, &st, &shaded);
+  RenderFrame(cam, scene, {0.0, 0.0, 1.5}, Quat::Identity(), &st, &shaded);
   const int c = 240 * 640 + 320;  // centre: a tag cell
   EXPECT_NEAR(shaded.pixels[c], std::lround(lit.pixels[c] * 0.45), 1.0);
   EXPECT_EQ(shaded.pixels[0], lit.pixels[0]);  // corner: outside the 0.35 m disc
@@ -235,7 +226,7 @@ TEST(Renderer, ExposureWandersWithinItsBound) {
   Frame f;
   double lo = 1e9, hi = 0;
   for (int i = 0; i < 30; ++i) {
-    RenderFrame(cam, scene, {0, 0, 10}, {}, &st, &f);
+    RenderFrame(cam, scene, {0, 0, 10}, Quat::Identity(), &st, &f);
     EXPECT_LE(std::abs(st.log_exposure), 0.3);
     lo = std::min(lo, MeanGrey(f)), hi = std::max(hi, MeanGrey(f));
   }
@@ -256,8 +247,8 @@ TEST(CameraParams, InvalidFieldIsNamed) {
 }
 
 TEST(Scene, RejectsDuplicateTagAndEmptyPad) {
-  std::vector<fiducial::PadSpec> pads = {fiducial::TwoMarkerPad(0, 0, 0),
-                                         fiducial::TwoMarkerPad(0, 5, 0)};
+  std::vector<fiducial::PadSpec> pads = {fiducial::TwoMarkerPad(0, {0, 0, 0}),
+                                         fiducial::TwoMarkerPad(0, {5, 0, 0})};
   EXPECT_THROW(Scene(GroundParams{}, pads, 1), std::invalid_argument);
   pads = {fiducial::PadSpec{}};
   try {

@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "swarmsim/core/check.h"
+
 namespace swarmsim::fiducial {
 namespace {
 
@@ -26,19 +28,15 @@ struct DetectionsGuard {
 
 TagDetector::TagDetector(const DetectorParams& params, std::map<int, double> tag_sizes_m)
     : params_(params), tag_sizes_m_(std::move(tag_sizes_m)) {
-  if (!(params.quad_decimate >= 1.0)) {
-    throw std::invalid_argument("detector.quad_decimate: " + std::to_string(params.quad_decimate) +
-                                "; allowed >= 1");
-  }
-  if (params.max_bits_corrected < 0 || params.max_bits_corrected > 3) {
-    throw std::invalid_argument("detector.max_bits_corrected: " +
-                                std::to_string(params.max_bits_corrected) + "; allowed 0..3");
-  }
+  SWARMSIM_THROW_UNLESS(
+      params.quad_decimate >= 1.0,
+      "detector.quad_decimate: " + std::to_string(params.quad_decimate) + "; allowed >= 1");
+  SWARMSIM_THROW_UNLESS(params.max_bits_corrected >= 0 && params.max_bits_corrected <= 3,
+                        "detector.max_bits_corrected: " +
+                            std::to_string(params.max_bits_corrected) + "; allowed 0..3");
   for (const auto& [id, size] : tag_sizes_m_) {
-    if (!(size > 0.0)) {
-      throw std::invalid_argument("tag " + std::to_string(id) + " size_m: " + std::to_string(size) +
-                                  "; allowed > 0");
-    }
+    SWARMSIM_THROW_UNLESS(size > 0.0, "tag " + std::to_string(id) +
+                                          " size_m: " + std::to_string(size) + "; allowed > 0");
   }
   family_ = std::make_unique<TagFamily>(params.family);
   apriltag_detector_t* td = apriltag_detector_create();
@@ -70,8 +68,9 @@ std::vector<TagObservation> TagDetector::Detect(const std::uint8_t* pixels, int 
     obs.decision_margin = det->decision_margin;
     // AprilTag puts the centre of pixel (0, 0) at (0.5, 0.5); swarmsim (and
     // OpenCV) at (0, 0). Measured: corners +0.49/+0.51 px off without this.
-    for (int k = 0; k < 4; ++k) obs.corners_px[k] = {det->p[k][0] - 0.5, det->p[k][1] - 0.5};
-    obs.center_px = {det->c[0] - 0.5, det->c[1] - 0.5};
+    const Vec2 half_pixel = Vec2::Constant(0.5);
+    for (int k = 0; k < 4; ++k) obs.corners_px[k] = Vec2(det->p[k][0], det->p[k][1]) - half_pixel;
+    obs.center_px = Vec2(det->c[0], det->c[1]) - half_pixel;
     const auto size = tag_sizes_m_.find(det->id);
     if (size != tag_sizes_m_.end()) {
       // The pose works in AprilTag's pixel coordinates: shift the principal point.
@@ -83,7 +82,7 @@ std::vector<TagObservation> TagDetector::Detect(const std::uint8_t* pixels, int 
       obs.size_m = size->second;
       for (int r = 0; r < 3; ++r) {
         obs.t_cam_m[r] = MATD_EL(pose.t, r, 0);
-        for (int c = 0; c < 3; ++c) obs.r_cam_tag[r * 3 + c] = MATD_EL(pose.R, r, c);
+        for (int c = 0; c < 3; ++c) obs.r_cam_tag(r, c) = MATD_EL(pose.R, r, c);
       }
       // Debian's libapriltag exports only the apriltag_* / tag*_ / estimate_tag_pose
       // symbols, not matd_destroy; a matd_t is one calloc block (flexible array).
@@ -93,7 +92,9 @@ std::vector<TagObservation> TagDetector::Detect(const std::uint8_t* pixels, int 
     out.push_back(obs);
   }
   std::sort(out.begin(), out.end(), [](const TagObservation& a, const TagObservation& b) {
-    return a.tag_id != b.tag_id ? a.tag_id < b.tag_id : a.center_px < b.center_px;
+    if (a.tag_id != b.tag_id) return a.tag_id < b.tag_id;
+    return a.center_px.x() != b.center_px.x() ? a.center_px.x() < b.center_px.x()
+                                              : a.center_px.y() < b.center_px.y();
   });
   return out;
 }

@@ -6,10 +6,10 @@
 #include <apriltag/tagCustom48h12.h>
 #include <apriltag/tagStandard41h12.h>
 
-#include <cstdio>
-#include <cstdlib>
 #include <stdexcept>
 #include <string>
+
+#include "swarmsim/core/check.h"
 
 namespace swarmsim::fiducial {
 namespace {
@@ -18,24 +18,11 @@ apriltag_family_t* Family(void* raw) { return static_cast<apriltag_family_t*>(ra
 
 }  // namespace
 
-FamilyId ParseFamilyId(std::string_view name) {
-  if (name == "tag36h11") return FamilyId::kTag36h11;
-  if (name == "tagStandard41h12") return FamilyId::kTagStandard41h12;
-  if (name == "tagCustom48h12") return FamilyId::kTagCustom48h12;
-  throw std::invalid_argument("tag family '" + std::string(name) +
-                              "'; allowed: tag36h11, tagStandard41h12, tagCustom48h12");
-}
-
-const char* FamilyName(FamilyId id) {
-  switch (id) {
-    case FamilyId::kTag36h11:
-      return "tag36h11";
-    case FamilyId::kTagStandard41h12:
-      return "tagStandard41h12";
-    case FamilyId::kTagCustom48h12:
-      return "tagCustom48h12";
-  }
-  return "?";
+const EnumTable<FamilyId>& FamilyNames() {
+  static const EnumTable<FamilyId> table{{FamilyId::kTag36h11, "tag36h11"},
+                                         {FamilyId::kTagStandard41h12, "tagStandard41h12"},
+                                         {FamilyId::kTagCustom48h12, "tagCustom48h12"}};
+  return table;
 }
 
 TagFamily::TagFamily(FamilyId id) : id_(id) {
@@ -50,10 +37,7 @@ TagFamily::TagFamily(FamilyId id) : id_(id) {
       family_ = tagCustom48h12_create();
       break;
   }
-  if (family_ == nullptr) {
-    std::fprintf(stderr, "fiducial: could not create tag family %s\n", FamilyName(id));
-    std::abort();
-  }
+  SWARMSIM_DEMAND_MSG(family_ != nullptr, "could not create tag family " + FamilyNames().Name(id));
 }
 
 TagFamily::~TagFamily() {
@@ -77,7 +61,7 @@ int TagFamily::HammingDistance() const { return static_cast<int>(Family(family_)
 TagBitmap TagFamily::Bitmap(int tag_id) const {
   const apriltag_family_t* f = Family(family_);
   if (tag_id < 0 || tag_id >= Size()) {
-    throw std::out_of_range(std::string(FamilyName(id_)) + ": tag id " + std::to_string(tag_id) +
+    throw std::out_of_range(FamilyNames().Name(id_) + ": tag id " + std::to_string(tag_id) +
                             "; allowed 0.." + std::to_string(Size() - 1));
   }
   const int w = f->total_width;
@@ -86,10 +70,8 @@ TagBitmap TagFamily::Bitmap(int tag_id) const {
   bm.width_at_border_cells = f->width_at_border;
   bm.pixels.assign(static_cast<std::size_t>(w * w), 0);  // everything black to start
   auto set_white = [&](int row, int col) {
-    if (row < 0 || row >= w || col < 0 || col >= w) {
-      std::fprintf(stderr, "fiducial: %s bit outside the %dx%d grid\n", FamilyName(id_), w, w);
-      std::abort();
-    }
+    SWARMSIM_DEMAND_MSG(row >= 0 && row < w && col >= 0 && col < w,
+                        FamilyNames().Name(id_) + ": bit outside the grid");
     bm.pixels[static_cast<std::size_t>(row * w + col)] = 255;
   };
   // The white ring: just outside the black border for classic families, the

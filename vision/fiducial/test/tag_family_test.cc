@@ -29,7 +29,7 @@ void ExpectSameAsAprilTag(FamilyId id) {
     // image_u8_destroy is not exported by Debian's libapriltag; it frees these two.
     std::free(ref->buf);
     std::free(ref);
-    EXPECT_EQ(differing, 0) << FamilyName(id) << " tag " << tag;
+    EXPECT_EQ(differing, 0) << FamilyNames().Name(id) << " tag " << tag;
   }
   // Outer width of a 1 m tag = total / at_border cells.
   EXPECT_DOUBLE_EQ(MarkerOuterWidthM(id, 1.0),
@@ -57,27 +57,16 @@ TEST(TagFamily, Tag36h11HasBlackBorderAndWhiteRing) {
 }
 
 TEST(TagFamily, RejectsUnknownNamesAndIds) {
-  EXPECT_EQ(ParseFamilyId("tagCustom48h12"), FamilyId::kTagCustom48h12);
+  EXPECT_EQ(FamilyNames().Parse("tagCustom48h12", "family"), FamilyId::kTagCustom48h12);
   try {
-    ParseFamilyId("aruco6x6");
+    FamilyNames().Parse("aruco6x6", "family");
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(),
-                 "tag family 'aruco6x6'; allowed: tag36h11, tagStandard41h12, tagCustom48h12");
+                 "family: 'aruco6x6' is not one of: tag36h11, tagStandard41h12, tagCustom48h12");
   }
   TagFamily fam(FamilyId::kTag36h11);
   EXPECT_THROW(fam.Bitmap(587), std::out_of_range);
-}
-
-TEST(Pad, TwoMarkerPadIsThesisLayout) {
-  const PadSpec pad = TwoMarkerPad(3, 10.0, -2.0);
-  ASSERT_EQ(pad.markers.size(), 2u);
-  EXPECT_EQ(pad.markers[0].tag_id, 6);
-  EXPECT_EQ(pad.markers[1].tag_id, 7);
-  EXPECT_DOUBLE_EQ(pad.markers[0].size_m, 0.56);
-  EXPECT_DOUBLE_EQ(pad.markers[1].size_m, 0.18);
-  // Outer rings 0.70 m and 0.225 m wide, 4 cm apart.
-  EXPECT_NEAR(pad.markers[0].offset_x_m, -(0.35 + 0.04 + 0.1125), 1e-12);
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 #include "swarmsim/vision/vision_scenario.h"
 
-#include <numbers>
+#include "swarmsim/world/world_params.h"
 
 namespace swarmsim::vision {
 
@@ -35,20 +35,7 @@ std::shared_ptr<const params::Schema> CameraSectionSchema() {
 }
 
 std::vector<fiducial::PadSpec> PadsFromScenario(const scenario::Scenario& scenario) {
-  std::vector<fiducial::PadSpec> pads;
-  int next_tag = 0;
-  for (const YAML::Node& p : scenario.resolved["world"]["pads"]) {
-    std::vector<double> sizes = {p["big_size_m"].as<double>(), p["small_size_m"].as<double>()};
-    if (p["layout"].as<std::string>() == "three_marker")
-      sizes.push_back(p["tiny_size_m"].as<double>());
-    const int id = static_cast<int>(pads.size());
-    pads.push_back(fiducial::SideBySidePad(
-        id, next_tag, p["x_m"].as<double>(), p["y_m"].as<double>(),
-        p["heading_deg"].as<double>() * std::numbers::pi / 180.0, sizes, p["gap_m"].as<double>()));
-    pads.back().z_m = p["z_m"].as<double>();
-    next_tag += static_cast<int>(sizes.size());
-  }
-  return pads;
+  return fiducial::PadsOf(world::WorldTable().Bind(scenario.resolved["world"]).pads);
 }
 
 camera::CameraParams CameraParamsFromScenario(const scenario::Scenario& scenario) {
@@ -58,9 +45,8 @@ camera::CameraParams CameraParamsFromScenario(const scenario::Scenario& scenario
   p.height_px = c["height_px"].as<int>();
   p.hfov_deg = c["hfov_deg"].as<double>();
   p.rate_hz = c["rate_hz"].as<double>();
-  p.mount_x_m = c["mount_m"][0].as<double>();
-  p.mount_y_m = c["mount_m"][1].as<double>();
-  p.mount_z_m = c["mount_m"][2].as<double>();
+  p.mount_m = Vec3(c["mount_m"][0].as<double>(), c["mount_m"][1].as<double>(),
+                   c["mount_m"][2].as<double>());
   p.noise_sigma_grey = c["noise_sigma_grey"].as<double>();
   p.blur_sigma_px = c["blur_sigma_px"].as<double>();
   p.exposure_step = c["exposure_step"].as<double>();

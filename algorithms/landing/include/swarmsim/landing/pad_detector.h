@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "swarmsim/engine/types.h"
+#include "swarmsim/core/vec.h"
 #include "swarmsim/fiducial/intrinsics.h"
 #include "swarmsim/fiducial/pad.h"
 #include "swarmsim/fiducial/tag_detector.h"
@@ -15,14 +15,14 @@ namespace swarmsim::landing {
 
 // One marker of a known pad seen in a frame.
 struct MarkerFix {
-  int pad_id = -1;             // pad the marker belongs to
-  int tag_id = -1;             // AprilTag id
-  double size_m = 0.0;         // marker size, m
-  engine::Vec3 marker_cam_m;   // marker centre in camera axes (x right, y down, z optical), m
-  engine::Vec3 marker_body_m;  // marker centre in body axes (FLU), m
-  engine::Vec3 landing_point_body_m;  // the pad's landing point in body axes (FLU), m
-  double decision_margin = 0.0;       // AprilTag decoding quality
-  double pose_error = 0.0;            // AprilTag object-space residual, m^2
+  int pad_id = -1;                   // pad the marker belongs to
+  int tag_id = -1;                   // AprilTag id
+  double size_m = 0.0;               // marker size, m
+  Vec3 marker_cam_m = Vec3::Zero();  // marker centre in camera axes (x right, y down, z optical), m
+  Vec3 marker_body_m = Vec3::Zero();         // marker centre in body axes (FLU), m
+  Vec3 landing_point_body_m = Vec3::Zero();  // the pad's landing point in body axes (FLU), m
+  double decision_margin = 0.0;              // AprilTag decoding quality
+  double pose_error = 0.0;                   // AprilTag object-space residual, m^2
 };
 
 // Detects the markers of a pad catalogue.

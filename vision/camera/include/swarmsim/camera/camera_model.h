@@ -1,41 +1,27 @@
-// Where the camera is and what it sees: the mounting convention and the
-// pinhole projection of world points.
-//
-// Camera axes (OpenCV): x_c image right, y_c image down, z_c optical axis.
-// Mounted looking straight down with the top of the image towards the nose:
-//   x_c = -y_body (right), y_c = -x_body (backwards), z_c = -z_body (down).
+// Where the camera is and what it sees: the camera pose of a body and the
+// pinhole projection of world points (mounting convention: mounting.h).
 #pragma once
 
-#include <array>
+#include <optional>
 
 #include "swarmsim/camera/camera_params.h"
-#include "swarmsim/engine/types.h"
+#include "swarmsim/core/vec.h"
 #include "swarmsim/fiducial/intrinsics.h"
 
 namespace swarmsim::camera {
 
-// A row-major 3x3 rotation matrix.
-using Mat3 = std::array<double, 9>;
-
-// Rotation of a unit quaternion (body -> world) as a matrix.
-Mat3 RotationFromQuat(const engine::Quat& q);
-
-// A vector in camera axes expressed in body axes (FLU).
-engine::Vec3 CameraToBody(const engine::Vec3& v_cam);
-
-// Pose of the camera in the world.
+/// Pose of the camera in the world.
 struct CameraPose {
-  engine::Vec3 position_m;   // camera centre, ENU, m
-  Mat3 world_from_camera{};  // rotation camera axes -> ENU
+  Vec3 position_m = Vec3::Zero();             ///< camera centre, ENU [m]
+  Mat3 world_from_camera = Mat3::Identity();  ///< rotation camera axes -> ENU
 };
 
-// Camera pose of a body at `position_m` (ENU, m) with `attitude` (body -> ENU).
-CameraPose CameraPoseOf(const CameraParams& params, const engine::Vec3& position_m,
-                        const engine::Quat& attitude);
+/// Camera pose of a body at `position_m` (ENU [m]) with `attitude` (body -> ENU).
+CameraPose CameraPoseOf(const CameraParams& params, const Vec3& position_m, const Quat& attitude);
 
-// Pinhole projection of a world point; false (u, v untouched) if the point is
-// not in front of the camera (depth <= 1 mm). u, v in pixels, may lie outside the image.
-bool ProjectWorldPoint(const CameraPose& pose, const fiducial::Intrinsics& intr,
-                       const engine::Vec3& world_m, double* u, double* v);
+/// Pinhole projection (u, v) [pixels] of the world point `world_m` (ENU [m]); may lie
+/// outside the image; none if the point is not in front of the camera (depth <= 1 mm).
+std::optional<Vec2> ProjectWorldPoint(const CameraPose& pose, const fiducial::Intrinsics& intr,
+                                      const Vec3& world_m);
 
 }  // namespace swarmsim::camera

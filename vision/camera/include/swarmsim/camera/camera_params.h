@@ -2,21 +2,19 @@
 // (the model half of the camera's model/data split). Defaults: docs/landing.md.
 #pragma once
 
-#include <cstdint>
-
+#include "swarmsim/core/time.h"
+#include "swarmsim/core/vec.h"
 #include "swarmsim/fiducial/intrinsics.h"
 
 namespace swarmsim::camera {
 
-// A pinhole camera fixed to the body, looking down (see camera_model.h for the axes).
+// A pinhole camera fixed to the body, looking down (mounting.h).
 struct CameraParams {
   int width_px = 640;             // image width, pixels
   int height_px = 480;            // image height, pixels
   double hfov_deg = 45.0;         // horizontal field of view, degrees (square pixels)
   double rate_hz = 15.0;          // frame rate, Hz
-  double mount_x_m = 0.0;         // camera centre in the body frame, forward, m
-  double mount_y_m = 0.0;         // camera centre in the body frame, left, m
-  double mount_z_m = 0.0;         // camera centre in the body frame, up, m
+  Vec3 mount_m = Vec3::Zero();    // camera centre in the body frame (FLU), m
   double noise_sigma_grey = 2.0;  // additive Gaussian read noise, grey levels (of 255); 0 = none
   double blur_sigma_px = 0.6;     // Gaussian blur of optics and motion, pixels; 0 = none
   double exposure_step = 0.03;    // per-frame step of the log exposure gain random walk; 0 = fixed
@@ -46,6 +44,6 @@ void ValidateCameraParams(const CameraParams& params);
 fiducial::Intrinsics MakeIntrinsics(const CameraParams& params);
 
 // Frame period, ns (rounded to the nearest ns); frames are taken at k * period.
-std::int64_t FramePeriodNs(const CameraParams& params);
+TimeNs FramePeriodNs(const CameraParams& params);
 
 }  // namespace swarmsim::camera

@@ -8,20 +8,21 @@
 
 #include "swarmsim/camera/camera_params.h"
 #include "swarmsim/camera/scene.h"
-#include "swarmsim/engine/random.h"
-#include "swarmsim/engine/types.h"
+#include "swarmsim/core/random.h"
+#include "swarmsim/core/vec.h"
 #include "swarmsim/fiducial/intrinsics.h"
 
 namespace swarmsim::camera {
 
 // Per-UAV mutable camera state.
 struct CameraState {
-  engine::Rng rng;            // noise and exposure stream
+  RandomStream rng;           // exposure and read-noise stream
   double log_exposure = 0.0;  // current log exposure gain
   std::int64_t frames = 0;    // frames rendered so far
 };
 
-// State of UAV `uav`'s camera: stream StreamSeed(seed, kCamera, uav).
+// State of UAV `uav`'s camera: stream (seed, kVision, VisionPurpose::kCameraNoise,
+// uav) (streams.h).
 CameraState MakeCameraState(std::uint64_t scenario_seed, std::uint32_t uav);
 
 // One 8-bit grey image with its intrinsics (the content of camera_frame_t).
@@ -33,7 +34,7 @@ struct Frame {
 // Renders the view of the body at `position_m` (ENU, m) with `attitude` (body
 // -> ENU) into `frame` (resized as needed). `params` must be valid
 // (ValidateCameraParams). Pixels whose ray misses the ground show a uniform sky.
-void RenderFrame(const CameraParams& params, const Scene& scene, const engine::Vec3& position_m,
-                 const engine::Quat& attitude, CameraState* state, Frame* frame);
+void RenderFrame(const CameraParams& params, const Scene& scene, const Vec3& position_m,
+                 const Quat& attitude, CameraState* state, Frame* frame);
 
 }  // namespace swarmsim::camera

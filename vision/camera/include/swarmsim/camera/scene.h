@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "swarmsim/camera/camera_params.h"
+#include "swarmsim/core/vec.h"
 #include "swarmsim/fiducial/pad.h"
 #include "swarmsim/fiducial/tag_family.h"
 
@@ -14,23 +15,21 @@ namespace swarmsim::camera {
 
 // One square of the scene lying on the ground: the white pad board or a marker.
 struct SceneQuad {
-  int pad_index = 0;            // index into Scene::Pads()
-  double center_x_m = 0.0;      // centre, ENU east, m
-  double center_y_m = 0.0;      // centre, ENU north, m
-  double z_m = 0.0;             // height, m
-  double yaw_rad = 0.0;         // rotation about up, rad (bitmap columns along +x at 0)
-  double half_width_x_m = 0.0;  // half extent along the quad's x, m
-  double half_width_y_m = 0.0;  // half extent along the quad's y, m
-  int bitmap_cells = 1;         // bitmap is bitmap_cells x bitmap_cells
-  std::vector<float> bitmap;    // reflectance per cell, row 0 at the quad's +y edge
+  int pad_index = 0;                ///< index into Scene::Pads()
+  Vec3 center_m = Vec3::Zero();     ///< centre, ENU [m] (z: the pad's surface)
+  double yaw_rad = 0.0;             ///< rotation about up [rad] (bitmap columns along +x at 0)
+  Vec2 half_size_m = Vec2::Zero();  ///< half extents along the quad's x and y [m]
+  int bitmap_cells = 1;             ///< bitmap is bitmap_cells x bitmap_cells
+  std::vector<float> bitmap;        ///< reflectance per cell, row 0 at the quad's +y edge
 };
 
 // The ground texture tables and the pads.
 class Scene {
  public:
-  // Builds the scene; `seed` is the scenario seed (the texture uses its own
-  // stream). Throws std::invalid_argument for a pad without markers, a tag id
-  // outside its family, or a tag id used twice.
+  // Builds the scene; `seed` is the scenario seed (the texture draws from
+  // stream (seed, kVision, VisionPurpose::kGroundTexture, 0), streams.h). Throws
+  // std::invalid_argument for a pad without markers, a tag id outside its family, or a tag id used
+  // twice.
   Scene(const GroundParams& ground, std::vector<fiducial::PadSpec> pads, std::uint64_t seed);
 
   // Ground parameters.

@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "swarmsim/core/vec.h"
 #include "swarmsim/fiducial/intrinsics.h"
 #include "swarmsim/fiducial/tag_family.h"
 
@@ -27,16 +28,16 @@ struct DetectorParams {
 // One detected tag. Pixel coordinates as in intrinsics.h (centre of the top-left
 // pixel at (0, 0)); camera frame (OpenCV): x right, y down, z along the optical axis.
 struct TagObservation {
-  int tag_id = -1;                                    // decoded id
-  int hamming = 0;                                    // bit errors corrected
-  double decision_margin = 0.0;                       // decoding quality (AprilTag)
-  std::array<std::array<double, 2>, 4> corners_px{};  // corners (u, v), AprilTag's order, pixels
-  std::array<double, 2> center_px{};                  // centre (u, v), pixels
-  bool has_pose = false;                              // false when the tag's size is unknown
-  double size_m = 0.0;                                // tag size used for the pose, m
-  std::array<double, 3> t_cam_m{};                    // tag centre in the camera frame, m
-  std::array<double, 9> r_cam_tag{};                  // rotation tag -> camera, row-major
-  double pose_error = 0.0;                            // AprilTag's object-space residual, m^2
+  int tag_id = -1;                    // decoded id
+  int hamming = 0;                    // bit errors corrected
+  double decision_margin = 0.0;       // decoding quality (AprilTag)
+  std::array<Vec2, 4> corners_px{};   // corners (u, v), AprilTag's order, pixels
+  Vec2 center_px = Vec2::Zero();      // centre (u, v), pixels
+  bool has_pose = false;              // false when the tag's size is unknown
+  double size_m = 0.0;                // tag size used for the pose, m
+  Vec3 t_cam_m = Vec3::Zero();        // tag centre in the camera frame, m
+  Mat3 r_cam_tag = Mat3::Identity();  // rotation tag -> camera
+  double pose_error = 0.0;            // AprilTag's object-space residual, m^2
 };
 
 // Owner of an apriltag_detector_t with one family added.
