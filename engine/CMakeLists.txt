@@ -19,7 +19,7 @@ swarmsim_add_library(engine
 target_link_libraries(swarmsim_engine PRIVATE PkgConfig::ODE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared)
 
 # The scenario's `engine:` section, for the scenario catalogue.
-swarmsim_add_library(engine_section SOURCES src/scenario_section.cc DEPS swarmsim::vision_scenario)
+swarmsim_add_library(engine_section SOURCES src/scenario_section.cc DEPS swarmsim::camera_params)
 
 # Tests of internal pieces see the private headers in src/.
 # swarmsim_engine_test(foo) builds test/foo_test.cc as engine_foo_test.
@@ -48,6 +48,6 @@ swarmsim_engine_test(determinism)
 swarmsim_add_library(engine_participant
   SOURCES src/participant/engine_participant.cc src/participant/engine_config_from_scenario.cc
           src/participant/camera_publisher.cc src/participant/make_engine_model.cc
-  DEPS swarmsim::engine swarmsim::cosim swarmsim::scenario swarmsim::vision_scenario)
+  DEPS swarmsim::engine swarmsim::cosim swarmsim::scenario swarmsim::camera swarmsim::fiducial)
 swarmsim_add_executable(swarmsim-engine SOURCES src/main.cc
   DEPS swarmsim::engine_participant swarmsim::participant_main)

@@ -14,7 +14,7 @@ swarmsim_add_library(landing_agent SOURCES main/landing_module_agent.cc
                      DEPS swarmsim::landing swarmsim::agent)
 target_include_directories(swarmsim_landing_agent PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/main)
 swarmsim_add_executable(swarmsim-landing SOURCES main/main.cc
-                        DEPS swarmsim::landing_agent swarmsim::vision_scenario swarmsim::participant_main)
+                        DEPS swarmsim::landing_agent swarmsim::participant_main)
 
 # The `module: landing` descriptor (parameters, checks, bus commands), for the scenario catalogue.
 swarmsim_add_library(landing_descriptor SOURCES src/descriptor.cc DEPS swarmsim::scenario)

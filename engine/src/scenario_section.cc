@@ -3,7 +3,7 @@
 
 #include <array>
 
-#include "swarmsim/vision/vision_scenario.h"
+#include "swarmsim/camera/camera_params.h"
 
 namespace swarmsim::engine {
 
@@ -60,7 +60,7 @@ std::shared_ptr<Schema> EngineSchema() {
       .Map("sensors", SensorsSchema(), "GNSS, barometer and velocity errors")
       .Map("wind", WindSchema(), "mean wind and turbulence")
       .Map("battery", BatterySchema(), "battery pack of every UAV")
-      .Map("camera", vision::CameraSectionSchema(),
+      .Map("camera", camera::CameraTable().schema(),
            "downward camera of every UAV (vision landing, docs/landing.md)");
   return s;
 }

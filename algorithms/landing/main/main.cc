@@ -7,8 +7,10 @@
 
 #include "landing_module_agent.h"
 #include "swarmsim/agent/agent_host.h"
+#include "swarmsim/camera/camera_params.h"
 #include "swarmsim/cosim/participant_main.h"
-#include "swarmsim/vision/vision_scenario.h"
+#include "swarmsim/fiducial/pad.h"
+#include "swarmsim/world/world_params.h"
 
 namespace {
 
@@ -54,10 +56,8 @@ landing::LandingModuleParams ParamsOf(const cosim::ParticipantContext& context) 
   params.detector.quad_decimate = p["quad_decimate"].as<double>();
   params.low_quad_decimate = p["low_quad_decimate"].as<double>();
   params.low_below_m = p["low_below_m"].as<double>();
-  const camera::CameraParams camera = vision::CameraParamsFromScenario(context.scenario);
-  const double short_side_px = std::min(camera.width_px, camera.height_px);
-  params.view_tan_half_short =
-      short_side_px / camera.width_px * std::tan(camera.hfov_deg * std::numbers::pi / 360.0);
+  params.view_tan_half_short = camera::TanHalfShortFov(
+      camera::CameraTable().Bind(context.scenario.resolved["engine"]["camera"]).camera);
   params.trace_frames = p["trace_frames"].as<bool>();
   landing::LandingParams& l = params.landing;
   l.z1_m = p["z1_m"].as<double>();
@@ -72,7 +72,7 @@ landing::LandingModuleParams ParamsOf(const cosim::ParticipantContext& context) 
   l.vertical_full_scale_m_s = p["vertical_full_scale_mps"].as<double>();
   l.handover_below_m = p["handover_below_m"].as<double>();
   l.handover_radius_m = p["handover_radius_m"].as<double>();
-  params.pads = vision::PadsFromScenario(context.scenario);
+  params.pads = fiducial::PadsOf(world::WorldTable().Bind(context.scenario.resolved["world"]).pads);
   return params;
 }
 

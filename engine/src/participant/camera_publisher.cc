@@ -2,15 +2,13 @@
 
 namespace swarmsim::engine {
 
-CameraPublisher::CameraPublisher(const camera::CameraParams& params, camera::Scene scene,
-                                 CameraTrigger trigger, std::int64_t start_ns, int uav_count,
-                                 std::uint64_t seed)
-    : params_(params),
+CameraPublisher::CameraPublisher(const camera::CameraSection& section, camera::Scene scene,
+                                 int uav_count, std::uint64_t seed)
+    : section_(section),
       scene_(std::move(scene)),
-      trigger_(trigger),
-      start_ns_(start_ns),
-      period_ns_(camera::FramePeriodNs(params)),
+      period_ns_(camera::FramePeriodNs(section.camera)),
       on_(static_cast<std::size_t>(uav_count), false) {
+  camera::ValidateCameraParams(section_.camera);
   for (int i = 0; i < uav_count; ++i)
     states_.push_back(camera::MakeCameraState(seed, static_cast<std::uint32_t>(i)));
 }
@@ -20,20 +18,20 @@ void CameraPublisher::Switch(int uav, bool on) {
     on_[static_cast<std::size_t>(uav)] = on;
 }
 
-std::int64_t CameraPublisher::NextFrameAfter(std::int64_t t_ns) const {
+TimeNs CameraPublisher::NextFrameAfter(TimeNs t_ns) const {
   return (t_ns / period_ns_ + 1) * period_ns_;
 }
 
-void CameraPublisher::Render(const Swarm& swarm, std::int64_t t_ns,
-                             std::vector<camera_frame_t>* frames) {
-  if (t_ns < start_ns_) return;
+void CameraPublisher::Render(const Swarm& swarm, TimeNs t_ns, std::vector<camera_frame_t>* frames) {
+  if (t_ns < section_.start_ns) return;
   for (int i = 0; i < swarm.Size(); ++i) {
-    if (trigger_ == CameraTrigger::kOnRequest && !on_[static_cast<std::size_t>(i)]) continue;
+    if (section_.trigger == camera::CameraTrigger::kOnRequest && !on_[static_cast<std::size_t>(i)])
+      continue;
     const UavState truth = swarm.Truth(i);
     if (truth.landed || truth.mode == FlightMode::kFailed) continue;
     const engine::Vec3& p = truth.position_m;
     const engine::Quat& q = truth.attitude;
-    camera::RenderFrame(params_, scene_, swarmsim::Vec3(p.x, p.y, p.z),
+    camera::RenderFrame(section_.camera, scene_, swarmsim::Vec3(p.x, p.y, p.z),
                         swarmsim::Quat(q.w, q.x, q.y, q.z), &states_[static_cast<std::size_t>(i)],
                         &frame_);
     ++frames_rendered_;

@@ -1,9 +1,23 @@
-// Camera pose and pinhole projection.
+// Intrinsics, camera pose and pinhole projection.
 #include "swarmsim/camera/camera_model.h"
 
+#include <cmath>
+
 #include "swarmsim/camera/mounting.h"
+#include "swarmsim/core/angles.h"
 
 namespace swarmsim::camera {
+
+fiducial::Intrinsics MakeIntrinsics(const CameraParams& params) {
+  fiducial::Intrinsics k;
+  k.width_px = params.width_px;
+  k.height_px = params.height_px;
+  k.fx = (params.width_px / 2.0) / std::tan(DegToRad(params.hfov_deg) / 2.0);
+  k.fy = k.fx;
+  k.cx = (params.width_px - 1) / 2.0;
+  k.cy = (params.height_px - 1) / 2.0;
+  return k;
+}
 
 CameraPose CameraPoseOf(const CameraParams& params, const Vec3& position_m, const Quat& attitude) {
   const Mat3 world_from_body = attitude.toRotationMatrix();

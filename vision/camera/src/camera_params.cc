@@ -1,57 +1,84 @@
-// Camera parameter validation and derived quantities.
+// The declaration of engine.camera, validation and derived quantities.
 #include "swarmsim/camera/camera_params.h"
 
+#include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "swarmsim/core/angles.h"
 
 namespace swarmsim::camera {
-namespace {
 
-template <typename T>
-void Require(bool ok, const char* field, T value, const char* allowed) {
-  if (ok) return;
-  std::ostringstream msg;
-  msg << "camera." << field << ": " << value << "; allowed " << allowed;
-  throw std::invalid_argument(msg.str());
+const EnumTable<CameraTrigger>& CameraTriggerNames() {
+  static const EnumTable<CameraTrigger> table{{CameraTrigger::kOnRequest, "on_request"},
+                                              {CameraTrigger::kAlways, "always"}};
+  return table;
 }
 
-}  // namespace
-
-void ValidateCameraParams(const CameraParams& p) {
-  Require(p.width_px >= 16 && p.width_px <= 8192, "width_px", p.width_px, "16..8192");
-  Require(p.height_px >= 16 && p.height_px <= 8192, "height_px", p.height_px, "16..8192");
-  Require(p.hfov_deg > 1.0 && p.hfov_deg < 150.0, "hfov_deg", p.hfov_deg, "(1, 150)");
-  Require(p.rate_hz > 0.0 && p.rate_hz <= 1000.0, "rate_hz", p.rate_hz, "(0, 1000]");
-  Require(p.noise_sigma_grey >= 0.0, "noise_sigma_grey", p.noise_sigma_grey, ">= 0");
-  Require(p.blur_sigma_px >= 0.0 && p.blur_sigma_px <= 20.0, "blur_sigma_px", p.blur_sigma_px,
-          "[0, 20]");
-  Require(p.exposure_step >= 0.0, "exposure_step", p.exposure_step, ">= 0");
-  Require(p.exposure_max_log >= 0.0 && p.exposure_max_log <= 2.0, "exposure_max_log",
-          p.exposure_max_log, "[0, 2]");
-  Require(p.shadow_radius_m > 0.0, "shadow_radius_m", p.shadow_radius_m, "> 0");
-  Require(p.shadow_factor >= 0.0 && p.shadow_factor <= 1.0, "shadow_factor", p.shadow_factor,
-          "[0, 1]");
-  Require(p.sun_elevation_deg > 5.0 && p.sun_elevation_deg <= 90.0, "sun_elevation_deg",
-          p.sun_elevation_deg, "(5, 90]");
-  Require(p.max_supersample >= 1 && p.max_supersample <= 8, "max_supersample", p.max_supersample,
-          "1..8");
+const params::Table<CameraSection>& CameraTable() {
+  using S = CameraSection;
+  using P = CameraParams;
+  // Keys of the camera itself, flat in the section.
+  auto cam = [](auto member) {
+    return [member](S & s) -> auto& { return s.camera.*member; };
+  };
+  static const auto table =
+      params::Table<S>()
+          .Flag("enabled", &S::enabled,
+                "every UAV carries the downward camera; the engine publishes camera_frame_t")
+          .Choice("trigger", &S::trigger, CameraTriggerNames(),
+                  "on_request: frames only while the UAV's module has switched the camera on (the "
+                  "landing module does in its vision stage); always: every UAV in the air from "
+                  "start_s on")
+          .Duration("start_s", &S::start_ns, params::TimeUnit::kSeconds, 0.0, 1e7,
+                    "no frames before this time [s]")
+          .Integer("width_px", cam(&P::width_px), 16, 4096, "image width [pixels]")
+          .Integer("height_px", cam(&P::height_px), 16, 4096, "image height [pixels]")
+          .Number("hfov_deg", cam(&P::hfov_deg), 5.0, 120.0,
+                  "horizontal field of view [deg] (square pixels)")
+          .Number("rate_hz", cam(&P::rate_hz), 0.1, 100.0, "frame rate [Hz]")
+          .Point("mount_m", cam(&P::mount_m), "camera centre in the body frame, FLU [m]")
+          .Number("noise_sigma_grey", cam(&P::noise_sigma_grey), 0.0, 50.0,
+                  "additive Gaussian read noise [grey levels of 255]")
+          .Number("blur_sigma_px", cam(&P::blur_sigma_px), 0.0, 10.0,
+                  "Gaussian blur of optics and motion [pixels]")
+          .Number("exposure_step", cam(&P::exposure_step), 0.0, 1.0,
+                  "per-frame step of the log exposure gain random walk")
+          .Number("exposure_max_log", cam(&P::exposure_max_log), 0.0, 2.0,
+                  "bound of |log exposure gain|")
+          .Flag("shadow", cam(&P::shadow), "draw the UAV's shadow on the ground and pads")
+          .Number("shadow_radius_m", cam(&P::shadow_radius_m), 0.0, 10.0,
+                  "radius of the shadow disc [m]")
+          .Number("shadow_factor", cam(&P::shadow_factor), 0.0, 1.0,
+                  "brightness multiplier inside the shadow")
+          .Number("sun_elevation_deg", cam(&P::sun_elevation_deg), 1.0, 90.0,
+                  "sun elevation above the horizon [deg]")
+          .Number("sun_azimuth_deg", cam(&P::sun_azimuth_deg), -360.0, 360.0,
+                  "sun direction on the ground, CCW from east [deg]");
+  return table;
 }
 
-fiducial::Intrinsics MakeIntrinsics(const CameraParams& p) {
-  fiducial::Intrinsics k;
-  k.width_px = p.width_px;
-  k.height_px = p.height_px;
-  k.fx = (p.width_px / 2.0) / std::tan(DegToRad(p.hfov_deg) / 2.0);
-  k.fy = k.fx;
-  k.cx = (p.width_px - 1) / 2.0;
-  k.cy = (p.height_px - 1) / 2.0;
-  return k;
+void ValidateCameraParams(const CameraParams& params) {
+  CameraSection section;
+  section.camera = params;
+  std::vector<std::string> errors = CameraTable().Check(section, "camera");
+  if (params.max_supersample < 1 || params.max_supersample > 8) {
+    errors.push_back("camera.max_supersample: " + std::to_string(params.max_supersample) +
+                     " is out of range [1, 8]");
+  }
+  if (errors.empty()) return;
+  std::string text;
+  for (const std::string& e : errors) text += (text.empty() ? "" : "; ") + e;
+  throw std::invalid_argument(text);
 }
 
-TimeNs FramePeriodNs(const CameraParams& p) { return SecondsToNs(1.0 / p.rate_hz); }
+TimeNs FramePeriodNs(const CameraParams& params) { return SecondsToNs(1.0 / params.rate_hz); }
+
+double TanHalfShortFov(const CameraParams& params) {
+  const double short_side_px = std::min(params.width_px, params.height_px);
+  return short_side_px / params.width_px * std::tan(DegToRad(params.hfov_deg) / 2.0);
+}
 
 }  // namespace swarmsim::camera

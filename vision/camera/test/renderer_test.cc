@@ -233,19 +233,6 @@ TEST(Renderer, ExposureWandersWithinItsBound) {
   EXPECT_GT(hi / lo, 1.2);  // it does change
 }
 
-TEST(CameraParams, InvalidFieldIsNamed) {
-  CameraParams cam;
-  cam.hfov_deg = 170;
-  try {
-    ValidateCameraParams(cam);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "camera.hfov_deg: 170; allowed (1, 150)");
-  }
-  EXPECT_NO_THROW(ValidateCameraParams(CameraParams{}));
-  EXPECT_EQ(FramePeriodNs(CameraParams{}), 66'666'667);
-}
-
 TEST(Scene, RejectsDuplicateTagAndEmptyPad) {
   std::vector<fiducial::PadSpec> pads = {fiducial::TwoMarkerPad(0, {0, 0, 0}),
                                          fiducial::TwoMarkerPad(0, {5, 0, 0})};

@@ -1,5 +1,5 @@
-// Where the camera is and what it sees: the camera pose of a body and the
-// pinhole projection of world points (mounting convention: mounting.h).
+// Where the camera is and what it sees: the intrinsics of the camera, the camera
+// pose of a body and the pinhole projection of world points (mounting: mounting.h).
 #pragma once
 
 #include <optional>
@@ -9,6 +9,10 @@
 #include "swarmsim/fiducial/intrinsics.h"
 
 namespace swarmsim::camera {
+
+/// Intrinsics of `params`: fx = fy = (width/2) / tan(hfov/2), principal point at
+/// the image centre ((width-1)/2, (height-1)/2).
+fiducial::Intrinsics MakeIntrinsics(const CameraParams& params);
 
 /// Pose of the camera in the world.
 struct CameraPose {
