@@ -40,14 +40,14 @@ int main(int argc, char** argv) {
   det_params.quad_decimate = argc > 2 ? std::atof(argv[2]) : 1.0;
   const bool three = argc > 4 && std::atoi(argv[4]) == 3;
   const std::vector<fiducial::PadSpec> pads =
-      three ? std::vector<fiducial::PadSpec>{fiducial::SideBySidePad(0, 0, 0, 0, 0,
+      three ? std::vector<fiducial::PadSpec>{fiducial::SideBySidePad(0, 0, Vec3::Zero(), 0,
                                                                      {fiducial::kBigMarkerSizeM,
                                                                       fiducial::kSmallMarkerSizeM,
                                                                       fiducial::kTinyMarkerSizeM},
                                                                      0.04),
-                                             fiducial::TwoMarkerPad(2, 4, 0)}
-            : std::vector<fiducial::PadSpec>{fiducial::TwoMarkerPad(0, 0, 0),
-                                             fiducial::TwoMarkerPad(1, 4, 0)};
+                                             fiducial::TwoMarkerPad(2, {4, 0, 0})}
+            : std::vector<fiducial::PadSpec>{fiducial::TwoMarkerPad(0, Vec3::Zero()),
+                                             fiducial::TwoMarkerPad(1, {4, 0, 0})};
   const int smallest_tag = pads[0].markers.back().tag_id;
   const camera::Scene scene(camera::GroundParams{}, pads, 1);
   landing::PadDetector detector(det_params, pads);
@@ -64,9 +64,9 @@ int main(int argc, char** argv) {
     int found = 0, smallest = 0;
     for (int i = 0; i < frames; ++i) {
       const double yaw = 0.1 * i;
-      const Quat qn = Quat(std::cos(yaw / 2), 0.01, -0.01, std::sin(yaw / 2)).normalized();
+      const Quat q = Quat(std::cos(yaw / 2), 0.01, -0.01, std::sin(yaw / 2)).normalized();
       const double t0 = CpuMs();
-      camera::RenderFrame(cam, scene, {0.01, 0.0, h}, qn, &st, &f);
+      camera::RenderFrame(cam, scene, {0.01, 0.0, h}, q, &st, &f);
       const double t1 = CpuMs();
       const auto fixes = detector.Detect(f.pixels.data(), f.intrinsics);
       const double t2 = CpuMs();
