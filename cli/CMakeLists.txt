@@ -3,8 +3,7 @@
 # sections the command line itself owns.
 swarmsim_add_library(cli
   SOURCES src/catalogue.cc src/outputs_section.cc src/python_module.cc
-  DEPS swarmsim::scenario swarmsim::world swarmsim::formation swarmsim::engine_section
-       swarmsim::netsim_section swarmsim::heartbeat_descriptor swarmsim::landing_descriptor
+  DEPS swarmsim::scenario swarmsim::simulation_sections swarmsim::heartbeat_descriptor swarmsim::landing_descriptor
        swarmsim::muscop_descriptor swarmsim::reconfig_descriptor swarmsim::takeoff_descriptor)
 swarmsim_add_executable(swarmsim
   SOURCES src/main.cc src/run_command.cc src/launcher.cc src/run_outputs.cc src/run_summary.cc src/progress.cc
