@@ -1,4 +1,4 @@
-#include "launcher.h"
+#include "swarmsim/cli/launcher.h"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -29,19 +29,12 @@ std::string Describe(int status) {
 
 }  // namespace
 
-std::string ExecutableDir() {
-  char path[4096];
-  ssize_t n = ::readlink("/proc/self/exe", path, sizeof path - 1);
-  if (n <= 0) return ".";
-  std::string exe(path, static_cast<std::size_t>(n));
-  return exe.substr(0, exe.rfind('/'));
-}
-
 Launcher::~Launcher() { TerminateAll(500); }
 
 void Launcher::Spawn(const ChildSpec& spec) {
   if (::access(spec.program.c_str(), X_OK) != 0) {
-    throw std::runtime_error("cannot start " + spec.name + ": " + spec.program + " is not an executable");
+    throw std::runtime_error("cannot start " + spec.name + ": " + spec.program +
+                             " is not an executable");
   }
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);

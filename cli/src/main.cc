@@ -3,9 +3,10 @@
 #include <iostream>
 #include <string_view>
 
-#include "run_command.h"
 #include "swarmsim/cli/catalogue.h"
+#include "swarmsim/cli/commands.h"
 #include "swarmsim/interface/version.h"
+#include "swarmsim/scenario/run_params.h"
 
 int main(int argc, char** argv) {
   // Sweeps and plots live in the Python package (bindings/python).
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
 
   swarmsim::cli::RunOptions run;
   std::uint64_t seed = 0;
+  std::string transport, cpu_affinity;
   CLI::App* run_cmd = app.add_subcommand("run", "run a scenario and write its outputs");
   run_cmd->add_option("scenario", run.scenario_path, "scenario YAML file")
       ->required()
@@ -37,14 +39,14 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 0.9));
   run_cmd->add_flag("--quiet,-q", run.quiet, "no progress line and no summary");
   run_cmd
-      ->add_option("--transport", run.transport,
+      ->add_option("--transport", transport,
                    "override cosim.transport: auto, shm (shared memory) or lcm")
-      ->check(CLI::IsMember({"auto", "shm", "lcm"}));
+      ->check(CLI::IsMember(swarmsim::scenario::TransportKindNames().Names()));
   run_cmd
       ->add_option(
-          "--cpu-affinity", run.cpu_affinity,
+          "--cpu-affinity", cpu_affinity,
           "override cosim.cpu_affinity: auto (pin processes by their measured work) or none")
-      ->check(CLI::IsMember({"auto", "none"}));
+      ->check(CLI::IsMember(swarmsim::scenario::CpuAffinityNames().Names()));
 
   std::string validate_path;
   bool print_resolved = false;
@@ -73,6 +75,11 @@ int main(int argc, char** argv) {
   }
   if (*run_cmd) {
     if (*seed_opt) run.seed = seed;
+    if (!transport.empty())
+      run.transport = swarmsim::scenario::TransportKindNames().Find(transport);
+    if (!cpu_affinity.empty()) {
+      run.cpu_affinity = swarmsim::scenario::CpuAffinityNames().Find(cpu_affinity);
+    }
     return swarmsim::cli::RunScenario(run);
   }
   return swarmsim::cli::ValidateScenario(validate_path, print_resolved);

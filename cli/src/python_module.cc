@@ -1,7 +1,7 @@
 #include "swarmsim/cli/python_module.h"
 
-#include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 
 #include "swarmsim/core/params.h"
@@ -39,8 +39,12 @@ std::string ScriptPath(const std::string& script, const std::string& scenario_pa
 
 }  // namespace
 
-std::string PythonInterpreter(const std::string& bin_dir) {
-  if (const char* env = std::getenv("SWARMSIM_PYTHON"); env && *env) return env;
+std::string PythonInterpreter(const std::string& bin_dir, const scenario::EnvLookup& env) {
+  if (env) {
+    if (std::optional<std::string> python = env("SWARMSIM_PYTHON"); python && !python->empty()) {
+      return *python;
+    }
+  }
   // The source tree holding the build folder holding bin/.
   const fs::path venv = fs::path(bin_dir) / ".." / ".." / ".venv" / "bin" / "python";
   // Not canonical: a venv interpreter is a symlink that must be started through the venv.
@@ -59,12 +63,11 @@ const scenario::ModuleDescriptor& PythonModuleDescriptor() {
     d.program = "python";
     d.params = PythonTable().schema();
     d.sends_commands = true;
-    d.launch = [](const YAML::Node& entry, const std::string& scenario_path,
-                  const std::string& bin_dir) {
+    d.launch = [](const YAML::Node& entry, const scenario::LaunchContext& context) {
+      const PythonParams params = PythonTable().Bind(entry["params"]);
       return scenario::Launch{
-          PythonInterpreter(bin_dir),
-          {"-m", "swarmsim.module",
-           ScriptPath(entry["params"]["script"].as<std::string>(), scenario_path)}};
+          PythonInterpreter(context.bin_dir, context.env),
+          {"-m", "swarmsim.module", ScriptPath(params.script, context.scenario_path)}};
     };
     return d;
   }();

@@ -1,7 +1,6 @@
-#include "run_outputs.h"
+#include "swarmsim/cli/run_outputs.h"
 
 #include <algorithm>
-#include <cmath>
 #include <lcm/lcm-cpp.hpp>
 #include <nlohmann/json.hpp>
 
@@ -24,15 +23,14 @@ constexpr const char* kLogChannelPrefix = "SWARMSIM/";
 
 }  // namespace
 
-RunOutputs::RunOutputs(const std::string& out_dir, double trajectory_rate_hz, bool lcm_log,
-                       std::map<std::int32_t, std::string> names, std::int64_t step_ns)
-    : events_(out_dir + "/events.jsonl"),
-      trajectories_(out_dir + "/trajectories.csv"),
-      names_(std::move(names)),
+RunOutputs::RunOutputs(const OutputFiles& files, const OutputsParams& outputs, TimeNs step_ns)
+    : events_(files.events),
+      trajectories_(files.trajectories),
       step_ns_(step_ns),
-      sample_period_ns_(trajectory_rate_hz > 0 ? std::llround(1e9 / trajectory_rate_hz) : 0) {
+      sample_period_ns_(
+          outputs.trajectory_rate_hz > 0 ? SecondsToNs(1.0 / outputs.trajectory_rate_hz) : 0) {
   trajectories_ << kTrajectoryHeader;
-  if (lcm_log) log_ = std::make_unique<lcm::LogFile>(out_dir + "/lcm.log", "w");
+  if (!files.lcm_log.empty()) log_ = std::make_unique<lcm::LogFile>(files.lcm_log, "w");
 }
 
 RunOutputs::~RunOutputs() = default;
@@ -42,7 +40,7 @@ void RunOutputs::TakeEvents(const cosim::Message& message) {
   std::int32_t index = 0;
   for (const sim_event_t& e : batch.events) {
     nlohmann::ordered_json line;
-    line["t_s"] = static_cast<double>(e.t_ns) * 1e-9;
+    line["t_s"] = NsToSeconds(e.t_ns);
     line["t_ns"] = e.t_ns;
     line["source"] = batch.source;
     line["uav"] = e.uav;
@@ -51,8 +49,8 @@ void RunOutputs::TakeEvents(const cosim::Message& message) {
     if (detail.is_object()) {
       for (auto& [key, value] : detail.items()) line[key] = value;
     }
-    pending_.push_back({e.t_ns, message.header.step, message.header.sender, message.header.seq, index++,
-                        line.dump()});
+    pending_.push_back({e.t_ns, message.header.step, message.header.sender, message.header.seq,
+                        index++, line.dump()});
   }
 }
 
@@ -69,9 +67,12 @@ void RunOutputs::TakeState(const cosim::Message& message) {
     const auto& ep = u.estimate.position_m;
     const auto& ev = u.estimate.velocity_mps;
     std::snprintf(row, sizeof row,
-                  "%.3f,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.6f,%.6f,%.6f,%.6f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%d,"
-                  "%.6f,%.6f\n",
-                  static_cast<double>(state.header.t_ns) * 1e-9, u.id, p[0], p[1], p[2], v[0], v[1], v[2], q[0],
+                  "%.3f,%d,"                        // t_s, uav
+                  "%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,"  // truth position, velocity
+                  "%.6f,%.6f,%.6f,%.6f,"            // truth attitude
+                  "%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,"  // estimated position, velocity
+                  "%d,%.6f,%.6f\n",                 // mode, battery, energy
+                  NsToSeconds(state.header.t_ns), u.id, p[0], p[1], p[2], v[0], v[1], v[2], q[0],
                   q[1], q[2], q[3], ep[0], ep[1], ep[2], ev[0], ev[1], ev[2], u.mode, u.battery_soc,
                   u.energy_used_wh);
     trajectories_ << row;
@@ -80,10 +81,12 @@ void RunOutputs::TakeState(const cosim::Message& message) {
 
 void RunOutputs::FlushEventsBefore(std::int64_t t_ns) {
   auto order = [](const PendingEvent& a, const PendingEvent& b) {
-    return std::tie(a.t_ns, a.sender, a.step, a.seq, a.index) < std::tie(b.t_ns, b.sender, b.step, b.seq, b.index);
+    return std::tie(a.t_ns, a.sender, a.step, a.seq, a.index) <
+           std::tie(b.t_ns, b.sender, b.step, b.seq, b.index);
   };
   std::sort(pending_.begin(), pending_.end(), order);
-  auto end = std::find_if(pending_.begin(), pending_.end(), [&](const PendingEvent& e) { return e.t_ns >= t_ns; });
+  auto end = std::find_if(pending_.begin(), pending_.end(),
+                          [&](const PendingEvent& e) { return e.t_ns >= t_ns; });
   for (auto it = pending_.begin(); it != end; ++it) events_ << it->line << '\n';
   events_written_ += end - pending_.begin();
   pending_.erase(pending_.begin(), end);
@@ -118,7 +121,7 @@ void RunOutputs::OnStep(const cosim::Window& window, const cosim::Inputs& inputs
 }
 
 void RunOutputs::Finish() {
-  FlushEventsBefore(INT64_MAX);
+  FlushEventsBefore(kNeverNs);
   events_.flush();
   trajectories_.flush();
   log_.reset();

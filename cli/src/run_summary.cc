@@ -1,4 +1,4 @@
-#include "run_summary.h"
+#include "swarmsim/cli/run_summary.h"
 
 #include <lcm/lcm.h>
 
@@ -48,29 +48,49 @@ nlohmann::ordered_json InterfaceFingerprints() {
 
 }  // namespace
 
-void WriteRunJson(const std::string& path, const RunReport& r) {
+RunReport StartReport(const RunPlan& plan, const std::string& scenario_path) {
+  RunReport r;
+  r.scenario_path = scenario_path;
+  r.scenario_name = plan.run.name;
+  r.run_id = plan.run_id;
+  r.bus = plan.bus.Uri();
+  r.seed = plan.run.seed;
+  r.uav_count = plan.scenario.uav_count();
+  r.step_ns = plan.cosim.step_ns;
+  for (const ParticipantPlan& p : plan.participants) {
+    r.participants.push_back({p.id, p.process.name, p.process.program, 0});
+  }
+  return r;
+}
+
+nlohmann::ordered_json RunJson(const RunReport& r) {
   nlohmann::ordered_json j;
   j["status"] = r.status;
-  if (!r.failure.empty()) j["failure"] = {{"participant", r.failed_participant}, {"reason", r.failure}};
+  if (!r.failure.empty()) {
+    j["failure"] = {{"participant", r.failed_participant}, {"reason", r.failure}};
+  }
+  const double sim_time_s = NsToSeconds(r.sim_time_ns);
   j["scenario"] = r.scenario_path;
   j["name"] = r.scenario_name;
   j["seed"] = r.seed;
   j["uav_count"] = r.uav_count;
-  j["sim_time_s"] = r.sim_time_s;
+  j["sim_time_s"] = sim_time_s;
   j["wall_time_s"] = r.wall_time_s;
-  j["real_time_factor"] = r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0;
+  j["real_time_factor"] = r.wall_time_s > 0 ? sim_time_s / r.wall_time_s : 0.0;
   j["steps"] = r.steps;
-  j["step_s"] = r.step_s;
+  j["step_s"] = NsToSeconds(r.step_ns);
   j["ended_early"] = r.ended_early;
   j["run_id"] = r.run_id;
   j["bus"] = r.bus;
-  j["versions"] = {{"swarmsim", kVersion},
-                   {"lcm", std::to_string(LCM_MAJOR_VERSION) + "." + std::to_string(LCM_MINOR_VERSION) + "." +
-                               std::to_string(LCM_MICRO_VERSION)},
-                   {"interface", InterfaceFingerprints()}};
+  j["versions"] = {
+      {"swarmsim", kVersion},
+      {"lcm", std::to_string(LCM_MAJOR_VERSION) + "." + std::to_string(LCM_MINOR_VERSION) + "." +
+                  std::to_string(LCM_MICRO_VERSION)},
+      {"interface", InterfaceFingerprints()}};
   nlohmann::ordered_json participants = nlohmann::ordered_json::array();
   for (const ParticipantReport& p : r.participants) {
-    participants.push_back({{"id", p.id}, {"name", p.name}, {"program", p.program}, {"busy_s", p.busy_s}});
+    participants.push_back(
+        {{"id", p.id}, {"name", p.name}, {"program", p.program}, {"busy_s", p.busy_s}});
   }
   j["participants"] = participants;
   nlohmann::ordered_json cpus = nlohmann::ordered_json::object();
@@ -82,12 +102,38 @@ void WriteRunJson(const std::string& path, const RunReport& r) {
     metrics[name] = nlohmann::ordered_json::parse(text, nullptr, false);
   }
   j["metrics"] = metrics;
+  return j;
+}
+
+void WriteRunJson(const std::string& path, const RunReport& report) {
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp);
-    out << j.dump(2) << '\n';
+    out << RunJson(report).dump(2) << '\n';
   }
   std::rename(tmp.c_str(), path.c_str());
+}
+
+std::string CompletionSummary(const RunReport& r, const OutputFiles& files) {
+  const double sim_time_s = NsToSeconds(r.sim_time_ns);
+  const double rtf = r.wall_time_s > 0 ? sim_time_s / r.wall_time_s : 0;
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "swarmsim: %d UAVs, %.1f s simulated in %.2f s (%.1fx real time)%s\n", r.uav_count,
+                sim_time_s, r.wall_time_s, rtf, r.ended_early ? ", every module done" : "");
+  return line + ("swarmsim: outputs in " + files.dir +
+                 "/ (run.json, events.jsonl, trajectories.csv, radio.csv" +
+                 (files.lcm_log.empty() ? "" : ", lcm.log") + ")\n");
+}
+
+std::string FailureSummary(const RunReport& r, const OutputFiles& files,
+                           const std::string& log_tail) {
+  std::string text = "swarmsim: run " + r.status + ": " + r.failure + "\n";
+  if (!r.failed_participant.empty()) {
+    text += "swarmsim: last lines of " + files.logs_dir + "/" + r.failed_participant + ".log:\n" +
+            log_tail;
+  }
+  return text + "swarmsim: what was written so far is in " + files.dir + "\n";
 }
 
 }  // namespace swarmsim::cli

@@ -10,6 +10,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,16 @@ struct CommandSpec {
   std::function<std::string(const YAML::Node& scenario, const YAML::Node& entry)> refusal;
 };
 
+/// An environment lookup: the value of variable `name`, or nullopt when it is unset.
+using EnvLookup = std::function<std::optional<std::string>(const std::string& name)>;
+
+/// What a module's launch may look at besides its own entry.
+struct LaunchContext {
+  std::string scenario_path;  ///< the scenario file (relative paths start at its folder)
+  std::string bin_dir;        ///< the programs' folder (e.g. build/bin)
+  EnvLookup env;              ///< the environment of the run (null: nothing is set)
+};
+
 /// How to start a module's participant: a program and the arguments before the
 /// participant flags.
 struct Launch {
@@ -56,10 +67,9 @@ struct ModuleDescriptor {
   std::string doc;      ///< one line for docs/scenario.md
   std::string program;  ///< executable in the programs' folder, e.g. "swarmsim-muscop"
   /// Starts the module some other way than `program` (e.g. a Python interpreter);
-  /// gets the resolved module entry, the scenario file and the programs' folder.
-  std::function<Launch(const YAML::Node& entry, const std::string& scenario_path,
-                       const std::string& bin_dir)>
-      launch;
+  /// gets the resolved module entry and the context. Null: start `program`. May throw
+  /// std::runtime_error saying what is missing.
+  std::function<Launch(const YAML::Node& entry, const LaunchContext& context)> launch;
   std::shared_ptr<const params::Schema> params;  ///< the `params:` map
   std::vector<CommandSpec> commands;             ///< bus commands it takes
   bool sends_commands = false;                   ///< it can send bus commands to other modules

@@ -1,5 +1,6 @@
-// Starts the participant processes of a run, watches them, and stops them.
-// Each child's stdout and stderr go to <out>/logs/<name>.log.
+// Supervision: starts the participant processes of a run, watches them, and
+// stops them. Each child's stdin is /dev/null; its stdout and stderr go to its log
+// file (<out>/logs/<name>.log in a run).
 #pragma once
 
 #include <sys/types.h>
@@ -20,8 +21,8 @@ struct ChildSpec {
 
 /// How a child ended.
 struct ChildExit {
-  std::string name;   ///< participant name
-  std::string how;    ///< "exited with code 3", "was killed by signal 9 (Killed)"
+  std::string name;  ///< participant name
+  std::string how;   ///< "exited with code 3", "was killed by signal 9 (Killed)"
 };
 
 /// The set of running participant processes.
@@ -59,8 +60,5 @@ class Launcher {
   };
   std::vector<Child> children_;
 };
-
-/// The directory holding the running executable (e.g. build/bin).
-std::string ExecutableDir();
 
 }  // namespace swarmsim::cli

@@ -1,6 +1,8 @@
 // The files a run writes while it runs, from what the coordinator observes on
-// the bus: events.jsonl, trajectories.csv and, on request, lcm.log. Rows are
-// flushed regularly, so a failed run leaves them readable.
+// the bus: events.jsonl (sim_event_batch_t on EVENTS, in (t_ns, sender, step, seq)
+// order), trajectories.csv (swarm_state_t on SWARM_STATE at
+// outputs.trajectory_rate_hz) and, on request, lcm.log (every data message). Rows
+// are flushed every 100 steps, so a failed run leaves them readable.
 #pragma once
 
 #include <cstdint>
@@ -10,6 +12,9 @@
 #include <string>
 #include <vector>
 
+#include "swarmsim/cli/outputs_section.h"
+#include "swarmsim/cli/run_plan.h"
+#include "swarmsim/core/time.h"
 #include "swarmsim/cosim/participant.h"
 
 namespace lcm {
@@ -21,12 +26,16 @@ namespace swarmsim::cli {
 /// Writes the outputs of one run into its folder.
 class RunOutputs {
  public:
-  /// `names` maps participant id to name (the "source" of events).
-  RunOutputs(const std::string& out_dir, double trajectory_rate_hz, bool lcm_log,
-             std::map<std::int32_t, std::string> names, std::int64_t step_ns);
+  /// Creates (truncates) events.jsonl, trajectories.csv and, when `files.lcm_log` is
+  /// set, lcm.log. `step_ns` is the exchange step of the run [ns].
+  RunOutputs(const OutputFiles& files, const OutputsParams& outputs, TimeNs step_ns);
   ~RunOutputs();
+  RunOutputs(const RunOutputs&) = delete;
+  RunOutputs& operator=(const RunOutputs&) = delete;
 
-  /// Consumes the observed messages of one completed step.
+  /// Consumes the observed messages of one completed step: events wait until no
+  /// earlier one can come (a participant may stamp events up to one window back),
+  /// swarm states become trajectory rows at the sample rate, METRICS are kept.
   void OnStep(const cosim::Window& window, const cosim::Inputs& inputs);
   /// Writes what is still buffered and flushes every file.
   void Finish();
@@ -49,10 +58,9 @@ class RunOutputs {
   std::ofstream events_;
   std::ofstream trajectories_;
   std::unique_ptr<lcm::LogFile> log_;
-  std::map<std::int32_t, std::string> names_;
-  std::int64_t step_ns_;
-  std::int64_t sample_period_ns_;   // 0 = no trajectories
-  std::int64_t next_sample_ns_ = 0;
+  TimeNs step_ns_;
+  TimeNs sample_period_ns_;  // 0 = no trajectories
+  TimeNs next_sample_ns_ = 0;
   std::int64_t log_event_number_ = 0;
   std::int64_t events_written_ = 0;
   std::vector<PendingEvent> pending_;

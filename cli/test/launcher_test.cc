@@ -1,0 +1,97 @@
+// Supervision: starting participant processes, seeing how they end, stopping them.
+#include "swarmsim/cli/launcher.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+namespace swarmsim::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+class LauncherTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("swarmsim_launcher_test_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  ChildSpec Shell(const std::string& name, const std::string& script) const {
+    return {name, "/bin/sh", {"-c", script}, (dir_ / (name + ".log")).string()};
+  }
+
+  // The first child that ends, waiting up to 10 s.
+  static std::optional<ChildExit> NextExit(Launcher& launcher) {
+    for (int i = 0; i < 1000; ++i) {
+      if (std::optional<ChildExit> exit = launcher.Reap()) return exit;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return std::nullopt;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(LauncherTest, AChildThatExitsIsNamedWithItsCode) {
+  Launcher launcher;
+  launcher.Spawn(Shell("engine", "echo starting; echo broken >&2; exit 3"));
+  const std::optional<ChildExit> exit = NextExit(launcher);
+  ASSERT_TRUE(exit);
+  EXPECT_EQ(exit->name, "engine");
+  EXPECT_EQ(exit->how, "exited with code 3");
+  EXPECT_TRUE(launcher.AllExited());
+  // stdout and stderr both land in its log.
+  EXPECT_EQ(launcher.Tail("engine", 15), "  | starting\n  | broken\n");
+  EXPECT_EQ(launcher.Tail("engine", 1), "  | broken\n");
+  EXPECT_EQ(launcher.Tail("nobody", 15), "");
+}
+
+TEST_F(LauncherTest, AKilledChildIsNamedWithItsSignal) {
+  Launcher launcher;
+  launcher.Spawn(Shell("netsim", "kill -9 $$"));
+  const std::optional<ChildExit> exit = NextExit(launcher);
+  ASSERT_TRUE(exit);
+  EXPECT_EQ(exit->how, "was killed by signal 9 (Killed)");
+}
+
+TEST_F(LauncherTest, TerminateAllStopsEveryChild) {
+  Launcher launcher;
+  launcher.Spawn(Shell("a", "sleep 30"));
+  launcher.Spawn(Shell("b", "trap '' TERM; sleep 30"));  // ignores SIGTERM: gets SIGKILL
+  EXPECT_FALSE(launcher.AllExited());
+  const auto start = std::chrono::steady_clock::now();
+  launcher.TerminateAll(200);
+  EXPECT_TRUE(launcher.AllExited());
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
+}
+
+TEST_F(LauncherTest, KillStopsOneChild) {
+  Launcher launcher;
+  launcher.Spawn(Shell("hung", "sleep 30"));
+  launcher.Spawn(Shell("fine", "sleep 30"));
+  launcher.Kill("hung");
+  launcher.Kill("");  // nobody to blame: nothing happens
+  EXPECT_FALSE(launcher.AllExited());
+  launcher.TerminateAll(200);
+}
+
+TEST_F(LauncherTest, AProgramThatIsNotThereIsRefused) {
+  Launcher launcher;
+  try {
+    launcher.Spawn({"engine", "/nonexistent/swarmsim-engine", {}, (dir_ / "e.log").string()});
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(),
+                 "cannot start engine: /nonexistent/swarmsim-engine is not an executable");
+  }
+}
+
+}  // namespace
+}  // namespace swarmsim::cli
