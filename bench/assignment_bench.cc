@@ -19,7 +19,7 @@
 
 namespace {
 
-using swarmsim::geometry::Vec3;
+using swarmsim::Vec3;
 
 // Process CPU time, ms.
 double CpuMs() {
@@ -28,15 +28,21 @@ double CpuMs() {
   return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
 }
 
+// n points of three float64 each.
+bool ReadPoints(std::ifstream& in, std::int32_t n, std::vector<Vec3>& points) {
+  std::vector<double> xyz(3 * static_cast<std::size_t>(n));
+  in.read(reinterpret_cast<char*>(xyz.data()),
+          static_cast<std::streamsize>(xyz.size() * sizeof(double)));
+  points.resize(static_cast<std::size_t>(n));
+  for (std::size_t i = 0; i < points.size(); ++i) points[i] = swarmsim::ToVec3(&xyz[3 * i]);
+  return static_cast<bool>(in);
+}
+
 bool Read(const char* path, std::vector<Vec3>& ground, std::vector<Vec3>& air) {
   std::ifstream in(path, std::ios::binary);
   std::int32_t n = 0;
   if (!in.read(reinterpret_cast<char*>(&n), sizeof n) || n < 0) return false;
-  ground.resize(n);
-  air.resize(n);
-  in.read(reinterpret_cast<char*>(ground.data()), static_cast<std::streamsize>(n * sizeof(Vec3)));
-  in.read(reinterpret_cast<char*>(air.data()), static_cast<std::streamsize>(n * sizeof(Vec3)));
-  return static_cast<bool>(in);
+  return ReadPoints(in, n, ground) && ReadPoints(in, n, air);
 }
 
 }  // namespace

@@ -35,7 +35,7 @@ namespace assignment = swarmsim::assignment;
 namespace formation = swarmsim::formation;
 namespace takeoff = swarmsim::takeoff;
 using formation::Shape;
-using swarmsim::geometry::Vec3;
+using swarmsim::Vec3;
 
 constexpr Shape kShapes[] = {Shape::kCircle, Shape::kLinear, Shape::kMatrix};
 
@@ -75,7 +75,7 @@ struct Setup {
 // The thesis's §5.2 setup: n UAVs randomly ≥ 10 m apart, air `shape` 20 m apart at 30 m.
 Setup Thesis(Shape shape, int n, std::uint64_t seed) {
   Setup s;
-  s.ground = formation::MakeRandomGround(n, 10.0, {}, seed);
+  s.ground = formation::MakeRandomGround(n, 10.0, Vec3::Zero(), seed);
   s.air = formation::MakeFormation({.shape = shape,
                                     .count = n,
                                     .min_distance_m = 20.0,

@@ -30,7 +30,7 @@ namespace {
 namespace formation = swarmsim::formation;
 namespace reconfig = swarmsim::reconfig;
 using formation::Shape;
-using swarmsim::geometry::Vec3;
+using swarmsim::Vec3;
 
 constexpr double kSpacingM = 10.0;
 constexpr double kAltitudeM = 30.0;
@@ -69,8 +69,8 @@ std::vector<Vec3> Observed(const std::vector<Vec3>& truth, double sigma_m, std::
   swarmsim::geometry::RandomStream rng(swarmsim::geometry::DeriveSeed(seed, 0x6e55));
   std::vector<Vec3> out = truth;
   for (Vec3& p : out) {
-    p.x += sigma_m * Normal(rng);
-    p.y += sigma_m * Normal(rng);
+    p.x() += sigma_m * Normal(rng);
+    p.y() += sigma_m * Normal(rng);
   }
   return out;
 }

@@ -39,7 +39,7 @@ struct Instance {
 Instance Make(Shape shape, int n, std::uint64_t seed) {
   namespace formation = swarmsim::formation;
   namespace assignment = swarmsim::assignment;
-  const auto ground = formation::MakeRandomGround(n, 10.0, {}, seed);
+  const auto ground = formation::MakeRandomGround(n, 10.0, swarmsim::Vec3::Zero(), seed);
   const auto air = formation::MakeFormation({.shape = shape,
                                              .count = n,
                                              .min_distance_m = 20.0,
@@ -79,7 +79,7 @@ void EdCst(const std::vector<int>& sizes) {
   for (Shape shape : {Shape::kMatrix, Shape::kCircle, Shape::kLinear}) {
     for (int n : sizes) {
       const Instance inst = Make(shape, n, 1);
-      std::vector<swarmsim::geometry::Vec3> v;
+      std::vector<swarmsim::Vec3> v;
       for (const auto& p : inst.paths) v.insert(v.end(), p.vertex.begin(), p.vertex.end());
       std::vector<swarmsim::geometry::PathPair> swept, naive;
       const double t_swept =

@@ -15,7 +15,6 @@
 
 namespace swarmsim::shared_cases {
 
-using geometry::Vec3;
 using nlohmann::json;
 
 // tests/shared_cases/<name>.json of the source tree, parsed.
@@ -27,7 +26,9 @@ inline json Load(const std::string& name) {
 }
 
 // A point from [x, y, z], m.
-inline Vec3 Point(const json& p) { return {p.at(0), p.at(1), p.at(2)}; }
+inline Vec3 Point(const json& p) {
+  return Vec3(p.at(0).get<double>(), p.at(1).get<double>(), p.at(2).get<double>());
+}
 
 // Positions of a layout: {"points": [[x, y, z], ...]}, or one of the formation
 // library's generators with every parameter given: {"formation": {...}},

@@ -11,10 +11,6 @@
 namespace swarmsim::assignment {
 namespace {
 
-bool Finite(const Vec3& p) {
-  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
-}
-
 void Validate(std::span<const Vec3> ground, std::span<const Vec3> air) {
   if (ground.size() != air.size()) {
     throw std::invalid_argument("assignment: " + std::to_string(ground.size()) +
@@ -22,7 +18,7 @@ void Validate(std::span<const Vec3> ground, std::span<const Vec3> air) {
                                 " air slots; the counts must be equal");
   }
   for (std::size_t i = 0; i < ground.size(); ++i) {
-    if (!Finite(ground[i]) || !Finite(air[i])) {
+    if (!ground[i].allFinite() || !air[i].allFinite()) {
       throw std::invalid_argument("assignment: position " + std::to_string(i) +
                                   " has a coordinate that is not finite");
     }
@@ -53,7 +49,7 @@ AssignmentReport Evaluate(std::span<const Vec3> ground, std::span<const Vec3> ai
   std::vector<Vec3> paths;
   paths.reserve(2 * n);
   for (std::size_t i = 0; i < n; ++i) {
-    report.total_distance_m += geometry::Distance(ground[i], air[slot_of_uav[i]]);
+    report.total_distance_m += (ground[i] - air[slot_of_uav[i]]).norm();
     paths.push_back(ground[i]);
     paths.push_back(air[slot_of_uav[i]]);
   }

@@ -8,8 +8,7 @@
 
 namespace swarmsim::assignment {
 
-std::vector<double> DistanceMatrix(std::span<const geometry::Vec3> ground,
-                                   std::span<const geometry::Vec3> air) {
+std::vector<double> DistanceMatrix(std::span<const Vec3> ground, std::span<const Vec3> air) {
   const std::size_t n = ground.size();
   if (air.size() != n) {
     std::fprintf(stderr, "DistanceMatrix: %zu ground vs %zu air positions\n", n, air.size());
@@ -18,13 +17,13 @@ std::vector<double> DistanceMatrix(std::span<const geometry::Vec3> ground,
   // Slots as structure of arrays so that each row is one vectorisable loop.
   std::vector<double> ax(n), ay(n), az(n);
   for (std::size_t j = 0; j < n; ++j) {
-    ax[j] = air[j].x;
-    ay[j] = air[j].y;
-    az[j] = air[j].z;
+    ax[j] = air[j].x();
+    ay[j] = air[j].y();
+    az[j] = air[j].z();
   }
   std::vector<double> cost(n * n);
   for (std::size_t i = 0; i < n; ++i) {
-    const double gx = ground[i].x, gy = ground[i].y, gz = ground[i].z;
+    const double gx = ground[i].x(), gy = ground[i].y(), gz = ground[i].z();
     double* row = cost.data() + i * n;
     for (std::size_t j = 0; j < n; ++j) {
       const double dx = ax[j] - gx, dy = ay[j] - gy, dz = az[j] - gz;
@@ -257,7 +256,7 @@ void Augment(int n, const double* c, State& st) {
   std::vector<double> d(n);
   std::vector<int> pred(n);
   std::vector<int> unscanned(n);  // columns not yet scanned: unscanned[0, remaining)
-  std::vector<int> scanned(n);  // columns scanned, in order
+  std::vector<int> scanned(n);    // columns scanned, in order
   for (const int start : free_rows) {
     const double* srow = c + static_cast<std::size_t>(start) * n;
     for (int j = 0; j < n; ++j) {

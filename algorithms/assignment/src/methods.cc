@@ -8,9 +8,6 @@
 
 namespace swarmsim::assignment::detail {
 
-using geometry::Distance;
-using geometry::Vec3;
-
 std::vector<int> BruteForce(int n, std::span<const double> cost) {
   std::vector<int> perm(n);
   std::iota(perm.begin(), perm.end(), 0);
@@ -40,15 +37,15 @@ std::vector<int> Heuristic(std::span<const Vec3> ground, std::span<const Vec3> a
   const int n = static_cast<int>(ground.size());
   std::vector<int> slot_of_uav(n, -1);
   if (n == 0) return slot_of_uav;
-  Vec3 sum{};
-  for (const Vec3& g : ground) sum = sum + g;
+  Vec3 sum = Vec3::Zero();
+  for (const Vec3& g : ground) sum += g;
   const Vec3 centre = (1.0 / n) * sum;
   struct Slot {
     int index;
     double distance_m;
   };
   std::vector<Slot> slots(n);
-  for (int j = 0; j < n; ++j) slots[j] = {j, Distance(air[j], centre)};
+  for (int j = 0; j < n; ++j) slots[j] = {j, (air[j] - centre).norm()};
   std::stable_sort(slots.begin(), slots.end(),
                    [](const Slot& a, const Slot& b) { return a.distance_m > b.distance_m; });
   std::vector<int> remaining(n);  // ground ids still unassigned, in id order
@@ -57,7 +54,7 @@ std::vector<int> Heuristic(std::span<const Vec3> ground, std::span<const Vec3> a
     double best_error = std::numeric_limits<double>::max();
     std::size_t best_pos = 0;
     for (std::size_t k = 0; k < remaining.size(); ++k) {
-      const double error = Distance(ground[remaining[k]], air[s.index]);
+      const double error = (ground[remaining[k]] - air[s.index]).norm();
       if (error < best_error) {
         best_error = error;
         best_pos = k;

@@ -6,7 +6,7 @@
 #include <span>
 #include <vector>
 
-#include "swarmsim/geometry/vec3.h"
+#include "swarmsim/core/vec.h"
 
 namespace swarmsim::assignment::detail {
 
@@ -15,8 +15,7 @@ namespace swarmsim::assignment::detail {
 std::vector<int> BruteForce(int n, std::span<const double> cost);
 
 // Algorithm 4.2 on the positions.
-std::vector<int> Heuristic(std::span<const geometry::Vec3> ground,
-                           std::span<const geometry::Vec3> air);
+std::vector<int> Heuristic(std::span<const Vec3> ground, std::span<const Vec3> air);
 
 // Seeded Fisher–Yates permutation of the slots.
 std::vector<int> RandomPermutation(int n, std::uint64_t seed);

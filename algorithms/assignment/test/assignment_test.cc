@@ -60,7 +60,7 @@ TEST(Assignment, KuhnMunkresEqualsBruteForceAndBeatsHeuristic) {
 TEST(Assignment, KuhnMunkresNeverWorseThanHeuristicOnFormations) {
   for (Shape s : {Shape::kLinear, Shape::kCircle, Shape::kMatrix, Shape::kMesh}) {
     for (int n : {9, 50, 300}) {
-      const auto ground = formation::MakeRandomGround(n, 10, {}, 3);
+      const auto ground = formation::MakeRandomGround(n, 10, Vec3::Zero(), 3);
       const auto air = formation::MakeFormation(
           {.shape = s, .count = n, .min_distance_m = 20, .altitude_m = 30});
       const auto k = Assign(ground, air, With(Method::kKuhnMunkres));
@@ -76,7 +76,7 @@ TEST(Assignment, KuhnMunkresNeverWorseThanHeuristicOnFormations) {
 }
 
 TEST(Assignment, BruteForceRefusesElevenUavs) {
-  const auto ground = formation::MakeRandomGround(11, 10, {}, 1);
+  const auto ground = formation::MakeRandomGround(11, 10, Vec3::Zero(), 1);
   const auto air =
       formation::MakeFormation({.shape = Shape::kMatrix, .count = 11, .altitude_m = 30});
   try {
@@ -90,7 +90,7 @@ TEST(Assignment, BruteForceRefusesElevenUavs) {
 }
 
 TEST(Assignment, BruteForceTakesTen) {
-  const auto ground = formation::MakeRandomGround(10, 10, {}, 1);
+  const auto ground = formation::MakeRandomGround(10, 10, Vec3::Zero(), 1);
   const auto air =
       formation::MakeFormation({.shape = Shape::kCircle, .count = 10, .altitude_m = 30});
   const auto b = Assign(ground, air, With(Method::kBruteForce));
@@ -99,7 +99,7 @@ TEST(Assignment, BruteForceTakesTen) {
 }
 
 TEST(Assignment, RandomIsSeededPermutation) {
-  const auto ground = formation::MakeRandomGround(50, 10, {}, 1);
+  const auto ground = formation::MakeRandomGround(50, 10, Vec3::Zero(), 1);
   const auto air =
       formation::MakeFormation({.shape = Shape::kMatrix, .count = 50, .altitude_m = 30});
   AssignmentParams p{.method = Method::kRandom, .seed = 5};
@@ -125,7 +125,7 @@ TEST(Assignment, ReportsPotentialCollisions) {
 }
 
 TEST(Assignment, RejectsMismatchedCounts) {
-  const std::vector<Vec3> ground(3), air(2);
+  const std::vector<Vec3> ground(3, Vec3::Zero()), air(2, Vec3::Zero());
   try {
     Assign(ground, air, {});
     FAIL();
@@ -133,7 +133,8 @@ TEST(Assignment, RejectsMismatchedCounts) {
     EXPECT_STREQ(e.what(),
                  "assignment: 3 ground positions but 2 air slots; the counts must be equal");
   }
-  EXPECT_THROW(Evaluate(std::vector<Vec3>(2), std::vector<Vec3>(2), std::vector<int>{0, 0}, 5),
+  EXPECT_THROW(Evaluate(std::vector<Vec3>(2, Vec3::Zero()), std::vector<Vec3>(2, Vec3::Zero()),
+                        std::vector<int>{0, 0}, 5),
                std::invalid_argument);
   EXPECT_EQ(ParseMethod("kuhn_munkres"), Method::kKuhnMunkres);
   EXPECT_THROW(ParseMethod("hungarian"), std::invalid_argument);

@@ -109,7 +109,7 @@ TEST(Lap, MatchesReferenceOnGeometricInstances) {
   geometry::RandomStream rng(12);
   for (int trial = 0; trial < 6; ++trial) {
     const int n = 300;
-    std::vector<geometry::Vec3> g(n), a(n);
+    std::vector<Vec3> g(n), a(n);
     for (auto& p : g) p = {rng.Uniform(0, 200), rng.Uniform(0, 200), 0};
     for (int i = 0; i < n; ++i) a[i] = {20.0 * (i % 17), 20.0 * (i / 17), 30};
     const std::vector<double> c = DistanceMatrix(g, a);

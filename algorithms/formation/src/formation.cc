@@ -38,7 +38,8 @@ std::vector<Vec3> MakeFormation(const FormationParams& p) {
   const double c = std::cos(p.heading_rad);
   const double s = std::sin(p.heading_rad);
   for (Vec3& v : out) {
-    v = {p.centre.x + c * v.x - s * v.y, p.centre.y + s * v.x + c * v.y, p.altitude_m};
+    v = Vec3(p.centre.x() + c * v.x() - s * v.y(), p.centre.y() + s * v.x() + c * v.y(),
+             p.altitude_m);
   }
   return out;
 }

@@ -10,8 +10,8 @@ namespace swarmsim::formation {
 
 Vec3 Centroid(const std::vector<Vec3>& positions) {
   if (positions.empty()) throw std::invalid_argument("formation: centroid of no positions");
-  Vec3 sum{};
-  for (const Vec3& p : positions) sum = sum + p;
+  Vec3 sum = Vec3::Zero();
+  for (const Vec3& p : positions) sum += p;
   return (1.0 / static_cast<double>(positions.size())) * sum;
 }
 
@@ -35,7 +35,7 @@ std::vector<Vec3> MakeTwoClusters(const TwoClusterParams& p) {
   const std::vector<Vec3> small = MakeFormation(cluster);
   for (const Vec3& s : small) {
     for (int i = 0; i < p.large_count; ++i) {
-      if (geometry::Distance(s, out[i]) < p.min_distance_m) {
+      if ((s - out[i]).norm() < p.min_distance_m) {
         throw std::invalid_argument("formation: two clusters: separation_m " +
                                     std::to_string(p.separation_m) +
                                     " makes the clusters overlap; increase it");
@@ -46,7 +46,7 @@ std::vector<Vec3> MakeTwoClusters(const TwoClusterParams& p) {
   return out;
 }
 
-std::vector<Vec3> MakeRandomGround(int count, double min_distance_m, Vec3 centre,
+std::vector<Vec3> MakeRandomGround(int count, double min_distance_m, const Vec3& centre,
                                    std::uint64_t seed) {
   return MakeFormation({.shape = Shape::kRandom,
                         .count = count,
@@ -57,9 +57,10 @@ std::vector<Vec3> MakeRandomGround(int count, double min_distance_m, Vec3 centre
                         .seed = seed});
 }
 
-std::vector<Vec3> MakeShiftedAir(const std::vector<Vec3>& ground, FormationParams air, Vec3 shift) {
+std::vector<Vec3> MakeShiftedAir(const std::vector<Vec3>& ground, FormationParams air,
+                                 const Vec3& shift) {
   const Vec3 c = Centroid(ground);
-  air.centre = {c.x + shift.x, c.y + shift.y, 0.0};
+  air.centre = Vec3(c.x() + shift.x(), c.y() + shift.y(), 0.0);
   return MakeFormation(air);
 }
 

@@ -16,9 +16,9 @@ namespace {
 enum class PlanningPurpose : std::uint32_t { kGroundLayout = 1 };
 
 // grid / line: rows from the south-west corner, centred on `c`.
-std::vector<swarmsim::Vec3> Rows(int n, int columns, double d, const swarmsim::Vec3& c) {
+std::vector<Vec3> Rows(int n, int columns, double d, const Vec3& c) {
   const int rows = (n + columns - 1) / columns;
-  std::vector<swarmsim::Vec3> out;
+  std::vector<Vec3> out;
   out.reserve(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
     const int row = i / columns, col = i % columns;
@@ -71,7 +71,7 @@ const params::Table<GroundLayoutParams>& UavsTable() {
   return table;
 }
 
-std::vector<swarmsim::Vec3> GroundPositions(const GroundLayoutParams& p, std::uint64_t seed) {
+std::vector<Vec3> GroundPositions(const GroundLayoutParams& p, std::uint64_t seed) {
   const int n = p.count;
   const double d = p.spacing_m;
   if (p.layout == GroundLayout::kGrid) {
@@ -81,7 +81,7 @@ std::vector<swarmsim::Vec3> GroundPositions(const GroundLayoutParams& p, std::ui
   const double heading_rad = DegToRad(p.heading_deg);
   const std::uint64_t layout_seed = RandomStream::Key(
       seed, StreamComponent::kPlanning, static_cast<std::uint32_t>(PlanningPurpose::kGroundLayout));
-  const Vec3 centre{p.center_m.x(), p.center_m.y(), 0.0};
+  const Vec3 centre(p.center_m.x(), p.center_m.y(), 0.0);
   std::vector<Vec3> points;
   if (p.layout == GroundLayout::kTwoClusters) {
     if (p.clusters.small_count >= n) {
@@ -110,10 +110,8 @@ std::vector<swarmsim::Vec3> GroundPositions(const GroundLayoutParams& p, std::ui
                             .heading_rad = heading_rad,
                             .seed = layout_seed});
   }
-  std::vector<swarmsim::Vec3> out;
-  out.reserve(points.size());
-  for (const Vec3& q : points) out.emplace_back(q.x, q.y, p.center_m.z());
-  return out;
+  for (Vec3& q : points) q.z() = p.center_m.z();
+  return points;
 }
 
 void ResolveGroundPositions(scenario::CheckContext& c) {

@@ -48,7 +48,7 @@ std::vector<Vec3> LinearOffsets(int count, double d) {
 }
 
 std::vector<Vec3> CircleOffsets(int count, double d) {
-  std::vector<Vec3> out{{0.0, 0.0, 0.0}};
+  std::vector<Vec3> out{Vec3::Zero()};
   if (count == 1) return out;
   const int ring = count - 1;
   const double radius = count <= 7 ? d : d / (2.0 * std::sin(std::numbers::pi / ring));
@@ -81,7 +81,7 @@ std::vector<Vec3> MeshOffsets(int count, double d) {
   // e2 = (1/2, √3/2).
   static constexpr int kDir[6][2] = {{1, 0}, {0, 1}, {-1, 1}, {-1, 0}, {0, -1}, {1, -1}};
   const double h = std::sqrt(3.0) / 2.0;
-  std::vector<Vec3> out{{0.0, 0.0, 0.0}};
+  std::vector<Vec3> out{Vec3::Zero()};
   for (int layer = 1; static_cast<int>(out.size()) < count; ++layer) {
     for (int m = 0; m < 6 && static_cast<int>(out.size()) < count; ++m) {
       for (int s = 0; s < layer && static_cast<int>(out.size()) < count; ++s) {

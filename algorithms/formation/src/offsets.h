@@ -4,11 +4,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "swarmsim/geometry/vec3.h"
+#include "swarmsim/core/vec.h"
 
 namespace swarmsim::formation::detail {
-
-using geometry::Vec3;
 
 // Offsets 0, −d, +d, −2d, +2d, … along x.
 std::vector<Vec3> LinearOffsets(int count, double d);

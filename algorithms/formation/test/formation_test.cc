@@ -11,16 +11,15 @@ namespace swarmsim::formation {
 namespace {
 
 void ExpectAt(const Vec3& p, double x, double y, double z) {
-  EXPECT_NEAR(p.x, x, 1e-9);
-  EXPECT_NEAR(p.y, y, 1e-9);
-  EXPECT_NEAR(p.z, z, 1e-9);
+  EXPECT_NEAR(p.x(), x, 1e-9);
+  EXPECT_NEAR(p.y(), y, 1e-9);
+  EXPECT_NEAR(p.z(), z, 1e-9);
 }
 
 double MinSpacing(const std::vector<Vec3>& v) {
   double best = 1e300;
   for (std::size_t i = 0; i < v.size(); ++i) {
-    for (std::size_t j = i + 1; j < v.size(); ++j)
-      best = std::min(best, geometry::Distance(v[i], v[j]));
+    for (std::size_t j = i + 1; j < v.size(); ++j) best = std::min(best, (v[i] - v[j]).norm());
   }
   return best;
 }
@@ -70,7 +69,7 @@ TEST(Formation, CircleOfNineGrowsTheRing) {
     ExpectAt(v[i], r * std::cos(a), r * std::sin(a), 0);
   }
   // Neighbours on the ring are exactly d apart.
-  EXPECT_NEAR(geometry::Distance(v[1], v[2]), 10.0, 1e-9);
+  EXPECT_NEAR((v[1] - v[2]).norm(), 10.0, 1e-9);
 }
 
 TEST(Formation, MatrixFillsFromTheCentre) {
@@ -104,7 +103,7 @@ TEST(Formation, EveryShapeKeepsTheMinimumSpacing) {
       if (n > 1) {
         EXPECT_GE(MinSpacing(v), 12.5 * (1 - 1e-12)) << ShapeName(s) << " n=" << n;
       }
-      for (const Vec3& p : v) EXPECT_EQ(p.z, 40.0);
+      for (const Vec3& p : v) EXPECT_EQ(p.z(), 40.0);
     }
   }
 }

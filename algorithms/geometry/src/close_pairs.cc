@@ -88,8 +88,8 @@ std::vector<PathPair> ClosePathPairs(std::span<const Vec3> vertices, int vertice
     for (int i = 0; i + 1 < v; ++i) {
       const Vec3 a = vertices[k * v + i];
       const Vec3 b = vertices[k * v + i + 1];
-      boxes.push_back({{std::min(a.x, b.x), std::min(a.y, b.y), std::min(a.z, b.z)},
-                       {std::max(a.x, b.x), std::max(a.y, b.y), std::max(a.z, b.z)},
+      boxes.push_back({{std::min(a.x(), b.x()), std::min(a.y(), b.y()), std::min(a.z(), b.z())},
+                       {std::max(a.x(), b.x()), std::max(a.y(), b.y()), std::max(a.z(), b.z())},
                        a,
                        b,
                        k});

@@ -17,13 +17,14 @@ double Clamp01(double v) { return std::clamp(v, 0.0, 1.0); }
 // objective is a convex quadratic this yields the exact minimum in every
 // case; parallel lines (zero denominator) start from s = 0, which is one of
 // the minimisers on the overlapping interval.
-SegmentClosest ClosestSegmentPoints(Vec3 p0, Vec3 p1, Vec3 q0, Vec3 q1) {
+SegmentClosest ClosestSegmentPoints(const Vec3& p0, const Vec3& p1, const Vec3& q0,
+                                    const Vec3& q1) {
   const Vec3 d1 = p1 - p0;
   const Vec3 d2 = q1 - q0;
   const Vec3 r = p0 - q0;
-  const double a = Dot(d1, d1);
-  const double e = Dot(d2, d2);
-  const double f = Dot(d2, r);
+  const double a = d1.dot(d1);
+  const double e = d2.dot(d2);
+  const double f = d2.dot(r);
   constexpr double kTiny = 1e-18;  // m²: a segment shorter than 1 nm is a point
   double s = 0.0;
   double t = 0.0;
@@ -32,11 +33,11 @@ SegmentClosest ClosestSegmentPoints(Vec3 p0, Vec3 p1, Vec3 q0, Vec3 q1) {
   } else if (a <= kTiny) {
     t = Clamp01(f / e);
   } else {
-    const double c = Dot(d1, r);
+    const double c = d1.dot(r);
     if (e <= kTiny) {
       s = Clamp01(-c / a);
     } else {
-      const double b = Dot(d1, d2);
+      const double b = d1.dot(d2);
       const double denom = a * e - b * b;  // = |d1 × d2|² ≥ 0
       // Relative test: lines within ~1e-12 rad of parallel are treated as
       // parallel; the clamped recomputation below stays exact either way.
@@ -53,14 +54,14 @@ SegmentClosest ClosestSegmentPoints(Vec3 p0, Vec3 p1, Vec3 q0, Vec3 q1) {
   }
   const Vec3 cp = p0 + s * d1;
   const Vec3 cq = q0 + t * d2;
-  return {Distance(cp, cq), s, t};
+  return {(cp - cq).norm(), s, t};
 }
 
-double PointSegmentDistance(Vec3 p, Vec3 q0, Vec3 q1) {
+double PointSegmentDistance(const Vec3& p, const Vec3& q0, const Vec3& q1) {
   const Vec3 d = q1 - q0;
-  const double len2 = Dot(d, d);
-  const double t = len2 > 0.0 ? Clamp01(Dot(p - q0, d) / len2) : 0.0;
-  return Distance(p, q0 + t * d);
+  const double len2 = d.dot(d);
+  const double t = len2 > 0.0 ? Clamp01((p - q0).dot(d) / len2) : 0.0;
+  return (p - (q0 + t * d)).norm();
 }
 
 }  // namespace swarmsim::geometry

@@ -15,8 +15,8 @@ std::vector<Vec3> RandomPaths(int n, std::uint64_t seed, double half) {
     const Vec3 g{rng.Uniform(-half, half), rng.Uniform(-half, half), 0};
     const Vec3 a{rng.Uniform(-half, half), rng.Uniform(-half, half), 30};
     v.push_back(g);
-    v.push_back({g.x, g.y, 10});
-    v.push_back({a.x, a.y, 20});
+    v.push_back({g.x(), g.y(), 10});
+    v.push_back({a.x(), a.y(), 20});
     v.push_back(a);
   }
   return v;

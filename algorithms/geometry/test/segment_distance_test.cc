@@ -14,7 +14,7 @@ namespace {
 // moving along one segment to the other segment is 1-Lipschitz and convex,
 // so with spacing h the sampled minimum is within h/2 of the true one
 // (h ≤ 100 m / 200000 = 0.5 mm here).
-double SampledDistance(Vec3 p0, Vec3 p1, Vec3 q0, Vec3 q1) {
+double SampledDistance(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) {
   constexpr int kN = 200000;
   double best = 1e300;
   for (int k = 0; k <= kN; ++k) {
@@ -29,14 +29,14 @@ Vec3 RandomPoint(RandomStream& rng, double half) {
   return {rng.Uniform(-half, half), rng.Uniform(-half, half), rng.Uniform(-half, half)};
 }
 
-void ExpectAgrees(Vec3 p0, Vec3 p1, Vec3 q0, Vec3 q1) {
+void ExpectAgrees(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) {
   const SegmentClosest c = ClosestSegmentPoints(p0, p1, q0, q1);
   const double sampled = SampledDistance(p0, p1, q0, q1);
   EXPECT_NEAR(c.distance_m, sampled, 1e-3);
   // The exact minimum can never exceed any sample.
   EXPECT_LE(c.distance_m, sampled + 1e-9);
   // The returned parameters realise the returned distance.
-  EXPECT_NEAR(Distance(p0 + c.s * (p1 - p0), q0 + c.t * (q1 - q0)), c.distance_m, 1e-9);
+  EXPECT_NEAR((p0 + c.s * (p1 - p0) - (q0 + c.t * (q1 - q0))).norm(), c.distance_m, 1e-9);
 }
 
 TEST(SegmentDistance, RandomPairsAgreeWithDenseSampling) {

@@ -23,8 +23,7 @@ bool ReconfigAgent::Reached(const agent::Tick& tick, const Vec3& target) const {
   const agent::OwnState& own = tick.own;
   if (own.t_ns < command_ns_ + 2 * (tick.t_end_ns - tick.t_begin_ns)) return false;
   const Vec3 p{own.position_m[0], own.position_m[1], own.position_m[2]};
-  return own.mode == uav_state_t::MODE_HOLD &&
-         geometry::Distance(p, target) < params_.arrival_tolerance_m;
+  return own.mode == uav_state_t::MODE_HOLD && (p - target).norm() < params_.arrival_tolerance_m;
 }
 
 void ReconfigAgent::Send(std::int64_t t_ns, Message m, agent::Actions& act) {
@@ -44,7 +43,7 @@ void ReconfigAgent::Handle(const Message& m) {
     case MessageType::kTarget:
       if (m.sender == master_ && m.uav == id_ && !have_target_ && phase_ == Phase::kGather) {
         have_target_ = true;
-        target_m_ = {m.target_m[0], m.target_m[1], position_m_.z};
+        target_m_ = {m.target_m[0], m.target_m[1], position_m_.z()};
         dz_m_ = m.dz_m;
         slot_offset_m_ = m.slot_offset_m;
         new_candidates_ = m.candidates;
@@ -92,7 +91,7 @@ void ReconfigAgent::Analyse(const agent::Tick& tick, agent::Actions& act) {
   trigger_ns_ = t;
   std::vector<Vec3> start;
   std::vector<std::int32_t> ids;
-  Vec3 centre{};
+  Vec3 centre = Vec3::Zero();
   for (const auto& [uav, p] : positions_m_) {
     if (std::find(candidates_.begin(), candidates_.end(), uav) == candidates_.end()) continue;
     ids.push_back(uav);
@@ -105,13 +104,13 @@ void ReconfigAgent::Analyse(const agent::Tick& tick, agent::Actions& act) {
                                                             .min_distance_m = params_.spacing_m,
                                                             .centre = centre,
                                                             .heading_rad = params_.heading_rad,
-                                                            .altitude_m = centre.z});
+                                                            .altitude_m = centre.z()});
   const std::vector<UavTarget> plan = PlanReconfiguration(start, slots, params_.plan);
   // The new master candidates: by distance of the slot to the centre, ties by id.
   std::vector<std::pair<double, std::int32_t>> ranked;
   for (std::size_t i = 0; i < ids.size(); ++i) {
     const Vec3& s = slots[static_cast<std::size_t>(plan[i].slot)];
-    ranked.emplace_back(std::hypot(s.x - centre.x, s.y - centre.y), ids[i]);
+    ranked.emplace_back(std::hypot(s.x() - centre.x(), s.y() - centre.y()), ids[i]);
   }
   std::sort(ranked.begin(), ranked.end());
   std::vector<std::int32_t> order;
@@ -121,9 +120,9 @@ void ReconfigAgent::Analyse(const agent::Tick& tick, agent::Actions& act) {
     Message m;
     m.type = MessageType::kTarget;
     m.uav = ids[i];
-    m.target_m = {plan[i].target_m.x, plan[i].target_m.y};
+    m.target_m = {plan[i].target_m.x(), plan[i].target_m.y()};
     m.dz_m = plan[i].dz_m;
-    m.slot_offset_m = {plan[i].target_m.x - centre.x, plan[i].target_m.y - centre.y};
+    m.slot_offset_m = {plan[i].target_m.x() - centre.x(), plan[i].target_m.y() - centre.y()};
     m.candidates = order;
     targets_[ids[i]] = m;
     sectors.push_back(plan[i].sector);
@@ -135,11 +134,11 @@ void ReconfigAgent::Analyse(const agent::Tick& tick, agent::Actions& act) {
                    {"sectors", sectors},
                    {"planned_potential_collisions", planned.potential_collisions},
                    {"planned_min_distance_xy_m", planned.min_distance_m[1]},
-                   {"centre_m", {centre.x, centre.y, centre.z}}};
+                   {"centre_m", {centre.x(), centre.y(), centre.z()}}};
   // The master's own target: taken as if received.
   const Message& own = targets_.at(id_);
   have_target_ = true;
-  target_m_ = {own.target_m[0], own.target_m[1], position_m_.z};
+  target_m_ = {own.target_m[0], own.target_m[1], position_m_.z()};
   dz_m_ = own.dz_m;
   slot_offset_m_ = own.slot_offset_m;
   new_candidates_ = order;
@@ -159,11 +158,11 @@ void ReconfigAgent::StartStage(std::uint8_t stage, std::int64_t t_ns, agent::Act
   stage_start_ns_[stage - 1] = t_ns;
   if (stage == 1) start_m_ = position_m_;
   const Vec3 up{0.0, 0.0, dz_m_};
-  const Vec3 slot{target_m_.x, target_m_.y, start_m_.z};
+  const Vec3 slot{target_m_.x(), target_m_.y(), start_m_.z()};
   const Vec3 goal = stage == 1 ? start_m_ + up : stage == 2 ? slot + up : slot;
   goal_m_ = goal;
   Command(t_ns,
-          agent::GotoCommand({goal.x, goal.y, goal.z},
+          agent::GotoCommand({goal.x(), goal.y(), goal.z()},
                              stage == 2 ? params_.speed_mps : params_.vertical_speed_mps),
           act);
   act.Event(t_ns, "reconfig_stage_start", {{"stage", StageName(static_cast<Stage>(stage - 1))}});
@@ -264,7 +263,7 @@ std::vector<Message> ReconfigAgent::BeaconMessages() const {
   }
   if (phase_ == Phase::kGather) {
     m.type = MessageType::kReady;
-    m.position_m = {position_m_.x, position_m_.y, position_m_.z};
+    m.position_m = {position_m_.x(), position_m_.y(), position_m_.z()};
     out.push_back(m);
   } else if (phase_ == Phase::kTargets) {
     m.type = MessageType::kTargetAck;
@@ -331,7 +330,7 @@ void ReconfigAgent::Step(const agent::Tick& tick, agent::Actions& act) {
     case Phase::kLanding:
       if (own.mode == uav_state_t::MODE_DISARMED) {
         phase_ = Phase::kDone;
-        act.Event(t, "reconfig_landed", {{"position_m", {position_m_.x, position_m_.y}}});
+        act.Event(t, "reconfig_landed", {{"position_m", {position_m_.x(), position_m_.y()}}});
       }
       break;
     case Phase::kDone:
@@ -348,7 +347,7 @@ nlohmann::json ReconfigAgent::Metrics() const {
     received[name] = received_[static_cast<std::size_t>(i)];
   }
   nlohmann::json m = {
-      {"uav", id_},    {"master", master_},           {"target_m", {target_m_.x, target_m_.y}},
+      {"uav", id_},    {"master", master_},           {"target_m", {target_m_.x(), target_m_.y()}},
       {"dz_m", dz_m_}, {"own_stage_s", own_stage_s_}, {"finished", stage_ == kStageDone},
       {"sent", sent},  {"received", received}};
   if (IsMaster()) {

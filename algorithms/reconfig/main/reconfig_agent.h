@@ -88,7 +88,7 @@ class ReconfigAgent : public agent::Agent {
   Phase phase_ = Phase::kWaiting;
   std::int64_t next_beacon_ns_ = 0;
   std::int64_t command_ns_ = -1'000'000'000;           // when the last autopilot command was sent
-  Vec3 position_m_{};                                  // latest own estimate
+  Vec3 position_m_ = Vec3::Zero();                     // latest own estimate
   std::optional<agent::HandOver> pending_;             // hand-over received, not yet owned
   nlohmann::json pass_on_ = nlohmann::json::object();  // hand-over detail for the next module
   std::vector<std::int32_t> candidates_;               // master candidates as handed over
@@ -96,15 +96,15 @@ class ReconfigAgent : public agent::Agent {
 
   // This UAV's target.
   bool have_target_ = false;
-  Vec3 start_m_{};   // where Move_Z began
-  Vec3 target_m_{};  // slot, at the start altitude
+  Vec3 start_m_ = Vec3::Zero();   // where Move_Z began
+  Vec3 target_m_ = Vec3::Zero();  // slot, at the start altitude
   double dz_m_ = 0;
   std::array<double, 2> slot_offset_m_{};
   std::vector<std::int32_t> new_candidates_;
   std::uint8_t stage_ = 0;          // stage being flown / last flown (0 none, 4 done)
   std::uint8_t pending_stage_ = 0;  // slave: highest Stage heard from the master
   std::int64_t leave_ns_ = -1;      // when the swarm leaves the module (from Stage 4)
-  Vec3 goal_m_{};                   // where the current stage's move ends
+  Vec3 goal_m_ = Vec3::Zero();      // where the current stage's move ends
   bool stage_done_ = false;         // own move of stage_ finished
   std::array<std::int64_t, kStages + 1> stage_start_ns_{-1, -1, -1,
                                                         -1};  // own move start per stage

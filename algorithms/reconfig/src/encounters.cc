@@ -8,25 +8,26 @@ namespace swarmsim::reconfig {
 namespace {
 
 // Minimum over t in [0, duration] of |r0 + w·t|.
-double MinOverPiece(Vec3 r0, Vec3 w, double duration) {
-  const double ww = geometry::Norm2(w);
-  double t = ww > 0 ? -geometry::Dot(r0, w) / ww : 0.0;
+double MinOverPiece(const Vec3& r0, const Vec3& w, double duration) {
+  const double ww = w.squaredNorm();
+  double t = ww > 0 ? -r0.dot(w) / ww : 0.0;
   t = std::clamp(t, 0.0, duration);
-  return geometry::Norm(r0 + t * w);
+  return (r0 + t * w).norm();
 }
 
 }  // namespace
 
-double SimultaneousMinDistance(Vec3 a0, Vec3 a1, Vec3 b0, Vec3 b1, double speed_mps) {
-  const double la = geometry::Distance(a0, a1), lb = geometry::Distance(b0, b1);
+double SimultaneousMinDistance(const Vec3& a0, const Vec3& a1, const Vec3& b0, const Vec3& b1,
+                               double speed_mps) {
+  const double la = (a0 - a1).norm(), lb = (b0 - b1).norm();
   const double ta = la / speed_mps, tb = lb / speed_mps;
-  const Vec3 va = la > 0 ? (speed_mps / la) * (a1 - a0) : Vec3{};
-  const Vec3 vb = lb > 0 ? (speed_mps / lb) * (b1 - b0) : Vec3{};
+  const Vec3 va = la > 0 ? Vec3((speed_mps / la) * (a1 - a0)) : Vec3::Zero();
+  const Vec3 vb = lb > 0 ? Vec3((speed_mps / lb) * (b1 - b0)) : Vec3::Zero();
   // Piece 1: both moving until the first stops; piece 2: one moving, the other held.
   const double t1 = std::min(ta, tb);
   double best = MinOverPiece(a0 - b0, va - vb, t1);
   const Vec3 a_t1 = a0 + t1 * va, b_t1 = b0 + t1 * vb;
-  const Vec3 w2 = ta > tb ? va : (-1.0) * vb;
+  const Vec3 w2 = ta > tb ? va : Vec3(-vb);
   best = std::min(best, MinOverPiece(a_t1 - b_t1, w2, std::max(ta, tb) - t1));
   return best;
 }

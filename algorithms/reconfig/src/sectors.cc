@@ -7,10 +7,10 @@
 
 namespace swarmsim::reconfig {
 
-int SectorOf(Vec3 start, Vec3 target, int sectors) {
+int SectorOf(const Vec3& start, const Vec3& target, int sectors) {
   if (sectors < 1)
     throw std::invalid_argument("sectors: " + std::to_string(sectors) + " is not > 0");
-  double alpha = std::atan2(target.y - start.y, target.x - start.x);
+  double alpha = std::atan2(target.y() - start.y(), target.x() - start.x());
   if (alpha < 0) alpha += 2.0 * std::numbers::pi;
   const double width = 2.0 * std::numbers::pi / sectors;
   // The pseudocode's scan, so that boundaries fall exactly where it puts them.

@@ -37,8 +37,8 @@ TEST(Encounters, LayersKeepSwappingUavsApart) {
   std::vector<UavTarget> plan{{1, 0, b, 0.0}, {0, 1, a, 5.0}};
   const Vec3 start[] = {a, b};
   auto way = StageWaypoints(start, plan);
-  EXPECT_EQ(way[1][1].z, 35.0);
-  EXPECT_EQ(way[1][2].x, 0.0);
+  EXPECT_EQ(way[1][1].z(), 35.0);
+  EXPECT_EQ(way[1][2].x(), 0.0);
   Encounters e = StageEncounters(way, {}, 5.0);
   EXPECT_NEAR(e.min_distance_m[1], 5.0, 1e-12);
   EXPECT_EQ(e.potential_collisions, 0);  // exactly 5 m is not closer than 5 m

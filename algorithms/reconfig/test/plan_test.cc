@@ -24,7 +24,7 @@ std::vector<Vec3> Formation(Shape shape, int n, double altitude_m = 30.0) {
 double TotalHorizontal(const std::vector<Vec3>& start, const std::vector<UavTarget>& plan) {
   double sum = 0;
   for (std::size_t i = 0; i < start.size(); ++i) {
-    sum += std::hypot(plan[i].target_m.x - start[i].x, plan[i].target_m.y - start[i].y);
+    sum += std::hypot(plan[i].target_m.x() - start[i].x(), plan[i].target_m.y() - start[i].y());
   }
   return sum;
 }
@@ -52,8 +52,8 @@ TEST(Plan, KmaSlotsAreAPermutationWithTheLeastTravelAndLayersFollowTheSectors) {
   std::vector<int> used;
   for (std::size_t i = 0; i < d.size(); ++i) {
     used.push_back(d[i].slot);
-    EXPECT_EQ(d[i].target_m.x, slots[static_cast<std::size_t>(d[i].slot)].x);
-    EXPECT_EQ(d[i].target_m.z, start[i].z);  // the slot at the UAV's own altitude
+    EXPECT_EQ(d[i].target_m.x(), slots[static_cast<std::size_t>(d[i].slot)].x());
+    EXPECT_EQ(d[i].target_m.z(), start[i].z());  // the slot at the UAV's own altitude
     EXPECT_EQ(d[i].sector, SectorOf(start[i], d[i].target_m, 3));
     EXPECT_EQ(d[i].dz_m, LayerOffset(d[i].sector, 5.0));
   }
@@ -102,8 +102,8 @@ TEST(Plan, GnssNoiseWithinTheGridDoesNotChangeTheSlots) {
   for (int k = 0; k < 20; ++k) {
     std::vector<Vec3> seen = start;
     for (std::size_t i = 0; i < seen.size(); ++i) {
-      seen[i].x += 0.3 * std::sin(1.7 * static_cast<double>(k * 9 + static_cast<int>(i)));
-      seen[i].y += 0.3 * std::cos(2.3 * static_cast<double>(k * 9 + static_cast<int>(i)));
+      seen[i].x() += 0.3 * std::sin(1.7 * static_cast<double>(k * 9 + static_cast<int>(i)));
+      seen[i].y() += 0.3 * std::cos(2.3 * static_cast<double>(k * 9 + static_cast<int>(i)));
     }
     EXPECT_EQ(slots_of(seen, 1.0), nominal) << "draw " << k;
     exact_changed = exact_changed || slots_of(seen, 0.0) != nominal;

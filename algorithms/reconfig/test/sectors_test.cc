@@ -35,7 +35,7 @@ TEST(Sectors, EveryUavOfASwarmGetsItsSector) {
 
 TEST(Sectors, BadInputIsRejectedWithTheReason) {
   try {
-    SectorOf({}, {1, 0, 0}, 0);
+    SectorOf(Vec3::Zero(), {1, 0, 0}, 0);
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "sectors: 0 is not > 0");

@@ -85,7 +85,7 @@ void TakeoffAgent::MakePlan(const agent::Tick& tick, agent::Actions& act) {
   formation::FormationParams air_params = params_.air;
   air_params.count = static_cast<int>(ground.size());
   const Vec3 centre = formation::Centroid(ground);
-  air_params.centre = {centre.x, centre.y, 0.0};
+  air_params.centre = {centre.x(), centre.y(), 0.0};
   const std::vector<Vec3> air =
       formation::MakeGroupedFormation(air_params, params_.air_groups, params_.air_group_distance_m);
   assignment::AssignmentParams assign;
@@ -97,15 +97,16 @@ void TakeoffAgent::MakePlan(const agent::Tick& tick, agent::Actions& act) {
   const double planning_cpu_s = ThreadCpuSeconds() - cpu_start;
 
   // Master candidates: by distance of the slot to the formation centre (its first slot), then id.
-  const Vec3 formation_centre{centre.x, centre.y, params_.air.altitude_m};
+  const Vec3 formation_centre{centre.x(), centre.y(), params_.air.altitude_m};
   std::vector<std::size_t> order(ids.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   auto slot_of = [&](std::size_t i) { return air[static_cast<std::size_t>(slots.slot_of_uav[i])]; };
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return geometry::Distance(slot_of(a), formation_centre) < geometry::Distance(slot_of(b), formation_centre);
+    return (slot_of(a) - formation_centre).norm() < (slot_of(b) - formation_centre).norm();
   });
   std::vector<PlanEntry> entries(ids.size());
-  for (std::size_t rank = 0; rank < order.size(); ++rank) entries[order[rank]].rank = static_cast<std::uint16_t>(rank);
+  for (std::size_t rank = 0; rank < order.size(); ++rank)
+    entries[order[rank]].rank = static_cast<std::uint16_t>(rank);
   step_members_.assign(plan.steps.size(), {});
   for (std::size_t s = 0; s < plan.steps.size(); ++s) {
     for (int i : plan.steps[s]) {
@@ -116,9 +117,10 @@ void TakeoffAgent::MakePlan(const agent::Tick& tick, agent::Actions& act) {
   for (std::size_t i = 0; i < ids.size(); ++i) {
     const Vec3 slot = slot_of(i);
     entries[i].uav = ids[i];
-    entries[i].slot_m = {slot.x, slot.y, slot.z};
+    entries[i].slot_m = {slot.x(), slot.y(), slot.z()};
   }
-  const auto chunks = static_cast<std::uint16_t>((entries.size() + kEntriesPerChunk - 1) / kEntriesPerChunk);
+  const auto chunks =
+      static_cast<std::uint16_t>((entries.size() + kEntriesPerChunk - 1) / kEntriesPerChunk);
   for (std::uint16_t c = 0; c < chunks; ++c) {
     Message m;
     m.type = MessageType::kPlan;
@@ -128,8 +130,9 @@ void TakeoffAgent::MakePlan(const agent::Tick& tick, agent::Actions& act) {
     m.release = plan.release == Release::kPreviousAtSa1 ? 1 : 0;
     m.steps = static_cast<std::uint16_t>(plan.steps.size());
     const std::size_t begin = static_cast<std::size_t>(c) * kEntriesPerChunk;
-    m.entries.assign(entries.begin() + static_cast<long>(begin),
-                     entries.begin() + static_cast<long>(std::min(entries.size(), begin + kEntriesPerChunk)));
+    m.entries.assign(
+        entries.begin() + static_cast<long>(begin),
+        entries.begin() + static_cast<long>(std::min(entries.size(), begin + kEntriesPerChunk)));
     Handle(m);
     plan_messages_.push_back(std::move(m));
   }
@@ -177,7 +180,7 @@ void TakeoffAgent::Release(const agent::Tick& tick, agent::Actions& act) {
 
 bool TakeoffAgent::Reached(const agent::OwnState& own, const Vec3& target) const {
   return own.mode == uav_state_t::MODE_HOLD &&
-         geometry::Distance(ToVec3(own.position_m), target) < params_.arrival_tolerance_m;
+         (ToVec3(own.position_m) - target).norm() < params_.arrival_tolerance_m;
 }
 
 void TakeoffAgent::Fly(const agent::Tick& tick, agent::Actions& act) {
@@ -191,7 +194,7 @@ void TakeoffAgent::Fly(const agent::Tick& tick, agent::Actions& act) {
       path_ = MakeFlightPath(ground_, ToVec3(mine->second.slot_m), params_.plan.path);
       uav_command_t takeoff{};
       takeoff.kind = uav_command_t::TAKEOFF;
-      takeoff.altitude_m = path_.vertex[1].z - own.position_m[2];
+      takeoff.altitude_m = path_.vertex[1].z() - own.position_m[2];
       uav_command_t arm{};
       arm.kind = uav_command_t::ARM;
       act.Command(t, arm);
@@ -203,12 +206,16 @@ void TakeoffAgent::Fly(const agent::Tick& tick, agent::Actions& act) {
       if (!Reached(own, path_.vertex[1])) return;
       at_sa1_reported_ = true;
       if (master_) at_sa1_.insert(id_);
-      act.Command(t, agent::GotoCommand({path_.vertex[2].x, path_.vertex[2].y, path_.vertex[2].z}, params_.speed_mps));
+      act.Command(
+          t, agent::GotoCommand({path_.vertex[2].x(), path_.vertex[2].y(), path_.vertex[2].z()},
+                                params_.speed_mps));
       stage_ = Stage::kDiagonal;
       break;
     case Stage::kDiagonal:
       if (!Reached(own, path_.vertex[2])) return;
-      act.Command(t, agent::GotoCommand({path_.vertex[3].x, path_.vertex[3].y, path_.vertex[3].z}, params_.speed_mps));
+      act.Command(
+          t, agent::GotoCommand({path_.vertex[3].x(), path_.vertex[3].y(), path_.vertex[3].z()},
+                                params_.speed_mps));
       stage_ = Stage::kFinal;
       break;
     case Stage::kFinal:
@@ -216,13 +223,15 @@ void TakeoffAgent::Fly(const agent::Tick& tick, agent::Actions& act) {
       stage_ = Stage::kInSlot;
       in_slot_ns_ = t;
       if (master_) in_slot_.insert(id_);
-      act.Event(t, "takeoff_in_slot",
-                {{"step", mine->second.step},
-                 {"slot_m", {mine->second.slot_m[0], mine->second.slot_m[1], mine->second.slot_m[2]}}});
+      act.Event(
+          t, "takeoff_in_slot",
+          {{"step", mine->second.step},
+           {"slot_m", {mine->second.slot_m[0], mine->second.slot_m[1], mine->second.slot_m[2]}}});
       break;
     case Stage::kInSlot: {
-      const bool finished = master_ ? complete_ns_ >= 0 && t >= complete_ns_ + params_.done_broadcast_ns
-                                    : done_heard_;
+      const bool finished = master_
+                                ? complete_ns_ >= 0 && t >= complete_ns_ + params_.done_broadcast_ns
+                                : done_heard_;
       if (!finished) return;
       if (!params_.next_module.empty()) {
         agent::HandOver h;
@@ -232,12 +241,12 @@ void TakeoffAgent::Fly(const agent::Tick& tick, agent::Actions& act) {
           for (const auto& [uav, e] : plan_) slots.push_back(ToVec3(e.slot_m));
           return slots;
         }());
-        h.slot_m = {mine->second.slot_m[0] - centre.x, mine->second.slot_m[1] - centre.y, 0.0};
+        h.slot_m = {mine->second.slot_m[0] - centre.x(), mine->second.slot_m[1] - centre.y(), 0.0};
         std::vector<std::pair<std::uint16_t, std::int32_t>> ranked;
         for (const auto& [uav, e] : plan_) ranked.emplace_back(e.rank, uav);
         std::sort(ranked.begin(), ranked.end());
         for (const auto& [rank, uav] : ranked) h.master_candidates.push_back(uav);
-        h.detail = {{"formation_centre_m", {centre.x, centre.y, params_.air.altitude_m}}};
+        h.detail = {{"formation_centre_m", {centre.x(), centre.y(), params_.air.altitude_m}}};
         act.Hand(t, std::move(h));
       }
       stage_ = Stage::kDone;
@@ -260,12 +269,13 @@ std::vector<Message> TakeoffAgent::BeaconMessages() const {
     Message hello;
     hello.type = MessageType::kHello;
     hello.sender = id_;
-    hello.ground_m = {ground_.x, ground_.y, ground_.z};
+    hello.ground_m = {ground_.x(), ground_.y(), ground_.z()};
     out.push_back(hello);
     return out;
   }
   if (master_) {
-    if (acked_.size() < plan_.size()) out.insert(out.end(), plan_messages_.begin(), plan_messages_.end());
+    if (acked_.size() < plan_.size())
+      out.insert(out.end(), plan_messages_.begin(), plan_messages_.end());
     if (complete_ns_ >= 0) {
       simple(MessageType::kDone);
     } else if (released_) {
@@ -290,7 +300,7 @@ std::vector<Message> TakeoffAgent::BeaconMessages() const {
 void TakeoffAgent::Beacon(const agent::Tick& tick, agent::Actions& act) {
   while (next_beacon_ns_ < tick.t_end_ns) {
     if (stage_ == Stage::kDone && !(master_ && complete_ns_ >= 0 &&
-                                     next_beacon_ns_ < complete_ns_ + params_.done_broadcast_ns)) {
+                                    next_beacon_ns_ < complete_ns_ + params_.done_broadcast_ns)) {
       next_beacon_ns_ += params_.beacon_period_ns;
       continue;
     }
@@ -313,7 +323,8 @@ void TakeoffAgent::Step(const agent::Tick& tick, agent::Actions& act) {
     ground_ = ToVec3(own.position_m);
     heard_[id_] = ground_;
     // Spread the swarm's beacons over the period.
-    next_beacon_ns_ = tick.t_begin_ns + params_.beacon_period_ns * id_ / std::max(1, params_.uav_count);
+    next_beacon_ns_ =
+        tick.t_begin_ns + params_.beacon_period_ns * id_ / std::max(1, params_.uav_count);
   }
   for (const agent::Received& rx : tick.received) {
     if (auto m = Decode(rx.data)) Handle(*m);
@@ -326,9 +337,10 @@ void TakeoffAgent::Step(const agent::Tick& tick, agent::Actions& act) {
 }
 
 nlohmann::json TakeoffAgent::Metrics() const {
-  nlohmann::json m = {{"master", master_},
-                      {"step", plan_.count(id_) ? plan_.at(id_).step : -1},
-                      {"in_slot_s", in_slot_ns_ >= 0 ? static_cast<double>(in_slot_ns_) * 1e-9 : -1.0}};
+  nlohmann::json m = {
+      {"master", master_},
+      {"step", plan_.count(id_) ? plan_.at(id_).step : -1},
+      {"in_slot_s", in_slot_ns_ >= 0 ? static_cast<double>(in_slot_ns_) * 1e-9 : -1.0}};
   if (master_) m["plan"] = plan_metrics_;
   return m;
 }

@@ -33,18 +33,19 @@ namespace swarmsim::takeoff {
 
 /// Parameters of the take-off module (scenario `modules[i].params` of module `takeoff`).
 struct TakeoffAgentParams {
-  int uav_count = 1;                                   ///< swarm size
-  formation::FormationParams air;                      ///< air formation; centre and count set by the master
+  int uav_count = 1;               ///< swarm size
+  formation::FormationParams air;  ///< air formation; centre and count set by the master
   int air_groups = 1;  ///< > 1: the centre slot alone, the rest in this many groups (§6.3)
   double air_group_distance_m = 0.0;  ///< distance of each group from the centre slot [m]
   assignment::Method assignment = assignment::Method::kKuhnMunkres;  ///< slot assignment
-  TakeoffParams plan;                                  ///< procedure, paths, detector, batching
-  double speed_mps = 5.0;                              ///< go-to speed of the diagonal and final legs [m/s]
-  double arrival_tolerance_m = 1.5;                    ///< estimate this close to a vertex = reached [m]
-  std::int64_t beacon_period_ns = 200'000'000;         ///< repetition period of every message [ns]
-  std::int64_t discovery_timeout_ns = 20'000'000'000;  ///< plan with whoever was heard after this [ns]
-  std::int64_t done_broadcast_ns = 2'000'000'000;      ///< master repeats DONE this long [ns]
-  std::string next_module;                             ///< module the UAVs are handed to ("" = none)
+  TakeoffParams plan;                ///< procedure, paths, detector, batching
+  double speed_mps = 5.0;            ///< go-to speed of the diagonal and final legs [m/s]
+  double arrival_tolerance_m = 1.5;  ///< estimate this close to a vertex = reached [m]
+  std::int64_t beacon_period_ns = 200'000'000;  ///< repetition period of every message [ns]
+  std::int64_t discovery_timeout_ns =
+      20'000'000'000;                              ///< plan with whoever was heard after this [ns]
+  std::int64_t done_broadcast_ns = 2'000'000'000;  ///< master repeats DONE this long [ns]
+  std::string next_module;                         ///< module the UAVs are handed to ("" = none)
 };
 
 /// One UAV's take-off agent.
@@ -75,8 +76,8 @@ class TakeoffAgent : public agent::Agent {
   bool started_ = false;
   std::int64_t t_start_ns_ = 0;
   std::int64_t next_beacon_ns_ = 0;
-  Vec3 ground_{};
-  std::map<std::int32_t, Vec3> heard_;   // announced ground positions, by UAV id (self included)
+  Vec3 ground_ = Vec3::Zero();
+  std::map<std::int32_t, Vec3> heard_;  // announced ground positions, by UAV id (self included)
   bool elected_ = false;
   bool master_ = false;
 

@@ -13,8 +13,9 @@ std::vector<Vec3> SamplePath(const FlightPath& path, double granularity_m, bool 
   std::vector<Vec3> out;
   if (with_vertices) {
     for (int k = 0; k < 3; ++k) {
-      const Vec3 a = path.vertex[k], b = path.vertex[k + 1];
-      const double len = geometry::Distance(a, b);
+      const Vec3& a = path.vertex[k];
+      const Vec3& b = path.vertex[k + 1];
+      const double len = (a - b).norm();
       out.push_back(a);
       for (long long j = 1; static_cast<double>(j) * granularity_m < len; ++j) {
         out.push_back(a + (static_cast<double>(j) * granularity_m / len) * (b - a));

@@ -32,19 +32,18 @@ Samples SampleAll(std::span<const FlightPath> paths, double granularity_m, bool 
   s.block_offset.push_back(0);
   for (const FlightPath& p : paths) {
     for (const Vec3& q : SamplePath(p, granularity_m, with_vertices)) {
-      s.x.push_back(q.x);
-      s.y.push_back(q.y);
-      s.z.push_back(q.z);
+      s.x.push_back(q.x());
+      s.y.push_back(q.y());
+      s.z.push_back(q.z());
     }
     const std::size_t b = s.offset.back(), e = s.x.size();
     const std::size_t step = blocks ? kBlock : std::max<std::size_t>(e - b, 1);
     for (std::size_t k = b; k < e; k += step) {
-      Block blk{k, std::min(e, k + step), {1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}};
+      Block blk{k, std::min(e, k + step), Vec3::Constant(1e300), Vec3::Constant(-1e300)};
       for (std::size_t q = blk.begin; q < blk.end; ++q) {
-        blk.lo = {std::min(blk.lo.x, s.x[q]), std::min(blk.lo.y, s.y[q]),
-                  std::min(blk.lo.z, s.z[q])};
-        blk.hi = {std::max(blk.hi.x, s.x[q]), std::max(blk.hi.y, s.y[q]),
-                  std::max(blk.hi.z, s.z[q])};
+        const Vec3 v(s.x[q], s.y[q], s.z[q]);
+        blk.lo = blk.lo.cwiseMin(v);
+        blk.hi = blk.hi.cwiseMax(v);
       }
       s.blocks.push_back(blk);
     }
@@ -62,9 +61,9 @@ double Gap(double lo1, double hi1, double lo2, double hi2) {
 // Squared distance between two blocks' boxes, m²: a lower bound on the
 // distance of any two of their samples.
 double BoxGap2(const Block& a, const Block& b) {
-  const double gx = Gap(a.lo.x, a.hi.x, b.lo.x, b.hi.x);
-  const double gy = Gap(a.lo.y, a.hi.y, b.lo.y, b.hi.y);
-  const double gz = Gap(a.lo.z, a.hi.z, b.lo.z, b.hi.z);
+  const double gx = Gap(a.lo.x(), a.hi.x(), b.lo.x(), b.hi.x());
+  const double gy = Gap(a.lo.y(), a.hi.y(), b.lo.y(), b.hi.y());
+  const double gz = Gap(a.lo.z(), a.hi.z(), b.lo.z(), b.hi.z());
   return gx * gx + gy * gy + gz * gz;
 }
 
@@ -90,13 +89,14 @@ bool AnyWithin(const Samples& s, std::size_t lo, std::size_t hi, double px, doub
 // their ground → slot direction (the thesis's `displace`); the pair is kept
 // only if that first step brings them closer (d1 > d2).
 bool Converging(const FlightPath& a, const FlightPath& b, double g) {
-  const auto step = [g](const FlightPath& p) {
+  const auto step = [g](const FlightPath& p) -> Vec3 {
     const Vec3 d = p.vertex[3] - p.vertex[0];
-    const double len = geometry::Norm(d);
-    return len > 0.0 ? p.vertex[0] + (g / len) * d : p.vertex[0];
+    const double len = d.norm();
+    if (len > 0.0) return p.vertex[0] + (g / len) * d;
+    return p.vertex[0];
   };
-  const double d1 = geometry::Distance(a.vertex[0], b.vertex[0]);
-  const double d2 = geometry::Distance(step(a), step(b));
+  const double d1 = (a.vertex[0] - b.vertex[0]).norm();
+  const double d2 = (step(a) - step(b)).norm();
   return d1 > d2;
 }
 
@@ -114,7 +114,7 @@ bool PairConflicts(const Samples& s, int i, int j, double safety2, bool rsr, dou
     for (std::size_t bj = s.block_offset[j]; bj < s.block_offset[j + 1]; ++bj) {
       const Block& b = s.blocks[bj];
       if (prefilter && BoxGap2(a, b) > safety2) continue;
-      if (prefilter && rsr && Gap(a.lo.z, a.hi.z, b.lo.z, b.hi.z) > range) continue;
+      if (prefilter && rsr && Gap(a.lo.z(), a.hi.z(), b.lo.z(), b.hi.z()) > range) continue;
       for (std::size_t p = a.begin; p < a.end; ++p) {
         std::size_t from = b.begin, to = b.end;
         if (rsr) {

@@ -7,7 +7,7 @@
 
 namespace swarmsim::takeoff {
 
-FlightPath MakeFlightPath(Vec3 ground, Vec3 slot, const PathParams& p) {
+FlightPath MakeFlightPath(const Vec3& ground, const Vec3& slot, const PathParams& p) {
   if (!(p.sa1_height_m >= 0.0) || !std::isfinite(p.sa1_height_m)) {
     throw std::invalid_argument("takeoff: sa1_height_m: " + std::to_string(p.sa1_height_m) +
                                 " is not allowed, need a finite height >= 0 m");
@@ -16,15 +16,15 @@ FlightPath MakeFlightPath(Vec3 ground, Vec3 slot, const PathParams& p) {
     throw std::invalid_argument("takeoff: sa2_below_slot_m: " + std::to_string(p.sa2_below_slot_m) +
                                 " is not allowed, need a finite distance >= 0 m");
   }
-  const double sa1 = ground.z + p.sa1_height_m;
-  const double sa2 = slot.z - p.sa2_below_slot_m;
+  const double sa1 = ground.z() + p.sa1_height_m;
+  const double sa2 = slot.z() - p.sa2_below_slot_m;
   if (sa2 < sa1) {
     throw std::invalid_argument(
-        "takeoff: slot at z = " + std::to_string(slot.z) +
-        " m is too low for a ground position at z = " + std::to_string(ground.z) +
+        "takeoff: slot at z = " + std::to_string(slot.z()) +
+        " m is too low for a ground position at z = " + std::to_string(ground.z()) +
         " m: need slot z >= ground z + sa1_height_m + sa2_below_slot_m");
   }
-  return {{ground, Vec3{ground.x, ground.y, sa1}, Vec3{slot.x, slot.y, sa2}, slot}};
+  return {{ground, Vec3(ground.x(), ground.y(), sa1), Vec3(slot.x(), slot.y(), sa2), slot}};
 }
 
 std::vector<FlightPath> MakeFlightPaths(std::span<const Vec3> ground, std::span<const Vec3> air,
@@ -51,14 +51,14 @@ std::vector<FlightPath> MakeFlightPaths(std::span<const Vec3> ground, std::span<
 
 double PathLength(const FlightPath& path) {
   double len = 0.0;
-  for (int k = 0; k < 3; ++k) len += geometry::Distance(path.vertex[k], path.vertex[k + 1]);
+  for (int k = 0; k < 3; ++k) len += (path.vertex[k] - path.vertex[k + 1]).norm();
   return len;
 }
 
 Vec3 PointAt(const FlightPath& path, double s_m) {
   double s = std::max(0.0, s_m);
   for (int k = 0; k < 3; ++k) {
-    const double len = geometry::Distance(path.vertex[k], path.vertex[k + 1]);
+    const double len = (path.vertex[k] - path.vertex[k + 1]).norm();
     if (s <= len && len > 0.0) {
       return path.vertex[k] + (s / len) * (path.vertex[k + 1] - path.vertex[k]);
     }

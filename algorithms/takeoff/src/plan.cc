@@ -10,12 +10,12 @@ namespace {
 
 std::vector<double> DistancesToCentre(std::span<const Vec3> ground) {
   if (ground.empty()) throw std::invalid_argument("takeoff: no ground positions");
-  Vec3 sum{};
-  for (const Vec3& g : ground) sum = sum + g;
+  Vec3 sum = Vec3::Zero();
+  for (const Vec3& g : ground) sum += g;
   const Vec3 centre = (1.0 / static_cast<double>(ground.size())) * sum;
   std::vector<double> d;
   d.reserve(ground.size());
-  for (const Vec3& g : ground) d.push_back(geometry::Distance(g, centre));
+  for (const Vec3& g : ground) d.push_back((g - centre).norm());
   return d;
 }
 

@@ -64,7 +64,7 @@ TEST(Conflicts, CrossingDiagonalsAreFoundByEveryDetector) {
 TEST(Conflicts, EdCstPrunedEqualsAllPairs) {
   for (Shape shape : {Shape::kMatrix, Shape::kCircle, Shape::kLinear}) {
     const auto s = ThesisSetup(shape, 200, 1);
-    std::vector<geometry::Vec3> v;
+    std::vector<Vec3> v;
     for (const auto& p : s.paths) v.insert(v.end(), p.vertex.begin(), p.vertex.end());
     std::vector<UavPair> naive;
     for (const auto& q : geometry::ClosePathPairsNaive(v, 4, 8.0)) naive.push_back({q.a, q.b});

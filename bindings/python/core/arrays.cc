@@ -55,23 +55,23 @@ std::string ShapeText(const py::array& a) {
   return text + (a.ndim() == 1 ? ",)" : ")");
 }
 
-std::vector<geometry::Vec3> ToPoints(const py::handle& obj, std::string_view name) {
+std::vector<Vec3> ToPoints(const py::handle& obj, std::string_view name) {
   constexpr std::string_view kExpected = "an (n, 3) array of real numbers (x, y, z in m)";
   if (IsEmpty(obj, 3)) return {};
   const py::array a = Numeric(obj, name, "iuf", kExpected);
   if (a.ndim() != 2 || a.shape(1) != 3) Fail(name, kExpected, "shape " + ShapeText(a));
   const auto r = RealArray::ensure(a).unchecked<2>();
-  std::vector<geometry::Vec3> points(static_cast<std::size_t>(r.shape(0)));
-  for (py::ssize_t i = 0; i < r.shape(0); ++i) points[i] = {r(i, 0), r(i, 1), r(i, 2)};
+  std::vector<Vec3> points(static_cast<std::size_t>(r.shape(0)));
+  for (py::ssize_t i = 0; i < r.shape(0); ++i) points[i] = Vec3(r(i, 0), r(i, 1), r(i, 2));
   return points;
 }
 
-geometry::Vec3 ToPoint(const py::handle& obj, std::string_view name) {
+Vec3 ToPoint(const py::handle& obj, std::string_view name) {
   constexpr std::string_view kExpected = "3 real numbers (x, y, z in m)";
   const py::array a = Numeric(obj, name, "iuf", kExpected);
   if (a.ndim() != 1 || a.shape(0) != 3) Fail(name, kExpected, "shape " + ShapeText(a));
   const auto r = RealArray::ensure(a).unchecked<1>();
-  return {r(0), r(1), r(2)};
+  return Vec3(r(0), r(1), r(2));
 }
 
 std::vector<int> ToInts(const py::handle& obj, std::string_view name) {
@@ -115,23 +115,20 @@ py::array_t<std::int64_t> ToIntArray(const py::handle& obj, std::string_view nam
   return IntArray::ensure(Numeric(obj, name, "iu", "integers"));
 }
 
-py::array_t<double> FromPoints(std::span<const geometry::Vec3> points) {
+py::array_t<double> FromPoints(std::span<const Vec3> points) {
   py::array_t<double> out({static_cast<py::ssize_t>(points.size()), py::ssize_t{3}});
   auto w = out.mutable_unchecked<2>();
   for (std::size_t i = 0; i < points.size(); ++i) {
-    w(i, 0) = points[i].x;
-    w(i, 1) = points[i].y;
-    w(i, 2) = points[i].z;
+    w(i, 0) = points[i].x();
+    w(i, 1) = points[i].y();
+    w(i, 2) = points[i].z();
   }
   return out;
 }
 
-py::array_t<double> FromPoint(geometry::Vec3 point) {
+py::array_t<double> FromPoint(const Vec3& point) {
   py::array_t<double> out(std::vector<py::ssize_t>{3});
-  double* w = out.mutable_data();
-  w[0] = point.x;
-  w[1] = point.y;
-  w[2] = point.z;
+  CopyTo(point, out.mutable_data());
   return out;
 }
 

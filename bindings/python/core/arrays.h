@@ -13,7 +13,7 @@
 #include <string_view>
 #include <vector>
 
-#include "swarmsim/geometry/vec3.h"
+#include "swarmsim/core/vec.h"
 
 namespace swarmsim::python {
 
@@ -21,10 +21,10 @@ namespace py = pybind11;
 
 // An (n, 3) array-like of real numbers (x east, y north, z up, m) as points.
 // `name` is the parameter name used in the error message.
-std::vector<geometry::Vec3> ToPoints(const py::handle& obj, std::string_view name);
+std::vector<Vec3> ToPoints(const py::handle& obj, std::string_view name);
 
 // A length-3 array-like of real numbers as one point, m.
-geometry::Vec3 ToPoint(const py::handle& obj, std::string_view name);
+Vec3 ToPoint(const py::handle& obj, std::string_view name);
 
 // A 1-D array-like of integers (any integer dtype) as ints; values must fit in int.
 std::vector<int> ToInts(const py::handle& obj, std::string_view name);
@@ -45,10 +45,10 @@ py::array_t<std::int64_t> ToIntArray(const py::handle& obj, std::string_view nam
 std::string ShapeText(const py::array& a);
 
 // Points as a new (n, 3) float64 array.
-py::array_t<double> FromPoints(std::span<const geometry::Vec3> points);
+py::array_t<double> FromPoints(std::span<const Vec3> points);
 
 // One point as a new (3,) float64 array.
-py::array_t<double> FromPoint(geometry::Vec3 point);
+py::array_t<double> FromPoint(const Vec3& point);
 
 // Ints as a new (n,) int64 array.
 py::array_t<std::int64_t> FromInts(std::span<const int> values);

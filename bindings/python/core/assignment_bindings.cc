@@ -25,8 +25,7 @@ assignment::LapInit ParseLapInit(const std::string& name) {
                         "' is not one of automatic, auction, jonker_volgenant, zero");
 }
 
-void RequireSameCount(const std::vector<geometry::Vec3>& ground,
-                      const std::vector<geometry::Vec3>& air) {
+void RequireSameCount(const std::vector<Vec3>& ground, const std::vector<Vec3>& air) {
   if (ground.size() != air.size()) {
     throw py::value_error("air: " + std::to_string(air.size()) + " slots for " +
                           std::to_string(ground.size()) + " ground positions, need as many");

@@ -315,7 +315,8 @@ void BindNetsim(py::module_& m) {
         py::array_t<double> out(std::vector<py::ssize_t>{static_cast<py::ssize_t>(t.size())});
         double* w = out.mutable_data();
         for (std::size_t i = 0; i < t.size(); ++i) {
-          w[i] = netsim::PathLossDb(params, {t[i].x, t[i].y, t[i].z}, {r[i].x, r[i].y, r[i].z});
+          w[i] = netsim::PathLossDb(params, {t[i].x(), t[i].y(), t[i].z()},
+                                    {r[i].x(), r[i].y(), r[i].z()});
         }
         return out;
       },

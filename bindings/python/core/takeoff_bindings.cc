@@ -35,7 +35,7 @@ std::vector<FlightPath> ToPaths(const py::handle& obj, std::string_view name) {
   std::vector<FlightPath> paths(static_cast<std::size_t>(r.shape(0)));
   for (py::ssize_t i = 0; i < r.shape(0); ++i) {
     for (int k = 0; k < 4; ++k) {
-      paths[i].vertex[k] = {r(i, k, 0), r(i, k, 1), r(i, k, 2)};
+      paths[i].vertex[k] = Vec3(r(i, k, 0), r(i, k, 1), r(i, k, 2));
       if (!std::isfinite(r(i, k, 0)) || !std::isfinite(r(i, k, 1)) || !std::isfinite(r(i, k, 2))) {
         throw py::value_error(key + ": path " + std::to_string(i) + " vertex " + std::to_string(k) +
                               " is not finite");
@@ -67,9 +67,9 @@ py::array_t<double> FromPaths(const std::vector<FlightPath>& paths) {
   auto w = out.mutable_unchecked<3>();
   for (std::size_t i = 0; i < paths.size(); ++i) {
     for (int k = 0; k < 4; ++k) {
-      w(i, k, 0) = paths[i].vertex[k].x;
-      w(i, k, 1) = paths[i].vertex[k].y;
-      w(i, k, 2) = paths[i].vertex[k].z;
+      w(i, k, 0) = paths[i].vertex[k].x();
+      w(i, k, 1) = paths[i].vertex[k].y();
+      w(i, k, 2) = paths[i].vertex[k].z();
     }
   }
   return out;

@@ -11,11 +11,9 @@
 #include <string_view>
 #include <vector>
 
-#include "swarmsim/geometry/vec3.h"
+#include "swarmsim/core/vec.h"
 
 namespace swarmsim::assignment {
-
-using geometry::Vec3;
 
 // Assignment methods.
 enum class Method {

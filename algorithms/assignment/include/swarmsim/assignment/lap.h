@@ -5,14 +5,13 @@
 #include <span>
 #include <vector>
 
-#include "swarmsim/geometry/vec3.h"
+#include "swarmsim/core/vec.h"
 
 namespace swarmsim::assignment {
 
 // Row-major n × n matrix of 3-D distances: cost[i·n + j] = |ground[i] − air[j]|, m.
 // Requires ground.size() == air.size().
-std::vector<double> DistanceMatrix(std::span<const geometry::Vec3> ground,
-                                   std::span<const geometry::Vec3> air);
+std::vector<double> DistanceMatrix(std::span<const Vec3> ground, std::span<const Vec3> air);
 
 // How the solver finds its starting prices before the shortest augmenting
 // paths; both give the same, exact optimum.

@@ -11,11 +11,9 @@
 #include <vector>
 
 #include "swarmsim/core/enum_table.h"
-#include "swarmsim/geometry/vec3.h"
+#include "swarmsim/core/vec.h"
 
 namespace swarmsim::formation {
-
-using geometry::Vec3;
 
 // Formation shapes.
 enum class Shape {
@@ -31,7 +29,7 @@ struct FormationParams {
   Shape shape = Shape::kMatrix;  // layout rule
   int count = 1;                 // number of positions, ≥ 1
   double min_distance_m = 10.0;  // minimum spacing between any two positions, m, > 0
-  Vec3 centre{};                 // position of the centre UAV (index 0; for kRandom the
+  Vec3 centre = Vec3::Zero();    // position of the centre UAV (index 0; for kRandom the
                                  // layout's centre), m; its z is ignored
   double heading_rad = 0.0;      // rotation of the formation's local x axis,
                                  // counter-clockwise from east, rad

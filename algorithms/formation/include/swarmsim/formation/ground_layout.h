@@ -18,7 +18,7 @@ struct TwoClusterParams {
   Shape cluster_shape = Shape::kMatrix;  // layout inside each cluster
   double min_distance_m = 50.0;          // spacing inside each cluster, m
   double separation_m = 500.0;           // distance between the two cluster centres, m
-  Vec3 centre{};                         // midpoint between the cluster centres, m; z ignored
+  Vec3 centre = Vec3::Zero();            // midpoint between the cluster centres, m; z ignored
   double heading_rad = 0.0;              // direction from the large to the small cluster,
                                          // counter-clockwise from east, rad
   double altitude_m = 0.0;               // z of every position, m
@@ -34,14 +34,15 @@ std::vector<Vec3> MakeTwoClusters(const TwoClusterParams& params);
 // Random ground layout: `count` UAVs at least `min_distance_m` apart
 // (thesis §5.2: 200 UAVs, 10 m). Same as MakeFormation with kRandom at
 // altitude 0.
-std::vector<Vec3> MakeRandomGround(int count, double min_distance_m, Vec3 centre,
+std::vector<Vec3> MakeRandomGround(int count, double min_distance_m, const Vec3& centre,
                                    std::uint64_t seed);
 
 // The thesis's first irregular air formation (Fig. 4.10): `air` laid out
 // around the ground layout's centre shifted by `shift` (x, y; z ignored), with
 // its own (usually smaller) spacing. The centre is the mean of `ground`.
 // Throws std::invalid_argument if ground is empty.
-std::vector<Vec3> MakeShiftedAir(const std::vector<Vec3>& ground, FormationParams air, Vec3 shift);
+std::vector<Vec3> MakeShiftedAir(const std::vector<Vec3>& ground, FormationParams air,
+                                 const Vec3& shift);
 
 // Mean of the positions (the formation centre of Algorithm 4.2), m. Summed in
 // index order. Throws std::invalid_argument if empty.

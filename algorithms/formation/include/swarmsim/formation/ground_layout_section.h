@@ -36,14 +36,14 @@ struct ClusterParams {
 
 /// `uavs:`.
 struct GroundLayoutParams {
-  int count = 10;                                    ///< number of UAVs
-  GroundLayout layout = GroundLayout::kGrid;         ///< ground layout before take-off
-  double spacing_m = 10.0;                           ///< neighbour distance (shapes: minimum) [m]
-  swarmsim::Vec3 center_m = swarmsim::Vec3::Zero();  ///< centre of the layout, ENU [m]
-  double heading_deg = 0.0;                          ///< layout axis, CCW from east [deg]
-  ClusterParams clusters;                            ///< two_clusters only
-  std::vector<swarmsim::Vec3> positions_m;           ///< every UAV's position, by id; computed
-                                                     ///< from the layout when empty
+  int count = 10;                             ///< number of UAVs
+  GroundLayout layout = GroundLayout::kGrid;  ///< ground layout before take-off
+  double spacing_m = 10.0;                    ///< neighbour distance (shapes: minimum) [m]
+  Vec3 center_m = Vec3::Zero();               ///< centre of the layout, ENU [m]
+  double heading_deg = 0.0;                   ///< layout axis, CCW from east [deg]
+  ClusterParams clusters;                     ///< two_clusters only
+  std::vector<Vec3> positions_m;              ///< every UAV's position, by id; computed
+                                              ///< from the layout when empty
 };
 
 /// The declaration of `uavs:`.
@@ -52,7 +52,7 @@ const params::Table<GroundLayoutParams>& UavsTable();
 /// The ground positions of `params` by UAV id, ENU [m] (z = center_m's z); `random`
 /// layouts draw from the run's stream for ground layouts (`seed`). Throws
 /// std::invalid_argument "uavs.<key>: problem" when the layout cannot be built.
-std::vector<swarmsim::Vec3> GroundPositions(const GroundLayoutParams& params, std::uint64_t seed);
+std::vector<Vec3> GroundPositions(const GroundLayoutParams& params, std::uint64_t seed);
 
 /// The resolver of `uavs.positions_m`: computes it from the layout when it is empty,
 /// checks its length when the scenario gives it.

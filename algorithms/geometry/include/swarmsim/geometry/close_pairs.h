@@ -6,7 +6,7 @@
 #include <span>
 #include <vector>
 
-#include "swarmsim/geometry/vec3.h"
+#include "swarmsim/core/vec.h"
 
 namespace swarmsim::geometry {
 

@@ -1,9 +1,9 @@
 // Exact minimum distance between two 3-D line segments (the core of ED-CST,
 // thesis §5.1.3.1), covering crossing, intersecting, parallel, collinear and
-// degenerate (zero-length) segments.
+// degenerate (zero-length) segments. Points are local ENU metres.
 #pragma once
 
-#include "swarmsim/geometry/vec3.h"
+#include "swarmsim/core/vec.h"
 
 namespace swarmsim::geometry {
 
@@ -18,14 +18,14 @@ struct SegmentClosest {
 // Exact closest points between segments [p0, p1] and [q0, q1]. When the
 // minimum is attained on a whole interval (parallel overlap) one of its
 // points is returned.
-SegmentClosest ClosestSegmentPoints(Vec3 p0, Vec3 p1, Vec3 q0, Vec3 q1);
+SegmentClosest ClosestSegmentPoints(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1);
 
 // Exact minimum distance between segments [p0, p1] and [q0, q1], m.
-inline double SegmentDistance(Vec3 p0, Vec3 p1, Vec3 q0, Vec3 q1) {
+inline double SegmentDistance(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) {
   return ClosestSegmentPoints(p0, p1, q0, q1).distance_m;
 }
 
 // Exact minimum distance between point p and segment [q0, q1], m.
-double PointSegmentDistance(Vec3 p, Vec3 q0, Vec3 q1);
+double PointSegmentDistance(const Vec3& p, const Vec3& q0, const Vec3& q1);
 
 }  // namespace swarmsim::geometry

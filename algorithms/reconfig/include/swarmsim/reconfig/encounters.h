@@ -24,7 +24,8 @@ struct MotionParams {
 
 // Closest approach of two UAVs that leave a0 and b0 at t = 0 with speed
 // `speed_mps` towards a1 and b1 and hold there, m.
-double SimultaneousMinDistance(Vec3 a0, Vec3 a1, Vec3 b0, Vec3 b1, double speed_mps);
+double SimultaneousMinDistance(const Vec3& a0, const Vec3& a1, const Vec3& b0, const Vec3& b1,
+                               double speed_mps);
 
 // Encounters of one reconfiguration.
 struct Encounters {

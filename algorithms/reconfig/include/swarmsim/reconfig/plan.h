@@ -16,11 +16,9 @@
 #include <string_view>
 #include <vector>
 
-#include "swarmsim/geometry/vec3.h"
+#include "swarmsim/core/vec.h"
 
 namespace swarmsim::reconfig {
-
-using geometry::Vec3;
 
 // The approaches of thesis §7.1.2.
 enum class Approach { kA, kB, kC, kD };
@@ -47,9 +45,9 @@ struct ReconfigParams {
 
 // What the master sends one UAV: its target (x, y, Δz).
 struct UavTarget {
-  int slot = 0;     // index into the new formation's slots
-  int sector = 0;   // direction sector (Algorithm 7.1); 0 without layers
-  Vec3 target_m{};  // slot position; z = the UAV's own start altitude, m
+  int slot = 0;                  // index into the new formation's slots
+  int sector = 0;                // direction sector (Algorithm 7.1); 0 without layers
+  Vec3 target_m = Vec3::Zero();  // slot position; z = the UAV's own start altitude, m
   double dz_m = 0;  // altitude offset of Move_XY above the start altitude, m (0 without layers)
 };
 

@@ -9,17 +9,15 @@
 #include <span>
 #include <vector>
 
-#include "swarmsim/geometry/vec3.h"
+#include "swarmsim/core/vec.h"
 
 namespace swarmsim::reconfig {
-
-using geometry::Vec3;
 
 // Sector of the move start → target (Algorithm 7.1): α = atan2(Δy, Δx) taken
 // to [0, 2π), sector i covers [i·2π/sectors, (i+1)·2π/sectors). A move with no
 // horizontal displacement is in sector 0, as is an α that rounds to 2π.
 // Throws std::invalid_argument if sectors < 1.
-int SectorOf(Vec3 start, Vec3 target, int sectors);
+int SectorOf(const Vec3& start, const Vec3& target, int sectors);
 
 // SectorOf for every UAV: start[i] → target[i]. Throws std::invalid_argument if
 // the spans differ in length or sectors < 1.

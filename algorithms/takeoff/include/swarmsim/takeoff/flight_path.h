@@ -7,11 +7,9 @@
 #include <span>
 #include <vector>
 
-#include "swarmsim/geometry/vec3.h"
+#include "swarmsim/core/vec.h"
 
 namespace swarmsim::takeoff {
-
-using geometry::Vec3;
 
 // Where the diagonal starts and ends.
 struct PathParams {
@@ -32,7 +30,7 @@ struct FlightPath {
 // The 3-segment path from `ground` to `slot`. Throws std::invalid_argument
 // if a height is negative or not finite, or if SA1 would be above SA2
 // (slot.z − sa2_below_slot_m < ground.z + sa1_height_m).
-FlightPath MakeFlightPath(Vec3 ground, Vec3 slot, const PathParams& params);
+FlightPath MakeFlightPath(const Vec3& ground, const Vec3& slot, const PathParams& params);
 
 // Paths of all UAVs: UAV i flies ground[i] → air[slot_of_uav[i]]. Same
 // validation; throws std::invalid_argument if sizes differ or a slot index is
