@@ -14,7 +14,6 @@ swarmsim_add_library(netsim
     src/kernel.cc
     src/latency_channel.cc
     src/network.cc
-    src/node_grid.cc
     src/ofdm_phy.cc
     src/phy.cc
     src/propagation.cc

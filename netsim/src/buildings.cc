@@ -8,10 +8,10 @@
 namespace swarmsim::netsim {
 
 Buildings::Buildings(std::vector<Building> buildings, double cell_m)
-    : buildings_(std::move(buildings)), cell_m_(cell_m) {
-  if (!(cell_m > 0)) throw std::invalid_argument("buildings.grid_cell_m: must be > 0");
+    : buildings_(std::move(buildings)) {
+  if (!(cell_m > 0 && std::isfinite(cell_m)))
+    throw std::invalid_argument("buildings.grid_cell_m: must be > 0");
   if (buildings_.empty()) return;
-  double min_x = 1e300, min_y = 1e300, max_x = -1e300, max_y = -1e300;
   for (std::size_t i = 0; i < buildings_.size(); ++i) {
     const Building& b = buildings_[i];
     if (b.footprint_m.size() < 3) {
@@ -21,53 +21,30 @@ Buildings::Buildings(std::vector<Building> buildings, double cell_m)
     if (!(b.height_m >= 0)) {
       throw std::invalid_argument("buildings[" + std::to_string(i) + "]: height_m must be >= 0");
     }
-    Box box{1e300, 1e300, -1e300, -1e300};
+    Box2 box = Box2::Point(b.footprint_m.front());
     for (const Vec2& v : b.footprint_m) {
-      box.min_x = std::min(box.min_x, v.x());
-      box.min_y = std::min(box.min_y, v.y());
-      box.max_x = std::max(box.max_x, v.x());
-      box.max_y = std::max(box.max_y, v.y());
+      box.min = box.min.cwiseMin(v);
+      box.max = box.max.cwiseMax(v);
     }
     boxes_.push_back(box);
-    min_x = std::min(min_x, box.min_x);
-    min_y = std::min(min_y, box.min_y);
-    max_x = std::max(max_x, box.max_x);
-    max_y = std::max(max_y, box.max_y);
     max_height_m_ = std::max(max_height_m_, b.roof_m());
   }
-  origin_x_ = min_x;
-  origin_y_ = min_y;
   // At most about 4M cells, whatever the extent (results do not depend on it).
-  cell_m_ = std::max(cell_m_, std::max(max_x - min_x, max_y - min_y) / 2048.0);
-  cells_x_ = std::max(1, static_cast<int>(std::ceil((max_x - min_x) / cell_m_)) + 1);
-  cells_y_ = std::max(1, static_cast<int>(std::ceil((max_y - min_y) / cell_m_)) + 1);
-  std::vector<std::vector<std::uint32_t>> cells(static_cast<std::size_t>(cells_x_) * cells_y_);
-  for (std::size_t i = 0; i < boxes_.size(); ++i) {
-    const Box& box = boxes_[i];
-    const int x0 = static_cast<int>((box.min_x - origin_x_) / cell_m_);
-    const int x1 = static_cast<int>((box.max_x - origin_x_) / cell_m_);
-    const int y0 = static_cast<int>((box.min_y - origin_y_) / cell_m_);
-    const int y1 = static_cast<int>((box.max_y - origin_y_) / cell_m_);
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x)
-        cells[static_cast<std::size_t>(y) * cells_x_ + x].push_back(static_cast<std::uint32_t>(i));
-  }
-  cell_start_.push_back(0);
-  for (const auto& c : cells) {
-    cell_items_.insert(cell_items_.end(), c.begin(), c.end());
-    cell_start_.push_back(static_cast<std::uint32_t>(cell_items_.size()));
+  grid_.Build(boxes_, cell_m, std::size_t{1} << 22);
+  cell_max_height_.assign(static_cast<std::size_t>(grid_.cells_x()) * grid_.cells_y(), 0.0);
+  for (int cy = 0; cy < grid_.cells_y(); ++cy) {
+    for (int cx = 0; cx < grid_.cells_x(); ++cx) {
+      double& h = cell_max_height_[static_cast<std::size_t>(cy) * grid_.cells_x() + cx];
+      for (std::uint32_t i : grid_.Items(cx, cy)) h = std::max(h, buildings_[i].roof_m());
+    }
   }
   stamp_.assign(buildings_.size(), 0);
-  cell_max_height_.assign(cells.size(), 0.0);
-  for (std::size_t c = 0; c < cells.size(); ++c)
-    for (std::uint32_t i : cells[c])
-      cell_max_height_[c] = std::max(cell_max_height_[c], buildings_[i].roof_m());
 }
 
 void Buildings::TraceOne(std::size_t i, const Vec3& a, const Vec3& b, double length_m,
                          Obstruction& out) const {
   const Building& bld = buildings_[i];
-  const Box& box = boxes_[i];
+  const Box2& box = boxes_[i];
   const double dx = b.x() - a.x(), dy = b.y() - a.y(), dz = b.z() - a.z();
   // Clip the 2-D segment to the footprint's box (slab method): [t_lo, t_hi].
   double t_lo = 0.0, t_hi = 1.0;
@@ -79,7 +56,8 @@ void Buildings::TraceOne(std::size_t i, const Vec3& a, const Vec3& b, double len
     t_hi = std::min(t_hi, t1);
     return t_lo <= t_hi;
   };
-  if (!clip(a.x(), dx, box.min_x, box.max_x) || !clip(a.y(), dy, box.min_y, box.max_y)) return;
+  if (!clip(a.x(), dx, box.min.x(), box.max.x()) || !clip(a.y(), dy, box.min.y(), box.max.y()))
+    return;
   // The ray is above the roof wherever it is over the box.
   if (std::min(a.z() + t_lo * dz, a.z() + t_hi * dz) >= bld.roof_m()) return;
   // Parameters t in [0, 1] where the 2-D segment crosses footprint edges.
@@ -109,7 +87,7 @@ void Buildings::TraceOne(std::size_t i, const Vec3& a, const Vec3& b, double len
     }
   }
   const bool start_in_box =
-      a.x() >= box.min_x && a.x() <= box.max_x && a.y() >= box.min_y && a.y() <= box.max_y;
+      a.x() >= box.min.x() && a.x() <= box.max.x() && a.y() >= box.min.y() && a.y() <= box.max.y();
   if (n == 0 && !start_in_box) return;  // no crossing, start outside: a miss
   // Boundary points 0 = u_0 < u_1 < ... < u_m = 1 along the segment, merging
   // crossings closer than kMergeT (a vertex hit yields two equal crossings).
@@ -202,13 +180,13 @@ Obstruction Buildings::TraceUntil(const Vec3& a, const Vec3& b, const BuildingPa
   // Visit exactly the grid cells the 2-D segment passes (Amanatides & Woo);
   // a building the segment crosses overlaps one of them.
   const double dz = b.z() - a.z();
+  const int cells_x = grid_.cells_x(), cells_y = grid_.cells_y();
   const auto visit = [&](int x, int y, double t0, double t1) {
-    if (stopped || x < 0 || y < 0 || x >= cells_x_ || y >= cells_y_) return;
-    const std::size_t c = static_cast<std::size_t>(y) * cells_x_ + x;
+    if (stopped || x < 0 || y < 0 || x >= cells_x || y >= cells_y) return;
+    const std::size_t c = static_cast<std::size_t>(y) * cells_x + x;
     // Skip a cell whose tallest building is below the ray over the cell.
     if (std::min(a.z() + t0 * dz, a.z() + t1 * dz) >= cell_max_height_[c]) return;
-    for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-      const std::uint32_t i = cell_items_[k];
+    for (const std::uint32_t i : grid_.Items(x, y)) {
       if (stamp_[i] == query_) continue;
       stamp_[i] = query_;
       TraceOne(i, a, b, length_m, out);
@@ -220,8 +198,11 @@ Obstruction Buildings::TraceUntil(const Vec3& a, const Vec3& b, const BuildingPa
       }
     }
   };
-  const double ax = (a.x() - origin_x_) / cell_m_, ay = (a.y() - origin_y_) / cell_m_;
-  const double bx = (b.x() - origin_x_) / cell_m_, by = (b.y() - origin_y_) / cell_m_;
+  // The segment in cell units from the grid's corner.
+  const Vec2& origin = grid_.origin();
+  const double cell_m = grid_.cell_m();
+  const double ax = (a.x() - origin.x()) / cell_m, ay = (a.y() - origin.y()) / cell_m;
+  const double bx = (b.x() - origin.x()) / cell_m, by = (b.y() - origin.y()) / cell_m;
   int cx = static_cast<int>(std::floor(ax)), cy = static_cast<int>(std::floor(ay));
   const int ex = static_cast<int>(std::floor(bx)), ey = static_cast<int>(std::floor(by));
   const double ddx = bx - ax, ddy = by - ay;

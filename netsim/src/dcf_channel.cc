@@ -55,7 +55,7 @@ DcfChannel::DcfChannel(const ChannelConfig& config, Kernel& kernel, Buildings bu
                              Event{EventKind::kJammerOn, static_cast<std::int32_t>(n + j)});
     }
   }
-  grid_.Build(kernel_.positions, config_.culling.grid_cell_m);
+  IndexPositions();
 }
 
 void DcfChannel::Enqueue(TimeNs t, int node, std::uint32_t frame) { macs_[node].Enqueue(t, frame); }
@@ -89,7 +89,13 @@ void DcfChannel::Handle(TimeNs t, const Event& e) {
   }
 }
 
-void DcfChannel::PositionsChanged() { grid_.Build(kernel_.positions, config_.culling.grid_cell_m); }
+void DcfChannel::PositionsChanged() { IndexPositions(); }
+
+void DcfChannel::IndexPositions() {
+  points_.clear();
+  for (const Vec3& p : kernel_.positions) points_.push_back(Box2::Point(p.head<2>()));
+  grid_.Build(points_, config_.culling.grid_cell_m);
+}
 
 std::size_t DcfChannel::MaxPayloadBytes() const {
   return static_cast<std::size_t>(std::max(0, 4095 - config_.dcf.mac_overhead_bytes));
@@ -149,7 +155,13 @@ std::vector<DcfChannel::Neighbour>& DcfChannel::NeighboursOf(int sender) {
   };
   if (config_.culling.enabled) {
     candidates_.clear();
-    grid_.Query(s, std::min(CullRangeOf(sender), 1e7), candidates_);
+    // The radios within the culling range, in increasing index.
+    const double range_m = std::min(CullRangeOf(sender), 1e7);
+    grid_.ForEachInCells(Box2::Around(s.head<2>(), range_m), [&](std::uint32_t r) {
+      if ((kernel_.positions[r] - s).squaredNorm() <= range_m * range_m)
+        candidates_.push_back(static_cast<int>(r));
+    });
+    std::sort(candidates_.begin(), candidates_.end());
     for (int r : candidates_) add(r);
     // Receivers that cannot reach the floor even with the margin.
     std::erase_if(list, [&](const Neighbour& nb) { return nb.mean_dbm + margin_db_ < floor_dbm_; });

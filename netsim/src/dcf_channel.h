@@ -22,9 +22,9 @@
 
 #include "channel.h"
 #include "dcf_mac.h"
-#include "node_grid.h"
 #include "ofdm_phy.h"
 #include "propagation_loss.h"
+#include "swarmsim/core/grid_index.h"
 
 namespace swarmsim::netsim {
 
@@ -71,6 +71,7 @@ class DcfChannel final : public Channel, public Medium {
   double MeanDbm(int sender, int receiver, double distance_m, double cutoff_dbm) const;
   std::vector<Neighbour>& NeighboursOf(int sender);
   void JammerOn(TimeNs t, int jammer);
+  void IndexPositions();
 
   ChannelConfig config_;
   Kernel& kernel_;
@@ -84,11 +85,12 @@ class DcfChannel final : public Channel, public Medium {
   std::vector<DcfMac> macs_;     // per radio; never resized (the PHYs point into it)
   std::vector<Vec3> jammer_positions_m_;
   std::vector<Neighbours> neighbours_;  // per sender: radios, then jammers
-  NodeGrid grid_;
-  std::vector<int> candidates_;  // NeighboursOf working storage
-  double sync_dbm_ = 0;          // max(sensitivity, preamble detection)
-  double floor_dbm_ = 0;         // interference floor
-  double margin_db_ = 0;         // culling margin of the random models
+  GridIndex grid_;                      // the radios by position
+  std::vector<Box2> points_;            // IndexPositions working storage
+  std::vector<int> candidates_;         // NeighboursOf working storage
+  double sync_dbm_ = 0;                 // max(sensitivity, preamble detection)
+  double floor_dbm_ = 0;                // interference floor
+  double margin_db_ = 0;                // culling margin of the random models
   double node_cull_range_m_ = 0;
   std::vector<double> jammer_cull_range_m_;
 };

@@ -4,14 +4,16 @@
 // counted only for the part of the straight 3-D ray below the roof: a wall
 // counts when the ray crosses the footprint's boundary at a height below
 // the roof; leaving through the roof is not a wall. So two UAVs above a
-// roof lose nothing to it. A uniform grid over the footprints' bounding
-// boxes finds the candidate buildings of a ray.
+// roof lose nothing to it. The footprints' bounding boxes are indexed in a
+// GridIndex; a ray walks exactly the cells its 2-D segment passes (Amanatides &
+// Woo) and skips a cell whose tallest roof is below the ray over it.
 #pragma once
 
 #include <cmath>
 #include <cstdint>
 #include <vector>
 
+#include "swarmsim/core/grid_index.h"
 #include "swarmsim/core/vec.h"
 #include "swarmsim/netsim/config.h"
 #include "swarmsim/world/building.h"
@@ -51,23 +53,16 @@ class Buildings {
   bool Empty() const { return buildings_.empty(); }
 
  private:
-  struct Box {
-    double min_x, min_y, max_x, max_y;
-  };
   Obstruction TraceUntil(const Vec3& a, const Vec3& b, const BuildingParams* params,
                          double stop_db) const;
   void TraceOne(std::size_t i, const Vec3& a, const Vec3& b, double length_m,
                 Obstruction& out) const;
 
   std::vector<Building> buildings_;
-  std::vector<Box> boxes_;
-  double max_height_m_ = 0;
-  double cell_m_ = 50.0;
-  double origin_x_ = 0, origin_y_ = 0;
-  int cells_x_ = 0, cells_y_ = 0;
-  std::vector<std::uint32_t> cell_start_;  // CSR index: cell -> building ids
-  std::vector<std::uint32_t> cell_items_;
-  std::vector<double> cell_max_height_;       // tallest building overlapping each cell
+  std::vector<Box2> boxes_;                   // footprint bounding boxes, by building
+  double max_height_m_ = 0;                   // tallest roof
+  GridIndex grid_;                            // buildings by the cells their boxes overlap
+  std::vector<double> cell_max_height_;       // tallest roof overlapping each cell (row-major)
   mutable std::vector<std::uint32_t> stamp_;  // per building: last query id
   mutable std::uint32_t query_ = 0;
 };
