@@ -8,7 +8,6 @@ swarmsim_add_library(engine
     src/ode_world.cc
     src/presets.cc
     src/proximity.cc
-    src/random.cc
     src/rotors.cc
     src/swarm.cc
     src/swarm_commands.cc
@@ -33,7 +32,6 @@ function(swarmsim_engine_test name)
   endif()
 endfunction()
 
-swarmsim_engine_test(random)
 swarmsim_engine_test(battery_bank)
 swarmsim_engine_test(rotors)
 swarmsim_engine_test(ode_world)

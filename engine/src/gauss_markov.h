@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "swarmsim/engine/random.h"
+#include "swarmsim/core/random.h"
 
 namespace swarmsim::engine {
 
@@ -25,12 +25,12 @@ inline GaussMarkovModel MakeGaussMarkov(double sigma, double tau_s, double dt_s)
 }
 
 // Initial draw from the stationary distribution.
-inline double GaussMarkovInit(const GaussMarkovModel& m, Rng& rng) {
+inline double GaussMarkovInit(const GaussMarkovModel& m, RandomStream& rng) {
   return m.sigma > 0.0 ? m.sigma * rng.Normal() : 0.0;
 }
 
 // One step.
-inline double GaussMarkovStep(const GaussMarkovModel& m, double e, Rng& rng) {
+inline double GaussMarkovStep(const GaussMarkovModel& m, double e, RandomStream& rng) {
   return m.sigma > 0.0 ? m.a * e + m.gain * rng.Normal() : 0.0;
 }
 
@@ -69,7 +69,7 @@ inline SmoothGaussMarkovModel MakeSmoothGaussMarkov(double sigma, double tau_s, 
 
 // First draw from the joint stationary distribution of (e1, e2).
 inline void SmoothGaussMarkovInit(const SmoothGaussMarkovModel& m, SmoothGaussMarkovState& s,
-                                  Rng& rng) {
+                                  RandomStream& rng) {
   if (m.sigma <= 0.0) {
     s = {};
     return;
@@ -81,7 +81,7 @@ inline void SmoothGaussMarkovInit(const SmoothGaussMarkovModel& m, SmoothGaussMa
 
 // One step; returns the new output.
 inline double SmoothGaussMarkovStep(const SmoothGaussMarkovModel& m, SmoothGaussMarkovState& s,
-                                    Rng& rng) {
+                                    RandomStream& rng) {
   if (m.sigma <= 0.0) return 0.0;
   s.e2 = m.a2 * s.e2 + m.b * s.e1;
   s.e1 = m.a1 * s.e1 + m.g1 * rng.Normal();

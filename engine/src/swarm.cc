@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "streams.h"
 #include "swarm_impl.h"
 
 namespace swarmsim::engine {
@@ -73,11 +74,11 @@ Swarm::Impl::Impl(const EngineConfig& cfg, const std::vector<UavSpec>& specs, st
     const VehicleModel& vm = vehicles[s.vehicle];
     u.vehicle = s.vehicle;
     u.owner = s.owner;
-    const auto ui = static_cast<std::uint32_t>(i);
-    u.gnss_rng = Rng(StreamSeed(seed, StreamId::kGnss, ui));
-    u.baro_rng = Rng(StreamSeed(seed, StreamId::kBaro, ui));
-    u.vel_rng = Rng(StreamSeed(seed, StreamId::kVelocity, ui));
-    u.wind_rng = Rng(StreamSeed(seed, StreamId::kWind, ui));
+    const auto entity = static_cast<std::uint64_t>(i);
+    u.gnss_rng = RandomStream(seed, StreamComponent::kEngine, EnginePurpose::kGnss, entity);
+    u.baro_rng = RandomStream(seed, StreamComponent::kEngine, EnginePurpose::kBaro, entity);
+    u.vel_rng = RandomStream(seed, StreamComponent::kEngine, EnginePurpose::kVelocity, entity);
+    u.wind_rng = RandomStream(seed, StreamComponent::kEngine, EnginePurpose::kWind, entity);
     SmoothGaussMarkovInit(gm_gnss_h, u.gnss_state[0], u.gnss_rng);
     SmoothGaussMarkovInit(gm_gnss_h, u.gnss_state[1], u.gnss_rng);
     SmoothGaussMarkovInit(gm_gnss_v, u.gnss_state[2], u.gnss_rng);

@@ -13,7 +13,7 @@
 #include "ode_world.h"
 #include "proximity.h"
 #include "rotors.h"
-#include "swarmsim/engine/random.h"
+#include "swarmsim/core/random.h"
 #include "swarmsim/engine/swarm.h"
 #include "terrain.h"
 
@@ -58,7 +58,7 @@ struct Uav {
   RotorState rotor_state;
   double electrical_power_w = 0.0;
   // Sensors and wind.
-  Rng gnss_rng, baro_rng, vel_rng, wind_rng;
+  RandomStream gnss_rng, baro_rng, vel_rng, wind_rng;  // streams.h
   Vec3 gnss_error_m = Vec3::Zero(), velocity_error_m_s = Vec3::Zero();  // interpolated, this tick
   double baro_error_m = 0.0;
   Vec3 gnss_prev_m = Vec3::Zero(), gnss_next_m = Vec3::Zero();  // sensor-rate samples

@@ -15,7 +15,7 @@ TEST(GaussMarkov, SmoothedProcessHasTheConfiguredSigmaAndABoundedRate) {
   const GaussMarkovModel plain = MakeGaussMarkov(sigma, tau, dt);
   double sum2 = 0, rate2 = 0, plain_rate2 = 0;
   const int n = 2000000;  // 200000 s, ~6700 correlation times
-  Rng rng(11), rng2(12);
+  RandomStream rng(11), rng2(12);
   SmoothGaussMarkovState s;
   SmoothGaussMarkovInit(m, s, rng);
   double e = GaussMarkovInit(plain, rng2);
@@ -37,7 +37,7 @@ TEST(GaussMarkov, SmoothedProcessHasTheConfiguredSigmaAndABoundedRate) {
 }
 
 TEST(GaussMarkov, ZeroSigmaIsOff) {
-  Rng rng(1);
+  RandomStream rng(1);
   const SmoothGaussMarkovModel m = MakeSmoothGaussMarkov(0.0, 30.0, 5.0, 0.1);
   SmoothGaussMarkovState s;
   SmoothGaussMarkovInit(m, s, rng);

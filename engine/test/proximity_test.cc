@@ -5,13 +5,13 @@
 
 #include <cmath>
 
-#include "swarmsim/engine/random.h"
+#include "swarmsim/core/random.h"
 
 namespace swarmsim::engine {
 namespace {
 
 TEST(ProximityGrid, FindsExactlyThePairsBruteForceFinds) {
-  Rng rng(5);
+  RandomStream rng(5);
   std::vector<Vec3> pts;
   std::vector<std::uint8_t> active;
   for (int i = 0; i < 1500; ++i) {

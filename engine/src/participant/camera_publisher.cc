@@ -29,11 +29,8 @@ void CameraPublisher::Render(const Swarm& swarm, TimeNs t_ns, std::vector<camera
       continue;
     const UavState truth = swarm.Truth(i);
     if (truth.landed || truth.mode == FlightMode::kFailed) continue;
-    const engine::Vec3& p = truth.position_m;
-    const engine::Quat& q = truth.attitude;
-    camera::RenderFrame(section_.camera, scene_, swarmsim::Vec3(p.x, p.y, p.z),
-                        swarmsim::Quat(q.w, q.x, q.y, q.z), &states_[static_cast<std::size_t>(i)],
-                        &frame_);
+    camera::RenderFrame(section_.camera, scene_, truth.position_m, truth.attitude,
+                        &states_[static_cast<std::size_t>(i)], &frame_);
     ++frames_rendered_;
     const UavState estimate = swarm.Estimate(i);
     camera_frame_t m;
