@@ -4,7 +4,8 @@
 #include <limits>
 #include <numeric>
 
-#include "swarmsim/geometry/random_stream.h"
+#include "swarmsim/core/random.h"
+#include "swarmsim/geometry/planning_streams.h"
 
 namespace swarmsim::assignment::detail {
 
@@ -69,9 +70,9 @@ std::vector<int> Heuristic(std::span<const Vec3> ground, std::span<const Vec3> a
 std::vector<int> RandomPermutation(int n, std::uint64_t seed) {
   std::vector<int> perm(n);
   std::iota(perm.begin(), perm.end(), 0);
-  geometry::RandomStream rng(seed);
+  RandomStream rng(seed, StreamComponent::kPlanning, geometry::PlanningPurpose::kAssignment);
   for (int i = n - 1; i > 0; --i) {
-    const int j = static_cast<int>(rng.Below(static_cast<std::uint64_t>(i) + 1));
+    const int j = static_cast<int>(rng.UniformInt(static_cast<std::uint64_t>(i) + 1));
     std::swap(perm[i], perm[j]);
   }
   return perm;

@@ -17,7 +17,8 @@ std::vector<int> BruteForce(int n, std::span<const double> cost);
 // Algorithm 4.2 on the positions.
 std::vector<int> Heuristic(std::span<const Vec3> ground, std::span<const Vec3> air);
 
-// Seeded Fisher–Yates permutation of the slots.
+// Seeded Fisher–Yates permutation of the slots, drawn from the stream
+// (seed, kPlanning, PlanningPurpose::kAssignment).
 std::vector<int> RandomPermutation(int n, std::uint64_t seed);
 
 }  // namespace swarmsim::assignment::detail

@@ -6,7 +6,8 @@
 
 #include "swarmsim/formation/formation.h"
 #include "swarmsim/formation/ground_layout.h"
-#include "swarmsim/geometry/random_stream.h"
+#include "swarmsim/core/random.h"
+#include "swarmsim/geometry/planning_streams.h"
 
 namespace swarmsim::assignment {
 namespace {
@@ -40,7 +41,7 @@ TEST(Assignment, HeuristicReproducesTheHandWorkedInstance) {
 }
 
 TEST(Assignment, KuhnMunkresEqualsBruteForceAndBeatsHeuristic) {
-  geometry::RandomStream rng(2024);
+  RandomStream rng(2024, StreamComponent::kPlanning, geometry::PlanningPurpose::kInstances);
   int strictly_better = 0;
   for (int trial = 0; trial < 150; ++trial) {
     const int n = 1 + trial % 9;

@@ -6,7 +6,8 @@
 #include <limits>
 #include <numeric>
 
-#include "swarmsim/geometry/random_stream.h"
+#include "swarmsim/core/random.h"
+#include "swarmsim/geometry/planning_streams.h"
 
 namespace swarmsim::assignment {
 namespace {
@@ -88,12 +89,12 @@ TEST(Lap, TrivialSizes) {
 }
 
 TEST(Lap, MatchesReferenceOnRandomAndTiedMatrices) {
-  geometry::RandomStream rng(11);
+  RandomStream rng(11, StreamComponent::kPlanning, geometry::PlanningPurpose::kInstances);
   for (int trial = 0; trial < 60; ++trial) {
-    const int n = 1 + static_cast<int>(rng.Below(150));
+    const int n = 1 + static_cast<int>(rng.UniformInt(150));
     const bool ties = trial % 2 == 0;  // small integer costs: many ties
     std::vector<double> c(static_cast<std::size_t>(n) * n);
-    for (double& e : c) e = ties ? static_cast<double>(rng.Below(5)) : rng.Uniform(0, 1000);
+    for (double& e : c) e = ties ? static_cast<double>(rng.UniformInt(5)) : rng.Uniform(0, 1000);
     const double ref = ReferenceHungarian(n, c);
     for (LapInit init :
          {LapInit::kAutomatic, LapInit::kAuction, LapInit::kJonkerVolgenant, LapInit::kZero}) {
@@ -106,7 +107,7 @@ TEST(Lap, MatchesReferenceOnRandomAndTiedMatrices) {
 }
 
 TEST(Lap, MatchesReferenceOnGeometricInstances) {
-  geometry::RandomStream rng(12);
+  RandomStream rng(12, StreamComponent::kPlanning, geometry::PlanningPurpose::kInstances);
   for (int trial = 0; trial < 6; ++trial) {
     const int n = 300;
     std::vector<Vec3> g(n), a(n);

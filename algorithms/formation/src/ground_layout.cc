@@ -4,7 +4,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "swarmsim/geometry/random_stream.h"
+#include "swarmsim/core/random.h"
+#include "swarmsim/geometry/planning_streams.h"
 
 namespace swarmsim::formation {
 
@@ -14,6 +15,17 @@ Vec3 Centroid(const std::vector<Vec3>& positions) {
   for (const Vec3& p : positions) sum += p;
   return (1.0 / static_cast<double>(positions.size())) * sum;
 }
+
+namespace {
+
+// The seed of cluster `k` (0 large, 1 small) of a two-cluster layout of `seed`.
+std::uint64_t ClusterSeed(std::uint64_t seed, int k) {
+  return RandomStream::Key(seed, StreamComponent::kPlanning,
+                           static_cast<std::uint32_t>(geometry::PlanningPurpose::kCluster),
+                           static_cast<std::uint64_t>(k));
+}
+
+}  // namespace
 
 std::vector<Vec3> MakeTwoClusters(const TwoClusterParams& p) {
   if (p.large_count < 1 || p.small_count < 1) {
@@ -27,11 +39,11 @@ std::vector<Vec3> MakeTwoClusters(const TwoClusterParams& p) {
                           .centre = p.centre - (0.5 * p.separation_m) * dir,
                           .heading_rad = p.heading_rad,
                           .altitude_m = p.altitude_m,
-                          .seed = geometry::DeriveSeed(p.seed, 1)};
+                          .seed = ClusterSeed(p.seed, 0)};
   std::vector<Vec3> out = MakeFormation(cluster);
   cluster.count = p.small_count;
   cluster.centre = p.centre + (0.5 * p.separation_m) * dir;
-  cluster.seed = geometry::DeriveSeed(p.seed, 2);
+  cluster.seed = ClusterSeed(p.seed, 1);
   const std::vector<Vec3> small = MakeFormation(cluster);
   for (const Vec3& s : small) {
     for (int i = 0; i < p.large_count; ++i) {

@@ -7,13 +7,11 @@
 #include "swarmsim/core/angles.h"
 #include "swarmsim/core/random.h"
 #include "swarmsim/formation/ground_layout.h"
+#include "swarmsim/geometry/planning_streams.h"
 
 namespace swarmsim::formation {
 
 namespace {
-
-// What the planning streams of a run draw for.
-enum class PlanningPurpose : std::uint32_t { kGroundLayout = 1 };
 
 // grid / line: rows from the south-west corner, centred on `c`.
 std::vector<Vec3> Rows(int n, int columns, double d, const Vec3& c) {
@@ -79,8 +77,9 @@ std::vector<Vec3> GroundPositions(const GroundLayoutParams& p, std::uint64_t see
   }
   if (p.layout == GroundLayout::kLine) return Rows(n, n, d, p.center_m);
   const double heading_rad = DegToRad(p.heading_deg);
-  const std::uint64_t layout_seed = RandomStream::Key(
-      seed, StreamComponent::kPlanning, static_cast<std::uint32_t>(PlanningPurpose::kGroundLayout));
+  const std::uint64_t layout_seed =
+      RandomStream::Key(seed, StreamComponent::kPlanning,
+                        static_cast<std::uint32_t>(geometry::PlanningPurpose::kGroundLayout));
   const Vec3 centre(p.center_m.x(), p.center_m.y(), 0.0);
   std::vector<Vec3> points;
   if (p.layout == GroundLayout::kTwoClusters) {

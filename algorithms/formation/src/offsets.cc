@@ -4,7 +4,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "swarmsim/geometry/random_stream.h"
+#include "swarmsim/core/random.h"
+#include "swarmsim/geometry/planning_streams.h"
 
 namespace swarmsim::formation::detail {
 namespace {
@@ -96,7 +97,7 @@ std::vector<Vec3> MeshOffsets(int count, double d) {
 }
 
 std::vector<Vec3> RandomOffsets(int count, double d, std::uint64_t seed) {
-  geometry::RandomStream rng(seed);
+  RandomStream rng(seed, StreamComponent::kPlanning, geometry::PlanningPurpose::kFormation);
   const long long side =
       static_cast<long long>(std::ceil(std::sqrt(2.0 * static_cast<double>(count))));
   const double cell = 1.4 * d;    // cell size, m
@@ -109,7 +110,7 @@ std::vector<Vec3> RandomOffsets(int count, double d, std::uint64_t seed) {
   }
   // Partial Fisher–Yates: the first count cells are a uniform random subset.
   for (int n = 0; n < count; ++n) {
-    const std::size_t pick = n + rng.Below(cells.size() - n);
+    const std::size_t pick = n + rng.UniformInt(cells.size() - n);
     std::swap(cells[n], cells[pick]);
   }
   std::sort(cells.begin(), cells.begin() + count, CloserToCentre);

@@ -17,7 +17,8 @@ std::vector<Vec3> MatrixOffsets(int count, double d);
 // Triangular lattice in hexagonal layers of 6k points.
 std::vector<Vec3> MeshOffsets(int count, double d);
 // Jittered cells of 1.4·d chosen at random from a grid about twice as large
-// as needed; spacing ≥ d by construction.
+// as needed; spacing ≥ d by construction. Draws from the stream
+// (seed, kPlanning, PlanningPurpose::kFormation).
 std::vector<Vec3> RandomOffsets(int count, double d, std::uint64_t seed);
 
 }  // namespace swarmsim::formation::detail

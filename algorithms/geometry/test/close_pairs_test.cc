@@ -2,14 +2,15 @@
 
 #include <gtest/gtest.h>
 
-#include "swarmsim/geometry/random_stream.h"
+#include "swarmsim/core/random.h"
+#include "swarmsim/geometry/planning_streams.h"
 
 namespace swarmsim::geometry {
 namespace {
 
 // Random 3-segment climb paths: vertical, diagonal, vertical.
 std::vector<Vec3> RandomPaths(int n, std::uint64_t seed, double half) {
-  RandomStream rng(seed);
+  RandomStream rng(seed, StreamComponent::kPlanning, PlanningPurpose::kInstances);
   std::vector<Vec3> v;
   for (int k = 0; k < n; ++k) {
     const Vec3 g{rng.Uniform(-half, half), rng.Uniform(-half, half), 0};

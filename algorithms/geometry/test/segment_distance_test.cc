@@ -4,7 +4,8 @@
 
 #include <algorithm>
 
-#include "swarmsim/geometry/random_stream.h"
+#include "swarmsim/core/random.h"
+#include "swarmsim/geometry/planning_streams.h"
 
 namespace swarmsim::geometry {
 namespace {
@@ -40,7 +41,7 @@ void ExpectAgrees(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1
 }
 
 TEST(SegmentDistance, RandomPairsAgreeWithDenseSampling) {
-  RandomStream rng(1);
+  RandomStream rng(1, StreamComponent::kPlanning, PlanningPurpose::kInstances);
   for (int k = 0; k < 60; ++k) {
     ExpectAgrees(RandomPoint(rng, 30), RandomPoint(rng, 30), RandomPoint(rng, 30),
                  RandomPoint(rng, 30));
@@ -48,7 +49,7 @@ TEST(SegmentDistance, RandomPairsAgreeWithDenseSampling) {
 }
 
 TEST(SegmentDistance, ParallelPairsAgreeWithDenseSampling) {
-  RandomStream rng(2);
+  RandomStream rng(2, StreamComponent::kPlanning, PlanningPurpose::kInstances);
   for (int k = 0; k < 30; ++k) {
     const Vec3 p0 = RandomPoint(rng, 30);
     const Vec3 dir = RandomPoint(rng, 20);
@@ -66,7 +67,7 @@ TEST(SegmentDistance, ParallelPairsAgreeWithDenseSampling) {
 }
 
 TEST(SegmentDistance, IntersectingPairsAreAtZero) {
-  RandomStream rng(3);
+  RandomStream rng(3, StreamComponent::kPlanning, PlanningPurpose::kInstances);
   for (int k = 0; k < 30; ++k) {
     const Vec3 x = RandomPoint(rng, 30);
     const Vec3 u = RandomPoint(rng, 20);

@@ -7,6 +7,8 @@
 #include <utility>
 
 #include "swarmsim/assignment/assignment.h"
+#include "swarmsim/core/random.h"
+#include "swarmsim/geometry/planning_streams.h"
 #include "swarmsim/reconfig/sectors.h"
 
 namespace swarmsim::reconfig {
@@ -91,7 +93,8 @@ std::vector<UavTarget> PlanReconfiguration(std::span<const Vec3> start, std::spa
   assignment::AssignmentParams ap;
   ap.method = IntelligentPositions(params.approach) ? assignment::Method::kKuhnMunkres
                                                     : assignment::Method::kRandom;
-  ap.seed = params.seed;
+  ap.seed = RandomStream::Key(params.seed, StreamComponent::kPlanning,
+                              static_cast<std::uint32_t>(geometry::PlanningPurpose::kReconfigSlots));
   ap.count_collisions = false;
   const assignment::AssignmentResult assigned = assignment::Assign(flat, level, ap);
 

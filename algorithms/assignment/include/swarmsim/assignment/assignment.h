@@ -29,7 +29,8 @@ inline constexpr int kBruteForceMaxUavs = 10;
 // Parameters of one assignment request.
 struct AssignmentParams {
   Method method = Method::kKuhnMunkres;  // how to assign
-  std::uint64_t seed = 0;                // random stream seed (kRandom only)
+  std::uint64_t seed = 0;                // kRandom: the permutation's stream is (seed, kPlanning,
+                                         // PlanningPurpose::kAssignment)
   double collision_distance_m = 5.0;     // straight paths closer than this are a
                                          // potential collision (thesis: 5 m, GPS error)
   bool count_collisions = true;          // false skips the collision count (it is

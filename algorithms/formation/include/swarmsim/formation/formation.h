@@ -1,7 +1,8 @@
 // Swarm formations (thesis §3.3, ArduSim's placement rules): the positions a
 // swarm takes in the air or on the ground, as local ENU points in metres.
-// Pure functions of their parameters; the random layouts draw from their own
-// seeded stream, so equal parameters give bit-identical positions.
+// Pure functions of their parameters; the random layout draws from the stream
+// (seed, kPlanning, PlanningPurpose::kFormation) (swarmsim/geometry/
+// planning_streams.h), so equal parameters give bit-identical positions.
 //
 // Bus: none (library only).
 #pragma once
@@ -34,7 +35,7 @@ struct FormationParams {
   double heading_rad = 0.0;      // rotation of the formation's local x axis,
                                  // counter-clockwise from east, rad
   double altitude_m = 0.0;       // z of every position, m
-  std::uint64_t seed = 0;        // random stream seed (kRandom only)
+  std::uint64_t seed = 0;        // seed of the kRandom layout's stream (kRandom only)
 };
 
 // Positions of the formation: `count` points, index 0 the centre UAV (except

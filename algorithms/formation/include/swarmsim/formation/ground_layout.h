@@ -22,7 +22,8 @@ struct TwoClusterParams {
   double heading_rad = 0.0;              // direction from the large to the small cluster,
                                          // counter-clockwise from east, rad
   double altitude_m = 0.0;               // z of every position, m
-  std::uint64_t seed = 0;                // seed for kRandom clusters
+  std::uint64_t seed = 0;                // kRandom clusters: cluster k's formation seed is
+                                         // RandomStream::Key(seed, kPlanning, kCluster, k)
 };
 
 // Positions of both clusters: the large cluster centred at centre − separation/2

@@ -37,7 +37,8 @@ struct ReconfigParams {
   Approach approach = Approach::kD;  // how slots and altitudes are chosen
   int sectors = 3;                   // direction sectors (layers), ≥ 1 (thesis: 3)
   double sector_offset_m = 5.0;      // altitude step between layers, m, > 0 (thesis: 5 m)
-  std::uint64_t seed = 0;            // stream of the random slot assignment (A, B)
+  std::uint64_t seed = 0;            // A, B: the random assignment's seed is RandomStream::Key(seed,
+                                     // kPlanning, PlanningPurpose::kReconfigSlots)
   double position_grid_m = 1.0;      // C, D: positions and slots are rounded to this grid for the
                                      // assignment, so that GNSS noise cannot choose between
                                      // assignments that are equal within it (0 = exact), m
