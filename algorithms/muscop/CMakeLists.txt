@@ -3,12 +3,17 @@ swarmsim_add_library(muscop SOURCES src/mission.cc src/liveness.cc DEPS swarmsim
 swarmsim_add_test(muscop_mission_test SOURCES test/mission_test.cc DEPS swarmsim::muscop)
 swarmsim_add_test(muscop_liveness_test SOURCES test/liveness_test.cc DEPS swarmsim::muscop)
 
-# The distributed agents and their participant process.
-swarmsim_add_library(muscop_agent
-  SOURCES main/muscop_messages.cc main/muscop_agent.cc main/terrain_flight.cc
-  DEPS swarmsim::muscop swarmsim::agent swarmsim::terrain_following swarmsim::world)
-target_include_directories(swarmsim_muscop_agent PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/main)
-swarmsim_add_executable(swarmsim-muscop SOURCES main/main.cc DEPS swarmsim::muscop_agent swarmsim::participant_main)
+# The `module: muscop` descriptor and its parameter table, for the scenario catalogue.
+swarmsim_add_library(muscop_descriptor
+  SOURCES src/descriptor.cc src/muscop_params.cc
+  DEPS swarmsim::scenario swarmsim::muscop swarmsim::terrain_following swarmsim::world)
 
-# The `module: muscop` descriptor (parameters, checks, bus commands), for the scenario catalogue.
-swarmsim_add_library(muscop_descriptor SOURCES src/descriptor.cc DEPS swarmsim::scenario)
+# The distributed agents, their messages, the terrain flight and their host (MakeHost).
+swarmsim_add_library(muscop_agent
+  SOURCES src/muscop_messages.cc src/muscop_agent.cc src/terrain_flight.cc src/host.cc
+  DEPS swarmsim::muscop_descriptor swarmsim::muscop swarmsim::agent swarmsim::terrain_following
+       swarmsim::world)
+swarmsim_add_executable(swarmsim-muscop SOURCES src/main.cc
+                        DEPS swarmsim::muscop_agent swarmsim::module_main)
+swarmsim_add_test(muscop_agent_test SOURCES test/muscop_agent_test.cc
+                  DEPS swarmsim::muscop_agent swarmsim::test_bed)

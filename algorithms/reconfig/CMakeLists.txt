@@ -4,16 +4,20 @@ swarmsim_add_library(reconfig SOURCES src/sectors.cc src/plan.cc src/encounters.
 swarmsim_add_test(reconfig_sectors_test SOURCES test/sectors_test.cc DEPS swarmsim::reconfig)
 swarmsim_add_test(reconfig_plan_test SOURCES test/plan_test.cc DEPS swarmsim::reconfig swarmsim::formation)
 swarmsim_add_test(reconfig_encounters_test SOURCES test/encounters_test.cc DEPS swarmsim::reconfig)
-
-# The distributed reconfiguration agents and their participant process.
-swarmsim_add_library(reconfig_agent
-  SOURCES main/reconfig_messages.cc main/reconfig_agent.cc
-  DEPS swarmsim::reconfig swarmsim::formation swarmsim::agent)
-target_include_directories(swarmsim_reconfig_agent PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/main)
-swarmsim_add_executable(swarmsim-reconfig SOURCES main/main.cc DEPS swarmsim::reconfig_agent swarmsim::participant_main)
-swarmsim_add_test(reconfig_messages_test SOURCES test/messages_test.cc DEPS swarmsim::reconfig_agent)
 swarmsim_add_test(reconfig_thesis_results_test SOURCES test/thesis_results_test.cc
                   DEPS swarmsim::reconfig swarmsim::formation)
 
-# The `module: reconfig` descriptor (parameters, checks, bus commands), for the scenario catalogue.
-swarmsim_add_library(reconfig_descriptor SOURCES src/descriptor.cc DEPS swarmsim::scenario)
+# The `module: reconfig` descriptor and its parameter table, for the scenario catalogue.
+swarmsim_add_library(reconfig_descriptor
+  SOURCES src/descriptor.cc src/reconfig_agent_params.cc
+  DEPS swarmsim::scenario swarmsim::formation swarmsim::reconfig)
+
+# The distributed reconfiguration agents, their messages and their host (MakeHost).
+swarmsim_add_library(reconfig_agent
+  SOURCES src/reconfig_messages.cc src/reconfig_agent.cc src/host.cc
+  DEPS swarmsim::reconfig_descriptor swarmsim::reconfig swarmsim::formation swarmsim::agent)
+swarmsim_add_executable(swarmsim-reconfig SOURCES src/main.cc
+                        DEPS swarmsim::reconfig_agent swarmsim::module_main)
+swarmsim_add_test(reconfig_messages_test SOURCES test/messages_test.cc DEPS swarmsim::reconfig_agent)
+swarmsim_add_test(reconfig_agent_test SOURCES test/reconfig_agent_test.cc
+                  DEPS swarmsim::reconfig_agent swarmsim::takeoff_agent swarmsim::test_bed)

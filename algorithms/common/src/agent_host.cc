@@ -14,24 +14,24 @@
 
 namespace swarmsim::agent {
 
-void Actions::Send(std::int64_t t_ns, std::vector<std::uint8_t> data, std::int32_t dst) {
+void Actions::Send(TimeNs t_ns, std::vector<std::uint8_t> data, std::int32_t dst) {
   packets_.push_back({t_ns, dst, std::move(data)});
 }
 
-void Actions::Command(std::int64_t t_ns, uav_command_t command) {
+void Actions::Command(TimeNs t_ns, uav_command_t command) {
   command.t_ns = t_ns;
   commands_.push_back(std::move(command));
 }
 
-void Actions::Event(std::int64_t t_ns, std::string kind, nlohmann::json detail) {
+void Actions::Event(TimeNs t_ns, std::string kind, nlohmann::json detail) {
   events_.push_back({t_ns, std::move(kind), std::move(detail)});
 }
 
-void Actions::Hand(std::int64_t t_ns, HandOver hand_over) {
+void Actions::Hand(TimeNs t_ns, HandOver hand_over) {
   hand_overs_.emplace_back(t_ns, std::move(hand_over));
 }
 
-void Actions::Camera(std::int64_t t_ns, bool on) { camera_switches_.emplace_back(t_ns, on); }
+void Actions::Camera(TimeNs t_ns, bool on) { camera_switches_.emplace_back(t_ns, on); }
 
 AgentHost::AgentHost(std::string module, std::vector<std::unique_ptr<Agent>> agents, bool camera,
                      std::vector<std::string> bus_commands)
@@ -63,9 +63,10 @@ void AgentHost::Step(const cosim::Window& window, const cosim::Inputs& inputs, c
       if (uav.id < 0 || static_cast<std::size_t>(uav.id) >= own_.size()) continue;
       OwnState& own = own_[static_cast<std::size_t>(uav.id)];
       own.t_ns = state.header.t_ns;
-      std::copy_n(uav.estimate.position_m, 3, own.position_m.begin());
-      std::copy_n(uav.estimate.velocity_mps, 3, own.velocity_mps.begin());
-      std::copy_n(uav.estimate.attitude_wxyz, 4, own.attitude_wxyz.begin());
+      own.position_m = ToVec3(uav.estimate.position_m);
+      own.velocity_mps = ToVec3(uav.estimate.velocity_mps);
+      const double* q = uav.estimate.attitude_wxyz;
+      own.attitude = Quat(q[0], q[1], q[2], q[3]);
       own.baro_altitude_m = uav.baro_altitude_m;
       own.battery_soc = uav.battery_soc;
       own.mode = uav.mode;
@@ -92,9 +93,7 @@ void AgentHost::Step(const cosim::Window& window, const cosim::Inputs& inputs, c
     if (phase.to_module != module_ || phase.uav < 0 ||
         static_cast<std::size_t>(phase.uav) >= agents_.size())
       continue;
-    HandOver h{phase.to_module,
-               {phase.slot_m[0], phase.slot_m[1], phase.slot_m[2]},
-               phase.master_candidates,
+    HandOver h{phase.to_module, ToVec3(phase.slot_m), phase.master_candidates,
                nlohmann::json::parse(phase.detail, nullptr, false)};
     handed_[static_cast<std::size_t>(phase.uav)].push_back(std::move(h));
   }
@@ -123,19 +122,18 @@ void AgentHost::Step(const cosim::Window& window, const cosim::Inputs& inputs, c
           window.t_begin_ns, -1, "command_rejected",
           nlohmann::json{
               {"command", c.command},
-              {"sent_s", static_cast<double>(c.header.t_ns) * 1e-9},
+              {"sent_s", NsToSeconds(c.header.t_ns)},
               {"reason", !known ? "module '" + module_ + "' takes no command '" + c.command + "'"
                                 : std::string("params is not a JSON object")},
               {"allowed", bus_commands_}}
               .dump()});
       continue;
     }
-    events.events.push_back(
-        sim_event_t{window.t_begin_ns, -1, "command_received",
-                    nlohmann::json{{"command", c.command},
-                                   {"sent_s", static_cast<double>(c.header.t_ns) * 1e-9},
-                                   {"params", params}}
-                        .dump()});
+    events.events.push_back(sim_event_t{
+        window.t_begin_ns, -1, "command_received",
+        nlohmann::json{
+            {"command", c.command}, {"sent_s", NsToSeconds(c.header.t_ns)}, {"params", params}}
+            .dump()});
     bus_commands.push_back({c.header.t_ns, std::move(c.command), std::move(params)});
   }
   for (std::size_t i = 0; i < agents_.size(); ++i) {
@@ -144,8 +142,8 @@ void AgentHost::Step(const cosim::Window& window, const cosim::Inputs& inputs, c
       return a.t_rx_ns != b.t_rx_ns ? a.t_rx_ns < b.t_rx_ns : a.src < b.src;
     });
     Actions act;
-    agents_[i]->Step(Tick{window.t_begin_ns, window.t_end_ns, own_[i], inbox, handed_[i], frames_[i],
-                          bus_commands},
+    agents_[i]->Step(Tick{window.t_begin_ns, window.t_end_ns, own_[i], inbox, handed_[i],
+                          frames_[i], bus_commands},
                      act);
     const auto uav = static_cast<std::int32_t>(i);
     for (auto& p : act.packets_) {
@@ -170,7 +168,7 @@ void AgentHost::Step(const cosim::Window& window, const cosim::Inputs& inputs, c
       phase.uav = uav;
       phase.from_module = module_;
       phase.to_module = h.to_module;
-      std::copy(h.slot_m.begin(), h.slot_m.end(), phase.slot_m);
+      CopyTo(h.slot_m, phase.slot_m);
       phase.master_candidates = h.master_candidates;
       phase.n_candidates = static_cast<std::int32_t>(h.master_candidates.size());
       phase.detail = h.detail.dump();

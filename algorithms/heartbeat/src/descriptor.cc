@@ -1,31 +1,27 @@
 #include "swarmsim/heartbeat/descriptor.h"
 
-#include "swarmsim/scenario/catalogue.h"
+#include "swarmsim/heartbeat/heartbeat_params.h"
 
 namespace swarmsim::heartbeat {
 
-namespace {
-
-using params::Schema;
-
-std::shared_ptr<Schema> HeartbeatParams() {
-  auto s = std::make_shared<Schema>();
-  s->Double("takeoff_altitude_m", 20.0, 1.0, 500.0, "altitude every UAV climbs to [m]")
-      .Double("period_ms", 200.0, 1.0, 60000.0, "heartbeat broadcast period [ms]")
-      .Int("payload_bytes", 64, 16, 1472, "heartbeat size [bytes]")
-      .Double("hover_s", 30.0, 0.0, 1e6, "time at altitude before landing [s]");
-  return s;
-}
-
-}  // namespace
-
 const scenario::ModuleDescriptor& Descriptor() {
   static const scenario::ModuleDescriptor descriptor = [] {
+    using scenario::MetricKind;
     scenario::ModuleDescriptor d;
     d.name = "heartbeat";
     d.doc = "The quick-start module: take off, exchange heartbeats, hover, land.";
     d.program = "swarmsim-heartbeat";
-    d.params = HeartbeatParams();
+    d.params = HeartbeatTable().schema();
+    d.metrics = {
+        {"heartbeats_sent", MetricKind::kCount, "heartbeats broadcast by the whole swarm"},
+        {"heartbeats_received", MetricKind::kCount, "heartbeats received by the whole swarm"},
+        {"delivery_ratio", MetricKind::kRate,
+         "heartbeats_received / (heartbeats_sent x (UAVs - 1))"},
+        {"agents[].sent", MetricKind::kCount, "heartbeats this UAV broadcast"},
+        {"agents[].received", MetricKind::kCount, "heartbeats this UAV received"},
+        {"agents[].peers_heard", MetricKind::kCount, "UAVs this UAV heard at least once"},
+        {"agents[].mean_latency_ms", MetricKind::kValue,
+         "mean time from enqueueing to the end of reception [ms]"}};
     return d;
   }();
   return descriptor;

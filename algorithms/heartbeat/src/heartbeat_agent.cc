@@ -24,7 +24,7 @@ void HeartbeatAgent::Listen(const agent::Tick& tick, agent::Actions& act) {
   for (const agent::Received& rx : tick.received) {
     ++heard_[rx.src];
     ++received_;
-    latency_sum_ns_ += static_cast<double>(rx.t_rx_ns - rx.t_tx_ns);
+    latency_sum_ns_ += rx.t_rx_ns - rx.t_tx_ns;
   }
   if (!heard_everyone_ && static_cast<int>(heard_.size()) == params_.uav_count - 1) {
     heard_everyone_ = true;
@@ -52,7 +52,8 @@ void HeartbeatAgent::Step(const agent::Tick& tick, agent::Actions& act) {
         phase_ = Phase::kBeating;
         // Spread the swarm over the period: UAVs that beat at the same instant would all
         // transmit at once on an idle medium and lose every frame (half duplex).
-        next_beat_ns_ = tick.t_begin_ns + params_.period_ns * own.id / std::max(1, params_.uav_count);
+        next_beat_ns_ =
+            tick.t_begin_ns + params_.period_ns * own.id / std::max(1, params_.uav_count);
         land_at_ns_ = tick.t_begin_ns + params_.hover_ns;
         act.Event(tick.t_begin_ns, "heartbeat_start", {{"altitude_m", own.position_m[2]}});
       }
@@ -80,7 +81,8 @@ nlohmann::json HeartbeatAgent::Metrics() const {
   return {{"sent", sent_},
           {"received", received_},
           {"peers_heard", heard_.size()},
-          {"mean_latency_ms", received_ > 0 ? latency_sum_ns_ / static_cast<double>(received_) / 1e6 : 0.0}};
+          {"mean_latency_ms",
+           received_ > 0 ? NsToMillis(latency_sum_ns_) / static_cast<double>(received_) : 0.0}};
 }
 
 }  // namespace swarmsim::heartbeat

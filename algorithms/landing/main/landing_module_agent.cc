@@ -14,9 +14,9 @@ uav_command_t CommandOf(const engine::Command& c) {
     out.kind = uav_command_t::LAND;
   } else {
     out.kind = uav_command_t::VELOCITY;
-    out.velocity_mps[0] = c.velocity_m_s.x;
-    out.velocity_mps[1] = c.velocity_m_s.y;
-    out.velocity_mps[2] = c.velocity_m_s.z;
+    out.velocity_mps[0] = c.velocity_m_s.x();
+    out.velocity_mps[1] = c.velocity_m_s.y();
+    out.velocity_mps[2] = c.velocity_m_s.z();
   }
   return out;
 }
@@ -149,7 +149,7 @@ void LandingModuleAgent::OnFrame(const agent::Tick& tick, const camera_frame_t& 
   // Height above the pad: vision's last, else the estimate's.
   const double height_m = logic_.Counters().first_detection_ns >= 0
                               ? logic_.LastOffsetM()[2]
-                              : est.position_m.z - pad_.position_m.z();
+                              : est.position_m.z() - pad_.position_m.z();
   PadDetector& detector = height_m < params_->low_below_m ? detector_low_ : detector_high_;
   const std::vector<MarkerFix> fixes = detector.Detect(frame.pixels.data(), intr);
   const std::optional<engine::Command> cmd = logic_.Step(landing_, est, fixes);

@@ -9,9 +9,7 @@ namespace swarmsim::landing {
 namespace {
 
 // The landing point `b` (body axes) in level ENU axes at the UAV: attitude * b.
-Vec3 Level(const engine::Quat& attitude, const Vec3& b) {
-  return Quat(attitude.w, attitude.x, attitude.y, attitude.z) * b;
-}
+Vec3 Level(const Quat& attitude, const Vec3& b) { return attitude * b; }
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
@@ -87,7 +85,7 @@ std::optional<engine::Command> LandingAgent::Step(const LandingParams& p,
   if (phase_ == Phase::kGpsLanding) {
     // Baseline: fly to the surveyed coordinates on the estimate, then land.
     if (sent_final_) return std::nullopt;
-    const double dx = pad_x_m_ - est.position_m.x, dy = pad_y_m_ - est.position_m.y;
+    const double dx = pad_x_m_ - est.position_m.x(), dy = pad_y_m_ - est.position_m.y();
     if (std::hypot(dx, dy) > 0.3) {
       const double speed = std::min(2.0, std::hypot(dx, dy));
       const double n = std::hypot(dx, dy);
@@ -98,7 +96,7 @@ std::optional<engine::Command> LandingAgent::Step(const LandingParams& p,
   }
 
   ++counters_.frames;
-  double height_m = est.position_m.z - pad_z_m_;  // estimate, until vision says better
+  double height_m = est.position_m.z() - pad_z_m_;  // estimate, until vision says better
   // Height for the activation levels: vision's if any marker of the pad is seen.
   for (const MarkerFix& f : fixes) {
     if (f.pad_id == pad_id_) {
@@ -128,15 +126,15 @@ std::optional<engine::Command> LandingAgent::Step(const LandingParams& p,
       return Land(next_id_++);  // GPS landing
     }
     if (strategy_ == Strategy::kAdaptive) {
-      if (phase_ != Phase::kSearching) recovery_target_z_m_ = est.position_m.z + p.recovery_climb_m;
+      if (phase_ != Phase::kSearching) recovery_target_z_m_ = est.position_m.z() + p.recovery_climb_m;
       phase_ = Phase::kSearching;
       const double climb =
-          est.position_m.z < recovery_target_z_m_ ? p.v3 * p.vertical_full_scale_m_s : 0.0;
+          est.position_m.z() < recovery_target_z_m_ ? p.v3 * p.vertical_full_scale_m_s : 0.0;
       // Recovery: climb 1 m; swarmsim addition: drift back towards where the
       // pad was last seen (estimate frame) at v2.
       double vx = 0.0, vy = 0.0;
-      const double dx = last_pad_est_x_m_ - est.position_m.x,
-                   dy = last_pad_est_y_m_ - est.position_m.y;
+      const double dx = last_pad_est_x_m_ - est.position_m.x(),
+                   dy = last_pad_est_y_m_ - est.position_m.y();
       const double d = std::hypot(dx, dy);
       if (last_height_m_ < 1e8 && d > 0.05) {
         const double v = std::min(p.v2 * p.horizontal_full_scale_m_s, d);
@@ -160,8 +158,8 @@ std::optional<engine::Command> LandingAgent::Step(const LandingParams& p,
   last_height_m_ = z;
   last_x_m_ = x;
   last_y_m_ = y;
-  last_pad_est_x_m_ = est.position_m.x + x;
-  last_pad_est_y_m_ = est.position_m.y + y;
+  last_pad_est_x_m_ = est.position_m.x() + x;
+  last_pad_est_y_m_ = est.position_m.y() + y;
   const double dist = std::hypot(x, y);
   last_dist_m_ = dist;
   // Below z1, or low and centred (swarmsim: with a 45 deg camera the 18 cm

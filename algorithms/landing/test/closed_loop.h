@@ -83,10 +83,7 @@ inline Outcome RunLanding(Strategy strategy, std::uint64_t seed, double camera_r
       cmd = agent.Step(params, swarm.Estimate(0), {});
     } else if (t >= next_frame) {
       next_frame += period;
-      const engine::Quat& q = truth.attitude;
-      camera::RenderFrame(cam, scene,
-                          Vec3(truth.position_m.x, truth.position_m.y, truth.position_m.z),
-                          Quat(q.w, q.x, q.y, q.z), &cam_state, &frame);
+      camera::RenderFrame(cam, scene, truth.position_m, truth.attitude, &cam_state, &frame);
       cmd = agent.Step(params, swarm.Estimate(0),
                        detector.Detect(frame.pixels.data(), frame.intrinsics));
     }

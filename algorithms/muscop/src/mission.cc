@@ -1,16 +1,15 @@
 #include "swarmsim/muscop/mission.h"
 
 #include <cmath>
-#include <numbers>
 #include <sstream>
 #include <stdexcept>
 
 namespace swarmsim::muscop {
 
-Enu WaypointEnu(const geodesy::LocalFrame& frame, double lat_deg, double lon_deg,
-                double alt_rel_m) {
+Vec3 WaypointEnu(const geodesy::LocalFrame& frame, double lat_deg, double lon_deg,
+                 double alt_rel_m) {
   const Vec2 xy = frame.ToEnuXy(lat_deg, lon_deg);
-  return {xy.x(), xy.y(), alt_rel_m};
+  return Vec3(xy.x(), xy.y(), alt_rel_m);
 }
 
 Mission ParseQgcWpl(const std::string& text, const geodesy::LocalFrame& frame) {
@@ -55,7 +54,7 @@ Mission ParseQgcWpl(const std::string& text, const geodesy::LocalFrame& frame) {
         break;
       case 21:  // NAV_LAND
         if (!(lat == 0 && lon == 0)) {
-          Enu p = WaypointEnu(frame, lat, lon, alt);
+          Vec3 p = WaypointEnu(frame, lat, lon, alt);
           if (!mission.waypoints_m.empty())
             p[2] = mission.waypoints_m.back()[2];  // land from cruise altitude
           mission.waypoints_m.push_back(p);
@@ -75,11 +74,10 @@ Mission ParseQgcWpl(const std::string& text, const geodesy::LocalFrame& frame) {
   return mission;
 }
 
-std::vector<Enu> OwnWaypoints(const Mission& mission, const Enu& slot_m) {
-  std::vector<Enu> own;
+std::vector<Vec3> OwnWaypoints(const Mission& mission, const Vec3& slot_m) {
+  std::vector<Vec3> own;
   own.reserve(mission.waypoints_m.size());
-  for (const Enu& w : mission.waypoints_m)
-    own.push_back({w[0] + slot_m[0], w[1] + slot_m[1], w[2] + slot_m[2]});
+  for (const Vec3& w : mission.waypoints_m) own.push_back(w + slot_m);
   return own;
 }
 

@@ -1,4 +1,4 @@
-#include "muscop_agent.h"
+#include "swarmsim/muscop/muscop_agent.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,11 +8,20 @@
 
 namespace swarmsim::muscop {
 
-namespace {
-
-double Seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
-
-}  // namespace
+const EnumTable<AgentStage>& AgentStageNames() {
+  static const EnumTable<AgentStage> table{{AgentStage::kStart, "start"},
+                                           {AgentStage::kDiscovery, "discovery"},
+                                           {AgentStage::kSetup, "setup"},
+                                           {AgentStage::kClimb, "climb"},
+                                           {AgentStage::kFly, "fly"},
+                                           {AgentStage::kAtWaypoint, "at_waypoint"},
+                                           {AgentStage::kToLanding, "to_landing"},
+                                           {AgentStage::kLanding, "landing"},
+                                           {AgentStage::kReconfiguring, "reconfiguring"},
+                                           {AgentStage::kDone, "done"},
+                                           {AgentStage::kOutOfMission, "out_of_mission"}};
+  return table;
+}
 
 std::uint32_t MissionFingerprint(const Mission& mission) {
   std::uint32_t h = 2166136261u;
@@ -23,8 +32,8 @@ std::uint32_t MissionFingerprint(const Mission& mission) {
     }
   };
   mix(static_cast<std::int64_t>(mission.waypoints_m.size()));
-  for (const Enu& w : mission.waypoints_m) {
-    for (double v : w) mix(std::llround(v * 100.0));
+  for (const Vec3& w : mission.waypoints_m) {
+    for (int i = 0; i < 3; ++i) mix(std::llround(w[i] * 100.0));
   }
   return h;
 }
@@ -35,10 +44,10 @@ MuscopAgent::MuscopAgent(const MuscopParams& params)
       positions_m_(static_cast<std::size_t>(std::max(params.uav_count, 1))),
       reached_(static_cast<std::size_t>(std::max(params.uav_count, 1)), kNoReport),
       wait_s_(params.mission.waypoints_m.size(), -1.0) {
-  if (params.terrain_following) terrain_.emplace(*params.terrain_following, params.dem);
+  if (params.terrain_following.enabled) terrain_.emplace(params.terrain_following, params.dem);
 }
 
-void MuscopAgent::FlyTo(std::int64_t t_ns, const Enu& target, agent::Actions& act) {
+void MuscopAgent::FlyTo(TimeNs t_ns, const Vec3& target, agent::Actions& act) {
   if (terrain_) {
     command_ns_ = t_ns;
     terrain_->FlyTo(target);
@@ -47,34 +56,33 @@ void MuscopAgent::FlyTo(std::int64_t t_ns, const Enu& target, agent::Actions& ac
   }
 }
 
-double MuscopAgent::AltitudeError(const Enu& target) const {
-  const double ground = terrain_ ? terrain_->GroundM(position_m_[0], position_m_[1]) : 0.0;
-  return position_m_[2] - ground - target[2];
+double MuscopAgent::AltitudeError(const Vec3& target) const {
+  const double ground = terrain_ ? terrain_->GroundM(position_m_.x(), position_m_.y()) : 0.0;
+  return position_m_.z() - ground - target.z();
 }
 
 bool MuscopAgent::IsMaster() const { return master_ == id_; }
 
-bool MuscopAgent::Reached(const agent::Tick& tick, const Enu& target) const {
+bool MuscopAgent::Reached(const agent::Tick& tick, const Vec3& target) const {
   // The state must be one the engine produced after the last command: a command sent at
   // t reaches the engine one step later, and its effect comes back one step after that.
   const agent::OwnState& own = tick.own;
   if (own.t_ns < command_ns_ + 2 * (tick.t_end_ns - tick.t_begin_ns)) return false;
   if (terrain_ && terrain_->Active()) return terrain_->Reached(own, params_.arrival_tolerance_m);
-  const double d = std::hypot(own.position_m[0] - target[0], own.position_m[1] - target[1],
-                              own.position_m[2] - target[2]);
+  const Vec3 off = own.position_m - target;
+  const double d = std::hypot(off.x(), off.y(), off.z());
   return own.mode == uav_state_t::MODE_HOLD && d < params_.arrival_tolerance_m;
 }
 
-void MuscopAgent::Command(std::int64_t t_ns, uav_command_t command, agent::Actions& act) {
+void MuscopAgent::Command(TimeNs t_ns, uav_command_t command, agent::Actions& act) {
   command_ns_ = t_ns;
   act.Command(t_ns, std::move(command));
 }
 
-void MuscopAgent::Send(std::int64_t t_ns, const Message& m, agent::Actions& act) {
+void MuscopAgent::Send(TimeNs t_ns, const Message& m, agent::Actions& act) {
   Message out = m;
   out.sender = id_;
-  out.position_m = {static_cast<float>(position_m_[0]), static_cast<float>(position_m_[1]),
-                    static_cast<float>(position_m_[2])};
+  out.position_m = position_m_.cast<float>();
   act.Send(t_ns, Encode(out));
   ++sent_[static_cast<std::size_t>(out.type) - 1];
 }
@@ -88,7 +96,8 @@ std::optional<Message> MuscopAgent::Current() const {
       return m;
     case Stage::kSetup:
       if (IsMaster()) {
-        m.type = data_acked_.size() < candidates_.size() ? MessageType::kData : MessageType::kReadyToFly;
+        m.type =
+            data_acked_.size() < candidates_.size() ? MessageType::kData : MessageType::kReadyToFly;
         m.mission = fingerprint_;
         return m;
       }
@@ -123,13 +132,13 @@ std::optional<Message> MuscopAgent::Current() const {
 
 void MuscopAgent::Beacon(const agent::Tick& tick, agent::Actions& act) {
   while (next_beacon_ns_ < tick.t_end_ns) {
-    const std::int64_t t = std::max(next_beacon_ns_, tick.t_begin_ns);
+    const TimeNs t = std::max(next_beacon_ns_, tick.t_begin_ns);
     if (auto m = Current()) Send(t, *m, act);
     next_beacon_ns_ += params_.beacon_period_ns;
   }
 }
 
-void MuscopAgent::Locate(std::int32_t uav, const std::array<double, 3>& position_m) {
+void MuscopAgent::Locate(std::int32_t uav, const Vec3& position_m) {
   auto& slot = positions_m_[static_cast<std::size_t>(uav)];
   if (!slot) ++positions_heard_;
   slot = position_m;
@@ -144,7 +153,7 @@ void MuscopAgent::Handle(const agent::Received& rx, const Message& m) {
   if (m.sender < 0 || static_cast<std::size_t>(m.sender) >= positions_m_.size())
     return;  // not of this swarm
   ++received_[static_cast<std::size_t>(m.type) - 1];
-  Locate(m.sender, {m.position_m[0], m.position_m[1], m.position_m[2]});
+  Locate(m.sender, m.position_m.cast<double>());
   if (live_) live_->Heard(m.sender, rx.t_rx_ns);
   switch (m.type) {
     case MessageType::kHello:
@@ -182,9 +191,10 @@ void MuscopAgent::Begin(const agent::Tick& tick, agent::Actions& act) {
     return;
   }
   if (!tick.handed_over.empty()) pending_ = tick.handed_over.back();
-  if (!pending_ || !tick.own.owned) return;  // commands only once the engine lets this module fly it
+  if (!pending_ || !tick.own.owned)
+    return;  // commands only once the engine lets this module fly it
   const agent::HandOver h = *pending_;
-  slot_m_ = {h.slot_m[0], h.slot_m[1], h.slot_m[2]};
+  slot_m_ = h.slot_m;
   candidates_ = h.master_candidates;
   master_ = candidates_.empty() ? id_ : candidates_.front();
   if (candidates_.empty()) candidates_ = {id_};
@@ -193,7 +203,9 @@ void MuscopAgent::Begin(const agent::Tick& tick, agent::Actions& act) {
   rtf_acked_.insert(id_);
   stage_ = Stage::kSetup;
   act.Event(tick.t_begin_ns, "muscop_start",
-            {{"start", "hand_over"}, {"master", master_}, {"slot_m", {slot_m_[0], slot_m_[1], slot_m_[2]}}});
+            {{"start", "hand_over"},
+             {"master", master_},
+             {"slot_m", {slot_m_.x(), slot_m_.y(), slot_m_.z()}}});
 }
 
 void MuscopAgent::Discover(const agent::Tick& tick, agent::Actions& act) {
@@ -205,15 +217,15 @@ void MuscopAgent::Discover(const agent::Tick& tick, agent::Actions& act) {
   double cx = 0, cy = 0;
   for (const auto& p : positions_m_) {
     if (!p) continue;
-    cx += (*p)[0];
-    cy += (*p)[1];
+    cx += p->x();
+    cy += p->y();
   }
   cx /= static_cast<double>(positions_heard_);
   cy /= static_cast<double>(positions_heard_);
   std::vector<std::pair<double, std::int32_t>> by_distance;
   for (std::size_t uav = 0; uav < positions_m_.size(); ++uav) {
     if (const auto& p = positions_m_[uav]) {
-      by_distance.emplace_back(std::round(std::hypot((*p)[0] - cx, (*p)[1] - cy)),
+      by_distance.emplace_back(std::round(std::hypot(p->x() - cx, p->y() - cy)),
                                static_cast<std::int32_t>(uav));
     }
   }
@@ -222,7 +234,7 @@ void MuscopAgent::Discover(const agent::Tick& tick, agent::Actions& act) {
   for (const auto& [d, uav] : by_distance) candidates_.push_back(uav);
   master_ = candidates_.front();
   const auto& own = *positions_m_[static_cast<std::size_t>(id_)];
-  slot_m_ = {own[0] - cx, own[1] - cy, 0.0};
+  slot_m_ = Vec3(own.x() - cx, own.y() - cy, 0.0);
   waypoints_m_ = OwnWaypoints(params_.mission, slot_m_);
   data_acked_.insert(id_);
   rtf_acked_.insert(id_);
@@ -230,7 +242,7 @@ void MuscopAgent::Discover(const agent::Tick& tick, agent::Actions& act) {
   act.Event(tick.t_begin_ns, "muscop_discovered",
             {{"heard", positions_heard_},
              {"master", master_},
-             {"slot_m", {slot_m_[0], slot_m_[1], slot_m_[2]}}});
+             {"slot_m", {slot_m_.x(), slot_m_.y(), slot_m_.z()}}});
 }
 
 void MuscopAgent::Setup(const agent::Tick& tick, agent::Actions& act) {
@@ -246,11 +258,11 @@ void MuscopAgent::Setup(const agent::Tick& tick, agent::Actions& act) {
   if (released_ >= 0) StartFlight(tick.t_begin_ns, act);
 }
 
-void MuscopAgent::StartFlight(std::int64_t t_ns, agent::Actions& act) {
+void MuscopAgent::StartFlight(TimeNs t_ns, agent::Actions& act) {
   live_.emplace(id_, candidates_, t_ns);  // Algorithm 6.1, setup phase: everyone heard now
   flight_start_ns_ = t_ns;
   current_ = 0;
-  const Enu& wp0 = waypoints_m_.front();
+  const Vec3& wp0 = waypoints_m_.front();
   if (params_.start == Start::kGround) {
     uav_command_t takeoff = agent::SimpleCommand(uav_command_t::TAKEOFF);
     takeoff.altitude_m = -AltitudeError(wp0);
@@ -264,9 +276,10 @@ void MuscopAgent::StartFlight(std::int64_t t_ns, agent::Actions& act) {
 }
 
 void MuscopAgent::Fly(const agent::Tick& tick, agent::Actions& act) {
-  const std::int64_t t = tick.t_begin_ns;
+  const TimeNs t = tick.t_begin_ns;
   if (stage_ == Stage::kClimb) {
-    if (tick.own.t_ns < command_ns_ + 2 * (tick.t_end_ns - tick.t_begin_ns) || tick.own.mode != uav_state_t::MODE_HOLD ||
+    if (tick.own.t_ns < command_ns_ + 2 * (tick.t_end_ns - tick.t_begin_ns) ||
+        tick.own.mode != uav_state_t::MODE_HOLD ||
         std::fabs(AltitudeError(waypoints_m_.front())) > params_.arrival_tolerance_m) {
       return;
     }
@@ -279,7 +292,8 @@ void MuscopAgent::Fly(const agent::Tick& tick, agent::Actions& act) {
   stage_ = Stage::kAtWaypoint;
   arrived_ns_ = t;
   act.Event(t, "muscop_waypoint_reached",
-            {{"waypoint", current_}, {"position_m", {position_m_[0], position_m_[1], position_m_[2]}}});
+            {{"waypoint", current_},
+             {"position_m", {position_m_.x(), position_m_.y(), position_m_.z()}}});
   if (IsMaster()) return;  // the master checks the others' reports in AtWaypoint
   Message m;
   m.type = MessageType::kReachWaypointAck;
@@ -288,14 +302,15 @@ void MuscopAgent::Fly(const agent::Tick& tick, agent::Actions& act) {
 }
 
 void MuscopAgent::AtWaypoint(const agent::Tick& tick, agent::Actions& act) {
-  const std::int64_t t = tick.t_begin_ns;
+  const TimeNs t = tick.t_begin_ns;
   // Algorithm 6.1, lines 18-27.
   for (std::int32_t uav : live_->Prune(t, params_.time_to_live_ns)) {
     dropped_.push_back(uav);
     act.Event(t, "muscop_uav_dropped", {{"dropped", uav}, {"waypoint", current_}});
   }
   if (live_->Master() != master_) {
-    act.Event(t, "muscop_master_change", {{"from", master_}, {"to", live_->Master()}, {"waypoint", current_}});
+    act.Event(t, "muscop_master_change",
+              {{"from", master_}, {"to", live_->Master()}, {"waypoint", current_}});
     master_ = live_->Master();
     ++master_changes_;
   }
@@ -322,10 +337,11 @@ void MuscopAgent::AtWaypoint(const agent::Tick& tick, agent::Actions& act) {
 }
 
 void MuscopAgent::Leave(const agent::Tick& tick, agent::Actions& act) {
-  const std::int64_t t = tick.t_begin_ns;
-  const double wait_s = Seconds(t - arrived_ns_);
+  const TimeNs t = tick.t_begin_ns;
+  const double wait_s = NsToSeconds(t - arrived_ns_);
   wait_s_[static_cast<std::size_t>(current_)] = wait_s;
-  act.Event(t, "muscop_wait_end", {{"waypoint", current_}, {"wait_s", wait_s}, {"master", master_}});
+  act.Event(t, "muscop_wait_end",
+            {{"waypoint", current_}, {"wait_s", wait_s}, {"master", master_}});
   if (current_ == params_.reconfigure_at_waypoint && !reconfigured_ &&
       current_ + 1 < static_cast<int>(waypoints_m_.size())) {
     reconfigured_ = true;
@@ -341,18 +357,16 @@ void MuscopAgent::Leave(const agent::Tick& tick, agent::Actions& act) {
   }
   // The end of the mission: land (the thesis: slaves near their current master).
   land_ns_ = t;
-  landing_target_m_ = {position_m_[0], position_m_[1], position_m_[2]};
-  const std::optional<std::array<double, 3>> master_at =
+  landing_target_m_ = position_m_;
+  const std::optional<Vec3>* master_at =
       master_ >= 0 && static_cast<std::size_t>(master_) < positions_m_.size()
-          ? positions_m_[static_cast<std::size_t>(master_)]
-          : std::nullopt;
-  if (!IsMaster() && params_.land_at == LandAt::kNearMaster && master_at) {
-    const auto& mp = *master_at;
-    for (int i = 0; i < 2; ++i) {
-      const auto k = static_cast<std::size_t>(i);
-      landing_target_m_[k] = mp[k] + params_.landing_scale * (position_m_[k] - mp[k]);
-    }
-    if (terrain_) landing_target_m_[2] = waypoints_m_.back()[2];  // above the ground
+          ? &positions_m_[static_cast<std::size_t>(master_)]
+          : nullptr;
+  if (!IsMaster() && params_.land_at == LandAt::kNearMaster && master_at && *master_at) {
+    const Vec3& mp = **master_at;
+    for (int i = 0; i < 2; ++i)
+      landing_target_m_[i] = mp[i] + params_.landing_scale * (position_m_[i] - mp[i]);
+    if (terrain_) landing_target_m_.z() = waypoints_m_.back().z();  // above the ground
     FlyTo(t, landing_target_m_, act);
     stage_ = Stage::kToLanding;
   } else {
@@ -360,13 +374,14 @@ void MuscopAgent::Leave(const agent::Tick& tick, agent::Actions& act) {
     Command(t, agent::SimpleCommand(uav_command_t::LAND), act);
     stage_ = Stage::kLanding;
   }
-  act.Event(t, "muscop_landing", {{"master", master_},
-                                  {"target_m", {landing_target_m_[0], landing_target_m_[1]}},
-                                  {"alive", live_->Alive()}});
+  act.Event(t, "muscop_landing",
+            {{"master", master_},
+             {"target_m", {landing_target_m_.x(), landing_target_m_.y()}},
+             {"alive", live_->Alive()}});
 }
 
 void MuscopAgent::Land(const agent::Tick& tick, agent::Actions& act) {
-  const std::int64_t t = tick.t_begin_ns;
+  const TimeNs t = tick.t_begin_ns;
   if (stage_ == Stage::kToLanding) {
     if (!Reached(tick, landing_target_m_)) return;
     if (terrain_) terrain_->Stop();
@@ -377,11 +392,10 @@ void MuscopAgent::Land(const agent::Tick& tick, agent::Actions& act) {
   if (tick.own.mode != uav_state_t::MODE_DISARMED) return;
   landed_ns_ = t;
   stage_ = Stage::kDone;
-  act.Event(t, "muscop_landed", {{"position_m", {position_m_[0], position_m_[1]}}});
+  act.Event(t, "muscop_landed", {{"position_m", {position_m_.x(), position_m_.y()}}});
 }
 
-void MuscopAgent::HandToReconfiguration(std::int64_t t_ns, int resume_waypoint,
-                                        agent::Actions& act) {
+void MuscopAgent::HandToReconfiguration(TimeNs t_ns, int resume_waypoint, agent::Actions& act) {
   agent::HandOver h;
   h.to_module = params_.reconfigure_module;
   h.master_candidates = live_->Alive();
@@ -406,7 +420,7 @@ void MuscopAgent::TakeCommands(const agent::Tick& tick, agent::Actions& act) {
     }
     if (ignored) {
       act.Event(tick.t_begin_ns, "muscop_command_ignored",
-                {{"command", c.command}, {"sent_s", Seconds(c.t_ns)}, {"reason", ignored}});
+                {{"command", c.command}, {"sent_s", NsToSeconds(c.t_ns)}, {"reason", ignored}});
     } else {
       commanded_ns_ = c.t_ns;
     }
@@ -421,11 +435,11 @@ void MuscopAgent::TakeCommands(const agent::Tick& tick, agent::Actions& act) {
 // last waypoint, it waits five beacon periods, in which a slave hears the master's landing
 // release if there was one: then this UAV lands like the master and drops the command.
 void MuscopAgent::ReconfigureOnCommand(const agent::Tick& tick, agent::Actions& act) {
-  const std::int64_t t = tick.t_begin_ns;
+  const TimeNs t = tick.t_begin_ns;
   if (stage_ == Stage::kToLanding || stage_ == Stage::kLanding) {
     act.Event(t, "muscop_command_ignored",
               {{"command", "reconfigure"},
-               {"sent_s", Seconds(commanded_ns_)},
+               {"sent_s", NsToSeconds(commanded_ns_)},
                {"reason", "the swarm is landing"}});
     commanded_ns_ = -1;
     return;
@@ -436,7 +450,7 @@ void MuscopAgent::ReconfigureOnCommand(const agent::Tick& tick, agent::Actions& 
       stage_ == Stage::kAtWaypoint && current_ + 1 == static_cast<int>(waypoints_m_.size());
   if (at_last && t < std::max(commanded_ns_, arrived_ns_) + 5 * params_.beacon_period_ns) return;
   act.Event(t, "muscop_reconfigure",
-            {{"waypoint", current_}, {"sent_s", Seconds(commanded_ns_)}, {"master", master_}});
+            {{"waypoint", current_}, {"sent_s", NsToSeconds(commanded_ns_)}, {"master", master_}});
   commanded_ns_ = -1;
   HandToReconfiguration(t, current_, act);
 }
@@ -447,7 +461,7 @@ void MuscopAgent::Resume(const agent::Tick& tick, agent::Actions& act) {
   if (!pending_ || !pending_->detail.contains("resume_waypoint") || !tick.own.owned) return;
   const agent::HandOver h = *pending_;
   pending_.reset();
-  slot_m_ = {h.slot_m[0], h.slot_m[1], h.slot_m[2]};
+  slot_m_ = h.slot_m;
   candidates_ = h.master_candidates;
   master_ = candidates_.empty() ? id_ : candidates_.front();
   waypoints_m_ = OwnWaypoints(params_.mission, slot_m_);
@@ -455,7 +469,9 @@ void MuscopAgent::Resume(const agent::Tick& tick, agent::Actions& act) {
   FlyTo(tick.t_begin_ns, waypoints_m_[static_cast<std::size_t>(current_)], act);
   stage_ = Stage::kFly;
   act.Event(tick.t_begin_ns, "muscop_resume",
-            {{"waypoint", current_}, {"master", master_}, {"slot_m", {slot_m_[0], slot_m_[1], slot_m_[2]}}});
+            {{"waypoint", current_},
+             {"master", master_},
+             {"slot_m", {slot_m_.x(), slot_m_.y(), slot_m_.z()}}});
 }
 
 void MuscopAgent::Step(const agent::Tick& tick, agent::Actions& act) {
@@ -465,7 +481,8 @@ void MuscopAgent::Step(const agent::Tick& tick, agent::Actions& act) {
     id_ = own.id;
     t_start_ns_ = tick.t_begin_ns;
     // Spread the swarm's beacons over the period.
-    next_beacon_ns_ = tick.t_begin_ns + params_.beacon_period_ns * id_ / std::max(1, params_.uav_count);
+    next_beacon_ns_ =
+        tick.t_begin_ns + params_.beacon_period_ns * id_ / std::max(1, params_.uav_count);
   }
   position_m_ = own.position_m;
   // The aircraft left the mission (motor or battery failure, GNSS failsafe): the
@@ -474,7 +491,8 @@ void MuscopAgent::Step(const agent::Tick& tick, agent::Actions& act) {
   if (own.mode == uav_state_t::MODE_FAILED || (airborne && !own.gnss_valid)) {
     out_reason_ = own.mode == uav_state_t::MODE_FAILED ? "aircraft failed" : "gnss lost";
     stage_ = Stage::kOutOfMission;
-    act.Event(tick.t_begin_ns, "muscop_out_of_mission", {{"reason", out_reason_}, {"waypoint", current_}});
+    act.Event(tick.t_begin_ns, "muscop_out_of_mission",
+              {{"reason", out_reason_}, {"waypoint", current_}});
     return;
   }
   for (const agent::Received& rx : tick.received) {
@@ -496,12 +514,13 @@ void MuscopAgent::Step(const agent::Tick& tick, agent::Actions& act) {
 nlohmann::json MuscopAgent::Metrics() const {
   nlohmann::json sent = nlohmann::json::object(), received = nlohmann::json::object();
   for (int i = 0; i < kMessageTypes; ++i) {
-    const std::string name(MessageName(static_cast<MessageType>(i + 1)));
+    const std::string& name = MessageTypeNames().Name(static_cast<MessageType>(i + 1));
     sent[name] = sent_[static_cast<std::size_t>(i)];
     received[name] = received_[static_cast<std::size_t>(i)];
   }
-  auto time_s = [](std::int64_t ns) { return ns >= 0 ? Seconds(ns) : -1.0; };
+  auto time_s = [](TimeNs ns) { return ns >= 0 ? NsToSeconds(ns) : -1.0; };
   return {{"uav", id_},
+          {"stage", AgentStageNames().Name(stage_)},
           {"master", master_},
           {"alive", live_ ? live_->Alive() : candidates_},
           {"dropped", dropped_},

@@ -1,4 +1,4 @@
-#include "muscop_messages.h"
+#include "swarmsim/muscop/muscop_messages.h"
 
 #include <cstring>
 
@@ -22,17 +22,15 @@ void Get(std::span<const std::uint8_t> in, std::size_t& pos, T* value) {
 
 }  // namespace
 
-std::string_view MessageName(MessageType type) {
-  switch (type) {
-    case MessageType::kHello: return "hello";
-    case MessageType::kData: return "data";
-    case MessageType::kDataAck: return "data_ack";
-    case MessageType::kReadyToFly: return "ready_to_fly";
-    case MessageType::kReadyToFlyAck: return "ready_to_fly_ack";
-    case MessageType::kReachWaypointAck: return "reach_waypoint_ack";
-    case MessageType::kMoveToWaypoint: return "move_to_waypoint";
-  }
-  return "unknown";
+const EnumTable<MessageType>& MessageTypeNames() {
+  static const EnumTable<MessageType> table{{MessageType::kHello, "hello"},
+                                            {MessageType::kData, "data"},
+                                            {MessageType::kDataAck, "data_ack"},
+                                            {MessageType::kReadyToFly, "ready_to_fly"},
+                                            {MessageType::kReadyToFlyAck, "ready_to_fly_ack"},
+                                            {MessageType::kReachWaypointAck, "reach_waypoint_ack"},
+                                            {MessageType::kMoveToWaypoint, "move_to_waypoint"}};
+  return table;
 }
 
 std::vector<std::uint8_t> Encode(const Message& m) {
@@ -42,7 +40,7 @@ std::vector<std::uint8_t> Encode(const Message& m) {
   Put(out, m.sender);
   Put(out, m.waypoint);
   Put(out, m.mission);
-  for (float v : m.position_m) Put(out, v);
+  for (int i = 0; i < 3; ++i) Put(out, m.position_m[i]);
   return out;
 }
 
@@ -57,7 +55,7 @@ std::optional<Message> Decode(std::span<const std::uint8_t> data) {
   Get(data, pos, &m.sender);
   Get(data, pos, &m.waypoint);
   Get(data, pos, &m.mission);
-  for (float& v : m.position_m) Get(data, pos, &v);
+  for (int i = 0; i < 3; ++i) Get(data, pos, &m.position_m[i]);
   return m;
 }
 

@@ -1,21 +1,25 @@
-#include "terrain_flight.h"
+#include "swarmsim/muscop/terrain_flight.h"
 
 #include <cmath>
 #include <utility>
 
 #include "swarmsim/agent/commands.h"
+#include "swarmsim/core/check.h"
 
 namespace swarmsim::muscop {
 
-TerrainFlight::TerrainFlight(const terrain::FollowParams& params,
+TerrainFlight::TerrainFlight(const TerrainFollowingParams& params,
                              std::shared_ptr<const world::DemGrid> dem)
-    : params_(params), dem_(std::move(dem)), period_ns_(std::llround(params.period_s * 1e9)) {}
+    : params_(params.follow), dem_(std::move(dem)), period_ns_(params.period_ns) {
+  SWARMSIM_DEMAND(dem_ != nullptr && period_ns_ > 0);
+  params_.period_s = NsToSeconds(period_ns_);
+}
 
 double TerrainFlight::GroundM(double x_m, double y_m) const {
   return world::HeightAt(*dem_, x_m, y_m);
 }
 
-void TerrainFlight::FlyTo(const Enu& target_m) {
+void TerrainFlight::FlyTo(const Vec3& target_m) {
   target_m_ = target_m;
   active_ = true;
 }
@@ -24,27 +28,27 @@ void TerrainFlight::Step(const agent::Tick& tick, agent::Actions& act) {
   if (!active_) return;
   if (next_update_ns_ < tick.t_begin_ns) next_update_ns_ = tick.t_begin_ns;
   if (next_update_ns_ >= tick.t_end_ns) return;
-  const auto& p = tick.own.position_m;
-  const terrain::FollowStep step =
-      terrain::FollowUpdate(params_, *dem_, p, {target_m_[0], target_m_[1]}, target_m_[2], state_);
+  const Vec3& p = tick.own.position_m;
+  const terrain::FollowStep step = terrain::FollowUpdate(
+      params_, *dem_, p, target_m_.head<2>(), target_m_.z(), state_);
   act.Command(next_update_ns_, agent::VelocityCommand(step.velocity_mps));
   next_update_ns_ += period_ns_;
   // Figures, one sample per update (the thesis measures every 200 ms).
-  const double error_m = GroundM(p[0], p[1]) + target_m_[2] - p[2];
+  const double error_m = GroundM(p.x(), p.y()) + target_m_.z() - p.z();
   ++samples_;
   error_sum_m_ += error_m;
   error_sq_sum_m2_ += error_m * error_m;
   max_abs_error_m_ = std::max(max_abs_error_m_, std::fabs(error_m));
   within_5m_ += std::fabs(error_m) < 5.0;
   stopped_updates_ += step.horizontal_stopped;
-  if (has_last_z_) vertical_distance_m_ += std::fabs(p[2] - last_z_m_);
-  last_z_m_ = p[2];
+  if (has_last_z_) vertical_distance_m_ += std::fabs(p.z() - last_z_m_);
+  last_z_m_ = p.z();
   has_last_z_ = true;
 }
 
 bool TerrainFlight::Reached(const agent::OwnState& own, double tolerance_m) const {
-  const double d = std::hypot(own.position_m[0] - target_m_[0], own.position_m[1] - target_m_[1]);
-  return d < tolerance_m && std::hypot(own.velocity_mps[0], own.velocity_mps[1]) < 1.0;
+  const double d = NormXy(own.position_m - target_m_);
+  return d < tolerance_m && NormXy(own.velocity_mps) < 1.0;
 }
 
 nlohmann::json TerrainFlight::Metrics() const {

@@ -12,7 +12,7 @@ const geodesy::LocalFrame kValencia({39.4823, -0.3464, 0.0});
 TEST(Mission, WaypointEnuMatchesTheMetresPerDegreeAtTheOrigin) {
   // At 39.48 deg (WGS84): 1 deg of latitude = pi/180 a(1-e2)/w^3 = 111 024 m, 1 deg of
   // longitude = pi/180 a cos(lat)/w = 86 035 m, w = sqrt(1 - e2 sin^2(lat)).
-  const Enu p = WaypointEnu(kValencia, 39.4823 + 0.001, -0.3464 + 0.001, 30.0);
+  const Vec3 p = WaypointEnu(kValencia, 39.4823 + 0.001, -0.3464 + 0.001, 30.0);
   EXPECT_NEAR(p[0], 86.035, 0.01);
   EXPECT_NEAR(p[1], 111.024, 0.05);
   EXPECT_EQ(p[2], 30.0);

@@ -1,42 +1,11 @@
 #include "swarmsim/reconfig/descriptor.h"
 
+#include "swarmsim/reconfig/reconfig_agent_params.h"
 #include "swarmsim/scenario/catalogue.h"
 
 namespace swarmsim::reconfig {
 
 namespace {
-
-using params::Schema;
-
-std::shared_ptr<Schema> ReconfigParams() {
-  auto s = std::make_shared<Schema>();
-  s->Enum("shape", "mesh", {"linear", "circle", "matrix", "mesh", "random"},
-          "the new formation, centred on the swarm's centroid (docs/reconfig.md)")
-      .Double("spacing_m", 10.0, 1.0, 1e4, "minimum distance between the new slots [m]")
-      .Double("heading_deg", 0.0, -360.0, 360.0,
-              "new formation axis, counter-clockwise from east [deg]")
-      .Enum("approach", "D", {"A", "B", "C", "D"},
-            "thesis 7.1.2: A random slots, B random + layers, C KMA, D KMA + layers")
-      .Int("sectors", 3, 1, 1000, "direction sectors, one altitude layer each (Algorithm 7.1)")
-      .Double("sector_offset_m", 5.0, 0.1, 1000.0, "altitude step between layers [m] (thesis: 5 m)")
-      .Double("speed_mps", 5.0, 0.1, 30.0, "Move_XY speed [m/s]")
-      .Double("vertical_speed_mps", 2.0, 0.1, 10.0,
-              "Move_Z and Move_Z_Initial speed [m/s] (thesis: 2 m/s)")
-      .Double("arrival_tolerance_m", 1.0, 0.05, 100.0,
-              "own estimate this close to a stage target = reached [m]")
-      .Double("collision_distance_m", 5.0, 0.1, 1000.0,
-              "planned pairs closer than this are potential collisions [m]")
-      .Double("beacon_period_ms", 200.0, 10.0, 10000.0, "repetition period of every message [ms]")
-      .Double("trigger_time_s", 0.0, 0.0, 1e7,
-              "the master starts the analysis no earlier than this [s]")
-      .Enum(
-          "trigger", "time", {"time", "command"},
-          "time: at trigger_time_s; command: also not before a \"reconfigure\" command on the bus "
-          "(from a module: python, docs/reconfig.md)")
-      .String("next_module", "",
-              "module the UAVs are handed to in their new slots (\"\" = land there)");
-  return s;
-}
 
 std::string RefuseReconfigure(const YAML::Node& scenario, const YAML::Node& entry) {
   (void)scenario;
@@ -65,10 +34,36 @@ const scenario::ModuleDescriptor& Descriptor() {
     d.name = "reconfig";
     d.doc = "The mid-air reconfiguration into a new formation (thesis §7.1, docs/reconfig.md).";
     d.program = "swarmsim-reconfig";
-    d.params = ReconfigParams();
+    d.params = ReconfigAgentTable().schema();
     d.commands.push_back(
         {"reconfigure", "plan the new formation now (params.trigger: command)", RefuseReconfigure});
     d.check = Check;
+    using scenario::MetricKind;
+    d.metrics = {
+        {"uavs_finished", MetricKind::kCount, "UAVs that flew every stage"},
+        {"plan.uavs", MetricKind::kCount, "UAVs in the master's plan"},
+        {"plan.sectors", MetricKind::kValue, "each UAV's direction sector, in id order"},
+        {"plan.planned_potential_collisions", MetricKind::kCount,
+         "planned pairs closer than collision_distance_m"},
+        {"plan.planned_min_distance_xy_m", MetricKind::kValue,
+         "planned minimum distance during Move_XY [m]"},
+        {"plan.centre_m", MetricKind::kValue, "centre of the new formation, ENU [m]"},
+        {"stage_s", MetricKind::kTime,
+         "per stage: from the master's Stage message to every acknowledgement [s]"},
+        {"targets_s", MetricKind::kTime, "from the plan to every TargetAck [s] (-1: not yet)"},
+        {"total_s", MetricKind::kTime, "from the trigger to the last stage done [s] (-1: not yet)"},
+        {"trigger_s", MetricKind::kTime, "when the master started the analysis [s] (-1: never)"},
+        {"command_sent_s", MetricKind::kTime,
+         "when the \"reconfigure\" command was sent [s] (-1: none)"},
+        {"agents[].uav", MetricKind::kCount, "UAV id"},
+        {"agents[].phase", MetricKind::kValue, "the agent's last protocol phase"},
+        {"agents[].master", MetricKind::kCount, "its master"},
+        {"agents[].target_m", MetricKind::kValue, "its new slot, ENU x, y [m]"},
+        {"agents[].dz_m", MetricKind::kValue, "its Move_XY layer above the start altitude [m]"},
+        {"agents[].own_stage_s", MetricKind::kTime, "its own move time per stage [s]"},
+        {"agents[].finished", MetricKind::kValue, "true once it flew every stage"},
+        {"agents[].sent", MetricKind::kCount, "messages it broadcast, by type"},
+        {"agents[].received", MetricKind::kCount, "messages it received, by type"}};
     return d;
   }();
   return descriptor;

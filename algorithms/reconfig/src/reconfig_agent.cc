@@ -1,32 +1,39 @@
-#include "reconfig_agent.h"
+#include "swarmsim/reconfig/reconfig_agent.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "swarmsim/agent/commands.h"
+#include "swarmsim/core/angles.h"
+#include "swarmsim/formation/formation.h"
+#include "swarmsim/reconfig/encounters.h"
 #include "swarmsim/uav_state_t.hpp"
 
 namespace swarmsim::reconfig {
-namespace {
 
-double Seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
+const EnumTable<AgentPhase>& AgentPhaseNames() {
+  static const EnumTable<AgentPhase> table{
+      {AgentPhase::kWaiting, "waiting"}, {AgentPhase::kGather, "gather"},
+      {AgentPhase::kTargets, "targets"}, {AgentPhase::kMove, "move"},
+      {AgentPhase::kFinish, "finish"},   {AgentPhase::kLanding, "landing"},
+      {AgentPhase::kDone, "done"}};
+  return table;
+}
 
-}  // namespace
-
-void ReconfigAgent::Command(std::int64_t t_ns, uav_command_t command, agent::Actions& act) {
+void ReconfigAgent::Command(TimeNs t_ns, uav_command_t command, agent::Actions& act) {
   command_ns_ = t_ns;
   act.Command(t_ns, std::move(command));
 }
 
-bool ReconfigAgent::Reached(const agent::Tick& tick, const Vec3& target) const {
+bool ReconfigAgent::Reached(const agent::Tick& tick, const swarmsim::Vec3& target) const {
   // The state must be one the engine produced after the last command (one step there, one back).
   const agent::OwnState& own = tick.own;
   if (own.t_ns < command_ns_ + 2 * (tick.t_end_ns - tick.t_begin_ns)) return false;
-  const Vec3 p{own.position_m[0], own.position_m[1], own.position_m[2]};
-  return own.mode == uav_state_t::MODE_HOLD && (p - target).norm() < params_.arrival_tolerance_m;
+  return own.mode == uav_state_t::MODE_HOLD &&
+         (own.position_m - target).norm() < params_.arrival_tolerance_m;
 }
 
-void ReconfigAgent::Send(std::int64_t t_ns, Message m, agent::Actions& act) {
+void ReconfigAgent::Send(TimeNs t_ns, Message m, agent::Actions& act) {
   m.sender = id_;
   act.Send(t_ns, Encode(m));
   ++sent_[static_cast<std::size_t>(m.type) - 1];
@@ -37,13 +44,13 @@ void ReconfigAgent::Handle(const Message& m) {
   switch (m.type) {
     case MessageType::kReady:
       if (IsMaster() && phase_ == Phase::kGather) {
-        positions_m_[m.sender] = {m.position_m[0], m.position_m[1], m.position_m[2]};
+        positions_m_[m.sender] = m.position_m;
       }
       break;
     case MessageType::kTarget:
       if (m.sender == master_ && m.uav == id_ && !have_target_ && phase_ == Phase::kGather) {
         have_target_ = true;
-        target_m_ = {m.target_m[0], m.target_m[1], position_m_.z()};
+        target_m_ = swarmsim::Vec3(m.target_m.x(), m.target_m.y(), position_m_.z());
         dz_m_ = m.dz_m;
         slot_offset_m_ = m.slot_offset_m;
         new_candidates_ = m.candidates;
@@ -82,34 +89,35 @@ void ReconfigAgent::Begin(const agent::Tick& tick, agent::Actions& act) {
 
 // The master's analysis phase: slots, layers, targets.
 void ReconfigAgent::Analyse(const agent::Tick& tick, agent::Actions& act) {
-  const std::int64_t t = tick.t_begin_ns;
+  const TimeNs t = tick.t_begin_ns;
   positions_m_[id_] = position_m_;
   for (std::int32_t uav : candidates_) {
     if (!positions_m_.count(uav)) return;
   }
-  if (t < params_.trigger_ns || (params_.trigger_on_command && commanded_ns_ < 0)) return;
+  if (t < params_.trigger_ns || (params_.trigger == Trigger::kCommand && commanded_ns_ < 0)) return;
   trigger_ns_ = t;
-  std::vector<Vec3> start;
+  std::vector<Vec3> start;  // the planners' points
   std::vector<std::int32_t> ids;
-  Vec3 centre = Vec3::Zero();
+  swarmsim::Vec3 centre = swarmsim::Vec3::Zero();
   for (const auto& [uav, p] : positions_m_) {
     if (std::find(candidates_.begin(), candidates_.end(), uav) == candidates_.end()) continue;
     ids.push_back(uav);
     start.push_back(p);
-    centre = centre + p;
+    centre += p;
   }
   centre = (1.0 / static_cast<double>(start.size())) * centre;
-  const std::vector<Vec3> slots = formation::MakeFormation({.shape = params_.shape,
-                                                            .count = static_cast<int>(start.size()),
-                                                            .min_distance_m = params_.spacing_m,
-                                                            .centre = centre,
-                                                            .heading_rad = params_.heading_rad,
-                                                            .altitude_m = centre.z()});
+  const std::vector<Vec3> slots =
+      formation::MakeFormation({.shape = params_.shape,
+                                .count = static_cast<int>(start.size()),
+                                .min_distance_m = params_.spacing_m,
+                                .centre = centre,
+                                .heading_rad = DegToRad(params_.heading_deg),
+                                .altitude_m = centre.z()});
   const std::vector<UavTarget> plan = PlanReconfiguration(start, slots, params_.plan);
   // The new master candidates: by distance of the slot to the centre, ties by id.
   std::vector<std::pair<double, std::int32_t>> ranked;
   for (std::size_t i = 0; i < ids.size(); ++i) {
-    const Vec3& s = slots[static_cast<std::size_t>(plan[i].slot)];
+    const swarmsim::Vec3 s = slots[static_cast<std::size_t>(plan[i].slot)];
     ranked.emplace_back(std::hypot(s.x() - centre.x(), s.y() - centre.y()), ids[i]);
   }
   std::sort(ranked.begin(), ranked.end());
@@ -120,9 +128,10 @@ void ReconfigAgent::Analyse(const agent::Tick& tick, agent::Actions& act) {
     Message m;
     m.type = MessageType::kTarget;
     m.uav = ids[i];
-    m.target_m = {plan[i].target_m.x(), plan[i].target_m.y()};
+    const swarmsim::Vec3 target = plan[i].target_m;
+    m.target_m = target.head<2>();
     m.dz_m = plan[i].dz_m;
-    m.slot_offset_m = {plan[i].target_m.x() - centre.x(), plan[i].target_m.y() - centre.y()};
+    m.slot_offset_m = target.head<2>() - centre.head<2>();
     m.candidates = order;
     targets_[ids[i]] = m;
     sectors.push_back(plan[i].sector);
@@ -138,7 +147,7 @@ void ReconfigAgent::Analyse(const agent::Tick& tick, agent::Actions& act) {
   // The master's own target: taken as if received.
   const Message& own = targets_.at(id_);
   have_target_ = true;
-  target_m_ = {own.target_m[0], own.target_m[1], position_m_.z()};
+  target_m_ = swarmsim::Vec3(own.target_m.x(), own.target_m.y(), position_m_.z());
   dz_m_ = own.dz_m;
   slot_offset_m_ = own.slot_offset_m;
   new_candidates_ = order;
@@ -151,19 +160,19 @@ void ReconfigAgent::Analyse(const agent::Tick& tick, agent::Actions& act) {
   }
 }
 
-void ReconfigAgent::StartStage(std::uint8_t stage, std::int64_t t_ns, agent::Actions& act) {
+void ReconfigAgent::StartStage(std::uint8_t stage, TimeNs t_ns, agent::Actions& act) {
   stage_ = stage;
   stage_done_ = false;
   phase_ = Phase::kMove;
   stage_start_ns_[stage - 1] = t_ns;
   if (stage == 1) start_m_ = position_m_;
-  const Vec3 up{0.0, 0.0, dz_m_};
-  const Vec3 slot{target_m_.x(), target_m_.y(), start_m_.z()};
-  const Vec3 goal = stage == 1 ? start_m_ + up : stage == 2 ? slot + up : slot;
-  goal_m_ = goal;
+  const swarmsim::Vec3 up(0.0, 0.0, dz_m_);
+  const swarmsim::Vec3 slot(target_m_.x(), target_m_.y(), start_m_.z());
+  goal_m_ = stage == 1   ? swarmsim::Vec3(start_m_ + up)
+            : stage == 2 ? swarmsim::Vec3(slot + up)
+                         : slot;
   Command(t_ns,
-          agent::GotoCommand({goal.x(), goal.y(), goal.z()},
-                             stage == 2 ? params_.speed_mps : params_.vertical_speed_mps),
+          agent::GotoCommand(goal_m_, stage == 2 ? params_.speed_mps : params_.vertical_speed_mps),
           act);
   act.Event(t_ns, "reconfig_stage_start", {{"stage", StageName(static_cast<Stage>(stage - 1))}});
   if (IsMaster()) {
@@ -176,10 +185,10 @@ void ReconfigAgent::StartStage(std::uint8_t stage, std::int64_t t_ns, agent::Act
 }
 
 void ReconfigAgent::Move(const agent::Tick& tick, agent::Actions& act) {
-  const std::int64_t t = tick.t_begin_ns;
+  const TimeNs t = tick.t_begin_ns;
   if (!stage_done_ && Reached(tick, goal_m_)) {
     stage_done_ = true;
-    own_stage_s_[stage_ - 1] = Seconds(t - stage_start_ns_[stage_ - 1]);
+    own_stage_s_[stage_ - 1] = NsToSeconds(t - stage_start_ns_[stage_ - 1]);
     act.Event(t, "reconfig_stage_done",
               {{"stage", StageName(static_cast<Stage>(stage_ - 1))},
                {"time_s", own_stage_s_[stage_ - 1]}});
@@ -207,7 +216,7 @@ void ReconfigAgent::Move(const agent::Tick& tick, agent::Actions& act) {
   for (std::int32_t uav : candidates_) {
     if (!stage_acked_.count(uav)) return;
   }
-  stage_s_[stage_ - 1] = Seconds(t - stage_start_ns_[stage_ - 1]);
+  stage_s_[stage_ - 1] = NsToSeconds(t - stage_start_ns_[stage_ - 1]);
   act.Event(
       t, "reconfig_stage_complete",
       {{"stage", StageName(static_cast<Stage>(stage_ - 1))}, {"time_s", stage_s_[stage_ - 1]}});
@@ -224,12 +233,13 @@ void ReconfigAgent::Move(const agent::Tick& tick, agent::Actions& act) {
   m.stage = kStageDone;
   m.leave_ns = leave_ns_;
   Send(t, m, act);
-  act.Event(t, "reconfig_complete", {{"stage_s", stage_s_}, {"total_s", Seconds(t - trigger_ns_)}});
+  act.Event(t, "reconfig_complete",
+            {{"stage_s", stage_s_}, {"total_s", NsToSeconds(t - trigger_ns_)}});
 }
 
 // Hands the UAV on in its new slot, or lands it there.
 void ReconfigAgent::Finish(const agent::Tick& tick, agent::Actions& act) {
-  const std::int64_t t = tick.t_begin_ns;
+  const TimeNs t = tick.t_begin_ns;
   if (t < leave_ns_) return;
   if (params_.next_module.empty()) {
     Command(t, agent::SimpleCommand(uav_command_t::LAND), act);
@@ -238,7 +248,7 @@ void ReconfigAgent::Finish(const agent::Tick& tick, agent::Actions& act) {
   }
   agent::HandOver h;
   h.to_module = params_.next_module;
-  h.slot_m = {slot_offset_m_[0], slot_offset_m_[1], 0.0};
+  h.slot_m = swarmsim::Vec3(slot_offset_m_.x(), slot_offset_m_.y(), 0.0);
   h.master_candidates = new_candidates_;
   h.detail = pass_on_;
   act.Hand(t, std::move(h));
@@ -263,7 +273,7 @@ std::vector<Message> ReconfigAgent::BeaconMessages() const {
   }
   if (phase_ == Phase::kGather) {
     m.type = MessageType::kReady;
-    m.position_m = {position_m_.x(), position_m_.y(), position_m_.z()};
+    m.position_m = position_m_;
     out.push_back(m);
   } else if (phase_ == Phase::kTargets) {
     m.type = MessageType::kTargetAck;
@@ -278,7 +288,7 @@ std::vector<Message> ReconfigAgent::BeaconMessages() const {
 
 void ReconfigAgent::Beacon(const agent::Tick& tick, agent::Actions& act) {
   while (next_beacon_ns_ < tick.t_end_ns) {
-    const std::int64_t t = std::max(next_beacon_ns_, tick.t_begin_ns);
+    const TimeNs t = std::max(next_beacon_ns_, tick.t_begin_ns);
     for (const Message& m : BeaconMessages()) Send(t, m, act);
     next_beacon_ns_ += params_.beacon_period_ns;
   }
@@ -296,11 +306,11 @@ void ReconfigAgent::Step(const agent::Tick& tick, agent::Actions& act) {
     next_beacon_ns_ =
         tick.t_begin_ns + params_.beacon_period_ns * id_ / std::max(1, params_.uav_count);
   }
-  position_m_ = {own.position_m[0], own.position_m[1], own.position_m[2]};
+  position_m_ = own.position_m;
   for (const agent::Received& rx : tick.received) {
     if (auto m = Decode(rx.data)) Handle(*m);
   }
-  const std::int64_t t = tick.t_begin_ns;
+  const TimeNs t = tick.t_begin_ns;
   switch (phase_) {
     case Phase::kWaiting:
       Begin(tick, act);
@@ -314,7 +324,7 @@ void ReconfigAgent::Step(const agent::Tick& tick, agent::Actions& act) {
         for (std::int32_t uav : candidates_) all = all && target_acked_.count(uav);
         if (all) {
           targets_done_ns_ = t;
-          act.Event(t, "reconfig_targets_acknowledged", {{"time_s", Seconds(t - planned_ns_)}});
+          act.Event(t, "reconfig_targets_acknowledged", {{"time_s", NsToSeconds(t - planned_ns_)}});
           StartStage(1, t, act);
         }
       } else if (pending_stage_ == 1) {
@@ -342,21 +352,26 @@ void ReconfigAgent::Step(const agent::Tick& tick, agent::Actions& act) {
 nlohmann::json ReconfigAgent::Metrics() const {
   nlohmann::json sent = nlohmann::json::object(), received = nlohmann::json::object();
   for (int i = 0; i < kMessageTypes; ++i) {
-    const std::string name(MessageName(static_cast<MessageType>(i + 1)));
+    const std::string& name = MessageTypeNames().Name(static_cast<MessageType>(i + 1));
     sent[name] = sent_[static_cast<std::size_t>(i)];
     received[name] = received_[static_cast<std::size_t>(i)];
   }
-  nlohmann::json m = {
-      {"uav", id_},    {"master", master_},           {"target_m", {target_m_.x(), target_m_.y()}},
-      {"dz_m", dz_m_}, {"own_stage_s", own_stage_s_}, {"finished", stage_ == kStageDone},
-      {"sent", sent},  {"received", received}};
+  nlohmann::json m = {{"uav", id_},
+                      {"phase", AgentPhaseNames().Name(phase_)},
+                      {"master", master_},
+                      {"target_m", {target_m_.x(), target_m_.y()}},
+                      {"dz_m", dz_m_},
+                      {"own_stage_s", own_stage_s_},
+                      {"finished", stage_ == kStageDone},
+                      {"sent", sent},
+                      {"received", received}};
   if (IsMaster()) {
     m["plan"] = plan_metrics_;
     m["stage_s"] = stage_s_;
-    m["targets_s"] = targets_done_ns_ >= 0 ? Seconds(targets_done_ns_ - planned_ns_) : -1.0;
-    m["total_s"] = done_ns_ >= 0 ? Seconds(done_ns_ - trigger_ns_) : -1.0;
-    m["trigger_s"] = trigger_ns_ >= 0 ? Seconds(trigger_ns_) : -1.0;
-    m["command_sent_s"] = commanded_ns_ >= 0 ? Seconds(commanded_ns_) : -1.0;
+    m["targets_s"] = targets_done_ns_ >= 0 ? NsToSeconds(targets_done_ns_ - planned_ns_) : -1.0;
+    m["total_s"] = done_ns_ >= 0 ? NsToSeconds(done_ns_ - trigger_ns_) : -1.0;
+    m["trigger_s"] = trigger_ns_ >= 0 ? NsToSeconds(trigger_ns_) : -1.0;
+    m["command_sent_s"] = commanded_ns_ >= 0 ? NsToSeconds(commanded_ns_) : -1.0;
   }
   return m;
 }

@@ -1,4 +1,4 @@
-#include "reconfig_messages.h"
+#include "swarmsim/reconfig/reconfig_messages.h"
 
 #include <cstring>
 
@@ -25,20 +25,13 @@ T Get(std::span<const std::uint8_t> in, std::size_t& pos) {
 
 }  // namespace
 
-std::string_view MessageName(MessageType type) {
-  switch (type) {
-    case MessageType::kReady:
-      return "ready";
-    case MessageType::kTarget:
-      return "target";
-    case MessageType::kTargetAck:
-      return "target_ack";
-    case MessageType::kStage:
-      return "stage";
-    case MessageType::kStageAck:
-      return "stage_ack";
-  }
-  return "?";
+const EnumTable<MessageType>& MessageTypeNames() {
+  static const EnumTable<MessageType> table{{MessageType::kReady, "ready"},
+                                            {MessageType::kTarget, "target"},
+                                            {MessageType::kTargetAck, "target_ack"},
+                                            {MessageType::kStage, "stage"},
+                                            {MessageType::kStageAck, "stage_ack"}};
+  return table;
 }
 
 std::vector<std::uint8_t> Encode(const Message& m) {

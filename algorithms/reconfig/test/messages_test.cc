@@ -2,7 +2,7 @@
 // neither a truncated payload nor another module's message decodes.
 #include <gtest/gtest.h>
 
-#include "reconfig_messages.h"
+#include "swarmsim/reconfig/reconfig_messages.h"
 
 namespace swarmsim::reconfig {
 namespace {

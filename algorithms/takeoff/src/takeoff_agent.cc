@@ -1,4 +1,4 @@
-#include "takeoff_agent.h"
+#include "swarmsim/takeoff/takeoff_agent.h"
 
 #include <time.h>
 
@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "swarmsim/agent/commands.h"
+#include "swarmsim/core/angles.h"
 #include "swarmsim/formation/ground_layout.h"
 #include "swarmsim/formation/groups.h"
 #include "swarmsim/uav_state_t.hpp"
@@ -14,12 +15,10 @@ namespace swarmsim::takeoff {
 
 namespace {
 
-Vec3 ToVec3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
-
 double ThreadCpuSeconds() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+  return NsToSeconds(static_cast<TimeNs>(ts.tv_sec) * kNsPerS + ts.tv_nsec);
 }
 
 }  // namespace
@@ -27,7 +26,7 @@ double ThreadCpuSeconds() {
 void TakeoffAgent::Handle(const Message& m) {
   switch (m.type) {
     case MessageType::kHello:
-      if (!elected_) heard_[m.sender] = ToVec3(m.ground_m);
+      if (!elected_) heard_[m.sender] = m.ground_m;
       break;
     case MessageType::kPlan:
       if (have_plan_) break;
@@ -84,10 +83,11 @@ void TakeoffAgent::MakePlan(const agent::Tick& tick, agent::Actions& act) {
   }
   formation::FormationParams air_params = params_.air;
   air_params.count = static_cast<int>(ground.size());
-  const Vec3 centre = formation::Centroid(ground);
-  air_params.centre = {centre.x(), centre.y(), 0.0};
-  const std::vector<Vec3> air =
-      formation::MakeGroupedFormation(air_params, params_.air_groups, params_.air_group_distance_m);
+  air_params.heading_rad = DegToRad(params_.heading_deg);
+  const swarmsim::Vec3 centre = formation::Centroid(ground);
+  air_params.centre = swarmsim::Vec3(centre.x(), centre.y(), 0.0);
+  const std::vector<Vec3> air = formation::MakeGroupedFormation(
+      air_params, params_.air_groups, params_.air_groups > 1 ? params_.air_group_distance_m : 0.0);
   assignment::AssignmentParams assign;
   assign.method = params_.assignment;
   assignment::AssignmentResult slots = assignment::Assign(ground, air, assign);
@@ -97,10 +97,12 @@ void TakeoffAgent::MakePlan(const agent::Tick& tick, agent::Actions& act) {
   const double planning_cpu_s = ThreadCpuSeconds() - cpu_start;
 
   // Master candidates: by distance of the slot to the formation centre (its first slot), then id.
-  const Vec3 formation_centre{centre.x(), centre.y(), params_.air.altitude_m};
+  const swarmsim::Vec3 formation_centre{centre.x(), centre.y(), params_.air.altitude_m};
   std::vector<std::size_t> order(ids.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  auto slot_of = [&](std::size_t i) { return air[static_cast<std::size_t>(slots.slot_of_uav[i])]; };
+  auto slot_of = [&](std::size_t i) {
+    return air[static_cast<std::size_t>(slots.slot_of_uav[i])];
+  };
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return (slot_of(a) - formation_centre).norm() < (slot_of(b) - formation_centre).norm();
   });
@@ -115,9 +117,8 @@ void TakeoffAgent::MakePlan(const agent::Tick& tick, agent::Actions& act) {
     }
   }
   for (std::size_t i = 0; i < ids.size(); ++i) {
-    const Vec3 slot = slot_of(i);
     entries[i].uav = ids[i];
-    entries[i].slot_m = {slot.x(), slot.y(), slot.z()};
+    entries[i].slot_m = slot_of(i);
   }
   const auto chunks =
       static_cast<std::uint16_t>((entries.size() + kEntriesPerChunk - 1) / kEntriesPerChunk);
@@ -172,32 +173,29 @@ void TakeoffAgent::Release(const agent::Tick& tick, agent::Actions& act) {
   }
   if (in_slot_.size() == plan_.size()) {
     complete_ns_ = tick.t_begin_ns;
-    plan_metrics_["takeoff_time_s"] = static_cast<double>(complete_ns_ - go_ns_) * 1e-9;
+    plan_metrics_["takeoff_time_s"] = NsToSeconds(complete_ns_ - go_ns_);
     act.Event(tick.t_begin_ns, "takeoff_complete",
               {{"takeoff_time_s", plan_metrics_["takeoff_time_s"]}, {"uavs", plan_.size()}});
   }
 }
 
-bool TakeoffAgent::Reached(const agent::OwnState& own, const Vec3& target) const {
+bool TakeoffAgent::Reached(const agent::OwnState& own, const Vec3& vertex) const {
   return own.mode == uav_state_t::MODE_HOLD &&
-         (ToVec3(own.position_m) - target).norm() < params_.arrival_tolerance_m;
+         (own.position_m - vertex).norm() < params_.arrival_tolerance_m;
 }
 
 void TakeoffAgent::Fly(const agent::Tick& tick, agent::Actions& act) {
   const agent::OwnState& own = tick.own;
   const auto mine = plan_.find(id_);
   if (!have_plan_ || mine == plan_.end()) return;
-  const std::int64_t t = tick.t_begin_ns;
+  const TimeNs t = tick.t_begin_ns;
   switch (stage_) {
     case Stage::kGround: {
       if (!released_ || *released_ < mine->second.step) return;
-      path_ = MakeFlightPath(ground_, ToVec3(mine->second.slot_m), params_.plan.path);
-      uav_command_t takeoff{};
-      takeoff.kind = uav_command_t::TAKEOFF;
-      takeoff.altitude_m = path_.vertex[1].z() - own.position_m[2];
-      uav_command_t arm{};
-      arm.kind = uav_command_t::ARM;
-      act.Command(t, arm);
+      path_ = MakeFlightPath(ground_, mine->second.slot_m, params_.plan.path);
+      uav_command_t takeoff = agent::SimpleCommand(uav_command_t::TAKEOFF);
+      takeoff.altitude_m = path_.vertex[1].z() - own.position_m.z();
+      act.Command(t, agent::SimpleCommand(uav_command_t::ARM));
       act.Command(t, takeoff);
       stage_ = Stage::kClimb;
       break;
@@ -206,28 +204,24 @@ void TakeoffAgent::Fly(const agent::Tick& tick, agent::Actions& act) {
       if (!Reached(own, path_.vertex[1])) return;
       at_sa1_reported_ = true;
       if (master_) at_sa1_.insert(id_);
-      act.Command(
-          t, agent::GotoCommand({path_.vertex[2].x(), path_.vertex[2].y(), path_.vertex[2].z()},
-                                params_.speed_mps));
+      act.Command(t, agent::GotoCommand(path_.vertex[2], params_.speed_mps));
       stage_ = Stage::kDiagonal;
       break;
     case Stage::kDiagonal:
       if (!Reached(own, path_.vertex[2])) return;
-      act.Command(
-          t, agent::GotoCommand({path_.vertex[3].x(), path_.vertex[3].y(), path_.vertex[3].z()},
-                                params_.speed_mps));
+      act.Command(t, agent::GotoCommand(path_.vertex[3], params_.speed_mps));
       stage_ = Stage::kFinal;
       break;
-    case Stage::kFinal:
+    case Stage::kFinal: {
       if (!Reached(own, path_.vertex[3])) return;
       stage_ = Stage::kInSlot;
       in_slot_ns_ = t;
       if (master_) in_slot_.insert(id_);
-      act.Event(
-          t, "takeoff_in_slot",
-          {{"step", mine->second.step},
-           {"slot_m", {mine->second.slot_m[0], mine->second.slot_m[1], mine->second.slot_m[2]}}});
+      const swarmsim::Vec3& slot = mine->second.slot_m;
+      act.Event(t, "takeoff_in_slot",
+                {{"step", mine->second.step}, {"slot_m", {slot.x(), slot.y(), slot.z()}}});
       break;
+    }
     case Stage::kInSlot: {
       const bool finished = master_
                                 ? complete_ns_ >= 0 && t >= complete_ns_ + params_.done_broadcast_ns
@@ -236,12 +230,13 @@ void TakeoffAgent::Fly(const agent::Tick& tick, agent::Actions& act) {
       if (!params_.next_module.empty()) {
         agent::HandOver h;
         h.to_module = params_.next_module;
-        const Vec3 centre = formation::Centroid([this] {
+        const swarmsim::Vec3 centre = formation::Centroid([this] {
           std::vector<Vec3> slots;
-          for (const auto& [uav, e] : plan_) slots.push_back(ToVec3(e.slot_m));
+          for (const auto& [uav, e] : plan_) slots.push_back(e.slot_m);
           return slots;
         }());
-        h.slot_m = {mine->second.slot_m[0] - centre.x(), mine->second.slot_m[1] - centre.y(), 0.0};
+        h.slot_m = {mine->second.slot_m.x() - centre.x(), mine->second.slot_m.y() - centre.y(),
+                    0.0};
         std::vector<std::pair<std::uint16_t, std::int32_t>> ranked;
         for (const auto& [uav, e] : plan_) ranked.emplace_back(e.rank, uav);
         std::sort(ranked.begin(), ranked.end());
@@ -269,7 +264,7 @@ std::vector<Message> TakeoffAgent::BeaconMessages() const {
     Message hello;
     hello.type = MessageType::kHello;
     hello.sender = id_;
-    hello.ground_m = {ground_.x(), ground_.y(), ground_.z()};
+    hello.ground_m = ground_;
     out.push_back(hello);
     return out;
   }
@@ -304,10 +299,10 @@ void TakeoffAgent::Beacon(const agent::Tick& tick, agent::Actions& act) {
       next_beacon_ns_ += params_.beacon_period_ns;
       continue;
     }
-    std::int64_t t = std::max(next_beacon_ns_, tick.t_begin_ns);
+    TimeNs t = std::max(next_beacon_ns_, tick.t_begin_ns);
     for (const Message& m : BeaconMessages()) {
       act.Send(std::min(t, tick.t_end_ns - 1), Encode(m));
-      t += 2'000'000;  // 2 ms between the messages of one beacon
+      t += 2 * kNsPerMs;  // between the messages of one beacon
     }
     next_beacon_ns_ += params_.beacon_period_ns;
   }
@@ -320,7 +315,7 @@ void TakeoffAgent::Step(const agent::Tick& tick, agent::Actions& act) {
     started_ = true;
     id_ = own.id;
     t_start_ns_ = tick.t_begin_ns;
-    ground_ = ToVec3(own.position_m);
+    ground_ = own.position_m;
     heard_[id_] = ground_;
     // Spread the swarm's beacons over the period.
     next_beacon_ns_ =
@@ -337,10 +332,9 @@ void TakeoffAgent::Step(const agent::Tick& tick, agent::Actions& act) {
 }
 
 nlohmann::json TakeoffAgent::Metrics() const {
-  nlohmann::json m = {
-      {"master", master_},
-      {"step", plan_.count(id_) ? plan_.at(id_).step : -1},
-      {"in_slot_s", in_slot_ns_ >= 0 ? static_cast<double>(in_slot_ns_) * 1e-9 : -1.0}};
+  nlohmann::json m = {{"master", master_},
+                      {"step", plan_.count(id_) ? plan_.at(id_).step : -1},
+                      {"in_slot_s", in_slot_ns_ >= 0 ? NsToSeconds(in_slot_ns_) : -1.0}};
   if (master_) m["plan"] = plan_metrics_;
   return m;
 }

@@ -1,4 +1,4 @@
-#include "takeoff_messages.h"
+#include "swarmsim/takeoff/takeoff_messages.h"
 
 #include <cstring>
 
@@ -44,7 +44,7 @@ std::vector<std::uint8_t> Encode(const Message& m) {
   w.Put(m.sender);
   switch (m.type) {
     case MessageType::kHello:
-      for (double v : m.ground_m) w.Put(v);
+      for (int i = 0; i < 3; ++i) w.Put(m.ground_m[i]);
       break;
     case MessageType::kPlan:
       w.Put(m.chunk);
@@ -56,7 +56,7 @@ std::vector<std::uint8_t> Encode(const Message& m) {
         w.Put(e.uav);
         w.Put(e.rank);
         w.Put(e.step);
-        for (double v : e.slot_m) w.Put(v);
+        for (int k = 0; k < 3; ++k) w.Put(e.slot_m[k]);
       }
       break;
     case MessageType::kGo:
@@ -77,7 +77,7 @@ std::optional<Message> Decode(std::span<const std::uint8_t> data) {
   bool ok = true;
   switch (m.type) {
     case MessageType::kHello:
-      for (double& v : m.ground_m) ok = ok && r.Get(&v);
+      for (int i = 0; i < 3; ++i) ok = ok && r.Get(&m.ground_m[i]);
       break;
     case MessageType::kPlan: {
       std::uint16_t n = 0;
@@ -85,7 +85,7 @@ std::optional<Message> Decode(std::span<const std::uint8_t> data) {
       for (std::uint16_t i = 0; ok && i < n; ++i) {
         PlanEntry e;
         ok = r.Get(&e.uav) && r.Get(&e.rank) && r.Get(&e.step);
-        for (double& v : e.slot_m) ok = ok && r.Get(&v);
+        for (int k = 0; k < 3; ++k) ok = ok && r.Get(&e.slot_m[k]);
         m.entries.push_back(e);
       }
       break;

@@ -16,25 +16,25 @@ double VerticalSpeed(const FollowParams& p, double error_m, FollowState& state) 
 }
 
 FollowStep FollowUpdate(const FollowParams& p, const world::DemGrid& dem,
-                        const std::array<double, 3>& position, const std::array<double, 2>& target,
-                        double height_agl_m, FollowState& state) {
+                        const Vec3& position, const Vec2& target, double height_agl_m,
+                        FollowState& state) {
   FollowStep out;
-  const double ux = target[0] - position[0], uy = target[1] - position[1];
+  const double ux = target.x() - position.x(), uy = target.y() - position.y();
   const double distance = std::hypot(ux, uy);
   // û (eq. 7.7); at the waypoint there is no direction and no look-ahead.
   const double dx = distance > 1e-6 ? ux / distance : 0.0,
                dy = distance > 1e-6 ? uy / distance : 0.0;
   const double ahead = std::min(p.look_ahead_m, distance);
   out.reference_m =
-      world::HeightAt(dem, position[0] + ahead * dx, position[1] + ahead * dy) + height_agl_m;
-  out.error_m = out.reference_m - position[2];
+      world::HeightAt(dem, position.x() + ahead * dx, position.y() + ahead * dy) + height_agl_m;
+  out.error_m = out.reference_m - position.z();
   const double vz = VerticalSpeed(p, out.error_m, state);
   out.horizontal_stopped = std::fabs(vz) > p.stop_fraction * p.max_vertical_mps;
   const double speed =
       out.horizontal_stopped
           ? 0.0
           : std::min(p.max_horizontal_mps, std::sqrt(2.0 * p.brake_decel_mps2 * distance));
-  out.velocity_mps = {speed * dx, speed * dy, vz};
+  out.velocity_mps = Vec3(speed * dx, speed * dy, vz);
   return out;
 }
 

@@ -6,6 +6,7 @@
 // Publishes: COMMANDS, RADIO_TX, EVENTS, PHASE (+ CAMERA_CONTROL).
 #pragma once
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -16,6 +17,15 @@
 #include "swarmsim/swarm_state_t.hpp"
 
 namespace swarmsim::agent {
+
+/// `uav_count` agents of type A (agent i drives UAV i), each built as A(args...).
+template <class A, class... Args>
+std::vector<std::unique_ptr<Agent>> AgentsPerUav(int uav_count, const Args&... args) {
+  std::vector<std::unique_ptr<Agent>> agents;
+  agents.reserve(static_cast<std::size_t>(std::max(uav_count, 0)));
+  for (int i = 0; i < uav_count; ++i) agents.push_back(std::make_unique<A>(args...));
+  return agents;
+}
 
 /// A module's agents as a participant model.
 class AgentHost : public cosim::Model {

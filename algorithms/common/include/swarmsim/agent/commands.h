@@ -1,9 +1,9 @@
 // Builders of the autopilot commands agents send through agent::Actions::Command.
 #pragma once
 
-#include <array>
 #include <cstdint>
 
+#include "swarmsim/core/vec.h"
 #include "swarmsim/uav_command_t.hpp"
 
 namespace swarmsim::agent {
@@ -16,17 +16,17 @@ inline uav_command_t SimpleCommand(std::int8_t kind) {
 }
 
 /// Fly straight to `target_m` (ENU [m]) at `speed_mps` [m/s] and stop there.
-inline uav_command_t GotoCommand(const std::array<double, 3>& target_m, double speed_mps) {
+inline uav_command_t GotoCommand(const Vec3& target_m, double speed_mps) {
   uav_command_t c = SimpleCommand(uav_command_t::GOTO);
-  for (std::size_t i = 0; i < 3; ++i) c.target_m[i] = target_m[i];
+  CopyTo(target_m, c.target_m);
   c.speed_mps = speed_mps;
   return c;
 }
 
 /// Track the ENU velocity `velocity_mps` [m/s] until the next command.
-inline uav_command_t VelocityCommand(const std::array<double, 3>& velocity_mps) {
+inline uav_command_t VelocityCommand(const Vec3& velocity_mps) {
   uav_command_t c = SimpleCommand(uav_command_t::VELOCITY);
-  for (std::size_t i = 0; i < 3; ++i) c.velocity_mps[i] = velocity_mps[i];
+  CopyTo(velocity_mps, c.velocity_mps);
   return c;
 }
 

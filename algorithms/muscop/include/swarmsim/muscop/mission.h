@@ -3,25 +3,23 @@
 // shifted by its formation offset (thesis §6.1).
 #pragma once
 
-#include <array>
 #include <string>
 #include <vector>
 
 #include "swarmsim/core/geodesy.h"
+#include "swarmsim/core/vec.h"
 
 namespace swarmsim::muscop {
 
-/// A point in local ENU metres from the scenario origin.
-using Enu = std::array<double, 3>;
-
 /// The user's mission: waypoints visited in order, the last one is where the swarm lands.
 struct Mission {
-  std::vector<Enu> waypoints_m;  ///< formation-centre waypoints, ENU [m]; z above the origin
+  std::vector<Vec3> waypoints_m;  ///< formation-centre waypoints, ENU [m]; z above the origin
 };
 
 /// A WGS84 waypoint in the scenario's ENU frame (swarmsim/core/geodesy.h: x, y on the
 /// ellipsoid, up = `alt_rel_m` above the origin).
-Enu WaypointEnu(const geodesy::LocalFrame& frame, double lat_deg, double lon_deg, double alt_rel_m);
+Vec3 WaypointEnu(const geodesy::LocalFrame& frame, double lat_deg, double lon_deg,
+                 double alt_rel_m);
 
 /// Parses a `QGC WPL 110` file's text: NAV_WAYPOINT (16) and TAKEOFF (22) items become
 /// waypoints (a take-off item with lat = lon = 0 is placed at the previous waypoint or, first,
@@ -32,7 +30,7 @@ Enu WaypointEnu(const geodesy::LocalFrame& frame, double lat_deg, double lon_deg
 Mission ParseQgcWpl(const std::string& text, const geodesy::LocalFrame& frame);
 
 /// One UAV's waypoints: every mission waypoint plus the UAV's formation offset `slot_m`
-/// (x, y added; z of the offset added too, normally 0).
-std::vector<Enu> OwnWaypoints(const Mission& mission, const Enu& slot_m);
+/// (ENU [m]; its z is added too, normally 0).
+std::vector<Vec3> OwnWaypoints(const Mission& mission, const Vec3& slot_m);
 
 }  // namespace swarmsim::muscop

@@ -27,49 +27,37 @@
 #include <array>
 #include <cstdint>
 #include <limits>
-#include <map>
-#include <memory>
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
-#include "muscop_messages.h"
 #include "swarmsim/agent/agent.h"
+#include "swarmsim/core/enum_table.h"
 #include "swarmsim/muscop/liveness.h"
 #include "swarmsim/muscop/mission.h"
-#include "terrain_flight.h"
+#include "swarmsim/muscop/muscop_messages.h"
+#include "swarmsim/muscop/muscop_params.h"
+#include "swarmsim/muscop/terrain_flight.h"
 
 namespace swarmsim::muscop {
 
-/// How the agents get their UAVs.
-enum class Start { kHandOver, kGround };
-
-/// Where the slaves land.
-enum class LandAt { kNearMaster, kOwnSlot };
-
-/// Parameters of the MUSCOP module (scenario `modules[i].params` of module `muscop`).
-struct MuscopParams {
-  int uav_count = 1;                             ///< swarm size
-  Mission mission;                               ///< the user's mission (formation centre)
-  double speed_mps = 10.0;                       ///< mission speed between waypoints [m/s]
-  std::int64_t beacon_period_ns = 200'000'000;   ///< broadcast period [ns] (thesis: 200 ms)
-  std::int64_t time_to_live_ns = 5'000'000'000;  ///< silence after which a UAV is dropped [ns]
-  double arrival_tolerance_m = 1.5;  ///< estimate this close to a waypoint = reached [m]
-  Start start = Start::kHandOver;    ///< hand-over from take-off, or ground start
-  std::int64_t discovery_timeout_ns =
-      20'000'000'000;                    ///< ground start: set up with whoever was heard [ns]
-  LandAt land_at = LandAt::kNearMaster;  ///< where the slaves land
-  double landing_scale = 0.2;        ///< near master: slaves land at this fraction of their offset
-  int reconfigure_at_waypoint = -1;  ///< hand the swarm to `reconfigure_module` when waypoint k+1
-                                     ///< is released (thesis §7.1; -1 = never)
-  std::string reconfigure_module =
-      "reconfig";  ///< module that reconfigures and hands the swarm back
-  /// Terrain following (thesis §7.2, docs/terrain.md): set = every leg is flown by
-  /// TerrainFlight and a waypoint's z is its height above the ground of `dem`.
-  std::optional<terrain::FollowParams> terrain_following;
-  std::shared_ptr<const world::DemGrid> dem;  ///< the map for terrain following (world.dem)
+/// Where a MUSCOP agent is in the protocol (its metrics' `stage`).
+enum class AgentStage {
+  kStart,          ///< "start": waiting for the hand-over (or the first state)
+  kDiscovery,      ///< "discovery": ground start, announcing the ground position
+  kSetup,          ///< "setup": Data / ReadyToFly exchange (§6.1)
+  kClimb,          ///< "climb": ground start, climbing to waypoint 0
+  kFly,            ///< "fly": flying to the current waypoint
+  kAtWaypoint,     ///< "at_waypoint": holding at a waypoint until the next is released
+  kToLanding,      ///< "to_landing": slave flying to its landing point near the master
+  kLanding,        ///< "landing": descending
+  kReconfiguring,  ///< "reconfiguring": handed to the reconfiguration module
+  kDone,           ///< "done": landed and disarmed
+  kOutOfMission,   ///< "out_of_mission": the aircraft failed (motor, battery, GNSS)
 };
+/// Names of AgentStage: "start", "discovery", ..., "out_of_mission".
+const EnumTable<AgentStage>& AgentStageNames();
 
 /// Fingerprint of a mission (FNV-1a over the waypoints at cm resolution).
 std::uint32_t MissionFingerprint(const Mission& mission);
@@ -83,23 +71,11 @@ class MuscopAgent : public agent::Agent {
   void Step(const agent::Tick& tick, agent::Actions& act) override;
   /// True once the UAV has landed and disarmed, or left the mission (failure).
   bool Done() const override { return stage_ == Stage::kDone || stage_ == Stage::kOutOfMission; }
-  /// Waits per waypoint, message counts, final master and alive list, times.
+  /// Stage, waits per waypoint, message counts, final master and alive list, times.
   nlohmann::json Metrics() const override;
 
  private:
-  enum class Stage {
-    kStart,
-    kDiscovery,
-    kSetup,
-    kClimb,
-    kFly,
-    kAtWaypoint,
-    kToLanding,
-    kLanding,
-    kReconfiguring,
-    kDone,
-    kOutOfMission
-  };
+  using Stage = AgentStage;
 
   static constexpr int kNoReport = std::numeric_limits<int>::min();  // reached_: no report yet
 
@@ -107,7 +83,7 @@ class MuscopAgent : public agent::Agent {
   void Discover(const agent::Tick& tick, agent::Actions& act);
   void Handle(const agent::Received& rx, const Message& m);
   void Setup(const agent::Tick& tick, agent::Actions& act);
-  void StartFlight(std::int64_t t_ns, agent::Actions& act);
+  void StartFlight(TimeNs t_ns, agent::Actions& act);
   void Fly(const agent::Tick& tick, agent::Actions& act);
   void AtWaypoint(const agent::Tick& tick, agent::Actions& act);
   void Leave(const agent::Tick& tick, agent::Actions& act);
@@ -115,38 +91,36 @@ class MuscopAgent : public agent::Agent {
   void Resume(const agent::Tick& tick, agent::Actions& act);
   void TakeCommands(const agent::Tick& tick, agent::Actions& act);
   void ReconfigureOnCommand(const agent::Tick& tick, agent::Actions& act);
-  void HandToReconfiguration(std::int64_t t_ns, int resume_waypoint, agent::Actions& act);
+  void HandToReconfiguration(TimeNs t_ns, int resume_waypoint, agent::Actions& act);
   bool IsMaster() const;
-  void Locate(std::int32_t uav, const std::array<double, 3>& position_m);  // into positions_m_
+  void Locate(std::int32_t uav, const Vec3& position_m);  // into positions_m_
   void Report(std::int32_t uav, int waypoint);  // raises reached_[uav] to waypoint (from 0)
   std::optional<Message> Current() const;
-  void Send(std::int64_t t_ns, const Message& m, agent::Actions& act);
+  void Send(TimeNs t_ns, const Message& m, agent::Actions& act);
   void Beacon(const agent::Tick& tick, agent::Actions& act);
-  void Command(std::int64_t t_ns, uav_command_t command, agent::Actions& act);
-  bool Reached(const agent::Tick& tick, const Enu& target) const;
-  void FlyTo(std::int64_t t_ns, const Enu& target,
-             agent::Actions& act);  // go-to, or terrain following
-  double AltitudeError(
-      const Enu& target) const;  // own z minus the target's, absolute or above ground
+  void Command(TimeNs t_ns, uav_command_t command, agent::Actions& act);
+  bool Reached(const agent::Tick& tick, const Vec3& target) const;
+  void FlyTo(TimeNs t_ns, const Vec3& target, agent::Actions& act);  // go-to or terrain following
+  double AltitudeError(const Vec3& target) const;  // own z minus the target's (or above ground)
 
   MuscopParams params_;
   std::uint32_t fingerprint_ = 0;
   std::int32_t id_ = 0;
   Stage stage_ = Stage::kStart;
-  std::int64_t t_start_ns_ = 0;
-  std::int64_t next_beacon_ns_ = 0;
-  std::int64_t command_ns_ = -1'000'000'000;  // when the last autopilot command was sent
-  std::array<double, 3> position_m_{};        // latest own estimate
+  TimeNs t_start_ns_ = 0;
+  TimeNs next_beacon_ns_ = 0;
+  TimeNs command_ns_ = -kNsPerS;    // when the last autopilot command was sent
+  Vec3 position_m_ = Vec3::Zero();  // latest own estimate
 
   // Formation and roles.
-  std::optional<agent::HandOver> pending_;  // hand-over received, not yet owned
-  Enu slot_m_{};                            // offset from the formation centre
-  std::vector<std::int32_t> candidates_;    // master candidates (setup order)
-  std::vector<Enu> waypoints_m_;            // own mission
-  std::optional<Liveness> live_;            // from the start of the flight
-  std::int32_t master_ = -1;                // current master, as this UAV sees it
-  std::vector<std::optional<std::array<double, 3>>> positions_m_;  // last reported, by UAV id
-  int positions_heard_ = 0;                                        // UAVs in positions_m_
+  std::optional<agent::HandOver> pending_;        // hand-over received, not yet owned
+  Vec3 slot_m_ = Vec3::Zero();                    // offset from the formation centre
+  std::vector<std::int32_t> candidates_;          // master candidates (setup order)
+  std::vector<Vec3> waypoints_m_;                 // own mission
+  std::optional<Liveness> live_;                  // from the start of the flight
+  std::int32_t master_ = -1;                      // current master, as this UAV sees it
+  std::vector<std::optional<Vec3>> positions_m_;  // last reported, by UAV id
+  int positions_heard_ = 0;                       // UAVs in positions_m_
 
   // Setup.
   bool data_heard_ = false, rtf_heard_ = false;
@@ -158,14 +132,14 @@ class MuscopAgent : public agent::Agent {
   int last_reached_ = -1;       // own last reached waypoint
   std::vector<int> reached_;    // last reported waypoint by UAV id (kNoReport: none)
   std::vector<double> wait_s_;  // per waypoint, -1 = not waited
-  std::int64_t arrived_ns_ = 0;
-  std::int64_t flight_start_ns_ = -1, land_ns_ = -1, landed_ns_ = -1;
-  Enu landing_target_m_{};
+  TimeNs arrived_ns_ = 0;
+  TimeNs flight_start_ns_ = -1, land_ns_ = -1, landed_ns_ = -1;
+  Vec3 landing_target_m_ = Vec3::Zero();
   std::vector<std::int32_t> dropped_;
   int master_changes_ = 0;
   std::string out_reason_;
-  bool reconfigured_ = false;       // handed to the reconfiguration module once
-  std::int64_t commanded_ns_ = -1;  // a "reconfigure" bus command pending since [ns]
+  bool reconfigured_ = false;  // handed to the reconfiguration module once
+  TimeNs commanded_ns_ = -1;   // a "reconfigure" bus command pending since [ns]
 
   std::optional<TerrainFlight> terrain_;  // set when terrain following is on
 

@@ -7,12 +7,14 @@
 // the sender's GNSS estimate (Hello: its ground position; others: now).
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
 #include <string_view>
 #include <vector>
+
+#include "swarmsim/core/enum_table.h"
+#include "swarmsim/core/vec.h"
 
 namespace swarmsim::muscop {
 
@@ -30,8 +32,8 @@ enum class MessageType : std::uint8_t {
 /// Number of message types (for per-type counters, index = type - 1).
 inline constexpr int kMessageTypes = 7;
 
-/// Lower-case name of `type` ("move_to_waypoint", ...).
-std::string_view MessageName(MessageType type);
+/// Names of MessageType: "hello", "data", ..., "move_to_waypoint" (the metrics' keys).
+const EnumTable<MessageType>& MessageTypeNames();
 
 /// One decoded message.
 struct Message {
@@ -39,7 +41,7 @@ struct Message {
   std::int32_t sender = 0;                 ///< sending UAV id
   std::int16_t waypoint = -1;              ///< waypoint index the message is about (-1 = none)
   std::uint32_t mission = 0;               ///< sender's mission fingerprint
-  std::array<float, 3> position_m{};       ///< sender's position estimate, ENU [m]
+  Eigen::Vector3f position_m = Eigen::Vector3f::Zero();  ///< sender's position estimate, ENU [m]
 };
 
 /// Encodes `message` for the radio.

@@ -10,7 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "swarmsim/agent/agent.h"
-#include "swarmsim/muscop/mission.h"
+#include "swarmsim/core/vec.h"
+#include "swarmsim/muscop/muscop_params.h"
 #include "swarmsim/terrain/follower.h"
 #include "swarmsim/world/dem.h"
 
@@ -19,13 +20,14 @@ namespace swarmsim::muscop {
 /// One UAV's terrain-following flight control.
 class TerrainFlight {
  public:
-  /// `dem` must not be null; it is shared by the agents of the process (read-only).
-  TerrainFlight(const terrain::FollowParams& params, std::shared_ptr<const world::DemGrid> dem);
+  /// `params.period_ns` paces the updates; `dem` must not be null; it is shared by the
+  /// agents of the process (read-only).
+  TerrainFlight(const TerrainFollowingParams& params, std::shared_ptr<const world::DemGrid> dem);
 
   /// Ground height under (x, y) on the map [m].
   double GroundM(double x_m, double y_m) const;
   /// Flies toward target (x, y ENU [m]) at target z [m] above the ground, from the next Step on.
-  void FlyTo(const Enu& target_m);
+  void FlyTo(const Vec3& target_m);
   /// Stops sending velocity commands (before a landing).
   void Stop() { active_ = false; }
   /// True between FlyTo and Stop.
@@ -44,10 +46,10 @@ class TerrainFlight {
   terrain::FollowParams params_;
   std::shared_ptr<const world::DemGrid> dem_;
   terrain::FollowState state_;
-  Enu target_m_{};
+  Vec3 target_m_ = Vec3::Zero();
   bool active_ = false;
-  std::int64_t next_update_ns_ = -1;
-  std::int64_t period_ns_;
+  TimeNs next_update_ns_ = -1;
+  TimeNs period_ns_;
   // Figures.
   std::int64_t samples_ = 0, within_5m_ = 0, stopped_updates_ = 0;
   double error_sum_m_ = 0, error_sq_sum_m2_ = 0, max_abs_error_m_ = 0;

@@ -11,12 +11,15 @@
 //   StageAck    stage u8                                  (slave: that stage's move finished)
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
 #include <string_view>
 #include <vector>
+
+#include "swarmsim/core/enum_table.h"
+#include "swarmsim/core/time.h"
+#include "swarmsim/core/vec.h"
 
 namespace swarmsim::reconfig {
 
@@ -29,22 +32,24 @@ inline constexpr int kMessageTypes = 5;
 /// Stage number of the Stage message that ends the reconfiguration.
 inline constexpr std::uint8_t kStageDone = 4;
 
-/// Lower-case name of `type` ("ready", "target", ...).
-std::string_view MessageName(MessageType type);
+/// Names of MessageType: "ready", "target", "target_ack", "stage", "stage_ack" (the
+/// metrics' keys).
+const EnumTable<MessageType>& MessageTypeNames();
 
 /// One decoded message; fields not carried by its type keep their defaults.
 struct Message {
-  MessageType type = MessageType::kReady;  ///< which message
-  std::int32_t sender = 0;                 ///< sending UAV id
-  std::array<double, 3> position_m{};      ///< Ready: sender's GNSS estimate, ENU [m]
-  std::int32_t uav = -1;                   ///< Target: the UAV the target is for
-  std::array<double, 2> target_m{};        ///< Target: slot position, ENU x, y [m]
-  double dz_m = 0;                        ///< Target: Move_XY altitude above the start altitude [m]
-  std::array<double, 2> slot_offset_m{};  ///< Target: slot offset from the new formation centre [m]
+  MessageType type = MessageType::kReady;              ///< which message
+  std::int32_t sender = 0;                             ///< sending UAV id
+  swarmsim::Vec3 position_m = swarmsim::Vec3::Zero();  ///< Ready: sender's GNSS estimate, ENU [m]
+  std::int32_t uav = -1;                               ///< Target: the UAV the target is for
+  swarmsim::Vec2 target_m = swarmsim::Vec2::Zero();    ///< Target: slot position, ENU x, y [m]
+  double dz_m = 0;  ///< Target: Move_XY altitude above the start altitude [m]
+  swarmsim::Vec2 slot_offset_m =
+      swarmsim::Vec2::Zero();  ///< Target: slot offset from the new formation centre [m]
   std::vector<std::int32_t>
-      candidates;             ///< Target: master candidates of the new formation, in order
-  std::uint8_t stage = 0;     ///< Stage, StageAck: 1..3 the stages, 4 done
-  std::int64_t leave_ns = 0;  ///< Stage 4: when every UAV leaves the module together [ns]
+      candidates;          ///< Target: master candidates of the new formation, in order
+  std::uint8_t stage = 0;  ///< Stage, StageAck: 1..3 the stages, 4 done
+  TimeNs leave_ns = 0;     ///< Stage 4: when every UAV leaves the module together [ns]
 };
 
 /// Encodes `message` for the radio.

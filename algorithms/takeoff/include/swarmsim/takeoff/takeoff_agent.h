@@ -24,29 +24,11 @@
 #include <vector>
 
 #include "swarmsim/agent/agent.h"
-#include "swarmsim/assignment/assignment.h"
-#include "swarmsim/formation/formation.h"
 #include "swarmsim/takeoff/plan.h"
-#include "takeoff_messages.h"
+#include "swarmsim/takeoff/takeoff_agent_params.h"
+#include "swarmsim/takeoff/takeoff_messages.h"
 
 namespace swarmsim::takeoff {
-
-/// Parameters of the take-off module (scenario `modules[i].params` of module `takeoff`).
-struct TakeoffAgentParams {
-  int uav_count = 1;               ///< swarm size
-  formation::FormationParams air;  ///< air formation; centre and count set by the master
-  int air_groups = 1;  ///< > 1: the centre slot alone, the rest in this many groups (§6.3)
-  double air_group_distance_m = 0.0;  ///< distance of each group from the centre slot [m]
-  assignment::Method assignment = assignment::Method::kKuhnMunkres;  ///< slot assignment
-  TakeoffParams plan;                ///< procedure, paths, detector, batching
-  double speed_mps = 5.0;            ///< go-to speed of the diagonal and final legs [m/s]
-  double arrival_tolerance_m = 1.5;  ///< estimate this close to a vertex = reached [m]
-  std::int64_t beacon_period_ns = 200'000'000;  ///< repetition period of every message [ns]
-  std::int64_t discovery_timeout_ns =
-      20'000'000'000;                              ///< plan with whoever was heard after this [ns]
-  std::int64_t done_broadcast_ns = 2'000'000'000;  ///< master repeats DONE this long [ns]
-  std::string next_module;                         ///< module the UAVs are handed to ("" = none)
-};
 
 /// One UAV's take-off agent.
 class TakeoffAgent : public agent::Agent {
@@ -68,15 +50,15 @@ class TakeoffAgent : public agent::Agent {
   void Fly(const agent::Tick& tick, agent::Actions& act);
   void Beacon(const agent::Tick& tick, agent::Actions& act);
   std::vector<Message> BeaconMessages() const;
-  bool Reached(const agent::OwnState& own, const Vec3& target) const;
+  bool Reached(const agent::OwnState& own, const Vec3& vertex) const;  // a path vertex
   bool StepComplete(int step) const;
 
   TakeoffAgentParams params_;
   std::int32_t id_ = 0;
   bool started_ = false;
-  std::int64_t t_start_ns_ = 0;
-  std::int64_t next_beacon_ns_ = 0;
-  Vec3 ground_ = Vec3::Zero();
+  TimeNs t_start_ns_ = 0;
+  TimeNs next_beacon_ns_ = 0;
+  Vec3 ground_{};                       // own ground position (the planners' point type)
   std::map<std::int32_t, Vec3> heard_;  // announced ground positions, by UAV id (self included)
   bool elected_ = false;
   bool master_ = false;
@@ -95,14 +77,14 @@ class TakeoffAgent : public agent::Agent {
   std::vector<Message> plan_messages_;
   std::vector<std::vector<std::int32_t>> step_members_;
   std::set<std::int32_t> acked_, at_sa1_, in_slot_;
-  std::int64_t go_ns_ = -1, complete_ns_ = -1;
+  TimeNs go_ns_ = -1, complete_ns_ = -1;
   nlohmann::json plan_metrics_ = nlohmann::json::object();
 
   // This UAV's flight.
   Stage stage_ = Stage::kGround;
   FlightPath path_{};
   bool at_sa1_reported_ = false;
-  std::int64_t in_slot_ns_ = -1;
+  TimeNs in_slot_ns_ = -1;
 };
 
 }  // namespace swarmsim::takeoff

@@ -8,11 +8,12 @@
 //   DONE     type, sender                                every UAV is in its slot
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
 #include <vector>
+
+#include "swarmsim/core/vec.h"
 
 namespace swarmsim::takeoff {
 
@@ -21,23 +22,23 @@ enum class MessageType : std::uint8_t { kHello = 1, kPlan, kPlanAck, kGo, kAtSa1
 
 /// What one UAV is told by the plan.
 struct PlanEntry {
-  std::int32_t uav = 0;               ///< UAV id
-  std::uint16_t rank = 0;             ///< place in the master-candidate order (0 = master)
-  std::uint16_t step = 0;             ///< take-off step it belongs to
-  std::array<double, 3> slot_m{};     ///< absolute slot position, ENU [m]
+  std::int32_t uav = 0;    ///< UAV id
+  std::uint16_t rank = 0;  ///< place in the master-candidate order (0 = master)
+  std::uint16_t step = 0;  ///< take-off step it belongs to
+  swarmsim::Vec3 slot_m = swarmsim::Vec3::Zero();  ///< absolute slot position, ENU [m]
 };
 
 /// One decoded message (fields beyond `type` and `sender` as the type needs).
 struct Message {
-  MessageType type = MessageType::kHello;  ///< which message
-  std::int32_t sender = 0;                 ///< sending UAV id
-  std::array<double, 3> ground_m{};        ///< HELLO: announced ground position [m]
-  std::uint16_t chunk = 0;                 ///< PLAN: chunk index
-  std::uint16_t chunks = 0;                ///< PLAN: chunk count
-  std::uint8_t release = 0;                ///< PLAN: 0 = when the previous step is in its slots, 1 = at SA1
-  std::uint16_t steps = 0;                 ///< PLAN: number of steps
-  std::vector<PlanEntry> entries;          ///< PLAN: entries of this chunk
-  std::uint16_t released_step = 0;         ///< GO: highest step allowed to fly
+  MessageType type = MessageType::kHello;            ///< which message
+  std::int32_t sender = 0;                           ///< sending UAV id
+  swarmsim::Vec3 ground_m = swarmsim::Vec3::Zero();  ///< HELLO: announced ground position [m]
+  std::uint16_t chunk = 0;                           ///< PLAN: chunk index
+  std::uint16_t chunks = 0;                          ///< PLAN: chunk count
+  std::uint8_t release = 0;        ///< PLAN: 0 = when the previous step is in its slots, 1 = at SA1
+  std::uint16_t steps = 0;         ///< PLAN: number of steps
+  std::vector<PlanEntry> entries;  ///< PLAN: entries of this chunk
+  std::uint16_t released_step = 0;  ///< GO: highest step allowed to fly
 };
 
 /// Plan entries per PLAN message (fits the 1472-byte maximum payload).

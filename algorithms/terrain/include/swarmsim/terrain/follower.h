@@ -5,8 +5,7 @@
 // vertical speed exceeds a share of its maximum.
 #pragma once
 
-#include <array>
-
+#include "swarmsim/core/vec.h"
 #include "swarmsim/world/dem.h"
 
 namespace swarmsim::terrain {
@@ -33,15 +32,14 @@ struct FollowState {
 struct FollowStep {
   double reference_m = 0.0;              // ground at the look-ahead point + wanted height [m]
   double error_m = 0.0;                  // e[t] = reference - altitude [m]
-  std::array<double, 3> velocity_mps{};  // ENU velocity set-point [m/s]
+  Vec3 velocity_mps = Vec3::Zero();       // ENU velocity set-point [m/s]
   bool horizontal_stopped = false;       // the |v_z| switch held the UAV
 };
 
 // One controller update for a UAV at `position_m` (ENU) flying toward
 // `target_xy_m` at `height_agl_m` above the ground of `dem`. Updates `state`.
 FollowStep FollowUpdate(const FollowParams& params, const world::DemGrid& dem,
-                        const std::array<double, 3>& position_m,
-                        const std::array<double, 2>& target_xy_m, double height_agl_m,
+                        const Vec3& position_m, const Vec2& target_xy_m, double height_agl_m,
                         FollowState& state);
 
 // The PD law alone (eq. 7.6 with the |v_z| limit): vertical speed [m/s] for
