@@ -12,6 +12,9 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 option(SWARMSIM_BUILD_TESTS "Build the unit and integration tests" ON)
 option(SWARMSIM_BUILD_PYTHON "Build the Python extension swarmsim.core when Python and pybind11 are found" ON)
 option(SWARMSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SWARMSIM_WERROR "Turn compiler warnings into errors in swarmsim's own targets" OFF)
+option(SWARMSIM_DEBUG_TWINS
+       "Also build Debug (-O0) twins of the programs the debug/release comparison test runs" OFF)
 
 # ccache, when installed, makes rebuilds after a branch switch cheap (never changes results).
 find_program(SWARMSIM_CCACHE ccache)
@@ -25,6 +28,9 @@ include(SwarmsimHelpers)
 
 if(SWARMSIM_BUILD_TESTS)
   enable_testing()
+endif()
+if(SWARMSIM_DEBUG_TWINS)
+  include(SwarmsimDebugTwins)
 endif()
 
 add_subdirectory(core)

@@ -49,14 +49,14 @@ bool Read(const char* path, std::vector<Vec3>& ground, std::vector<Vec3>& air) {
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: assignment_bench REPEATS INSTANCE.bin...\n");
+    std::fprintf(stderr, "usage: bench-assignment REPEATS INSTANCE.bin...\n");
     return 2;
   }
   const int repeats = std::max(1, std::atoi(argv[1]));
   for (int a = 2; a < argc; ++a) {
     std::vector<Vec3> ground, air;
     if (!Read(argv[a], ground, air)) {
-      std::fprintf(stderr, "assignment_bench: %s: cannot read instance\n", argv[a]);
+      std::fprintf(stderr, "bench-assignment: %s: cannot read instance\n", argv[a]);
       return 1;
     }
     const int n = static_cast<int>(ground.size());

@@ -2,7 +2,7 @@
 """Exact assignment: swarmsim's Jonker-Volgenant solver against
 scipy.optimize.linear_sum_assignment on the same instances, one table.
 
-usage: bench/assignment_vs_scipy.py [--bench build/bin/assignment_bench]
+usage: bench/assignment_vs_scipy.py [--bench build/bin/bench-assignment]
        [--sizes 100 500 1000 2000] [--repeats 3] [--seed 1]
 
 Instances (thesis setup, ch. 4-5): ground positions random with >= 10 m
@@ -65,7 +65,7 @@ def write_instance(path, ground, air):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--bench", default="build/bin/assignment_bench")
+    ap.add_argument("--bench", default="build/bin/bench-assignment")
     ap.add_argument("--sizes", type=int, nargs="+", default=[100, 500, 1000, 2000])
     ap.add_argument("--shapes", nargs="+", default=["matrix", "circle", "linear"])
     ap.add_argument("--repeats", type=int, default=3)

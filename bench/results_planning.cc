@@ -3,11 +3,11 @@
 // stdout; bench/results/plot_results.py turns them into docs/results/*.png.
 // Times are process CPU time (the machine is shared), ms.
 //
-// usage: results_planning assignment [n...]   Figs. 4.2–4.9: heuristic vs KMA
-//        results_planning irregular           Tables 4.1, 4.2: Figs. 4.10, 4.11
-//        results_planning granularity         Figs. 5.8, 5.9: CSTH, G = 1..10 m
-//        results_planning range               Fig. 5.10: CSTH+RSR, range 0..10 m
-//        results_planning variants [n...]     Figs. 5.11–5.16: CSTH variants, ED-CST
+// usage: bench-results-planning assignment [n...]   Figs. 4.2–4.9: heuristic vs KMA
+//        bench-results-planning irregular           Tables 4.1, 4.2: Figs. 4.10, 4.11
+//        bench-results-planning granularity         Figs. 5.8, 5.9: CSTH, G = 1..10 m
+//        bench-results-planning range               Fig. 5.10: CSTH+RSR, range 0..10 m
+//        bench-results-planning variants [n...]     Figs. 5.11–5.16: CSTH variants, ED-CST
 //
 // Setups (thesis §4.2, §5.2): ground random ≥ 10 m apart (chapter 4 does not
 // give its ground layout; the chapter-5 one is used), air formation 20 m apart
@@ -274,7 +274,7 @@ int main(int argc, char** argv) {
     Variants(Sizes(argc, argv, {25, 50, 75, 100, 150, 200}));
   } else {
     std::fprintf(stderr,
-                 "usage: results_planning assignment|irregular|granularity|range|variants "
+                 "usage: bench-results-planning assignment|irregular|granularity|range|variants "
                  "[n...]\n  (RESULTS_SEEDS=k: seeds 1..k, default 1)\n");
     return 2;
   }

@@ -2,10 +2,11 @@
 // library (docs/results-ch7.md, section "Reconfiguration"). Each mode prints one
 // CSV table on stdout; bench/results/plot_reconfig.py draws docs/results/*.png.
 //
-// usage: results_reconfig table7_1      Table 7.1: 9 UAVs linear -> mesh, 10 m, 3 sectors, A-D
-//        results_reconfig sectors       Fig. 7.3: minimum sectors, linear -> {matrix, mesh,
-//        circle}, N = 9..25 results_reconfig transitions   Fig. 7.4: minimum sectors, 15 UAVs,
-//        every transition
+// usage: bench-results-reconfig table7_1     Table 7.1: 9 UAVs linear -> mesh, 10 m, 3 sectors,
+//                                             A-D
+//        bench-results-reconfig sectors      Fig. 7.3: minimum sectors, linear -> {matrix, mesh,
+//                                             circle}, N = 9..25
+//        bench-results-reconfig transitions  Fig. 7.4: minimum sectors, 15 UAVs, every transition
 //
 // Setup: formations 10 m apart at 30 m, the new one centred on the start positions' centroid
 // (as the master places it), the start formation's
@@ -22,7 +23,8 @@
 
 #include "swarmsim/formation/formation.h"
 #include "swarmsim/formation/ground_layout.h"
-#include "swarmsim/geometry/random_stream.h"
+#include "swarmsim/core/random.h"
+#include "swarmsim/geometry/planning_streams.h"
 #include "swarmsim/reconfig/min_sectors.h"
 
 namespace {
@@ -57,20 +59,15 @@ std::vector<Vec3> Target(Shape shape, const std::vector<Vec3>& start) {
                                    .altitude_m = kAltitudeM});
 }
 
-// Standard normal draw (Box-Muller) from `rng`.
-double Normal(swarmsim::geometry::RandomStream& rng) {
-  const double u1 = 1.0 - rng.Uniform01(), u2 = rng.Uniform01();
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
-}
-
 // The start positions as the master sees them: truth plus seeded GNSS noise of σ `sigma_m`.
 std::vector<Vec3> Observed(const std::vector<Vec3>& truth, double sigma_m, std::uint64_t seed) {
   if (sigma_m == 0) return truth;
-  swarmsim::geometry::RandomStream rng(swarmsim::geometry::DeriveSeed(seed, 0x6e55));
+  swarmsim::RandomStream rng(seed, swarmsim::StreamComponent::kPlanning,
+                             swarmsim::geometry::PlanningPurpose::kInstances);
   std::vector<Vec3> out = truth;
   for (Vec3& p : out) {
-    p.x() += sigma_m * Normal(rng);
-    p.y() += sigma_m * Normal(rng);
+    p.x() += sigma_m * rng.Normal();
+    p.y() += sigma_m * rng.Normal();
   }
   return out;
 }
@@ -141,7 +138,7 @@ int main(int argc, char** argv) {
   } else if (mode == "transitions") {
     Transitions();
   } else {
-    std::fprintf(stderr, "usage: results_reconfig table7_1|sectors|transitions\n");
+    std::fprintf(stderr, "usage: bench-results-reconfig table7_1|sectors|transitions\n");
     return 2;
   }
   return 0;

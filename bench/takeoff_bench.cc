@@ -4,9 +4,9 @@
 // apart, safety 8 m, G = 2 m, range 8 m; slots at 30 m, SA1 10 m, SA2 10 m
 // below the slot). Prints Markdown tables.
 //
-// usage: takeoff_bench edcst [n...]      (default 200 1000 5000)
-//        takeoff_bench csth [n...]       (default 50 100 200)
-//        takeoff_bench batches [n...]    (default 200 1000)
+// usage: bench-takeoff edcst [n...]      (default 200 1000 5000)
+//        bench-takeoff csth [n...]       (default 50 100 200)
+//        bench-takeoff batches [n...]    (default 200 1000)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -165,7 +165,7 @@ int main(int argc, char** argv) {
   } else if (std::strcmp(mode, "batches") == 0) {
     Batches(Sizes(argc, argv, {200, 1000}));
   } else {
-    std::fprintf(stderr, "usage: takeoff_bench edcst|csth|batches [n...]\n");
+    std::fprintf(stderr, "usage: bench-takeoff edcst|csth|batches [n...]\n");
     return 2;
   }
   return 0;

@@ -11,7 +11,7 @@ swarmsim_add_library(cli
        swarmsim::heartbeat_descriptor swarmsim::landing_descriptor
        swarmsim::muscop_descriptor swarmsim::reconfig_descriptor swarmsim::takeoff_descriptor
        swarmsim::cosim)
-swarmsim_add_executable(swarmsim SOURCES src/main.cc DEPS swarmsim::cli CLI11::CLI11)
+swarmsim_add_program(swarmsim SOURCES src/main.cc DEPS swarmsim::cli CLI11::CLI11)
 
 foreach(t catalogue run_plan launcher run_outputs run_summary progress)
   swarmsim_add_test(cli_${t}_test SOURCES test/${t}_test.cc DEPS swarmsim::cli)

@@ -1,8 +1,16 @@
-# Helpers that give every component the same shape.
+# Helpers that give every component the same shape, one per kind of target.
+# Target names follow the folder (docs/development.md, "Target names"):
+#   libraries   swarmsim_<component>[_<part>], alias swarmsim::<component>[_<part>]
+#   programs    swarmsim-<x> (what users run; `swarmsim` itself)
+#   benchmarks  bench-<folder>[-<name>] (bench/<folder>/)
+#   tests       <component>_<file>_test (test/<file>_test.cc)
 
 # Compile options shared by every swarmsim target.
 function(swarmsim_target_options target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+  if(SWARMSIM_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
   if(SWARMSIM_SANITIZE)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
@@ -23,7 +31,8 @@ function(swarmsim_add_library name)
   swarmsim_target_options(swarmsim_${name})
 endfunction()
 
-# swarmsim_add_executable(<name> SOURCES ... [DEPS ...]): a program in build/bin.
+# swarmsim_add_executable(<name> SOURCES ... [DEPS ...]): an executable in build/bin
+# (the common part of programs and benchmarks).
 function(swarmsim_add_executable name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -31,8 +40,32 @@ function(swarmsim_add_executable name)
   swarmsim_target_options(${name})
 endfunction()
 
-# swarmsim_add_test(<name> SOURCES ... [DEPS ...]): a GoogleTest executable
-# registered with CTest test by test.
+# swarmsim_add_program(<name> SOURCES ... [DEPS ...]): a program users run, in
+# build/bin; <name> is `swarmsim` or `swarmsim-<x>`.
+function(swarmsim_add_program name)
+  if(NOT name STREQUAL "swarmsim" AND NOT name MATCHES "^swarmsim-[a-z0-9-]+$")
+    message(FATAL_ERROR "program ${name}: programs are named swarmsim-<x> (docs/development.md)")
+  endif()
+  swarmsim_add_executable(${name} ${ARGN})
+endfunction()
+
+# swarmsim_add_bench(<folder> [NAME <name>] SOURCES ... [DEPS ...]): a benchmark or
+# experiment program of bench/<folder>/, target bench-<folder>[-<name>] in build/bin.
+# Benchmarks are not tests: bench/run-all.sh runs them.
+function(swarmsim_add_bench folder)
+  cmake_parse_arguments(ARG "" "NAME" "SOURCES;DEPS" ${ARGN})
+  set(target bench-${folder})
+  if(ARG_NAME)
+    set(target ${target}-${ARG_NAME})
+  endif()
+  if(NOT target MATCHES "^bench-[a-z0-9-]+$")
+    message(FATAL_ERROR "benchmark ${target}: use lower-case words and dashes")
+  endif()
+  swarmsim_add_executable(${target} SOURCES ${ARG_SOURCES} DEPS ${ARG_DEPS})
+endfunction()
+
+# swarmsim_add_test(<name> SOURCES ... [DEPS ...]): a GoogleTest executable in
+# build/tests, registered with CTest test by test.
 function(swarmsim_add_test name)
   if(NOT SWARMSIM_BUILD_TESTS)
     return()

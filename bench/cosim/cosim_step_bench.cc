@@ -2,7 +2,7 @@
 // bus or LCM, against the number of participants and the payload each
 // publishes per step.
 //
-//   swarmsim-bench-cosim [--transport shm|lcm] [--participants N] [--payload-bytes B] [--steps S]
+//   bench-cosim [--transport shm|lcm] [--participants N] [--payload-bytes B] [--steps S]
 //                        [--cpu-affinity auto|none]
 //
 // The processes are placed as `swarmsim run` places them (cosim.cpu_affinity;

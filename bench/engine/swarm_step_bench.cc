@@ -1,7 +1,7 @@
 // Swarm step cost against N UAVs at 250 Hz with autopilots, wind, turbulence,
 // GNSS noise and collision/proximity checks on; prints the engine's real-time
 // factor (simulated seconds per wall second). Not a test. Usage:
-//   swarmsim_engine_bench [sim_seconds=10] [N ...]
+//   bench-engine [sim_seconds=10] [N ...]
 // Wall time is measured here only (the engine itself never reads a clock).
 #include <time.h>
 

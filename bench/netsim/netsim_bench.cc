@@ -1,4 +1,4 @@
-// netsim_bench: events per second and real-time factor of dcf_80211 against
+// bench-netsim: events per second and real-time factor of dcf_80211 against
 // the number of broadcasting nodes (every node 100 B at 5 Hz, nodes on a
 // square 20 m grid at 30 m altitude), with and without culling, with and
 // without buildings. Results go into docs/performance.md.

@@ -2,7 +2,7 @@
 
     .venv/bin/python bench/results/plot_reconfig.py [--csv docs/results] [--out docs/results]
 
-Reads the CSV tables of bench/results/run_reconfig.sh (results_reconfig and
+Reads the CSV tables of bench/results/run_reconfig.sh (bench-results-reconfig and
 bench/results/reconfig_cosim.py) and writes fig7_3.png .. fig7_6.png with
 matplotlib's Agg backend; prints Tables 7.1 and 7.2 as Markdown.
 """

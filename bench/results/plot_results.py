@@ -2,7 +2,7 @@
 
     .venv/bin/python bench/results/plot_results.py [--csv docs/results] [--sweep DIR] [--out docs/results]
 
-Reads the CSV tables written by bench/results/run.sh (results_planning) and,
+Reads the CSV tables written by bench/results/run.sh (bench-results-planning) and,
 if given, the table of the take-off sweep (`<DIR>/results.csv` of
 `swarmsim sweep scenarios/results/takeoff_sweep.yaml`), and writes one PNG per
 thesis figure (fig4_2.png, ...) with matplotlib's Agg backend.

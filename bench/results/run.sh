@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # The planning experiments of docs/results-takeoff.md: CSV tables into
-# docs/results/ (one results_planning mode each), then the plots.
+# docs/results/ (one bench-results-planning mode each), then the plots.
 #   bench/results/run.sh [mode...]      (default: all five)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 cd "$root"
-bin=build/bin/results_planning
+bin=build/bin/bench-results-planning
 out=docs/results
 mkdir -p "$out"
 modes=("$@")

@@ -1,7 +1,7 @@
 // The data of thesis Figs. 7.13/7.14 from a run: UAV 0's altitude against the
 // terrain under it (engine truth, sampled with the DEM library), its vertical speed,
 // and the error statistics on the truth, as CSV on stdout:
-//   results_terrain_profile RUN_DIR DEM.asc [WANTED_AGL_M=20] [EVERY_S=1]
+//   bench-terrain-profile RUN_DIR DEM.asc [WANTED_AGL_M=20] [EVERY_S=1]
 // Rows from leaving waypoint 0 to reaching the last waypoint; the summary goes to stderr.
 #include <cmath>
 #include <cstdio>
@@ -26,8 +26,7 @@ std::vector<double> Cells(const std::string& line) {
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr,
-                 "usage: results_terrain_profile RUN_DIR DEM.asc [WANTED_AGL_M] [EVERY_S]\n");
+    std::fprintf(stderr, "usage: bench-terrain-profile RUN_DIR DEM.asc [WANTED_AGL_M] [EVERY_S]\n");
     return 2;
   }
   const std::string run = argv[1];

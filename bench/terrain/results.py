@@ -129,7 +129,7 @@ def profile(terrain):
         sys.exit("profile: run `bench/terrain/results.py cost %s` first" % terrain)
     path = os.path.join(RESULTS, "terrain_profile_%s.csv" % terrain)
     with open(path, "w") as f:
-        subprocess.run([os.path.join(BIN, "results_terrain_profile"), out,
+        subprocess.run([os.path.join(BIN, "bench-terrain-profile"), out,
                         os.path.join(DEMS, TERRAINS[terrain] + ".asc")], stdout=f, check=True)
     print("->", os.path.relpath(path, ROOT))
 

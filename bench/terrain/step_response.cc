@@ -1,7 +1,9 @@
 // The thesis's PD tuning (§7.3.1, Figs. 7.11-7.12) on the engine, as CSV on stdout:
-//   results_terrain_step curves   # t_s and the rise [m] of a 10 m step for Fig. 7.11a
-//                                 # (Kp 0..2, Kd 0), Fig. 7.11b (Kp 1.5, Kd 0..1.9), Fig. 7.12
-//   results_terrain_step grid     # Kp, Kd 0..2 in 0.1 steps (441 runs): overshoot, rise, settling
+//   bench-terrain-step-response curves  # t_s and the rise [m] of a 10 m step for Fig. 7.11a
+//                                       # (Kp 0..2, Kd 0), Fig. 7.11b (Kp 1.5, Kd 0..1.9),
+//                                       # Fig. 7.12
+//   bench-terrain-step-response grid    # Kp, Kd 0..2 in 0.1 steps (441 runs): overshoot,
+//                                       # rise, settling
 #include "swarmsim/terrain/step_response.h"
 
 #include <cstdio>
@@ -58,7 +60,7 @@ int main(int argc, char** argv) {
   } else if (argc == 2 && std::strcmp(argv[1], "grid") == 0) {
     Grid();
   } else {
-    std::fprintf(stderr, "usage: results_terrain_step curves|grid\n");
+    std::fprintf(stderr, "usage: bench-terrain-step-response curves|grid\n");
     return 2;
   }
   return 0;

@@ -1,7 +1,7 @@
 // Rendering and detection cost per frame of the downward camera and the pad
 // detector (docs/performance.md, "camera and detection"). Not a test.
 //
-//   camera_bench [frames_per_altitude=40] [quad_decimate=1] [shadow=1] [markers=2]
+//   bench-vision [frames_per_altitude=40] [quad_decimate=1] [shadow=1] [markers=2]
 // For each altitude: the UAV hovers above a two-marker pad (markers=3: the
 // three-marker pad) (small tilt, yaw changing per frame) with the default
 // camera (640x480, 45 deg, noise, blur, exposure, shadow on); prints ms per
