@@ -21,3 +21,13 @@ target_compile_definitions(landing_cosim_test PRIVATE SWARMSIM_BIN_DIR="${CMAKE_
 add_dependencies(landing_cosim_test swarmsim swarmsim-engine swarmsim-netsim swarmsim-landing)
 # Cases shared by the C++ libraries and the Python bindings (tests/shared_cases/*.json).
 add_subdirectory(shared_cases)
+
+# Lints of the source tree, in `make test`: docs and comments describe the current system
+# (check_docs.py), components include only their own and lower layers (check_layers.py);
+# lint_selftest shows that each lint fails on a tree that breaks its rule.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME lint_docs COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/lint/check_docs.py
+                                ${CMAKE_SOURCE_DIR})
+add_test(NAME lint_layers COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/lint/check_layers.py
+                                  ${CMAKE_SOURCE_DIR})
+add_test(NAME lint_selftest COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/lint/test_lints.py)
