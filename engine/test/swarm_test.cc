@@ -1,5 +1,5 @@
 // Flight behaviour of the whole engine: hover, go-to, take-off, land, step
-// responses, ownership, collisions. Numbers are those of issue 3 and docs/engine.md.
+// responses, ownership, collisions. Numbers are those of docs/engine.md.
 #include "swarmsim/engine/swarm.h"
 
 #include <gtest/gtest.h>

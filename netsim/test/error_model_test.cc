@@ -30,8 +30,8 @@ TEST(ErrorModel, PerFallsWithSinrAndRisesWithRate) {
   EXPECT_GT(FramePacketErrorRate(PhyStandard::k80211a, m54, 136, Db(12)), 0.9);
 }
 
-// SINR at which the 136 B frame has 10 % PER (REFERENCE_FACTS: about 3.3 dB
-// for BPSK 1/2 and 6.3 dB for QPSK 1/2 in ns-3's NIST curves).
+// SINR at which the 136 B frame has 10 % PER (about 3.3 dB for BPSK 1/2 and
+// 6.3 dB for QPSK 1/2 in ns-3's NIST curves, src/wifi/model/nist-error-rate-model.cc).
 double SinrForTenPercentDb(const OfdmMode& mode) {
   double lo = -5, hi = 30;
   for (int i = 0; i < 60; ++i) {

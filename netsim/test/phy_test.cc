@@ -45,7 +45,7 @@ TEST(Phy, FrameDurationsMatchTheFormulaAtEveryRateAndSeveralSizes) {
 TEST(Phy, InterframeSpaces) {
   EXPECT_EQ(AifsNs(PhyStandard::k80211a, 2), 34'000);  // DIFS 11a
   EXPECT_EQ(AifsNs(PhyStandard::k80211p, 2), 58'000);  // DIFS 11p
-  EXPECT_EQ(EifsNs(PhyStandard::k80211a), 94'000);     // REFERENCE_FACTS
+  EXPECT_EQ(EifsNs(PhyStandard::k80211a), 94'000);     // SIFS + DIFS + ACK at 6 Mb/s
   EXPECT_EQ(EifsNs(PhyStandard::k80211p), 32'000 + 58'000 + 40'000 + 8'000 * 6);
 }
 

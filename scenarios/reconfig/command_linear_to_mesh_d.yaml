@@ -1,7 +1,7 @@
-# The reconfiguration of linear_to_mesh_d.yaml on a command from the bus (issue #8:
-# "a command on the bus"): the swarm takes off into the line and hovers there until a
-# Python module, the user's ground station, sends `reconfigure` at 55.5 s; the master
-# plans in the next step and the swarm becomes the compact mesh (approach D) and lands.
+# The reconfiguration of linear_to_mesh_d.yaml on a command from the bus: the swarm
+# takes off into the line and hovers there until a Python module, the user's ground
+# station, sends `reconfigure` at 55.5 s; the master plans in the next step and the
+# swarm becomes the compact mesh (approach D) and lands.
 name: reconfig_command_linear_to_mesh_d
 seed: 11
 duration_s: 400

@@ -1,4 +1,4 @@
-# A reconfiguration on command inside a mission (issue #8): 9 UAVs take off into a
+# A reconfiguration on command inside a mission (thesis §7.1): 9 UAVs take off into a
 # line 10 m apart at 30 m and fly a MUSCOP mission; a Python module (the user's ground
 # station) sends `reconfigure` to MUSCOP at 63.25 s, the moment the master releases
 # waypoint 2, so that the slaves, still holding at waypoint 1, have not yet heard the

@@ -1,4 +1,4 @@
-# The reconfiguration inside a mission (thesis §7.1, issue #8): 9 UAVs take off
+# The reconfiguration inside a mission (thesis §7.1): 9 UAVs take off
 # into a line 10 m apart at 30 m and hand themselves to MUSCOP; at waypoint 1
 # MUSCOP hands the swarm to the reconfiguration module (approach D: KMA slots,
 # 3 sectors, layers 5 m apart), which turns the line into a compact mesh and

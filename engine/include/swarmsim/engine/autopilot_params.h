@@ -11,7 +11,7 @@ namespace swarmsim::engine {
 struct AutopilotParams {
   double position_rate_hz =
       50.0;  // guidance + position/velocity loops (attitude/rate loops run every physics step)
-  double max_horizontal_speed_m_s = 15.0;  // ceiling for any commanded speed (issue 3)
+  double max_horizontal_speed_m_s = 15.0;  // ceiling for any commanded speed (thesis §7.2)
   double max_climb_rate_m_s = 2.5;         // WPNAV_SPEED_UP 250 cm/s
   double max_descent_rate_m_s = 1.5;       // WPNAV_SPEED_DN 150 cm/s
   double max_horizontal_accel_m_s2 = 2.5;  // WPNAV_ACCEL 250 cm/s^2

@@ -9,8 +9,8 @@ namespace swarmsim::engine {
 // its stationary std is exactly sigma; velocity errors are first-order GM.
 struct SensorParams {
   double update_rate_hz = 10.0;  // error samples per second; linearly interpolated between samples
-  double gnss_sigma_horizontal_m = 1.5;  // per horizontal axis (issue 3 default)
-  double gnss_sigma_vertical_m = 3.0;    // GNSS altitude error (issue 3 default)
+  double gnss_sigma_horizontal_m = 1.5;  // per horizontal axis (swarmsim default)
+  double gnss_sigma_vertical_m = 3.0;    // GNSS altitude error (swarmsim default)
   double gnss_time_constant_s =
       30.0;  // correlation time of GNSS error (estimate, typical 10..100 s)
   double smoothing_time_constant_s =

@@ -16,7 +16,7 @@ struct RotorParams {
 
 // Rigid body, rotors, motors, drag and power of one airframe. Defaults are the
 // Iris quadcopter of PX4 SITL (sitl_gazebo models/iris/iris.sdf, RotorS motor
-// model); issue 3 quotes them rounded (0.029, 0.029, 0.055; 8.55e-6).
+// model).
 struct VehicleParams {
   std::string name = "iris_quad_x";                  // preset name, for logs
   double mass_kg = 1.5;                              // total mass (Iris: 1.5)

@@ -1,6 +1,6 @@
 // Channel parameters (the model half of netsim's model/data split). Plain
 // structs with documented units and defaults; validated by Validate().
-// Sources of defaults: docs/netsim.md and ../shared/docs/REFERENCE_FACTS.md.
+// Sources of defaults: docs/netsim.md (ns-3 wifi model, IEEE 802.11-2016, the thesis, ArduSim).
 #pragma once
 
 #include <cstdint>

@@ -33,7 +33,7 @@ struct OfdmMode {
   CodeRate code_rate;        // coding rate
 };
 
-// Timing constants of a PHY standard (REFERENCE_FACTS.md, IEEE 802.11-2016 Table 17-21).
+// Timing constants of a PHY standard (IEEE 802.11-2016 Table 17-21).
 struct PhyTiming {
   TimeNs slot_ns;       // aSlotTime
   TimeNs sifs_ns;       // aSIFSTime
