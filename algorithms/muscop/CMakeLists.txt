@@ -17,3 +17,6 @@ swarmsim_add_executable(swarmsim-muscop SOURCES src/main.cc
                         DEPS swarmsim::muscop_agent swarmsim::module_main)
 swarmsim_add_test(muscop_agent_test SOURCES test/muscop_agent_test.cc
                   DEPS swarmsim::muscop_agent swarmsim::test_bed)
+# A QGC waypoint and a GeoJSON building at one latitude and longitude share their x, y.
+swarmsim_add_test(muscop_wgs84_inputs_test SOURCES test/wgs84_inputs_test.cc
+                  DEPS swarmsim::muscop_agent swarmsim::world)

@@ -7,24 +7,60 @@
 namespace swarmsim::geodesy {
 namespace {
 
-// An independent reference: WGS84 geodetic -> ECEF -> ENU by the textbook formulas
-// (e.g. Hofmann-Wellenhof et al., GNSS, §5.6), not through GeographicLib.
-Vec3 ReferenceEnu(const GeoPoint& o, const GeoPoint& p) {
+// An independent reference, not through GeographicLib: WGS84 geodetic -> ECEF in
+// closed form and ECEF -> ENU by the rotation to the origin's east, north, up (the
+// textbook formulas, e.g. Hofmann-Wellenhof et al., GNSS, §5.6; IOGP Guidance Note 7-2,
+// methods 9602 and 9837).
+Vec3 ReferenceEcef(const GeoPoint& g) {
   const double a = 6378137.0, f = 1 / 298.257223563, e2 = f * (2 - f);
-  const auto ecef = [&](const GeoPoint& g) {
-    const double lat = g.lat_deg * M_PI / 180, lon = g.lon_deg * M_PI / 180;
-    const double n = a / std::sqrt(1 - e2 * std::sin(lat) * std::sin(lat));
-    return Vec3((n + g.alt_m) * std::cos(lat) * std::cos(lon),
-                (n + g.alt_m) * std::cos(lat) * std::sin(lon),
-                (n * (1 - e2) + g.alt_m) * std::sin(lat));
-  };
-  const Vec3 d = ecef(p) - ecef(o);
+  const double lat = g.lat_deg * M_PI / 180, lon = g.lon_deg * M_PI / 180;
+  const double n = a / std::sqrt(1 - e2 * std::sin(lat) * std::sin(lat));
+  return Vec3((n + g.alt_m) * std::cos(lat) * std::cos(lon),
+              (n + g.alt_m) * std::cos(lat) * std::sin(lon),
+              (n * (1 - e2) + g.alt_m) * std::sin(lat));
+}
+
+Vec3 ReferenceEnu(const GeoPoint& o, const GeoPoint& p) {
+  const Vec3 d = ReferenceEcef(p) - ReferenceEcef(o);
   const double lat0 = o.lat_deg * M_PI / 180, lon0 = o.lon_deg * M_PI / 180;
   return Vec3(-std::sin(lon0) * d.x() + std::cos(lon0) * d.y(),
               -std::sin(lat0) * std::cos(lon0) * d.x() - std::sin(lat0) * std::sin(lon0) * d.y() +
                   std::cos(lat0) * d.z(),
               std::cos(lat0) * std::cos(lon0) * d.x() + std::cos(lat0) * std::sin(lon0) * d.y() +
                   std::sin(lat0) * d.z());
+}
+
+// The worked examples of IOGP Guidance Note 7-2 (Coordinate Conversions and
+// Transformations), methods 9602 (geographic/geocentric) and 9837 (geographic/topocentric)
+// on WGS84: the point 53°48'33.820"N 2°07'46.380"E, h = 73 m, and the topocentric origin
+// 55°N 5°E, h = 200 m.
+const GeoPoint kIogpPoint{53 + 48 / 60.0 + 33.820 / 3600, 2 + 7 / 60.0 + 46.380 / 3600, 73.0};
+const GeoPoint kIogpOrigin{55.0, 5.0, 200.0};
+
+TEST(Reference, ReproducesThePublishedGeocentricAndTopocentricExamples) {
+  // Published to the millimetre.
+  const Vec3 ecef = ReferenceEcef(kIogpPoint);
+  EXPECT_NEAR(ecef.x(), 3771793.968, 1e-3);
+  EXPECT_NEAR(ecef.y(), 140253.342, 1e-3);
+  EXPECT_NEAR(ecef.z(), 5124304.349, 1e-3);
+  const Vec3 enu = ReferenceEnu(kIogpOrigin, kIogpPoint);
+  EXPECT_NEAR(enu.x(), -189013.869, 1e-3);
+  EXPECT_NEAR(enu.y(), -128642.040, 1e-3);
+  EXPECT_NEAR(enu.z(), -4220.171, 1e-3);
+}
+
+TEST(LocalFrame, PlacesThePublishedExampleAtTheEnuOfItsFoot) {
+  // The flat world: x, y are the topocentric east and north of the point moved to the
+  // origin's height (the published E, N are of the point at its own 73 m: 4.5 m away,
+  // 230 km out, where the two normals differ by 2 deg); z is the height difference.
+  const LocalFrame frame(kIogpOrigin);
+  const Vec3 enu = frame.ToEnu(kIogpPoint);
+  const Vec3 foot =
+      ReferenceEnu(kIogpOrigin, {kIogpPoint.lat_deg, kIogpPoint.lon_deg, kIogpOrigin.alt_m});
+  EXPECT_NEAR(enu.x(), foot.x(), 1e-3);
+  EXPECT_NEAR(enu.y(), foot.y(), 1e-3);
+  EXPECT_DOUBLE_EQ(enu.z(), 73.0 - 200.0);
+  EXPECT_GT((enu.head<2>() - Vec2(-189013.869, -128642.040)).norm(), 4.0);
 }
 
 // A point `distance_m` from the origin along `bearing_deg` on the tangent plane's
