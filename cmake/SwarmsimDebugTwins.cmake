@@ -1,6 +1,7 @@
 # SWARMSIM_DEBUG_TWINS: the programs that the debug/release comparison runs
 # (tests/integration/debug_release_test.cc), built a second time as a Debug build
-# (-O0, assertions on, no sanitizers) into <build>/debug-twins/bin. The twins are a
+# (-O0, assertions on, no sanitizers, no debug info: the comparison needs none and it
+# keeps the twin build short) into <build>/debug-twins/bin. The twins are a
 # build of this same source tree with CMAKE_BUILD_TYPE=Debug and neither tests nor
 # Python, made inside this build by `cmake --build` (ExternalProject), so that one
 # `make test` can run the same scenarios through both and compare their outputs
@@ -28,6 +29,7 @@ ExternalProject_Add(swarmsim_debug_twins
   SOURCE_DIR ${CMAKE_SOURCE_DIR}
   BINARY_DIR ${SWARMSIM_DEBUG_TWIN_DIR}
   CMAKE_ARGS ${twin_args}
+  CMAKE_CACHE_ARGS "-DCMAKE_CXX_FLAGS_DEBUG:STRING=-O0 -g0" "-DCMAKE_C_FLAGS_DEBUG:STRING=-O0 -g0"
   BUILD_COMMAND ${twin_build}
   INSTALL_COMMAND ""
   BUILD_ALWAYS ON

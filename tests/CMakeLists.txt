@@ -19,6 +19,18 @@ swarmsim_add_test(landing_cosim_test
 target_compile_definitions(landing_cosim_test PRIVATE SWARMSIM_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
                                                       SWARMSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(landing_cosim_test swarmsim swarmsim-engine swarmsim-netsim swarmsim-landing)
+# Debug twins against this build, byte for byte (only with SWARMSIM_DEBUG_TWINS).
+if(SWARMSIM_DEBUG_TWINS)
+  swarmsim_add_test(integration_debug_release_test
+    SOURCES integration/run_helpers.cc integration/debug_release_test.cc
+    DEPS nlohmann_json::nlohmann_json)
+  target_compile_definitions(integration_debug_release_test PRIVATE
+    SWARMSIM_BIN_DIR="${CMAKE_BINARY_DIR}/bin" SWARMSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    SWARMSIM_DEBUG_BIN_DIR="${SWARMSIM_DEBUG_TWIN_DIR}/bin")
+  add_dependencies(integration_debug_release_test swarmsim_debug_twins
+                   ${SWARMSIM_DEBUG_TWIN_PROGRAMS})
+endif()
+
 # Cases shared by the C++ libraries and the Python bindings (tests/shared_cases/*.json).
 add_subdirectory(shared_cases)
 

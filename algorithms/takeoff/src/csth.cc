@@ -67,10 +67,10 @@ double BoxGap2(const Block& a, const Block& b) {
   return gx * gx + gy * gy + gz * gz;
 }
 
-// True if some sample in [lo, hi) is within √safety2 of (px, py, pz). A min
-// reduction over the whole block (no early exit inside) so that the loop
-// vectorises (this file is built with -ffinite-math-only -fno-signed-zeros;
-// all coordinates are finite).
+// True if some sample in [lo, hi) is within √safety2 of (px, py, pz): a min
+// reduction over the whole block, without an early exit inside. (GCC vectorises
+// it only under -ffinite-math-only -fno-signed-zeros, which this file is not
+// built with: they would let a build type change results.)
 bool AnyWithin(const Samples& s, std::size_t lo, std::size_t hi, double px, double py, double pz,
                double safety2) {
   const double* x = s.x.data();
