@@ -4,6 +4,8 @@
 #               bindings/python in .venv, inside a private network namespace)
 #   make baselines  re-record the stored protocol-timing baselines (tests/baselines/*.json)
 #               from fresh runs, on purpose, after a change that moves them
+# WERROR=ON|OFF  configure with SWARMSIM_WERROR (compiler warnings are errors; CI sets ON);
+#               unset: keep what the build folder has
 PRESET ?= release
 OUT ?= runs/quickstart
 BUILD_DIR = $(if $(filter debug,$(PRESET)),build-debug,build)
@@ -14,7 +16,7 @@ setup:
 	@scripts/setup-deps.sh
 
 build: setup
-	@cmake --preset $(PRESET) >/dev/null
+	@cmake --preset $(PRESET) $(if $(WERROR),-DSWARMSIM_WERROR=$(WERROR)) >/dev/null
 	@cmake --build --preset $(PRESET)
 
 run: build

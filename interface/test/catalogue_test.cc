@@ -40,7 +40,7 @@ const Catalogue& TestCatalogue() {
     echo.doc = "a test module";
     echo.params = EchoTable().schema();
     echo.commands.push_back(
-        {"ping", "answers", [](const YAML::Node& scenario, const YAML::Node& e) {
+        {"ping", "answers", [](const YAML::Node& /*scenario*/, const YAML::Node& e) {
            return e["params"]["partner"].as<std::string>().empty()
                       ? std::string("it has no partner")
                       : std::string();
