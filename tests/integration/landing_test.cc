@@ -102,7 +102,7 @@ TEST(LandingCosim, AdaptiveLandsOnThePadWithinElevenCentimetresAndStaticIsSlower
   EXPECT_GT(fixed.landing_time_s, adaptive_time);
 }
 
-// A vision strategy without a camera is refused at start, with the reason.
+// A vision strategy without a camera is refused by the scenario check, with the reason.
 TEST(LandingCosim, VisionWithoutACameraFailsWithTheReason) {
   const std::string out = FreshDir("landing_no_camera");
   std::string yaml = ReadFile(TestScenario("landing_short.yaml"));
@@ -110,7 +110,7 @@ TEST(LandingCosim, VisionWithoutACameraFailsWithTheReason) {
   std::ofstream(out + "/scenario.yaml") << yaml;
   const CommandResult r = Swarmsim("run " + out + "/scenario.yaml --quiet --out " + out + "/run");
   EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.output.find("swarmsim-landing: error: landing: strategy adaptive needs engine.camera.enabled: true"),
+  EXPECT_NE(r.output.find("modules[0].params.strategy: adaptive needs engine.camera.enabled: true"),
             std::string::npos)
       << r.output;
 }

@@ -1,7 +1,8 @@
 // Closed-loop harness shared by the landing agent tests: engine physics with
 // GNSS error and 3 m/s wind with turbulence, the camera rendering the truth
 // pose, the pad detector, and the landing agent commanding its UAV on its
-// estimate only (one process, no LCM). LANDING_TRACE=1 prints each command.
+// estimate only (one process, no LCM), for Algorithms 8.1 / 8.2 (the GPS baseline
+// is the module's: landing_module_test.cc). LANDING_TRACE=1 prints each command.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -19,6 +20,18 @@ namespace swarmsim::landing {
 namespace closed_loop {
 
 constexpr std::int64_t kStepNs = 10'000'000;  // 10 ms exchange step
+
+// The agent's VELOCITY or LAND command as the engine takes it (what the engine
+// participant does with a uav_command_t).
+inline engine::Command EngineCommand(const uav_command_t& c) {
+  engine::Command out;
+  out.type = c.kind == uav_command_t::LAND ? engine::CommandType::kLand
+                                           : engine::CommandType::kVelocity;
+  EXPECT_TRUE(c.kind == uav_command_t::LAND || c.kind == uav_command_t::VELOCITY);
+  out.id = static_cast<std::uint64_t>(c.command_id);
+  out.velocity_m_s = ToVec3(c.velocity_mps);
+  return out;
+}
 
 struct Outcome {
   double error_m = 1e9;            // truth horizontal distance to the landing point at disarm, m
@@ -50,8 +63,9 @@ inline Outcome RunLanding(Strategy strategy, std::uint64_t seed, double camera_r
   det_params.quad_decimate =
       start_z_m <= 10.0 ? 2.0 : 1.0;  // 2: full detection rate at <= 10 m, 4x faster
   PadDetector detector(det_params, pads);
-  LandingAgent agent(strategy, 0, 0.0, 0.0, 0.0);
-  const LandingParams params;
+  LandingAgent agent(strategy, 0, Vec3::Zero());
+  LandingParams params;
+  params.handover_below_m = 0.6;  // the two-marker pad's 18 cm marker leaves the view below it
   const std::int64_t period = camera::FramePeriodNs(cam);
   std::int64_t next_frame = 0;
   camera::Frame frame;
@@ -78,25 +92,24 @@ inline Outcome RunLanding(Strategy strategy, std::uint64_t seed, double camera_r
           truth.velocity_m_s.x(), truth.velocity_m_s.y(), truth.velocity_m_s.z(), e.position_m.x(),
           e.position_m.y(), e.position_m.z(), truth.landed);
     }
-    std::optional<engine::Command> cmd;
-    if (strategy == Strategy::kGpsOnly) {
-      cmd = agent.Step(params, swarm.Estimate(0), {});
-    } else if (t >= next_frame) {
+    std::optional<uav_command_t> cmd;
+    if (t >= next_frame) {
       next_frame += period;
       camera::RenderFrame(cam, scene, truth.position_m, truth.attitude, &cam_state, &frame);
-      cmd = agent.Step(params, swarm.Estimate(0),
+      const engine::UavState estimate = swarm.Estimate(0);
+      cmd = agent.Step(params, estimate.t_ns, estimate.position_m, estimate.attitude,
                        detector.Detect(frame.pixels.data(), frame.intrinsics));
     }
-    if (cmd && std::getenv("LANDING_TRACE") && strategy != Strategy::kGpsOnly) {
+    if (cmd && std::getenv("LANDING_TRACE")) {
       std::printf(
           "t %.2f truth (%.2f %.2f %.2f) est z %.2f phase %s ref %d cmd %d v (%.2f %.2f %.2f)\n",
           t * 1e-9, truth.position_m.x(), truth.position_m.y(), truth.position_m.z(),
-          swarm.Estimate(0).position_m.z(), PhaseName(agent.CurrentPhase()), agent.ReferenceTag(),
-          static_cast<int>(cmd->type), cmd->velocity_m_s.x(), cmd->velocity_m_s.y(),
-          cmd->velocity_m_s.z());
+          swarm.Estimate(0).position_m.z(), PhaseNames().Name(agent.CurrentPhase()).c_str(),
+          agent.ReferenceTag(), static_cast<int>(cmd->kind), cmd->velocity_mps[0],
+          cmd->velocity_mps[1], cmd->velocity_mps[2]);
     }
     if (cmd) {
-      const engine::CommandResult r = swarm.ApplyCommand("landing", 0, *cmd);
+      const engine::CommandResult r = swarm.ApplyCommand("landing", 0, EngineCommand(*cmd));
       EXPECT_TRUE(r.accepted) << r.message;
     }
   }
@@ -104,9 +117,7 @@ inline Outcome RunLanding(Strategy strategy, std::uint64_t seed, double camera_r
   std::printf(
       "%s seed %llu: landed %d, touchdown error %.3f m, error %.3f m, time %.1f s, frames %d, "
       "without %d, longest gap %d, switches %d, aborted %d\n",
-      strategy == Strategy::kGpsOnly  ? "gps"
-      : strategy == Strategy::kStatic ? "alg8.1"
-                                      : "alg8.2",
+      strategy == Strategy::kStatic ? "alg8.1" : "alg8.2",
       static_cast<unsigned long long>(seed), out.landed, out.touchdown_error_m, out.error_m,
       out.time_s, out.counters.frames, out.counters.frames_without, out.counters.longest_gap_frames,
       out.counters.marker_switches, out.counters.aborted);

@@ -1,4 +1,4 @@
-// The GPS-only baseline and Algorithm 8.2 in closed loop (closed_loop.h).
+// Algorithm 8.2 in closed loop (closed_loop.h).
 #include "closed_loop.h"
 
 namespace swarmsim::landing {
@@ -7,21 +7,13 @@ namespace {
 using closed_loop::Outcome;
 using closed_loop::RunLanding;
 
-TEST(LandingAgent, GpsOnlyLandsWithGnssSizedError) {
-  for (std::uint64_t seed : {1, 2, 3}) {
-    const Outcome o = RunLanding(Strategy::kGpsOnly, seed, 15.0, 120.0);
-    EXPECT_TRUE(o.landed);
-    EXPECT_LT(o.error_m, 8.0);  // GNSS error 1.5 m per axis (engine default), plus wind
-  }
-}
-
 // One seeded run from 8 m, camera at 5 Hz (test time); LANDING_SEED=<n> picks
 // another seed (seeds 1-6 measured 0.334, 0.110, 0.055, 0.132, 0.394, 0.286 m). Measured: handover
 // 6 cm from the landing point at 0.58 m, touchdown 0.33 m off: the GNSS
 // estimate drifts ~0.15 m/s during the blind final metre and the UAV slides
 // before the engine reports it landed. The thesis's 0.11 m is NOT reached yet
 // (docs/landing.md §8); this test pins what is: it lands on the pad board,
-// without abort, far better than the GPS-only runs (1.7-4.3 m).
+// without abort, far better than GPS-only landings with this GNSS error (1.7-4.3 m).
 TEST(LandingAgent, AdaptiveLandsOnThePad) {
   const Outcome o = RunLanding(
       Strategy::kAdaptive,
