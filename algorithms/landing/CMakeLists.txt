@@ -8,7 +8,7 @@ swarmsim_add_library(landing_descriptor
 # Pad detection and Algorithms 8.1 / 8.2 on the agent interface.
 swarmsim_add_library(landing
   SOURCES src/pad_detector.cc src/landing_agent.cc
-  DEPS swarmsim::landing_descriptor swarmsim::fiducial swarmsim::agent)
+  DEPS swarmsim::landing_descriptor swarmsim::fiducial swarmsim::camera_params swarmsim::agent)
 
 # The landing agents and their host (MakeHost), and the program.
 swarmsim_add_library(landing_agent
