@@ -134,5 +134,17 @@ TEST(LandingModule, RefusesAVisionStrategyWithoutTheCamera) {
             "true");
 }
 
+// Every problem at once, each on the line of its own key.
+TEST(LandingModule, ReportsEveryProblemOnItsOwnLine) {
+  EXPECT_EQ(RefusalOf("uavs: {count: 1}\n"
+                      "world:\n  pads: []\n"
+                      "modules:\n"
+                      "  - module: landing\n"
+                      "    params: {strategy: adaptive}\n"),
+            "test_bed.yaml:3: world.pads: is empty; the landing UAVs have nowhere to land\n"
+            "test_bed.yaml:6: modules[0].params.strategy: adaptive needs "
+            "engine.camera.enabled: true");
+}
+
 }  // namespace
 }  // namespace swarmsim::landing

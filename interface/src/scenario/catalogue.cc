@@ -20,7 +20,7 @@ YAML::Node WrittenAt(const YAML::Node& root, const std::string& key) {
     if (!name.empty()) {
       if (!at.IsMap() || !at[name]) return at;
       next = at[name];
-      at = next;
+      at.reset(next);  // rebind: `at = next` would overwrite the written node with its child
     }
     i = end;
     if (i < key.size() && key[i] == '[') {
@@ -28,7 +28,7 @@ YAML::Node WrittenAt(const YAML::Node& root, const std::string& key) {
       const std::size_t index = std::stoul(key.substr(i + 1, close - i - 1));
       if (!at.IsSequence() || index >= at.size()) return at;
       next = at[index];
-      at = next;
+      at.reset(next);
       i = close + 1;
     }
     if (i < key.size() && key[i] == '.') ++i;
