@@ -39,12 +39,11 @@ const Catalogue& TestCatalogue() {
     echo.program = "swarmsim-echo";
     echo.doc = "a test module";
     echo.params = EchoTable().schema();
-    echo.commands.push_back(
-        {"ping", "answers", [](const YAML::Node& scenario, const YAML::Node& e) {
-           return e["params"]["partner"].as<std::string>().empty()
-                      ? std::string("it has no partner")
-                      : std::string();
-         }});
+    echo.commands.push_back({"ping", "answers", [](const YAML::Node&, const YAML::Node& e) {
+                               return e["params"]["partner"].as<std::string>().empty()
+                                          ? std::string("it has no partner")
+                                          : std::string();
+                             }});
     echo.check = [](CheckContext& ctx, int i) {
       const std::string key = "modules[" + std::to_string(i) + "].params.gain";
       if (ctx.resolved()["modules"][i]["params"]["gain"].as<double>() > 5)
@@ -101,6 +100,19 @@ TEST(Catalogue, AcceptedCommandsFollowTheEntry) {
   EXPECT_TRUE(AcceptedCommands(*c.Module("echo"), s.resolved, s.module(0)).empty());
   EXPECT_EQ(AcceptedCommands(*c.Module("echo"), s.resolved, s.module(1)),
             std::vector<std::string>{"ping"});
+}
+
+TEST(Catalogue, CommandRefusalSaysWhyAModuleCannotTakeACommand) {
+  const Catalogue& c = TestCatalogue();
+  const Scenario s = c.LoadFromString(
+      "modules: [{module: echo, name: a}, {module: echo, name: b, params: {partner: a}}]",
+      "ok.yaml");
+  EXPECT_EQ(CommandRefusal(c, s.resolved, "b", "ping"), "");
+  EXPECT_EQ(CommandRefusal(c, s.resolved, "a", "ping"),
+            "module 'a' cannot take 'ping': it has no partner");
+  EXPECT_EQ(CommandRefusal(c, s.resolved, "c", "ping"),
+            "no module named 'c' in the scenario, modules: a, b");
+  EXPECT_EQ(CommandRefusal(c, s.resolved, "b", "pong"), "unknown command 'pong', allowed: ping");
 }
 
 TEST(Catalogue, JsonAndMarkdownDescribeEveryModule) {

@@ -1,6 +1,7 @@
 #include "swarmsim/agent/agent_host.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "swarmsim/camera_control_t.hpp"
 #include "swarmsim/interface/channels.h"
@@ -32,6 +33,11 @@ void Actions::Hand(TimeNs t_ns, HandOver hand_over) {
 }
 
 void Actions::Camera(TimeNs t_ns, bool on) { camera_switches_.emplace_back(t_ns, on); }
+
+void Actions::SendCommand(TimeNs t_ns, std::string module, std::string command,
+                          nlohmann::json params) {
+  sent_commands_.push_back({t_ns, std::move(module), std::move(command), std::move(params)});
+}
 
 AgentHost::AgentHost(std::string module, std::vector<std::unique_ptr<Agent>> agents, bool camera,
                      std::vector<std::string> bus_commands)
@@ -181,6 +187,22 @@ void AgentHost::Step(const cosim::Window& window, const cosim::Inputs& inputs, c
       control.uav = uav;
       control.on = on;
       out.Publish(channels::kCameraControl, t_ns, control);
+    }
+    for (auto& s : act.sent_commands_) {
+      if (refusal_) {
+        const std::string refused = refusal_(s.module, s.command);
+        if (!refused.empty()) throw std::invalid_argument("module_command: " + refused);
+      }
+      const TimeNs t_ns = std::clamp(s.t_ns, window.t_begin_ns, window.t_end_ns - 1);
+      swarm_command_t command;
+      command.module = s.module;
+      command.command = s.command;
+      command.params = s.params.dump();
+      out.Publish(channels::kSwarmCommand, t_ns, command);
+      events.events.push_back(sim_event_t{
+          t_ns, -1, "command_sent",
+          nlohmann::json{{"module", s.module}, {"command", s.command}, {"params", s.params}}
+              .dump()});
     }
   }
   if (!tx.packets.empty()) {

@@ -1,5 +1,6 @@
 // The agent host's handling of bus commands (SWARM_COMMAND), without processes: the
-// commands to its module reach every agent in the same tick; others are logged.
+// commands to its module reach every agent in the same tick; others are logged; the
+// commands its agents send are checked, published inside the window and logged.
 #include "swarmsim/agent/agent_host.h"
 
 #include <gtest/gtest.h>
@@ -101,6 +102,73 @@ TEST(AgentHost, BusCommandsToTheModuleReachEveryAgentInTheSameTickOthersAreLogge
   const auto rejected = nlohmann::json::parse(events.events[1].detail);
   EXPECT_EQ(rejected["reason"], "module 'muscop' takes no command 'dance'");
   EXPECT_EQ(rejected["allowed"], nlohmann::json::array({"reconfigure"}));
+}
+
+// Sends one command, 5 ns before its window starts.
+class Station : public Agent {
+ public:
+  explicit Station(std::string to) : to_(std::move(to)) {}
+  void Step(const Tick& tick, Actions& act) override {
+    act.SendCommand(tick.t_begin_ns - 5, to_, "reconfigure", {{"speed", 2}});
+  }
+  bool Done() const override { return true; }
+
+ private:
+  std::string to_;
+};
+
+std::vector<std::unique_ptr<Agent>> OneStation(const std::string& to) {
+  std::vector<std::unique_ptr<Agent>> agents;
+  agents.push_back(std::make_unique<Station>(to));
+  return agents;
+}
+
+TEST(AgentHost, SentCommandsArePublishedInsideTheWindowAndLogged) {
+  AgentHost host("station", OneStation("reconfig"));
+  RecordingTransport transport;
+  cosim::Outbox out(transport, "run", 6);
+  out.BeginStep(100);
+  host.Step({100, 1'000'000'000, 1'010'000'000, false}, cosim::Inputs(), out);
+  ASSERT_EQ(transport.sent.size(), 2u);
+  EXPECT_EQ(transport.sent[0].first, "SWARMSIM/run/SWARM_COMMAND");
+  EXPECT_EQ(transport.sent[1].first, "SWARMSIM/run/EVENTS");
+  swarm_command_t c;
+  ASSERT_GE(c.decode(transport.sent[0].second.data(), 0,
+                     static_cast<int>(transport.sent[0].second.size())),
+            0);
+  EXPECT_EQ(c.header.t_ns, 1'000'000'000);  // clamped into the window
+  EXPECT_EQ(c.module, "reconfig");
+  EXPECT_EQ(c.command, "reconfigure");
+  EXPECT_EQ(c.params, R"({"speed":2})");
+  sim_event_batch_t events;
+  ASSERT_GE(events.decode(transport.sent[1].second.data(), 0,
+                          static_cast<int>(transport.sent[1].second.size())),
+            0);
+  ASSERT_EQ(events.events.size(), 1u);
+  EXPECT_EQ(events.events[0].kind, "command_sent");
+  EXPECT_EQ(events.events[0].uav, -1);
+  EXPECT_EQ(events.events[0].t_ns, 1'000'000'000);
+  EXPECT_EQ(nlohmann::json::parse(events.events[0].detail),
+            (nlohmann::json{
+                {"module", "reconfig"}, {"command", "reconfigure"}, {"params", {{"speed", 2}}}}));
+}
+
+TEST(AgentHost, ARefusedCommandFailsTheStepWithTheReason) {
+  AgentHost host("station", OneStation("timed"));
+  host.CheckCommandsWith([](const std::string& module, const std::string& command) {
+    return module == "timed" ? "module '" + module + "' cannot take '" + command + "'"
+                             : std::string();
+  });
+  RecordingTransport transport;
+  cosim::Outbox out(transport, "run", 6);
+  out.BeginStep(0);
+  try {
+    host.Step({0, 0, 10'000'000, false}, cosim::Inputs(), out);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "module_command: module 'timed' cannot take 'reconfigure'");
+  }
+  EXPECT_TRUE(transport.sent.empty());
 }
 
 }  // namespace

@@ -16,6 +16,15 @@ void Outbox::BeginStep(std::int64_t step) {
 
 std::int32_t Outbox::NextSeq(std::string_view channel) { return counts_[std::string(channel)]++; }
 
+cosim_header_t Outbox::NextHeader(std::string_view channel, std::int64_t t_ns) {
+  cosim_header_t header;
+  header.t_ns = t_ns;
+  header.sender = sender_;
+  header.step = step_;
+  header.seq = NextSeq(channel);
+  return header;
+}
+
 void Outbox::Send(std::string channel, const cosim_header_t& header,
                   std::vector<std::uint8_t> bytes) {
   transport_.Publish(prefix_ + channel, bytes);

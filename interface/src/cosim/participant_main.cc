@@ -52,6 +52,7 @@ int ParticipantMain(int argc, char** argv, const std::string& program,
     }
     Participant participant(context.options, *transport);
     participant.Run(*model);
+    std::cerr << program << ": STOP after " << participant.steps_done() << " steps" << std::endl;
     return 0;
   } catch (const std::exception& e) {
     std::cerr << program << ": error: " << e.what() << std::endl;

@@ -52,6 +52,57 @@ std::vector<std::string> AcceptedCommands(const ModuleDescriptor& descriptor,
   return names;
 }
 
+namespace {
+
+std::string Joined(const std::vector<std::string>& names) {
+  std::string text;
+  for (const std::string& n : names) text += (text.empty() ? "" : ", ") + n;
+  return text;
+}
+
+}  // namespace
+
+std::string CommandRefusal(const Catalogue& catalogue, const YAML::Node& scenario,
+                           const std::string& module, const std::string& command) {
+  std::set<std::string> known;
+  std::vector<std::string> takers;  // module kinds that take `command`
+  for (const ModuleDescriptor& d : catalogue.modules()) {
+    for (const CommandSpec& c : d.commands) {
+      known.insert(c.name);
+      if (c.name == command) takers.push_back(d.name);
+    }
+  }
+  if (known.count(command) == 0) {
+    return "unknown command '" + command +
+           "', allowed: " + Joined(std::vector<std::string>(known.begin(), known.end()));
+  }
+  std::vector<std::string> names;
+  YAML::Node entry;
+  for (const YAML::Node& m : scenario["modules"]) {
+    const std::string kind = m["module"].as<std::string>();
+    names.push_back(m["name"] ? m["name"].as<std::string>() : kind);
+    if (names.back() == module && !entry) entry = m;
+  }
+  if (!entry) {
+    return "no module named '" + module + "' in the scenario, modules: " + Joined(names);
+  }
+  const std::string kind = entry["module"].as<std::string>();
+  const std::string cannot = "module '" + module + "' cannot take '" + command + "': ";
+  const ModuleDescriptor* d = catalogue.Module(kind);
+  const CommandSpec* spec = nullptr;
+  if (d != nullptr) {
+    for (const CommandSpec& c : d->commands) {
+      if (c.name == command) spec = &c;
+    }
+  }
+  if (spec == nullptr) {
+    return cannot + "module: " + kind + " takes no '" + command +
+           "'; modules that do: " + Joined(takers);
+  }
+  const std::string reason = spec->refusal ? spec->refusal(scenario, entry) : "";
+  return reason.empty() ? "" : cannot + reason;
+}
+
 Catalogue& Catalogue::AddKeys(std::shared_ptr<const params::Schema> schema) {
   for (const params::Field& f : schema->fields()) root_.Add(f);
   Rebuild();

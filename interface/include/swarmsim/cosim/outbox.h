@@ -27,13 +27,21 @@ class Outbox {
   /// named `header`) on short channel `channel`, stamped with sim time `t_ns`.
   template <class T>
   void Publish(std::string_view channel, std::int64_t t_ns, T& message) {
-    message.header.t_ns = t_ns;
-    message.header.sender = sender_;
-    message.header.step = step_;
-    message.header.seq = NextSeq(channel);
+    message.header = NextHeader(channel, t_ns);
     std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
     message.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
     Send(std::string(channel), message.header, std::move(bytes));
+  }
+
+  /// The envelope of the next message on short channel `channel`, stamped with sim time
+  /// `t_ns` (takes the channel's next sequence number). For messages encoded elsewhere
+  /// (the Python package): encode with this header, then PublishEncoded().
+  cosim_header_t NextHeader(std::string_view channel, std::int64_t t_ns);
+
+  /// Publishes `bytes`, an LCM data message encoded with `header` from NextHeader().
+  void PublishEncoded(std::string_view channel, const cosim_header_t& header,
+                      std::vector<std::uint8_t> bytes) {
+    Send(std::string(channel), header, std::move(bytes));
   }
 
   /// Messages published on each channel during the current step.

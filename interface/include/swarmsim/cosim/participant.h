@@ -71,6 +71,9 @@ class Participant {
   /// Runs until the coordinator says STOP. Throws ParticipantError.
   void Run(Model& model);
 
+  /// Steps answered with READY so far.
+  std::int64_t steps_done() const { return completed_ + 1; }
+
  private:
   void OnMessage(std::string_view channel, std::span<const std::uint8_t> data);
   void GatherInputs(const cosim_step_t& step);

@@ -111,4 +111,11 @@ class Catalogue {
   params::Schema full_;  // root_ + the modules list, rebuilt by every Add...
 };
 
+/// Why the module named `module` (its `name:`) of the resolved scenario `scenario` cannot
+/// take bus command `command`, from the modules' descriptors in `catalogue`: the command
+/// is unknown, no module has that name, its kind takes no such command, or its entry is
+/// configured not to (CommandSpec::refusal). "" when it can.
+std::string CommandRefusal(const Catalogue& catalogue, const YAML::Node& scenario,
+                           const std::string& module, const std::string& command);
+
 }  // namespace swarmsim::scenario

@@ -68,6 +68,11 @@ class Actions {
   void Hand(TimeNs t_ns, HandOver hand_over);
   /// Switches the UAV's downward camera on or off at `t_ns` (engine.camera.trigger on_request).
   void Camera(TimeNs t_ns, bool on);
+  /// Sends bus command `command` with `params` (a JSON object) to the module named `module`
+  /// at `t_ns` (clamped into the window): every agent of that module gets it one step later.
+  /// The host logs it as a `command_sent` event.
+  void SendCommand(TimeNs t_ns, std::string module, std::string command,
+                   nlohmann::json params = nlohmann::json::object());
 
  private:
   friend class AgentHost;
@@ -86,6 +91,13 @@ class Actions {
   std::vector<LoggedEvent> events_;
   std::vector<std::pair<TimeNs, HandOver>> hand_overs_;
   std::vector<std::pair<TimeNs, bool>> camera_switches_;
+  struct SentCommand {
+    TimeNs t_ns;
+    std::string module;
+    std::string command;
+    nlohmann::json params;
+  };
+  std::vector<SentCommand> sent_commands_;
 };
 
 /// The window an agent advances through, and its inputs.

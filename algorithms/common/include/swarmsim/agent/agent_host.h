@@ -7,6 +7,7 @@
 #pragma once
 
 #include <algorithm>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -43,6 +44,14 @@ class AgentHost : public cosim::Model {
   /// {"agents": [per-agent metrics...]} plus what the module adds in Summarise().
   nlohmann::json Metrics() const override;
 
+  /// Why module `module` (a scenario name) cannot take bus command `command`; "" if it can.
+  using CommandRefusal =
+      std::function<std::string(const std::string& module, const std::string& command)>;
+  /// Checks every command the agents send (Actions::SendCommand) with `refusal`; a refused
+  /// command makes Step() throw std::invalid_argument("module_command: <refusal>").
+  /// Null (the default): commands are sent unchecked.
+  void CheckCommandsWith(CommandRefusal refusal) { refusal_ = std::move(refusal); }
+
  protected:
   /// Module-wide metrics computed from the agents' metrics (default: none).
   virtual void Summarise(nlohmann::json& metrics) const { (void)metrics; }
@@ -60,6 +69,7 @@ class AgentHost : public cosim::Model {
   std::vector<std::vector<HandOver>> handed_;
   std::vector<std::vector<camera_frame_t>> frames_;
   std::vector<std::string> bus_commands_;  // SWARM_COMMAND commands passed on to the agents
+  CommandRefusal refusal_;                 // checks the commands the agents send; null: none
 };
 
 }  // namespace swarmsim::agent
