@@ -7,7 +7,6 @@
 #include <stdexcept>
 
 #include "swarmsim/cli/catalogue.h"
-#include "swarmsim/cli/python_module.h"
 #include "swarmsim/interface/channels.h"
 
 namespace swarmsim::cli {
@@ -101,35 +100,21 @@ int LcmPort(const PlanEnvironment& environment) {
   return environment.free_udp_port();
 }
 
-// `cosim.transport`: shm and lcm as asked; auto is shm unless a Python module takes part
-// (the Python package speaks LCM only).
-BusPlan BusOf(const scenario::Scenario& s, TransportKind transport, bool from_option,
-              const std::string& run_id, const PlanEnvironment& environment) {
+// `cosim.transport`: shm and lcm as asked; auto is shm, since every participant of a run
+// (Python modules included) is started on this host.
+BusPlan BusOf(TransportKind transport, bool from_option, const std::string& run_id,
+              const PlanEnvironment& environment) {
   const std::string asked = (from_option ? "--transport " : "cosim.transport: ") +
                             scenario::TransportKindNames().Name(transport);
-  std::string python;  // the first module: python, "" if none
-  const YAML::Node modules = s.resolved["modules"];
-  for (std::size_t i = 0; i < modules.size() && python.empty(); ++i) {
-    if (modules[i]["module"].as<std::string>() == PythonModuleDescriptor().name) {
-      python = "modules[" + std::to_string(i) + "] (" + modules[i]["name"].as<std::string>() + ")";
-    }
-  }
-  if (transport == TransportKind::kShm && !python.empty()) {
-    throw std::runtime_error(s.path +
-                             ": cosim.transport: shm cannot carry a `module: python` participant "
-                             "(the Python package speaks LCM); use auto or lcm");
-  }
   BusPlan bus;
-  if (transport == TransportKind::kShm || (transport == TransportKind::kAuto && python.empty())) {
-    bus.kind = Bus::kShm;
-    bus.address = "swarmsim-" + run_id;
-    bus.reason = transport == TransportKind::kShm ? asked : asked + ", and no module: python";
-  } else {
+  if (transport == TransportKind::kLcm) {
     bus.kind = Bus::kLcm;
     bus.address = kLcmGroup + std::to_string(LcmPort(environment)) + "?ttl=0";
-    bus.reason = transport == TransportKind::kLcm
-                     ? asked
-                     : asked + ", and " + python + " is a module: python, which speaks LCM only";
+    bus.reason = asked;
+  } else {
+    bus.kind = Bus::kShm;
+    bus.address = "swarmsim-" + run_id;
+    bus.reason = transport == TransportKind::kShm ? asked : asked + ", one host";
   }
   return bus;
 }
@@ -203,8 +188,7 @@ RunPlan PlanRun(const scenario::Scenario& validated, const RunOptions& options,
   plan.progress = !options.quiet;
   plan.files = FilesOf(OutputDir(options), plan.outputs.lcm_log);
   plan.participants = ParticipantsOf(plan.scenario, environment, plan.files);
-  plan.bus = BusOf(plan.scenario, plan.cosim.transport, options.transport.has_value(), plan.run_id,
-                   environment);
+  plan.bus = BusOf(plan.cosim.transport, options.transport.has_value(), plan.run_id, environment);
   for (ParticipantPlan& p : plan.participants) AddParticipantFlags(plan, p);
   plan.coordinator = CoordinatorOf(plan, options.realtime_factor);
   return plan;

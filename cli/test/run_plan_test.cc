@@ -88,7 +88,7 @@ TEST(RunPlan, EveryParticipantGetsTheBusTheRunAndItsPlace) {
   options.bus_loss = 0.05;
   const RunPlan plan = PlanRun(Load(std::string("cosim: {timeout_s: 30}\n") + kHeartbeatAndPython),
                                options, host.Environment());
-  const Args common{"--lcm-url", "udpm://239.255.76.67:41234?ttl=0", "--run-id", "0badcafe"};
+  const Args common{"--shm-bus", "swarmsim-0badcafe", "--run-id", "0badcafe"};
   auto expected = [&](std::initializer_list<std::string> lead, const std::string& id,
                       const std::string& name, Args tail) {
     Args args(lead);
@@ -118,26 +118,29 @@ TEST(RunPlan, TheCoordinatorTimeoutIsAtLeastTenSeconds) {
   EXPECT_EQ(args.at(args.size() - 2), "--coordinator-timeout");
 }
 
-TEST(RunPlan, SharedMemoryUnlessAPythonModuleTakesPart) {
+TEST(RunPlan, SharedMemoryUnlessLcmIsAsked) {
   FakeHost host;
   const RunPlan plan =
       PlanRun(Load("modules:\n  - module: heartbeat\n"), Options(), host.Environment());
   EXPECT_EQ(plan.bus.kind, Bus::kShm);
   EXPECT_EQ(plan.bus.address, "swarmsim-0badcafe");
   EXPECT_EQ(plan.bus.Uri(), "shm://swarmsim-0badcafe");
-  EXPECT_EQ(plan.bus.reason, "cosim.transport: auto, and no module: python");
+  EXPECT_EQ(plan.bus.reason, "cosim.transport: auto, one host");
   EXPECT_EQ(plan.participants[0].process.args[0], "--shm-bus");
   EXPECT_EQ(plan.participants[0].process.args[1], "swarmsim-0badcafe");
   EXPECT_EQ(host.port_requests, 0);
 
+  // A Python module is a participant like any other: it joins the shared-memory bus.
   host.variables["SWARMSIM_PYTHON"] = "/usr/bin/python3";
   const RunPlan python = PlanRun(Load(kHeartbeatAndPython), Options(), host.Environment());
-  EXPECT_EQ(python.bus.kind, Bus::kLcm);
-  EXPECT_EQ(python.bus.Uri(), "udpm://239.255.76.67:41234?ttl=0");
-  EXPECT_EQ(python.bus.reason,
-            "cosim.transport: auto, and modules[1] (station) is a module: python, which speaks "
-            "LCM only");
-  EXPECT_EQ(host.port_requests, 1);
+  EXPECT_EQ(python.bus.kind, Bus::kShm);
+  EXPECT_EQ(python.bus.reason, "cosim.transport: auto, one host");
+  EXPECT_EQ(python.participants[3].process.args[3], "--shm-bus");
+  EXPECT_EQ(host.port_requests, 0);
+  const RunPlan shm = PlanRun(Load(std::string("cosim: {transport: shm}\n") + kHeartbeatAndPython),
+                              Options(), host.Environment());
+  EXPECT_EQ(shm.bus.kind, Bus::kShm);
+  EXPECT_EQ(shm.bus.reason, "cosim.transport: shm");
 }
 
 TEST(RunPlan, TheCommandLineChoosesTheBusOverTheScenario) {
@@ -152,18 +155,16 @@ TEST(RunPlan, TheCommandLineChoosesTheBusOverTheScenario) {
   EXPECT_EQ(shm.bus.reason, "cosim.transport: shm");
 }
 
-TEST(RunPlan, SharedMemoryCannotCarryAPythonModule) {
+TEST(RunPlan, LcmCarriesAPythonModuleWhenAsked) {
   FakeHost host;
   host.variables["SWARMSIM_PYTHON"] = "/usr/bin/python3";
-  const char* kRefusal =
-      "/scenarios/flight.yaml: cosim.transport: shm cannot carry a `module: python` participant "
-      "(the Python package speaks LCM); use auto or lcm";
-  EXPECT_EQ(PlanError(Load(std::string("cosim: {transport: shm}\n") + kHeartbeatAndPython),
-                      Options(), host),
-            kRefusal);
   RunOptions options = Options();
-  options.transport = scenario::TransportKind::kShm;
-  EXPECT_EQ(PlanError(Load(kHeartbeatAndPython), options, host), kRefusal);
+  options.transport = scenario::TransportKind::kLcm;
+  const RunPlan plan = PlanRun(Load(kHeartbeatAndPython), options, host.Environment());
+  EXPECT_EQ(plan.bus.kind, Bus::kLcm);
+  EXPECT_EQ(plan.bus.Uri(), "udpm://239.255.76.67:41234?ttl=0");
+  EXPECT_EQ(plan.participants[3].process.args[3], "--lcm-url");
+  EXPECT_EQ(host.port_requests, 1);
 }
 
 TEST(RunPlan, APythonModuleNeedsAnInterpreter) {

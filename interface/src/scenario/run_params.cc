@@ -53,7 +53,7 @@ const params::Table<CosimParams>& CosimTable() {
                 "end the run early once every algorithm module is done")
           .Choice("transport", &C::transport, TransportKindNames(),
                   "bus between the processes: shared memory (this host), LCM over UDP multicast, "
-                  "or auto = shm unless a Python module takes part (Python participants speak LCM)")
+                  "or auto = shm (every participant runs on this host)")
           .Choice("cpu_affinity", &C::cpu_affinity, CpuAffinityNames(),
                   "auto = pin the coordinator and the participants to the CPUs the run may use, "
                   "balanced by their measured work per step, once the steps hold real work (wall "

@@ -60,7 +60,7 @@ enum class Bus { kShm, kLcm };
 /// The bus of a run.
 struct BusPlan {
   Bus kind = Bus::kShm;  ///< shared memory or LCM
-  std::string reason;    ///< why, e.g. "cosim.transport: auto, and no module: python"
+  std::string reason;    ///< why, e.g. "cosim.transport: auto, one host"
   std::string address;   ///< shm: the segment name "swarmsim-<run id>"; lcm: the URL
   /// The bus as run.json names it: "shm://<segment>" or the LCM URL.
   std::string Uri() const { return kind == Bus::kShm ? "shm://" + address : address; }
