@@ -23,9 +23,13 @@ endif()
 
 pybind11_add_module(swarmsim_python_core MODULE
   core/module.cc core/arrays.cc core/formation_bindings.cc core/assignment_bindings.cc
-  core/takeoff_bindings.cc core/netsim_bindings.cc core/terrain_bindings.cc)
+  core/takeoff_bindings.cc core/netsim_bindings.cc core/terrain_bindings.cc
+  core/random_bindings.cc core/python_calls.cc core/participant_bindings.cc core/agent_bindings.cc)
+# swarmsim::cli for the scenario catalogue (which module takes which bus command),
+# swarmsim::agent and swarmsim::participant_main for running a Python module as a participant.
 target_link_libraries(swarmsim_python_core PRIVATE
-  swarmsim::formation swarmsim::assignment swarmsim::takeoff swarmsim::netsim swarmsim::world)
+  swarmsim::formation swarmsim::assignment swarmsim::takeoff swarmsim::netsim swarmsim::world
+  swarmsim::cli swarmsim::agent swarmsim::participant_main)
 set_target_properties(swarmsim_python_core PROPERTIES
   OUTPUT_NAME core
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/src/swarmsim)

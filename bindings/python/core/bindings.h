@@ -5,6 +5,8 @@
 
 namespace swarmsim::python {
 
+namespace py = pybind11;
+
 // swarmsim.core.formation: air formations and ground layouts (algorithms/formation).
 void BindFormation(pybind11::module_& m);
 
@@ -19,5 +21,15 @@ void BindNetsim(pybind11::module_& m);
 
 // swarmsim.core.terrain: DEM grids, ESRI ASCII I/O, height sampling (dem/).
 void BindTerrain(pybind11::module_& m);
+
+// swarmsim.core.random: the random-stream family (core/random.h).
+void BindRandom(pybind11::module_& m);
+
+// swarmsim.core.cosim: a Python program as a co-simulation participant (interface/cosim).
+void BindCosim(pybind11::module_& m);
+
+// swarmsim.core.agent: Python agents hosted by the C++ agent host (algorithms/common);
+// needs BindCosim first.
+void BindAgent(pybind11::module_& m);
 
 }  // namespace swarmsim::python

@@ -9,6 +9,8 @@ import pytest
 
 from conftest import ROOT
 from swarmsim.core import assignment, formation, netsim, takeoff, terrain
+from swarmsim.core.random import RandomStream, StreamComponent
+from swarmsim.module import Context
 
 CASES = ROOT / "tests" / "shared_cases"
 
@@ -30,6 +32,7 @@ ASSIGNMENT = load("assignment.json")
 CONFLICTS = load("conflicts.json")
 CHANNEL = load("channel.json")
 DEM = load("dem.json")
+RANDOM = load("random.json")
 
 
 @pytest.mark.parametrize("case", ASSIGNMENT["cases"], ids=lambda c: c["name"])
@@ -128,3 +131,25 @@ def test_dem_sampling():
     for c in DEM["synthetic"]:
         got = terrain.synthetic_height_m(c["terrain"], c["seed"], c["x_m"], c["y_m"])
         np.testing.assert_allclose(got, c["height_m"], rtol=rel, atol=0)
+
+
+@pytest.mark.parametrize("case", RANDOM["cases"], ids=lambda c: f"{c['component']}-{c['seed']}")
+def test_random_streams(case):
+    key = RandomStream.key(case["seed"], getattr(StreamComponent, case["component"]), case["purpose"],
+                           case["entity"], case["counter"])
+    assert key == case["key"]
+    s = RandomStream(key)
+    assert [s.next_u64() for _ in range(3)] == case["next_u64"]
+    assert [s.uniform() for _ in range(3)] == case["uniform"]
+    assert [s.uniform_int(10) for _ in range(3)] == case["uniform_int_10"]
+    assert [s.normal() for _ in range(3)] == case["normal"]
+    assert (s.exponential(2.0), s.gamma(0.5), s.gamma(3.0)) == (case["exponential_2"], case["gamma_0_5"],
+                                                                 case["gamma_3"])
+
+
+def test_a_python_modules_stream_is_the_core_module_stream():
+    case = RANDOM["cases"][0]  # module 1, UAV 3, seed 1
+    context = Context("station", 4, "run", {"seed": 1, "uavs": {"count": 4}, "modules": []}, "/tmp", 1)
+    rng = context.rng(3)
+    assert [rng.next_u64() for _ in range(3)] == case["next_u64"]
+    assert context.rng(2).next_u64() != case["next_u64"][0]

@@ -10,9 +10,10 @@ def test_fingerprints_match_the_cpp_build(waypoints_run):
         assert t._get_packed_fingerprint().hex() == hex_hash, name
 
 
-def test_python_encodings_are_decoded_by_cpp(waypoints_run):
-    # The Python agents' COMMANDS, RADIO_TX and EVENTS were decoded by the C++ engine,
-    # netsim and coordinator: every command accepted, every packet delivered to 3 peers.
+def test_python_agents_commands_and_packets_reach_cpp(waypoints_run):
+    # The Python agents' commands, packets and events, batched by the agent host, were
+    # decoded by the C++ engine, netsim and coordinator: every command accepted, every
+    # packet delivered to 3 peers. (A raw model's own encodings: test_protocol.py.)
     m = waypoints_run.metrics
     assert m["engine"]["commands_rejected_not_owner"] == 0
     accepted = waypoints_run.events.query("kind == 'command_accepted'")

@@ -3,10 +3,8 @@ import json
 
 import pytest
 
-from swarmsim import cosim
-from swarmsim.agent import Agent, AgentHost
-from swarmsim.commands import check_command
-from swarmsim.lcmtypes import sim_event_batch_t, swarm_command_t
+import swarmsim
+from swarmsim.commands import check_command, command_message
 
 SCENARIO = {"modules": [
     {"module": "takeoff", "name": "takeoff", "params": {}},
@@ -16,22 +14,6 @@ SCENARIO = {"modules": [
     {"module": "muscop", "name": "lonely", "params": {"reconfigure_module": "nobody"}},
     {"module": "python", "name": "station", "params": {"script": "s.py"}},
 ]}
-
-
-class FakeTransport:
-    def __init__(self):
-        self.sent = []
-
-    def publish(self, channel, data):
-        self.sent.append((channel, data))
-
-
-class Station(Agent):
-    def __init__(self, module, command):
-        self.module, self.command = module, command
-
-    def step(self, tick, act):
-        act.module_command(tick.t_begin_ns - 5, self.module, self.command, speed=2)
 
 
 def test_the_modules_that_take_reconfigure_pass():
@@ -48,8 +30,7 @@ def test_the_modules_that_take_reconfigure_pass():
     ("lonely", "reconfigure", "module_command: module 'lonely' cannot take 'reconfigure': "
                               "its params.reconfigure_module 'nobody' is not a module of the scenario"),
     ("takeoff", "reconfigure", "module_command: module 'takeoff' cannot take 'reconfigure': module: takeoff "
-                               "takes no commands; 'reconfigure' goes to a muscop module or a reconfig module "
-                               "with trigger: command"),
+                               "takes no 'reconfigure'; modules that do: muscop, reconfig"),
 ])
 def test_bad_commands_are_refused_with_what_is_allowed(module, command, error):
     with pytest.raises(ValueError) as e:
@@ -57,24 +38,51 @@ def test_bad_commands_are_refused_with_what_is_allowed(module, command, error):
     assert str(e.value) == error
 
 
-def test_the_host_publishes_the_command_inside_the_window_and_logs_it():
-    t = FakeTransport()
-    out = cosim.Outbox(t, "run", sender=6)
-    out.begin_step(100)
-    host = AgentHost("station", [Station("reconfig", "reconfigure")], scenario=SCENARIO)
-    host.step(cosim.Window(100, 1_000_000_000, 1_010_000_000, False), cosim.Inputs(), out)
-    channels = [ch for ch, _ in t.sent]
-    assert channels == ["SWARMSIM/run/SWARM_COMMAND", "SWARMSIM/run/EVENTS"]
-    c = swarm_command_t.decode(t.sent[0][1])
-    assert (c.header.t_ns, c.module, c.command, json.loads(c.params)) == (1_000_000_000, "reconfig", "reconfigure",
-                                                                         {"speed": 2})
-    e = sim_event_batch_t.decode(t.sent[1][1]).events[0]
-    assert (e.t_ns, e.uav, e.kind) == (1_000_000_000, -1, "command_sent")
+STATION = """
+from swarmsim.agent import Agent
 
 
-def test_the_host_refuses_a_command_the_scenario_cannot_take():
-    out = cosim.Outbox(FakeTransport(), "run", sender=6)
-    out.begin_step(0)
-    host = AgentHost("station", [Station("timed", "reconfigure")], scenario=SCENARIO)
-    with pytest.raises(ValueError, match="its params.trigger is 'time'"):
-        host.step(cosim.Window(0, 0, 10_000_000, False), cosim.Inputs(), out)
+class Station(Agent):
+    def __init__(self, context):
+        self.to = context.args["to"]
+        self.done = False
+
+    def step(self, tick, act):
+        if not self.done:
+            act.module_command(tick.t_begin_ns - 5, self.to, "reconfigure", speed=2)
+            self.done = True
+
+
+def make_agents(context):
+    return [Station(context)]
+"""
+
+
+def station_scenario(tmp_path, to):
+    script = tmp_path / "station.py"
+    script.write_text(STATION)
+    return {"name": "station", "duration_s": 2, "uavs": {"count": 2},
+            "modules": [{"module": "python", "name": "station",
+                         "params": {"script": str(script), "args": {"to": to}}}]}
+
+
+def test_a_command_the_scenario_cannot_take_fails_the_run_with_the_reason(tmp_path):
+    with pytest.raises(swarmsim.RunError) as err:
+        swarmsim.run(station_scenario(tmp_path, "nobody"), out=tmp_path / "run")
+    log = (err.value.result.dir / "logs" / "station.log").read_text()
+    assert ("swarmsim.module: error: module_command: no module named 'nobody' in the scenario, "
+            "modules: station") in log
+
+
+def test_a_command_to_a_module_that_takes_none_is_refused(tmp_path):
+    with pytest.raises(swarmsim.RunError) as err:
+        swarmsim.run(station_scenario(tmp_path, "station"), out=tmp_path / "run")
+    log = (err.value.result.dir / "logs" / "station.log").read_text()
+    assert ("module_command: module 'station' cannot take 'reconfigure': module: python takes no "
+            "'reconfigure'; modules that do: muscop, reconfig") in log
+
+
+def test_a_raw_model_builds_the_message_itself():
+    c = command_message("reconfig", "reconfigure", {"b": 1, "a": 2})
+    assert (c.module, c.command, json.loads(c.params)) == ("reconfig", "reconfigure", {"a": 2, "b": 1})
+    assert c.params == '{"a":2,"b":1}'

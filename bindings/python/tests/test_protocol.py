@@ -66,7 +66,7 @@ def test_participant_gives_up_when_the_coordinator_is_silent(tmp_path):
          "--coordinator-timeout", "1"], capture_output=True, text=True, timeout=30)
     elapsed = time.monotonic() - start
     assert proc.returncode == 1
-    assert "the coordinator has been silent for 1.0 s" in proc.stderr
+    assert "swarmsim.module: error: observer: the coordinator has been silent for 1" in proc.stderr
     assert 1.0 <= elapsed < 10
 
 

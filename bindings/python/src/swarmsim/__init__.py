@@ -7,8 +7,8 @@
     table = swarmsim.run_sweep("sweep.yaml")          # local process pool
     table = swarmsim.run_sweep("sweep.yaml", scheduler="tcp://host:8786")  # Dask
 
-Submodules: `swarmsim.lcmtypes` (the bus types), `swarmsim.cosim` (the
-participant protocol), `swarmsim.agent` (agents, one per UAV),
+Submodules: `swarmsim.lcmtypes` (the bus types), `swarmsim.cosim` (raw
+participant models), `swarmsim.agent` (agents, one per UAV),
 `swarmsim.module` (the `module: python` entry point), `swarmsim.plot`.
 See docs/python.md.
 """

@@ -1,10 +1,13 @@
 """`python -m swarmsim.module SCRIPT <participant flags>`: a Python module as a participant.
 
 `swarmsim run` starts this for every `module: python` entry of a scenario, with
-the same flags as the C++ participants:
+the same flags as the C++ module programs (docs/cosim.md):
 
-    --lcm-url URL --run-id ID --id N --name NAME --scenario FILE --out DIR
+    (--shm-bus NAME | --lcm-url URL) --run-id ID --id N --name NAME --scenario FILE --out DIR
     [--module-index I] [--bus-loss P] [--coordinator-timeout S]
+
+The participant is the C++ one (`swarmsim.core.cosim.participant_main`): the
+same lockstep, transports and error reporting as every C++ participant.
 
 SCRIPT is a .py file or a dotted module name (the scenario's `params.script`,
 made absolute by the coordinator). It defines one of, looked up in this order:
@@ -18,22 +21,21 @@ and optionally `summarise(metrics, context)` to add module-wide metrics to
 """
 from __future__ import annotations
 
-import argparse
-import ctypes
 import importlib
 import importlib.util
 import os
-import signal
 import sys
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Dict
 
-import numpy as np
 import yaml
 
-from swarmsim import cosim
 from swarmsim.agent import AgentHost
+from swarmsim.core.cosim import participant_main
+from swarmsim.core.random import RandomStream, StreamComponent
+
+PROGRAM = "swarmsim.module"
 
 
 @dataclass
@@ -64,9 +66,11 @@ class Context:
     def seed(self) -> int:
         return int(self.scenario["seed"])
 
-    def rng(self, uav: int) -> np.random.Generator:
-        """An independent random stream for (this module, `uav`), derived from the run's seed."""
-        return np.random.default_rng([self.seed, 1000 + self.module_index, uav])
+    def rng(self, uav: int, purpose: int = 0) -> RandomStream:
+        """The random stream of (this module, `uav`, `purpose`): the core stream family
+        (component MODULE, entity = module index << 32 | uav), derived from the run's seed."""
+        entity = (self.module_index << 32) | int(uav)
+        return RandomStream(RandomStream.key(self.seed, StreamComponent.MODULE, purpose, entity))
 
 
 def load_script(script: str):
@@ -83,8 +87,10 @@ def load_script(script: str):
     return importlib.import_module(script)
 
 
-def build_model(script_module, context: Context) -> cosim.Model:
-    """The participant model a script defines (see the module docstring)."""
+def build_model(script_module, context: Context, scenario_text: str = None):
+    """The participant model a script defines (see the module docstring): the script's
+    raw model, or an `AgentHost` of its agents. `scenario_text`: the resolved scenario's
+    YAML, to check the commands the agents send against."""
     if hasattr(script_module, "make_model"):
         return script_module.make_model(context)
     if hasattr(script_module, "make_agents"):
@@ -96,61 +102,26 @@ def build_model(script_module, context: Context) -> cosim.Model:
     summarise = getattr(script_module, "summarise", None)
     return AgentHost(context.name, agents,
                      summarise=(lambda m: summarise(m, context)) if summarise else None,
-                     scenario=context.scenario)
-
-
-def parse_args(argv):
-    p = argparse.ArgumentParser(prog="python -m swarmsim.module",
-                                description="a swarmsim co-simulation participant written in Python, "
-                                            "started by `swarmsim run`")
-    p.add_argument("script", help=".py file or dotted module name")
-    p.add_argument("--lcm-url", required=True)
-    p.add_argument("--run-id", required=True)
-    p.add_argument("--id", type=int, required=True)
-    p.add_argument("--name", required=True)
-    p.add_argument("--scenario", required=True)
-    p.add_argument("--out", required=True)
-    p.add_argument("--module-index", type=int, default=-1)
-    p.add_argument("--bus-loss", type=float, default=0.0)
-    p.add_argument("--coordinator-timeout", type=float, default=10.0)
-    a = p.parse_args(argv)
-    if a.id < 1:
-        p.error("--id must be >= 1")
-    if not 0.0 <= a.bus_loss <= 0.9:
-        p.error("--bus-loss must be in [0, 0.9]")
-    return a
-
-
-def _die_with_parent() -> None:
-    """A participant never outlives its coordinator (PR_SET_PDEATHSIG, as the C++ ones)."""
-    try:
-        ctypes.CDLL(None, use_errno=True).prctl(1, int(signal.SIGTERM))  # PR_SET_PDEATHSIG = 1
-    except (OSError, AttributeError):
-        pass
+                     scenario=scenario_text)
 
 
 def main(argv=None) -> int:
-    _die_with_parent()
-    a = parse_args(sys.argv[1:] if argv is None else argv)
-    prog = f"swarmsim.module[{a.name}]"
-    try:
-        with open(a.scenario) as f:
-            scenario = yaml.safe_load(f)
-        context = Context(a.name, a.id, a.run_id, scenario, a.out, a.module_index)
-        model = build_model(load_script(a.script), context)
-        transport = cosim.LcmTransport(a.lcm_url, a.run_id)
-        if a.bus_loss > 0:
-            transport = cosim.LossyTransport(transport, a.bus_loss, a.id * 7919)
-        options = cosim.ParticipantOptions(a.name, a.id, a.run_id, coordinator_timeout_s=a.coordinator_timeout)
-        participant = cosim.Participant(options, transport)
-        participant.run(model)
-        print(f"{prog}: STOP after {participant.steps_done} steps", file=sys.stderr, flush=True)
-        return 0
-    except Exception as e:  # reported like the C++ participants: "<program>: error: <what>"
-        import traceback
-        traceback.print_exc()
-        print(f"{prog}: error: {e}", file=sys.stderr, flush=True)
-        return 1
+    """Runs SCRIPT as a participant with the flags that follow it; returns the exit code."""
+    args = list(sys.argv[1:] if argv is None else argv)
+    if not args or args[0].startswith("-"):
+        print(f"usage: python -m {PROGRAM} SCRIPT (--shm-bus NAME | --lcm-url URL) --run-id ID "
+              f"--id N --name NAME --scenario FILE --out DIR [--module-index I] [--bus-loss P] "
+              f"[--coordinator-timeout S]", file=sys.stderr)
+        return 2
+    script, flags = args[0], args[1:]
+
+    def make_model(participant):
+        text = Path(participant.scenario_path).read_text()
+        context = Context(participant.name, participant.id, participant.run_id, yaml.safe_load(text),
+                          participant.out_dir, participant.module_index)
+        return build_model(load_script(script), context, text)
+
+    return participant_main(flags, PROGRAM, make_model)
 
 
 if __name__ == "__main__":

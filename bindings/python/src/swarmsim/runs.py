@@ -192,12 +192,13 @@ def _scenario_file(scenario: Union[PathLike, Dict[str, Any]], out: Path) -> str:
 
 
 def run(scenario: Union[PathLike, Dict[str, Any]], seed: Optional[int] = None, out: Optional[PathLike] = None,
-        *, bus_loss: float = 0.0, check: bool = True, timeout_s: Optional[float] = None,
-        quiet: bool = True, env: Optional[Dict[str, str]] = None) -> Result:
+        *, bus_loss: float = 0.0, transport: Optional[str] = None, check: bool = True,
+        timeout_s: Optional[float] = None, quiet: bool = True,
+        env: Optional[Dict[str, str]] = None) -> Result:
     """Runs `scenario` (a YAML path, or a dict written to out/scenario.input.yaml) with the C++ CLI.
 
     `seed` overrides the scenario's seed; `out` is the output folder (default: a new
-    temporary folder). With `check` (the default) a run that does not complete raises
+    temporary folder); `transport` ("auto", "shm" or "lcm") overrides `cosim.transport`. With `check` (the default) a run that does not complete raises
     RunError, whose `.result` still reads what was written. Python modules of the
     scenario run with this interpreter unless $SWARMSIM_PYTHON says otherwise.
     """
@@ -208,6 +209,8 @@ def run(scenario: Union[PathLike, Dict[str, Any]], seed: Optional[int] = None, o
         cmd += ["--seed", str(int(seed))]
     if bus_loss:
         cmd += ["--bus-loss", str(bus_loss)]
+    if transport is not None:
+        cmd += ["--transport", str(transport)]
     if quiet:
         cmd.append("--quiet")
     full_env = dict(os.environ)
