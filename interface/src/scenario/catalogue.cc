@@ -77,15 +77,17 @@ std::string CommandRefusal(const Catalogue& catalogue, const YAML::Node& scenari
            "', allowed: " + Joined(std::vector<std::string>(known.begin(), known.end()));
   }
   std::vector<std::string> names;
-  YAML::Node entry;
-  for (const YAML::Node& m : scenario["modules"]) {
-    const std::string kind = m["module"].as<std::string>();
-    names.push_back(m["name"] ? m["name"].as<std::string>() : kind);
-    if (names.back() == module && !entry) entry = m;
+  const YAML::Node modules = scenario["modules"];
+  std::size_t index = modules.size();  // of the module named `module`
+  for (std::size_t i = 0; i < modules.size(); ++i) {
+    const YAML::Node m = modules[i];
+    names.push_back(m["name"] ? m["name"].as<std::string>() : m["module"].as<std::string>());
+    if (names.back() == module && index == modules.size()) index = i;
   }
-  if (!entry) {
+  if (index == modules.size()) {
     return "no module named '" + module + "' in the scenario, modules: " + Joined(names);
   }
+  const YAML::Node entry = modules[index];
   const std::string kind = entry["module"].as<std::string>();
   const std::string cannot = "module '" + module + "' cannot take '" + command + "': ";
   const ModuleDescriptor* d = catalogue.Module(kind);
