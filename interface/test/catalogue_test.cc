@@ -103,6 +103,19 @@ TEST(Catalogue, AcceptedCommandsFollowTheEntry) {
             std::vector<std::string>{"ping"});
 }
 
+TEST(Catalogue, CommandRefusalSaysWhyAModuleCannotTakeACommand) {
+  const Catalogue& c = TestCatalogue();
+  const Scenario s = c.LoadFromString(
+      "modules: [{module: echo, name: a}, {module: echo, name: b, params: {partner: a}}]",
+      "ok.yaml");
+  EXPECT_EQ(CommandRefusal(c, s.resolved, "b", "ping"), "");
+  EXPECT_EQ(CommandRefusal(c, s.resolved, "a", "ping"),
+            "module 'a' cannot take 'ping': it has no partner");
+  EXPECT_EQ(CommandRefusal(c, s.resolved, "c", "ping"),
+            "no module named 'c' in the scenario, modules: a, b");
+  EXPECT_EQ(CommandRefusal(c, s.resolved, "b", "pong"), "unknown command 'pong', allowed: ping");
+}
+
 TEST(Catalogue, JsonAndMarkdownDescribeEveryModule) {
   const nlohmann::json j = TestCatalogue().Json();
   ASSERT_EQ(j["modules"].size(), 1u);
