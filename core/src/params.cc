@@ -1,29 +1,28 @@
 #include "swarmsim/core/params.h"
 
+#include <cmath>
+
 namespace swarmsim::params {
 
-double DurationIn(TimeNs t_ns, TimeUnit unit) {
+namespace {
+
+// Nanoseconds in one `unit`.
+double NsPer(TimeUnit unit) {
   switch (unit) {
     case TimeUnit::kSeconds:
-      return NsToSeconds(t_ns);
+      return 1e9;
     case TimeUnit::kMillis:
-      return NsToMillis(t_ns);
+      return 1e6;
     case TimeUnit::kMicros:
-      return static_cast<double>(t_ns) / 1e3;
+      return 1e3;
   }
-  return 0;
+  return 1;
 }
 
-TimeNs DurationFrom(double value, TimeUnit unit) {
-  switch (unit) {
-    case TimeUnit::kSeconds:
-      return SecondsToNs(value);
-    case TimeUnit::kMillis:
-      return MillisToNs(value);
-    case TimeUnit::kMicros:
-      return MicrosToNs(value);
-  }
-  return 0;
-}
+}  // namespace
+
+double DurationIn(TimeNs t_ns, TimeUnit unit) { return static_cast<double>(t_ns) / NsPer(unit); }
+
+TimeNs DurationFrom(double value, TimeUnit unit) { return std::llround(value * NsPer(unit)); }
 
 }  // namespace swarmsim::params

@@ -170,6 +170,31 @@ TEST(ParamsTable, AccessorsReachNestedMembers) {
   EXPECT_EQ(table.Check(bad), std::vector<std::string>{"gain: 11 is out of range [0, 10]"});
 }
 
+TEST(ParamsTable, InsideReachesMembersSeveralLevelsDown) {
+  struct Deepest {
+    int count = 3;
+  };
+  struct Middle {
+    Deepest deepest;
+    double gain = 1.5;
+  };
+  struct Outer {
+    Middle middle;
+  };
+  const auto middle = Inside(&Outer::middle);
+  const auto deepest = Inside(&Outer::middle, &Middle::deepest);
+  const auto table = Table<Outer>()
+                         .Number("gain", middle(&Middle::gain), 0, 10, "one level down")
+                         .Integer("count", deepest(&Deepest::count), 0, 5, "two levels down");
+  EXPECT_EQ(table.schema()->Find("count")->default_value->as<int>(), 3);
+  const Outer o = table.Parse(ParseYaml("gain: 2.5\ncount: 4", "o.yaml"), {"o.yaml", ""});
+  EXPECT_EQ(o.middle.gain, 2.5);
+  EXPECT_EQ(o.middle.deepest.count, 4);
+  Outer bad;
+  bad.middle.deepest.count = 7;
+  EXPECT_EQ(table.Check(bad), std::vector<std::string>{"count: 7 is out of range [0, 5]"});
+}
+
 TEST(ParamsTable, CopiesAreIndependent) {
   const Table<Leg> base = LegTable();
   Table<Leg> more = base;

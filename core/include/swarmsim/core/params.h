@@ -20,7 +20,11 @@
 //   HeartbeatParams p = HeartbeatTable().Bind(resolved_node);
 //
 // A member is a pointer to a member of T, or an accessor (a callable T& -> M&) for a
-// member nested deeper (`[](EngineConfig& c) -> double& { return c.autopilot.max_mps; }`).
+// member nested deeper, as Inside() makes them:
+//
+//   const auto autopilot = params::Inside(&EngineConfig::autopilot);
+//   table.Number("max_mps", autopilot(&AutopilotParams::max_mps), ...);  // c.autopilot.max_mps
+//
 // Durations are TimeNs members written in the key's unit (`_s`, `_ms`, `_us`);
 // angles stay in the unit of their key (`_deg`) and models convert (angles.h).
 #pragma once
@@ -48,6 +52,30 @@ enum class TimeUnit { kSeconds, kMillis, kMicros };
 double DurationIn(TimeNs t_ns, TimeUnit unit);
 /// `value` written in `unit` as the nearest nanosecond.
 TimeNs DurationFrom(double value, TimeUnit unit);
+
+namespace detail {
+// `value`, then its member `first`, then that one's member `rest[0]`, ...
+template <class V>
+V& Follow(V& value) {
+  return value;
+}
+template <class V, class First, class... Rest>
+auto& Follow(V& value, First first, Rest... rest) {
+  return Follow(value.*first, rest...);
+}
+}  // namespace detail
+
+/// For keys that stand flat in T's map but set members of a struct nested in T: the
+/// accessor maker of the struct reached from T through the member pointers `first`, `rest`...
+/// `Inside(&T::plan, &Plan::detector)(&Detector::safety_m)` is the accessor of
+/// `t.plan.detector.safety_m`.
+template <class T, class First, class... Rest>
+auto Inside(First T::*first, Rest... rest) {
+  return [=](auto member) {
+    return
+        [=](T& value) -> decltype(auto) { return detail::Follow(value, first, rest..., member); };
+  };
+}
 
 /// The declaration of struct T's parameters. Copyable; build it once (a function-local
 /// static) and share it.
@@ -134,18 +162,8 @@ class Table {
   /// A Vec3 member, written [x, y, z].
   template <class Member = Vec3 T::*>
   Table& Point(std::string key, Member member, std::string doc) {
-    return Add(
-        MakeField(key, Kind::kVec3, std::move(doc)), member,
-        [](const YAML::Node& n) {
-          return Vec3(n[0].as<double>(), n[1].as<double>(), n[2].as<double>());
-        },
-        [](const Vec3& v) {
-          YAML::Node n(YAML::NodeType::Sequence);
-          n.SetStyle(YAML::EmitterStyle::Flow);
-          for (int i = 0; i < 3; ++i) n.push_back(ShortestText(v[i]));
-          return n;
-        },
-        [](const Vec3& v) { return v.allFinite(); });
+    return Add(MakeField(key, Kind::kVec3, std::move(doc)), member, DecodePoint, EncodePoint,
+               [](const Vec3& v) { return v.allFinite(); });
   }
 
   /// A list-of-points member, written [[x, y, z], ...].
@@ -156,18 +174,12 @@ class Table {
         std::move(f), member,
         [](const YAML::Node& n) {
           std::vector<Vec3> points;
-          for (const YAML::Node& p : n)
-            points.emplace_back(p[0].as<double>(), p[1].as<double>(), p[2].as<double>());
+          for (const YAML::Node& p : n) points.push_back(DecodePoint(p));
           return points;
         },
         [](const std::vector<Vec3>& v) {
           YAML::Node n(YAML::NodeType::Sequence);
-          for (const Vec3& p : v) {
-            YAML::Node point(YAML::NodeType::Sequence);
-            point.SetStyle(YAML::EmitterStyle::Flow);
-            for (int i = 0; i < 3; ++i) point.push_back(ShortestText(p[i]));
-            n.push_back(point);
-          }
+          for (const Vec3& p : v) n.push_back(EncodePoint(p));
           return n;
         },
         [](const std::vector<Vec3>& v) {
@@ -210,11 +222,7 @@ class Table {
   template <class U, class Member>
   Table& Section(std::string key, Member member, const Table<U>& table, std::string doc) {
     const auto access = Access(member);
-    Field f = MakeField(key, Kind::kMap, std::move(doc));
-    f.element = table.schema();
-    f.default_value = YAML::Node(YAML::NodeType::Map);
-    auto nested = std::make_shared<const Table<U>>(table);
-    schema_->Add(std::move(f));
+    const auto nested = AddNested(key, Kind::kMap, YAML::NodeType::Map, table, std::move(doc));
     ops_.push_back(Op{[access, nested, key](T& value, const YAML::Node& n) {
                         access(value) = nested->Bind(n[key]);
                       },
@@ -232,11 +240,8 @@ class Table {
   template <class U, class Member>
   Table& Sequence(std::string key, Member member, const Table<U>& table, std::string doc) {
     const auto access = Access(member);
-    Field f = MakeField(key, Kind::kList, std::move(doc));
-    f.element = table.schema();
-    f.default_value = YAML::Node(YAML::NodeType::Sequence);
-    auto nested = std::make_shared<const Table<U>>(table);
-    schema_->Add(std::move(f));
+    const auto nested =
+        AddNested(key, Kind::kList, YAML::NodeType::Sequence, table, std::move(doc));
     ops_.push_back(Op{[access, nested, key](T& value, const YAML::Node& n) {
                         std::vector<U> items;
                         for (const YAML::Node& item : n[key]) items.push_back(nested->Bind(item));
@@ -322,6 +327,32 @@ class Table {
   template <class Member>
   static auto Access(Member member) {
     return [member](T& value) -> MemberType<Member>& { return std::invoke(member, value); };
+  }
+
+  // [x, y, z] as a Vec3.
+  static Vec3 DecodePoint(const YAML::Node& n) {
+    return Vec3(n[0].as<double>(), n[1].as<double>(), n[2].as<double>());
+  }
+
+  // A Vec3 as a flow sequence [x, y, z].
+  static YAML::Node EncodePoint(const Vec3& v) {
+    YAML::Node n(YAML::NodeType::Sequence);
+    n.SetStyle(YAML::EmitterStyle::Flow);
+    for (int i = 0; i < 3; ++i) n.push_back(ShortestText(v[i]));
+    return n;
+  }
+
+  // Declares a field of `kind` whose elements follow `table`, empty (`empty`) by
+  // default; returns the shared copy of `table` its operations use.
+  template <class U>
+  std::shared_ptr<const Table<U>> AddNested(const std::string& key, Kind kind,
+                                            YAML::NodeType::value empty, const Table<U>& table,
+                                            std::string doc) {
+    Field f = MakeField(key, kind, std::move(doc));
+    f.element = table.schema();
+    f.default_value = YAML::Node(empty);
+    schema_->Add(std::move(f));
+    return std::make_shared<const Table<U>>(table);
   }
 
   // A scalar-like member: its default is the member's value in T{}.
