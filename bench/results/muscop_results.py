@@ -27,7 +27,7 @@ import pandas as pd  # noqa: E402
 import yaml  # noqa: E402
 
 import swarmsim  # noqa: E402
-from swarmsim.plot import save_figure  # noqa: E402
+from figures import finish, save  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 SCENARIOS = ROOT / "scenarios" / "muscop"
@@ -62,10 +62,6 @@ def run_all(jobs: dict[str, dict | Path], runs: Path, workers: int) -> dict[str,
     with ThreadPoolExecutor(max_workers=workers) as pool:
         futures = {name: pool.submit(run, s, runs / name) for name, s in jobs.items()}
         return {name: f.result() for name, f in futures.items()}
-
-
-def save(fig, out: Path, name: str) -> None:
-    print(save_figure(fig, out / name, dpi=100))
 
 
 def muscop(r: dict) -> dict:
@@ -143,11 +139,9 @@ def fig6_2(runs: Path, out: Path, workers: int) -> None:
     fig, ax = plt.subplots(figsize=(7, 4))
     for label, g in df.groupby("model", sort=False):
         ax.plot(g.distance_m, g.messages_per_s, ".-", label=label)
-    ax.set(xlabel="distance between the UAVs [m]", ylabel="messages received per second",
+    finish(fig, ax, out, "fig6_2.png", legend={"fontsize": 8},
+           xlabel="distance between the UAVs [m]", ylabel="messages received per second",
            title="Fig. 6.2: message frequency against distance (5 msg/s sent)", ylim=(0, 5.5))
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    save(fig, out, "fig6_2.png")
 
 
 # Fig. 6.4: 3 UAVs in line, the master (middle) failing 15 m before waypoint 1; waits at

@@ -17,13 +17,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from swarmsim.plot import save_figure  # noqa: E402
+from figures import finish  # noqa: E402
 
 NONE = 65  # "no number of sectors up to 64 separates the UAVs", drawn above the axis limit
-
-
-def save(fig, out: Path, name: str) -> None:
-    print(save_figure(fig, out / name, dpi=100))
 
 
 def table7_1(csv: Path) -> None:
@@ -44,11 +40,8 @@ def fig7_3(csv: Path, out: Path) -> None:
         ax.plot(g.n, y, "o-", label=f"linear → {to}")
     ax.axhline(64.5, color="grey", lw=0.8, ls="--")
     ax.text(9, 62, "above: none up to 64", fontsize=8, color="grey")
-    ax.set(xlabel="UAVs", ylabel="minimum sectors", ylim=(0, 67),
+    finish(fig, ax, out, "fig7_3.png", xlabel="UAVs", ylabel="minimum sectors", ylim=(0, 67),
            title="Fig. 7.3: minimum sectors for a collision-free reconfiguration")
-    ax.grid(alpha=0.3)
-    ax.legend()
-    save(fig, out, "fig7_3.png")
 
 
 def fig7_4(csv: Path, out: Path) -> None:
@@ -57,10 +50,9 @@ def fig7_4(csv: Path, out: Path) -> None:
     y = df.min_sectors.where(df.min_sectors > 0, NONE)
     fig, ax = plt.subplots(figsize=(8, 4))
     ax.bar(labels, y, color=["tab:red" if s < 0 else "tab:blue" for s in df.min_sectors])
-    ax.set(ylabel="minimum sectors", title="Fig. 7.4: minimum sectors per transition, 15 UAVs, 10 m")
     ax.tick_params(axis="x", rotation=60)
-    ax.grid(alpha=0.3, axis="y")
-    save(fig, out, "fig7_4.png")
+    finish(fig, ax, out, "fig7_4.png", legend=False, grid_axis="y", ylabel="minimum sectors",
+           title="Fig. 7.4: minimum sectors per transition, 15 UAVs, 10 m")
 
 
 def fig7_5(csv: Path, out: Path) -> None:
@@ -72,11 +64,9 @@ def fig7_5(csv: Path, out: Path) -> None:
     fig, ax = plt.subplots(figsize=(9, 5))
     ax.bar(labels, df.move_z_s + df.move_z_initial_s, label="vertical (states 1 + 3)")
     ax.bar(labels, df.move_xy_s, bottom=df.move_z_s + df.move_z_initial_s, label="horizontal (state 2)")
-    ax.set(ylabel="time [s]", title="Fig. 7.5: time per state, 15 UAVs, minimum sectors (in brackets)")
     ax.tick_params(axis="x", labelsize=8, rotation=60)
-    ax.grid(alpha=0.3, axis="y")
-    ax.legend()
-    save(fig, out, "fig7_5.png")
+    finish(fig, ax, out, "fig7_5.png", grid_axis="y", ylabel="time [s]",
+           title="Fig. 7.5: time per state, 15 UAVs, minimum sectors (in brackets)")
 
 
 def fig7_6(csv: Path, out: Path) -> None:
@@ -90,11 +80,8 @@ def fig7_6(csv: Path, out: Path) -> None:
     fig, ax = plt.subplots(figsize=(6, 4))
     ax.plot(df.sectors, estimate, "s--", label="estimate 2·D/v̂")
     ax.plot(df.sectors, real, "o-", label="measured Move_Z + Move_Z_Initial")
-    ax.set(xlabel="sectors", ylabel="two-way vertical time [s]",
+    finish(fig, ax, out, "fig7_6.png", xlabel="sectors", ylabel="two-way vertical time [s]",
            title=f"Fig. 7.6: estimated vs real overhead (mean ε = {eps:.2f} s one way)")
-    ax.grid(alpha=0.3)
-    ax.legend()
-    save(fig, out, "fig7_6.png")
 
 
 def table7_2(csv: Path) -> None:

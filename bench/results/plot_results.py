@@ -18,13 +18,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from swarmsim.plot import save_figure  # noqa: E402
+from figures import finish  # noqa: E402
 
 SHAPES = ["circle", "linear", "matrix"]
-
-
-def save(fig, out: Path, name: str) -> None:
-    print(save_figure(fig, out / name, dpi=100))
 
 
 def assignment(df: pd.DataFrame, out: Path) -> None:
@@ -34,22 +30,16 @@ def assignment(df: pd.DataFrame, out: Path) -> None:
     fig, ax = plt.subplots(figsize=(6, 4))
     ax.plot(a["n"], a["heuristic_ms"], "o-", label="heuristic")
     ax.plot(a["n"], a["kma_ms"], "s-", label="KMA (Jonker-Volgenant)")
-    ax.set(xlabel="UAVs", ylabel="CPU time [ms]", yscale="log",
+    finish(fig, ax, out, "fig4_2.png", xlabel="UAVs", ylabel="CPU time [ms]", yscale="log",
            title="Fig. 4.2: calculation time, mean over formations")
-    ax.grid(alpha=0.3)
-    ax.legend()
-    save(fig, out, "fig4_2.png")
     # Figs. 4.3, 4.4: per formation.
     for col, name, fig_no in (("kma_ms", "KMA", "4_3"), ("heuristic_ms", "heuristic", "4_4")):
         fig, ax = plt.subplots(figsize=(6, 4))
         for s in SHAPES:
             g = m[m.formation == s]
             ax.plot(g["n"], g[col], "o-", label=s)
-        ax.set(xlabel="UAVs", ylabel="CPU time [ms]", yscale="log",
-               title=f"Fig. {fig_no.replace('_', '.')}: {name} time per formation")
-        ax.grid(alpha=0.3)
-        ax.legend()
-        save(fig, out, f"fig{fig_no}.png")
+        finish(fig, ax, out, f"fig{fig_no}.png", xlabel="UAVs", ylabel="CPU time [ms]",
+               yscale="log", title=f"Fig. {fig_no.replace('_', '.')}: {name} time per formation")
     # Figs. 4.5–4.7: total distance.
     for s, fig_no in zip(SHAPES, ("4_5", "4_6", "4_7")):
         g = m[m.formation == s]
@@ -60,11 +50,9 @@ def assignment(df: pd.DataFrame, out: Path) -> None:
         ax2.bar(g["n"], (g["heuristic_distance_m"] - g["kma_distance_m"]) / 1e3,
                 width=g["n"].max() / 40, color="grey", alpha=0.4, label="extra (right axis)")
         ax2.set_ylabel("heuristic - KMA [km]")
-        ax.set(xlabel="UAVs", ylabel="total distance [km]",
+        finish(fig, ax, out, f"fig{fig_no}.png", legend={"loc": "upper left"}, xlabel="UAVs",
+               ylabel="total distance [km]",
                title=f"Fig. {fig_no.replace('_', '.')}: total distance, {s}")
-        ax.grid(alpha=0.3)
-        ax.legend(loc="upper left")
-        save(fig, out, f"fig{fig_no}.png")
     # Figs. 4.8, 4.9: potential collisions.
     for shapes, fig_no in ((["circle", "matrix"], "4_8"), (["linear"], "4_9")):
         fig, ax = plt.subplots(figsize=(6, 4))
@@ -72,35 +60,27 @@ def assignment(df: pd.DataFrame, out: Path) -> None:
             g = m[m.formation == s]
             ax.plot(g["n"], g["heuristic_collisions"], "o-", label=f"{s} heuristic")
             ax.plot(g["n"], g["kma_collisions"], "s--", label=f"{s} KMA")
-        ax.set(xlabel="UAVs", ylabel="potential collisions (< 5 m)", yscale="symlog",
+        finish(fig, ax, out, f"fig{fig_no}.png", xlabel="UAVs",
+               ylabel="potential collisions (< 5 m)", yscale="symlog",
                title=f"Fig. {fig_no.replace('_', '.')}: potential collisions")
-        ax.grid(alpha=0.3)
-        ax.legend()
-        save(fig, out, f"fig{fig_no}.png")
 
 
 def granularity(df: pd.DataFrame, out: Path) -> None:
     m = df.groupby(["formation", "granularity_m"]).mean(numeric_only=True).reset_index()
-    fig, ax = plt.subplots(figsize=(6, 4))
-    for s in SHAPES:
-        g = m[m.formation == s]
-        ax.plot(g["granularity_m"], g["csth_ms"], "o-", label=f"{s} (thesis rule)")
-        ax.plot(g["granularity_m"], g["conservative_ms"], "x:", label=f"{s} (conservative+boxes)")
-    ax.set(xlabel="granularity G [m]", ylabel="CPU time [ms]", yscale="log",
-           title="Fig. 5.8: CSTH time vs granularity, 200 UAVs")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=7)
-    save(fig, out, "fig5_8.png")
-    fig, ax = plt.subplots(figsize=(6, 4))
-    for s in SHAPES:
-        g = m[m.formation == s]
-        ax.plot(g["granularity_m"], g["csth_missed"], "o-", label=f"{s} (thesis rule)")
-        ax.plot(g["granularity_m"], g["conservative_missed"], "x:", label=f"{s} (conservative)")
-    ax.set(xlabel="granularity G [m]", ylabel="undetected conflicts (vs ED-CST)",
-           title="Fig. 5.9: undetected conflicts vs granularity")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=7)
-    save(fig, out, "fig5_9.png")
+    # Figs. 5.8 (time), 5.9 (undetected conflicts): the thesis rule against the conservative one.
+    for col, conservative, name, labels in (
+            ("ms", "conservative+boxes", "fig5_8.png",
+             dict(ylabel="CPU time [ms]", yscale="log",
+                  title="Fig. 5.8: CSTH time vs granularity, 200 UAVs")),
+            ("missed", "conservative", "fig5_9.png",
+             dict(ylabel="undetected conflicts (vs ED-CST)",
+                  title="Fig. 5.9: undetected conflicts vs granularity"))):
+        fig, ax = plt.subplots(figsize=(6, 4))
+        for s in SHAPES:
+            g = m[m.formation == s]
+            ax.plot(g["granularity_m"], g[f"csth_{col}"], "o-", label=f"{s} (thesis rule)")
+            ax.plot(g["granularity_m"], g[f"conservative_{col}"], "x:", label=f"{s} ({conservative})")
+        finish(fig, ax, out, name, legend={"fontsize": 7}, xlabel="granularity G [m]", **labels)
 
 
 def search_range(df: pd.DataFrame, out: Path) -> None:
@@ -109,11 +89,9 @@ def search_range(df: pd.DataFrame, out: Path) -> None:
     for s in SHAPES:
         g = m[m.formation == s]
         ax.plot(g["search_range_m"], g["rsr_missed"], "o-", label=f"{s} (thesis rule)")
-    ax.set(xlabel="search range [m]", ylabel="undetected conflicts (vs ED-CST)",
+    finish(fig, ax, out, "fig5_10.png", xlabel="search range [m]",
+           ylabel="undetected conflicts (vs ED-CST)",
            title="Fig. 5.10: CSTH+RSR, G = 2 m, 200 UAVs")
-    ax.grid(alpha=0.3)
-    ax.legend()
-    save(fig, out, "fig5_10.png")
 
 
 def variants(df: pd.DataFrame, out: Path) -> None:
@@ -122,21 +100,15 @@ def variants(df: pd.DataFrame, out: Path) -> None:
         fig, ax = plt.subplots(figsize=(6, 4))
         for d, h in g.groupby("detector"):
             ax.plot(h["n"], h["ms"], "o-", label=d)
-        ax.set(xlabel="UAVs", ylabel="CPU time [ms]", yscale="log",
-               title=f"Fig. {fig_no.replace('_', '.')}: CSTH variants, {s}")
-        ax.grid(alpha=0.3)
-        ax.legend()
-        save(fig, out, f"fig{fig_no}.png")
+        finish(fig, ax, out, f"fig{fig_no}.png", xlabel="UAVs", ylabel="CPU time [ms]",
+               yscale="log", title=f"Fig. {fig_no.replace('_', '.')}: CSTH variants, {s}")
     for s, fig_no in (("circle", "5_14"), ("matrix", "5_15"), ("linear", "5_16")):
         g = df[(df.formation == s) & df.detector.isin(["csth_rsr_dtd", "ed_cst"])]
         fig, ax = plt.subplots(figsize=(6, 4))
         for d, h in g.groupby("detector"):
             ax.plot(h["n"], h["ms"], "o-", label=d)
-        ax.set(xlabel="UAVs", ylabel="CPU time [ms]", yscale="log",
-               title=f"Fig. {fig_no.replace('_', '.')}: ED-CST vs CSTH+RSR+DTD, {s}")
-        ax.grid(alpha=0.3)
-        ax.legend()
-        save(fig, out, f"fig{fig_no}.png")
+        finish(fig, ax, out, f"fig{fig_no}.png", xlabel="UAVs", ylabel="CPU time [ms]",
+               yscale="log", title=f"Fig. {fig_no.replace('_', '.')}: ED-CST vs CSTH+RSR+DTD, {s}")
 
 
 def takeoff(table: pd.DataFrame, out: Path) -> None:
@@ -148,11 +120,8 @@ def takeoff(table: pd.DataFrame, out: Path) -> None:
         for p in ("sequential", "fast_sequential", "semi_simultaneous"):
             g = t[(t[shape_col] == s) & (t[proc_col] == p)].sort_values("uavs.count")
             ax.plot(g["uavs.count"], g["metrics.takeoff.plan.takeoff_time_s"] / 60, "o-", label=p)
-        ax.set(xlabel="UAVs", ylabel="take-off time [min]",
+        finish(fig, ax, out, f"fig{fig_no}.png", xlabel="UAVs", ylabel="take-off time [min]",
                title=f"Fig. {fig_no.replace('_', '.')}: take-off time, {s} (co-simulation)")
-        ax.grid(alpha=0.3)
-        ax.legend()
-        save(fig, out, f"fig{fig_no}.png")
     # The numbers of the figures, as a Markdown table on stdout.
     print("| formation | UAVs | sequential [min] | fast-sequential [min] | semi-simultaneous [min] "
           "| batches (conflicts) | crashes (seq, fast, semi) | near misses < 8 m | wall [s] |")
