@@ -2,39 +2,60 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace swarmsim::netsim {
 namespace {
 
-// Union bound of the first error event for the 802.11 K=7 code,
-// coefficients from Pei & Stanforth (tables 3.1.1, 3.1.2).
+// Union bound of the first error event for the 802.11 K=7 code: factor x the sum
+// of coefficients[i] d^(first_power + i x power_step), coefficients from Pei &
+// Stanforth (tables 3.1.1, 3.1.2).
+struct UnionBound {
+  double factor;
+  int first_power;
+  int power_step;
+  std::vector<double> coefficients;
+};
+
+const UnionBound& UnionBoundOf(CodeRate rate) {
+  static const UnionBound half{.factor = 0.5,
+                               .first_power = 10,
+                               .power_step = 2,
+                               .coefficients = {36.0, 211.0, 1404.0, 11633.0, 77433.0, 502690.0,
+                                                3322763.0, 21292910.0, 134365911.0}};
+  static const UnionBound two_thirds{.factor = 1.0 / (2.0 * 2.0),
+                                     .first_power = 6,
+                                     .power_step = 1,
+                                     .coefficients = {3.0, 70.0, 285.0, 1276.0, 6160.0, 27128.0,
+                                                      117019.0, 498860.0, 2103891.0, 8784123.0}};
+  static const UnionBound three_quarters{
+      .factor = 1.0 / (2.0 * 3.0),
+      .first_power = 5,
+      .power_step = 1,
+      .coefficients = {42.0, 201.0, 1492.0, 10469.0, 62935.0, 379644.0, 2253373.0, 13073811.0,
+                       75152755.0, 428005675.0}};
+  switch (rate) {
+    case CodeRate::kHalf:
+      return half;
+    case CodeRate::kTwoThirds:
+      return two_thirds;
+    case CodeRate::kThreeQuarters:
+      return three_quarters;
+  }
+  return half;
+}
+
 double CodedPe(double p, CodeRate rate) {
   const double d = std::sqrt(4.0 * p * (1.0 - p));
   // Powers by multiplication (no pow): d^k for k = 0..26.
   double pw[27];
   pw[0] = 1.0;
   for (int k = 1; k < 27; ++k) pw[k] = pw[k - 1] * d;
-  double pe = 1.0;
-  switch (rate) {
-    case CodeRate::kHalf:
-      pe = 0.5 *
-           (36.0 * pw[10] + 211.0 * pw[12] + 1404.0 * pw[14] + 11633.0 * pw[16] + 77433.0 * pw[18] +
-            502690.0 * pw[20] + 3322763.0 * pw[22] + 21292910.0 * pw[24] + 134365911.0 * pw[26]);
-      break;
-    case CodeRate::kTwoThirds:
-      pe = 1.0 / (2.0 * 2.0) *
-           (3.0 * pw[6] + 70.0 * pw[7] + 285.0 * pw[8] + 1276.0 * pw[9] + 6160.0 * pw[10] +
-            27128.0 * pw[11] + 117019.0 * pw[12] + 498860.0 * pw[13] + 2103891.0 * pw[14] +
-            8784123.0 * pw[15]);
-      break;
-    case CodeRate::kThreeQuarters:
-      pe = 1.0 / (2.0 * 3.0) *
-           (42.0 * pw[5] + 201.0 * pw[6] + 1492.0 * pw[7] + 10469.0 * pw[8] + 62935.0 * pw[9] +
-            379644.0 * pw[10] + 2253373.0 * pw[11] + 13073811.0 * pw[12] + 75152755.0 * pw[13] +
-            428005675.0 * pw[14]);
-      break;
-  }
-  return std::min(pe, 1.0);
+  const UnionBound& bound = UnionBoundOf(rate);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < bound.coefficients.size(); ++i)
+    sum += bound.coefficients[i] * pw[bound.first_power + static_cast<int>(i) * bound.power_step];
+  return std::min(bound.factor * sum, 1.0);
 }
 
 }  // namespace
