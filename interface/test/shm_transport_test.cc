@@ -50,12 +50,24 @@ struct Listener {
   std::vector<Received> got;
 };
 
-TEST(ShmTransport, DeliversSubscribedChannelsOnlyInOrder) {
-  const std::string name = UniqueName("order");
-  ShmTransport coordinator(name, ShmTransport::Role::kCoordinator, 1 << 16);
-  ShmTransport participant(name, ShmTransport::Role::kParticipant);
+// A coordinator with a 64 KiB ring named after `what`, and a participant on it
+// collecting what it receives into `got` (subscribed to nothing yet).
+struct LocalPair {
+  explicit LocalPair(const char* what)
+      : name(UniqueName(what)),
+        coordinator(name, ShmTransport::Role::kCoordinator, 1 << 16),
+        participant(name, ShmTransport::Role::kParticipant) {
+    Collect(participant, got);
+  }
+  std::string name;
+  ShmTransport coordinator;
+  ShmTransport participant;
   std::vector<Received> got;
-  Collect(participant, got);
+};
+
+TEST(ShmTransport, DeliversSubscribedChannelsOnlyInOrder) {
+  LocalPair pair("order");
+  auto& [name, coordinator, participant, got] = pair;
   participant.Subscribe("SWARMSIM/r1/STEP");
   participant.Subscribe("SWARMSIM/r1/DATA.*");
   coordinator.Publish("SWARMSIM/r1/STEP", Bytes(10, 1));
@@ -75,11 +87,8 @@ TEST(ShmTransport, DeliversSubscribedChannelsOnlyInOrder) {
 }
 
 TEST(ShmTransport, WrapsAroundTheRingWithoutLosingBytes) {
-  const std::string name = UniqueName("wrap");
-  ShmTransport coordinator(name, ShmTransport::Role::kCoordinator, 1 << 16);
-  ShmTransport participant(name, ShmTransport::Role::kParticipant);
-  std::vector<Received> got;
-  Collect(participant, got);
+  LocalPair pair("wrap");
+  auto& [name, coordinator, participant, got] = pair;
   participant.Subscribe("C.*");
   // 200 messages of odd sizes through a 64 KiB ring, read every few messages.
   std::size_t expected = 0;
@@ -98,11 +107,8 @@ TEST(ShmTransport, WrapsAroundTheRingWithoutLosingBytes) {
 }
 
 TEST(ShmTransport, AReaderOvertakenByTheRingLosesMessagesNotTheBus) {
-  const std::string name = UniqueName("overrun");
-  ShmTransport coordinator(name, ShmTransport::Role::kCoordinator, 1 << 16);
-  ShmTransport participant(name, ShmTransport::Role::kParticipant);
-  std::vector<Received> got;
-  Collect(participant, got);
+  LocalPair pair("overrun");
+  auto& [name, coordinator, participant, got] = pair;
   participant.Subscribe(".*");
   for (int k = 0; k < 100; ++k) coordinator.Publish("X", Bytes(4000, 0));  // 400 KB through 64 KiB
   participant.Poll(0us);
@@ -172,9 +178,7 @@ TEST(ShmTransport, AbandonedSegmentsAreRemoved) {
 // must find the data that came before it.
 TEST(ShmTransport, ControlMessagesWakeASleepingProcessAndDataComesWithThem) {
   Listener listener("pingpong", "R/READY|R/HELLO|R/DATA");
-  const std::string& name = listener.name;
-  ShmTransport& parent = listener.bus;
-  std::vector<Received>& got = listener.got;
+  auto& [name, parent, got] = listener;
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
@@ -238,9 +242,7 @@ pid_t SendLater(const std::string& name, const std::function<void(ShmTransport&)
 // message), but the next poll delivers it.
 TEST(ShmTransport, DataAloneDoesNotWakeASleeper) {
   Listener listener("nowake", "R/DATA");
-  const std::string& name = listener.name;
-  ShmTransport& parent = listener.bus;
-  std::vector<Received>& got = listener.got;
+  auto& [name, parent, got] = listener;
   const pid_t child = SendLater(name, [](ShmTransport& t) { t.Publish("R/DATA", Bytes(10, 1)); });
   ASSERT_GE(child, 0);
   const auto start = std::chrono::steady_clock::now();
@@ -256,9 +258,7 @@ TEST(ShmTransport, DataAloneDoesNotWakeASleeper) {
 // n-th: the coordinator waiting for four READYs wakes once, not four times.
 TEST(ShmTransport, PollForWakesAtTheNthControlMessage) {
   Listener listener("pollfor", "R/READY");
-  const std::string& name = listener.name;
-  ShmTransport& parent = listener.bus;
-  std::vector<Received>& got = listener.got;
+  auto& [name, parent, got] = listener;
   const pid_t child = SendLater(name, [](ShmTransport& t) {
     t.Publish("R/READY", Bytes(4, 1));
     t.Publish("R/READY", Bytes(4, 2));
