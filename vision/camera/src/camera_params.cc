@@ -21,9 +21,7 @@ const params::Table<CameraSection>& CameraTable() {
   using S = CameraSection;
   using P = CameraParams;
   // Keys of the camera itself, flat in the section.
-  auto cam = [](auto member) {
-    return [member](S & s) -> auto& { return s.camera.*member; };
-  };
+  const auto cam = params::Inside(&S::camera);
   static const auto table =
       params::Table<S>()
           .Flag("enabled", &S::enabled,
