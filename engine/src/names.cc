@@ -1,4 +1,5 @@
 // String names of the engine's enums (stable: they appear in logs and events.jsonl).
+#include "swarmsim/core/enum_table.h"
 #include "swarmsim/engine/command.h"
 #include "swarmsim/engine/event.h"
 #include "swarmsim/engine/fault.h"
@@ -7,123 +8,74 @@
 namespace swarmsim::engine {
 
 const char* CommandTypeName(CommandType type) {
-  switch (type) {
-    case CommandType::kArm:
-      return "arm";
-    case CommandType::kDisarm:
-      return "disarm";
-    case CommandType::kTakeoff:
-      return "takeoff";
-    case CommandType::kGoto:
-      return "goto";
-    case CommandType::kVelocity:
-      return "velocity";
-    case CommandType::kHold:
-      return "hold";
-    case CommandType::kLand:
-      return "land";
-  }
-  return "unknown";
+  static const EnumTable<CommandType> names{
+      {CommandType::kArm, "arm"},           {CommandType::kDisarm, "disarm"},
+      {CommandType::kTakeoff, "takeoff"},   {CommandType::kGoto, "goto"},
+      {CommandType::kVelocity, "velocity"}, {CommandType::kHold, "hold"},
+      {CommandType::kLand, "land"},
+  };
+  return names.Name(type).c_str();
 }
 
 const char* RejectReasonName(RejectReason reason) {
-  switch (reason) {
-    case RejectReason::kNone:
-      return "none";
-    case RejectReason::kNotOwner:
-      return "not_owner";
-    case RejectReason::kNoSuchUav:
-      return "no_such_uav";
-    case RejectReason::kFailed:
-      return "failed";
-    case RejectReason::kNotArmed:
-      return "not_armed";
-    case RejectReason::kAlreadyArmed:
-      return "already_armed";
-    case RejectReason::kAirborne:
-      return "airborne";
-    case RejectReason::kNotAirborne:
-      return "not_airborne";
-    case RejectReason::kInvalidArgument:
-      return "invalid_argument";
-  }
-  return "unknown";
+  static const EnumTable<RejectReason> names{
+      {RejectReason::kNone, "none"},
+      {RejectReason::kNotOwner, "not_owner"},
+      {RejectReason::kNoSuchUav, "no_such_uav"},
+      {RejectReason::kFailed, "failed"},
+      {RejectReason::kNotArmed, "not_armed"},
+      {RejectReason::kAlreadyArmed, "already_armed"},
+      {RejectReason::kAirborne, "airborne"},
+      {RejectReason::kNotAirborne, "not_airborne"},
+      {RejectReason::kInvalidArgument, "invalid_argument"},
+  };
+  return names.Name(reason).c_str();
 }
 
 const char* FaultTypeName(FaultType type) {
-  switch (type) {
-    case FaultType::kMotorFailure:
-      return "motor_failure";
-    case FaultType::kBatteryDrain:
-      return "battery_drain";
-    case FaultType::kGnssLoss:
-      return "gnss_loss";
-  }
-  return "unknown";
+  static const EnumTable<FaultType> names{
+      {FaultType::kMotorFailure, "motor_failure"},
+      {FaultType::kBatteryDrain, "battery_drain"},
+      {FaultType::kGnssLoss, "gnss_loss"},
+  };
+  return names.Name(type).c_str();
 }
 
 const char* EventTypeName(EventType type) {
-  switch (type) {
-    case EventType::kCommandAccepted:
-      return "command_accepted";
-    case EventType::kCommandRejected:
-      return "command_rejected";
-    case EventType::kCommandCompleted:
-      return "command_completed";
-    case EventType::kCommandAborted:
-      return "command_aborted";
-    case EventType::kCollision:
-      return "collision";
-    case EventType::kCrash:
-      return "crash";
-    case EventType::kTouchdown:
-      return "touchdown";
-    case EventType::kDisarmed:
-      return "disarmed";
-    case EventType::kFault:
-      return "fault";
-    case EventType::kBatteryDepleted:
-      return "battery_depleted";
-    case EventType::kNearMiss:
-      return "near_miss";
-  }
-  return "unknown";
+  static const EnumTable<EventType> names{
+      {EventType::kCommandAccepted, "command_accepted"},
+      {EventType::kCommandRejected, "command_rejected"},
+      {EventType::kCommandCompleted, "command_completed"},
+      {EventType::kCommandAborted, "command_aborted"},
+      {EventType::kCollision, "collision"},
+      {EventType::kCrash, "crash"},
+      {EventType::kTouchdown, "touchdown"},
+      {EventType::kDisarmed, "disarmed"},
+      {EventType::kFault, "fault"},
+      {EventType::kBatteryDepleted, "battery_depleted"},
+      {EventType::kNearMiss, "near_miss"},
+  };
+  return names.Name(type).c_str();
 }
 
 const char* ObstacleKindName(ObstacleKind kind) {
-  switch (kind) {
-    case ObstacleKind::kNone:
-      return "none";
-    case ObstacleKind::kUav:
-      return "uav";
-    case ObstacleKind::kTerrain:
-      return "terrain";
-    case ObstacleKind::kBuilding:
-      return "building";
-  }
-  return "unknown";
+  static const EnumTable<ObstacleKind> names{
+      {ObstacleKind::kNone, "none"},
+      {ObstacleKind::kUav, "uav"},
+      {ObstacleKind::kTerrain, "terrain"},
+      {ObstacleKind::kBuilding, "building"},
+  };
+  return names.Name(kind).c_str();
 }
 
 const char* FlightModeName(FlightMode mode) {
-  switch (mode) {
-    case FlightMode::kDisarmed:
-      return "disarmed";
-    case FlightMode::kIdle:
-      return "idle";
-    case FlightMode::kTakeoff:
-      return "takeoff";
-    case FlightMode::kGoto:
-      return "goto";
-    case FlightMode::kVelocity:
-      return "velocity";
-    case FlightMode::kHold:
-      return "hold";
-    case FlightMode::kLand:
-      return "land";
-    case FlightMode::kFailed:
-      return "failed";
-  }
-  return "unknown";
+  static const EnumTable<FlightMode> names{
+      {FlightMode::kDisarmed, "disarmed"}, {FlightMode::kIdle, "idle"},
+      {FlightMode::kTakeoff, "takeoff"},   {FlightMode::kGoto, "goto"},
+      {FlightMode::kVelocity, "velocity"}, {FlightMode::kHold, "hold"},
+      {FlightMode::kLand, "land"},         {FlightMode::kFailed, "failed"},
+  };
+  return names.Name(mode).c_str();
 }
 
 }  // namespace swarmsim::engine

@@ -15,11 +15,18 @@ AutopilotModel Model() {
   return MakeAutopilotModel(AutopilotParams{}, IrisQuadXParams(), 0.004, 5, 9.80665, 1.225);
 }
 
-TEST(Guidance, PathProfileRespectsSpeedAndAccelerationAndStopsAtTheEnd) {
+// The Iris model at rest: the carrot on the navigation state, no path.
+class AutopilotAtRest : public ::testing::Test {
+ protected:
+  AutopilotAtRest() { ResetCarrot(nav, s); }
   const AutopilotModel m = Model();
   AutopilotState s;
   NavState nav;
-  ResetCarrot(nav, s);
+};
+class Guidance : public AutopilotAtRest {};
+class Controller : public AutopilotAtRest {};
+
+TEST_F(Guidance, PathProfileRespectsSpeedAndAccelerationAndStopsAtTheEnd) {
   StartPath(m, {60, 0, 0}, 12.0, s);
   double v_max = 0, a_max = 0;
   int steps = 0;
@@ -39,33 +46,21 @@ TEST(Guidance, PathProfileRespectsSpeedAndAccelerationAndStopsAtTheEnd) {
   EXPECT_NEAR(steps * m.outer_dt_s, 9.8, 0.1);
 }
 
-TEST(Guidance, ClimbIsLimitedToTheClimbRate) {
-  const AutopilotModel m = Model();
-  AutopilotState s;
-  NavState nav;
-  ResetCarrot(nav, s);
+TEST_F(Guidance, ClimbIsLimitedToTheClimbRate) {
   StartPath(m, {0, 0, 30}, 15.0, s);
   EXPECT_DOUBLE_EQ(s.path_speed_m_s, 2.5);
   StartPath(m, {0, 0, -30}, 15.0, s);
   EXPECT_DOUBLE_EQ(s.path_speed_m_s, 1.5);
 }
 
-TEST(Controller, HoverAtTheSetPointNeedsWeightAndNoTorque) {
-  const AutopilotModel m = Model();
-  AutopilotState s;
-  NavState nav;
-  ResetCarrot(nav, s);
+TEST_F(Controller, HoverAtTheSetPointNeedsWeightAndNoTorque) {
   UpdatePositionLoop(m, nav, s);
   const ControlOutput out = UpdateAttitudeLoop(m, nav, s);
   EXPECT_NEAR(out.thrust_n, 1.5 * 9.80665, 1e-9);
   EXPECT_NEAR(out.torque_body_nm.norm(), 0.0, 1e-12);
 }
 
-TEST(Controller, TiltIsLimited) {
-  const AutopilotModel m = Model();
-  AutopilotState s;
-  NavState nav;
-  ResetCarrot(nav, s);
+TEST_F(Controller, TiltIsLimited) {
   s.sp.p_m = Vec3(1000, 0, 0);  // huge error
   UpdatePositionLoop(m, nav, s);
   const Vec3 f = s.thrust_vector_n;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <string>
 
 #include "swarmsim/engine/swarm.h"
 #include "test_util.h"
@@ -11,21 +12,29 @@ namespace swarmsim::engine {
 namespace {
 using namespace swarmsim::engine::testing;
 
-std::vector<Event> FlyCollect(Swarm& s, double seconds) {
-  std::vector<Event> ev;
-  Fly(s, seconds, [&] {
-    for (auto& e : s.DrainEvents()) ev.push_back(e);
-  });
-  return ev;
+// UAV 0's `type` fault at `at_ns` (a motor failure: of rotor `motor`, -1 = every rotor).
+Fault FaultAt(FaultType type, TimeNs at_ns, int motor = 0) {
+  Fault f;
+  f.type = type;
+  f.motor = motor;
+  f.at_ns = at_ns;
+  return f;
+}
+
+// Every rotor of UAV 0 fails within `distance_m` of the target of its `goto_index`-th
+// go-to (0: any), counting only `module`'s go-tos ("": all).
+Fault AllRotorsNearWaypoint(double distance_m, int goto_index = 0, std::string module = "") {
+  Fault f = FaultAt(FaultType::kMotorFailure, 0, -1);
+  f.trigger = FaultTrigger::kNearWaypoint;
+  f.distance_m = distance_m;
+  f.goto_index = goto_index;
+  f.goto_module = std::move(module);
+  return f;
 }
 
 TEST(Faults, MotorFailureOfAllRotorsAtTwentyMetresEndsInACrash) {
   EngineConfig c = IdealConfig();
-  Fault f;
-  f.type = FaultType::kMotorFailure;
-  f.motor = -1;
-  f.at_ns = 2 * kNsPerS;
-  c.faults = {f};
+  c.faults = {FaultAt(FaultType::kMotorFailure, 2 * kNsPerS, -1)};
   Swarm s(c, {Spec({0, 0, 20})}, 1);
   const auto ev = FlyCollect(s, 10.0);
   const Event* fault = Find(ev, EventType::kFault);
@@ -45,11 +54,7 @@ TEST(Faults, MotorFailureOfAllRotorsAtTwentyMetresEndsInACrash) {
 TEST(Faults, SingleRotorFailureOnAQuadEndsInACrash) {
   Swarm s(IdealConfig(), {Spec({0, 0, 20})}, 1);
   Fly(s, 1.0);
-  Fault f;
-  f.type = FaultType::kMotorFailure;
-  f.motor = 2;
-  f.at_ns = s.TimeNs();
-  s.InjectFault(f);
+  s.InjectFault(FaultAt(FaultType::kMotorFailure, s.TimeNs(), 2));
   const auto ev = FlyCollect(s, 15.0);
   ASSERT_NE(Find(ev, EventType::kFault), nullptr);
   const Event* crash = Find(ev, EventType::kCrash);
@@ -60,10 +65,7 @@ TEST(Faults, SingleRotorFailureOnAQuadEndsInACrash) {
 
 TEST(Faults, BatteryDrainStopsTheMotors) {
   Swarm s(IdealConfig(), {Spec({0, 0, 20})}, 1);
-  Fault f;
-  f.type = FaultType::kBatteryDrain;
-  f.at_ns = kNsPerS;
-  s.InjectFault(f);
+  s.InjectFault(FaultAt(FaultType::kBatteryDrain, kNsPerS));
   const auto ev = FlyCollect(s, 8.0);
   const Event* dep = Find(ev, EventType::kBatteryDepleted);
   ASSERT_NE(dep, nullptr);
@@ -88,10 +90,7 @@ TEST(Faults, GnssLossTriggersAFailsafeLanding) {
   EngineConfig c;  // default sensor noise
   Swarm s(c, {Spec({0, 0, 15})}, 3);
   Fly(s, 2.0);
-  Fault f;
-  f.type = FaultType::kGnssLoss;
-  f.at_ns = s.TimeNs();
-  s.InjectFault(f);
+  s.InjectFault(FaultAt(FaultType::kGnssLoss, s.TimeNs()));
   const auto ev = FlyCollect(s, 60.0);
   ASSERT_NE(Find(ev, EventType::kFault), nullptr);
   const Event* td = Find(ev, EventType::kTouchdown);
@@ -106,12 +105,7 @@ TEST(Faults, GnssLossTriggersAFailsafeLanding) {
 
 TEST(Faults, FiresWhenWithinDistanceOfTheWaypoint) {
   Swarm s(IdealConfig(), {Spec({0, 0, 20})}, 1);
-  Fault f;
-  f.type = FaultType::kMotorFailure;
-  f.motor = -1;
-  f.trigger = FaultTrigger::kNearWaypoint;
-  f.distance_m = 15.0;
-  s.InjectFault(f);
+  s.InjectFault(AllRotorsNearWaypoint(15.0));
   ASSERT_TRUE(s.ApplyCommand("test", 0, Goto({100, 0, 20}, 10.0)).accepted);
   const auto ev = FlyCollect(s, 20.0);
   const Event* fault = Find(ev, EventType::kFault);
@@ -125,13 +119,7 @@ TEST(Faults, FiresWhenWithinDistanceOfTheWaypoint) {
 
 TEST(Faults, GotoIndexSelectsWhichGotoTriggersAndZeroMetresIsTheArrival) {
   Swarm s(IdealConfig(), {Spec({0, 0, 20})}, 1);
-  Fault f;
-  f.type = FaultType::kMotorFailure;
-  f.motor = -1;
-  f.trigger = FaultTrigger::kNearWaypoint;
-  f.distance_m = 0.0;
-  f.goto_index = 2;
-  s.InjectFault(f);
+  s.InjectFault(AllRotorsNearWaypoint(0.0, 2));
   ASSERT_TRUE(s.ApplyCommand("test", 0, Goto({50, 0, 20}, 10.0)).accepted);
   auto ev = FlyCollect(s, 15.0);
   EXPECT_EQ(Find(ev, EventType::kFault), nullptr);  // the first go-to completes unharmed
@@ -147,14 +135,7 @@ TEST(Faults, GotoModuleCountsOnlyThatModulesGotos) {
   // A take-off module flies two legs, then hands over: "the mission's 2nd go-to" stays put.
   Swarm s(IdealConfig(), {Spec({0, 0, 20})}, 1);
   s.SetOwner(0, "takeoff");
-  Fault f;
-  f.type = FaultType::kMotorFailure;
-  f.motor = -1;
-  f.trigger = FaultTrigger::kNearWaypoint;
-  f.distance_m = 5.0;
-  f.goto_index = 2;
-  f.goto_module = "mission";
-  s.InjectFault(f);
+  s.InjectFault(AllRotorsNearWaypoint(5.0, 2, "mission"));
   for (const Vec3& leg : {Vec3{20, 0, 20}, Vec3{40, 0, 20}}) {
     ASSERT_TRUE(s.ApplyCommand("takeoff", 0, Goto(leg, 10.0)).accepted);
     EXPECT_EQ(Find(FlyCollect(s, 10.0), EventType::kFault),
@@ -176,11 +157,7 @@ TEST(Faults, AFallingUavDriftsDownwind) {
     EngineConfig c = IdealConfig();
     c.wind.mean_speed_m_s = 10.0;
     c.wind.from_direction_rad = from_rad;
-    Fault f;
-    f.type = FaultType::kMotorFailure;
-    f.motor = -1;
-    f.at_ns = 0;
-    c.faults = {f};
+    c.faults = {FaultAt(FaultType::kMotorFailure, 0, -1)};
     Swarm s(c, {Spec({0, 0, 50})}, 1);
     const auto ev = FlyCollect(s, 10.0);
     const Event* crash = Find(ev, EventType::kCrash);

@@ -10,9 +10,11 @@
 #include <fstream>
 
 #include "terrain.h"
+#include "test_util.h"
 
 namespace swarmsim::engine {
 namespace {
+using testing::SampledDem;
 
 constexpr double kDt = 0.004;
 const Vec3 kInertia(0.029, 0.029, 0.055);
@@ -124,18 +126,9 @@ TEST(OdeWorld, FreeFallConservesEnergy) {
 }
 
 TEST(OdeWorld, BodyRestsOnASlopedHeightfieldWhereTheTerrainSaysItIs) {
-  DemGrid dem;
-  dem.ncols = 21;
-  dem.nrows = 11;
-  dem.xll_m = -50;
-  dem.yll_m = 100;
-  dem.cell_size_m = 10;
-  for (int r = 0; r < dem.nrows; ++r)
-    for (int c = 0; c < dem.ncols; ++c) {
-      const double x = dem.xll_m + c * dem.cell_size_m,
-                   y = dem.yll_m + (dem.nrows - 1 - r) * dem.cell_size_m;
-      dem.heights_m.push_back(0.05 * x + 0.1 * (y - 100));  // rises to the east and to the north
-    }
+  // Rises to the east and to the north.
+  const DemGrid dem = SampledDem(21, 11, -50, 100, 10,
+                                 [](double x, double y) { return 0.05 * x + 0.1 * (y - 100); });
   WorldParams wp;
   wp.dem = dem;
   Terrain terrain(wp);

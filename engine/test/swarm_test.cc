@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <string>
 
 #include "test_util.h"
 
@@ -127,30 +128,45 @@ TEST(SwarmGoto, HundredMetresInCrossAndHeadWindWithTurbulence) {
   }
 }
 
-TEST(SwarmStepResponse, AltitudeStepOfFiveMetres) {
-  Swarm s(IdealConfig(), {Spec({0, 0, 10})}, 1);
+// One step of the position controller from hover, and the bounds stated in
+// docs/engine.md.
+struct StepCase {
+  const char* name;               // test name
+  const char* label;              // printed before the measurements
+  Vec3 start_m;                   // hover position [m]
+  Vec3 goal_m;                    // go-to target [m]
+  double speed_mps;               // go-to speed [m/s]
+  int axis;                       // measured axis: 0 = x, 2 = z
+  double rise_min_s, rise_max_s;  // the 10-90 % rise time lies in between [s]
+  double overshoot_max_m;         // overshoot below this [m]
+  double settle_max_s;            // 2 % settling time below this [s]
+};
+
+class SwarmStepResponse : public ::testing::TestWithParam<StepCase> {};
+
+TEST_P(SwarmStepResponse, StaysWithinTheDocumentedBounds) {
+  const StepCase& c = GetParam();
+  Swarm s(IdealConfig(), {Spec(c.start_m)}, 1);
   Fly(s, 1.0);
-  const StepResponse r = MeasureStep(s, Goto({0, 0, 15}, 15.0), 2, 10, 15, 15.0);
-  std::printf("altitude step 10->15 m: rise %.3f s, overshoot %.4f m, settle(2%%) %.3f s\n",
-              r.rise_s, r.overshoot_m, r.settle_s);
-  // Bounds stated in docs/engine.md: climb-rate limited (4 m / 2.5 m/s = 1.6 s).
-  EXPECT_GT(r.rise_s, 1.5);
-  EXPECT_LT(r.rise_s, 2.5);
-  EXPECT_LT(r.overshoot_m, 0.1);
-  EXPECT_LT(r.settle_s, 5.0);
+  const StepResponse r = MeasureStep(s, Goto(c.goal_m, c.speed_mps), c.axis, c.start_m[c.axis],
+                                     c.goal_m[c.axis], 15.0);
+  std::printf("%s: rise %.3f s, overshoot %.4f m, settle(2%%) %.3f s\n", c.label, r.rise_s,
+              r.overshoot_m, r.settle_s);
+  EXPECT_GT(r.rise_s, c.rise_min_s);
+  EXPECT_LT(r.rise_s, c.rise_max_s);
+  EXPECT_LT(r.overshoot_m, c.overshoot_max_m);
+  EXPECT_LT(r.settle_s, c.settle_max_s);
 }
 
-TEST(SwarmStepResponse, HorizontalStepOfTenMetresAtFiveMetresPerSecond) {
-  Swarm s(IdealConfig(), {Spec({0, 0, 10})}, 1);
-  Fly(s, 1.0);
-  const StepResponse r = MeasureStep(s, Goto({10, 0, 10}, 5.0), 0, 0, 10, 15.0);
-  std::printf("position step 0->10 m @ 5 m/s: rise %.3f s, overshoot %.4f m, settle(2%%) %.3f s\n",
-              r.rise_s, r.overshoot_m, r.settle_s);
-  EXPECT_GT(r.rise_s, 1.5);
-  EXPECT_LT(r.rise_s, 3.0);
-  EXPECT_LT(r.overshoot_m, 0.2);
-  EXPECT_LT(r.settle_s, 6.0);
-}
+INSTANTIATE_TEST_SUITE_P(
+    Steps, SwarmStepResponse,
+    ::testing::Values(
+        // Climb-rate limited: 4 m / 2.5 m/s = 1.6 s.
+        StepCase{"AltitudeStepOfFiveMetres", "altitude step 10->15 m", Vec3(0, 0, 10),
+                 Vec3(0, 0, 15), 15.0, 2, 1.5, 2.5, 0.1, 5.0},
+        StepCase{"HorizontalStepOfTenMetresAtFiveMetresPerSecond", "position step 0->10 m @ 5 m/s",
+                 Vec3(0, 0, 10), Vec3(10, 0, 10), 5.0, 0, 1.5, 3.0, 0.2, 6.0}),
+    [](const ::testing::TestParamInfo<StepCase>& step) { return std::string(step.param.name); });
 
 TEST(SwarmTakeoffLand, TakesOffLandsSoftlyAndDisarms) {
   Swarm s(IdealConfig(), {Spec({5, 5, 0})}, 1);
@@ -159,21 +175,15 @@ TEST(SwarmTakeoffLand, TakesOffLandsSoftlyAndDisarms) {
   Command to = Cmd(CommandType::kTakeoff, 2);
   to.altitude_m = 12.0;
   ASSERT_TRUE(s.ApplyCommand("test", 0, to).accepted);
-  std::vector<Event> ev;
-  Fly(s, 12.0, [&] {
-    for (auto& e : s.DrainEvents()) ev.push_back(e);
-  });
+  std::vector<Event> ev = FlyCollect(s, 12.0);
   const Event* done = nullptr;
   for (const auto& e : ev)
     if (e.type == EventType::kCommandCompleted && e.command_id == 2) done = &e;
   ASSERT_NE(done, nullptr) << "take-off never completed";
   EXPECT_NEAR(s.Truth(0).position_m.z(), 12.0, 0.3);
   EXPECT_EQ(Count(ev, EventType::kCollision), 0);
-  ev.clear();
   ASSERT_TRUE(s.ApplyCommand("test", 0, Cmd(CommandType::kLand, 3)).accepted);
-  Fly(s, 40.0, [&] {
-    for (auto& e : s.DrainEvents()) ev.push_back(e);
-  });
+  ev = FlyCollect(s, 40.0);
   const Event* td = Find(ev, EventType::kTouchdown);
   ASSERT_NE(td, nullptr);
   std::printf("landing: touchdown speed %.4f m/s at t=%.2f s, final z %.4f m\n", td->speed_m_s,
@@ -193,12 +203,9 @@ TEST(SwarmTakeoffLand, TakesOffLandsSoftlyAndDisarms) {
   EXPECT_NEAR(t.position_m.x(), 5.0, 0.3);
   EXPECT_EQ(Count(ev, EventType::kTouchdown), 1);
   // And again: re-arm, take off, no spurious ground collision.
-  ev.clear();
   ASSERT_TRUE(s.ApplyCommand("test", 0, Cmd(CommandType::kArm, 4)).accepted);
   ASSERT_TRUE(s.ApplyCommand("test", 0, to).accepted);
-  Fly(s, 10.0, [&] {
-    for (auto& e : s.DrainEvents()) ev.push_back(e);
-  });
+  ev = FlyCollect(s, 10.0);
   EXPECT_NEAR(s.Truth(0).position_m.z(), 12.0, 0.3);
   EXPECT_EQ(Count(ev, EventType::kCollision), 0);
 }
@@ -250,10 +257,7 @@ TEST(SwarmWorld, FlyingIntoABuildingIsACollisionAndACrash) {
   c.world.buildings = {b};
   Swarm s(c, {Spec({0, 0, 10})}, 1);
   ASSERT_TRUE(s.ApplyCommand("test", 0, Goto({50, 0, 10}, 8.0)).accepted);
-  std::vector<Event> ev;
-  Fly(s, 10.0, [&] {
-    for (auto& e : s.DrainEvents()) ev.push_back(e);
-  });
+  std::vector<Event> ev = FlyCollect(s, 10.0);
   const Event* col = Find(ev, EventType::kCollision);
   ASSERT_NE(col, nullptr);
   EXPECT_EQ(col->obstacle, ObstacleKind::kBuilding);
@@ -274,10 +278,7 @@ TEST(SwarmWorld, HeadOnUavsCollideAndNearMissesAreCounted) {
   ASSERT_TRUE(
       s.ApplyCommand("test", 2, Goto({30, 20, 10}, 4.0)).accepted);  // passes 3 m from uav 3's path
   ASSERT_TRUE(s.ApplyCommand("test", 3, Goto({0, 23, 10}, 4.0)).accepted);
-  std::vector<Event> ev;
-  Fly(s, 12.0, [&] {
-    for (auto& e : s.DrainEvents()) ev.push_back(e);
-  });
+  std::vector<Event> ev = FlyCollect(s, 12.0);
   int uav_collisions = 0;
   for (const auto& e : ev)
     if (e.type == EventType::kCollision && e.obstacle == ObstacleKind::kUav) {
@@ -293,15 +294,9 @@ TEST(SwarmWorld, HeadOnUavsCollideAndNearMissesAreCounted) {
 
 TEST(SwarmWorld, TakesOffFromAndLandsOnDemTerrain) {
   EngineConfig c = IdealConfig();
-  DemGrid& dem = c.world.dem;
-  dem.ncols = dem.nrows = 41;
-  dem.xll_m = dem.yll_m = -100;
-  dem.cell_size_m = 5;
-  for (int r = 0; r < dem.nrows; ++r)
-    for (int col = 0; col < dem.ncols; ++col) {
-      const double x = dem.xll_m + col * 5.0, y = dem.yll_m + (dem.nrows - 1 - r) * 5.0;
-      dem.heights_m.push_back(20.0 + 0.1 * x + 0.05 * y);  // a hillside
-    }
+  c.world.dem = SampledDem(41, 41, -100, -100, 5, [](double x, double y) {
+    return 20.0 + 0.1 * x + 0.05 * y;
+  });                                  // a hillside
   Swarm s(c, {Spec({-50, 0, 0})}, 1);  // z below the ground: placed on it
   EXPECT_NEAR(s.Truth(0).position_m.z(), s.TerrainHeightM(-50, 0) + 0.25, 1e-9);
   ASSERT_TRUE(s.ApplyCommand("test", 0, Cmd(CommandType::kArm)).accepted);
@@ -315,10 +310,7 @@ TEST(SwarmWorld, TakesOffFromAndLandsOnDemTerrain) {
       s.ApplyCommand("test", 0, Goto({50, 0, 35}, 8.0, 3)).accepted);  // terrain there is 25 m
   Fly(s, 20.0);
   ASSERT_TRUE(s.ApplyCommand("test", 0, Cmd(CommandType::kLand, 4)).accepted);
-  std::vector<Event> ev;
-  Fly(s, 30.0, [&] {
-    for (auto& e : s.DrainEvents()) ev.push_back(e);
-  });
+  std::vector<Event> ev = FlyCollect(s, 30.0);
   const Event* td = Find(ev, EventType::kTouchdown);
   ASSERT_NE(td, nullptr);
   EXPECT_EQ(td->obstacle, ObstacleKind::kTerrain);
@@ -336,10 +328,7 @@ TEST(SwarmWorld, LandingOnARoofIsATouchdownNotACollision) {
   c.world.buildings = {b};
   Swarm s(c, {Spec({0, 0, 25})}, 1);
   ASSERT_TRUE(s.ApplyCommand("test", 0, Cmd(CommandType::kLand)).accepted);
-  std::vector<Event> ev;
-  Fly(s, 40.0, [&] {
-    for (auto& e : s.DrainEvents()) ev.push_back(e);
-  });
+  std::vector<Event> ev = FlyCollect(s, 40.0);
   const Event* td = Find(ev, EventType::kTouchdown);
   ASSERT_NE(td, nullptr);
   EXPECT_EQ(td->obstacle, ObstacleKind::kBuilding);
@@ -447,15 +436,10 @@ TEST(SwarmScale, HundredUavsTakeOffAndLandWithoutCollisions) {
     to.altitude_m = 10.0 + 0.1 * i;
     ASSERT_TRUE(s.ApplyCommand("test", i, to).accepted);
   }
-  std::vector<Event> ev;
-  Fly(s, 10.0, [&] {
-    for (auto& e : s.DrainEvents()) ev.push_back(e);
-  });
+  std::vector<Event> ev = FlyCollect(s, 10.0);
   for (int i = 0; i < 100; ++i)
     ASSERT_TRUE(s.ApplyCommand("test", i, Cmd(CommandType::kLand, 3)).accepted);
-  Fly(s, 40.0, [&] {
-    for (auto& e : s.DrainEvents()) ev.push_back(e);
-  });
+  FlyCollect(s, 40.0, ev);
   EXPECT_EQ(Count(ev, EventType::kTouchdown), 100);
   EXPECT_EQ(Count(ev, EventType::kCollision), 0);
   EXPECT_EQ(Count(ev, EventType::kNearMiss), 0);  // 10 m apart
@@ -485,10 +469,7 @@ TEST(SwarmSensors, WithDefaultGnssNoiseAndWindTheMissionStillFliesWithinBounds) 
   const double est_err = Dist(s.Estimate(0).position_m, {100, 0, 20});
   const double truth_err = Dist(s.Truth(0).position_m, {100, 0, 20});
   ASSERT_TRUE(s.ApplyCommand("test", 0, Cmd(CommandType::kLand, 4)).accepted);
-  std::vector<Event> ev;
-  Fly(s, 60.0, [&] {
-    for (auto& e : s.DrainEvents()) ev.push_back(e);
-  });
+  std::vector<Event> ev = FlyCollect(s, 60.0);
   const Event* td = Find(ev, EventType::kTouchdown);
   ASSERT_NE(td, nullptr);
   std::printf(

@@ -44,6 +44,23 @@ inline Command Goto(const Vec3& target, double speed, std::uint64_t id = 1) {
   return c;
 }
 
+// A DEM of `ncols` x `nrows` samples `cell_size_m` apart from the south-west sample
+// (xll_m, yll_m), each sample at height_m(x, y) [m].
+inline DemGrid SampledDem(int ncols, int nrows, double xll_m, double yll_m, double cell_size_m,
+                          const std::function<double(double x_m, double y_m)>& height_m) {
+  DemGrid dem{.ncols = ncols,
+              .nrows = nrows,
+              .xll_m = xll_m,
+              .yll_m = yll_m,
+              .cell_size_m = cell_size_m,
+              .heights_m = {}};
+  for (int r = 0; r < nrows; ++r)
+    for (int c = 0; c < ncols; ++c)
+      dem.heights_m.push_back(height_m(xll_m + c * cell_size_m,
+                                       yll_m + (nrows - 1 - r) * cell_size_m));  // row 0: north
+  return dem;
+}
+
 // Runs the swarm for `seconds` in exchange steps, calling `each` after every step.
 inline void Fly(Swarm& s, double seconds, const std::function<void()>& each = {}) {
   const std::int64_t end = s.TimeNs() + static_cast<std::int64_t>(std::llround(seconds * 1e9));
@@ -53,6 +70,20 @@ inline void Fly(Swarm& s, double seconds, const std::function<void()>& each = {}
     s.Step(t);
     if (each) each();
   }
+}
+
+// Runs the swarm for `seconds` (as Fly) and appends every event it reports to `into`.
+inline void FlyCollect(Swarm& s, double seconds, std::vector<Event>& into) {
+  Fly(s, seconds, [&] {
+    for (auto& e : s.DrainEvents()) into.push_back(e);
+  });
+}
+
+// Runs the swarm for `seconds` (as Fly) and returns every event it reported, in order.
+inline std::vector<Event> FlyCollect(Swarm& s, double seconds) {
+  std::vector<Event> ev;
+  FlyCollect(s, seconds, ev);
+  return ev;
 }
 
 inline double Dist(const Vec3& a, const Vec3& b) { return (a - b).norm(); }
