@@ -1,6 +1,7 @@
 #include "swarmsim/assignment/assignment.h"
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -90,28 +91,20 @@ AssignmentResult Assign(std::span<const Vec3> ground, std::span<const Vec3> air,
   return result;
 }
 
-std::string_view MethodName(Method method) {
-  switch (method) {
-    case Method::kBruteForce:
-      return "brute_force";
-    case Method::kHeuristic:
-      return "heuristic";
-    case Method::kKuhnMunkres:
-      return "kuhn_munkres";
-    case Method::kRandom:
-      return "random";
-  }
-  return "unknown";
+const EnumTable<Method>& MethodNames() {
+  static const EnumTable<Method> names{{Method::kBruteForce, "brute_force"},
+                                       {Method::kHeuristic, "heuristic"},
+                                       {Method::kKuhnMunkres, "kuhn_munkres"},
+                                       {Method::kRandom, "random"}};
+  return names;
 }
 
+std::string_view MethodName(Method method) { return MethodNames().Name(method); }
+
 Method ParseMethod(std::string_view name) {
-  for (Method m :
-       {Method::kBruteForce, Method::kHeuristic, Method::kKuhnMunkres, Method::kRandom}) {
-    if (MethodName(m) == name) return m;
-  }
-  throw std::invalid_argument(
-      "assignment: method: '" + std::string(name) +
-      "' is unknown, allowed: brute_force, heuristic, kuhn_munkres, random");
+  if (const std::optional<Method> value = MethodNames().Find(name)) return *value;
+  throw std::invalid_argument("assignment: method: '" + std::string(name) +
+                              "' is unknown, allowed: " + MethodNames().Joined());
 }
 
 }  // namespace swarmsim::assignment

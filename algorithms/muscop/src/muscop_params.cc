@@ -38,6 +38,8 @@ const params::Table<WaypointParams>& WaypointTable() {
 // Terrain following inside a MUSCOP mission (thesis §7.2; docs/terrain.md).
 const params::Table<TerrainFollowingParams>& TerrainFollowingTable() {
   using T = TerrainFollowingParams;
+  using F = terrain::FollowParams;
+  const auto follow = params::Inside(&T::follow);
   static const auto table =
       params::Table<T>()
           .Flag("enabled", &T::enabled,
@@ -45,27 +47,20 @@ const params::Table<TerrainFollowingParams>& TerrainFollowingTable() {
                 "ground of world.dem")
           .Duration("period_ms", &T::period_ns, params::TimeUnit::kMillis, 10.0, 10000.0,
                     "T_s: velocity update period [ms] (thesis: 200 ms)")
+          .Number("kp", follow(&F::kp), 0.0, 100.0,
+                  "K_p: proportional gain on the altitude error [1/s] (thesis: 1.5)")
+          .Number("kd", follow(&F::kd), 0.0, 100.0, "K_d: derivative gain [-] (thesis: 1.9)")
+          .Number("max_vertical_mps", follow(&F::max_vertical_mps), 0.1, 10.0,
+                  "max_v_ver: vertical speed limit [m/s] (thesis: 5)")
+          .Number("max_horizontal_mps", follow(&F::max_horizontal_mps), 0.1, 30.0,
+                  "max_v_hor: speed toward the waypoint [m/s] (thesis: 15)")
+          .Number("stop_fraction", follow(&F::stop_fraction), 0.0, 1.0,
+                  "horizontal speed 0 while |v_z| > this x max_vertical_mps (thesis: 0.9)")
           .Number(
-              "kp", [](T& t) -> double& { return t.follow.kp; }, 0.0, 100.0,
-              "K_p: proportional gain on the altitude error [1/s] (thesis: 1.5)")
-          .Number(
-              "kd", [](T& t) -> double& { return t.follow.kd; }, 0.0, 100.0,
-              "K_d: derivative gain [-] (thesis: 1.9)")
-          .Number(
-              "max_vertical_mps", [](T& t) -> double& { return t.follow.max_vertical_mps; }, 0.1,
-              10.0, "max_v_ver: vertical speed limit [m/s] (thesis: 5)")
-          .Number(
-              "max_horizontal_mps", [](T& t) -> double& { return t.follow.max_horizontal_mps; },
-              0.1, 30.0, "max_v_hor: speed toward the waypoint [m/s] (thesis: 15)")
-          .Number(
-              "stop_fraction", [](T& t) -> double& { return t.follow.stop_fraction; }, 0.0, 1.0,
-              "horizontal speed 0 while |v_z| > this x max_vertical_mps (thesis: 0.9)")
-          .Number(
-              "look_ahead_m", [](T& t) -> double& { return t.follow.look_ahead_m; }, 0.0, 1000.0,
+              "look_ahead_m", follow(&F::look_ahead_m), 0.0, 1000.0,
               "reference altitude from the DEM this far ahead [m] (thesis: 8 rural, 4 mountain)")
-          .Number(
-              "brake_decel_mps2", [](T& t) -> double& { return t.follow.brake_decel_mps2; }, 0.1,
-              20.0, "approach: speed <= sqrt(2 a d) so that the UAV stops at the waypoint [m/s^2]");
+          .Number("brake_decel_mps2", follow(&F::brake_decel_mps2), 0.1, 20.0,
+                  "approach: speed <= sqrt(2 a d) so that the UAV stops at the waypoint [m/s^2]");
   return table;
 }
 

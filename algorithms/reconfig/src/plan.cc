@@ -21,26 +21,15 @@ bool AltitudeLayers(Approach approach) {
   return approach == Approach::kB || approach == Approach::kD;
 }
 
-std::string_view ApproachName(Approach approach) {
-  switch (approach) {
-    case Approach::kA:
-      return "A";
-    case Approach::kB:
-      return "B";
-    case Approach::kC:
-      return "C";
-    case Approach::kD:
-      return "D";
-  }
-  return "?";
+const EnumTable<Approach>& ApproachNames() {
+  static const EnumTable<Approach> names{
+      {Approach::kA, "A"}, {Approach::kB, "B"}, {Approach::kC, "C"}, {Approach::kD, "D"}};
+  return names;
 }
 
-Approach ParseApproach(std::string_view name) {
-  for (Approach a : {Approach::kA, Approach::kB, Approach::kC, Approach::kD}) {
-    if (ApproachName(a) == name) return a;
-  }
-  throw std::invalid_argument("approach: '" + std::string(name) + "' is not one of: A, B, C, D");
-}
+std::string_view ApproachName(Approach approach) { return ApproachNames().Name(approach); }
+
+Approach ParseApproach(std::string_view name) { return ApproachNames().Parse(name, "approach"); }
 
 std::string_view StageName(Stage stage) {
   switch (stage) {

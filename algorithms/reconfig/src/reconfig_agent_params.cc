@@ -7,20 +7,10 @@ const EnumTable<Trigger>& TriggerNames() {
   return table;
 }
 
-namespace {
-
-// The scenario names of the planner's approaches (thesis §7.1.2).
-const EnumTable<Approach>& ApproachChoices() {
-  static const EnumTable<Approach> table{
-      {Approach::kA, "A"}, {Approach::kB, "B"}, {Approach::kC, "C"}, {Approach::kD, "D"}};
-  return table;
-}
-
-}  // namespace
-
 const params::Table<ReconfigAgentParams>& ReconfigAgentTable() {
   using P = ReconfigAgentParams;
   using params::TimeUnit;
+  const auto plan = params::Inside(&P::plan);
   static const auto table =
       params::Table<P>()
           .Choice("shape", &P::shape, formation::ShapeNames(),
@@ -29,15 +19,12 @@ const params::Table<ReconfigAgentParams>& ReconfigAgentTable() {
                   "minimum distance between the new slots [m]")
           .Number("heading_deg", &P::heading_deg, -360.0, 360.0,
                   "new formation axis, counter-clockwise from east [deg]")
-          .Choice(
-              "approach", [](P& p) -> Approach& { return p.plan.approach; }, ApproachChoices(),
-              "thesis 7.1.2: A random slots, B random + layers, C KMA, D KMA + layers")
-          .Integer(
-              "sectors", [](P& p) -> int& { return p.plan.sectors; }, 1, 1000,
-              "direction sectors, one altitude layer each (Algorithm 7.1)")
-          .Number(
-              "sector_offset_m", [](P& p) -> double& { return p.plan.sector_offset_m; }, 0.1,
-              1000.0, "altitude step between layers [m] (thesis: 5 m)")
+          .Choice("approach", plan(&ReconfigParams::approach), ApproachNames(),
+                  "thesis 7.1.2: A random slots, B random + layers, C KMA, D KMA + layers")
+          .Integer("sectors", plan(&ReconfigParams::sectors), 1, 1000,
+                   "direction sectors, one altitude layer each (Algorithm 7.1)")
+          .Number("sector_offset_m", plan(&ReconfigParams::sector_offset_m), 0.1, 1000.0,
+                  "altitude step between layers [m] (thesis: 5 m)")
           .Number("speed_mps", &P::speed_mps, 0.1, 30.0, "Move_XY speed [m/s]")
           .Number("vertical_speed_mps", &P::vertical_speed_mps, 0.1, 10.0,
                   "Move_Z and Move_Z_Initial speed [m/s] (thesis: 2 m/s)")

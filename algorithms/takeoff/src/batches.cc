@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -163,25 +164,19 @@ Batching MakeBatches(int n, std::span<const UavPair> conflicts, BatchMethod meth
   return out;
 }
 
-std::string_view BatchMethodName(BatchMethod m) {
-  switch (m) {
-    case BatchMethod::kRecursiveGrouping:
-      return "recursive";
-    case BatchMethod::kDsatur:
-      return "dsatur";
-    case BatchMethod::kBest:
-      return "best";
-  }
-  return "unknown";
+const EnumTable<BatchMethod>& BatchMethodNames() {
+  static const EnumTable<BatchMethod> names{{BatchMethod::kRecursiveGrouping, "recursive"},
+                                            {BatchMethod::kDsatur, "dsatur"},
+                                            {BatchMethod::kBest, "best"}};
+  return names;
 }
 
+std::string_view BatchMethodName(BatchMethod m) { return BatchMethodNames().Name(m); }
+
 BatchMethod ParseBatchMethod(std::string_view name) {
-  for (BatchMethod m :
-       {BatchMethod::kRecursiveGrouping, BatchMethod::kDsatur, BatchMethod::kBest}) {
-    if (BatchMethodName(m) == name) return m;
-  }
+  if (const std::optional<BatchMethod> value = BatchMethodNames().Find(name)) return *value;
   throw std::invalid_argument("takeoff: batching: '" + std::string(name) +
-                              "' is unknown, allowed: recursive, dsatur, best");
+                              "' is unknown, allowed: " + BatchMethodNames().Joined());
 }
 
 }  // namespace swarmsim::takeoff

@@ -1,6 +1,7 @@
 #include "swarmsim/takeoff/conflicts.h"
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -75,30 +76,21 @@ std::vector<UavPair> DetectConflicts(std::span<const FlightPath> paths, const De
   return out;
 }
 
-std::string_view DetectorName(Detector d) {
-  switch (d) {
-    case Detector::kCsth:
-      return "csth";
-    case Detector::kCsthRsr:
-      return "csth_rsr";
-    case Detector::kCsthDtd:
-      return "csth_dtd";
-    case Detector::kCsthRsrDtd:
-      return "csth_rsr_dtd";
-    case Detector::kEdCst:
-      return "ed_cst";
-  }
-  return "unknown";
+const EnumTable<Detector>& DetectorNames() {
+  static const EnumTable<Detector> names{{Detector::kCsth, "csth"},
+                                         {Detector::kCsthRsr, "csth_rsr"},
+                                         {Detector::kCsthDtd, "csth_dtd"},
+                                         {Detector::kCsthRsrDtd, "csth_rsr_dtd"},
+                                         {Detector::kEdCst, "ed_cst"}};
+  return names;
 }
 
+std::string_view DetectorName(Detector d) { return DetectorNames().Name(d); }
+
 Detector ParseDetector(std::string_view name) {
-  for (Detector d : {Detector::kCsth, Detector::kCsthRsr, Detector::kCsthDtd, Detector::kCsthRsrDtd,
-                     Detector::kEdCst}) {
-    if (DetectorName(d) == name) return d;
-  }
-  throw std::invalid_argument(
-      "takeoff: detector: '" + std::string(name) +
-      "' is unknown, allowed: csth, csth_rsr, csth_dtd, csth_rsr_dtd, ed_cst");
+  if (const std::optional<Detector> value = DetectorNames().Find(name)) return *value;
+  throw std::invalid_argument("takeoff: detector: '" + std::string(name) +
+                              "' is unknown, allowed: " + DetectorNames().Joined());
 }
 
 }  // namespace swarmsim::takeoff

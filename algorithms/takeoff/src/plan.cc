@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -64,26 +65,19 @@ TakeoffPlan PlanTakeoff(std::span<const Vec3> ground, std::span<const Vec3> air,
   return plan;
 }
 
-std::string_view ProcedureName(Procedure p) {
-  switch (p) {
-    case Procedure::kSequential:
-      return "sequential";
-    case Procedure::kFastSequential:
-      return "fast_sequential";
-    case Procedure::kSemiSimultaneous:
-      return "semi_simultaneous";
-  }
-  return "unknown";
+const EnumTable<Procedure>& ProcedureNames() {
+  static const EnumTable<Procedure> names{{Procedure::kSequential, "sequential"},
+                                          {Procedure::kFastSequential, "fast_sequential"},
+                                          {Procedure::kSemiSimultaneous, "semi_simultaneous"}};
+  return names;
 }
 
+std::string_view ProcedureName(Procedure p) { return ProcedureNames().Name(p); }
+
 Procedure ParseProcedure(std::string_view name) {
-  for (Procedure p :
-       {Procedure::kSequential, Procedure::kFastSequential, Procedure::kSemiSimultaneous}) {
-    if (ProcedureName(p) == name) return p;
-  }
-  throw std::invalid_argument(
-      "takeoff: procedure: '" + std::string(name) +
-      "' is unknown, allowed: sequential, fast_sequential, semi_simultaneous");
+  if (const std::optional<Procedure> value = ProcedureNames().Find(name)) return *value;
+  throw std::invalid_argument("takeoff: procedure: '" + std::string(name) +
+                              "' is unknown, allowed: " + ProcedureNames().Joined());
 }
 
 }  // namespace swarmsim::takeoff

@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "swarmsim/core/enum_table.h"
 #include "swarmsim/core/vec.h"
 
 namespace swarmsim::assignment {
@@ -64,7 +65,10 @@ AssignmentReport Evaluate(std::span<const Vec3> ground, std::span<const Vec3> ai
                           std::span<const int> slot_of_uav, double collision_distance_m,
                           bool count_collisions = true);
 
-// Name used in scenario files: "brute_force", "heuristic", "kuhn_munkres", "random".
+// The names used in scenario files: "brute_force", "heuristic", "kuhn_munkres", "random".
+const EnumTable<Method>& MethodNames();
+
+// MethodNames() of `method`.
 std::string_view MethodName(Method method);
 
 // Parses a MethodName; throws std::invalid_argument listing the allowed names.

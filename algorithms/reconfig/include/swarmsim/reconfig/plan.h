@@ -16,6 +16,7 @@
 #include <string_view>
 #include <vector>
 
+#include "swarmsim/core/enum_table.h"
 #include "swarmsim/core/vec.h"
 
 namespace swarmsim::reconfig {
@@ -27,7 +28,9 @@ enum class Approach { kA, kB, kC, kD };
 bool IntelligentPositions(Approach approach);
 // True for B and D: each direction sector flies Move_XY at its own altitude.
 bool AltitudeLayers(Approach approach);
-// "A", "B", "C", "D".
+// The names used in scenario files: "A", "B", "C", "D".
+const EnumTable<Approach>& ApproachNames();
+// ApproachNames() of `approach`.
 std::string_view ApproachName(Approach approach);
 // Parses an ApproachName; throws std::invalid_argument naming the allowed values.
 Approach ParseApproach(std::string_view name);

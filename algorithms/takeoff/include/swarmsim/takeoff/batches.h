@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "swarmsim/core/enum_table.h"
 #include "swarmsim/takeoff/conflicts.h"
 
 namespace swarmsim::takeoff {
@@ -40,7 +41,10 @@ std::vector<std::vector<int>> DsaturBatches(int n, std::span<const UavPair> conf
 // std::invalid_argument if a pair is out of range or has a == b.
 Batching MakeBatches(int n, std::span<const UavPair> conflicts, BatchMethod method);
 
-// Name used in scenario files: "recursive", "dsatur", "best".
+// The names used in scenario files: "recursive", "dsatur", "best".
+const EnumTable<BatchMethod>& BatchMethodNames();
+
+// BatchMethodNames() of `method`.
 std::string_view BatchMethodName(BatchMethod method);
 
 // Parses a BatchMethodName; throws std::invalid_argument listing the allowed names.

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "swarmsim/core/enum_table.h"
 #include "swarmsim/takeoff/flight_path.h"
 
 namespace swarmsim::takeoff {
@@ -61,8 +62,11 @@ double PathDistance(const FlightPath& a, const FlightPath& b);
 std::vector<Vec3> SamplePath(const FlightPath& path, double granularity_m,
                              bool with_vertices = false);
 
-// Name used in scenario files: "csth", "csth_rsr", "csth_dtd",
+// The names used in scenario files: "csth", "csth_rsr", "csth_dtd",
 // "csth_rsr_dtd", "ed_cst".
+const EnumTable<Detector>& DetectorNames();
+
+// DetectorNames() of `detector`.
 std::string_view DetectorName(Detector detector);
 
 // Parses a DetectorName; throws std::invalid_argument listing the allowed names.

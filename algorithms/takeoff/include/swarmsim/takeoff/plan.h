@@ -64,7 +64,10 @@ int MasterUav(std::span<const Vec3> ground);
 // first, ties by id: the master-candidate order handed to the next phase.
 std::vector<int> MasterCandidates(std::span<const Vec3> ground);
 
-// Name used in scenario files: "sequential", "fast_sequential", "semi_simultaneous".
+// The names used in scenario files: "sequential", "fast_sequential", "semi_simultaneous".
+const EnumTable<Procedure>& ProcedureNames();
+
+// ProcedureNames() of `procedure`.
 std::string_view ProcedureName(Procedure procedure);
 
 // Parses a ProcedureName; throws std::invalid_argument listing the allowed names.
