@@ -88,6 +88,20 @@ TEST(Lap, TrivialSizes) {
   EXPECT_EQ(SolveLap(1, std::vector<double>{7.5}, x, LapInit::kJonkerVolgenant), 7.5);
 }
 
+// Every initialisation of SolveLap finds a permutation of the reference's optimal cost
+// on the n x n matrix `c`.
+void ExpectEveryInitMatchesReference(int n, const std::vector<double>& c) {
+  const double ref = ReferenceHungarian(n, c);
+  for (LapInit init :
+       {LapInit::kAutomatic, LapInit::kAuction, LapInit::kJonkerVolgenant, LapInit::kZero}) {
+    std::vector<int> x;
+    const double ours = SolveLap(n, c, x, init);
+    ExpectPermutation(x);
+    EXPECT_NEAR(ours, ref, 1e-9 * std::max(1.0, ours))
+        << "n=" << n << " init=" << static_cast<int>(init);
+  }
+}
+
 TEST(Lap, MatchesReferenceOnRandomAndTiedMatrices) {
   RandomStream rng(11, StreamComponent::kPlanning, geometry::PlanningPurpose::kInstances);
   for (int trial = 0; trial < 60; ++trial) {
@@ -95,14 +109,7 @@ TEST(Lap, MatchesReferenceOnRandomAndTiedMatrices) {
     const bool ties = trial % 2 == 0;  // small integer costs: many ties
     std::vector<double> c(static_cast<std::size_t>(n) * n);
     for (double& e : c) e = ties ? static_cast<double>(rng.UniformInt(5)) : rng.Uniform(0, 1000);
-    const double ref = ReferenceHungarian(n, c);
-    for (LapInit init :
-         {LapInit::kAutomatic, LapInit::kAuction, LapInit::kJonkerVolgenant, LapInit::kZero}) {
-      std::vector<int> x;
-      const double ours = SolveLap(n, c, x, init);
-      ExpectPermutation(x);
-      EXPECT_NEAR(ours, ref, 1e-9 * std::max(1.0, ours)) << "n=" << n;
-    }
+    ExpectEveryInitMatchesReference(n, c);
   }
 }
 
@@ -114,14 +121,7 @@ TEST(Lap, MatchesReferenceOnGeometricInstances) {
     for (auto& p : g) p = {rng.Uniform(0, 200), rng.Uniform(0, 200), 0};
     for (int i = 0; i < n; ++i) a[i] = {20.0 * (i % 17), 20.0 * (i / 17), 30};
     const std::vector<double> c = DistanceMatrix(g, a);
-    const double ref = ReferenceHungarian(n, c);
-    for (LapInit init :
-         {LapInit::kAutomatic, LapInit::kAuction, LapInit::kJonkerVolgenant, LapInit::kZero}) {
-      std::vector<int> x;
-      const double ours = SolveLap(n, c, x, init);
-      ExpectPermutation(x);
-      EXPECT_NEAR(ours, ref, 1e-9 * ours);
-    }
+    ExpectEveryInitMatchesReference(n, c);
   }
 }
 
