@@ -7,24 +7,23 @@
 #include <filesystem>
 #include <thread>
 
+#include "scratch_dir.h"
+
 namespace swarmsim::cli {
 namespace {
 
 namespace fs = std::filesystem;
 
-class LauncherTest : public ::testing::Test {
+class LauncherTest : public ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("swarmsim_launcher_test_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   ChildSpec Shell(const std::string& name, const std::string& script) const {
     return {name, "/bin/sh", {"-c", script}, (dir_ / (name + ".log")).string()};
+  }
+
+  // How `script`, started as child `name` of launcher_, ended (waiting up to 10 s).
+  std::optional<ChildExit> ExitOf(const std::string& name, const std::string& script) {
+    launcher_.Spawn(Shell(name, script));
+    return NextExit(launcher_);
   }
 
   // The first child that ends, waiting up to 10 s.
@@ -36,27 +35,23 @@ class LauncherTest : public ::testing::Test {
     return std::nullopt;
   }
 
-  fs::path dir_;
+  Launcher launcher_;  // the one ExitOf starts children on
 };
 
 TEST_F(LauncherTest, AChildThatExitsIsNamedWithItsCode) {
-  Launcher launcher;
-  launcher.Spawn(Shell("engine", "echo starting; echo broken >&2; exit 3"));
-  const std::optional<ChildExit> exit = NextExit(launcher);
+  const std::optional<ChildExit> exit = ExitOf("engine", "echo starting; echo broken >&2; exit 3");
   ASSERT_TRUE(exit);
   EXPECT_EQ(exit->name, "engine");
   EXPECT_EQ(exit->how, "exited with code 3");
-  EXPECT_TRUE(launcher.AllExited());
+  EXPECT_TRUE(launcher_.AllExited());
   // stdout and stderr both land in its log.
-  EXPECT_EQ(launcher.Tail("engine", 15), "  | starting\n  | broken\n");
-  EXPECT_EQ(launcher.Tail("engine", 1), "  | broken\n");
-  EXPECT_EQ(launcher.Tail("nobody", 15), "");
+  EXPECT_EQ(launcher_.Tail("engine", 15), "  | starting\n  | broken\n");
+  EXPECT_EQ(launcher_.Tail("engine", 1), "  | broken\n");
+  EXPECT_EQ(launcher_.Tail("nobody", 15), "");
 }
 
 TEST_F(LauncherTest, AKilledChildIsNamedWithItsSignal) {
-  Launcher launcher;
-  launcher.Spawn(Shell("netsim", "kill -9 $$"));
-  const std::optional<ChildExit> exit = NextExit(launcher);
+  const std::optional<ChildExit> exit = ExitOf("netsim", "kill -9 $$");
   ASSERT_TRUE(exit);
   EXPECT_EQ(exit->how, "was killed by signal 9 (Killed)");
 }

@@ -10,6 +10,7 @@
 #include <lcm/lcm-cpp.hpp>
 #include <sstream>
 
+#include "scratch_dir.h"
 #include "swarmsim/cosim/inbox.h"
 #include "swarmsim/interface/channels.h"
 #include "swarmsim/metrics_t.hpp"
@@ -83,19 +84,14 @@ cosim::Window WindowOf(std::int64_t step) {
   return {step, step * kStepNs, (step + 1) * kStepNs, false};
 }
 
-class RunOutputsTest : public ::testing::Test {
+class RunOutputsTest : public ScratchDirTest {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("swarmsim_run_outputs_test_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    ScratchDirTest::SetUp();
     files_.dir = dir_.string();
     files_.events = (dir_ / "events.jsonl").string();
     files_.trajectories = (dir_ / "trajectories.csv").string();
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   // Feeds `messages` as the observed inputs of `step`.
   static void Step(RunOutputs& outputs, std::int64_t step, std::vector<cosim::Message> messages) {
@@ -114,7 +110,6 @@ class RunOutputsTest : public ::testing::Test {
     return text.str();
   }
 
-  fs::path dir_;
   OutputFiles files_;
 };
 
