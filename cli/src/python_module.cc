@@ -56,21 +56,20 @@ std::string PythonInterpreter(const std::string& bin_dir, const scenario::EnvLoo
 }
 
 const scenario::ModuleDescriptor& PythonModuleDescriptor() {
-  static const scenario::ModuleDescriptor descriptor = [] {
-    scenario::ModuleDescriptor d;
-    d.name = "python";
-    d.doc = "A module written in Python, run by `python -m swarmsim.module` (docs/python.md).";
-    d.program = "python";
-    d.params = PythonTable().schema();
-    d.sends_commands = true;
-    d.launch = [](const YAML::Node& entry, const scenario::LaunchContext& context) {
-      const PythonParams params = PythonTable().Bind(entry["params"]);
-      return scenario::Launch{
-          PythonInterpreter(context.bin_dir, context.env),
-          {"-m", "swarmsim.module", ScriptPath(params.script, context.scenario_path)}};
-    };
-    return d;
-  }();
+  static const scenario::ModuleDescriptor descriptor{
+      .name = "python",
+      .doc = "A module written in Python, run by `python -m swarmsim.module` (docs/python.md).",
+      .program = "python",
+      .launch =
+          [](const YAML::Node& entry, const scenario::LaunchContext& context) {
+            const PythonParams params = PythonTable().Bind(entry["params"]);
+            return scenario::Launch{
+                PythonInterpreter(context.bin_dir, context.env),
+                {"-m", "swarmsim.module", ScriptPath(params.script, context.scenario_path)}};
+          },
+      .params = PythonTable().schema(),
+      .sends_commands = true,
+  };
   return descriptor;
 }
 

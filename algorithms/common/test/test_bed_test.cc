@@ -52,14 +52,12 @@ class ClimbAgent : public Agent {
 };
 
 const scenario::ModuleDescriptor& ClimbDescriptor() {
-  static const scenario::ModuleDescriptor d = [] {
-    scenario::ModuleDescriptor m;
-    m.name = "climb";
-    m.doc = "test module";
-    m.program = "none";
-    m.params = ClimbTable().schema();
-    return m;
-  }();
+  static const scenario::ModuleDescriptor d{
+      .name = "climb",
+      .doc = "test module",
+      .program = "none",
+      .params = ClimbTable().schema(),
+  };
   return d;
 }
 

@@ -28,55 +28,53 @@ void Check(scenario::CheckContext& c, int i) {
 }  // namespace
 
 const scenario::ModuleDescriptor& Descriptor() {
-  static const scenario::ModuleDescriptor descriptor = [] {
-    scenario::ModuleDescriptor d;
-    d.name = "muscop";
-    d.doc =
-        "MUSCOP: the swarm flies a mission in formation, with the resilience mechanism (thesis ch. "
-        "6, docs/muscop.md).";
-    d.program = "swarmsim-muscop";
-    d.params = MuscopTable().schema();
-    d.commands.push_back({"reconfigure",
-                          "hand the swarm to its reconfigure_module at once, hovering",
-                          RefuseReconfigure});
-    d.check = Check;
-    using scenario::MetricKind;
-    d.metrics = {
-        {"wait_s_mean", MetricKind::kTime,
-         "per waypoint: mean wait of the UAVs in the mission [s] (-1: nobody waited)"},
-        {"mission_time_s", MetricKind::kTime,
-         "from the first flight start to the last landing order [s] (-1: no flight)"},
-        {"uavs_landed", MetricKind::kCount, "UAVs that landed and disarmed"},
-        {"uavs_out_of_mission", MetricKind::kCount, "UAVs whose aircraft failed"},
-        {"master_changes", MetricKind::kCount, "master changes seen, summed over the UAVs"},
-        {"sub_swarms", MetricKind::kValue,
-         "the landed UAVs grouped by their final master: [{master, uavs}]"},
-        {"messages_sent", MetricKind::kCount, "messages broadcast, by type"},
-        {"messages_received", MetricKind::kCount, "messages received, by type"},
-        {"terrain.error_mean_m", MetricKind::kValue,
-         "terrain following: mean of wanted minus actual height above the ground [m]"},
-        {"terrain.error_sigma_m", MetricKind::kValue, "terrain following: its sigma [m]"},
-        {"terrain.within_5m", MetricKind::kRate,
-         "terrain following: share of the samples within 5 m"},
-        {"terrain.vertical_distance_m", MetricKind::kValue,
-         "terrain following: mean vertical distance flown per UAV [m]"},
-        {"agents[].uav", MetricKind::kCount, "UAV id"},
-        {"agents[].stage", MetricKind::kValue, "the agent's last protocol stage"},
-        {"agents[].master", MetricKind::kCount, "its last master"},
-        {"agents[].alive", MetricKind::kValue, "UAVs it considered alive at the end"},
-        {"agents[].dropped", MetricKind::kValue, "UAVs it dropped, in order"},
-        {"agents[].master_changes", MetricKind::kCount, "master changes it saw"},
-        {"agents[].out_of_mission", MetricKind::kValue, "why it left the mission (\"\": did not)"},
-        {"agents[].last_reached", MetricKind::kCount, "last waypoint it reached (-1: none)"},
-        {"agents[].wait_s", MetricKind::kTime, "its wait per waypoint [s] (-1: not waited)"},
-        {"agents[].flight_start_s", MetricKind::kTime, "when it started the flight [s]"},
-        {"agents[].land_s", MetricKind::kTime, "when it started landing [s]"},
-        {"agents[].landed_s", MetricKind::kTime, "when it landed [s]"},
-        {"agents[].sent", MetricKind::kCount, "messages it broadcast, by type"},
-        {"agents[].received", MetricKind::kCount, "messages it received, by type"},
-        {"agents[].terrain", MetricKind::kValue, "its terrain-following figures (null: off)"}};
-    return d;
-  }();
+  using scenario::MetricKind;
+  static const scenario::ModuleDescriptor descriptor{
+      .name = "muscop",
+      .doc =
+          "MUSCOP: the swarm flies a mission in formation, with the resilience mechanism (thesis "
+          "ch. 6, docs/muscop.md).",
+      .program = "swarmsim-muscop",
+      .params = MuscopTable().schema(),
+      .commands = {{"reconfigure", "hand the swarm to its reconfigure_module at once, hovering",
+                    RefuseReconfigure}},
+      .metrics =
+          {{"wait_s_mean", MetricKind::kTime,
+            "per waypoint: mean wait of the UAVs in the mission [s] (-1: nobody waited)"},
+           {"mission_time_s", MetricKind::kTime,
+            "from the first flight start to the last landing order [s] (-1: no flight)"},
+           {"uavs_landed", MetricKind::kCount, "UAVs that landed and disarmed"},
+           {"uavs_out_of_mission", MetricKind::kCount, "UAVs whose aircraft failed"},
+           {"master_changes", MetricKind::kCount, "master changes seen, summed over the UAVs"},
+           {"sub_swarms", MetricKind::kValue,
+            "the landed UAVs grouped by their final master: [{master, uavs}]"},
+           {"messages_sent", MetricKind::kCount, "messages broadcast, by type"},
+           {"messages_received", MetricKind::kCount, "messages received, by type"},
+           {"terrain.error_mean_m", MetricKind::kValue,
+            "terrain following: mean of wanted minus actual height above the ground [m]"},
+           {"terrain.error_sigma_m", MetricKind::kValue, "terrain following: its sigma [m]"},
+           {"terrain.within_5m", MetricKind::kRate,
+            "terrain following: share of the samples within 5 m"},
+           {"terrain.vertical_distance_m", MetricKind::kValue,
+            "terrain following: mean vertical distance flown per UAV [m]"},
+           {"agents[].uav", MetricKind::kCount, "UAV id"},
+           {"agents[].stage", MetricKind::kValue, "the agent's last protocol stage"},
+           {"agents[].master", MetricKind::kCount, "its last master"},
+           {"agents[].alive", MetricKind::kValue, "UAVs it considered alive at the end"},
+           {"agents[].dropped", MetricKind::kValue, "UAVs it dropped, in order"},
+           {"agents[].master_changes", MetricKind::kCount, "master changes it saw"},
+           {"agents[].out_of_mission", MetricKind::kValue,
+            "why it left the mission (\"\": did not)"},
+           {"agents[].last_reached", MetricKind::kCount, "last waypoint it reached (-1: none)"},
+           {"agents[].wait_s", MetricKind::kTime, "its wait per waypoint [s] (-1: not waited)"},
+           {"agents[].flight_start_s", MetricKind::kTime, "when it started the flight [s]"},
+           {"agents[].land_s", MetricKind::kTime, "when it started landing [s]"},
+           {"agents[].landed_s", MetricKind::kTime, "when it landed [s]"},
+           {"agents[].sent", MetricKind::kCount, "messages it broadcast, by type"},
+           {"agents[].received", MetricKind::kCount, "messages it received, by type"},
+           {"agents[].terrain", MetricKind::kValue, "its terrain-following figures (null: off)"}},
+      .check = Check,
+  };
   return descriptor;
 }
 

@@ -61,21 +61,23 @@ struct Launch {
   std::vector<std::string> leading_args;  ///< arguments before the participant flags
 };
 
-/// One algorithm module.
+/// One algorithm module, written with designated initialisers
+/// (`{.name = "muscop", .doc = ..., .program = ..., .params = ..., .metrics = {...}}`):
+/// every member has a default, so a module names only what it has.
 struct ModuleDescriptor {
-  std::string name;     ///< the `module:` value, e.g. "muscop"
-  std::string doc;      ///< one line for docs/scenario.md
-  std::string program;  ///< executable in the programs' folder, e.g. "swarmsim-muscop"
+  std::string name{};     ///< the `module:` value, e.g. "muscop"
+  std::string doc{};      ///< one line for docs/scenario.md
+  std::string program{};  ///< executable in the programs' folder, e.g. "swarmsim-muscop"
   /// Starts the module some other way than `program` (e.g. a Python interpreter);
   /// gets the resolved module entry and the context. Null: start `program`. May throw
   /// std::runtime_error saying what is missing.
-  std::function<Launch(const YAML::Node& entry, const LaunchContext& context)> launch;
-  std::shared_ptr<const params::Schema> params;  ///< the `params:` map
-  std::vector<CommandSpec> commands;             ///< bus commands it takes
-  bool sends_commands = false;                   ///< it can send bus commands to other modules
-  std::vector<MetricSpec> metrics;               ///< metrics it reports
+  std::function<Launch(const YAML::Node& entry, const LaunchContext& context)> launch{};
+  std::shared_ptr<const params::Schema> params{};  ///< the `params:` map
+  std::vector<CommandSpec> commands{};             ///< bus commands it takes
+  bool sends_commands = false;                     ///< it can send bus commands to other modules
+  std::vector<MetricSpec> metrics{};               ///< metrics it reports
   /// Cross-checks of this module's entry against the rest of the scenario (null: none).
-  std::function<void(CheckContext&, int module_index)> check;
+  std::function<void(CheckContext&, int module_index)> check{};
 };
 
 /// The commands of `descriptor` that module entry `entry` of `scenario` takes as
