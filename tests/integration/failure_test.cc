@@ -55,13 +55,16 @@ Interrupted RunAndBreak(const std::string& name, const std::string& program, int
   return {out, code, seconds, ReadFile(log), nlohmann::json::parse(ReadFile(out + "/run.json"))};
 }
 
+// The run ended with `exit_code` within 5 s of the fault, and its log says `says`.
+void ExpectStoppedSaying(const Interrupted& r, int exit_code, const std::string& says) {
+  EXPECT_EQ(r.exit_code, exit_code) << r.log;
+  EXPECT_LT(r.seconds_after_fault, 5.0);
+  EXPECT_NE(r.log.find(says), std::string::npos) << r.log;
+}
+
 TEST(Failure, KilledParticipantStopsTheRunAndIsNamed) {
   Interrupted r = RunAndBreak("killed", "swarmsim-netsim", SIGKILL);
-  EXPECT_EQ(r.exit_code, 1) << r.log;
-  EXPECT_LT(r.seconds_after_fault, 5.0);
-  EXPECT_NE(r.log.find("swarmsim: run failed: netsim was killed by signal 9 (Killed)"),
-            std::string::npos)
-      << r.log;
+  ExpectStoppedSaying(r, 1, "swarmsim: run failed: netsim was killed by signal 9 (Killed)");
   EXPECT_NE(r.log.find("last lines of"), std::string::npos) << r.log;
   EXPECT_EQ(r.run["status"], "failed");
   EXPECT_EQ(r.run["failure"]["participant"], "netsim");
@@ -71,10 +74,7 @@ TEST(Failure, KilledParticipantStopsTheRunAndIsNamed) {
 
 TEST(Failure, HungParticipantStopsTheRunWithinFiveSeconds) {
   Interrupted r = RunAndBreak("hung", "swarmsim-engine", SIGSTOP);
-  EXPECT_EQ(r.exit_code, 1) << r.log;
-  EXPECT_LT(r.seconds_after_fault, 5.0);
-  EXPECT_NE(r.log.find("swarmsim: run failed: engine did not finish step"), std::string::npos)
-      << r.log;
+  ExpectStoppedSaying(r, 1, "swarmsim: run failed: engine did not finish step");
   EXPECT_NE(r.log.find("within 2.0 s"), std::string::npos) << r.log;
   EXPECT_EQ(r.run["failure"]["participant"], "engine");
   ExpectReadableEvents(r.out);
@@ -82,10 +82,7 @@ TEST(Failure, HungParticipantStopsTheRunWithinFiveSeconds) {
 
 TEST(Failure, InterruptStopsCleanly) {
   Interrupted r = RunAndBreak("interrupt", "", SIGINT);
-  EXPECT_EQ(r.exit_code, 130) << r.log;
-  EXPECT_LT(r.seconds_after_fault, 5.0);
-  EXPECT_NE(r.log.find("swarmsim: run interrupted: interrupted by Interrupt"), std::string::npos)
-      << r.log;
+  ExpectStoppedSaying(r, 130, "swarmsim: run interrupted: interrupted by Interrupt");
   EXPECT_EQ(r.run["status"], "interrupted");
 }
 
