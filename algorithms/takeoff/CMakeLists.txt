@@ -1,9 +1,11 @@
 swarmsim_add_library(takeoff SOURCES src/flight_path.cc src/conflicts.cc src/csth.cc src/batches.cc
                      src/plan.cc DEPS swarmsim::geometry)
-# CSTH's point-to-points loop is the hot loop: let it vectorise, in every build type and
-# without value-changing math flags (-fno-math-errno only drops errno, IEEE results stay),
-# so that Debug and Release plan the same take-off.
-set_source_files_properties(src/csth.cc PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
+# CSTH's point-to-points loop is the hot loop: let it vectorise, with the same flags in every
+# build type so that Debug and Release plan the same take-off. -ffinite-math-only and
+# -fno-signed-zeros let GCC vectorise its minimum over squared distances, which are finite
+# and never -0, so the minimum is the same in any order; without them CSTH is about 2x slower.
+set_source_files_properties(src/csth.cc PROPERTIES COMPILE_OPTIONS
+                            "-O3;-fno-math-errno;-ffinite-math-only;-fno-signed-zeros")
 swarmsim_add_test(takeoff_flight_path_test SOURCES test/flight_path_test.cc DEPS swarmsim::takeoff)
 swarmsim_add_test(takeoff_conflicts_test SOURCES test/conflicts_test.cc
                   DEPS swarmsim::takeoff swarmsim::assignment swarmsim::formation)
