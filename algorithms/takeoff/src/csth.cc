@@ -69,8 +69,9 @@ double BoxGap2(const Block& a, const Block& b) {
 
 // True if some sample in [lo, hi) is within √safety2 of (px, py, pz): a min
 // reduction over the whole block, without an early exit inside. (GCC vectorises
-// it only under -ffinite-math-only -fno-signed-zeros, which this file is not
-// built with: they would let a build type change results.)
+// it only under -ffinite-math-only -fno-signed-zeros, which this file is built
+// with in every build type: squared distances are finite and never -0, so the
+// minimum does not depend on the order.)
 bool AnyWithin(const Samples& s, std::size_t lo, std::size_t hi, double px, double py, double pz,
                double safety2) {
   const double* x = s.x.data();
