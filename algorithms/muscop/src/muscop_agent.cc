@@ -146,7 +146,7 @@ void MuscopAgent::Locate(std::int32_t uav, const Vec3& position_m) {
 
 void MuscopAgent::Report(std::int32_t uav, int waypoint) {
   int& r = reached_[static_cast<std::size_t>(uav)];
-  r = std::max(r == kNoReport ? 0 : r, waypoint);
+  r = r == kNoReport ? waypoint : std::max(r, waypoint);  // -1: nothing reached yet
 }
 
 void MuscopAgent::Handle(const agent::Received& rx, const Message& m) {
