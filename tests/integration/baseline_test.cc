@@ -77,8 +77,8 @@ TEST_P(Baselines, MetricsStayWithinTheirToleranceOfTheStoredBaseline) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Stored, Baselines, ::testing::ValuesIn(BaselineFiles()),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           return fs::path(info.param).stem().string();
+                         [](const ::testing::TestParamInfo<std::string>& test) {
+                           return fs::path(test.param).stem().string();
                          });
 
 }  // namespace

@@ -68,8 +68,8 @@ TEST_P(MuscopSplit, EachGroupFinishesAsItsOwnSubSwarmAndTheyArriveTogether) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Thesis, MuscopSplit, ::testing::Values(2, 3, 4),
-                         [](const ::testing::TestParamInfo<int>& info) {
-                           return std::to_string(info.param) + "Groups";
+                         [](const ::testing::TestParamInfo<int>& test) {
+                           return std::to_string(test.param) + "Groups";
                          });
 
 TEST(MuscopSplit, RepeatedSplitRunsAreBitIdentical) {

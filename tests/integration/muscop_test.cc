@@ -97,7 +97,9 @@ TEST_P(MuscopFailure, OverheadFollowsEquation61AndTheRestLands) {
   }
   // Waypoints with no failure cost nothing.
   for (int wp = 0; wp < 4; ++wp) {
-    if (std::find(felt.begin(), felt.end(), wp) == felt.end()) EXPECT_LT(std::abs(Overhead(r, wp)), 0.5) << wp;
+    if (std::find(felt.begin(), felt.end(), wp) == felt.end()) {
+      EXPECT_LT(std::abs(Overhead(r, wp)), 0.5) << wp;
+    }
   }
   EXPECT_EQ(r.metrics["uavs_landed"], c.survivors);
   EXPECT_EQ(r.metrics["uavs_out_of_mission"], 4 - c.survivors);
@@ -115,7 +117,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"c_0m", 1, 2, 1, 4}, Case{"c_15m", 1, 2, 1, 4}, Case{"c_200m", 1, 2, 1, 4},
                       Case{"d_0m", 1, 2, 0, 4}, Case{"d_15m", 1, 2, 0, 4}, Case{"d_200m", 1, 2, 0, 4},
                       Case{"e_0m", 2, 2, 0, 5}, Case{"e_15m", 2, 2, 0, 5}, Case{"e_200m", 2, 2, 0, 5}),
-    [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.scenario); });
+    [](const ::testing::TestParamInfo<Case>& test) { return std::string(test.param.scenario); });
 
 TEST(Muscop, TheOverheadGrowsAsTheFailureComesCloserToTheWaypoint) {
   const double far = Overhead(RunMuscop("b_200m", "_order"), 1);

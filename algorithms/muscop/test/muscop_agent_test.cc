@@ -98,7 +98,9 @@ TEST(MuscopAgent, AFailedMasterIsReplacedByItsBackupAfterTimeToLiveAndTheRestLan
   }
   // The new master releases the next waypoints.
   for (const agent::LoggedEvent* e : run.Events("muscop_release")) {
-    if (e->detail["waypoint"].get<int>() >= 2) EXPECT_EQ(e->uav, 2);
+    if (e->detail["waypoint"].get<int>() >= 2) {
+      EXPECT_EQ(e->uav, 2);
+    }
   }
   const nlohmann::json& m = run.Metrics("muscop");
   EXPECT_EQ(m["uavs_landed"], 3);

@@ -98,8 +98,12 @@ TEST(ReconfigAgent, StagesRunInOrderAndEachWaitsForEveryUav) {
   EXPECT_LT(complete.at("move_xy"), complete.at("move_z_initial"));
   for (const agent::LoggedEvent* e : run.Events("reconfig_stage_start")) {
     const std::string stage = e->detail["stage"].get<std::string>();
-    if (stage == "move_xy") EXPECT_GE(e->t_ns, complete.at("move_z")) << "UAV " << e->uav;
-    if (stage == "move_z_initial") EXPECT_GE(e->t_ns, complete.at("move_xy")) << "UAV " << e->uav;
+    if (stage == "move_xy") {
+      EXPECT_GE(e->t_ns, complete.at("move_z")) << "UAV " << e->uav;
+    }
+    if (stage == "move_z_initial") {
+      EXPECT_GE(e->t_ns, complete.at("move_xy")) << "UAV " << e->uav;
+    }
   }
   EXPECT_EQ(run.Events("reconfig_stage_start").size(), 27u);
 }

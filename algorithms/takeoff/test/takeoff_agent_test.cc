@@ -77,9 +77,10 @@ void ExpectStepsInTurn(const agent::TestBedRun& run, const Steps& s) {
   for (const swarm_state_t& state : run.states) {
     for (const uav_state_t& u : state.uavs) {
       const int step = s.step_of.at(u.id);
-      if (state.header.t_ns < s.released.at(step))
+      if (state.header.t_ns < s.released.at(step)) {
         ASSERT_LT(u.truth.position_m[2], 0.5)
             << "UAV " << u.id << " of step " << step << " airborne at " << state.header.t_ns;
+      }
     }
   }
 }
