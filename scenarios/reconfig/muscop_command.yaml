@@ -1,6 +1,6 @@
 # A reconfiguration on command inside a mission (thesis §7.1): 9 UAVs take off into a
 # line 10 m apart at 30 m and fly a MUSCOP mission; a Python module (the user's ground
-# station) sends `reconfigure` to MUSCOP at 63.25 s, the moment the master releases
+# station) sends `reconfigure` to MUSCOP at 63.29 s, the moment the master releases
 # waypoint 2, so that the slaves, still holding at waypoint 1, have not yet heard the
 # release. Every UAV hands itself to the reconfiguration at once, hovering (approach D:
 # line -> compact mesh), and MUSCOP flies the rest of the mission in the mesh
@@ -34,4 +34,4 @@ modules:
     name: ground_station
     params:
       script: ../../bindings/python/examples/reconfigure_command.py
-      args: {module: muscop, at_s: 63.25}
+      args: {module: muscop, at_s: 63.29}

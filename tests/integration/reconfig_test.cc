@@ -180,7 +180,7 @@ TEST(Reconfig, ACommandMidMissionTakesAlongSlavesThatHaveNotHeardTheLatestReleas
   std::set<int> waypoints;
   for (const auto& e : handed) {
     EXPECT_EQ(e["t_ns"], handed.front()["t_ns"]);
-    EXPECT_GT(e["t_s"].get<double>(), 63.25);
+    EXPECT_GT(e["t_s"].get<double>(), 63.29);
     waypoints.insert(e["waypoint"].get<int>());
   }
   EXPECT_EQ(waypoints,
