@@ -25,8 +25,11 @@ if [[ $# -ge 1 ]]; then
   base=$1
 elif git rev-parse --verify -q origin/main >/dev/null; then
   base=$(git merge-base HEAD origin/main)
-else
+elif git rev-parse --verify -q 'HEAD~1^{commit}' >/dev/null; then
   base=HEAD~1
+else
+  echo "clang-tidy-changed: no origin/main and no parent commit to compare with; nothing to check"
+  exit 0
 fi
 git rev-parse --verify -q "$base^{commit}" >/dev/null ||
   { echo "clang-tidy-changed: $base is not a commit" >&2; exit 2; }
