@@ -103,6 +103,15 @@ class PythonHost : public agent::AgentHost {
   HeldObject summarise_;  // None: no module-wide metrics
 };
 
+// Sends the command of `kind` that has no arguments but its id (arm, hold, land).
+auto SendSimple(std::int8_t kind) {
+  return [kind](agent::Actions& a, TimeNs t_ns, std::int64_t command_id) {
+    uav_command_t c = agent::SimpleCommand(kind);
+    c.command_id = command_id;
+    a.Command(t_ns, c);
+  };
+}
+
 uav_command_t Command(std::int8_t kind, const py::handle& target_m, double speed_mps,
                       const py::handle& velocity_mps, double altitude_m, std::int64_t command_id) {
   uav_command_t c = agent::SimpleCommand(kind);
@@ -206,14 +215,8 @@ void BindActions(py::module_& m) {
           "t_ns"_a, "kind"_a, py::kw_only(), "target_m"_a = zero, "speed_mps"_a = 0.0,
           "velocity_mps"_a = zero, "altitude_m"_a = 0.0, "command_id"_a = 0,
           "Sends a command of `kind` (uav_command_t.<KIND>) to the agent's own autopilot.")
-      .def(
-          "arm",
-          [](Actions& a, TimeNs t_ns, std::int64_t command_id) {
-            uav_command_t c = agent::SimpleCommand(uav_command_t::ARM);
-            c.command_id = command_id;
-            a.Command(t_ns, c);
-          },
-          "t_ns"_a, py::kw_only(), "command_id"_a = 0, "Arms the motors.")
+      .def("arm", SendSimple(uav_command_t::ARM), "t_ns"_a, py::kw_only(), "command_id"_a = 0,
+           "Arms the motors.")
       .def(
           "takeoff",
           [](Actions& a, TimeNs t_ns, double altitude_m, std::int64_t command_id) {
@@ -241,22 +244,10 @@ void BindActions(py::module_& m) {
           },
           "t_ns"_a, "velocity_mps"_a, py::kw_only(), "command_id"_a = 0,
           "Tracks the ENU velocity `velocity_mps` [m/s] until the next command.")
-      .def(
-          "hold",
-          [](Actions& a, TimeNs t_ns, std::int64_t command_id) {
-            uav_command_t c = agent::SimpleCommand(uav_command_t::HOLD);
-            c.command_id = command_id;
-            a.Command(t_ns, c);
-          },
-          "t_ns"_a, py::kw_only(), "command_id"_a = 0, "Holds the current position.")
-      .def(
-          "land",
-          [](Actions& a, TimeNs t_ns, std::int64_t command_id) {
-            uav_command_t c = agent::SimpleCommand(uav_command_t::LAND);
-            c.command_id = command_id;
-            a.Command(t_ns, c);
-          },
-          "t_ns"_a, py::kw_only(), "command_id"_a = 0, "Lands where it is.")
+      .def("hold", SendSimple(uav_command_t::HOLD), "t_ns"_a, py::kw_only(), "command_id"_a = 0,
+           "Holds the current position.")
+      .def("land", SendSimple(uav_command_t::LAND), "t_ns"_a, py::kw_only(), "command_id"_a = 0,
+           "Lands where it is.")
       .def(
           "event",
           [](Actions& a, TimeNs t_ns, const std::string& kind, const py::kwargs& detail) {

@@ -47,7 +47,7 @@ class RandomStream {
   static std::uint64_t Key(std::uint64_t seed, StreamComponent component, std::uint32_t purpose,
                            std::uint64_t entity = 0, std::uint64_t counter = 0);
 
-  /// The stream of key 0 (a placeholder to be assigned).
+  /// The stream of key 0; members default-constructed this way are given their keyed stream later.
   RandomStream() : RandomStream(std::uint64_t{0}) {}
   /// The stream of an already derived `key`.
   explicit RandomStream(std::uint64_t key);
