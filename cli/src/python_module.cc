@@ -3,8 +3,11 @@
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
+#include <string>
+#include <system_error>
 
 #include "swarmsim/core/params.h"
+#include "swarmsim/scenario/catalogue.h"
 
 namespace swarmsim::cli {
 
@@ -29,12 +32,29 @@ const params::Table<PythonParams>& PythonTable() {
   return table;
 }
 
+// Whether `params.script` names a file (a .py file or a path) rather than a dotted module.
+bool IsScriptFile(const std::string& script) {
+  return script.find('/') != std::string::npos || script.ends_with(".py");
+}
+
 // `params.script`: a .py path relative to the scenario file, or a dotted module name.
 std::string ScriptPath(const std::string& script, const std::string& scenario_path) {
-  if (script.find('/') == std::string::npos && !script.ends_with(".py")) return script;
+  if (!IsScriptFile(script)) return script;
   fs::path path(script);
-  if (path.is_relative()) path = fs::absolute(fs::path(scenario_path).parent_path()) / path;
+  if (path.is_relative()) path = fs::absolute(scenario_path).parent_path() / path;
   return path.lexically_normal().string();
+}
+
+// A script given as a file must exist (a dotted module name is looked up when the run
+// starts, by the interpreter).
+void Check(scenario::CheckContext& c, int i) {
+  const std::string script = c.resolved()["modules"][i]["params"]["script"].as<std::string>();
+  if (!IsScriptFile(script)) return;
+  std::error_code ec;
+  if (!fs::is_regular_file(ScriptPath(script, c.path()), ec)) {
+    c.Error("modules[" + std::to_string(i) + "].params.script",
+            "no such file '" + script + "' (relative paths start at the input file's folder)");
+  }
 }
 
 }  // namespace
@@ -69,6 +89,7 @@ const scenario::ModuleDescriptor& PythonModuleDescriptor() {
           },
       .params = PythonTable().schema(),
       .sends_commands = true,
+      .check = Check,
   };
   return descriptor;
 }

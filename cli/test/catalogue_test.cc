@@ -3,6 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <optional>
+
+#include "swarmsim/cli/python_module.h"
+
 namespace swarmsim::scenario {
 namespace {
 
@@ -76,11 +81,11 @@ TEST(Scenario, PythonModulesNeedAScriptAndTakeAnyArgs) {
   EXPECT_EQ(ErrorOf("modules:\n  - module: python\n    params: {args: {a: 1}}\n"),
             "bad.yaml:3: modules[0].params.script: missing (required)");
   Scenario s = LoadFromString(
-      "modules:\n  - module: python\n    params:\n      script: agents/w.py\n"
+      "modules:\n  - module: python\n    params:\n      script: bindings/python/examples/waypoints.py\n"
       "      args: {speed_mps: 3, names: [a, b], nested: {k: v}}\n",
       "ok.yaml");
   const YAML::Node params = s.resolved["modules"][0]["params"];
-  EXPECT_EQ(params["script"].as<std::string>(), "agents/w.py");
+  EXPECT_EQ(params["script"].as<std::string>(), "bindings/python/examples/waypoints.py");
   EXPECT_EQ(params["args"]["names"][1].as<std::string>(), "b");
   EXPECT_EQ(params["args"]["nested"]["k"].as<std::string>(), "v");
   EXPECT_EQ(s.resolved["modules"][0]["name"].as<std::string>(), "python");
@@ -95,7 +100,7 @@ TEST(Scenario, AReconfigurationTriggeredByACommandNeedsAPythonSender) {
             "bad.yaml:3: modules[0].params.trigger: 'radio' is not one of: time, command");
   Scenario s = LoadFromString(
       "modules:\n  - module: reconfig\n    params: {trigger: command}\n"
-      "  - module: python\n    params: {script: station.py}\n",
+      "  - module: python\n    params: {script: bindings/python/examples/reconfigure_command.py}\n",
       "ok.yaml");
   EXPECT_EQ(s.resolved["modules"][0]["params"]["trigger"].as<std::string>(), "command");
 }
@@ -137,6 +142,24 @@ TEST(Scenario, DataFilesMustExistAndBecomeAbsolute) {
   const std::string path = s.resolved["world"]["buildings"].as<std::string>();
   EXPECT_EQ(path.front(), '/');
   EXPECT_TRUE(path.ends_with("cli/test/catalogue_test.cc")) << path;
+}
+
+TEST(Scenario, APythonScriptFileMustExistADottedModuleNeedNot) {
+  EXPECT_EQ(ErrorOf("modules:\n  - module: python\n    params: {script: nothere.py}\n"),
+            "bad.yaml:3: modules[0].params.script: no such file 'nothere.py' (relative paths start at "
+            "the input file's folder)");
+  EXPECT_EQ(ErrorOf("modules:\n  - module: python\n    params: {script: my_package.agents}\n"),
+            "(no error)");
+}
+
+TEST(Scenario, APythonScriptNextToABareScenarioFileNameIsFound) {
+  // `swarmsim run circle.yaml` in the scenario's own folder: the path has no folder part.
+  const YAML::Node entry = YAML::Load("{module: python, params: {script: circle.py}}");
+  const LaunchContext context{"circle.yaml", "/nowhere/bin",
+                              [](const std::string&) { return std::optional<std::string>("py"); }};
+  const Launch launch = cli::PythonModuleDescriptor().launch(entry, context);
+  ASSERT_EQ(launch.leading_args.size(), 3u);
+  EXPECT_EQ(launch.leading_args[2], (std::filesystem::current_path() / "circle.py").string());
 }
 
 TEST(Scenario, SyntaxErrorHasALine) {

@@ -58,7 +58,7 @@ const char* kHeartbeatAndPython =
     "  - module: heartbeat\n"
     "  - module: python\n"
     "    name: station\n"
-    "    params: {script: agents/station.py}\n";
+    "    params: {script: agents.station}\n";  // a dotted module name: no file to find
 
 TEST(RunPlan, EngineNetsimThenOneParticipantPerModuleInIdOrder) {
   FakeHost host;
@@ -103,10 +103,10 @@ TEST(RunPlan, EveryParticipantGetsTheBusTheRunAndItsPlace) {
   EXPECT_EQ(plan.participants[0].process.args, expected({}, "1", "engine", {}));
   EXPECT_EQ(plan.participants[2].process.args,
             expected({}, "3", "heartbeat", {"--module-index", "0"}));
-  // A Python module: the interpreter runs swarmsim.module on the script, whose path
-  // starts at the scenario file's folder.
+  // A Python module: the interpreter runs swarmsim.module on the script (a file's path
+  // would start at the scenario file's folder: catalogue_test).
   EXPECT_EQ(plan.participants[3].process.args,
-            expected({"-m", "swarmsim.module", "/scenarios/agents/station.py"}, "4", "station",
+            expected({"-m", "swarmsim.module", "agents.station"}, "4", "station",
                      {"--module-index", "1"}));
 }
 

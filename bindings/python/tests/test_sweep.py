@@ -1,4 +1,5 @@
-"""Sweeps: 20 runs locally, the same on a Dask LocalCluster, resuming after a kill."""
+"""Sweeps: 20 runs locally, the same on a Dask LocalCluster, resuming after a kill, relative
+paths of real scenarios, the wide and long tables, and plots of a metric against a parameter."""
 import json
 import os
 import signal
@@ -12,7 +13,7 @@ import pytest
 import yaml
 
 import swarmsim
-from conftest import DATA
+from conftest import DATA, ROOT
 
 PERIODS = [50, 100, 200, 400]
 SEEDS = [1, 2, 3, 4, 5]
@@ -50,18 +51,67 @@ def test_local_sweep_runs_every_point_and_seed(local_table):
     csv, parquet = pd.read_csv(out / "results.csv"), pd.read_parquet(out / "results.parquet")
     assert len(csv) == len(parquet) == 20
     assert list(parquet["metrics.heartbeat.heartbeats_sent"]) == list(table["metrics.heartbeat.heartbeats_sent"])
-    assert "metrics.engine.distance_flown_m.2" in parquet.columns
+
+
+def test_the_wide_table_holds_scalars_and_the_long_table_every_number(local_table):
+    out, table = local_table
+    wide = pd.read_parquet(out / "results.parquet")
+    # Per-UAV lists are not flattened into columns (3 UAVs: 3 columns per list before).
+    assert not [c for c in wide.columns if c.startswith("metrics.engine.distance_flown_m")]
+    assert len(wide.columns) < 40, list(wide.columns)
+    long = pd.read_parquet(out / "results_long.parquet")
+    assert list(long.columns) == ["run", "index", "seed", "modules.0.params.period_ms", "metric", "value"]
+    row = long[(long["metric"] == "engine.distance_flown_m.2") & (long["index"] == 0)]
+    run_json = json.loads((Path(table["dir"][0]) / "run.json").read_text())
+    assert list(row["value"]) == [run_json["metrics"]["engine"]["distance_flown_m"][2]]
+    sent = long[long["metric"] == "heartbeat.heartbeats_sent"].sort_values("index")
+    assert list(sent["value"]) == list(table["metrics.heartbeat.heartbeats_sent"])
+
+
+def test_run_folders_are_named_by_their_parameter_values(local_table):
+    _, table = local_table
+    assert table["run"][0] == "0000-period_ms=50,seed=1"
+    assert table["run"][19] == "0019-period_ms=400,seed=5"
+    assert [Path(d).name for d in table["dir"]] == list(table["run"])
+
+
+def test_plot_a_metric_against_a_parameter_with_the_spread_over_seeds(local_table, tmp_path):
+    from swarmsim.sweep_plot import SweepPlotError, plot_sweep
+    out, _ = local_table
+    png = plot_sweep(out, x="period_ms", y="heartbeat.heartbeats_sent", out=tmp_path)
+    assert png == tmp_path / "heartbeat.heartbeats_sent_vs_period_ms.png" and png.stat().st_size > 10000
+    with pytest.raises(SweepPlotError, match=r"^--x colour: not a grid key of this sweep "
+                                             r"\(grid keys: modules.0.params.period_ms\)$"):
+        plot_sweep(out, x="colour", y="heartbeat.heartbeats_sent")
+    with pytest.raises(SweepPlotError, match=r"^--y heartbeat.sent: no such metric in this sweep's runs "
+                                             r"\(metrics: .*engine.distance_flown_m.N, "):
+        plot_sweep(out, x="period_ms", y="heartbeat.sent")
+    # Through the C++ CLI's delegation, and the one-line errors.
+    svg = subprocess.run([swarmsim.find_cli(), "plot", str(out), "--x", "params.period_ms", "--y",
+                          "metrics.heartbeat.delivery_ratio", "--format", "svg", "--out", str(tmp_path)],
+                         capture_output=True, text=True, timeout=120)
+    assert svg.returncode == 0, svg.stderr
+    assert svg.stdout.strip() == str(tmp_path / "heartbeat.delivery_ratio_vs_period_ms.svg")
+    bare = subprocess.run([swarmsim.find_cli(), "plot", str(out)], capture_output=True, text=True, timeout=120)
+    assert bare.returncode == 2
+    assert bare.stderr.strip() == f"swarmsim plot: {out}: a sweep folder needs --x PARAM and --y METRIC"
 
 
 def test_the_same_sweep_on_a_dask_local_cluster(local_table, tmp_path):
-    from dask.distributed import LocalCluster
+    from dask.distributed import Client, LocalCluster
     _, local = local_table
     # A real TCP scheduler address, on loopback only.
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=False, protocol="tcp", host="127.0.0.1",
                       dashboard_address=None) as cluster:
         assert cluster.scheduler_address.startswith("tcp://127.0.0.1:")
-        table = swarmsim.run_sweep(tiny_sweep(tmp_path / "dask"), scheduler=cluster.scheduler_address,
-                                   progress=False)
+        # A connected Client (the caller's, left open) ...
+        with Client(cluster) as client:
+            table = swarmsim.run_sweep(tiny_sweep(tmp_path / "dask"), scheduler=client, progress=False)
+            assert client.status == "running"
+        # ... or the scheduler's address.
+        by_address = swarmsim.run_sweep(tiny_sweep(tmp_path / "by_address"), scheduler=cluster.scheduler_address,
+                                        progress=False, limit=2)
+    assert len(by_address) == 2 and (by_address["status"] == "completed").all()
     assert len(table) == 20 and (table["status"] == "completed").all()
     assert not table["reused"].any()
     metrics = [c for c in table.columns if c.startswith("metrics.")]
@@ -144,3 +194,48 @@ def test_ctrl_c_stops_a_sweep_with_a_full_table_and_status_130(tmp_path):
     again = swarmsim.run_sweep(sweep_file, progress=False)
     assert (again["status"] == "completed").all()
     assert set(again.loc[again["reused"], "run"]) == set(table.loc[table["status"] == "completed", "run"])
+
+
+def _copy(src: Path, dst: Path) -> Path:
+    dst.parent.mkdir(parents=True, exist_ok=True)
+    dst.write_bytes(src.read_bytes())
+    return dst
+
+
+def test_relative_paths_of_the_base_and_of_the_grid_resolve_wherever_the_run_is(tmp_path):
+    # The base scenario names its buildings relative to its own folder; the sweep file,
+    # in another folder, sweeps over a second buildings file relative to itself.
+    buildings = ROOT / "scenarios" / "comms_stress" / "canyon_buildings.geojson"
+    base = yaml.safe_load((DATA / "heartbeat_tiny.yaml").read_text())
+    base["uavs"]["center_m"] = [0, -140, 0]  # south of the canyon's blocks
+    base["world"] = {"buildings": "data/blocks.geojson"}
+    _copy(buildings, tmp_path / "base" / "data" / "blocks.geojson")
+    (tmp_path / "base" / "scenario.yaml").write_text(yaml.safe_dump(base))
+    _copy(buildings, tmp_path / "sweeps" / "other_blocks.geojson")
+    spec = {"base": "../base/scenario.yaml", "out": "out", "seeds": [1],
+            "grid": {"world.buildings": ["../base/data/blocks.geojson", "other_blocks.geojson"]}}
+    sweep_file = tmp_path / "sweeps" / "paths.yaml"
+    sweep_file.write_text(yaml.safe_dump(spec))
+    proc = subprocess.run([swarmsim.find_cli(), "sweep", str(sweep_file), "--no-progress"], cwd=tmp_path,
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    table = pd.read_csv(tmp_path / "sweeps" / "out" / "results.csv")  # `out` is relative to the sweep file
+    assert (table["status"] == "completed").all(), table[["run", "error"]]
+    used = [yaml.safe_load((Path(d) / "scenario.resolved.yaml").read_text())["world"]["buildings"]
+            for d in table["dir"]]
+    assert used == [str(tmp_path / "base" / "data" / "blocks.geojson"),
+                    str(tmp_path / "sweeps" / "other_blocks.geojson")]
+
+
+@pytest.mark.parametrize("scenario, key", [("muscop/qgc_control.yaml", "mission_file"),
+                                           ("comms_stress/canyon_jammer.yaml", "buildings")])
+def test_a_sweep_of_a_shipped_scenario_with_relative_data_validates(tmp_path, scenario, key):
+    # Every grid point's scenario is validated by the CLI from the sweep's folder.
+    sweep = swarmsim.Sweep(base=str(ROOT / "scenarios" / scenario), grid={"seed": [1, 2]}, out=tmp_path / "o")
+    (tmp_path / "o").mkdir()
+    tasks = sweep.tasks(tmp_path / "o")
+    from swarmsim.sweep import _validate_points
+    _validate_points(tasks, swarmsim.find_cli(), tmp_path / "o")
+    text = yaml.safe_dump(tasks[0]["scenario"])
+    path = next(line.split(": ", 1)[1] for line in text.splitlines() if line.strip().startswith(key + ":"))
+    assert Path(path).is_absolute() and Path(path).is_file()

@@ -42,9 +42,16 @@ class Agent:
     """The behaviour of one UAV. Override step(); set `done` when finished.
 
     The host calls step(tick, act) once per window, reads `done` (an attribute, a
-    property or a method) and, after the final window, metrics()."""
+    property or a method) and, after the final window, metrics(). A script's class
+    `Agent` is built as `Agent(uav_id, context)`: a subclass that does not define
+    `__init__` gets `self.uav_id` and `self.context` from this one; one that does
+    should call `super().__init__(uav_id, context)`."""
 
     done: bool = False  # True once this agent has finished its part
+
+    def __init__(self, uav_id: int = -1, context: Any = None):
+        self.uav_id = uav_id    # the UAV this agent flies (-1: not given)
+        self.context = context  # the module's `swarmsim.module.Context` (None: not given)
 
     def step(self, tick: Tick, act: Actions) -> None:
         raise NotImplementedError

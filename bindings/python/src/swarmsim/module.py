@@ -17,7 +17,8 @@ made absolute by the coordinator). It defines one of, looked up in this order:
 - a class `Agent`, built once per UAV as `Agent(uav_id, context)`;
 
 and optionally `summarise(metrics, context)` to add module-wide metrics to
-`{"agents": [...]}`. `context` is a `Context`.
+`{"agents": [...]}`: it may change `metrics` in place or return a dict, whose keys are
+added to (or replace those of) the module's metrics. `context` is a `Context`.
 """
 from __future__ import annotations
 
@@ -101,8 +102,22 @@ def build_model(script_module, context: Context, scenario_text: str = None):
         raise AttributeError(f"{script_module.__name__} defines none of make_model, make_agents, Agent")
     summarise = getattr(script_module, "summarise", None)
     return AgentHost(context.name, agents,
-                     summarise=(lambda m: summarise(m, context)) if summarise else None,
+                     summarise=_summariser(summarise, context) if summarise else None,
                      scenario=scenario_text)
+
+
+def _summariser(summarise, context: Context):
+    """The script's `summarise(metrics, context)` as the host calls it: a returned dict is
+    merged into `metrics`; anything else but None is an error naming the script."""
+    def call(metrics: Dict[str, Any]) -> None:
+        extra = summarise(metrics, context)
+        if extra is None:
+            return
+        if not isinstance(extra, dict):
+            raise TypeError(f"summarise() returned {type(extra).__name__}: return a dict of metrics "
+                            f"(or None after changing `metrics` in place)")
+        metrics.update(extra)
+    return call
 
 
 def main(argv=None) -> int:

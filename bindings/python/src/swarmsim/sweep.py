@@ -2,7 +2,7 @@
 
     # sweep.yaml
     base: ../scenarios/quickstart.yaml      # relative to this file
-    out: runs/period_sweep                  # default: runs/<file stem>, relative to the cwd
+    out: runs/period_sweep                  # relative to this file; default: runs/<file stem> in the cwd
     grid:                                   # cartesian product over dotted keys
       modules.0.params.period_ms: [100, 200, 400]
       uavs.count: [4, 8]
@@ -10,14 +10,23 @@
     workers: 2                              # local parallel runs (default: CPU count)
     scheduler: tcp://10.0.0.5:8786          # optional: run on this Dask cluster instead
 
-Every (grid point, seed) is one run in `<out>/runs/<index>-<hash>/`, started as
-`swarmsim run` with its own output folder (the CLI gives each run its own LCM
-port and run id, so runs never hear each other). A run whose run.json says
-`completed` is not redone, so an interrupted sweep resumes where it stopped.
-The table `<out>/results.csv` and `<out>/results.parquet` holds one row per
-run: `run`, `index`, `seed`, one column per grid key, `status`, `returncode`,
-`error`, `wall_time_s`, `sim_time_s`, and the run's metrics flattened as
-`metrics.<participant>.<key>`.
+Every (grid point, seed) is one run in `<out>/runs/<index>-<key>=<value>,...,seed=<seed>/`
+(the last part of each grid key), started as `swarmsim run` with its own output folder
+(the CLI gives each run its own LCM port and run id, so runs never hear each other). A
+run whose run.json says `completed` is not redone, so an interrupted sweep resumes where
+it stopped. Relative file paths of the base scenario (`world.dem`, `world.buildings`,
+`mission_file`, Python scripts: every key the schema declares a path) are read against
+the base scenario's folder, and relative paths among the grid values against the sweep
+file's folder, wherever the run's copy of the scenario is written.
+
+Tables in `<out>/`:
+- `results.csv`, `results.parquet`: one row per run: `run`, `index`, `seed`, one column
+  per grid key, `status`, `returncode`, `reused`, `error`, `wall_time_s`, `sim_time_s`,
+  `dir`, and every scalar metric as `metrics.<participant>.<key>` (per-UAV lists are
+  left to the long table);
+- `results_long.parquet`: one row per run and numeric metric (lists element by element):
+  `run`, `index`, `seed`, the grid keys, `metric` (the dotted path in run.json's
+  `metrics`, e.g. `engine.distance_flown_m.2`), `value`.
 """
 from __future__ import annotations
 
@@ -42,6 +51,7 @@ if TYPE_CHECKING:
     import pandas as pd  # imported where used: sweep workers start without it
 
 from swarmsim.runs import find_cli, flatten
+from swarmsim.scenario_paths import absolute_paths
 
 PathLike = Union[str, os.PathLike]
 
@@ -69,14 +79,28 @@ def set_dotted(tree: Any, key: str, value: Any) -> None:
                 node = node[part]
 
 
-def _absolute_scripts(scenario: Dict[str, Any], base_dir: Path) -> None:
-    """`module: python` scripts are relative to the base scenario; derived scenarios live elsewhere."""
-    for m in scenario.get("modules") or []:
-        if isinstance(m, dict) and m.get("module") == "python":
-            script = (m.get("params") or {}).get("script")
-            if isinstance(script, str) and ("/" in script or script.endswith(".py")) and \
-                    not os.path.isabs(script):
-                m["params"]["script"] = str((base_dir / script).resolve())
+def _short_names(keys: List[str]) -> Dict[str, str]:
+    """The shortest dotted suffix of each grid key that no other key ends with."""
+    names = {}
+    for key in keys:
+        parts = key.split(".")
+        for n in range(1, len(parts) + 1):
+            name = ".".join(parts[-n:])
+            if not any(other != key and (other == name or other.endswith("." + name)) for other in keys):
+                break
+        names[key] = name
+    return names
+
+
+def _folder_name(index: int, point: Dict[str, Any], seed: int, names: Dict[str, str]) -> str:
+    """`0007-period_ms=200,count=8,seed=3`: the run's index, grid values and seed, safe as a
+    folder name (other characters become `_`; very long names end in a hash instead)."""
+    parts = [f"{names[k]}={v}" for k, v in point.items()] + [f"seed={seed}"]
+    text = "".join(c if c.isalnum() or c in "._=,+-" else "_" for c in ",".join(parts))
+    if len(text) > 120:
+        digest = hashlib.sha1(text.encode()).hexdigest()[:8]
+        text = text[:110] + "~" + digest
+    return f"{index:04d}-{text}"
 
 
 @dataclass
@@ -87,9 +111,10 @@ class Sweep:
     seeds: List[int] = field(default_factory=lambda: [1])
     out: Optional[PathLike] = None
     workers: Optional[int] = None
-    scheduler: Optional[str] = None
+    scheduler: Optional[str] = None   # Dask scheduler address
     timeout_s: Optional[float] = None  # per run; None = no limit
     base_dir: Optional[Path] = None    # folder relative paths of the base scenario refer to
+    spec_dir: Optional[Path] = None    # folder relative paths among the grid values refer to (cwd)
 
     @classmethod
     def from_yaml(cls, path: PathLike) -> "Sweep":
@@ -112,9 +137,11 @@ class Sweep:
         for k, v in grid.items():
             if not isinstance(v, list) or not v:
                 raise ValueError(f"{path}: grid.{k}: must be a non-empty list of values")
-        return cls(base=base, grid=grid, seeds=[int(s) for s in seeds],
-                   out=spec.get("out") or f"runs/{path.stem}", workers=spec.get("workers"),
-                   scheduler=spec.get("scheduler"), timeout_s=spec.get("timeout_s"))
+        out = spec.get("out")
+        out = str(path.parent / out) if out and not os.path.isabs(out) else (out or f"runs/{path.stem}")
+        return cls(base=base, grid=grid, seeds=[int(s) for s in seeds], out=out,
+                   workers=spec.get("workers"), scheduler=spec.get("scheduler"),
+                   timeout_s=spec.get("timeout_s"), spec_dir=path.parent.resolve())
 
     def base_scenario(self) -> Dict[str, Any]:
         if isinstance(self.base, dict):
@@ -132,18 +159,19 @@ class Sweep:
         base = self.base_scenario()
         base_dir = self.base_dir or (Path(self.base).resolve().parent if not isinstance(self.base, dict)
                                      else Path.cwd())
-        _absolute_scripts(base, base_dir)
+        absolute_paths(base, base_dir)
+        names = _short_names(list(self.grid))
         tasks = []
         index = 0
         for point in self.points():
+            scenario_of_point = copy.deepcopy(base)
+            for key, value in point.items():
+                set_dotted(scenario_of_point, key, value)
+            absolute_paths(scenario_of_point, self.spec_dir or Path.cwd())  # grid values that are paths
             for seed in self.seeds:
-                scenario = copy.deepcopy(base)
-                for key, value in point.items():
-                    set_dotted(scenario, key, value)
-                ident = json.dumps({"params": point, "seed": seed}, sort_keys=True, default=str)
-                digest = hashlib.sha1(ident.encode()).hexdigest()[:8]
-                tasks.append({"index": index, "run": f"{index:04d}-{digest}", "seed": seed, "params": point,
-                              "scenario": scenario, "dir": str(out / "runs" / f"{index:04d}-{digest}"),
+                run = _folder_name(index, point, seed, names)
+                tasks.append({"index": index, "run": run, "seed": seed, "params": point,
+                              "scenario": copy.deepcopy(scenario_of_point), "dir": str(out / "runs" / run),
                               "timeout_s": self.timeout_s})
                 index += 1
         return tasks
@@ -157,6 +185,25 @@ def _read_run_json(run_dir: Path) -> Optional[Dict[str, Any]]:
         return None
 
 
+_LONG = "_long"  # a row's (metric, value) pairs for the long table; not a column
+
+
+def _is_number(value: Any) -> bool:
+    return isinstance(value, (int, float))  # bools count as 0/1
+
+
+def _scalars(metrics: Dict[str, Any], prefix: str = "") -> Dict[str, Any]:
+    """The metrics that are single values, flattened to dotted keys; lists are left out."""
+    out: Dict[str, Any] = {}
+    for key, value in metrics.items():
+        name = f"{prefix}{key}"
+        if isinstance(value, dict):
+            out.update(_scalars(value, name + "."))
+        elif not isinstance(value, list):
+            out[name] = value
+    return out
+
+
 def _row(task: Dict[str, Any], run_json: Optional[Dict[str, Any]], returncode: Optional[int], error: str,
          reused: bool) -> Dict[str, Any]:
     row: Dict[str, Any] = {"run": task["run"], "index": task["index"], "seed": task["seed"]}
@@ -166,8 +213,10 @@ def _row(task: Dict[str, Any], run_json: Optional[Dict[str, Any]], returncode: O
                 "wall_time_s": (run_json or {}).get("wall_time_s"), "sim_time_s": (run_json or {}).get("sim_time_s"),
                 "dir": task["dir"]})
     if run_json and status == "completed":
-        for k, v in flatten(run_json.get("metrics", {})).items():
+        metrics = run_json.get("metrics", {})
+        for k, v in _scalars(metrics).items():
             row[f"metrics.{k}"] = v
+        row[_LONG] = [(k, float(v)) for k, v in flatten(metrics).items() if _is_number(v)]
     elif run_json and "failure" in run_json and not error:
         row["error"] = str(run_json["failure"].get("reason", ""))
     return row
@@ -236,29 +285,41 @@ class _Progress:
             sys.stderr.flush()
 
 
-def _table(rows: List[Dict[str, Any]], out: Path) -> pd.DataFrame:
-    import pandas as pd
-    df = pd.DataFrame(sorted(rows, key=lambda r: r["index"]))
-    out.mkdir(parents=True, exist_ok=True)
-    df.to_csv(out / "results.csv", index=False)
+def _to_parquet(df: pd.DataFrame, path: Path) -> None:
     try:
-        df.to_parquet(out / "results.parquet", index=False)
+        df.to_parquet(path, index=False)
     except Exception:  # mixed-type object columns: store them as text
         fixed = df.copy()
         for c in fixed.columns:
             if fixed[c].dtype == object:
                 fixed[c] = fixed[c].map(lambda v: None if v is None else str(v))
-        fixed.to_parquet(out / "results.parquet", index=False)
+        fixed.to_parquet(path, index=False)
+
+
+def _table(rows: List[Dict[str, Any]], grid_keys: List[str], out: Path) -> pd.DataFrame:
+    """Writes the wide and the long table of `rows` into `out`; returns the wide one."""
+    import pandas as pd
+    rows = sorted(rows, key=lambda r: r["index"])
+    long_rows = [{"run": r["run"], "index": r["index"], "seed": r["seed"], **{k: r.get(k) for k in grid_keys},
+                  "metric": metric, "value": value}
+                 for r in rows for metric, value in r.get(_LONG, [])]
+    df = pd.DataFrame([{k: v for k, v in r.items() if k != _LONG} for r in rows])
+    out.mkdir(parents=True, exist_ok=True)
+    df.to_csv(out / "results.csv", index=False)
+    _to_parquet(df, out / "results.parquet")
+    columns = ["run", "index", "seed"] + grid_keys + ["metric", "value"]
+    _to_parquet(pd.DataFrame(long_rows, columns=columns), out / "results_long.parquet")
     return df
 
 
 def run_sweep(sweep: Union[Sweep, PathLike], *, out: Optional[PathLike] = None, workers: Optional[int] = None,
-              scheduler: Optional[str] = None, progress: Optional[bool] = None,
+              scheduler: Any = None, progress: Optional[bool] = None,
               limit: Optional[int] = None) -> pd.DataFrame:
     """Runs every run of `sweep` (a Sweep or a sweep YAML path) not yet finished; returns the table.
 
-    Local by default, `workers` runs at a time in a process pool; on the Dask cluster at
-    `scheduler` (an address such as tcp://host:8786) when given. `limit` stops after that
+    Local by default, `workers` runs at a time in a process pool; on a Dask cluster when
+    `scheduler` is given: its address (such as tcp://host:8786) or a connected
+    `dask.distributed.Client` (e.g. of a LocalCluster; the caller keeps it open). `limit` stops after that
     many runs have been started (testing; the table then holds the runs that were done).
     """
     if not isinstance(sweep, Sweep):
@@ -285,9 +346,9 @@ def run_sweep(sweep: Union[Sweep, PathLike], *, out: Optional[PathLike] = None, 
             bar.update(rows[-1])
         else:
             pending.append(t)
-    scheduler = scheduler or sweep.scheduler
+    scheduler = scheduler if scheduler is not None else sweep.scheduler
     try:
-        if scheduler:
+        if scheduler is not None:
             for t in pending:
                 t["shared_cpus"] = True  # a Dask worker may run several at once
             _run_dask(pending, scheduler, rows, bar)
@@ -305,7 +366,7 @@ def run_sweep(sweep: Union[Sweep, PathLike], *, out: Optional[PathLike] = None, 
             if t["index"] not in have:
                 rj = _read_run_json(Path(t["dir"]))
                 rows.append(_row(t, rj, None, "" if rj else "not run", reused=False))
-        table = _table(rows, out_dir)
+        table = _table(rows, list(sweep.grid), out_dir)
     return table
 
 
@@ -353,16 +414,26 @@ def _run_local(tasks, workers: int, rows, bar) -> None:
             raise
 
 
-def _run_dask(tasks, scheduler: str, rows, bar) -> None:
+def _run_dask(tasks, scheduler, rows, bar) -> None:
+    """Runs `tasks` on a Dask cluster: `scheduler` is its address or a connected Client
+    (which stays open: it belongs to the caller)."""
     if not tasks:
         return
-    from dask.distributed import Client, as_completed
-    with Client(scheduler) as client:
-        futures = client.map(run_task, tasks, pure=False)
-        try:
-            for fut in as_completed(futures):
-                rows.append(fut.result())
-                bar.update(rows[-1])
-        except BaseException:
-            client.cancel(futures)
-            raise
+    from dask.distributed import Client
+    if isinstance(scheduler, str):
+        with Client(scheduler) as client:
+            _gather_dask(client, tasks, rows, bar)
+    else:
+        _gather_dask(scheduler, tasks, rows, bar)
+
+
+def _gather_dask(client, tasks, rows, bar) -> None:
+    from dask.distributed import as_completed
+    futures = client.map(run_task, tasks, pure=False)
+    try:
+        for fut in as_completed(futures):
+            rows.append(fut.result())
+            bar.update(rows[-1])
+    except BaseException:
+        client.cancel(futures)
+        raise
