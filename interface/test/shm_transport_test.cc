@@ -271,7 +271,10 @@ TEST(ShmTransport, PollForWakesAtTheNthControlMessage) {
   const auto waited = std::chrono::steady_clock::now() - start;
   ASSERT_EQ(got.size(), 3u);
   EXPECT_EQ(got[2].data, Bytes(4, 3));
-  EXPECT_GE(waited, 250ms);  // the first two did not wake it
+  // The third comes 200 ms after the first two; the clock started after fork(), when the
+  // child may already be on its way, so only the 200 ms are certain: waking at one of the
+  // first two would return within a few ms of them.
+  EXPECT_GE(waited, 150ms);  // the first two did not wake it
   EXPECT_LT(waited, 4s);     // the third did
   ::waitpid(child, nullptr, 0);
 }

@@ -44,11 +44,13 @@ std::vector<std::string> Files(const std::string& dir) {
 }
 
 // run.json without what docs/outputs.md lists as differing between equal runs (wall-clock
-// fields, run id, bus) and without the program paths (the twins live elsewhere), one key
-// per line.
+// fields, the CPU placement chosen from measured work, run id, bus) and without the program
+// paths (the twins live elsewhere), one key per line.
 std::string ComparableRunJson(const std::string& text) {
   nlohmann::json run = nlohmann::json::parse(text);
-  for (const char* key : {"wall_time_s", "real_time_factor", "run_id", "bus"}) run.erase(key);
+  for (const char* key : {"wall_time_s", "real_time_factor", "cpus", "run_id", "bus"}) {
+    run.erase(key);
+  }
   for (auto& participant : run["participants"]) {
     participant.erase("busy_s");
     participant.erase("program");
