@@ -66,7 +66,7 @@ std::vector<int> Sizes(int argc, char** argv, std::vector<int> fallback) {
   return out.empty() ? fallback : out;
 }
 
-const char* Name(Shape s) { return formation::ShapeName(s).data(); }
+const char* Name(Shape s) { return formation::ShapeNames().Name(s).c_str(); }
 
 struct Setup {
   std::vector<Vec3> ground, air;
@@ -246,8 +246,9 @@ void Variants(const std::vector<int>& sizes) {
           found = takeoff::DetectConflicts(
               paths, {.detector = d, .conservative = false, .box_prefilter = false});
         });
-        std::printf("%s,%d,%s,%.3f,%zu,%d\n", Name(shape), n, takeoff::DetectorName(d).data(), t,
-                    found.size(), Missed(exact, found));
+        std::printf("%s,%d,%s,%.3f,%zu,%d\n", Name(shape), n,
+                    takeoff::DetectorNames().Name(d).c_str(), t, found.size(),
+                    Missed(exact, found));
         std::fflush(stdout);
       }
       std::printf("%s,%d,ed_cst,%.3f,%zu,0\n", Name(shape), n, te, exact.size());

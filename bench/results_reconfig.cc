@@ -21,9 +21,9 @@
 #include <string>
 #include <vector>
 
+#include "swarmsim/core/random.h"
 #include "swarmsim/formation/formation.h"
 #include "swarmsim/formation/ground_layout.h"
-#include "swarmsim/core/random.h"
 #include "swarmsim/geometry/planning_streams.h"
 #include "swarmsim/reconfig/min_sectors.h"
 
@@ -92,7 +92,7 @@ void Table71() {
                                               .sector_offset_m = 5.0,
                                               .seed = static_cast<std::uint64_t>(seed)};
         const auto e = Run(start, slots, params, sigma, static_cast<std::uint64_t>(seed));
-        std::printf("%.1f,%s,%d,%d,%.3f\n", sigma, reconfig::ApproachName(a).data(), seed,
+        std::printf("%.1f,%s,%d,%d,%.3f\n", sigma, reconfig::ApproachNames().Name(a).c_str(), seed,
                     e.potential_collisions, e.min_distance_m[1]);
       }
     }
@@ -109,7 +109,7 @@ void SectorsVsN() {
   std::printf("from,to,n,min_sectors\n");
   for (Shape to : {Shape::kMatrix, Shape::kMesh, Shape::kCircle}) {
     for (int n = 9; n <= 25; ++n) {
-      std::printf("linear,%s,%d,%d\n", formation::ShapeName(to).data(), n,
+      std::printf("linear,%s,%d,%d\n", formation::ShapeNames().Name(to).c_str(), n,
                   MinSectors(Shape::kLinear, to, n));
     }
   }
@@ -121,8 +121,8 @@ void Transitions() {
   for (Shape from : shapes) {
     for (Shape to : shapes) {
       if (from == to) continue;
-      std::printf("%s,%s,15,%d\n", formation::ShapeName(from).data(),
-                  formation::ShapeName(to).data(), MinSectors(from, to, 15));
+      std::printf("%s,%s,15,%d\n", formation::ShapeNames().Name(from).c_str(),
+                  formation::ShapeNames().Name(to).c_str(), MinSectors(from, to, 15));
     }
   }
 }

@@ -91,7 +91,7 @@ void EdCst(const std::vector<int>& sizes) {
         same = swept[i].a == naive[i].a && swept[i].b == naive[i].b;
       }
       std::printf("| %s | %d | %lld | %zu | %.2f | %.1f | %s |\n",
-                  swarmsim::formation::ShapeName(shape).data(), n,
+                  swarmsim::formation::ShapeNames().Name(shape).c_str(), n,
                   static_cast<long long>(n) * (n - 1) / 2, swept.size(), t_swept, t_naive,
                   same ? "yes" : "NO");
       std::fflush(stdout);
@@ -124,12 +124,13 @@ void Csth(const std::vector<int>& sizes) {
         const double ta = Time(1, [&] { a = takeoff::DetectConflicts(inst.paths, literal); });
         const double tb = Time(3, [&] { b = takeoff::DetectConflicts(inst.paths, fast); });
         std::printf("| %s | %d | %s | %.1f | %d | %.2f | %d | %zu |\n",
-                    swarmsim::formation::ShapeName(shape).data(), n,
-                    takeoff::DetectorName(d).data(), ta, missed(a), tb, missed(b), b.size());
+                    swarmsim::formation::ShapeNames().Name(shape).c_str(), n,
+                    takeoff::DetectorNames().Name(d).c_str(), ta, missed(a), tb, missed(b),
+                    b.size());
         std::fflush(stdout);
       }
       std::printf("| %s | %d | ed_cst | | | %.2f | 0 | %zu |\n",
-                  swarmsim::formation::ShapeName(shape).data(), n, t_ed, exact.size());
+                  swarmsim::formation::ShapeNames().Name(shape).c_str(), n, t_ed, exact.size());
     }
   }
 }
@@ -147,8 +148,8 @@ void Batches(const std::vector<int>& sizes) {
       const double t_b =
           Time(3, [&] { b = takeoff::MakeBatches(n, c, takeoff::BatchMethod::kBest); });
       std::printf("| %s | %d | %.1f | %.2f | %zu | %d | %d | %.2f |\n",
-                  swarmsim::formation::ShapeName(shape).data(), n, inst.assign_ms, t_ed, c.size(),
-                  b.recursive_batches, b.dsatur_batches, t_b);
+                  swarmsim::formation::ShapeNames().Name(shape).c_str(), n, inst.assign_ms, t_ed,
+                  c.size(), b.recursive_batches, b.dsatur_batches, t_b);
       std::fflush(stdout);
     }
   }

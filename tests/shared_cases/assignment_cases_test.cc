@@ -17,11 +17,11 @@ TEST(SharedCases, Assignment) {
     for (const json& r : c.at("results")) {
       const std::string method = r.at("method");
       SCOPED_TRACE(c.at("name").get<std::string>() + " " + method);
-      const assignment::AssignmentResult got =
-          assignment::Assign(ground, air,
-                             {.method = assignment::ParseMethod(method),
-                              .seed = r.at("seed"),
-                              .collision_distance_m = c.at("collision_distance_m")});
+      const assignment::AssignmentResult got = assignment::Assign(
+          ground, air,
+          {.method = assignment::MethodNames().Parse(method, "assignment: method"),
+           .seed = r.at("seed"),
+           .collision_distance_m = c.at("collision_distance_m")});
       EXPECT_EQ(got.slot_of_uav, r.at("slot_of_uav").get<std::vector<int>>());
       const double total = r.at("total_distance_m");
       EXPECT_NEAR(got.report.total_distance_m, total, rel * total);

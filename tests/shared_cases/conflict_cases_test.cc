@@ -23,9 +23,10 @@ std::vector<UavPair> Pairs(const json& list) {
 void ExpectBatching(int n, const std::vector<UavPair>& conflicts, const json& want) {
   SCOPED_TRACE(want.at("method").get<std::string>());
   const takeoff::Batching got = takeoff::MakeBatches(
-      n, conflicts, takeoff::ParseBatchMethod(want.at("method").get<std::string>()));
+      n, conflicts,
+      takeoff::BatchMethodNames().Parse(want.at("method").get<std::string>(), "takeoff: batching"));
   EXPECT_EQ(got.batches, want.at("batches").get<std::vector<std::vector<int>>>());
-  EXPECT_EQ(takeoff::BatchMethodName(got.used), want.at("used").get<std::string>());
+  EXPECT_EQ(takeoff::BatchMethodNames().Name(got.used), want.at("used").get<std::string>());
   EXPECT_EQ(got.recursive_batches, want.at("recursive_batches").get<int>());
   EXPECT_EQ(got.dsatur_batches, want.at("dsatur_batches").get<int>());
 }
@@ -40,10 +41,10 @@ TEST(SharedCases, ConflictsAndBatchesOfPaths) {
     const std::vector<int> slot_of_uav =
         c.contains("slot_of_uav")
             ? c.at("slot_of_uav").get<std::vector<int>>()
-            : assignment::Assign(
-                  ground, air,
-                  {.method = assignment::ParseMethod(c.at("assignment").get<std::string>()),
-                   .count_collisions = false})
+            : assignment::Assign(ground, air,
+                                 {.method = assignment::MethodNames().Parse(
+                                      c.at("assignment").get<std::string>(), "assignment: method"),
+                                  .count_collisions = false})
                   .slot_of_uav;
     const auto paths =
         takeoff::MakeFlightPaths(ground, air, slot_of_uav,
@@ -54,13 +55,13 @@ TEST(SharedCases, ConflictsAndBatchesOfPaths) {
       const std::string name = d.at("detector");
       SCOPED_TRACE(name + " G=" + d.at("granularity_m").dump() +
                    " conservative=" + d.at("conservative").dump());
-      const std::vector<UavPair> got =
-          takeoff::DetectConflicts(paths, {.detector = takeoff::ParseDetector(name),
-                                           .safety_m = d.at("safety_m"),
-                                           .granularity_m = d.at("granularity_m"),
-                                           .search_range_m = d.at("search_range_m"),
-                                           .conservative = d.at("conservative"),
-                                           .box_prefilter = d.at("box_prefilter")});
+      const std::vector<UavPair> got = takeoff::DetectConflicts(
+          paths, {.detector = takeoff::DetectorNames().Parse(name, "takeoff: detector"),
+                  .safety_m = d.at("safety_m"),
+                  .granularity_m = d.at("granularity_m"),
+                  .search_range_m = d.at("search_range_m"),
+                  .conservative = d.at("conservative"),
+                  .box_prefilter = d.at("box_prefilter")});
       EXPECT_EQ(got, Pairs(d.at("conflicts")));
       found.try_emplace(name, got);
       ++detections;

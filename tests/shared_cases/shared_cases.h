@@ -42,14 +42,14 @@ inline std::vector<Vec3> Layout(const json& spec) {
     return points;
   }
   if (kind == "formation") {
-    return formation::MakeFormation(
-        {.shape = formation::ParseShape(p.at("shape").get<std::string>()),
-         .count = p.at("count"),
-         .min_distance_m = p.at("min_distance_m"),
-         .centre = Point(p.at("centre")),
-         .heading_rad = p.at("heading_rad"),
-         .altitude_m = p.at("altitude_m"),
-         .seed = p.at("seed")});
+    return formation::MakeFormation({.shape = formation::ShapeNames().Parse(
+                                         p.at("shape").get<std::string>(), "formation: shape"),
+                                     .count = p.at("count"),
+                                     .min_distance_m = p.at("min_distance_m"),
+                                     .centre = Point(p.at("centre")),
+                                     .heading_rad = p.at("heading_rad"),
+                                     .altitude_m = p.at("altitude_m"),
+                                     .seed = p.at("seed")});
   }
   if (kind == "random_ground") {
     return formation::MakeRandomGround(p.at("count"), p.at("min_distance_m"), Point(p.at("centre")),
@@ -59,7 +59,8 @@ inline std::vector<Vec3> Layout(const json& spec) {
     return formation::MakeTwoClusters(
         {.large_count = p.at("large_count"),
          .small_count = p.at("small_count"),
-         .cluster_shape = formation::ParseShape(p.at("cluster_shape").get<std::string>()),
+         .cluster_shape = formation::ShapeNames().Parse(p.at("cluster_shape").get<std::string>(),
+                                                        "formation: shape"),
          .min_distance_m = p.at("min_distance_m"),
          .separation_m = p.at("separation_m"),
          .centre = Point(p.at("centre")),

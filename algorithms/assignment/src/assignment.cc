@@ -1,7 +1,6 @@
 #include "swarmsim/assignment/assignment.h"
 
 #include <cmath>
-#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -97,14 +96,6 @@ const EnumTable<Method>& MethodNames() {
                                        {Method::kKuhnMunkres, "kuhn_munkres"},
                                        {Method::kRandom, "random"}};
   return names;
-}
-
-std::string_view MethodName(Method method) { return MethodNames().Name(method); }
-
-Method ParseMethod(std::string_view name) {
-  if (const std::optional<Method> value = MethodNames().Find(name)) return *value;
-  throw std::invalid_argument("assignment: method: '" + std::string(name) +
-                              "' is unknown, allowed: " + MethodNames().Joined());
 }
 
 }  // namespace swarmsim::assignment

@@ -4,9 +4,9 @@
 
 #include <stdexcept>
 
+#include "swarmsim/core/random.h"
 #include "swarmsim/formation/formation.h"
 #include "swarmsim/formation/ground_layout.h"
-#include "swarmsim/core/random.h"
 #include "swarmsim/geometry/planning_streams.h"
 
 namespace swarmsim::assignment {
@@ -67,7 +67,7 @@ TEST(Assignment, KuhnMunkresNeverWorseThanHeuristicOnFormations) {
       const auto k = Assign(ground, air, With(Method::kKuhnMunkres));
       const auto h = Assign(ground, air, With(Method::kHeuristic));
       EXPECT_LE(k.report.total_distance_m, h.report.total_distance_m + 1e-9)
-          << formation::ShapeName(s) << " n=" << n;
+          << formation::ShapeNames().Name(s) << " n=" << n;
       if (n <= 9) {
         const auto b = Assign(ground, air, With(Method::kBruteForce));
         EXPECT_NEAR(k.report.total_distance_m, b.report.total_distance_m, 1e-9);
@@ -137,8 +137,8 @@ TEST(Assignment, RejectsMismatchedCounts) {
   EXPECT_THROW(Evaluate(std::vector<Vec3>(2, Vec3::Zero()), std::vector<Vec3>(2, Vec3::Zero()),
                         std::vector<int>{0, 0}, 5),
                std::invalid_argument);
-  EXPECT_EQ(ParseMethod("kuhn_munkres"), Method::kKuhnMunkres);
-  EXPECT_THROW(ParseMethod("hungarian"), std::invalid_argument);
+  EXPECT_EQ(MethodNames().Find("kuhn_munkres"), Method::kKuhnMunkres);
+  EXPECT_EQ(MethodNames().Find("hungarian"), std::nullopt);
 }
 
 }  // namespace

@@ -53,8 +53,4 @@ const EnumTable<Shape>& ShapeNames() {
   return table;
 }
 
-std::string_view ShapeName(Shape shape) { return ShapeNames().Name(shape); }
-
-Shape ParseShape(std::string_view name) { return ShapeNames().Parse(name, "formation: shape"); }
-
 }  // namespace swarmsim::formation

@@ -99,9 +99,9 @@ TEST(Formation, EveryShapeKeepsTheMinimumSpacing) {
                                     .heading_rad = 0.7,
                                     .altitude_m = 40,
                                     .seed = 99});
-      ASSERT_EQ(static_cast<int>(v.size()), n) << ShapeName(s);
+      ASSERT_EQ(static_cast<int>(v.size()), n) << ShapeNames().Name(s);
       if (n > 1) {
-        EXPECT_GE(MinSpacing(v), 12.5 * (1 - 1e-12)) << ShapeName(s) << " n=" << n;
+        EXPECT_GE(MinSpacing(v), 12.5 * (1 - 1e-12)) << ShapeNames().Name(s) << " n=" << n;
       }
       for (const Vec3& p : v) EXPECT_EQ(p.z(), 40.0);
     }
@@ -128,14 +128,8 @@ TEST(Formation, RejectsBadInput) {
   }
   EXPECT_THROW(MakeFormation({.shape = Shape::kLinear, .count = 3, .min_distance_m = 0}),
                std::invalid_argument);
-  EXPECT_EQ(ParseShape("mesh"), Shape::kMesh);
-  try {
-    ParseShape("square");
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(),
-                 "formation: shape: 'square' is not one of: linear, circle, matrix, mesh, random");
-  }
+  EXPECT_EQ(ShapeNames().Find("mesh"), Shape::kMesh);
+  EXPECT_EQ(ShapeNames().Joined(), "linear, circle, matrix, mesh, random");
 }
 
 }  // namespace

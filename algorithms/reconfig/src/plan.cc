@@ -27,10 +27,6 @@ const EnumTable<Approach>& ApproachNames() {
   return names;
 }
 
-std::string_view ApproachName(Approach approach) { return ApproachNames().Name(approach); }
-
-Approach ParseApproach(std::string_view name) { return ApproachNames().Parse(name, "approach"); }
-
 std::string_view StageName(Stage stage) {
   switch (stage) {
     case Stage::kMoveZ:
@@ -82,8 +78,9 @@ std::vector<UavTarget> PlanReconfiguration(std::span<const Vec3> start, std::spa
   assignment::AssignmentParams ap;
   ap.method = IntelligentPositions(params.approach) ? assignment::Method::kKuhnMunkres
                                                     : assignment::Method::kRandom;
-  ap.seed = RandomStream::Key(params.seed, StreamComponent::kPlanning,
-                              static_cast<std::uint32_t>(geometry::PlanningPurpose::kReconfigSlots));
+  ap.seed =
+      RandomStream::Key(params.seed, StreamComponent::kPlanning,
+                        static_cast<std::uint32_t>(geometry::PlanningPurpose::kReconfigSlots));
   ap.count_collisions = false;
   const assignment::AssignmentResult assigned = assignment::Assign(flat, level, ap);
 

@@ -37,13 +37,8 @@ TEST(Plan, ApproachesCombineSlotsAndLayersAsInTheThesis) {
   EXPECT_FALSE(AltitudeLayers(Approach::kC));
   EXPECT_TRUE(IntelligentPositions(Approach::kD));
   EXPECT_TRUE(AltitudeLayers(Approach::kD));
-  EXPECT_EQ(ParseApproach("B"), Approach::kB);
-  try {
-    ParseApproach("E");
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "approach: 'E' is not one of: A, B, C, D");
-  }
+  EXPECT_EQ(ApproachNames().Find("B"), Approach::kB);
+  EXPECT_EQ(ApproachNames().Joined(), "A, B, C, D");
 }
 
 TEST(Plan, KmaSlotsAreAPermutationWithTheLeastTravelAndLayersFollowTheSectors) {

@@ -69,7 +69,7 @@ TEST(ThesisResults, Fig73LargerSwarmsNeedMoreSectors) {
     double small = 0, large = 0;
     for (int n = 9; n <= 12; ++n) small += MinSectors(Shape::kLinear, to, n) / 4.0;
     for (int n = 22; n <= 25; ++n) large += MinSectors(Shape::kLinear, to, n) / 4.0;
-    EXPECT_GT(large, 1.5 * small) << formation::ShapeName(to);
+    EXPECT_GT(large, 1.5 * small) << formation::ShapeNames().Name(to);
   }
   EXPECT_EQ(MinSectors(Shape::kLinear, Shape::kMesh, 9),
             3);  // Table 7.1's setup: the thesis's 3 sectors suffice

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -169,14 +168,6 @@ const EnumTable<BatchMethod>& BatchMethodNames() {
                                             {BatchMethod::kDsatur, "dsatur"},
                                             {BatchMethod::kBest, "best"}};
   return names;
-}
-
-std::string_view BatchMethodName(BatchMethod m) { return BatchMethodNames().Name(m); }
-
-BatchMethod ParseBatchMethod(std::string_view name) {
-  if (const std::optional<BatchMethod> value = BatchMethodNames().Find(name)) return *value;
-  throw std::invalid_argument("takeoff: batching: '" + std::string(name) +
-                              "' is unknown, allowed: " + BatchMethodNames().Joined());
 }
 
 }  // namespace swarmsim::takeoff

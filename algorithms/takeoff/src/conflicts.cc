@@ -1,7 +1,6 @@
 #include "swarmsim/takeoff/conflicts.h"
 
 #include <cmath>
-#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -83,14 +82,6 @@ const EnumTable<Detector>& DetectorNames() {
                                          {Detector::kCsthRsrDtd, "csth_rsr_dtd"},
                                          {Detector::kEdCst, "ed_cst"}};
   return names;
-}
-
-std::string_view DetectorName(Detector d) { return DetectorNames().Name(d); }
-
-Detector ParseDetector(std::string_view name) {
-  if (const std::optional<Detector> value = DetectorNames().Find(name)) return *value;
-  throw std::invalid_argument("takeoff: detector: '" + std::string(name) +
-                              "' is unknown, allowed: " + DetectorNames().Joined());
 }
 
 }  // namespace swarmsim::takeoff

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <numeric>
-#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -70,14 +69,6 @@ const EnumTable<Procedure>& ProcedureNames() {
                                           {Procedure::kFastSequential, "fast_sequential"},
                                           {Procedure::kSemiSimultaneous, "semi_simultaneous"}};
   return names;
-}
-
-std::string_view ProcedureName(Procedure p) { return ProcedureNames().Name(p); }
-
-Procedure ParseProcedure(std::string_view name) {
-  if (const std::optional<Procedure> value = ProcedureNames().Find(name)) return *value;
-  throw std::invalid_argument("takeoff: procedure: '" + std::string(name) +
-                              "' is unknown, allowed: " + ProcedureNames().Joined());
 }
 
 }  // namespace swarmsim::takeoff

@@ -100,9 +100,7 @@ void TakeoffAgent::MakePlan(const agent::Tick& tick, agent::Actions& act) {
   const swarmsim::Vec3 formation_centre{centre.x(), centre.y(), params_.air.altitude_m};
   std::vector<std::size_t> order(ids.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  auto slot_of = [&](std::size_t i) {
-    return air[static_cast<std::size_t>(slots.slot_of_uav[i])];
-  };
+  auto slot_of = [&](std::size_t i) { return air[static_cast<std::size_t>(slots.slot_of_uav[i])]; };
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return (slot_of(a) - formation_centre).norm() < (slot_of(b) - formation_centre).norm();
   });
@@ -139,7 +137,7 @@ void TakeoffAgent::MakePlan(const agent::Tick& tick, agent::Actions& act) {
   }
   acked_.insert(id_);
   plan_metrics_ = {{"uavs", ids.size()},
-                   {"procedure", std::string(ProcedureName(plan.procedure))},
+                   {"procedure", ProcedureNames().Name(plan.procedure)},
                    {"steps", plan.steps.size()},
                    {"conflicts", plan.conflicts.size()},
                    {"recursive_batches", plan.batching.recursive_batches},

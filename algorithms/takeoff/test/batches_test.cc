@@ -51,8 +51,9 @@ TEST(Batches, ThesisSetupsConflictFreeAndDsaturNoWorse) {
       const auto conflicts = DetectConflicts(s.paths, {.detector = Detector::kEdCst});
       const Batching b = MakeBatches(200, conflicts, BatchMethod::kBest);
       std::printf("%s seed %llu: %zu conflicts, recursive %d batches, DSatur %d batches\n",
-                  formation::ShapeName(shape).data(), static_cast<unsigned long long>(seed),
-                  conflicts.size(), b.recursive_batches, b.dsatur_batches);
+                  formation::ShapeNames().Name(shape).c_str(),
+                  static_cast<unsigned long long>(seed), conflicts.size(), b.recursive_batches,
+                  b.dsatur_batches);
       EXPECT_LE(b.dsatur_batches, b.recursive_batches);
       for (BatchMethod m : {BatchMethod::kRecursiveGrouping, BatchMethod::kDsatur}) {
         const Batching one = MakeBatches(200, conflicts, m);
@@ -62,7 +63,7 @@ TEST(Batches, ThesisSetupsConflictFreeAndDsaturNoWorse) {
             ++seen[batch[i]];
             for (std::size_t j = i + 1; j < batch.size(); ++j) {
               ASSERT_GE(PathDistance(s.paths[batch[i]], s.paths[batch[j]]), 8.0)
-                  << BatchMethodName(m) << " UAVs " << batch[i] << ", " << batch[j];
+                  << BatchMethodNames().Name(m) << " UAVs " << batch[i] << ", " << batch[j];
             }
           }
         }
@@ -77,8 +78,8 @@ TEST(Batches, RejectsBadPairs) {
   EXPECT_THROW(MakeBatches(2, bad, BatchMethod::kDsatur), std::invalid_argument);
   const std::vector<UavPair> out{{0, 5}};
   EXPECT_THROW(RecursiveGrouping(2, out), std::invalid_argument);
-  EXPECT_EQ(ParseBatchMethod("dsatur"), BatchMethod::kDsatur);
-  EXPECT_THROW(ParseBatchMethod("greedy"), std::invalid_argument);
+  EXPECT_EQ(BatchMethodNames().Find("dsatur"), BatchMethod::kDsatur);
+  EXPECT_EQ(BatchMethodNames().Find("greedy"), std::nullopt);
 }
 
 }  // namespace

@@ -57,7 +57,8 @@ TEST(Conflicts, CrossingDiagonalsAreFoundByEveryDetector) {
   EXPECT_NEAR(PathDistance(paths[0], paths[1]), 0.0, 1e-12);
   for (Detector d : {Detector::kCsth, Detector::kCsthRsr, Detector::kCsthDtd, Detector::kCsthRsrDtd,
                      Detector::kEdCst}) {
-    EXPECT_EQ(DetectConflicts(paths, With(d)), (std::vector<UavPair>{{0, 1}})) << DetectorName(d);
+    EXPECT_EQ(DetectConflicts(paths, With(d)), (std::vector<UavPair>{{0, 1}}))
+        << DetectorNames().Name(d);
   }
 }
 
@@ -69,7 +70,7 @@ TEST(Conflicts, EdCstPrunedEqualsAllPairs) {
     std::vector<UavPair> naive;
     for (const auto& q : geometry::ClosePathPairsNaive(v, 4, 8.0)) naive.push_back({q.a, q.b});
     EXPECT_EQ(DetectConflicts(s.paths, With(Detector::kEdCst)), naive)
-        << formation::ShapeName(shape);
+        << formation::ShapeNames().Name(shape);
   }
 }
 
@@ -90,10 +91,10 @@ TEST(Conflicts, CsthAtTwoMetresMissesNothingInTheThesisSetup) {
         std::printf(
             "%s seed %llu G=%.0f: ED-CST %zu, %s conservative %zu (missed %d), "
             "literal %zu (missed %d)\n",
-            formation::ShapeName(shape).data(), static_cast<unsigned long long>(seed), g,
-            exact.size(), DetectorName(d).data(), found.size(), Missed(exact, found),
+            formation::ShapeNames().Name(shape).c_str(), static_cast<unsigned long long>(seed), g,
+            exact.size(), DetectorNames().Name(d).c_str(), found.size(), Missed(exact, found),
             literal.size(), Missed(exact, literal));
-        EXPECT_EQ(Missed(exact, found), 0) << formation::ShapeName(shape) << " G=" << g;
+        EXPECT_EQ(Missed(exact, found), 0) << formation::ShapeNames().Name(shape) << " G=" << g;
         for (const UavPair& p : found) {
           EXPECT_LE(PathDistance(s.paths[p.a], s.paths[p.b]), std::sqrt(64.0 + g * g));
         }
@@ -142,7 +143,7 @@ TEST(Conflicts, DtdOnlySkipsPairs) {
     const auto both = DetectConflicts(s.paths, With(Detector::kCsthRsrDtd));
     EXPECT_EQ(Missed(both, rsr), 0);  // DTD ⊆ no-DTD
     std::printf("%s: ED-CST %zu, CSTH+RSR %zu, CSTH+RSR+DTD %zu (misses %d)\n",
-                formation::ShapeName(shape).data(), exact.size(), rsr.size(), both.size(),
+                formation::ShapeNames().Name(shape).c_str(), exact.size(), rsr.size(), both.size(),
                 Missed(exact, both));
   }
 }
@@ -157,8 +158,8 @@ TEST(Conflicts, RejectsBadParameters) {
                  "takeoff: granularity_m: 0.000000 is not allowed, need a finite step > 0 m");
   }
   EXPECT_THROW(DetectConflicts(paths, {.safety_m = -1}), std::invalid_argument);
-  EXPECT_EQ(ParseDetector("csth_rsr_dtd"), Detector::kCsthRsrDtd);
-  EXPECT_THROW(ParseDetector("exact"), std::invalid_argument);
+  EXPECT_EQ(DetectorNames().Find("csth_rsr_dtd"), Detector::kCsthRsrDtd);
+  EXPECT_EQ(DetectorNames().Find("exact"), std::nullopt);
 }
 
 }  // namespace

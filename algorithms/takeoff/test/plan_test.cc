@@ -36,8 +36,8 @@ TEST(Plan, SemiSimultaneousBatchesCoverEveryUavOnce) {
   for (int k : seen) EXPECT_EQ(k, 1);
   EXPECT_LT(p.steps.size(), 100u);
   EXPECT_EQ(p.steps.size(), p.batching.batches.size());
-  EXPECT_EQ(ParseProcedure("fast_sequential"), Procedure::kFastSequential);
-  EXPECT_THROW(ParseProcedure("parallel"), std::invalid_argument);
+  EXPECT_EQ(ProcedureNames().Find("fast_sequential"), Procedure::kFastSequential);
+  EXPECT_EQ(ProcedureNames().Find("parallel"), std::nullopt);
 }
 
 }  // namespace

@@ -35,13 +35,7 @@ void RequireSameCount(const std::vector<Vec3>& ground, const std::vector<Vec3>& 
 }  // namespace
 
 void BindAssignment(py::module_& m) {
-  using assignment::Method;
-  py::list methods;
-  for (Method x :
-       {Method::kBruteForce, Method::kHeuristic, Method::kKuhnMunkres, Method::kRandom}) {
-    methods.append(std::string(assignment::MethodName(x)));
-  }
-  m.attr("METHODS") = py::tuple(methods);
+  m.attr("METHODS") = py::tuple(py::cast(assignment::MethodNames().Names()));
   m.attr("BRUTE_FORCE_MAX_UAVS") = assignment::kBruteForceMaxUavs;
 
   py::class_<assignment::AssignmentReport>(m, "Report",
@@ -84,10 +78,11 @@ void BindAssignment(py::module_& m) {
          std::uint64_t seed, double collision_distance_m, bool count_collisions) {
         const auto g = ToPoints(ground, "ground");
         const auto a = ToPoints(air, "air");
-        const assignment::AssignmentParams params{.method = assignment::ParseMethod(method),
-                                                  .seed = seed,
-                                                  .collision_distance_m = collision_distance_m,
-                                                  .count_collisions = count_collisions};
+        const assignment::AssignmentParams params{
+            .method = assignment::MethodNames().Parse(method, "assignment: method"),
+            .seed = seed,
+            .collision_distance_m = collision_distance_m,
+            .count_collisions = count_collisions};
         py::gil_scoped_release unlocked;
         return assignment::Assign(g, a, params);
       },

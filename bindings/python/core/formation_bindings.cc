@@ -13,24 +13,20 @@ namespace swarmsim::python {
 using namespace pybind11::literals;
 
 void BindFormation(py::module_& m) {
-  using formation::Shape;
-  py::list shapes;
-  for (Shape s : {Shape::kLinear, Shape::kCircle, Shape::kMatrix, Shape::kMesh, Shape::kRandom}) {
-    shapes.append(std::string(formation::ShapeName(s)));
-  }
-  m.attr("SHAPES") = py::tuple(shapes);
+  m.attr("SHAPES") = py::tuple(py::cast(formation::ShapeNames().Names()));
 
   m.def(
       "make_formation",
       [](const std::string& shape, int count, double min_distance_m, const py::object& centre,
          double heading_rad, double altitude_m, std::uint64_t seed) {
-        return FromPoints(formation::MakeFormation({.shape = formation::ParseShape(shape),
-                                                    .count = count,
-                                                    .min_distance_m = min_distance_m,
-                                                    .centre = ToPoint(centre, "centre"),
-                                                    .heading_rad = heading_rad,
-                                                    .altitude_m = altitude_m,
-                                                    .seed = seed}));
+        return FromPoints(formation::MakeFormation(
+            {.shape = formation::ShapeNames().Parse(shape, "formation: shape"),
+             .count = count,
+             .min_distance_m = min_distance_m,
+             .centre = ToPoint(centre, "centre"),
+             .heading_rad = heading_rad,
+             .altitude_m = altitude_m,
+             .seed = seed}));
       },
       "shape"_a, "count"_a, "min_distance_m"_a, "centre"_a = py::make_tuple(0.0, 0.0, 0.0),
       "heading_rad"_a = 0.0, "altitude_m"_a = 0.0, "seed"_a = 0,
@@ -42,8 +38,8 @@ void BindFormation(py::module_& m) {
   m.def(
       "formation_offsets",
       [](const std::string& shape, int count, double min_distance_m, std::uint64_t seed) {
-        return FromPoints(
-            formation::FormationOffsets(formation::ParseShape(shape), count, min_distance_m, seed));
+        return FromPoints(formation::FormationOffsets(
+            formation::ShapeNames().Parse(shape, "formation: shape"), count, min_distance_m, seed));
       },
       "shape"_a, "count"_a, "min_distance_m"_a, "seed"_a = 0,
       "Local offsets of a formation before rotation and translation, (count, 3) [m]: x along "
@@ -54,16 +50,16 @@ void BindFormation(py::module_& m) {
       [](int large_count, int small_count, const std::string& cluster_shape, double min_distance_m,
          double separation_m, const py::object& centre, double heading_rad, double altitude_m,
          std::uint64_t seed) {
-        return FromPoints(
-            formation::MakeTwoClusters({.large_count = large_count,
-                                        .small_count = small_count,
-                                        .cluster_shape = formation::ParseShape(cluster_shape),
-                                        .min_distance_m = min_distance_m,
-                                        .separation_m = separation_m,
-                                        .centre = ToPoint(centre, "centre"),
-                                        .heading_rad = heading_rad,
-                                        .altitude_m = altitude_m,
-                                        .seed = seed}));
+        return FromPoints(formation::MakeTwoClusters(
+            {.large_count = large_count,
+             .small_count = small_count,
+             .cluster_shape = formation::ShapeNames().Parse(cluster_shape, "formation: shape"),
+             .min_distance_m = min_distance_m,
+             .separation_m = separation_m,
+             .centre = ToPoint(centre, "centre"),
+             .heading_rad = heading_rad,
+             .altitude_m = altitude_m,
+             .seed = seed}));
       },
       "large_count"_a = 20, "small_count"_a = 5, "cluster_shape"_a = "matrix",
       "min_distance_m"_a = 50.0, "separation_m"_a = 500.0,
@@ -87,14 +83,15 @@ void BindFormation(py::module_& m) {
       "make_shifted_air",
       [](const py::object& ground, const py::object& shift, const std::string& shape, int count,
          double min_distance_m, double heading_rad, double altitude_m, std::uint64_t seed) {
-        return FromPoints(formation::MakeShiftedAir(ToPoints(ground, "ground"),
-                                                    {.shape = formation::ParseShape(shape),
-                                                     .count = count,
-                                                     .min_distance_m = min_distance_m,
-                                                     .heading_rad = heading_rad,
-                                                     .altitude_m = altitude_m,
-                                                     .seed = seed},
-                                                    ToPoint(shift, "shift")));
+        return FromPoints(formation::MakeShiftedAir(
+            ToPoints(ground, "ground"),
+            {.shape = formation::ShapeNames().Parse(shape, "formation: shape"),
+             .count = count,
+             .min_distance_m = min_distance_m,
+             .heading_rad = heading_rad,
+             .altitude_m = altitude_m,
+             .seed = seed},
+            ToPoint(shift, "shift")));
       },
       "ground"_a, "shift"_a, "shape"_a, "count"_a, "min_distance_m"_a, "heading_rad"_a = 0.0,
       "altitude_m"_a = 0.0, "seed"_a = 0,

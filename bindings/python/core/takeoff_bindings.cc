@@ -99,7 +99,7 @@ int RequireCount(int n) {
 takeoff::DetectorParams DetectorOf(const std::string& detector, double safety_m,
                                    double granularity_m, double search_range_m, bool conservative,
                                    bool box_prefilter) {
-  return {.detector = takeoff::ParseDetector(detector),
+  return {.detector = takeoff::DetectorNames().Parse(detector, "takeoff: detector"),
           .safety_m = safety_m,
           .granularity_m = granularity_m,
           .search_range_m = search_range_m,
@@ -114,25 +114,9 @@ std::string ReleaseName(takeoff::Release release) {
 }  // namespace
 
 void BindTakeoff(py::module_& m) {
-  using takeoff::BatchMethod;
-  using takeoff::Detector;
-  py::list detectors;
-  for (auto d : {Detector::kCsth, Detector::kCsthRsr, Detector::kCsthDtd, Detector::kCsthRsrDtd,
-                 Detector::kEdCst}) {
-    detectors.append(std::string(takeoff::DetectorName(d)));
-  }
-  m.attr("DETECTORS") = py::tuple(detectors);
-  py::list batchings;
-  for (auto b : {BatchMethod::kRecursiveGrouping, BatchMethod::kDsatur, BatchMethod::kBest}) {
-    batchings.append(std::string(takeoff::BatchMethodName(b)));
-  }
-  m.attr("BATCH_METHODS") = py::tuple(batchings);
-  py::list procedures;
-  for (auto p : {takeoff::Procedure::kSequential, takeoff::Procedure::kFastSequential,
-                 takeoff::Procedure::kSemiSimultaneous}) {
-    procedures.append(std::string(takeoff::ProcedureName(p)));
-  }
-  m.attr("PROCEDURES") = py::tuple(procedures);
+  m.attr("DETECTORS") = py::tuple(py::cast(takeoff::DetectorNames().Names()));
+  m.attr("BATCH_METHODS") = py::tuple(py::cast(takeoff::BatchMethodNames().Names()));
+  m.attr("PROCEDURES") = py::tuple(py::cast(takeoff::ProcedureNames().Names()));
 
   m.def(
       "make_flight_paths",
@@ -185,14 +169,14 @@ void BindTakeoff(py::module_& m) {
                     "Lists of UAV ids, in take-off order, ascending in each.")
       .def_property_readonly(
           "used",
-          [](const takeoff::Batching& b) { return std::string(takeoff::BatchMethodName(b.used)); },
+          [](const takeoff::Batching& b) { return takeoff::BatchMethodNames().Name(b.used); },
           "Method whose batches these are: 'recursive' or 'dsatur'.")
       .def_readonly("recursive_batches", &takeoff::Batching::recursive_batches,
                     "Batches recursive grouping needed (−1: not run).")
       .def_readonly("dsatur_batches", &takeoff::Batching::dsatur_batches,
                     "Batches DSatur needed (−1: not run).")
       .def("__repr__", [](const takeoff::Batching& b) {
-        return "Batching(used='" + std::string(takeoff::BatchMethodName(b.used)) +
+        return "Batching(used='" + takeoff::BatchMethodNames().Name(b.used) +
                "', batches=" + std::string(py::repr(py::cast(b.batches))) + ")";
       });
 
@@ -200,7 +184,7 @@ void BindTakeoff(py::module_& m) {
       "make_batches",
       [](int n, const py::object& conflicts, const std::string& method) {
         return takeoff::MakeBatches(RequireCount(n), ToPairs(conflicts, "conflicts"),
-                                    takeoff::ParseBatchMethod(method));
+                                    takeoff::BatchMethodNames().Parse(method, "takeoff: batching"));
       },
       "n"_a, "conflicts"_a, "method"_a = "best",
       "Conflict-free take-off batches of UAVs 0..n−1 (thesis §5.1.3.2), a Batching. "
@@ -224,9 +208,7 @@ void BindTakeoff(py::module_& m) {
   py::class_<takeoff::TakeoffPlan>(m, "Plan", "The take-off plan the agents execute.")
       .def_property_readonly(
           "procedure",
-          [](const takeoff::TakeoffPlan& p) {
-            return std::string(takeoff::ProcedureName(p.procedure));
-          },
+          [](const takeoff::TakeoffPlan& p) { return takeoff::ProcedureNames().Name(p.procedure); },
           "Procedure planned, one of PROCEDURES.")
       .def_property_readonly(
           "release", [](const takeoff::TakeoffPlan& p) { return ReleaseName(p.release); },
@@ -252,11 +234,11 @@ void BindTakeoff(py::module_& m) {
         const auto a = ToPoints(air, "air");
         const auto s = ToInts(slot_of_uav, "slot_of_uav");
         const takeoff::TakeoffParams params{
-            .procedure = takeoff::ParseProcedure(procedure),
+            .procedure = takeoff::ProcedureNames().Parse(procedure, "takeoff: procedure"),
             .path = {.sa1_height_m = sa1_height_m, .sa2_below_slot_m = sa2_below_slot_m},
             .detector = DetectorOf(detector, safety_m, granularity_m, search_range_m, conservative,
                                    box_prefilter),
-            .batching = takeoff::ParseBatchMethod(batching),
+            .batching = takeoff::BatchMethodNames().Parse(batching, "takeoff: batching"),
             .master_uav = master_uav};
         py::gil_scoped_release unlocked;
         return takeoff::PlanTakeoff(g, a, s, params);

@@ -8,7 +8,6 @@
 
 #include <cstdint>
 #include <span>
-#include <string_view>
 #include <vector>
 
 #include "swarmsim/core/enum_table.h"
@@ -67,11 +66,5 @@ AssignmentReport Evaluate(std::span<const Vec3> ground, std::span<const Vec3> ai
 
 // The names used in scenario files: "brute_force", "heuristic", "kuhn_munkres", "random".
 const EnumTable<Method>& MethodNames();
-
-// MethodNames() of `method`.
-std::string_view MethodName(Method method);
-
-// Parses a MethodName; throws std::invalid_argument listing the allowed names.
-Method ParseMethod(std::string_view name);
 
 }  // namespace swarmsim::assignment

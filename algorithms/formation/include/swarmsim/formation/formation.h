@@ -8,7 +8,6 @@
 #pragma once
 
 #include <cstdint>
-#include <string_view>
 #include <vector>
 
 #include "swarmsim/core/enum_table.h"
@@ -48,15 +47,7 @@ std::vector<Vec3> MakeFormation(const FormationParams& params);
 std::vector<Vec3> FormationOffsets(Shape shape, int count, double min_distance_m,
                                    std::uint64_t seed);
 
-// Names of the shapes as scenarios write them.
+// The names used in scenario files: "linear", "circle", "matrix", "mesh", "random".
 const EnumTable<Shape>& ShapeNames();
-
-// The formation's name as used in scenario files: "linear", "circle",
-// "matrix", "mesh", "random".
-std::string_view ShapeName(Shape shape);
-
-// Parses a name from ShapeName; throws std::invalid_argument naming the
-// allowed values otherwise.
-Shape ParseShape(std::string_view name);
 
 }  // namespace swarmsim::formation

@@ -30,21 +30,17 @@ bool IntelligentPositions(Approach approach);
 bool AltitudeLayers(Approach approach);
 // The names used in scenario files: "A", "B", "C", "D".
 const EnumTable<Approach>& ApproachNames();
-// ApproachNames() of `approach`.
-std::string_view ApproachName(Approach approach);
-// Parses an ApproachName; throws std::invalid_argument naming the allowed values.
-Approach ParseApproach(std::string_view name);
 
 // Parameters of a reconfiguration.
 struct ReconfigParams {
   Approach approach = Approach::kD;  // how slots and altitudes are chosen
   int sectors = 3;                   // direction sectors (layers), ≥ 1 (thesis: 3)
   double sector_offset_m = 5.0;      // altitude step between layers, m, > 0 (thesis: 5 m)
-  std::uint64_t seed = 0;            // A, B: the random assignment's seed is RandomStream::Key(seed,
-                                     // kPlanning, PlanningPurpose::kReconfigSlots)
-  double position_grid_m = 1.0;      // C, D: positions and slots are rounded to this grid for the
-                                     // assignment, so that GNSS noise cannot choose between
-                                     // assignments that are equal within it (0 = exact), m
+  std::uint64_t seed = 0;        // A, B: the random assignment's seed is RandomStream::Key(seed,
+                                 // kPlanning, PlanningPurpose::kReconfigSlots)
+  double position_grid_m = 1.0;  // C, D: positions and slots are rounded to this grid for the
+                                 // assignment, so that GNSS noise cannot choose between
+                                 // assignments that are equal within it (0 = exact), m
 };
 
 // What the master sends one UAV: its target (x, y, Δz).

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <span>
-#include <string_view>
 #include <vector>
 
 #include "swarmsim/core/enum_table.h"
@@ -43,11 +42,5 @@ Batching MakeBatches(int n, std::span<const UavPair> conflicts, BatchMethod meth
 
 // The names used in scenario files: "recursive", "dsatur", "best".
 const EnumTable<BatchMethod>& BatchMethodNames();
-
-// BatchMethodNames() of `method`.
-std::string_view BatchMethodName(BatchMethod method);
-
-// Parses a BatchMethodName; throws std::invalid_argument listing the allowed names.
-BatchMethod ParseBatchMethod(std::string_view name);
 
 }  // namespace swarmsim::takeoff

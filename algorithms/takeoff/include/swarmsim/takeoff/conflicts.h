@@ -4,7 +4,6 @@
 #pragma once
 
 #include <span>
-#include <string_view>
 #include <vector>
 
 #include "swarmsim/core/enum_table.h"
@@ -65,11 +64,5 @@ std::vector<Vec3> SamplePath(const FlightPath& path, double granularity_m,
 // The names used in scenario files: "csth", "csth_rsr", "csth_dtd",
 // "csth_rsr_dtd", "ed_cst".
 const EnumTable<Detector>& DetectorNames();
-
-// DetectorNames() of `detector`.
-std::string_view DetectorName(Detector detector);
-
-// Parses a DetectorName; throws std::invalid_argument listing the allowed names.
-Detector ParseDetector(std::string_view name);
 
 }  // namespace swarmsim::takeoff

@@ -6,7 +6,6 @@
 #pragma once
 
 #include <span>
-#include <string_view>
 #include <vector>
 
 #include "swarmsim/takeoff/batches.h"
@@ -66,11 +65,5 @@ std::vector<int> MasterCandidates(std::span<const Vec3> ground);
 
 // The names used in scenario files: "sequential", "fast_sequential", "semi_simultaneous".
 const EnumTable<Procedure>& ProcedureNames();
-
-// ProcedureNames() of `procedure`.
-std::string_view ProcedureName(Procedure procedure);
-
-// Parses a ProcedureName; throws std::invalid_argument listing the allowed names.
-Procedure ParseProcedure(std::string_view name);
 
 }  // namespace swarmsim::takeoff
