@@ -63,6 +63,16 @@ double MuscopAgent::AltitudeError(const Vec3& target) const {
 
 bool MuscopAgent::IsMaster() const { return master_ == id_; }
 
+void MuscopAgent::TakeSlot(TimeNs t_ns, const Vec3& slot_m, const char* event,
+                           nlohmann::json detail, agent::Actions& act) {
+  slot_m_ = slot_m;
+  master_ = candidates_.empty() ? id_ : candidates_.front();
+  waypoints_m_ = OwnWaypoints(params_.mission, slot_m_);
+  detail["master"] = master_;
+  detail["slot_m"] = {slot_m_.x(), slot_m_.y(), slot_m_.z()};
+  act.Event(t_ns, event, std::move(detail));
+}
+
 bool MuscopAgent::Reached(const agent::Tick& tick, const Vec3& target) const {
   // The state must be one the engine produced after the last command: a command sent at
   // t reaches the engine one step later, and its effect comes back one step after that.
@@ -84,7 +94,7 @@ void MuscopAgent::Send(TimeNs t_ns, const Message& m, agent::Actions& act) {
   out.sender = id_;
   out.position_m = position_m_.cast<float>();
   act.Send(t_ns, Encode(out));
-  ++sent_[static_cast<std::size_t>(out.type) - 1];
+  sent_.Add(out.type);
 }
 
 // What this UAV broadcasts now (nothing before it has a role).
@@ -152,7 +162,7 @@ void MuscopAgent::Report(std::int32_t uav, int waypoint) {
 void MuscopAgent::Handle(const agent::Received& rx, const Message& m) {
   if (m.sender < 0 || static_cast<std::size_t>(m.sender) >= positions_m_.size())
     return;  // not of this swarm
-  ++received_[static_cast<std::size_t>(m.type) - 1];
+  received_.Add(m.type);
   Locate(m.sender, m.position_m.cast<double>());
   if (live_) live_->Heard(m.sender, rx.t_rx_ns);
   switch (m.type) {
@@ -194,18 +204,12 @@ void MuscopAgent::Begin(const agent::Tick& tick, agent::Actions& act) {
   if (!pending_ || !tick.own.owned)
     return;  // commands only once the engine lets this module fly it
   const agent::HandOver h = *pending_;
-  slot_m_ = h.slot_m;
   candidates_ = h.master_candidates;
-  master_ = candidates_.empty() ? id_ : candidates_.front();
   if (candidates_.empty()) candidates_ = {id_};
-  waypoints_m_ = OwnWaypoints(params_.mission, slot_m_);
+  TakeSlot(tick.t_begin_ns, h.slot_m, "muscop_start", {{"start", "hand_over"}}, act);
   data_acked_.insert(id_);
   rtf_acked_.insert(id_);
   stage_ = Stage::kSetup;
-  act.Event(tick.t_begin_ns, "muscop_start",
-            {{"start", "hand_over"},
-             {"master", master_},
-             {"slot_m", {slot_m_.x(), slot_m_.y(), slot_m_.z()}}});
 }
 
 void MuscopAgent::Discover(const agent::Tick& tick, agent::Actions& act) {
@@ -232,17 +236,12 @@ void MuscopAgent::Discover(const agent::Tick& tick, agent::Actions& act) {
   std::sort(by_distance.begin(), by_distance.end());
   candidates_.clear();
   for (const auto& [d, uav] : by_distance) candidates_.push_back(uav);
-  master_ = candidates_.front();
   const auto& own = *positions_m_[static_cast<std::size_t>(id_)];
-  slot_m_ = Vec3(own.x() - cx, own.y() - cy, 0.0);
-  waypoints_m_ = OwnWaypoints(params_.mission, slot_m_);
+  TakeSlot(tick.t_begin_ns, Vec3(own.x() - cx, own.y() - cy, 0.0), "muscop_discovered",
+           {{"heard", positions_heard_}}, act);
   data_acked_.insert(id_);
   rtf_acked_.insert(id_);
   stage_ = Stage::kSetup;
-  act.Event(tick.t_begin_ns, "muscop_discovered",
-            {{"heard", positions_heard_},
-             {"master", master_},
-             {"slot_m", {slot_m_.x(), slot_m_.y(), slot_m_.z()}}});
 }
 
 void MuscopAgent::Setup(const agent::Tick& tick, agent::Actions& act) {
@@ -461,17 +460,11 @@ void MuscopAgent::Resume(const agent::Tick& tick, agent::Actions& act) {
   if (!pending_ || !pending_->detail.contains("resume_waypoint") || !tick.own.owned) return;
   const agent::HandOver h = *pending_;
   pending_.reset();
-  slot_m_ = h.slot_m;
   candidates_ = h.master_candidates;
-  master_ = candidates_.empty() ? id_ : candidates_.front();
-  waypoints_m_ = OwnWaypoints(params_.mission, slot_m_);
+  TakeSlot(tick.t_begin_ns, h.slot_m, "muscop_resume", {{"waypoint", current_}}, act);
   live_.emplace(id_, candidates_, tick.t_begin_ns);
   FlyTo(tick.t_begin_ns, waypoints_m_[static_cast<std::size_t>(current_)], act);
   stage_ = Stage::kFly;
-  act.Event(tick.t_begin_ns, "muscop_resume",
-            {{"waypoint", current_},
-             {"master", master_},
-             {"slot_m", {slot_m_.x(), slot_m_.y(), slot_m_.z()}}});
 }
 
 void MuscopAgent::Step(const agent::Tick& tick, agent::Actions& act) {
@@ -512,12 +505,6 @@ void MuscopAgent::Step(const agent::Tick& tick, agent::Actions& act) {
 }
 
 nlohmann::json MuscopAgent::Metrics() const {
-  nlohmann::json sent = nlohmann::json::object(), received = nlohmann::json::object();
-  for (int i = 0; i < kMessageTypes; ++i) {
-    const std::string& name = MessageTypeNames().Name(static_cast<MessageType>(i + 1));
-    sent[name] = sent_[static_cast<std::size_t>(i)];
-    received[name] = received_[static_cast<std::size_t>(i)];
-  }
   auto time_s = [](TimeNs ns) { return ns >= 0 ? NsToSeconds(ns) : -1.0; };
   return {{"uav", id_},
           {"stage", AgentStageNames().Name(stage_)},
@@ -531,8 +518,8 @@ nlohmann::json MuscopAgent::Metrics() const {
           {"flight_start_s", time_s(flight_start_ns_)},
           {"land_s", time_s(land_ns_)},
           {"landed_s", time_s(landed_ns_)},
-          {"sent", sent},
-          {"received", received},
+          {"sent", sent_.Json()},
+          {"received", received_.Json()},
           {"terrain", terrain_ ? terrain_->Metrics() : nlohmann::json(nullptr)}};
 }
 

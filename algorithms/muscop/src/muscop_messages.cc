@@ -1,24 +1,12 @@
 #include "swarmsim/muscop/muscop_messages.h"
 
-#include <cstring>
+#include "swarmsim/agent/bytes.h"
 
 namespace swarmsim::muscop {
 
 namespace {
 
 constexpr std::size_t kSize = 1 + 4 + 2 + 4 + 12;
-
-template <class T>
-void Put(std::vector<std::uint8_t>& out, T value) {
-  const auto* p = reinterpret_cast<const std::uint8_t*>(&value);
-  out.insert(out.end(), p, p + sizeof value);
-}
-
-template <class T>
-void Get(std::span<const std::uint8_t> in, std::size_t& pos, T* value) {
-  std::memcpy(value, in.data() + pos, sizeof(T));
-  pos += sizeof(T);
-}
 
 }  // namespace
 
@@ -34,28 +22,24 @@ const EnumTable<MessageType>& MessageTypeNames() {
 }
 
 std::vector<std::uint8_t> Encode(const Message& m) {
-  std::vector<std::uint8_t> out;
-  out.reserve(kSize);
-  Put(out, static_cast<std::uint8_t>(m.type));
-  Put(out, m.sender);
-  Put(out, m.waypoint);
-  Put(out, m.mission);
-  for (int i = 0; i < 3; ++i) Put(out, m.position_m[i]);
-  return out;
+  agent::ByteWriter w(kSize);
+  w.Put(static_cast<std::uint8_t>(m.type));
+  w.Put(m.sender);
+  w.Put(m.waypoint);
+  w.Put(m.mission);
+  for (int i = 0; i < 3; ++i) w.Put(m.position_m[i]);
+  return w.Take();
 }
 
 std::optional<Message> Decode(std::span<const std::uint8_t> data) {
-  if (data.size() != kSize) return std::nullopt;
-  std::size_t pos = 0;
+  agent::ByteReader r(data);
   std::uint8_t type = 0;
-  Get(data, pos, &type);
-  if (type < 1 || type > kMessageTypes) return std::nullopt;
+  if (!r.Get(&type) || type < 1 || type > kMessageTypes) return std::nullopt;
   Message m;
   m.type = static_cast<MessageType>(type);
-  Get(data, pos, &m.sender);
-  Get(data, pos, &m.waypoint);
-  Get(data, pos, &m.mission);
-  for (int i = 0; i < 3; ++i) Get(data, pos, &m.position_m[i]);
+  bool ok = r.Get(&m.sender) && r.Get(&m.waypoint) && r.Get(&m.mission);
+  for (int i = 0; i < 3; ++i) ok = ok && r.Get(&m.position_m[i]);
+  if (!ok || !r.AtEnd()) return std::nullopt;
   return m;
 }
 

@@ -31,16 +31,11 @@ std::string_view ApproachName(Approach approach) { return ApproachNames().Name(a
 
 Approach ParseApproach(std::string_view name) { return ApproachNames().Parse(name, "approach"); }
 
-std::string_view StageName(Stage stage) {
-  switch (stage) {
-    case Stage::kMoveZ:
-      return "move_z";
-    case Stage::kMoveXY:
-      return "move_xy";
-    case Stage::kMoveZInitial:
-      return "move_z_initial";
-  }
-  return "?";
+const EnumTable<Stage>& StageNames() {
+  static const EnumTable<Stage> names{{Stage::kMoveZ, "move_z"},
+                                      {Stage::kMoveXY, "move_xy"},
+                                      {Stage::kMoveZInitial, "move_z_initial"}};
+  return names;
 }
 
 std::vector<UavTarget> PlanReconfiguration(std::span<const Vec3> start, std::span<const Vec3> slots,
@@ -82,8 +77,9 @@ std::vector<UavTarget> PlanReconfiguration(std::span<const Vec3> start, std::spa
   assignment::AssignmentParams ap;
   ap.method = IntelligentPositions(params.approach) ? assignment::Method::kKuhnMunkres
                                                     : assignment::Method::kRandom;
-  ap.seed = RandomStream::Key(params.seed, StreamComponent::kPlanning,
-                              static_cast<std::uint32_t>(geometry::PlanningPurpose::kReconfigSlots));
+  ap.seed =
+      RandomStream::Key(params.seed, StreamComponent::kPlanning,
+                        static_cast<std::uint32_t>(geometry::PlanningPurpose::kReconfigSlots));
   ap.count_collisions = false;
   const assignment::AssignmentResult assigned = assignment::Assign(flat, level, ap);
 

@@ -36,11 +36,11 @@ bool ReconfigAgent::Reached(const agent::Tick& tick, const swarmsim::Vec3& targe
 void ReconfigAgent::Send(TimeNs t_ns, Message m, agent::Actions& act) {
   m.sender = id_;
   act.Send(t_ns, Encode(m));
-  ++sent_[static_cast<std::size_t>(m.type) - 1];
+  sent_.Add(m.type);
 }
 
 void ReconfigAgent::Handle(const Message& m) {
-  ++received_[static_cast<std::size_t>(m.type) - 1];
+  received_.Add(m.type);
   switch (m.type) {
     case MessageType::kReady:
       if (IsMaster() && phase_ == Phase::kGather) {
@@ -174,7 +174,8 @@ void ReconfigAgent::StartStage(std::uint8_t stage, TimeNs t_ns, agent::Actions& 
   Command(t_ns,
           agent::GotoCommand(goal_m_, stage == 2 ? params_.speed_mps : params_.vertical_speed_mps),
           act);
-  act.Event(t_ns, "reconfig_stage_start", {{"stage", StageName(static_cast<Stage>(stage - 1))}});
+  act.Event(t_ns, "reconfig_stage_start",
+            {{"stage", StageNames().Name(static_cast<Stage>(stage - 1))}});
   if (IsMaster()) {
     stage_acked_ = {};
     Message m;
@@ -190,7 +191,7 @@ void ReconfigAgent::Move(const agent::Tick& tick, agent::Actions& act) {
     stage_done_ = true;
     own_stage_s_[stage_ - 1] = NsToSeconds(t - stage_start_ns_[stage_ - 1]);
     act.Event(t, "reconfig_stage_done",
-              {{"stage", StageName(static_cast<Stage>(stage_ - 1))},
+              {{"stage", StageNames().Name(static_cast<Stage>(stage_ - 1))},
                {"time_s", own_stage_s_[stage_ - 1]}});
     if (IsMaster()) {
       stage_acked_.insert(id_);
@@ -217,9 +218,9 @@ void ReconfigAgent::Move(const agent::Tick& tick, agent::Actions& act) {
     if (!stage_acked_.count(uav)) return;
   }
   stage_s_[stage_ - 1] = NsToSeconds(t - stage_start_ns_[stage_ - 1]);
-  act.Event(
-      t, "reconfig_stage_complete",
-      {{"stage", StageName(static_cast<Stage>(stage_ - 1))}, {"time_s", stage_s_[stage_ - 1]}});
+  act.Event(t, "reconfig_stage_complete",
+            {{"stage", StageNames().Name(static_cast<Stage>(stage_ - 1))},
+             {"time_s", stage_s_[stage_ - 1]}});
   if (stage_ < kStages) {
     StartStage(static_cast<std::uint8_t>(stage_ + 1), t, act);
     return;
@@ -350,12 +351,6 @@ void ReconfigAgent::Step(const agent::Tick& tick, agent::Actions& act) {
 }
 
 nlohmann::json ReconfigAgent::Metrics() const {
-  nlohmann::json sent = nlohmann::json::object(), received = nlohmann::json::object();
-  for (int i = 0; i < kMessageTypes; ++i) {
-    const std::string& name = MessageTypeNames().Name(static_cast<MessageType>(i + 1));
-    sent[name] = sent_[static_cast<std::size_t>(i)];
-    received[name] = received_[static_cast<std::size_t>(i)];
-  }
   nlohmann::json m = {{"uav", id_},
                       {"phase", AgentPhaseNames().Name(phase_)},
                       {"master", master_},
@@ -363,8 +358,8 @@ nlohmann::json ReconfigAgent::Metrics() const {
                       {"dz_m", dz_m_},
                       {"own_stage_s", own_stage_s_},
                       {"finished", stage_ == kStageDone},
-                      {"sent", sent},
-                      {"received", received}};
+                      {"sent", sent_.Json()},
+                      {"received", received_.Json()}};
   if (IsMaster()) {
     m["plan"] = plan_metrics_;
     m["stage_s"] = stage_s_;

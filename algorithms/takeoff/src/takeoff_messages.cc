@@ -1,45 +1,11 @@
 #include "swarmsim/takeoff/takeoff_messages.h"
 
-#include <cstring>
+#include "swarmsim/agent/bytes.h"
 
 namespace swarmsim::takeoff {
 
-namespace {
-
-class Writer {
- public:
-  template <class T>
-  void Put(T value) {
-    const auto* p = reinterpret_cast<const std::uint8_t*>(&value);
-    bytes_.insert(bytes_.end(), p, p + sizeof value);
-  }
-  std::vector<std::uint8_t> Take() { return std::move(bytes_); }
-
- private:
-  std::vector<std::uint8_t> bytes_;
-};
-
-class Reader {
- public:
-  explicit Reader(std::span<const std::uint8_t> bytes) : bytes_(bytes) {}
-  template <class T>
-  bool Get(T* value) {
-    if (pos_ + sizeof(T) > bytes_.size()) return false;
-    std::memcpy(value, bytes_.data() + pos_, sizeof(T));
-    pos_ += sizeof(T);
-    return true;
-  }
-  bool AtEnd() const { return pos_ == bytes_.size(); }
-
- private:
-  std::span<const std::uint8_t> bytes_;
-  std::size_t pos_ = 0;
-};
-
-}  // namespace
-
 std::vector<std::uint8_t> Encode(const Message& m) {
-  Writer w;
+  agent::ByteWriter w;
   w.Put(static_cast<std::uint8_t>(m.type));
   w.Put(m.sender);
   switch (m.type) {
@@ -69,7 +35,7 @@ std::vector<std::uint8_t> Encode(const Message& m) {
 }
 
 std::optional<Message> Decode(std::span<const std::uint8_t> data) {
-  Reader r(data);
+  agent::ByteReader r(data);
   Message m;
   std::uint8_t type = 0;
   if (!r.Get(&type) || type < 1 || type > 7 || !r.Get(&m.sender)) return std::nullopt;

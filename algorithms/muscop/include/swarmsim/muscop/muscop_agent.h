@@ -24,7 +24,6 @@
 // a state change. A UAV whose aircraft failed (motor, battery, GNSS) goes silent.
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -33,6 +32,7 @@
 #include <vector>
 
 #include "swarmsim/agent/agent.h"
+#include "swarmsim/agent/message_counts.h"
 #include "swarmsim/core/enum_table.h"
 #include "swarmsim/muscop/liveness.h"
 #include "swarmsim/muscop/mission.h"
@@ -93,6 +93,10 @@ class MuscopAgent : public agent::Agent {
   void ReconfigureOnCommand(const agent::Tick& tick, agent::Actions& act);
   void HandToReconfiguration(TimeNs t_ns, int resume_waypoint, agent::Actions& act);
   bool IsMaster() const;
+  // Takes slot `slot_m` under the first of candidates_ (itself if there is none): the own
+  // waypoints follow the slot. Logs `event` with `detail` plus the master and the slot.
+  void TakeSlot(TimeNs t_ns, const Vec3& slot_m, const char* event, nlohmann::json detail,
+                agent::Actions& act);
   void Locate(std::int32_t uav, const Vec3& position_m);  // into positions_m_
   void Report(std::int32_t uav, int waypoint);  // raises reached_[uav] to waypoint (from 0)
   std::optional<Message> Current() const;
@@ -143,8 +147,8 @@ class MuscopAgent : public agent::Agent {
 
   std::optional<TerrainFlight> terrain_;  // set when terrain following is on
 
-  // Counters, by message type - 1.
-  std::array<int, kMessageTypes> sent_{}, received_{};
+  // Messages broadcast and received, by type.
+  agent::MessageCounts<MessageType> sent_{MessageTypeNames()}, received_{MessageTypeNames()};
 };
 
 }  // namespace swarmsim::muscop

@@ -29,7 +29,7 @@ enum class MessageType : std::uint8_t {
   kMoveToWaypoint,
 };
 
-/// Number of message types (for per-type counters, index = type - 1).
+/// Number of message types (their values are 1..kMessageTypes).
 inline constexpr int kMessageTypes = 7;
 
 /// Names of MessageType: "hello", "data", ..., "move_to_waypoint" (the metrics' keys).

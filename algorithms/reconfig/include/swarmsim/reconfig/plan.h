@@ -40,11 +40,11 @@ struct ReconfigParams {
   Approach approach = Approach::kD;  // how slots and altitudes are chosen
   int sectors = 3;                   // direction sectors (layers), ≥ 1 (thesis: 3)
   double sector_offset_m = 5.0;      // altitude step between layers, m, > 0 (thesis: 5 m)
-  std::uint64_t seed = 0;            // A, B: the random assignment's seed is RandomStream::Key(seed,
-                                     // kPlanning, PlanningPurpose::kReconfigSlots)
-  double position_grid_m = 1.0;      // C, D: positions and slots are rounded to this grid for the
-                                     // assignment, so that GNSS noise cannot choose between
-                                     // assignments that are equal within it (0 = exact), m
+  std::uint64_t seed = 0;        // A, B: the random assignment's seed is RandomStream::Key(seed,
+                                 // kPlanning, PlanningPurpose::kReconfigSlots)
+  double position_grid_m = 1.0;  // C, D: positions and slots are rounded to this grid for the
+                                 // assignment, so that GNSS noise cannot choose between
+                                 // assignments that are equal within it (0 = exact), m
 };
 
 // What the master sends one UAV: its target (x, y, Δz).
@@ -59,8 +59,8 @@ struct UavTarget {
 enum class Stage { kMoveZ, kMoveXY, kMoveZInitial };
 // Number of stages.
 inline constexpr int kStages = 3;
-// "move_z", "move_xy", "move_z_initial".
-std::string_view StageName(Stage stage);
+// Names of Stage: "move_z", "move_xy", "move_z_initial".
+const EnumTable<Stage>& StageNames();
 
 // Assigns start[i] (UAV i, its current GNSS position) a slot of `slots` (the
 // new formation, absolute ENU; z ignored) and its layer. Throws

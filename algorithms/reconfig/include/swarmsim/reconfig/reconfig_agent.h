@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "swarmsim/agent/agent.h"
+#include "swarmsim/agent/message_counts.h"
 #include "swarmsim/core/enum_table.h"
 #include "swarmsim/reconfig/plan.h"
 #include "swarmsim/reconfig/reconfig_agent_params.h"
@@ -113,7 +114,8 @@ class ReconfigAgent : public agent::Agent {
   std::array<double, kStages> stage_s_{-1, -1, -1};  // Stage s sent -> every ack in [s]
   nlohmann::json plan_metrics_ = nlohmann::json::object();
 
-  std::array<int, kMessageTypes> sent_{}, received_{};
+  // Messages broadcast and received, by type.
+  agent::MessageCounts<MessageType> sent_{MessageTypeNames()}, received_{MessageTypeNames()};
 };
 
 }  // namespace swarmsim::reconfig

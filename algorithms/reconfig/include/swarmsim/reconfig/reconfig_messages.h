@@ -26,7 +26,7 @@ namespace swarmsim::reconfig {
 /// Message types.
 enum class MessageType : std::uint8_t { kReady = 1, kTarget, kTargetAck, kStage, kStageAck };
 
-/// Number of message types (for per-type counters, index = type - 1).
+/// Number of message types (their values are 1..kMessageTypes).
 inline constexpr int kMessageTypes = 5;
 
 /// Stage number of the Stage message that ends the reconfiguration.
