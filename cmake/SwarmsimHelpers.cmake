@@ -49,6 +49,24 @@ function(swarmsim_add_program name)
   swarmsim_add_executable(${name} ${ARGN})
 endfunction()
 
+# swarmsim_add_module(<m> DESCRIPTOR <sources> [DESCRIPTOR_DEPS ...] AGENT <sources>
+#                     [AGENT_DEPS ...]): the three targets of algorithm module <m>
+# (docs/development.md, "Adding a module"):
+#   swarmsim_<m>_descriptor  its descriptor and parameter table, on the scenario library and
+#                            DESCRIPTOR_DEPS only (the command line links every module's)
+#   swarmsim_<m>_agent       its agents and their host (MakeHost), on the descriptor, the
+#                            agent host and AGENT_DEPS
+#   swarmsim-<m>             its program, src/main.cc (agent::ModuleMain)
+function(swarmsim_add_module name)
+  cmake_parse_arguments(ARG "" "" "DESCRIPTOR;DESCRIPTOR_DEPS;AGENT;AGENT_DEPS" ${ARGN})
+  swarmsim_add_library(${name}_descriptor SOURCES ${ARG_DESCRIPTOR}
+                       DEPS swarmsim::scenario ${ARG_DESCRIPTOR_DEPS})
+  swarmsim_add_library(${name}_agent SOURCES ${ARG_AGENT}
+                       DEPS swarmsim::${name}_descriptor swarmsim::agent ${ARG_AGENT_DEPS})
+  swarmsim_add_program(swarmsim-${name} SOURCES src/main.cc
+                       DEPS swarmsim::${name}_agent swarmsim::module_main)
+endfunction()
+
 # swarmsim_add_bench(<folder> [NAME <name>] SOURCES ... [DEPS ...]): a benchmark or
 # experiment program of bench/<folder>/, target bench-<folder>[-<name>] in build/bin.
 # Benchmarks are not tests: bench/run-all.sh runs them.

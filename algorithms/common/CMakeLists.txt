@@ -1,7 +1,8 @@
-# The agent host: one agent per UAV inside a module's participant process.
+# The agent host: one agent per UAV inside a module's participant process, and the
+# module host every module's MakeHost builds (module_host.h).
 swarmsim_add_library(agent
-  SOURCES src/agent_host.cc
-  DEPS swarmsim::cosim swarmsim::core)
+  SOURCES src/agent_host.cc src/module_host.cc
+  DEPS swarmsim::cosim swarmsim::scenario swarmsim::core)
 swarmsim_add_test(agent_host_test
   SOURCES test/agent_host_test.cc
   DEPS swarmsim::agent)

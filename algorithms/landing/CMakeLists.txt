@@ -1,21 +1,16 @@
 # landing: vision landing on AprilTag pads (the thesis §8). See docs/landing.md.
 
-# The `module: landing` descriptor, its parameter table and checks, for the scenario catalogue.
-swarmsim_add_library(landing_descriptor
-  SOURCES src/descriptor.cc src/landing_params.cc
-  DEPS swarmsim::scenario)
+# The `module: landing` descriptor, its parameter table and checks, for the scenario catalogue;
+# the landing agents and their host (MakeHost); the program.
+swarmsim_add_module(landing
+  DESCRIPTOR src/descriptor.cc src/landing_params.cc
+  AGENT src/landing_module_agent.cc src/host.cc
+  AGENT_DEPS swarmsim::landing swarmsim::camera_params swarmsim::world)
 
 # Pad detection and Algorithms 8.1 / 8.2 on the agent interface.
 swarmsim_add_library(landing
   SOURCES src/pad_detector.cc src/landing_agent.cc
   DEPS swarmsim::landing_descriptor swarmsim::fiducial swarmsim::camera_params swarmsim::agent)
-
-# The landing agents and their host (MakeHost), and the program.
-swarmsim_add_library(landing_agent
-  SOURCES src/landing_module_agent.cc src/host.cc
-  DEPS swarmsim::landing swarmsim::agent swarmsim::camera_params swarmsim::world)
-swarmsim_add_executable(swarmsim-landing SOURCES src/main.cc
-                        DEPS swarmsim::landing_agent swarmsim::module_main)
 
 swarmsim_add_test(landing_pad_detector_test SOURCES test/pad_detector_test.cc
                   DEPS swarmsim::landing swarmsim::camera)

@@ -7,17 +7,12 @@ swarmsim_add_test(reconfig_encounters_test SOURCES test/encounters_test.cc DEPS 
 swarmsim_add_test(reconfig_thesis_results_test SOURCES test/thesis_results_test.cc
                   DEPS swarmsim::reconfig swarmsim::formation)
 
-# The `module: reconfig` descriptor and its parameter table, for the scenario catalogue.
-swarmsim_add_library(reconfig_descriptor
-  SOURCES src/descriptor.cc src/reconfig_agent_params.cc
-  DEPS swarmsim::scenario swarmsim::formation swarmsim::reconfig)
-
-# The distributed reconfiguration agents, their messages and their host (MakeHost).
-swarmsim_add_library(reconfig_agent
-  SOURCES src/reconfig_messages.cc src/reconfig_agent.cc src/host.cc
-  DEPS swarmsim::reconfig_descriptor swarmsim::reconfig swarmsim::formation swarmsim::agent)
-swarmsim_add_executable(swarmsim-reconfig SOURCES src/main.cc
-                        DEPS swarmsim::reconfig_agent swarmsim::module_main)
+# The `module: reconfig` descriptor and its parameter table, for the scenario catalogue; the
+# distributed reconfiguration agents, their messages and their host (MakeHost); the program.
+swarmsim_add_module(reconfig
+  DESCRIPTOR src/descriptor.cc src/reconfig_agent_params.cc
+  DESCRIPTOR_DEPS swarmsim::formation swarmsim::reconfig
+  AGENT src/reconfig_messages.cc src/reconfig_agent.cc src/host.cc)
 swarmsim_add_test(reconfig_messages_test SOURCES test/messages_test.cc DEPS swarmsim::reconfig_agent)
 swarmsim_add_test(reconfig_agent_test SOURCES test/reconfig_agent_test.cc
                   DEPS swarmsim::reconfig_agent swarmsim::takeoff_agent swarmsim::test_bed)

@@ -14,17 +14,11 @@ swarmsim_add_test(takeoff_batches_test SOURCES test/batches_test.cc
 swarmsim_add_test(takeoff_plan_test SOURCES test/plan_test.cc
                   DEPS swarmsim::takeoff swarmsim::assignment swarmsim::formation)
 
-# The `module: takeoff` descriptor and its parameter table, for the scenario catalogue.
-swarmsim_add_library(takeoff_descriptor
-  SOURCES src/descriptor.cc src/takeoff_agent_params.cc
-  DEPS swarmsim::scenario swarmsim::formation swarmsim::assignment swarmsim::takeoff)
-
-# The distributed take-off agents, their messages and their host (MakeHost), and the program.
-swarmsim_add_library(takeoff_agent
-  SOURCES src/takeoff_messages.cc src/takeoff_agent.cc src/host.cc
-  DEPS swarmsim::takeoff_descriptor swarmsim::takeoff swarmsim::assignment swarmsim::formation
-       swarmsim::agent)
-swarmsim_add_executable(swarmsim-takeoff SOURCES src/main.cc
-                        DEPS swarmsim::takeoff_agent swarmsim::module_main)
+# The `module: takeoff` descriptor and its parameter table, for the scenario catalogue; the
+# distributed take-off agents, their messages and their host (MakeHost); the program.
+swarmsim_add_module(takeoff
+  DESCRIPTOR src/descriptor.cc src/takeoff_agent_params.cc
+  DESCRIPTOR_DEPS swarmsim::formation swarmsim::assignment swarmsim::takeoff
+  AGENT src/takeoff_messages.cc src/takeoff_agent.cc src/host.cc)
 swarmsim_add_test(takeoff_agent_test SOURCES test/takeoff_agent_test.cc
                   DEPS swarmsim::takeoff_agent swarmsim::test_bed)

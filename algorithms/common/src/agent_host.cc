@@ -228,7 +228,7 @@ nlohmann::json AgentHost::Metrics() const {
   nlohmann::json per_agent = nlohmann::json::array();
   for (const auto& a : agents_) per_agent.push_back(a->Metrics());
   metrics["agents"] = per_agent;
-  Summarise(metrics);
+  if (summary_) summary_(metrics);
   return metrics;
 }
 

@@ -2,8 +2,9 @@
 
 namespace swarmsim::agent {
 
-int ModuleMain(int argc, char** argv, const std::string& program, const HostFactory& make_host) {
-  return cosim::ParticipantMain(argc, argv, program,
+int ModuleMain(int argc, char** argv, const scenario::ModuleDescriptor& descriptor,
+               const HostFactory& make_host) {
+  return cosim::ParticipantMain(argc, argv, descriptor.program,
                                 [&make_host](const cosim::ParticipantContext& context) {
                                   return std::unique_ptr<cosim::Model>(make_host(context));
                                 });

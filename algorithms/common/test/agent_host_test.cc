@@ -1,6 +1,7 @@
 // The agent host's handling of bus commands (SWARM_COMMAND), without processes: the
 // commands to its module reach every agent in the same tick; others are logged; the
-// commands its agents send are checked, published inside the window and logged.
+// commands its agents send are checked, published inside the window and logged. Its
+// metrics: the agents', completed by the module's summary.
 #include "swarmsim/agent/agent_host.h"
 
 #include <gtest/gtest.h>
@@ -169,6 +170,15 @@ TEST(AgentHost, ARefusedCommandFailsTheStepWithTheReason) {
     EXPECT_STREQ(e.what(), "module_command: module 'timed' cannot take 'reconfigure'");
   }
   EXPECT_TRUE(transport.sent.empty());
+}
+
+TEST(AgentHost, TheSummaryAddsModuleWideFiguresToThePerAgentMetrics) {
+  AgentHost host("station", OneStation("reconfig"));
+  const nlohmann::json agents = nlohmann::json::array({nlohmann::json::object()});
+  EXPECT_EQ(host.Metrics(), (nlohmann::json{{"agents", agents}}));
+  host.SummariseWith(
+      [](nlohmann::json& metrics) { metrics["agents_done"] = metrics["agents"].size(); });
+  EXPECT_EQ(host.Metrics(), (nlohmann::json{{"agents", agents}, {"agents_done", 1}}));
 }
 
 }  // namespace

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 
+#include "swarmsim/agent/module_host.h"
 #include "swarmsim/camera/camera_params.h"
 #include "swarmsim/fiducial/pad.h"
+#include "swarmsim/landing/descriptor.h"
 #include "swarmsim/landing/landing_module_agent.h"
 #include "swarmsim/world/world_params.h"
 
@@ -12,36 +14,29 @@ namespace swarmsim::landing {
 namespace {
 
 // Adds swarm-wide landing figures to the per-agent metrics.
-class LandingHost : public agent::AgentHost {
- public:
-  using AgentHost::AgentHost;
-
- protected:
-  void Summarise(nlohmann::json& metrics) const override {
-    int landed = 0, aborted = 0, longest_gap = 0;
-    double time_sum = 0.0;
-    int timed = 0;
-    for (const auto& a : metrics["agents"]) {
-      landed += a["landed"].get<bool>();
-      aborted += a["aborted"].get<bool>();
-      longest_gap = std::max(longest_gap, a["longest_gap_frames"].get<int>());
-      if (!a["landing_time_s"].is_null()) time_sum += a["landing_time_s"].get<double>(), ++timed;
-    }
-    metrics["uavs_landed"] = landed;
-    metrics["aborts"] = aborted;
-    metrics["longest_gap_frames"] = longest_gap;
-    metrics["mean_landing_time_s"] =
-        timed > 0 ? nlohmann::json(time_sum / timed) : nlohmann::json(nullptr);
+void Summarise(nlohmann::json& metrics) {
+  int landed = 0, aborted = 0, longest_gap = 0;
+  double time_sum = 0.0;
+  int timed = 0;
+  for (const auto& a : metrics["agents"]) {
+    landed += a["landed"].get<bool>();
+    aborted += a["aborted"].get<bool>();
+    longest_gap = std::max(longest_gap, a["longest_gap_frames"].get<int>());
+    if (!a["landing_time_s"].is_null()) time_sum += a["landing_time_s"].get<double>(), ++timed;
   }
-};
+  metrics["uavs_landed"] = landed;
+  metrics["aborts"] = aborted;
+  metrics["longest_gap_frames"] = longest_gap;
+  metrics["mean_landing_time_s"] =
+      timed > 0 ? nlohmann::json(time_sum / timed) : nlohmann::json(nullptr);
+}
 
 }  // namespace
 
 std::unique_ptr<agent::AgentHost> MakeHost(const cosim::ParticipantContext& context) {
   auto setup = std::make_shared<LandingSetup>();
   setup->params = LandingModuleTable().Bind(context.module_params());
-  setup->pads =
-      fiducial::PadsOf(world::WorldTable().Bind(context.scenario.resolved["world"]).pads);
+  setup->pads = fiducial::PadsOf(world::WorldTable().Bind(context.scenario.resolved["world"]).pads);
   const camera::CameraSection camera =
       camera::CameraTable().Bind(context.scenario.resolved["engine"]["camera"]);
   setup->tan_half_short_fov = camera::TanHalfShortFov(camera.camera);
@@ -50,7 +45,7 @@ std::unique_ptr<agent::AgentHost> MakeHost(const cosim::ParticipantContext& cont
   for (int i = 0; i < context.scenario.uav_count(); ++i) {
     agents.push_back(std::make_unique<LandingModuleAgent>(setup, fixed_pad >= 0 ? fixed_pad : i));
   }
-  return std::make_unique<LandingHost>(context.options.name, std::move(agents), camera.enabled);
+  return agent::ModuleHost(context, Descriptor(), std::move(agents), Summarise, camera.enabled);
 }
 
 }  // namespace swarmsim::landing

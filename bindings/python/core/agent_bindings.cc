@@ -81,27 +81,18 @@ class HeldAgent : public agent::Agent {
   HeldObject agent_;
 };
 
-// The host of a Python module: its agents, and an optional Python summarise(metrics)
-// that adds module-wide metrics to {"agents": [...]}.
-class PythonHost : public agent::AgentHost {
- public:
-  PythonHost(std::string module, std::vector<std::unique_ptr<agent::Agent>> agents,
-             py::object summarise)
-      : AgentHost(std::move(module), std::move(agents)), summarise_(std::move(summarise)) {}
-
- protected:
-  void Summarise(nlohmann::json& metrics) const override {
+// The summary of a Python module's host: the Python summarise(metrics), which may add
+// module-wide metrics to {"agents": [...]}.
+agent::AgentHost::Summary PythonSummary(py::object summarise) {
+  auto held = std::make_shared<HeldObject>(std::move(summarise));
+  return [held](nlohmann::json& metrics) {
     WithPython([&] {
-      if (summarise_.get().is_none()) return;
       py::object m = FromJson(metrics);
-      summarise_.get()(m);
+      held->get()(m);
       metrics = ToJson(m);
     });
-  }
-
- private:
-  HeldObject summarise_;  // None: no module-wide metrics
-};
+  };
+}
 
 // Sends the command of `kind` that has no arguments but its id (arm, hold, land).
 auto SendSimple(std::int8_t kind) {
@@ -275,7 +266,7 @@ std::string CommandRefusal(const std::string& scenario_yaml, const std::string& 
 void BindAgent(py::module_& m) {
   BindInputs(m);
   BindActions(m);
-  py::class_<PythonHost, cosim::Model>(
+  py::class_<agent::AgentHost, cosim::Model>(
       m, "AgentHost",
       "A module's agents as one participant model: agents[i] drives UAV i. With `scenario` "
       "(the resolved scenario's YAML text) the commands the agents send are checked against "
@@ -286,7 +277,8 @@ void BindAgent(py::module_& m) {
              for (const py::handle& a : agents) {
                held.push_back(std::make_unique<HeldAgent>(py::reinterpret_borrow<py::object>(a)));
              }
-             auto host = std::make_unique<PythonHost>(module, std::move(held), summarise);
+             auto host = std::make_unique<agent::AgentHost>(module, std::move(held));
+             if (!summarise.is_none()) host->SummariseWith(PythonSummary(summarise));
              if (scenario) {
                host->CheckCommandsWith(
                    [node = YAML::Load(*scenario)](const std::string& to, const std::string& c) {
@@ -297,9 +289,9 @@ void BindAgent(py::module_& m) {
            }),
            "module"_a, "agents"_a, "summarise"_a = py::none(), "scenario"_a = py::none())
       .def(
-          "metrics", [](const PythonHost& h) { return FromJson(h.Metrics()); },
+          "metrics", [](const agent::AgentHost& h) { return FromJson(h.Metrics()); },
           "{\"agents\": [per-agent metrics...]} plus what summarise adds.")
-      .def("done", &PythonHost::Done, "True once every agent is done.");
+      .def("done", &agent::AgentHost::Done, "True once every agent is done.");
 
   m.def("command_refusal", &CommandRefusal, "scenario"_a, "module"_a, "command"_a,
         "Why the module named `module` of `scenario` (a resolved scenario's YAML text) cannot "

@@ -41,7 +41,7 @@ class AgentHost : public cosim::Model {
   std::vector<std::string> Subscriptions() const override;
   void Step(const cosim::Window& window, const cosim::Inputs& inputs, cosim::Outbox& out) override;
   bool Done() const override;
-  /// {"agents": [per-agent metrics...]} plus what the module adds in Summarise().
+  /// {"agents": [per-agent metrics...]} plus what the summary adds (SummariseWith).
   nlohmann::json Metrics() const override;
 
   /// Why module `module` (a scenario name) cannot take bus command `command`; "" if it can.
@@ -52,9 +52,11 @@ class AgentHost : public cosim::Model {
   /// Null (the default): commands are sent unchecked.
   void CheckCommandsWith(CommandRefusal refusal) { refusal_ = std::move(refusal); }
 
- protected:
-  /// Module-wide metrics computed from the agents' metrics (default: none).
-  virtual void Summarise(nlohmann::json& metrics) const { (void)metrics; }
+  /// Adds module-wide figures (e.g. swarm totals) to `metrics`, which holds the
+  /// per-agent metrics as {"agents": [...]}.
+  using Summary = std::function<void(nlohmann::json& metrics)>;
+  /// Metrics() ends with `summary`. Null (the default): the per-agent metrics only.
+  void SummariseWith(Summary summary) { summary_ = std::move(summary); }
 
  private:
   std::string module_;
@@ -70,6 +72,7 @@ class AgentHost : public cosim::Model {
   std::vector<std::vector<camera_frame_t>> frames_;
   std::vector<std::string> bus_commands_;  // SWARM_COMMAND commands passed on to the agents
   CommandRefusal refusal_;                 // checks the commands the agents send; null: none
+  Summary summary_;                        // adds the module-wide metrics; null: none
 };
 
 }  // namespace swarmsim::agent

@@ -2,8 +2,8 @@
 // from the participant's context (MakeHost), and its src/main.cc is one line:
 //
 //   int main(int argc, char** argv) {
-//     return swarmsim::agent::ModuleMain(argc, argv, "swarmsim-takeoff",
-//     swarmsim::takeoff::MakeHost);
+//     return swarmsim::agent::ModuleMain(argc, argv, swarmsim::takeoff::Descriptor(),
+//                                        swarmsim::takeoff::MakeHost);
 //   }
 //
 // The command line, the transport and the error reporting are cosim::ParticipantMain's.
@@ -15,6 +15,7 @@
 
 #include "swarmsim/agent/agent_host.h"
 #include "swarmsim/cosim/participant_main.h"
+#include "swarmsim/scenario/module_descriptor.h"
 
 namespace swarmsim::agent {
 
@@ -24,8 +25,9 @@ namespace swarmsim::agent {
 using HostFactory =
     std::function<std::unique_ptr<AgentHost>(const cosim::ParticipantContext& context)>;
 
-/// Runs the module program `program` (e.g. "swarmsim-muscop") with the host `make_host`
-/// builds; returns the process exit code (cosim::ParticipantMain).
-int ModuleMain(int argc, char** argv, const std::string& program, const HostFactory& make_host);
+/// Runs the program of module `descriptor` (its `program`, e.g. "swarmsim-muscop") with the
+/// host `make_host` builds; returns the process exit code (cosim::ParticipantMain).
+int ModuleMain(int argc, char** argv, const scenario::ModuleDescriptor& descriptor,
+               const HostFactory& make_host);
 
 }  // namespace swarmsim::agent
