@@ -27,16 +27,11 @@ const EnumTable<Approach>& ApproachNames() {
   return names;
 }
 
-std::string_view StageName(Stage stage) {
-  switch (stage) {
-    case Stage::kMoveZ:
-      return "move_z";
-    case Stage::kMoveXY:
-      return "move_xy";
-    case Stage::kMoveZInitial:
-      return "move_z_initial";
-  }
-  return "?";
+const EnumTable<Stage>& StageNames() {
+  static const EnumTable<Stage> names{{Stage::kMoveZ, "move_z"},
+                                      {Stage::kMoveXY, "move_xy"},
+                                      {Stage::kMoveZInitial, "move_z_initial"}};
+  return names;
 }
 
 std::vector<UavTarget> PlanReconfiguration(std::span<const Vec3> start, std::span<const Vec3> slots,

@@ -55,8 +55,8 @@ struct UavTarget {
 enum class Stage { kMoveZ, kMoveXY, kMoveZInitial };
 // Number of stages.
 inline constexpr int kStages = 3;
-// "move_z", "move_xy", "move_z_initial".
-std::string_view StageName(Stage stage);
+// Names of Stage: "move_z", "move_xy", "move_z_initial".
+const EnumTable<Stage>& StageNames();
 
 // Assigns start[i] (UAV i, its current GNSS position) a slot of `slots` (the
 // new formation, absolute ENU; z ignored) and its layer. Throws
