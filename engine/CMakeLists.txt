@@ -20,8 +20,10 @@ swarmsim_add_library(engine
 target_compile_options(swarmsim_engine PRIVATE -O3)
 target_link_libraries(swarmsim_engine PRIVATE PkgConfig::ODE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared)
 
-# The scenario's `engine:` section, for the scenario catalogue.
-swarmsim_add_library(engine_section SOURCES src/scenario_section.cc DEPS swarmsim::camera_params)
+# The declaration of the scenario's `engine:` section (EngineTable), without the
+# simulator: the scenario catalogue links it.
+swarmsim_add_library(engine_section SOURCES src/scenario_section.cc
+                     DEPS swarmsim::camera_params swarmsim::world)
 
 # Tests of internal pieces see the private headers in src/.
 # swarmsim_engine_test(foo) builds test/foo_test.cc as engine_foo_test.
@@ -44,11 +46,14 @@ swarmsim_engine_test(gauss_markov)
 swarmsim_engine_test(swarm)
 swarmsim_engine_test(faults)
 swarmsim_engine_test(determinism)
+swarmsim_add_test(engine_scenario_section_test SOURCES test/scenario_section_test.cc
+                  DEPS swarmsim::engine swarmsim::engine_section)
 
 # The engine on the bus (swarmsim/engine/participant.h), and its program.
 swarmsim_add_library(engine_participant
   SOURCES src/participant/engine_participant.cc src/participant/engine_config_from_scenario.cc
           src/participant/camera_publisher.cc src/participant/make_engine_model.cc
-  DEPS swarmsim::engine swarmsim::cosim swarmsim::scenario swarmsim::camera swarmsim::fiducial)
+  DEPS swarmsim::engine swarmsim::engine_section swarmsim::cosim swarmsim::scenario swarmsim::camera
+       swarmsim::fiducial)
 swarmsim_add_executable(swarmsim-engine SOURCES src/main.cc
   DEPS swarmsim::engine_participant swarmsim::participant_main)

@@ -20,10 +20,11 @@ swarmsim_add_library(netsim
     src/propagation_loss.cc
     src/standalone.cc
     src/statistics.cc
-  DEPS swarmsim::world nlohmann_json::nlohmann_json yaml-cpp)
+  DEPS swarmsim::netsim_section swarmsim::world nlohmann_json::nlohmann_json yaml-cpp)
 
-# The scenario's `radio:` section, for the scenario catalogue.
-swarmsim_add_library(netsim_section SOURCES src/scenario_section.cc DEPS swarmsim::core)
+# The declaration of `radio:` (ChannelTable) and the names of netsim's enumerations,
+# without the simulator: the scenario catalogue links it.
+swarmsim_add_library(netsim_section SOURCES src/channel_params.cc DEPS swarmsim::core)
 
 
 foreach(t event_queue phy error_model network_dcf propagation buildings network_simple network_determinism standalone

@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
     for (bool buildings : {false, true}) {
       for (bool culling : {true, false}) {
         StandaloneScenario sc;
-        sc.config.model = ParseModelName(model);
+        sc.config.model = ChannelModelNames().Parse(model, "--model");
         sc.config.culling.enabled = culling;
         sc.node_count = n;
         sc.seed = 1;

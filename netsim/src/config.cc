@@ -7,45 +7,11 @@
 namespace swarmsim::netsim {
 namespace {
 
-struct ModelNameEntry {
-  ChannelModel model;
-  std::string_view name;
-};
-constexpr ModelNameEntry kModelNames[] = {
-    {ChannelModel::kIdeal, "ideal"},
-    {ChannelModel::kRange, "range"},
-    {ChannelModel::kArdusim80211a, "ardusim_80211a"},
-    {ChannelModel::kDcf80211, "dcf_80211"},
-};
-
 void Require(bool ok, const std::string& key, const std::string& what) {
   if (!ok) throw std::invalid_argument(key + ": " + what);
 }
 
 }  // namespace
-
-std::string_view ModelName(ChannelModel model) {
-  for (const auto& e : kModelNames)
-    if (e.model == model) return e.name;
-  return "?";
-}
-
-ChannelModel ParseModelName(std::string_view name) {
-  for (const auto& e : kModelNames)
-    if (e.name == name) return e.model;
-  throw std::invalid_argument("radio.model: unknown model '" + std::string(name) +
-                              "', allowed: ideal, range, ardusim_80211a, dcf_80211");
-}
-
-PathLossModel ParsePathLossName(std::string_view name) {
-  if (name == "friis") return PathLossModel::kFriis;
-  if (name == "log_distance") return PathLossModel::kLogDistance;
-  if (name == "two_ray_ground") return PathLossModel::kTwoRayGround;
-  if (name == "three_log_distance") return PathLossModel::kThreeLogDistance;
-  throw std::invalid_argument(
-      "radio.propagation.model: unknown model '" + std::string(name) +
-      "', allowed: friis, log_distance, two_ray_ground, three_log_distance");
-}
 
 void Validate(const ChannelConfig& c) {
   Require(c.ideal.latency_ns >= 0, "radio.ideal.latency_ns", "must be >= 0");

@@ -1,9 +1,9 @@
-// The scenario's `radio:` section (scenario_section.cc) and netsim's ChannelConfig
-// agree: an empty scenario resolves to the library's defaults.
+// The scenario's `radio:` section (ChannelTable, channel_params.cc) binds to netsim's
+// ChannelConfig: an empty scenario resolves to the library's defaults.
 #include <gtest/gtest.h>
 
+#include "swarmsim/netsim/channel_params.h"
 #include "swarmsim/netsim/config_yaml.h"
-#include "swarmsim/netsim/scenario_section.h"
 #include "swarmsim/scenario/catalogue.h"
 
 namespace swarmsim::netsim {
@@ -12,7 +12,7 @@ namespace {
 const scenario::Catalogue& RadioOnly() {
   static scenario::Catalogue* c = [] {
     auto* catalogue = new scenario::Catalogue;
-    catalogue->AddSection("radio", RadioSectionSchema(), "radio");
+    catalogue->AddSection("radio", ChannelTable().schema(), "radio");
     return catalogue;
   }();
   return *c;
@@ -91,7 +91,7 @@ TEST(ScenarioRadio, JammerDefaultsAreTheLibraryDefaults) {
   EXPECT_EQ(c.jammers[0].duty_cycle, d.duty_cycle);
   EXPECT_EQ(c.jammers[0].period_ns, d.period_ns);
   EXPECT_EQ(c.jammers[0].start_ns, d.start_ns);
-  EXPECT_GE(c.jammers[0].stop_ns, 1'000'000'000'000'000'000);  // 1e9 s: never
+  EXPECT_EQ(c.jammers[0].stop_ns, d.stop_ns);
 }
 
 }  // namespace

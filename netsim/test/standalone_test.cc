@@ -56,13 +56,23 @@ TEST(ConfigYaml, UnknownKeyListsTheAllowedOnes) {
     FAIL();
   } catch (const std::invalid_argument& e) {
     const std::string msg = e.what();
-    EXPECT_NE(msg.find("s.yaml:2: radio.dcf.rate: unknown key, allowed: "), std::string::npos)
+    EXPECT_NE(msg.find("s.yaml:2: radio.dcf.rate: unknown key (allowed: standard, rate_mbps, "),
+              std::string::npos)
         << msg;
   }
   const ChannelConfig c = ParseChannelConfig(
       YAML::Load("model: ardusim_80211a\nardusim: {carrier_sensing: false}\n"), "s.yaml");
   EXPECT_EQ(c.model, ChannelModel::kArdusim80211a);
   EXPECT_FALSE(c.ardusim.carrier_sensing);
+}
+
+TEST(ConfigYaml, ChecksTheRangesOfTheScenarioSection) {
+  try {
+    ParseChannelConfig(YAML::Load("dcf: {tx_power_dbm: 99}\n"), "s.yaml");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "s.yaml:1: radio.dcf.tx_power_dbm: 99 is out of range [-50, 50]");
+  }
 }
 
 }  // namespace

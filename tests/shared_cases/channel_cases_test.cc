@@ -15,7 +15,7 @@ namespace {
 using netsim::PhyStandard;
 
 PhyStandard Standard(const json& name) {
-  return name.get<std::string>() == "80211p" ? PhyStandard::k80211p : PhyStandard::k80211a;
+  return netsim::PhyStandardNames().Parse(name.get<std::string>(), "standard");
 }
 
 netsim::Modulation Modulation(const std::string& name) {
@@ -30,7 +30,7 @@ netsim::PropagationParams Propagation(const json& fields) {
   netsim::PropagationParams p;
   for (const auto& [key, value] : fields.items()) {
     if (key == "model") {
-      p.model = netsim::ParsePathLossName(value.get<std::string>());
+      p.model = netsim::PathLossModelNames().Parse(value.get<std::string>(), "model");
     } else if (key == "frequency_hz") {
       p.frequency_hz = value;
     } else if (key == "reference_loss_db") {

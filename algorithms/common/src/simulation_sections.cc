@@ -2,7 +2,7 @@
 
 #include "swarmsim/engine/scenario_section.h"
 #include "swarmsim/formation/ground_layout_section.h"
-#include "swarmsim/netsim/scenario_section.h"
+#include "swarmsim/netsim/channel_params.h"
 #include "swarmsim/scenario/run_params.h"
 #include "swarmsim/world/world_params.h"
 
@@ -15,8 +15,8 @@ void AddSimulationSections(scenario::Catalogue& catalogue) {
       .AddSection("uavs", formation::UavsTable().schema(), "the swarm on the ground")
       .AddSection("world", world::WorldTable().schema(),
                   "terrain and buildings, shared by engine and netsim")
-      .AddSection("engine", engine::EngineSectionSchema(), "physics")
-      .AddSection("radio", netsim::RadioSectionSchema(), "radio channel (netsim)")
+      .AddSection("engine", engine::EngineTable().schema(), "physics")
+      .AddSection("radio", netsim::ChannelTable().schema(), "radio channel (netsim)")
       .AddList("faults", scenario::FaultTable().schema(),
                "faults to inject (engine: motor, battery, GNSS; netsim: radio)")
       .AddCheck(scenario::CheckFaults)

@@ -22,9 +22,7 @@ namespace {
 using netsim::PhyStandard;
 
 PhyStandard ParseStandard(const std::string& name) {
-  if (name == "80211a") return PhyStandard::k80211a;
-  if (name == "80211p") return PhyStandard::k80211p;
-  throw py::value_error("standard: '" + name + "' is not one of 80211a, 80211p");
+  return netsim::PhyStandardNames().Parse(name, "standard");
 }
 
 netsim::Modulation ParseModulation(const std::string& name) {
@@ -58,20 +56,6 @@ std::string CodeRateName(netsim::CodeRate r) {
       return "2/3";
     case netsim::CodeRate::kThreeQuarters:
       return "3/4";
-  }
-  return "";
-}
-
-std::string PathLossName(netsim::PathLossModel m) {
-  switch (m) {
-    case netsim::PathLossModel::kFriis:
-      return "friis";
-    case netsim::PathLossModel::kLogDistance:
-      return "log_distance";
-    case netsim::PathLossModel::kTwoRayGround:
-      return "two_ray_ground";
-    case netsim::PathLossModel::kThreeLogDistance:
-      return "three_log_distance";
   }
   return "";
 }
@@ -133,7 +117,7 @@ void Validate(const netsim::PropagationParams& p) {
 }  // namespace
 
 void BindNetsim(py::module_& m) {
-  m.attr("STANDARDS") = py::make_tuple("80211a", "80211p");
+  m.attr("STANDARDS") = py::tuple(py::cast(netsim::PhyStandardNames().Names()));
 
   m.def(
       "timing",
@@ -257,9 +241,12 @@ void BindNetsim(py::module_& m) {
            }),
            "Defaults of netsim (log-distance, n = 3, L0 = 46.6777 dB at 1 m), changed by keyword.")
       .def_property(
-          "model", [](const netsim::PropagationParams& p) { return PathLossName(p.model); },
+          "model",
+          [](const netsim::PropagationParams& p) {
+            return netsim::PathLossModelNames().Name(p.model);
+          },
           [](netsim::PropagationParams& p, const std::string& name) {
-            p.model = netsim::ParsePathLossName(name);
+            p.model = netsim::PathLossModelNames().Parse(name, "radio.propagation.model");
           },
           "'friis', 'log_distance', 'two_ray_ground' or 'three_log_distance'.")
       .def_readwrite("frequency_hz", &netsim::PropagationParams::frequency_hz, "Carrier [Hz].")
@@ -285,7 +272,7 @@ void BindNetsim(py::module_& m) {
       .def_readwrite("antenna_height_m", &netsim::PropagationParams::antenna_height_m,
                      "Added to z for two-ray ground [m].")
       .def("__repr__", [](const netsim::PropagationParams& p) {
-        return "PropagationParams(model='" + PathLossName(p.model) +
+        return "PropagationParams(model='" + netsim::PathLossModelNames().Name(p.model) +
                "', frequency_hz=" + std::string(py::repr(py::float_(p.frequency_hz))) + ", ...)";
       });
 

@@ -165,7 +165,7 @@ POINTS = "an (n, 3) array of real numbers (x, y, z in m)"
     (lambda: takeoff.make_batches(3, [[0.0, 1.0]]), "conflicts: expected a (k, 2) array of integers, got dtype float64"),
     (lambda: takeoff.make_batches(3, [[0, 3]]), "takeoff: conflict (0, 3) is not a pair of distinct UAVs in 0..2"),
     (lambda: takeoff.make_batches(-1, []), "n: -1 UAVs, need n >= 0"),
-    (lambda: netsim.frame_duration_ns("80211b", 6_000_000, 100), "standard: '80211b' is not one of 80211a, 80211p"),
+    (lambda: netsim.frame_duration_ns("80211b", 6_000_000, 100), "standard: '80211b' is not one of: 80211a, 80211p"),
     (lambda: netsim.frame_duration_ns("80211a", 6_000_000, 100.5), "psdu_bytes: expected integers, got dtype float64"),
     (lambda: netsim.frame_duration_ns("80211a", 6_000_000, [100, -1]), "psdu_bytes: -1 bytes, need >= 0"),
     (lambda: netsim.packet_error_rate("80211a", 6_000_000, 100, [1.0, -0.5]), "sinr: -0.500000 is not a linear SINR >= 0"),
@@ -191,5 +191,5 @@ def test_bad_input_is_a_value_error_naming_the_parameter(call, message):
 def test_unknown_propagation_field_is_a_type_error():
     with pytest.raises(TypeError, match=r"^PropagationParams: unknown field 'exponant'$"):
         netsim.PropagationParams(exponant=2.0)
-    with pytest.raises(ValueError, match=r"^radio\.propagation\.model: unknown model 'free'"):
+    with pytest.raises(ValueError, match=r"^radio\.propagation\.model: 'free' is not one of: friis, log_distance, "):
         netsim.PropagationParams(model="free")

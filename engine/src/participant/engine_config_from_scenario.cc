@@ -3,14 +3,13 @@
 #include <cmath>
 #include <numbers>
 
+#include "swarmsim/engine/scenario_section.h"
 #include "swarmsim/scenario/run_params.h"
 #include "swarmsim/world/world.h"
 
 namespace swarmsim::engine {
 
 namespace {
-
-double Get(const YAML::Node& n, const char* key) { return n[key].as<double>(); }
 
 Fault FaultOf(const scenario::FaultParams& f) {
   Fault fault;
@@ -34,33 +33,16 @@ Fault FaultOf(const scenario::FaultParams& f) {
 }  // namespace
 
 EngineConfig EngineConfigFromScenario(const scenario::Scenario& scenario) {
-  const YAML::Node e = scenario.resolved["engine"];
+  const EngineSection e = EngineTable().Bind(scenario.resolved["engine"]);
   EngineConfig c;
-  c.physics_rate_hz = Get(e, "physics_hz");
-  c.vehicles = {e["vehicle"].as<std::string>() == "hexa_x" ? HexaXParams() : IrisQuadXParams()};
-  c.autopilot.max_horizontal_speed_m_s = Get(e, "max_speed_mps");
-  c.autopilot.max_climb_rate_m_s = Get(e, "climb_mps");
-  c.autopilot.max_descent_rate_m_s = Get(e, "descent_mps");
-  c.autopilot.max_horizontal_accel_m_s2 = Get(e, "accel_mps2");
-  c.autopilot.control_on_estimate = e["control_on_estimate"].as<bool>();
-  const YAML::Node sensors = e["sensors"];
-  c.sensors.gnss_sigma_horizontal_m = Get(sensors, "gnss_sigma_horizontal_m");
-  c.sensors.gnss_sigma_vertical_m = Get(sensors, "gnss_sigma_vertical_m");
-  c.sensors.gnss_time_constant_s = Get(sensors, "gnss_time_constant_s");
-  c.sensors.baro_sigma_m = Get(sensors, "baro_sigma_m");
-  c.sensors.velocity_sigma_m_s = Get(sensors, "velocity_sigma_mps");
-  const YAML::Node wind = e["wind"];
-  c.wind.mean_speed_m_s = Get(wind, "speed_mps");
-  c.wind.from_direction_rad = Get(wind, "from_deg") * std::numbers::pi / 180.0;
-  c.wind.turbulence_sigma_horizontal_m_s = Get(wind, "turbulence_sigma_horizontal_mps");
-  c.wind.turbulence_sigma_vertical_m_s = Get(wind, "turbulence_sigma_vertical_mps");
-  const YAML::Node battery = e["battery"];
-  c.battery.capacity_ah = Get(battery, "capacity_ah");
-  c.battery.series_cells = battery["series_cells"].as<int>();
-  c.battery.initial_soc = Get(battery, "initial_soc");
-  c.battery.cutoff_voltage_v = Get(battery, "cutoff_v");
-  c.world.crash_speed_m_s = Get(e, "crash_speed_mps");
-  c.world.near_miss_distance_m = Get(e, "near_miss_m");
+  c.physics_rate_hz = e.physics_hz;
+  c.vehicles = {e.vehicle == Airframe::kHexaX ? HexaXParams() : IrisQuadXParams()};
+  c.autopilot = e.autopilot;
+  c.sensors = e.sensors;
+  c.wind = e.wind.wind;
+  c.wind.from_direction_rad = e.wind.from_deg * std::numbers::pi / 180.0;
+  c.battery = e.battery;
+  c.world = e.world;
   world::World w = world::LoadWorld(world::WorldTable().Bind(scenario.resolved["world"]),
                                     world::OriginTable().Bind(scenario.resolved["origin"]));
   c.world.dem = std::move(w.dem);

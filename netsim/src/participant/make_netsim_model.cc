@@ -31,8 +31,9 @@ std::unique_ptr<cosim::Model> MakeNetsimModel(const scenario::Scenario& scenario
   ChannelConfig config = ParseChannelConfig(scenario.resolved["radio"], scenario.path + ": radio");
   auto network = std::make_unique<Network>(config, scenario.uav_count(), scenario.seed(),
                                            LoadBuildings(scenario, config));
-  return std::make_unique<NetsimParticipant>(
-      std::move(network), std::string(ModelName(config.model)), RadioSwitches(scenario), radio_csv);
+  return std::make_unique<NetsimParticipant>(std::move(network),
+                                             ChannelModelNames().Name(config.model),
+                                             RadioSwitches(scenario), radio_csv);
 }
 
 }  // namespace swarmsim::netsim

@@ -31,6 +31,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <concepts>
 #include <functional>
 #include <memory>
@@ -48,10 +49,8 @@ namespace swarmsim::params {
 /// The unit a duration key is written in.
 enum class TimeUnit { kSeconds, kMillis, kMicros };
 
-/// `t_ns` in `unit` (exact for whole units).
-double DurationIn(TimeNs t_ns, TimeUnit unit);
-/// `value` written in `unit` as the nearest nanosecond.
-TimeNs DurationFrom(double value, TimeUnit unit);
+/// Nanoseconds in one `unit` (1e9 for seconds).
+double NsPer(TimeUnit unit);
 
 namespace detail {
 // `value`, then its member `first`, then that one's member `rest[0]`, ...
@@ -193,15 +192,29 @@ class Table {
   template <class Member = TimeNs T::*>
   Table& Duration(std::string key, Member member, TimeUnit unit, double min, double max,
                   std::string doc) {
+    return Scaled(std::move(key), member, NsPer(unit), min, max, std::move(doc));
+  }
+
+  /// An integer member counted in a unit `per_key_unit` times smaller than the key's (a
+  /// `rate_mbps` key of a member in bit/s: 1e6), bound to the nearest integer; [min, max]
+  /// is in the key's unit.
+  template <class Member>
+  Table& Scaled(std::string key, Member member, double per_key_unit, double min, double max,
+                std::string doc) {
+    using I = MemberType<Member>;
+    static_assert(std::is_integral_v<I>, "Scaled() needs an integer member");
     Field f = MakeField(key, Kind::kDouble, std::move(doc));
     f.min = min;
     f.max = max;
+    const auto in_key_unit = [per_key_unit](I v) { return static_cast<double>(v) / per_key_unit; };
     return Add(
         std::move(f), member,
-        [unit](const YAML::Node& n) { return DurationFrom(n.as<double>(), unit); },
-        [unit](TimeNs v) { return YAML::Node(ShortestText(DurationIn(v, unit))); },
-        [unit, min, max](TimeNs v) {
-          const double x = DurationIn(v, unit);
+        [per_key_unit](const YAML::Node& n) {
+          return static_cast<I>(std::llround(n.as<double>() * per_key_unit));
+        },
+        [in_key_unit](I v) { return YAML::Node(ShortestText(in_key_unit(v))); },
+        [in_key_unit, min, max](I v) {
+          const double x = in_key_unit(v);
           return x >= min && x <= max;
         });
   }

@@ -17,7 +17,7 @@ namespace swarmsim::engine {
 // Engine configuration (scenario key `engine.*`). Validated by the Swarm
 // constructor, which throws std::invalid_argument "key: problem, allowed".
 struct EngineConfig {
-  double physics_rate_hz = 250.0;    // fixed physics rate (scenario `engine.physics_rate_hz`)
+  double physics_rate_hz = 250.0;    // fixed physics rate (scenario `engine.physics_hz`)
   double gravity_m_s2 = 9.80665;     // standard gravity
   double air_density_kg_m3 = 1.225;  // ISA sea level
   int ode_iterations = 10;           // dWorldQuickStep iterations (contacts only)

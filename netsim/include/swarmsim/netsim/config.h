@@ -5,9 +5,9 @@
 
 #include <cstdint>
 #include <string>
-#include <string_view>
 #include <vector>
 
+#include "swarmsim/core/enum_table.h"
 #include "swarmsim/core/time.h"
 #include "swarmsim/netsim/phy.h"
 
@@ -21,10 +21,8 @@ enum class ChannelModel {
   kDcf80211,       // "dcf_80211": 802.11 OFDM PHY + DCF broadcast MAC
 };
 
-// The scenario name of `model` ("ideal", "range", ...).
-std::string_view ModelName(ChannelModel model);
-// Parses a scenario name; throws std::invalid_argument listing the allowed ones.
-ChannelModel ParseModelName(std::string_view name);
+// The scenario names of the channel models: "ideal", "range", "ardusim_80211a", "dcf_80211".
+const EnumTable<ChannelModel>& ChannelModelNames();
 
 // Path-loss models of dcf_80211 (ns-3 names and defaults).
 enum class PathLossModel {
@@ -34,8 +32,9 @@ enum class PathLossModel {
   kThreeLogDistance,  // three exponents over [d0, d1), [d1, d2), [d2, inf)
 };
 
-// Parses "friis", "log_distance", "two_ray_ground", "three_log_distance".
-PathLossModel ParsePathLossName(std::string_view name);
+// The names of the path-loss models: "friis", "log_distance", "two_ray_ground",
+// "three_log_distance".
+const EnumTable<PathLossModel>& PathLossModelNames();
 
 // `ideal` parameters.
 struct IdealParams {
@@ -114,12 +113,12 @@ struct BuildingParams {
 
 // A jammer: a fixed node emitting noise (dcf_80211 only).
 struct JammerConfig {
-  double x_m = 0, y_m = 0, z_m = 0;   // position, local ENU metres
-  double tx_power_dbm = 20.0;         // radiated power (gain 0 dBi)
-  double duty_cycle = 1.0;            // fraction of each period it is on, (0, 1]
-  TimeNs period_ns = 100 * kNsPerMs;  // on/off period
-  TimeNs start_ns = 0;                // first switch-on
-  TimeNs stop_ns = kNeverNs;          // no switch-on at or after this
+  double x_m = 0, y_m = 0, z_m = 0;          // position, local ENU metres
+  double tx_power_dbm = 20.0;                // radiated power (gain 0 dBi)
+  double duty_cycle = 1.0;                   // fraction of each period it is on, (0, 1]
+  TimeNs period_ns = 100 * kNsPerMs;         // on/off period
+  TimeNs start_ns = 0;                       // first switch-on
+  TimeNs stop_ns = 1'000'000'000 * kNsPerS;  // no switch-on at or after this (1e9 s: never)
 };
 
 // Culling of receivers that cannot hear a transmission.

@@ -12,12 +12,16 @@
 #include <cstdint>
 #include <string_view>
 
+#include "swarmsim/core/enum_table.h"
 #include "swarmsim/core/time.h"
 
 namespace swarmsim::netsim {
 
 // Which OFDM PHY.
 enum class PhyStandard { k80211a, k80211p };
+
+// The names of the PHY standards: "80211a", "80211p".
+const EnumTable<PhyStandard>& PhyStandardNames();
 
 // Modulation of an OFDM rate.
 enum class Modulation { kBpsk, kQpsk, kQam16, kQam64 };
