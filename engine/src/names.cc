@@ -7,18 +7,18 @@
 
 namespace swarmsim::engine {
 
-const char* CommandTypeName(CommandType type) {
-  static const EnumTable<CommandType> names{
+const EnumTable<CommandType>& CommandTypeNames() {
+  static const EnumTable<CommandType> table{
       {CommandType::kArm, "arm"},           {CommandType::kDisarm, "disarm"},
       {CommandType::kTakeoff, "takeoff"},   {CommandType::kGoto, "goto"},
       {CommandType::kVelocity, "velocity"}, {CommandType::kHold, "hold"},
       {CommandType::kLand, "land"},
   };
-  return names.Name(type).c_str();
+  return table;
 }
 
-const char* RejectReasonName(RejectReason reason) {
-  static const EnumTable<RejectReason> names{
+const EnumTable<RejectReason>& RejectReasonNames() {
+  static const EnumTable<RejectReason> table{
       {RejectReason::kNone, "none"},
       {RejectReason::kNotOwner, "not_owner"},
       {RejectReason::kNoSuchUav, "no_such_uav"},
@@ -29,20 +29,20 @@ const char* RejectReasonName(RejectReason reason) {
       {RejectReason::kNotAirborne, "not_airborne"},
       {RejectReason::kInvalidArgument, "invalid_argument"},
   };
-  return names.Name(reason).c_str();
+  return table;
 }
 
-const char* FaultTypeName(FaultType type) {
-  static const EnumTable<FaultType> names{
+const EnumTable<FaultType>& FaultTypeNames() {
+  static const EnumTable<FaultType> table{
       {FaultType::kMotorFailure, "motor_failure"},
       {FaultType::kBatteryDrain, "battery_drain"},
       {FaultType::kGnssLoss, "gnss_loss"},
   };
-  return names.Name(type).c_str();
+  return table;
 }
 
-const char* EventTypeName(EventType type) {
-  static const EnumTable<EventType> names{
+const EnumTable<EventType>& EventTypeNames() {
+  static const EnumTable<EventType> table{
       {EventType::kCommandAccepted, "command_accepted"},
       {EventType::kCommandRejected, "command_rejected"},
       {EventType::kCommandCompleted, "command_completed"},
@@ -55,27 +55,27 @@ const char* EventTypeName(EventType type) {
       {EventType::kBatteryDepleted, "battery_depleted"},
       {EventType::kNearMiss, "near_miss"},
   };
-  return names.Name(type).c_str();
+  return table;
 }
 
-const char* ObstacleKindName(ObstacleKind kind) {
-  static const EnumTable<ObstacleKind> names{
+const EnumTable<ObstacleKind>& ObstacleKindNames() {
+  static const EnumTable<ObstacleKind> table{
       {ObstacleKind::kNone, "none"},
       {ObstacleKind::kUav, "uav"},
       {ObstacleKind::kTerrain, "terrain"},
       {ObstacleKind::kBuilding, "building"},
   };
-  return names.Name(kind).c_str();
+  return table;
 }
 
-const char* FlightModeName(FlightMode mode) {
-  static const EnumTable<FlightMode> names{
+const EnumTable<FlightMode>& FlightModeNames() {
+  static const EnumTable<FlightMode> table{
       {FlightMode::kDisarmed, "disarmed"}, {FlightMode::kIdle, "idle"},
       {FlightMode::kTakeoff, "takeoff"},   {FlightMode::kGoto, "goto"},
       {FlightMode::kVelocity, "velocity"}, {FlightMode::kHold, "hold"},
       {FlightMode::kLand, "land"},         {FlightMode::kFailed, "failed"},
   };
-  return names.Name(mode).c_str();
+  return table;
 }
 
 }  // namespace swarmsim::engine

@@ -83,6 +83,17 @@ void IntegrateFree(BodyData& b, double g, double h) {
   b.q.normalize();
 }
 
+// Twice the signed area of a polygon: > 0 when its vertices run counter-clockwise.
+double TwiceSignedArea(const std::vector<Vec2>& polygon) {
+  double area2 = 0.0;
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const auto& p = polygon[i];
+    const auto& q = polygon[(i + 1) % polygon.size()];
+    area2 += p[0] * q[1] - q[0] * p[1];
+  }
+  return area2;
+}
+
 struct RawContact {
   int uav, kind, other;
   int seq;
@@ -247,13 +258,7 @@ void OdeWorld::AddHeightfield(const DemGrid& dem) {
 
 void OdeWorld::AddBuilding(const Building& b, int index) {
   auto poly = b.footprint_m;
-  double area2 = 0.0;
-  for (std::size_t i = 0; i < poly.size(); ++i) {
-    const auto& p = poly[i];
-    const auto& q = poly[(i + 1) % poly.size()];
-    area2 += p[0] * q[1] - q[0] * p[1];
-  }
-  if (area2 < 0.0) std::reverse(poly.begin(), poly.end());
+  if (TwiceSignedArea(poly) < 0.0) std::reverse(poly.begin(), poly.end());
   const int n = static_cast<int>(poly.size());
   impl_->meshes.emplace_back();
   Mesh& m = impl_->meshes.back();
@@ -405,16 +410,9 @@ void OdeWorld::Step(double dt_s) {
 }
 
 std::vector<int> TriangulatePolygon(const std::vector<Vec2>& in) {
-  std::vector<Vec2> poly = in;
-  std::vector<int> idx(poly.size());
+  std::vector<int> idx(in.size());
   for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = static_cast<int>(i);
-  double area2 = 0.0;
-  for (std::size_t i = 0; i < poly.size(); ++i) {
-    const auto& p = poly[i];
-    const auto& q = poly[(i + 1) % poly.size()];
-    area2 += p[0] * q[1] - q[0] * p[1];
-  }
-  if (area2 < 0.0) std::reverse(idx.begin(), idx.end());
+  if (TwiceSignedArea(in) < 0.0) std::reverse(idx.begin(), idx.end());
   auto cross = [&](int a, int b, int c) {
     return (in[b][0] - in[a][0]) * (in[c][1] - in[a][1]) -
            (in[b][1] - in[a][1]) * (in[c][0] - in[a][0]);

@@ -92,11 +92,10 @@ CommandResult Swarm::Impl::Apply(std::string_view module, UavIndex i, const Comm
     case CommandType::kHold:
     case CommandType::kLand:
       if (!u.armed)
-        return reject(RejectReason::kNotArmed,
-                      std::string(CommandTypeName(c.type)) + ": not armed");
+        return reject(RejectReason::kNotArmed, CommandTypeNames().Name(c.type) + ": not armed");
       if (!airborne)
         return reject(RejectReason::kNotAirborne,
-                      std::string(CommandTypeName(c.type)) + ": on the ground");
+                      CommandTypeNames().Name(c.type) + ": on the ground");
       break;
   }
   // Accepted.
@@ -289,7 +288,7 @@ void Swarm::Impl::FireFault(const Fault& f) {
   Uav& u = uavs[f.uav];
   Event e = MakeEvent(EventType::kFault, f.uav);
   e.fault = f.type;
-  e.detail = FaultTypeName(f.type);
+  e.detail = FaultTypeNames().Name(f.type);
   if (f.type == FaultType::kMotorFailure)
     e.detail += f.motor < 0 ? " (all rotors)" : " (rotor " + std::to_string(f.motor) + ")";
   Emit(e);

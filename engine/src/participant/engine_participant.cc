@@ -17,25 +17,12 @@ namespace swarmsim::engine {
 namespace {
 
 std::int8_t ModeOf(FlightMode mode) {
-  switch (mode) {
-    case FlightMode::kDisarmed:
-      return uav_state_t::MODE_DISARMED;
-    case FlightMode::kIdle:
-      return uav_state_t::MODE_ARMED;
-    case FlightMode::kTakeoff:
-      return uav_state_t::MODE_TAKEOFF;
-    case FlightMode::kGoto:
-      return uav_state_t::MODE_GOTO;
-    case FlightMode::kVelocity:
-      return uav_state_t::MODE_VELOCITY;
-    case FlightMode::kHold:
-      return uav_state_t::MODE_HOLD;
-    case FlightMode::kLand:
-      return uav_state_t::MODE_LAND;
-    case FlightMode::kFailed:
-      return uav_state_t::MODE_FAILED;
-  }
-  return uav_state_t::MODE_FAILED;
+  // uav_state_t's mode of each FlightMode, in FlightMode's order.
+  static constexpr std::int8_t kModes[] = {uav_state_t::MODE_DISARMED, uav_state_t::MODE_ARMED,
+                                           uav_state_t::MODE_TAKEOFF,  uav_state_t::MODE_GOTO,
+                                           uav_state_t::MODE_VELOCITY, uav_state_t::MODE_HOLD,
+                                           uav_state_t::MODE_LAND,     uav_state_t::MODE_FAILED};
+  return kModes[static_cast<int>(mode)];
 }
 
 Command CommandOf(const uav_command_t& c) {
@@ -68,17 +55,17 @@ nlohmann::json Detail(const Event& e) {
     case EventType::kCommandAccepted:
     case EventType::kCommandCompleted:
     case EventType::kCommandAborted:
-      d["command"] = CommandTypeName(e.command);
+      d["command"] = CommandTypeNames().Name(e.command);
       d["command_id"] = e.command_id;
       break;
     case EventType::kCommandRejected:
-      d["command"] = CommandTypeName(e.command);
+      d["command"] = CommandTypeNames().Name(e.command);
       d["command_id"] = e.command_id;
-      d["reason"] = RejectReasonName(e.reason);
+      d["reason"] = RejectReasonNames().Name(e.reason);
       break;
     case EventType::kCollision:
     case EventType::kCrash:
-      d["with"] = ObstacleKindName(e.obstacle);
+      d["with"] = ObstacleKindNames().Name(e.obstacle);
       if (e.other_uav >= 0) d["other_uav"] = e.other_uav;
       if (e.obstacle_index >= 0) d["building"] = e.obstacle_index;
       d["speed_mps"] = e.speed_m_s;
@@ -87,7 +74,7 @@ nlohmann::json Detail(const Event& e) {
       d["speed_mps"] = e.speed_m_s;
       break;
     case EventType::kFault:
-      d["fault"] = FaultTypeName(e.fault);
+      d["fault"] = FaultTypeNames().Name(e.fault);
       break;
     case EventType::kNearMiss:
       d["other_uav"] = e.other_uav;
@@ -197,7 +184,8 @@ void EngineParticipant::Step(const cosim::Window& window, const cosim::Inputs& i
   out.Publish(channels::kSwarmState, window.t_end_ns, state);
 
   for (const Event& e : swarm_->DrainEvents()) {
-    events.events.push_back(sim_event_t{e.t_ns, e.uav, EventTypeName(e.type), Detail(e).dump()});
+    events.events.push_back(
+        sim_event_t{e.t_ns, e.uav, EventTypeNames().Name(e.type), Detail(e).dump()});
   }
   if (!events.events.empty()) {
     events.n_events = static_cast<std::int32_t>(events.events.size());

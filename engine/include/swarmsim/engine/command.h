@@ -5,6 +5,7 @@
 #include <limits>
 #include <string>
 
+#include "swarmsim/core/enum_table.h"
 #include "swarmsim/core/vec.h"
 
 namespace swarmsim::engine {
@@ -52,8 +53,9 @@ struct CommandResult {
   std::string message;                        // human-readable reason, empty if accepted
 };
 
-// Short lower-case names, for logs ("arm", "goto", "not_owner", ...).
-const char* CommandTypeName(CommandType type);
-const char* RejectReasonName(RejectReason reason);
+// Short lower-case names of the command types, for logs ("arm", "goto", ...).
+const EnumTable<CommandType>& CommandTypeNames();
+// Short lower-case names of the reject reasons ("none", "not_owner", ...).
+const EnumTable<RejectReason>& RejectReasonNames();
 
 }  // namespace swarmsim::engine

@@ -52,8 +52,9 @@ struct Event {
   std::string detail;                           // human-readable detail, may be empty
 };
 
-// Lower-case names ("collision", "touchdown", ...).
-const char* EventTypeName(EventType type);
-const char* ObstacleKindName(ObstacleKind kind);
+// Lower-case names of the event types ("collision", "touchdown", ...).
+const EnumTable<EventType>& EventTypeNames();
+// Lower-case names of the obstacle kinds ("none", "uav", "terrain", "building").
+const EnumTable<ObstacleKind>& ObstacleKindNames();
 
 }  // namespace swarmsim::engine

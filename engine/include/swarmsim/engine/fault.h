@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string>
 
+#include "swarmsim/core/enum_table.h"
 #include "swarmsim/core/vec.h"
 #include "swarmsim/engine/uav_index.h"
 
@@ -38,7 +39,7 @@ struct Fault {
   Vec3 position_m = Vec3::Zero();  // kNearPosition: ENU point, m
 };
 
-// Lower-case names ("motor_failure", "battery_drain", "gnss_loss").
-const char* FaultTypeName(FaultType type);
+// Lower-case names of the fault types ("motor_failure", "battery_drain", "gnss_loss").
+const EnumTable<FaultType>& FaultTypeNames();
 
 }  // namespace swarmsim::engine

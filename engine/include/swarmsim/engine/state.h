@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "swarmsim/core/enum_table.h"
 #include "swarmsim/core/vec.h"
 
 namespace swarmsim::engine {
@@ -21,7 +22,7 @@ enum class FlightMode : std::uint8_t {
 };
 
 // Lower-case mode names ("disarmed", "goto", ...).
-const char* FlightModeName(FlightMode mode);
+const EnumTable<FlightMode>& FlightModeNames();
 
 // Kinematics, battery and status of one UAV at one instant.
 struct UavState {
