@@ -6,7 +6,7 @@ swarmsim_add_test(muscop_liveness_test SOURCES test/liveness_test.cc DEPS swarms
 # The `module: muscop` descriptor and its parameter table, for the scenario catalogue; the
 # distributed agents, their messages, the terrain flight and their host (MakeHost); the program.
 swarmsim_add_module(muscop
-  DESCRIPTOR src/descriptor.cc src/muscop_params.cc
+  DESCRIPTOR src/descriptor.cc src/muscop_params.cc src/mission_source.cc
   DESCRIPTOR_DEPS swarmsim::muscop swarmsim::terrain_following swarmsim::world
   AGENT src/muscop_messages.cc src/muscop_agent.cc src/terrain_flight.cc src/host.cc)
 swarmsim_add_test(muscop_agent_test SOURCES test/muscop_agent_test.cc

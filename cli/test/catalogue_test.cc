@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <optional>
 
 #include "swarmsim/cli/python_module.h"
@@ -138,10 +139,43 @@ TEST(Scenario, FaultsNeedAnExistingUavAndOneTrigger) {
 TEST(Scenario, DataFilesMustExistAndBecomeAbsolute) {
   EXPECT_EQ(ErrorOf("world: {dem: nowhere.asc}\n"),
             "bad.yaml:1: world.dem: no such file 'nowhere.asc' (relative paths start at the input file's folder)");
-  Scenario s = LoadFromString("world: {buildings: catalogue_test.cc}\n", "cli/test/x.yaml");
+  Scenario s = LoadFromString("world: {buildings: ../../scenarios/comms_stress/canyon_buildings.geojson}\n",
+                              "cli/test/x.yaml");
   const std::string path = s.resolved["world"]["buildings"].as<std::string>();
   EXPECT_EQ(path.front(), '/');
-  EXPECT_TRUE(path.ends_with("cli/test/catalogue_test.cc")) << path;
+  EXPECT_TRUE(path.ends_with("scenarios/comms_stress/canyon_buildings.geojson")) << path;
+}
+
+// A file in the temporary folder with `text`; its absolute path.
+std::string TempFile(const std::string& name, const std::string& text) {
+  const std::filesystem::path path = std::filesystem::temp_directory_path() / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+TEST(Scenario, ValidateRefusesWorldFilesTheRunWouldRefuse) {
+  // OSM-style footprints without height or building:levels, and no default height.
+  const std::string heightless = TempFile(
+      "catalogue_test_heightless.geojson",
+      R"({"type": "FeatureCollection", "features": [{"type": "Feature", "properties": {},
+          "geometry": {"type": "Polygon", "coordinates": [[[0,0],[10,0],[10,10],[0,10],[0,0]]]}}]})");
+  EXPECT_EQ(ErrorOf("world:\n  buildings: " + heightless + "\n"),
+            "bad.yaml:2: world.buildings: " + heightless +
+                ": features[0]: no height or building:levels and no default height");
+  const std::string dem = TempFile("catalogue_test_bad.asc", "ncols 2\nnrows x\n");
+  EXPECT_EQ(ErrorOf("world: {dem: " + dem + "}\n").rfind("bad.yaml:1: world.dem: " + dem + ":2: ", 0), 0u)
+      << ErrorOf("world: {dem: " + dem + "}\n");
+}
+
+TEST(Scenario, ValidateRefusesAMuscopMissionTheRunWouldRefuse) {
+  const std::string mission = TempFile("catalogue_test_mission.waypoints",
+                                       "QGC WPL 110\n1\t0\t3\t178\t0\t0\t0\t0\t39.48\t-0.34\t0\t1\n");
+  EXPECT_EQ(ErrorOf("modules:\n  - module: muscop\n    params:\n      mission_file: " + mission + "\n"),
+            "bad.yaml:4: modules[0].params.mission_file: " + mission +
+                ":2: unsupported command 178 (allowed: 16 NAV_WAYPOINT, 20 RTL, 21 LAND, 22 TAKEOFF)");
+  EXPECT_EQ(ErrorOf("modules:\n  - module: muscop\n"),
+            "bad.yaml:2: modules[0].params.waypoints: the mission is empty: give `waypoints` or "
+            "`mission_file`");
 }
 
 TEST(Scenario, APythonScriptFileMustExistADottedModuleNeedNot) {

@@ -4,9 +4,36 @@
 #include "swarmsim/formation/ground_layout_section.h"
 #include "swarmsim/netsim/channel_params.h"
 #include "swarmsim/scenario/run_params.h"
+#include "swarmsim/world/world.h"
 #include "swarmsim/world/world_params.h"
 
 namespace swarmsim::agent {
+
+namespace {
+
+// The world's files load as the engine and netsim load them at start (a DEM that parses,
+// buildings with heights), so that validate refuses what run would.
+void CheckWorldFiles(scenario::CheckContext& c) {
+  const world::WorldParams params = world::WorldTable().Bind(c.resolved()["world"]);
+  if (!params.dem.empty()) {
+    try {
+      world::LoadEsriAsciiGrid(params.dem);
+    } catch (const std::exception& e) {
+      c.Error("world.dem", e.what());
+    }
+  }
+  if (!params.buildings.empty()) {
+    world::WorldParams buildings_only = params;
+    buildings_only.dem.clear();
+    try {
+      world::LoadWorld(buildings_only, world::OriginTable().Bind(c.resolved()["origin"]));
+    } catch (const std::exception& e) {
+      c.Error("world.buildings", e.what());
+    }
+  }
+}
+
+}  // namespace
 
 void AddSimulationSections(scenario::Catalogue& catalogue) {
   catalogue.AddKeys(scenario::RunTable().schema())
@@ -20,6 +47,7 @@ void AddSimulationSections(scenario::Catalogue& catalogue) {
       .AddList("faults", scenario::FaultTable().schema(),
                "faults to inject (engine: motor, battery, GNSS; netsim: radio)")
       .AddCheck(scenario::CheckFaults)
+      .AddCheck(CheckWorldFiles)
       .AddResolver(formation::ResolveGroundPositions);
 }
 

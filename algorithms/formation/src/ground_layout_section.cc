@@ -44,7 +44,9 @@ const params::Table<GroundLayoutParams>& UavsTable() {
       params::Table<G>()
           .Integer("count", &G::count, 1, 100000, "number of UAVs")
           .Choice("layout", &G::layout, GroundLayoutNames(),
-                  "ground layout before take-off: grid/line (rows from a corner), the formation "
+                  "ground layout before take-off: grid (ceil(sqrt(count)) columns east-west, "
+                  "ids row by row from the south-west corner, eastwards then northwards, "
+                  "centred on center_m), line (one row of count, ids eastwards), the formation "
                   "shapes linear/circle/matrix/mesh/random (ArduSim's rules, "
                   "docs/algorithms-planning.md) or two_clusters (thesis Fig. 4.11)")
           .Number("spacing_m", &G::spacing_m, 0.5, 1e5,

@@ -1,5 +1,7 @@
 #include "swarmsim/heartbeat/host.h"
 
+#include <cstdint>
+
 #include "swarmsim/agent/module_host.h"
 #include "swarmsim/heartbeat/descriptor.h"
 #include "swarmsim/heartbeat/heartbeat_agent.h"
@@ -10,15 +12,16 @@ namespace {
 
 // Adds swarm-wide totals to the per-agent metrics.
 void Summarise(nlohmann::json& metrics) {
-  double sent = 0, received = 0;
+  std::int64_t sent = 0, received = 0;  // counts: written as JSON integers
   for (const auto& a : metrics["agents"]) {
-    sent += a["sent"].get<double>();
-    received += a["received"].get<double>();
+    sent += a["sent"].get<std::int64_t>();
+    received += a["received"].get<std::int64_t>();
   }
   const double peers = static_cast<double>(metrics["agents"].size()) - 1;
   metrics["heartbeats_sent"] = sent;
   metrics["heartbeats_received"] = received;
-  metrics["delivery_ratio"] = sent * peers > 0 ? received / (sent * peers) : 0.0;
+  const double offered = static_cast<double>(sent) * peers;
+  metrics["delivery_ratio"] = offered > 0 ? static_cast<double>(received) / offered : 0.0;
 }
 
 }  // namespace

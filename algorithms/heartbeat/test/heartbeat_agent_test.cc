@@ -36,7 +36,10 @@ TEST(HeartbeatAgent, EveryoneInRangeHearsEveryoneAndTheCountsAreTheChannels) {
   EXPECT_EQ(m["agents"][4]["received"], 0);
   // 10 s at 200 ms: 50 heartbeats each.
   for (const auto& a : m["agents"]) EXPECT_EQ(a["sent"], 50);
-  EXPECT_EQ(m["heartbeats_sent"].get<double>(), 250.0);
+  // Swarm totals are counts: JSON integers in run.json, not 250.0.
+  EXPECT_TRUE(m["heartbeats_sent"].is_number_integer()) << m["heartbeats_sent"].dump();
+  EXPECT_TRUE(m["heartbeats_received"].is_number_integer()) << m["heartbeats_received"].dump();
+  EXPECT_EQ(m["heartbeats_sent"].dump(), "250");
   // Every reception the channel delivered is a heartbeat an agent counted.
   EXPECT_EQ(m["heartbeats_received"].get<double>(),
             run.Metrics("netsim")["receptions"].get<double>());

@@ -1,7 +1,9 @@
 #include "swarmsim/muscop/descriptor.h"
 
+#include "swarmsim/muscop/mission_source.h"
 #include "swarmsim/muscop/muscop_params.h"
 #include "swarmsim/scenario/catalogue.h"
+#include "swarmsim/world/world_params.h"
 
 namespace swarmsim::muscop {
 
@@ -16,12 +18,20 @@ std::string RefuseReconfigure(const YAML::Node& scenario, const YAML::Node& entr
   return "its params.reconfigure_module '" + target + "' is not a module of the scenario";
 }
 
-// Terrain following reads the scenario's DEM: it needs one.
+// The mission is made as the host makes it at start (waypoints or a readable,
+// well-formed mission file), and terrain following reads the scenario's DEM: it needs one.
 void Check(scenario::CheckContext& c, int i) {
-  const YAML::Node tf = c.resolved()["modules"][i]["params"]["terrain_following"];
-  if (tf["enabled"].as<bool>() && c.resolved()["world"]["dem"].as<std::string>().empty()) {
-    c.Error("modules[" + std::to_string(i) + "].params.terrain_following.enabled",
-            "needs a terrain: set world.dem");
+  const std::string key = "modules[" + std::to_string(i) + "].params.";
+  const YAML::Node params = c.resolved()["modules"][i]["params"];
+  try {
+    const world::OriginParams origin = world::OriginTable().Bind(c.resolved()["origin"]);
+    MakeMission(MuscopTable().Bind(params), geodesy::LocalFrame(origin.point()));
+  } catch (const MissionError& e) {
+    c.Error(key + e.key(), e.problem());
+  }
+  if (params["terrain_following"]["enabled"].as<bool>() &&
+      c.resolved()["world"]["dem"].as<std::string>().empty()) {
+    c.Error(key + "terrain_following.enabled", "needs a terrain: set world.dem");
   }
 }
 

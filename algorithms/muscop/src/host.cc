@@ -2,13 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 
 #include "swarmsim/agent/module_host.h"
 #include "swarmsim/muscop/descriptor.h"
+#include "swarmsim/muscop/mission_source.h"
 #include "swarmsim/muscop/muscop_agent.h"
 #include "swarmsim/world/world_params.h"
 
@@ -94,37 +93,7 @@ void Summarise(nlohmann::json& metrics) {
   SummariseTerrain(metrics);
 }
 
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("muscop: mission_file: cannot read '" + path + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 }  // namespace
-
-Mission MakeMission(const MuscopParams& params, const geodesy::LocalFrame& frame) {
-  const std::string& file = params.mission_file;
-  if (!file.empty() && !params.waypoints.empty())
-    throw std::runtime_error("muscop: give either `waypoints` or `mission_file`, not both");
-  if (!file.empty()) {
-    try {
-      return ParseQgcWpl(ReadText(file), frame);
-    } catch (const std::invalid_argument& e) {
-      throw std::runtime_error("muscop: mission_file " + file + ": " + e.what());
-    }
-  }
-  if (params.waypoints.empty())
-    throw std::runtime_error("muscop: the mission is empty: give `waypoints` or `mission_file`");
-  Mission mission;
-  for (const WaypointParams& w : params.waypoints) {
-    mission.waypoints_m.push_back(params.waypoint_frame == WaypointFrame::kWgs84
-                                      ? WaypointEnu(frame, w.lat_deg, w.lon_deg, w.alt_m)
-                                      : Vec3(w.east_m, w.north_m, w.up_m));
-  }
-  return mission;
-}
 
 std::unique_ptr<agent::AgentHost> MakeHost(const cosim::ParticipantContext& context) {
   const YAML::Node& resolved = context.scenario.resolved;

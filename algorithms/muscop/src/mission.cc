@@ -12,12 +12,15 @@ Vec3 WaypointEnu(const geodesy::LocalFrame& frame, double lat_deg, double lon_de
   return Vec3(xy.x(), xy.y(), alt_rel_m);
 }
 
-Mission ParseQgcWpl(const std::string& text, const geodesy::LocalFrame& frame) {
+Mission ParseQgcWpl(const std::string& text, const geodesy::LocalFrame& frame,
+                    const std::string& source) {
   std::istringstream lines(text);
   std::string line;
   int n = 0;
   auto fail = [&](const std::string& what) {
-    throw std::invalid_argument("line " + std::to_string(n) + ": " + what);
+    const std::string where =
+        source.empty() ? "line " + std::to_string(n) : source + ":" + std::to_string(n);
+    throw std::invalid_argument(where + ": " + what);
   };
   Mission mission;
   bool ended = false;
@@ -70,7 +73,9 @@ Mission ParseQgcWpl(const std::string& text, const geodesy::LocalFrame& frame) {
     }
   }
   if (n == 0) fail("empty file");
-  if (mission.waypoints_m.empty()) throw std::invalid_argument("no waypoint in the mission");
+  if (mission.waypoints_m.empty())
+    throw std::invalid_argument((source.empty() ? "" : source + ": ") +
+                                "no waypoint in the mission");
   return mission;
 }
 

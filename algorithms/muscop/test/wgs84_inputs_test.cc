@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "swarmsim/muscop/host.h"
+#include "swarmsim/muscop/mission_source.h"
 #include "swarmsim/world/world.h"
 
 namespace swarmsim {

@@ -7,17 +7,9 @@
 #include <memory>
 
 #include "swarmsim/agent/agent_host.h"
-#include "swarmsim/core/geodesy.h"
 #include "swarmsim/cosim/participant_main.h"
-#include "swarmsim/muscop/mission.h"
-#include "swarmsim/muscop/muscop_params.h"
 
 namespace swarmsim::muscop {
-
-/// The mission of `params`: its `waypoints` (in `waypoint_frame`, WGS84 through `frame`)
-/// or its `mission_file`. Throws std::runtime_error "muscop: ..." when both or neither
-/// are given, or when the file cannot be read or parsed.
-Mission MakeMission(const MuscopParams& params, const geodesy::LocalFrame& frame);
 
 /// The host of module entry `context.module_index`: its params bound with MuscopTable(),
 /// the mission made in the scenario's origin frame, the DEM of world.dem loaded for

@@ -26,8 +26,9 @@ Vec3 WaypointEnu(const geodesy::LocalFrame& frame, double lat_deg, double lon_de
 /// skipped); LAND (21) adds its point (or repeats the last) and ends the mission; RTL (20)
 /// ends it. Item 0 (the home position) is skipped. Altitudes are relative (frame 3).
 /// Throws std::invalid_argument "line N: what is wrong" on a malformed file or an
-/// unsupported command.
-Mission ParseQgcWpl(const std::string& text, const geodesy::LocalFrame& frame);
+/// unsupported command, "SOURCE:N: what is wrong" when `source` (the file's name) is given.
+Mission ParseQgcWpl(const std::string& text, const geodesy::LocalFrame& frame,
+                    const std::string& source = "");
 
 /// One UAV's waypoints: every mission waypoint plus the UAV's formation offset `slot_m`
 /// (ENU [m]; its z is added too, normally 0).
