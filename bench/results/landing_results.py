@@ -92,7 +92,9 @@ def command_plot(args):
         w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
         w.writeheader()
         w.writerows(rows)
-    # Table 8.3: accuracy, landing speed (approach altitude / landing time), maximum altitude.
+    # Table 8.3: accuracy, landing speed (approach altitude / landing time), maximum altitude,
+    # over the runs that landed (aborts and the longest gap over every run); not_landed counts
+    # the runs still armed when they ended.
     table = []
     for s in STRATEGIES:
         rs = [r for r in rows if r["strategy"] == s and r["landed"]]
@@ -101,7 +103,8 @@ def command_plot(args):
         err = [r["error_m"] for r in rs]
         t = [r["landing_time_s"] for r in rs]
         kept = [r for r in rs if not r["aborted"]]
-        table.append({"strategy": LABEL[s], "runs": len(rs),
+        flown = [r for r in rows if r["strategy"] == s]
+        table.append({"strategy": LABEL[s], "runs": len(rs), "not_landed": len(flown) - len(rs),
                       "mean_error_m": round(mean(err), 3),
                       "mean_error_without_aborts_m": round(mean([r["error_m"] for r in kept]), 3),
                       "mean_landing_time_without_aborts_s": round(mean([r["landing_time_s"] for r in kept]), 1),
@@ -110,8 +113,8 @@ def command_plot(args):
                       "max_error_m": round(max(err), 3), "on_pad": sum(bool(r["on_pad"]) for r in rs),
                       "mean_landing_time_s": round(mean(t), 1),
                       "landing_speed_mps": round(20.0 / mean(t), 3),
-                      "aborts": sum(r["aborted"] for r in rs),
-                      "max_longest_gap_frames": max(r["longest_gap_frames"] for r in rs)})
+                      "aborts": sum(r["aborted"] for r in flown),
+                      "max_longest_gap_frames": max(r["longest_gap_frames"] for r in flown)})
     with open(os.path.join(DOCS, "landing_table8_3.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(table[0].keys()))
         w.writeheader()

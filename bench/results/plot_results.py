@@ -5,7 +5,8 @@
 Reads the CSV tables written by bench/results/run.sh (bench-results-planning) and,
 if given, the table of the take-off sweep (`<DIR>/results.csv` of
 `swarmsim sweep scenarios/results/takeoff_sweep.yaml`), and writes one PNG per
-thesis figure (fig4_2.png, ...) with matplotlib's Agg backend.
+thesis figure (fig4_2.png, ...) with matplotlib's Agg backend; for the sweep also
+takeoff.csv (its main columns, one row per run) and its table on stdout.
 """
 from __future__ import annotations
 
@@ -122,6 +123,20 @@ def takeoff(table: pd.DataFrame, out: Path) -> None:
             ax.plot(g["uavs.count"], g["metrics.takeoff.plan.takeoff_time_s"] / 60, "o-", label=p)
         finish(fig, ax, out, f"fig{fig_no}.png", xlabel="UAVs", ylabel="take-off time [min]",
                title=f"Fig. {fig_no.replace('_', '.')}: take-off time, {s} (co-simulation)")
+    # The main columns, one row per run, in the order of the figures: takeoff.csv.
+    columns = {shape_col: "formation", proc_col: "procedure", "uavs.count": "uavs", "seed": "seed",
+               "metrics.takeoff.plan.takeoff_time_s": "takeoff_time_s", "metrics.takeoff.plan.steps": "steps",
+               "metrics.takeoff.plan.conflicts": "conflicts",
+               "metrics.takeoff.plan.total_distance_m": "total_distance_m",
+               "metrics.takeoff.plan.planning_cpu_s": "planning_cpu_s",
+               "metrics.takeoff.uavs_in_slot": "uavs_in_slot", "metrics.engine.near_misses": "near_misses_8m",
+               "metrics.engine.min_separation_m": "min_separation_m", "metrics.engine.crashes": "crashes",
+               "sim_time_s": "sim_time_s", "wall_time_s": "wall_time_s"}
+    order = {"matrix": 0, "circle": 1, "linear": 2, "sequential": 0, "fast_sequential": 1, "semi_simultaneous": 2}
+    rows = t.reindex(columns=list(columns)).rename(columns=columns)
+    rows = rows.sort_values(["formation", "procedure", "uavs", "seed"],
+                            key=lambda c: c.map(order) if c.name in ("formation", "procedure") else c)
+    rows.to_csv(out / "takeoff.csv", index=False)
     # The numbers of the figures, as a Markdown table on stdout.
     print("| formation | UAVs | sequential [min] | fast-sequential [min] | semi-simultaneous [min] "
           "| batches (conflicts) | crashes (seq, fast, semi) | near misses < 8 m | wall [s] |")

@@ -9,7 +9,7 @@
 name: takeoff_base
 seed: 1
 duration_s: 5400           # long enough for 50 UAVs in sequence; the run ends when the take-off does
-cosim: {end_when_done: true}
+cosim: {end_when_done: true, timeout_s: 30}  # patient with a loaded shared machine; results do not depend on it
 uavs: {count: 25, layout: random, spacing_m: 10}
 engine:
   near_miss_m: 8           # count pairs closer than the safety distance
