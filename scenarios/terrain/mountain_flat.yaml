@@ -1,6 +1,6 @@
 # Scenario B without the adjustment (thesis Table 7.6, left column): the same 6193 m
 # at 12.2 m/s on go-to legs at one altitude, 20 m above the highest ground of the path
-# (2793.6 m).
+# (2917.2 m).
 name: terrain_mountain_flat
 seed: 1
 duration_s: 2400
@@ -19,5 +19,5 @@ modules:
       start: ground
       speed_mps: 12.2
       waypoints:  # up_m: absolute (ENU z)
-        - {east_m: 50, north_m: 0, up_m: 2814}
-        - {east_m: 6243, north_m: 0, up_m: 2814}
+        - {east_m: 50, north_m: 0, up_m: 2938}
+        - {east_m: 6243, north_m: 0, up_m: 2938}

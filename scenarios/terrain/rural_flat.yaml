@@ -1,6 +1,6 @@
 # Scenario A without the adjustment (thesis Table 7.4, left column): the same 3238 m
 # at 10 m/s on go-to legs at one altitude, 20 m above the highest ground of the path
-# (212.2 m), so that only the altitude changes differ from rural_tf.yaml.
+# (209.0 m), so that only the altitude changes differ from rural_tf.yaml.
 name: terrain_rural_flat
 seed: 1
 duration_s: 1200
@@ -19,5 +19,5 @@ modules:
       start: ground
       speed_mps: 10
       waypoints:  # up_m: absolute (ENU z)
-        - {east_m: 50, north_m: 0, up_m: 233}
-        - {east_m: 3288, north_m: 0, up_m: 233}
+        - {east_m: 50, north_m: 0, up_m: 229}
+        - {east_m: 3288, north_m: 0, up_m: 229}

@@ -1,5 +1,5 @@
 # Scenario A as a plain autopilot flies it (thesis Fig. 7.7): 20 m above the take-off
-# ground (70.8 m) all the way, at 10 m/s; the UAV flies into the hill.
+# ground (59.9 m) all the way, at 10 m/s; the UAV flies into the hill.
 name: terrain_rural_no_tf
 seed: 1
 duration_s: 1200
@@ -18,5 +18,5 @@ modules:
       start: ground
       speed_mps: 10
       waypoints:  # up_m: absolute (ENU z)
-        - {east_m: 50, north_m: 0, up_m: 91}
-        - {east_m: 3288, north_m: 0, up_m: 91}
+        - {east_m: 50, north_m: 0, up_m: 80}
+        - {east_m: 3288, north_m: 0, up_m: 80}

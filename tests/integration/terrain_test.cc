@@ -153,7 +153,7 @@ TEST(Terrain, WithoutTerrainFollowingTheSameMissionRunsIntoTheHill) {
   for (const auto& e : Events(low.out)) {
     if ((e["kind"] == "crash" || e["kind"] == "collision") && e["with"] == "terrain") {
       ++terrain_hits[e["uav"].get<int>()];
-      EXPECT_LT(e["x_m"].get<double>(), 1000.0);  // the first slope above 91 m
+      EXPECT_LT(e["x_m"].get<double>(), 1000.0);  // the first slope above 80 m
     }
     EXPECT_FALSE(e["kind"] == "muscop_waypoint_reached" && e["waypoint"] == 1) << e.dump();
   }

@@ -1,6 +1,6 @@
 # The mission of terrain_rural_tf.yaml without the adjustment (thesis Table 7.4,
 # "without adjustment"): go-to legs at 10 m/s at one altitude, 20 m above the highest
-# ground of the path (212.2 m), so that only the altitude changes differ.
+# ground of the path (209.0 m), so that only the altitude changes differ.
 name: terrain_rural_flat
 seed: 3
 duration_s: 600
@@ -19,5 +19,5 @@ modules:
       start: ground
       speed_mps: 10
       waypoints:  # up_m: absolute (ENU z)
-        - {east_m: 50, north_m: 0, up_m: 233}
-        - {east_m: 3288, north_m: 0, up_m: 233}
+        - {east_m: 50, north_m: 0, up_m: 229}
+        - {east_m: 3288, north_m: 0, up_m: 229}

@@ -1,6 +1,6 @@
 # The mission of terrain_rural_tf.yaml as a plain autopilot flies it (thesis Fig. 7.7):
-# a constant altitude 20 m above the take-off ground (70.8 m) while the ground rises
-# to 212 m: the UAVs fly into the hill.
+# a constant altitude 20 m above the take-off ground (59.9 m) while the ground rises
+# to 209 m: the UAVs fly into the hill.
 name: terrain_rural_no_tf
 seed: 3
 duration_s: 600
@@ -19,5 +19,5 @@ modules:
       start: ground
       speed_mps: 10
       waypoints:  # up_m: absolute (ENU z)
-        - {east_m: 50, north_m: 0, up_m: 91}
-        - {east_m: 3288, north_m: 0, up_m: 91}
+        - {east_m: 50, north_m: 0, up_m: 80}
+        - {east_m: 3288, north_m: 0, up_m: 80}
