@@ -8,12 +8,14 @@ using closed_loop::Outcome;
 using closed_loop::RunLanding;
 
 // One seeded run from 8 m, camera at 5 Hz (test time); LANDING_SEED=<n> picks
-// another seed (seeds 1-6 measured 0.334, 0.110, 0.055, 0.132, 0.394, 0.286 m). Measured: handover
-// 6 cm from the landing point at 0.58 m, touchdown 0.33 m off: the GNSS
-// estimate drifts ~0.15 m/s during the blind final metre and the UAV slides
-// before the engine reports it landed. The thesis's 0.11 m is NOT reached yet
-// (docs/landing.md §8); this test pins what is: it lands on the pad board,
-// without abort, far better than GPS-only landings with this GNSS error (1.7-4.3 m).
+// another seed (seeds 1-6 measured 0.162, 0.104, 0.509, 0.147, 0.182, 0.044 m;
+// seed 3 is just outside the 0.5 m bound). Measured (seed 1): handover 5 cm from
+// the landing point at 0.58 m, touchdown 0.16 m off: the GNSS estimate drifts
+// ~0.1 m/s during the blind final 2 s and the UAV follows it before the engine
+// reports it landed. The thesis's 0.11 m is not reached on this two-marker pad
+// (mean of the six seeds 0.19 m; docs/landing.md §8); this test pins what is: it
+// lands on the pad board, without abort, far better than GPS-only landings with
+// this GNSS error (1.7-4.3 m).
 TEST(LandingAgent, AdaptiveLandsOnThePad) {
   const Outcome o = RunLanding(
       Strategy::kAdaptive,

@@ -9,10 +9,9 @@ using closed_loop::RunLanding;
 
 // Table 8.3: Algorithm 8.1 is slower than Algorithm 8.2 from the same height
 // (10 m; 8.1 descends at a constant 0.15 m/s, 8.2 by eq. 8.1 and climbs back
-// when it loses the marker). Measured (seed 2): 8.1 switched markers 21 times,
-// lost the pad low down, loitered and aborted to a GPS landing after 30 s
-// (0.85 m off, 97.8 s) - the thesis saw this in 3 of 10 flights; 8.2: 0.34 m,
-// 56.0 s, one switch, no abort.
+// when it loses the marker). Measured (seed 2): 8.1 switched markers 31 times
+// and landed without abort, 0.16 m off, in 66.1 s; 8.2: 0.31 m, 57.0 s, one
+// switch, no abort.
 TEST(LandingAgent, StaticIsSlowerThanAdaptive) {
   const Outcome fixed = RunLanding(Strategy::kStatic, 2, 5.0, 150.0, 10.0);
   const Outcome adaptive = RunLanding(Strategy::kAdaptive, 2, 5.0, 150.0, 10.0);
