@@ -15,7 +15,7 @@ const scenario::Catalogue& ScenarioCatalogue() {
   static const scenario::Catalogue* catalogue = [] {
     auto* c = new scenario::Catalogue;
     agent::AddSimulationSections(*c);
-    c->AddSection("outputs", OutputsTable().schema(), "what the run writes");
+    c->AddSection("outputs", OutputsTable().schema(), "what the run writes").AddCheck(CheckOutputs);
     for (const scenario::ModuleDescriptor* m :
          {&heartbeat::Descriptor(), &landing::Descriptor(), &muscop::Descriptor(),
           &PythonModuleDescriptor(), &reconfig::Descriptor(), &takeoff::Descriptor()}) {

@@ -28,7 +28,8 @@ RunOutputs::RunOutputs(const OutputFiles& files, const OutputsParams& outputs, T
       trajectories_(files.trajectories),
       step_ns_(step_ns),
       sample_period_ns_(
-          outputs.trajectory_rate_hz > 0 ? SecondsToNs(1.0 / outputs.trajectory_rate_hz) : 0) {
+          outputs.trajectory_rate_hz > 0 ? SecondsToNs(1.0 / outputs.trajectory_rate_hz) : 0),
+      excluded_kinds_(EventKinds(outputs.exclude_events)) {
   trajectories_ << kTrajectoryHeader;
   if (!files.lcm_log.empty()) log_ = std::make_unique<lcm::LogFile>(files.lcm_log, "w");
 }
@@ -39,6 +40,10 @@ void RunOutputs::TakeEvents(const cosim::Message& message) {
   sim_event_batch_t batch = message.Decode<sim_event_batch_t>();
   std::int32_t index = 0;
   for (const sim_event_t& e : batch.events) {
+    if (excluded_kinds_.contains(e.kind)) {
+      ++index;
+      continue;
+    }
     nlohmann::ordered_json line;
     line["t_s"] = NsToSeconds(e.t_ns);
     line["t_ns"] = e.t_ns;

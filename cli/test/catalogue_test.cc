@@ -167,6 +167,13 @@ TEST(Scenario, ValidateRefusesWorldFilesTheRunWouldRefuse) {
       << ErrorOf("world: {dem: " + dem + "}\n");
 }
 
+TEST(Scenario, ExcludedEventKindsAreWords) {
+  EXPECT_EQ(ErrorOf("outputs: {exclude_events: 'command_accepted, near miss'}\n"),
+            "bad.yaml:1: outputs.exclude_events: 'near miss' is not an event kind (letters, digits "
+            "and _, separated by commas)");
+  EXPECT_EQ(ErrorOf("outputs: {exclude_events: 'command_accepted,command_completed'}\n"), "(no error)");
+}
+
 TEST(Scenario, ValidateRefusesAMuscopMissionTheRunWouldRefuse) {
   const std::string mission = TempFile("catalogue_test_mission.waypoints",
                                        "QGC WPL 110\n1\t0\t3\t178\t0\t0\t0\t0\t39.48\t-0.34\t0\t1\n");

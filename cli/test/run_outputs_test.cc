@@ -142,6 +142,30 @@ TEST_F(RunOutputsTest, EventsAreWrittenInTimeOrderOnceNoEarlierOneCanCome) {
   EXPECT_EQ(trajectories.find('\n') + 1, trajectories.size());  // the header only
 }
 
+TEST_F(RunOutputsTest, ExcludedEventKindsAreNotWritten) {
+  OutputsParams params;
+  params.trajectory_rate_hz = 0;
+  params.exclude_events = "command_accepted, command_completed";
+  RunOutputs outputs(files_, params, kStepNs);
+  Step(outputs, 1,
+       {Events("engine", 1, 1,
+               {{10'000'000, "command_accepted"}, {12'000'000, "touchdown"},
+                {15'000'000, "command_completed"}})});
+  outputs.Finish();
+  EXPECT_EQ(outputs.events_written(), 1);
+  EXPECT_EQ(
+      Read(files_.events),
+      R"({"t_s":0.012,"t_ns":12000000,"source":"engine","uav":0,"kind":"touchdown","speed_mps":1.5})"
+      "\n");
+}
+
+TEST(EventKinds, ACommaListWithSpacesGivesItsWords) {
+  EXPECT_EQ(EventKinds(" command_accepted,command_completed , x "),
+            (std::set<std::string>{"command_accepted", "command_completed", "x"}));
+  EXPECT_TRUE(EventKinds("").empty());
+  EXPECT_TRUE(EventKinds(" , ").empty());
+}
+
 TEST_F(RunOutputsTest, EventsAtOneTimeAreOrderedBySender) {
   RunOutputs outputs(files_, OutputsParams{}, kStepNs);
   Step(outputs, 0,

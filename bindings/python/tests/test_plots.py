@@ -32,3 +32,16 @@ def test_swarmsim_plot_command(waypoints_run, tmp_path):
                            "--format", "svg"], capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0, proc.stderr
     assert len(list(tmp_path.glob("*.svg"))) == 5
+
+
+def test_swarmsim_plot_kinds_picks_the_timeline_events(waypoints_run, tmp_path):
+    cli = swarmsim.find_cli()
+    proc = subprocess.run([cli, "plot", str(waypoints_run.dir), "--out", str(tmp_path), "--kinds",
+                           "waypoint_reached, touchdown"], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert (tmp_path / "timeline.png").stat().st_size > 5_000
+    proc = subprocess.run([cli, "plot", str(waypoints_run.dir), "--out", str(tmp_path), "--kinds", "takeof"],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2
+    assert proc.stderr.startswith(f"swarmsim plot: {waypoints_run.dir}: no events of kind takeof (the run has: ")
+    assert "waypoint_reached" in proc.stderr

@@ -1,7 +1,7 @@
 """`python -m swarmsim` / `swarmsim-py`: sweeps and plots (the C++ `swarmsim` delegates to it).
 
     swarmsim sweep SWEEP.yaml [--out DIR] [--workers N] [--scheduler ADDR] [--no-progress]
-    swarmsim plot RUN_DIR [--out DIR] [--format png|svg|pdf]
+    swarmsim plot RUN_DIR [--out DIR] [--format png|svg|pdf] [--kinds KIND,...]
     swarmsim plot SWEEP_DIR --x PARAM --y METRIC [--hue PARAM] [--out DIR] [--format ...]
     swarmsim-py run SCENARIO [--seed S] [--out DIR]      (the same as the C++ `swarmsim run`)
 """
@@ -29,6 +29,7 @@ def main(argv=None) -> int:
     pl.add_argument("--x", help="sweep: the grid key on the x axis (a unique dotted suffix is enough)")
     pl.add_argument("--y", help="sweep: the metric, a dotted path of run.json's metrics")
     pl.add_argument("--hue", help="sweep: a second grid key, one line per value")
+    pl.add_argument("--kinds", help="run: the event kinds of the timeline, comma-separated (default: all)")
     r = sub.add_parser("run", help="run a scenario with the C++ CLI")
     r.add_argument("scenario")
     r.add_argument("--seed", type=int)
@@ -68,7 +69,12 @@ def main(argv=None) -> int:
             return 0
         from swarmsim.plot import plot_run
         from swarmsim.runs import load
-        paths = plot_run(load(a.run_dir), a.out, a.format)
+        kinds = [k.strip() for k in a.kinds.split(",") if k.strip()] if a.kinds else None
+        try:
+            paths = plot_run(load(a.run_dir), a.out, a.format, kinds)
+        except ValueError as e:
+            print(f"swarmsim plot: {e}", file=sys.stderr)
+            return 2
         for path in paths:
             print(path)
         return 0 if paths else 1

@@ -135,27 +135,44 @@ def delay(run, path: PathLike) -> Path:
 
 
 def timeline(run, path: PathLike, kinds: Optional[List[str]] = None) -> Path:
-    """Events over time: one row per UAV, one marker per event kind (take-off, waypoints, landing...)."""
+    """Events over time: one row per UAV, one marker per event kind (take-off, waypoints, landing...).
+
+    `kinds` keeps only those kinds (ValueError naming the run's kinds if one is not among them).
+    Kinds with many events (more than 20 per UAV row) are drawn as thin ticks so that they do not
+    hide the rare ones; the figure grows with the number of UAVs up to 12 inches.
+    """
     r = _result(run)
     ev = r.events
     ev = ev[ev["uav"] >= 0] if not ev.empty else ev
-    if kinds is not None and not ev.empty:
+    if kinds is not None:
+        present = sorted(ev["kind"].unique()) if not ev.empty else []
+        unknown = [k for k in kinds if k not in present]
+        if unknown:
+            raise ValueError(f"{r.dir}: no events of kind {', '.join(unknown)} "
+                             f"(the run has: {', '.join(present) or 'none'})")
         ev = ev[ev["kind"].isin(kinds)]
-    fig, ax = plt.subplots(figsize=(8, 0.8 + 0.3 * max(4, ev["uav"].nunique() if not ev.empty else 4)))
+    rows = ev["uav"].nunique() if not ev.empty else 4
+    fig, ax = plt.subplots(figsize=(9, min(12.0, 0.8 + 0.3 * max(4, rows))))
     markers = "o^sDv<>phX*"
     for i, (kind, g) in enumerate(ev.groupby("kind") if not ev.empty else []):
-        ax.scatter(g["t_s"], g["uav"], marker=markers[i % len(markers)], s=18, label=kind)
+        if len(g) > 20 * rows:  # frequent: thin ticks
+            ax.scatter(g["t_s"], g["uav"], marker="|", s=30, linewidths=0.5, alpha=0.5, label=kind)
+        else:
+            ax.scatter(g["t_s"], g["uav"], marker=markers[i % len(markers)], s=18 if rows <= 40 else 8,
+                       label=kind)
     ax.set_xlabel("time [s]")
     ax.set_ylabel("UAV")
     ax.grid(alpha=0.3)
     if not ev.empty:
-        ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.0, 0.5))
+        ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.0, 0.5), markerscale=1.5)
     ax.set_title(_title(r, "event timeline"), fontsize=9)
     return save_figure(fig, path)
 
 
-def plot_run(run, out_dir: Optional[PathLike] = None, fmt: str = "png") -> List[Path]:
-    """Every plot the run's files allow, into `out_dir` (default `<run>/plots`)."""
+def plot_run(run, out_dir: Optional[PathLike] = None, fmt: str = "png",
+             kinds: Optional[List[str]] = None) -> List[Path]:
+    """Every plot the run's files allow, into `out_dir` (default `<run>/plots`); `kinds`: the
+    event kinds of the timeline (default: all)."""
     r = _result(run)
     out = Path(out_dir) if out_dir is not None else r.dir / "plots"
     written = []
@@ -166,5 +183,5 @@ def plot_run(run, out_dir: Optional[PathLike] = None, fmt: str = "png") -> List[
         written.append(delivery(r, out / f"delivery.{fmt}"))
         written.append(delay(r, out / f"delay.{fmt}"))
     if not r.events.empty:
-        written.append(timeline(r, out / f"timeline.{fmt}"))
+        written.append(timeline(r, out / f"timeline.{fmt}", kinds))
     return written

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -27,7 +28,8 @@ namespace swarmsim::cli {
 class RunOutputs {
  public:
   /// Creates (truncates) events.jsonl, trajectories.csv and, when `files.lcm_log` is
-  /// set, lcm.log. `step_ns` is the exchange step of the run [ns].
+  /// set, lcm.log. `step_ns` is the exchange step of the run [ns]. Events of the kinds
+  /// in `outputs.exclude_events` are not written (lcm.log still holds them).
   RunOutputs(const OutputFiles& files, const OutputsParams& outputs, TimeNs step_ns);
   ~RunOutputs();
   RunOutputs(const RunOutputs&) = delete;
@@ -60,6 +62,7 @@ class RunOutputs {
   std::unique_ptr<lcm::LogFile> log_;
   TimeNs step_ns_;
   TimeNs sample_period_ns_;  // 0 = no trajectories
+  std::set<std::string> excluded_kinds_;
   TimeNs next_sample_ns_ = 0;
   std::int64_t log_event_number_ = 0;
   std::int64_t events_written_ = 0;
