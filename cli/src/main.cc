@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("scenario", run.scenario_path, "scenario YAML file")
       ->required()
       ->check(CLI::ExistingFile);
-  run_cmd->add_option("--out", run.out_dir, "output folder (default: runs/<scenario name>)");
+  run_cmd->add_option("--out", run.out_dir, "output folder (default: runs/<scenario file stem>, e.g. runs/quickstart for quickstart.yaml)");
   CLI::Option* seed_opt = run_cmd->add_option("--seed", seed, "override the scenario's seed");
   run_cmd
       ->add_option("--realtime", run.realtime_factor,

@@ -125,6 +125,13 @@ TEST(Docs, ScenarioReferenceIsCurrent) {
          "docs/scenario.md`";
 }
 
+TEST(Docs, RunHelpGivesTheDefaultOutputFolderItUses) {
+  // The default is runs/<file stem> (cli/src/run_plan.cc OutputDir), as docs/outputs.md says.
+  CommandResult r = Swarmsim("run --help");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.output.find("default: runs/<scenario file stem>"), std::string::npos) << r.output;
+}
+
 TEST(BadInput, ValidScenarioIsSummarised) {
   CommandResult r =
       Swarmsim("validate " + std::string(SWARMSIM_SOURCE_DIR) + "/scenarios/quickstart.yaml");
