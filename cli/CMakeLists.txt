@@ -5,7 +5,7 @@
 swarmsim_add_library(cli
   SOURCES src/catalogue.cc src/outputs_section.cc src/python_module.cc
           src/run_plan.cc src/host.cc src/launcher.cc src/run_loop.cc src/run_outputs.cc
-          src/run_summary.cc src/progress.cc
+          src/run_summary.cc src/run_health.cc src/progress.cc
           src/run_command.cc src/validate_command.cc src/python_command.cc
   DEPS swarmsim::scenario swarmsim::world swarmsim::formation swarmsim::simulation_sections
        swarmsim::heartbeat_descriptor swarmsim::landing_descriptor
@@ -13,6 +13,6 @@ swarmsim_add_library(cli
        swarmsim::cosim)
 swarmsim_add_program(swarmsim SOURCES src/main.cc DEPS swarmsim::cli CLI11::CLI11)
 
-foreach(t catalogue run_plan launcher run_outputs run_summary progress)
+foreach(t catalogue run_plan launcher run_outputs run_summary run_health progress)
   swarmsim_add_test(cli_${t}_test SOURCES test/${t}_test.cc DEPS swarmsim::cli)
 endforeach()

@@ -1,3 +1,6 @@
+# The airframe presets and the LiPo curve (plain parameter structs, no physics).
+swarmsim_add_library(engine_presets SOURCES src/presets.cc DEPS swarmsim::core)
+
 # engine: the swarm physics library (ODE rigid bodies, autopilot, sensors,
 # wind, battery via SUNDIALS, terrain, buildings, faults). See docs/engine.md.
 swarmsim_add_library(engine
@@ -6,7 +9,6 @@ swarmsim_add_library(engine
     src/battery_bank.cc
     src/names.cc
     src/ode_world.cc
-    src/presets.cc
     src/proximity.cc
     src/rotors.cc
     src/swarm.cc
@@ -14,7 +16,7 @@ swarmsim_add_library(engine
     src/swarm_step.cc
     src/terrain.cc
     src/validation.cc
-  DEPS swarmsim::world)
+  DEPS swarmsim::world swarmsim::engine_presets)
 # -O3: the per-UAV step relies on GCC inlining Eigen's quaternion rotation and small
 # solves, which it does not at -O2 (18 % slower per UAV-step). Results are the same.
 target_compile_options(swarmsim_engine PRIVATE -O3)
@@ -23,7 +25,7 @@ target_link_libraries(swarmsim_engine PRIVATE PkgConfig::ODE SUNDIALS::cvode_sha
 # The declaration of the scenario's `engine:` section (EngineTable), without the
 # simulator: the scenario catalogue links it.
 swarmsim_add_library(engine_section SOURCES src/scenario_section.cc
-                     DEPS swarmsim::camera_params swarmsim::world)
+                     DEPS swarmsim::camera_params swarmsim::world swarmsim::engine_presets)
 
 # Tests of internal pieces see the private headers in src/.
 # swarmsim_engine_test(foo) builds test/foo_test.cc as engine_foo_test.

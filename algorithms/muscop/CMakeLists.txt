@@ -8,6 +8,7 @@ swarmsim_add_test(muscop_liveness_test SOURCES test/liveness_test.cc DEPS swarms
 swarmsim_add_module(muscop
   DESCRIPTOR src/descriptor.cc src/muscop_params.cc
   DESCRIPTOR_DEPS swarmsim::muscop swarmsim::terrain_following swarmsim::world
+                  swarmsim::engine_section
   AGENT src/muscop_messages.cc src/muscop_agent.cc src/terrain_flight.cc src/host.cc)
 swarmsim_add_test(muscop_agent_test SOURCES test/muscop_agent_test.cc
                   DEPS swarmsim::muscop_agent swarmsim::test_bed)

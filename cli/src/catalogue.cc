@@ -1,5 +1,7 @@
 #include "swarmsim/cli/catalogue.h"
 
+#include <iostream>
+
 #include "swarmsim/agent/simulation_sections.h"
 #include "swarmsim/cli/outputs_section.h"
 #include "swarmsim/cli/python_module.h"
@@ -24,6 +26,12 @@ const scenario::Catalogue& ScenarioCatalogue() {
     return c;
   }();
   return *catalogue;
+}
+
+scenario::Scenario LoadScenario(const std::string& path) {
+  scenario::Scenario s = ScenarioCatalogue().Load(path);
+  for (const std::string& warning : s.warnings) std::cerr << warning << "\n";
+  return s;
 }
 
 }  // namespace swarmsim::cli

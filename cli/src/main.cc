@@ -5,6 +5,7 @@
 
 #include "swarmsim/cli/catalogue.h"
 #include "swarmsim/cli/commands.h"
+#include "swarmsim/cli/run_health.h"
 #include "swarmsim/interface/version.h"
 #include "swarmsim/scenario/run_params.h"
 
@@ -22,7 +23,7 @@ int main(int argc, char** argv) {
 
   swarmsim::cli::RunOptions run;
   std::uint64_t seed = 0;
-  std::string transport, cpu_affinity;
+  std::string transport, cpu_affinity, fail_on;
   CLI::App* run_cmd = app.add_subcommand("run", "run a scenario and write its outputs");
   run_cmd->add_option("scenario", run.scenario_path, "scenario YAML file")
       ->required()
@@ -47,6 +48,21 @@ int main(int argc, char** argv) {
           "--cpu-affinity", cpu_affinity,
           "override cosim.cpu_affinity: auto (pin processes by their measured work) or none")
       ->check(CLI::IsMember(swarmsim::scenario::CpuAffinityNames().Names()));
+
+  run_cmd
+      ->add_option("--fail-on", fail_on,
+                   "exit with 3 if the completed run had any of these (comma list): " +
+                       swarmsim::cli::HealthConditionNames().Joined(", "))
+      ->check(CLI::Validator(
+          [](std::string& list) {
+            try {
+              swarmsim::cli::ParseFailOn(list);
+              return std::string();
+            } catch (const std::invalid_argument& e) {
+              return std::string(e.what());
+            }
+          },
+          "LIST"));
 
   std::string validate_path;
   bool print_resolved = false;
@@ -80,6 +96,7 @@ int main(int argc, char** argv) {
     if (!cpu_affinity.empty()) {
       run.cpu_affinity = swarmsim::scenario::CpuAffinityNames().Find(cpu_affinity);
     }
+    if (!fail_on.empty()) run.fail_on = swarmsim::cli::ParseFailOn(fail_on);
     return swarmsim::cli::RunScenario(run);
   }
   return swarmsim::cli::ValidateScenario(validate_path, print_resolved);

@@ -36,8 +36,9 @@ int Fail(RunReport& report, const OutputFiles& files, const Launcher& launcher,
   return status == "interrupted" ? 130 : 1;
 }
 
-// Carries out `plan`: the folder, the processes, the lockstep, the report.
-int Execute(const RunPlan& plan, RunReport& report) {
+// Carries out `plan`: the folder, the processes, the lockstep, the report; a completed
+// run in which a condition of `fail_on` held exits with 3.
+int Execute(const RunPlan& plan, RunReport& report, const std::vector<HealthCondition>& fail_on) {
   Launcher launcher;
   std::unique_ptr<RunOutputs> outputs;
   try {
@@ -61,7 +62,10 @@ int Execute(const RunPlan& plan, RunReport& report) {
   report.status = "completed";
   WriteRunJson(plan.files.run_json, report);
   if (plan.progress) std::cout << CompletionSummary(report, plan.files) << std::flush;
-  return 0;
+  const std::optional<RunHealth> health = Health(report);
+  const std::string held = health ? FailOnReport(*health, fail_on) : "";
+  std::cerr << held;
+  return held.empty() ? 0 : 3;
 }
 
 }  // namespace
@@ -69,7 +73,7 @@ int Execute(const RunPlan& plan, RunReport& report) {
 int RunScenario(const RunOptions& options) {
   scenario::Scenario s;
   try {
-    s = ScenarioCatalogue().Load(options.scenario_path);
+    s = LoadScenario(options.scenario_path);
   } catch (const scenario::ScenarioError& e) {
     std::cerr << e.what() << "\n";
     return 2;
@@ -96,7 +100,7 @@ int RunScenario(const RunOptions& options) {
     return Fail(report, files, Launcher(), "failed", "", e.what());
   }
   RunReport report = StartReport(plan, options.scenario_path);
-  return Execute(plan, report);
+  return Execute(plan, report, options.fail_on);
 }
 
 }  // namespace swarmsim::cli

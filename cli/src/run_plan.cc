@@ -23,7 +23,7 @@ constexpr const char* kLcmGroup = "udpm://239.255.76.67:";
 // The validated scenario with the options applied, on its own copy of the YAML
 // (a YAML::Node copy would share the caller's tree).
 scenario::Scenario WithOptions(const scenario::Scenario& validated, const RunOptions& options) {
-  scenario::Scenario s{validated.path, YAML::Clone(validated.resolved)};
+  scenario::Scenario s{validated.path, YAML::Clone(validated.resolved), validated.warnings};
   if (options.seed) s.resolved["seed"] = *options.seed;
   if (options.transport) {
     s.resolved["cosim"]["transport"] = scenario::TransportKindNames().Name(*options.transport);

@@ -102,7 +102,14 @@ nlohmann::ordered_json RunJson(const RunReport& r) {
     metrics[name] = nlohmann::ordered_json::parse(text, nullptr, false);
   }
   j["metrics"] = metrics;
+  if (const std::optional<RunHealth> health = Health(r)) j["health"] = health->Json();
   return j;
+}
+
+std::optional<RunHealth> Health(const RunReport& r) {
+  const auto engine = r.participant_metrics.find("engine");
+  if (engine == r.participant_metrics.end()) return std::nullopt;
+  return HealthOf(engine->second, r.ended_early);
 }
 
 void WriteRunJson(const std::string& path, const RunReport& report) {
@@ -121,9 +128,11 @@ std::string CompletionSummary(const RunReport& r, const OutputFiles& files) {
   std::snprintf(line, sizeof line,
                 "swarmsim: %d UAVs, %.1f s simulated in %.2f s (%.1fx real time)%s\n", r.uav_count,
                 sim_time_s, r.wall_time_s, rtf, r.ended_early ? ", every module done" : "");
-  return line + ("swarmsim: outputs in " + files.dir +
-                 "/ (run.json, events.jsonl, trajectories.csv, radio.csv" +
-                 (files.lcm_log.empty() ? "" : ", lcm.log") + ")\n");
+  const std::optional<RunHealth> health = Health(r);
+  return line + (health ? "swarmsim: health: " + health->Text() + "\n" : "") +
+         ("swarmsim: outputs in " + files.dir +
+          "/ (run.json, events.jsonl, trajectories.csv, radio.csv" +
+          (files.lcm_log.empty() ? "" : ", lcm.log") + ")\n");
 }
 
 std::string FailureSummary(const RunReport& r, const OutputFiles& files,

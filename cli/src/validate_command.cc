@@ -7,7 +7,7 @@ namespace swarmsim::cli {
 
 int ValidateScenario(const std::string& scenario_path, bool print_resolved) {
   try {
-    const scenario::Scenario s = ScenarioCatalogue().Load(scenario_path);
+    const scenario::Scenario s = LoadScenario(scenario_path);
     if (print_resolved) {
       std::cout << scenario::ToYaml(s);
     } else {

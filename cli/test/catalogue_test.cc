@@ -42,6 +42,41 @@ TEST(Scenario, ResolvedYamlRoundTripsExactly) {
   EXPECT_EQ(again.resolved["duration_s"].as<double>(), 12.3456789012345);
 }
 
+// A MUSCOP mission of 4 UAVs whose params end with `extra` (line 7 on).
+std::string MuscopScenario(const std::string& extra) {
+  return "uavs: {count: 4}\n"
+         "modules:\n"
+         "  - module: muscop\n"
+         "    params:\n"
+         "      start: ground\n"
+         "      waypoints: [{east_m: 0, north_m: 0, up_m: 10}]\n" +
+         extra;
+}
+
+TEST(Scenario, ALandingSpacingThatMakesCollisionsLikelyIsAWarning) {
+  EXPECT_EQ(LoadFromString(MuscopScenario("      landing_spacing_m: 2\n"), "m.yaml").warnings,
+            std::vector<std::string>{
+                "m.yaml:7: modules[0].params.landing_spacing_m: warning: slaves land 2 m apart, "
+                "closer than 6.9 m (the vehicle's diameter + 3 x sqrt(2) x "
+                "engine.sensors.gnss_sigma_horizontal_m 1.5 m): UAVs are likely to collide while "
+                "landing"});
+  EXPECT_EQ(LoadFromString(MuscopScenario("      landing_spacing_m: 0\n"), "m.yaml").warnings.size(),
+            1u);
+  // The default, a safe spacing, a precise GNSS, or landing below the last waypoint: no warning.
+  EXPECT_TRUE(LoadFromString(MuscopScenario(""), "m.yaml").warnings.empty());
+  EXPECT_TRUE(LoadFromString(MuscopScenario("      landing_spacing_m: 7\n"), "m.yaml").warnings.empty());
+  EXPECT_TRUE(LoadFromString("engine: {sensors: {gnss_sigma_horizontal_m: 0.05}}\n" +
+                                 MuscopScenario("      landing_spacing_m: 2\n"),
+                             "m.yaml")
+                  .warnings.empty());
+  EXPECT_TRUE(LoadFromString(MuscopScenario("      landing_spacing_m: 2\n      land_at: own_slot\n"),
+                             "m.yaml")
+                  .warnings.empty());
+  EXPECT_EQ(ErrorOf(MuscopScenario("      landing_spacing_m: -0.5\n")),
+            "bad.yaml:7: modules[0].params.landing_spacing_m: -1 (auto) or a distance >= 0 [m], "
+            "not -0.5");
+}
+
 TEST(Scenario, UnknownKeyNamesFileLineAndAllowedKeys) {
   EXPECT_EQ(ErrorOf("seed: 3\ncosim:\n  stepms: 5\n"),
             "bad.yaml:3: cosim.stepms: unknown key (allowed: step_ms, timeout_s, "

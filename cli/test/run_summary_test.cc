@@ -103,6 +103,22 @@ TEST(RunSummary, ACompletedRunSaysHowFastAndWhere) {
             "radio.csv, lcm.log)\n");
 }
 
+TEST(RunSummary, ACompletedRunSaysHowHealthyItsUavsWere) {
+  RunReport r = Completed();
+  r.participant_metrics["engine"] =
+      R"({"uav_collisions":46,"crashes":0,"near_misses":12,"failed_uavs":0,)"
+      R"("airborne_uavs":0,"landing_uavs":0})";
+  EXPECT_EQ(CompletionSummary(r, Files()),
+            "swarmsim: 10 UAVs, 76.9 s simulated in 0.64 s (120.2x real time), every module done\n"
+            "swarmsim: health: 46 UAV collisions, 0 crashes, 12 near misses, 0 failed, 0 lost\n"
+            "swarmsim: outputs in runs/quickstart/ (run.json, events.jsonl, trajectories.csv, "
+            "radio.csv)\n");
+  const nlohmann::ordered_json j = RunJson(r);
+  EXPECT_EQ(j.back().dump(),
+            R"({"uav_collisions":46,"crashes":0,"near_misses":12,"failed_uavs":0,"lost_uavs":0})");
+  EXPECT_EQ(j["health"], j.back());  // the last key, after "metrics"
+}
+
 TEST(RunSummary, AFailedRunShowsTheCulpritsLastLines) {
   RunReport r = Completed();
   r.status = "failed";

@@ -85,4 +85,8 @@ const params::Table<EngineSection>& EngineTable() {
   return table;
 }
 
+VehicleParams AirframeParams(Airframe airframe) {
+  return airframe == Airframe::kHexaX ? HexaXParams() : IrisQuadXParams();
+}
+
 }  // namespace swarmsim::engine

@@ -14,7 +14,7 @@ constexpr std::uint32_t kTerrainKey = (static_cast<std::uint32_t>(ObstacleKind::
 }  // namespace
 
 Swarm::Impl::Impl(const EngineConfig& cfg, const std::vector<UavSpec>& specs, std::uint64_t seed_in)
-    : config(cfg), seed(seed_in), min_separation_m(std::numeric_limits<double>::infinity()) {
+    : config(cfg), seed(seed_in) {
   ValidateConfig(config, specs);
   if (config.battery.ocv_table_v_per_cell.empty())
     config.battery.ocv_table_v_per_cell = DefaultLipoOcvTable();
@@ -190,7 +190,9 @@ UavMetrics Swarm::Metrics(UavIndex uav) const {
   return m;
 }
 
-double Swarm::MinSeparationM() const { return impl_->min_separation_m; }
+SwarmMetrics Swarm::Totals() const { return impl_->totals; }
+
+double Swarm::MinSeparationM() const { return impl_->totals.min_separation_m; }
 
 double Swarm::TerrainHeightM(double x_m, double y_m) const {
   return impl_->terrain->HeightM(x_m, y_m);

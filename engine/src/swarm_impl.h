@@ -58,7 +58,7 @@ struct Uav {
   RotorState rotor_state;
   double electrical_power_w = 0.0;
   // Sensors and wind.
-  RandomStream gnss_rng, baro_rng, vel_rng, wind_rng;  // streams.h
+  RandomStream gnss_rng, baro_rng, vel_rng, wind_rng;                   // streams.h
   Vec3 gnss_error_m = Vec3::Zero(), velocity_error_m_s = Vec3::Zero();  // interpolated, this tick
   double baro_error_m = 0.0;
   Vec3 gnss_prev_m = Vec3::Zero(), gnss_next_m = Vec3::Zero();  // sensor-rate samples
@@ -108,7 +108,7 @@ struct Swarm::Impl {
   std::vector<Vec3> prox_points;
   std::vector<std::uint8_t> prox_active;
   std::vector<ClosePair> close_now, close_prev;
-  double min_separation_m;
+  SwarmMetrics totals;  // swarm-wide metrics (pairs counted once)
 
   Impl(const EngineConfig& cfg, const std::vector<UavSpec>& specs, std::uint64_t seed);
 

@@ -150,6 +150,7 @@ void Swarm::Impl::HandleContacts(const std::vector<Contact>& contacts) {
         ua.touchdown_timer_s = 0.0;
       } else {
         const int parties[2] = {a, pair ? c.other : -1};
+        if (pair && !(ua.crashed && uavs[c.other].crashed)) ++totals.uav_collisions;
         for (int side = 0; side < (pair ? 2 : 1); ++side) {
           const int i = parties[side];
           Uav& u = uavs[i];
@@ -242,7 +243,7 @@ void Swarm::Impl::UpdateProximity() {
     if (a.landed && b.landed) continue;  // parked side by side is not a near miss
     a.metrics.min_separation_m = std::min(a.metrics.min_separation_m, p.distance_m);
     b.metrics.min_separation_m = std::min(b.metrics.min_separation_m, p.distance_m);
-    min_separation_m = std::min(min_separation_m, p.distance_m);
+    totals.min_separation_m = std::min(totals.min_separation_m, p.distance_m);
     while (j < close_prev.size() &&
            (close_prev[j].a < p.a || (close_prev[j].a == p.a && close_prev[j].b < p.b)))
       ++j;
@@ -251,6 +252,7 @@ void Swarm::Impl::UpdateProximity() {
     if (!was_close) {
       ++a.metrics.near_misses;
       ++b.metrics.near_misses;
+      ++totals.near_misses;
       Event e = MakeEvent(EventType::kNearMiss, p.a);
       e.other_uav = p.b;
       e.speed_m_s = 0.0;

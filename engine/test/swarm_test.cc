@@ -286,10 +286,26 @@ TEST(SwarmWorld, HeadOnUavsCollideAndNearMissesAreCounted) {
       EXPECT_TRUE((e.uav == 0 && e.other_uav == 1) || (e.uav == 1 && e.other_uav == 0));
     }
   EXPECT_EQ(uav_collisions, 2);
+  EXPECT_EQ(s.Totals().uav_collisions, 1);  // one pair, one contact
   EXPECT_GE(s.Metrics(2).near_misses, 1);
   EXPECT_NEAR(s.Metrics(2).min_separation_m, 3.0, 0.2);
   EXPECT_EQ(s.Metrics(2).collisions, 0);
   EXPECT_LT(s.MinSeparationM(), 1.0);
+  EXPECT_EQ(s.Totals().min_separation_m, s.MinSeparationM());
+}
+
+TEST(SwarmWorld, OneClosePassOfTwoUavsIsOneNearMiss) {
+  // Opposite courses 3 m apart: the two UAVs pass each other once, closer than 5 m.
+  Swarm s(IdealConfig(), {Spec({0, 0, 10}), Spec({30, 3, 10})}, 1);
+  ASSERT_TRUE(s.ApplyCommand("test", 0, Goto({30, 0, 10}, 4.0)).accepted);
+  ASSERT_TRUE(s.ApplyCommand("test", 1, Goto({0, 3, 10}, 4.0)).accepted);
+  std::vector<Event> ev = FlyCollect(s, 12.0);
+  EXPECT_EQ(Count(ev, EventType::kNearMiss), 1);
+  EXPECT_EQ(s.Totals().near_misses, 1);  // the pair, once
+  EXPECT_EQ(s.Metrics(0).near_misses, 1);
+  EXPECT_EQ(s.Metrics(1).near_misses, 1);
+  EXPECT_EQ(s.Totals().uav_collisions, 0);
+  EXPECT_NEAR(s.Totals().min_separation_m, 3.0, 0.2);
 }
 
 TEST(SwarmWorld, TakesOffFromAndLandsOnDemTerrain) {

@@ -1,5 +1,7 @@
 #include "swarmsim/muscop/descriptor.h"
 
+#include <cstdio>
+
 #include "swarmsim/muscop/muscop_params.h"
 #include "swarmsim/scenario/catalogue.h"
 
@@ -16,6 +18,36 @@ std::string RefuseReconfigure(const YAML::Node& scenario, const YAML::Node& entr
   return "its params.reconfigure_module '" + target + "' is not a module of the scenario";
 }
 
+// `value` in `format` (printf).
+std::string Printed(const char* format, double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, format, value);
+  return text;
+}
+
+// A landing spacing written below the safe one (SafeLandingSpacingM) makes collisions likely.
+void CheckLandingSpacing(scenario::CheckContext& c, int i) {
+  const std::string key = "modules[" + std::to_string(i) + "].params.landing_spacing_m";
+  const YAML::Node params = c.resolved()["modules"][i]["params"];
+  const double spacing_m = params["landing_spacing_m"].as<double>();
+  if (spacing_m < 0 && spacing_m != -1.0) {
+    c.Error(key, "-1 (auto) or a distance >= 0 [m], not " + Printed("%g", spacing_m));
+    return;
+  }
+  if (spacing_m < 0 || !c.Written(key) ||
+      params["land_at"].as<std::string>() != LandAtNames().Name(LandAt::kNearMaster))
+    return;
+  const double safe_m = SafeLandingSpacingM(c.resolved());
+  if (spacing_m >= safe_m) return;
+  const double sigma_m = c.resolved()["engine"]["sensors"]["gnss_sigma_horizontal_m"].as<double>();
+  c.Warning(key, (spacing_m > 0 ? "slaves land " + Printed("%g m", spacing_m) + " apart"
+                                : std::string("slaves land landing_scale x their offset apart")) +
+                     ", closer than " + Printed("%.1f m", safe_m) +
+                     " (the vehicle's diameter + 3 x sqrt(2) x engine.sensors."
+                     "gnss_sigma_horizontal_m " +
+                     Printed("%g m", sigma_m) + "): UAVs are likely to collide while landing");
+}
+
 // Terrain following reads the scenario's DEM: it needs one.
 void Check(scenario::CheckContext& c, int i) {
   const YAML::Node tf = c.resolved()["modules"][i]["params"]["terrain_following"];
@@ -23,6 +55,7 @@ void Check(scenario::CheckContext& c, int i) {
     c.Error("modules[" + std::to_string(i) + "].params.terrain_following.enabled",
             "needs a terrain: set world.dem");
   }
+  CheckLandingSpacing(c, i);
 }
 
 }  // namespace

@@ -129,6 +129,7 @@ Mission MakeMission(const MuscopParams& params, const geodesy::LocalFrame& frame
 std::unique_ptr<agent::AgentHost> MakeHost(const cosim::ParticipantContext& context) {
   const YAML::Node& resolved = context.scenario.resolved;
   MuscopParams params = agent::BindModuleParams(MuscopTable(), context);
+  if (params.landing_spacing_m < 0) params.landing_spacing_m = SafeLandingSpacingM(resolved);
   params.mission = MakeMission(
       params, geodesy::LocalFrame(world::OriginTable().Bind(resolved["origin"]).point()));
   if (params.terrain_following.enabled) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "swarmsim/agent/commands.h"
 #include "swarmsim/uav_state_t.hpp"
@@ -22,6 +23,29 @@ const EnumTable<AgentStage>& AgentStageNames() {
                                            {AgentStage::kOutOfMission, "out_of_mission"}};
   return table;
 }
+
+namespace {
+
+// The smallest horizontal distance between two of `points` (0 for fewer than two): a
+// sweep along x, O(n log n) for evenly spread points.
+double NearestPairDistanceM(std::vector<Vec3> points) {
+  std::sort(points.begin(), points.end(),
+            [](const Vec3& a, const Vec3& b) { return a.x() < b.x(); });
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    for (std::size_t j = i + 1; j < points.size() && points[j].x() - points[i].x() < best; ++j)
+      best =
+          std::min(best, std::hypot(points[j].x() - points[i].x(), points[j].y() - points[i].y()));
+  }
+  return std::isfinite(best) ? best : 0.0;
+}
+
+// The formation spacing a hand-over carries (0 = none).
+double FormationSpacingM(const agent::HandOver& h) {
+  return h.detail.is_object() ? h.detail.value(agent::kFormationSpacingKey, 0.0) : 0.0;
+}
+
+}  // namespace
 
 std::uint32_t MissionFingerprint(const Mission& mission) {
   std::uint32_t h = 2166136261u;
@@ -204,6 +228,7 @@ void MuscopAgent::Begin(const agent::Tick& tick, agent::Actions& act) {
   if (!pending_ || !tick.own.owned)
     return;  // commands only once the engine lets this module fly it
   const agent::HandOver h = *pending_;
+  formation_spacing_m_ = FormationSpacingM(h);
   candidates_ = h.master_candidates;
   if (candidates_.empty()) candidates_ = {id_};
   TakeSlot(tick.t_begin_ns, h.slot_m, "muscop_start", {{"start", "hand_over"}}, act);
@@ -237,6 +262,10 @@ void MuscopAgent::Discover(const agent::Tick& tick, agent::Actions& act) {
   candidates_.clear();
   for (const auto& [d, uav] : by_distance) candidates_.push_back(uav);
   const auto& own = *positions_m_[static_cast<std::size_t>(id_)];
+  std::vector<Vec3> ground;
+  for (const auto& p : positions_m_)
+    if (p) ground.push_back(*p);
+  formation_spacing_m_ = NearestPairDistanceM(std::move(ground));
   TakeSlot(tick.t_begin_ns, Vec3(own.x() - cx, own.y() - cy, 0.0), "muscop_discovered",
            {{"heard", positions_heard_}}, act);
   data_acked_.insert(id_);
@@ -363,8 +392,8 @@ void MuscopAgent::Leave(const agent::Tick& tick, agent::Actions& act) {
           : nullptr;
   if (!IsMaster() && params_.land_at == LandAt::kNearMaster && master_at && *master_at) {
     const Vec3& mp = **master_at;
-    for (int i = 0; i < 2; ++i)
-      landing_target_m_[i] = mp[i] + params_.landing_scale * (position_m_[i] - mp[i]);
+    const double scale = LandingScale(params_, formation_spacing_m_);
+    for (int i = 0; i < 2; ++i) landing_target_m_[i] = mp[i] + scale * (position_m_[i] - mp[i]);
     if (terrain_) landing_target_m_.z() = waypoints_m_.back().z();  // above the ground
     FlyTo(t, landing_target_m_, act);
     stage_ = Stage::kToLanding;
@@ -460,6 +489,7 @@ void MuscopAgent::Resume(const agent::Tick& tick, agent::Actions& act) {
   if (!pending_ || !pending_->detail.contains("resume_waypoint") || !tick.own.owned) return;
   const agent::HandOver h = *pending_;
   pending_.reset();
+  formation_spacing_m_ = FormationSpacingM(h);
   candidates_ = h.master_candidates;
   TakeSlot(tick.t_begin_ns, h.slot_m, "muscop_resume", {{"waypoint", current_}}, act);
   live_.emplace(id_, candidates_, tick.t_begin_ns);

@@ -1,5 +1,10 @@
 #include "swarmsim/muscop/muscop_params.h"
 
+#include <algorithm>
+#include <cmath>
+
+#include "swarmsim/engine/scenario_section.h"
+
 namespace swarmsim::muscop {
 
 const EnumTable<Start>& StartNames() {
@@ -94,7 +99,12 @@ const params::Table<MuscopParams>& MuscopTable() {
                   "where slaves land: near their current master (thesis) or below their last "
                   "waypoint")
           .Number("landing_scale", &P::landing_scale, 0.0, 1.0,
-                  "near_master: slaves land at this fraction of their offset from it")
+                  "near_master: slaves land at this fraction of their offset from it, or more "
+                  "(landing_spacing_m)")
+          .Number("landing_spacing_m", &P::landing_spacing_m, -1.0, 1e4,
+                  "near_master: slaves land at least this far apart (landing_scale raised to it "
+                  "over the formation's spacing, at most 1) [m]; -1 = auto: vehicle diameter + 3 "
+                  "x sqrt(2) x engine.sensors.gnss_sigma_horizontal_m; 0 = landing_scale alone")
           .Integer("reconfigure_at_waypoint", &P::reconfigure_at_waypoint, -1, 100000,
                    "hand the swarm to reconfigure_module at this waypoint, then fly on in the new "
                    "formation (-1 = never)")
@@ -103,6 +113,24 @@ const params::Table<MuscopParams>& MuscopTable() {
           .Section("terrain_following", &P::terrain_following, TerrainFollowingTable(),
                    "terrain following (thesis §7.2): up_m becomes the height above the ground");
   return table;
+}
+
+double SafeLandingSpacingM(double gnss_sigma_horizontal_m, double vehicle_diameter_m) {
+  constexpr double kSigmas = 3.0;
+  return vehicle_diameter_m + kSigmas * std::sqrt(2.0) * gnss_sigma_horizontal_m;
+}
+
+double SafeLandingSpacingM(const YAML::Node& scenario) {
+  const engine::EngineSection e = engine::EngineTable().Bind(scenario["engine"]);
+  return SafeLandingSpacingM(e.sensors.gnss_sigma_horizontal_m,
+                             2.0 * engine::AirframeParams(e.vehicle).collision_radius_m);
+}
+
+double LandingScale(const MuscopParams& params, double formation_spacing_m) {
+  if (params.landing_spacing_m <= 0.0) return params.landing_scale;
+  if (formation_spacing_m <= 0.0) return 1.0;
+  return std::min(1.0,
+                  std::max(params.landing_scale, params.landing_spacing_m / formation_spacing_m));
 }
 
 }  // namespace swarmsim::muscop

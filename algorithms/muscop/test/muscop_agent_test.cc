@@ -113,6 +113,33 @@ TEST(MuscopAgent, AFailedMasterIsReplacedByItsBackupAfterTimeToLiveAndTheRestLan
   EXPECT_EQ(run.Events("touchdown").size(), 3u);
 }
 
+// 30 UAVs on a 12 m ground grid with the engine's default 1.5 m GNSS error climb to
+// 10 m and land at once near their master, with the default landing parameters. With
+// landing_scale 0.2 alone they would aim 2.4 m apart, and the GNSS errors put some on
+// top of each other; the default landing spacing keeps them apart.
+TEST(MuscopAgent, ThirtyUavsLandWithTheDefaultsWithoutTouching) {
+  const agent::TestBedRun run = Bed().Run(R"(
+seed: 3
+duration_s: 120
+uavs: {count: 30, layout: grid, spacing_m: 12}
+radio: {model: ideal}
+modules:
+  - module: muscop
+    params:
+      start: ground
+      waypoints:
+        - {east_m: 0, north_m: 0, up_m: 10}
+)");
+  EXPECT_TRUE(run.result.ended_early);
+  EXPECT_EQ(run.Metrics("muscop")["uavs_landed"], 30);
+  int uav_contacts = 0;
+  for (const agent::LoggedEvent* e : run.Events("collision")) uav_contacts += e->detail["with"] == "uav";
+  EXPECT_EQ(uav_contacts, 0);
+  EXPECT_EQ(run.Metrics("engine")["uav_collisions"], 0);
+  EXPECT_EQ(run.Metrics("engine")["crashes"], 0);
+  EXPECT_EQ(run.Events("touchdown").size(), 30u);
+}
+
 TEST(MuscopAgent, TwoRunsOfOneScenarioAreTheSame) {
   const agent::TestBedRun a = Bed().Run(Scenario(""));
   const agent::TestBedRun b = Bed().Run(Scenario(""));

@@ -252,6 +252,7 @@ void ReconfigAgent::Finish(const agent::Tick& tick, agent::Actions& act) {
   h.slot_m = swarmsim::Vec3(slot_offset_m_.x(), slot_offset_m_.y(), 0.0);
   h.master_candidates = new_candidates_;
   h.detail = pass_on_;
+  h.detail[agent::kFormationSpacingKey] = params_.spacing_m;
   act.Hand(t, std::move(h));
   phase_ = Phase::kDone;
 }

@@ -239,7 +239,8 @@ void TakeoffAgent::Fly(const agent::Tick& tick, agent::Actions& act) {
         for (const auto& [uav, e] : plan_) ranked.emplace_back(e.rank, uav);
         std::sort(ranked.begin(), ranked.end());
         for (const auto& [rank, uav] : ranked) h.master_candidates.push_back(uav);
-        h.detail = {{"formation_centre_m", {centre.x(), centre.y(), params_.air.altitude_m}}};
+        h.detail = {{"formation_centre_m", {centre.x(), centre.y(), params_.air.altitude_m}},
+                    {agent::kFormationSpacingKey, params_.air.min_distance_m}};
         act.Hand(t, std::move(h));
       }
       stage_ = Stage::kDone;

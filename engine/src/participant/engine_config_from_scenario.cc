@@ -36,7 +36,7 @@ EngineConfig EngineConfigFromScenario(const scenario::Scenario& scenario) {
   const EngineSection e = EngineTable().Bind(scenario.resolved["engine"]);
   EngineConfig c;
   c.physics_rate_hz = e.physics_hz;
-  c.vehicles = {e.vehicle == Airframe::kHexaX ? HexaXParams() : IrisQuadXParams()};
+  c.vehicles = {AirframeParams(e.vehicle)};
   c.autopilot = e.autopilot;
   c.sensors = e.sensors;
   c.wind = e.wind.wind;

@@ -195,28 +195,37 @@ void EngineParticipant::Step(const cosim::Window& window, const cosim::Inputs& i
 
 nlohmann::json EngineParticipant::Metrics() const {
   nlohmann::json energy = nlohmann::json::array(), distance = nlohmann::json::array();
-  std::int64_t collisions = 0, crashes = 0, near_misses = 0, rejected_owner = 0, failed = 0;
+  std::int64_t collisions = 0, crashes = 0, rejected_owner = 0, failed = 0, airborne = 0,
+               landing = 0;
   for (int i = 0; i < swarm_->Size(); ++i) {
     UavMetrics m = swarm_->Metrics(i);
     energy.push_back(m.energy_wh);
     distance.push_back(m.distance_flown_m);
     collisions += m.collisions;
     crashes += m.crashes;
-    near_misses += m.near_misses;
     rejected_owner += m.rejected_not_owner;
     failed += m.failed;
+    const UavState truth = swarm_->Truth(i);
+    if (flown_[static_cast<std::size_t>(i)] && !m.failed && !truth.landed) {
+      ++airborne;
+      landing += truth.mode == FlightMode::kLand;
+    }
   }
-  const double min_sep = swarm_->MinSeparationM();
+  const SwarmMetrics totals = swarm_->Totals();
+  const double min_sep = totals.min_separation_m;
   nlohmann::json metrics = {{"model", "ode_rigid_body"},
                             {"energy_wh", energy},
                             {"distance_flown_m", distance},
                             {"collisions", collisions},
+                            {"uav_collisions", totals.uav_collisions},
                             {"crashes", crashes},
-                            {"near_misses", near_misses},
+                            {"near_misses", totals.near_misses},
                             {"min_separation_m", std::isfinite(min_sep) ? nlohmann::json(min_sep)
                                                                         : nlohmann::json(nullptr)},
                             {"commands_rejected_not_owner", rejected_owner},
                             {"failed_uavs", failed},
+                            {"airborne_uavs", airborne},
+                            {"landing_uavs", landing},
                             {"bad_fault_messages", bad_faults_}};
   if (cameras_) metrics["camera_frames"] = cameras_->FramesRendered();
   if (!pads_.empty()) metrics["landing"] = LandingErrors();

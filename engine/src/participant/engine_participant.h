@@ -24,12 +24,15 @@ class EngineParticipant : public cosim::Model {
  public:
   /// `swarm` and `cameras` (null = no cameras) are owned; `pads` are the landing
   /// pads the landing errors are measured against (world.pads).
-  EngineParticipant(std::unique_ptr<Swarm> swarm, std::unique_ptr<CameraPublisher> cameras = nullptr,
+  EngineParticipant(std::unique_ptr<Swarm> swarm,
+                    std::unique_ptr<CameraPublisher> cameras = nullptr,
                     std::vector<fiducial::PadSpec> pads = {});
 
   std::vector<std::string> Subscriptions() const override;
   void Step(const cosim::Window& window, const cosim::Inputs& inputs, cosim::Outbox& out) override;
-  /// Per-UAV energy, distance, collisions, near misses; swarm totals and minimum separation;
+  /// Per-UAV energy and distance; swarm totals (collisions, UAV-UAV collision pairs, crashes,
+  /// near-miss pairs, failed UAVs, UAVs in the air at the end and those of them landing) and
+  /// the minimum separation;
   /// with pads, "landing": each flown UAV's truth horizontal distance to the nearest pad's
   /// landing point once landed (null while not), that pad, and whether it rests on its board.
   nlohmann::json Metrics() const override;
@@ -42,7 +45,7 @@ class EngineParticipant : public cosim::Model {
   std::unique_ptr<CameraPublisher> cameras_;  // null: no cameras
   std::vector<fiducial::PadSpec> pads_;       // landing pads (truth)
   std::vector<bool> flown_;                   // per UAV: has been in the air
-  std::int64_t bad_faults_ = 0;  // fault messages for unknown UAVs or kinds
+  std::int64_t bad_faults_ = 0;               // fault messages for unknown UAVs or kinds
 };
 
 }  // namespace swarmsim::engine

@@ -8,31 +8,33 @@ namespace swarmsim::scenario {
 
 namespace {
 
-// The written node at dotted key `key` ("a.b[2].c"), or the nearest written parent.
-YAML::Node WrittenAt(const YAML::Node& root, const std::string& key) {
+// The written node at dotted key `key` ("a.b[2].c"), or the nearest written parent;
+// `found` (if not null) says which.
+YAML::Node WrittenAt(const YAML::Node& root, const std::string& key, bool* found = nullptr) {
+  if (found) *found = false;
   YAML::Node at = root;
   std::size_t i = 0;
   while (i < key.size()) {
     std::size_t end = key.find_first_of(".[", i);
     if (end == std::string::npos) end = key.size();
     const std::string name = key.substr(i, end - i);
-    YAML::Node next;
+    // Rebind with reset: assigning a node (`at = child`, or twice to one `next`) would
+    // overwrite the written node it refers to with the child.
     if (!name.empty()) {
       if (!at.IsMap() || !at[name]) return at;
-      next = at[name];
-      at.reset(next);  // rebind: `at = next` would overwrite the written node with its child
+      at.reset(at[name]);
     }
     i = end;
     if (i < key.size() && key[i] == '[') {
       const std::size_t close = key.find(']', i);
       const std::size_t index = std::stoul(key.substr(i + 1, close - i - 1));
       if (!at.IsSequence() || index >= at.size()) return at;
-      next = at[index];
-      at.reset(next);
+      at.reset(at[index]);
       i = close + 1;
     }
     if (i < key.size() && key[i] == '.') ++i;
   }
+  if (found) *found = true;
   return at;
 }
 
@@ -41,6 +43,17 @@ YAML::Node WrittenAt(const YAML::Node& root, const std::string& key) {
 void CheckContext::Error(const std::string& key, const std::string& problem) {
   errors_.push_back(params::Location(path_, WrittenAt(written_, key)) + ": " + key + ": " +
                     problem);
+}
+
+bool CheckContext::Written(const std::string& key) const {
+  bool found = false;
+  WrittenAt(written_, key, &found);
+  return found;
+}
+
+void CheckContext::Warning(const std::string& key, const std::string& risk) {
+  warnings_.push_back(params::Location(path_, WrittenAt(written_, key)) + ": " + key +
+                      ": warning: " + risk);
 }
 
 std::vector<std::string> AcceptedCommands(const ModuleDescriptor& descriptor,
@@ -184,9 +197,9 @@ const params::Schema& Catalogue::schema() const { return full_; }
 
 Scenario Catalogue::Resolve(const YAML::Node& root, const std::string& path) const {
   std::vector<std::string> errors;
-  Scenario s{path, full_.Resolve(root, {path, ""}, errors)};
+  Scenario s{path, full_.Resolve(root, {path, ""}, errors), {}};
   if (!errors.empty()) throw ScenarioError(std::move(errors));
-  CheckContext context(*this, path, root, s.resolved, errors);
+  CheckContext context(*this, path, root, s.resolved, errors, s.warnings);
   // Module names are unique and never those of the engine or the channel.
   std::set<std::string> names;
   const YAML::Node modules = s.resolved["modules"];

@@ -23,7 +23,7 @@ YAML::Node Scenario::module(int index) const {
 }
 
 Scenario LoadResolved(const std::string& path) {
-  return Scenario{path, params::LoadYamlFile(path)};
+  return Scenario{path, params::LoadYamlFile(path), {}};
 }
 
 std::string ToYaml(const Scenario& scenario) {

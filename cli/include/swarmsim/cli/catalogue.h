@@ -4,11 +4,17 @@
 // and `swarmsim schema --json`) which modules exist and which commands they take.
 #pragma once
 
+#include <string>
+
 #include "swarmsim/scenario/catalogue.h"
 
 namespace swarmsim::cli {
 
 /// The catalogue (built on first use; thread-safe thereafter).
 const scenario::Catalogue& ScenarioCatalogue();
+
+/// Loads and validates the scenario file `path` against ScenarioCatalogue() and prints
+/// its warnings on stderr, one line each. Throws scenario::ScenarioError when invalid.
+scenario::Scenario LoadScenario(const std::string& path);
 
 }  // namespace swarmsim::cli

@@ -11,7 +11,8 @@ namespace swarmsim::cli {
 /// `swarmsim run`: validates the scenario, plans the run (run_plan.h), writes the
 /// resolved scenario and run.json, starts the participants, drives the lockstep
 /// (run_loop.h) and writes the outputs. Returns 0 done, 1 the run failed, 2 invalid
-/// scenario, 130 interrupted (SIGINT or SIGTERM).
+/// scenario, 3 done but a condition of `options.fail_on` held (run_health.h), 130
+/// interrupted (SIGINT or SIGTERM).
 int RunScenario(const RunOptions& options);
 
 /// `swarmsim sweep ...` and `swarmsim plot ...`: replaces this process with

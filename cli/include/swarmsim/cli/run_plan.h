@@ -17,6 +17,7 @@
 
 #include "swarmsim/cli/launcher.h"
 #include "swarmsim/cli/outputs_section.h"
+#include "swarmsim/cli/run_health.h"
 #include "swarmsim/cosim/coordinator.h"
 #include "swarmsim/scenario/module_descriptor.h"
 #include "swarmsim/scenario/run_params.h"
@@ -34,6 +35,7 @@ struct RunOptions {
   bool quiet = false;                 ///< no progress line, no summary
   std::optional<scenario::TransportKind> transport;   ///< overrides cosim.transport
   std::optional<scenario::CpuAffinity> cpu_affinity;  ///< overrides cosim.cpu_affinity
+  std::vector<HealthCondition> fail_on;  ///< a completed run where one held exits with 3
 };
 
 /// The machine's part of a plan.

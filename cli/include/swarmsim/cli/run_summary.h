@@ -5,10 +5,12 @@
 #include <cstdint>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "swarmsim/cli/run_health.h"
 #include "swarmsim/cli/run_plan.h"
 #include "swarmsim/core/time.h"
 
@@ -47,6 +49,10 @@ struct RunReport {
 /// The report of `plan` before it starts (status "running"); `scenario_path` as given.
 RunReport StartReport(const RunPlan& plan, const std::string& scenario_path);
 
+/// The health of the run (run_health.h) from the engine's metrics; nullopt before the
+/// end or without them.
+std::optional<RunHealth> Health(const RunReport& report);
+
 /// `report` as run.json's object (docs/outputs.md), keys in their documented order.
 nlohmann::ordered_json RunJson(const RunReport& report);
 
@@ -54,7 +60,9 @@ nlohmann::ordered_json RunJson(const RunReport& report);
 void WriteRunJson(const std::string& path, const RunReport& report);
 
 /// What a completed run prints: "swarmsim: 10 UAVs, 76.9 s simulated in 0.67 s (114.8x
-/// real time), every module done\nswarmsim: outputs in DIR/ (run.json, ...)\n".
+/// real time), every module done\nswarmsim: health: 0 UAV collisions, 0 crashes, 0 near
+/// misses, 0 failed, 0 lost\nswarmsim: outputs in DIR/ (run.json, ...)\n" (the health line
+/// when the engine reported its metrics).
 std::string CompletionSummary(const RunReport& report, const OutputFiles& files);
 
 /// What a failed or interrupted run prints on stderr: the status and reason, the last

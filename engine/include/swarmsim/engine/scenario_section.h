@@ -11,6 +11,7 @@
 #include "swarmsim/engine/autopilot_params.h"
 #include "swarmsim/engine/battery_params.h"
 #include "swarmsim/engine/sensor_params.h"
+#include "swarmsim/engine/vehicle_params.h"
 #include "swarmsim/engine/wind_params.h"
 #include "swarmsim/engine/world_params.h"
 
@@ -45,5 +46,8 @@ struct EngineSection {
 
 /// The declaration of `engine:`, bound to EngineSection.
 const params::Table<EngineSection>& EngineTable();
+
+/// The preset of `airframe` (IrisQuadXParams or HexaXParams).
+VehicleParams AirframeParams(Airframe airframe);
 
 }  // namespace swarmsim::engine

@@ -47,13 +47,23 @@ struct UavMetrics {
   double distance_flown_m = 0.0;  // path length of the truth position, m
   std::int32_t collisions = 0;    // new contacts with UAVs/terrain/buildings (touchdowns excluded)
   std::int32_t crashes = 0;       // contacts above the crash speed (0 or 1)
-  std::int32_t near_misses = 0;   // pair encounters closer than near_miss_distance_m
+  std::int32_t near_misses =
+      0;  // encounters of this UAV with another closer than near_miss_distance_m
   double min_separation_m =
       std::numeric_limits<double>::infinity();  // closest UAV seen within near_miss_distance_m; inf
                                                 // if none
   std::int32_t rejected_not_owner = 0;  // commands refused because the sender did not own the UAV
   std::int32_t rejected_other = 0;      // commands refused for any other reason
   bool failed = false;                  // crashed, motor-failed or battery-depleted
+};
+
+// Swarm-wide run metrics (truth-based); an encounter of two UAVs counts once.
+struct SwarmMetrics {
+  std::int32_t uav_collisions = 0;  // new contacts between two UAVs, one per pair and contact
+  std::int32_t near_misses = 0;     // pairs closer than near_miss_distance_m, one per approach
+  double min_separation_m =
+      std::numeric_limits<double>::infinity();  // closest two UAVs came within
+                                                // near_miss_distance_m; inf if never
 };
 
 }  // namespace swarmsim::engine

@@ -72,6 +72,8 @@ class Swarm {
 
   // Metrics of one UAV so far.
   UavMetrics Metrics(UavIndex uav) const;
+  // Swarm-wide metrics so far: UAV-UAV collisions and near misses by pair, minimum separation.
+  SwarmMetrics Totals() const;
   // Minimum separation between any two UAVs seen so far (inf if never below near_miss_distance_m).
   double MinSeparationM() const;
   // Terrain height under (x, y), m (DEM bilinear or flat ground).

@@ -26,12 +26,14 @@ class Catalogue;
 class CheckContext {
  public:
   CheckContext(const Catalogue& catalogue, std::string path, const YAML::Node& written,
-               YAML::Node& resolved, std::vector<std::string>& errors)
+               YAML::Node& resolved, std::vector<std::string>& errors,
+               std::vector<std::string>& warnings)
       : catalogue_(catalogue),
         path_(std::move(path)),
         written_(written),
         resolved_(resolved),
-        errors_(errors) {}
+        errors_(errors),
+        warnings_(warnings) {}
 
   /// The catalogue the scenario is checked against (e.g. to look up other modules).
   const Catalogue& catalogue() const { return catalogue_; }
@@ -44,6 +46,11 @@ class CheckContext {
   /// Reports `problem` at dotted key `key` (e.g. "modules[2].params.trigger"), on the
   /// line where the key is written, else where its nearest written parent is.
   void Error(const std::string& key, const std::string& problem);
+  /// True if the user wrote dotted key `key` (not only its default).
+  bool Written(const std::string& key) const;
+  /// Reports a risk that does not make the scenario invalid, as `file:line: key: warning:
+  /// risk` (located like Error).
+  void Warning(const std::string& key, const std::string& risk);
   /// True once any error was reported.
   bool failed() const { return !errors_.empty(); }
 
@@ -53,6 +60,7 @@ class CheckContext {
   const YAML::Node& written_;
   YAML::Node& resolved_;
   std::vector<std::string>& errors_;
+  std::vector<std::string>& warnings_;
 };
 
 /// A whole-scenario check or a resolver (adds computed keys to the resolved scenario).

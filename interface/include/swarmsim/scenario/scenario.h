@@ -24,6 +24,9 @@ using ScenarioError = params::ValidationError;
 struct Scenario {
   std::string path;     ///< file it was read from
   YAML::Node resolved;  ///< every key present, defaults filled in
+  /// Risks the checks found in a valid scenario, one `file:line: key: warning: ...` line
+  /// each (empty when read with LoadResolved).
+  std::vector<std::string> warnings;
 
   /// Seed of every random stream of the run.
   std::uint64_t seed() const { return resolved["seed"].as<std::uint64_t>(); }

@@ -47,6 +47,10 @@ struct HandOver {
   nlohmann::json detail = nlohmann::json::object();  ///< phase-specific data for the next module
 };
 
+/// Key of HandOver::detail: the smallest distance between two slots of the formation the
+/// UAVs are handed over in [m] (sent by the modules that build formations).
+inline constexpr char kFormationSpacingKey[] = "formation_spacing_m";
+
 /// A command to the agent's module from the bus (swarm_command_t, e.g. from a Python module):
 /// every agent of the module gets it in the same tick.
 struct BusCommand {

@@ -119,6 +119,7 @@ class MuscopAgent : public agent::Agent {
   // Formation and roles.
   std::optional<agent::HandOver> pending_;        // hand-over received, not yet owned
   Vec3 slot_m_ = Vec3::Zero();                    // offset from the formation centre
+  double formation_spacing_m_ = 0.0;              // smallest slot distance (0 = unknown)
   std::vector<std::int32_t> candidates_;          // master candidates (setup order)
   std::vector<Vec3> waypoints_m_;                 // own mission
   std::optional<Liveness> live_;                  // from the start of the flight

@@ -2,6 +2,8 @@
 // the struct every MUSCOP agent uses and the table that binds, checks and documents it.
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -70,7 +72,10 @@ struct MuscopParams {
   double arrival_tolerance_m = 1.5;            ///< estimate this close to a waypoint = reached [m]
   TimeNs discovery_timeout_ns = 20 * kNsPerS;  ///< ground start: set up with whoever was heard
   LandAt land_at = LandAt::kNearMaster;        ///< where the slaves land
-  double landing_scale = 0.2;        ///< near master: slaves land at this fraction of their offset
+  double landing_scale = 0.2;  ///< near master: slaves land at this fraction of their offset
+  /// near master: slaves land at least this far apart [m] (landing_scale is raised to it
+  /// over the formation's spacing); -1 = auto (SafeLandingSpacingM), 0 = landing_scale alone
+  double landing_spacing_m = -1.0;
   int reconfigure_at_waypoint = -1;  ///< hand the swarm to `reconfigure_module` when waypoint
                                      ///< k+1 is released (thesis §7.1; -1 = never)
   std::string reconfigure_module = "reconfig";  ///< module that reconfigures and hands back
@@ -82,5 +87,21 @@ struct MuscopParams {
 
 /// The declaration of MuscopParams (keys, ranges, docs).
 const params::Table<MuscopParams>& MuscopTable();
+
+/// The distance between the landing points of two slaves for them not to touch: the
+/// vehicle's diameter plus 3 standard deviations of the horizontal error between two
+/// GNSS estimates (sqrt(2) x `gnss_sigma_horizontal_m`: each UAV lands on its own) [m].
+double SafeLandingSpacingM(double gnss_sigma_horizontal_m, double vehicle_diameter_m);
+
+/// SafeLandingSpacingM of a resolved scenario: engine.sensors.gnss_sigma_horizontal_m and
+/// the collision sphere of engine.vehicle.
+double SafeLandingSpacingM(const YAML::Node& scenario);
+
+/// The fraction of its offset from the master a slave lands at (land_at near_master):
+/// `params.landing_scale`, raised to landing_spacing_m / `formation_spacing_m` so that
+/// slaves land at least landing_spacing_m apart, at most 1. `formation_spacing_m` is the
+/// smallest distance between two slots (0 = unknown: 1, the formation itself).
+/// `params.landing_spacing_m` <= 0: landing_scale alone (MakeHost resolves -1 first).
+double LandingScale(const MuscopParams& params, double formation_spacing_m);
 
 }  // namespace swarmsim::muscop
