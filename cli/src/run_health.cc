@@ -39,11 +39,12 @@ std::string Counted(const ConditionSpec& c, std::int64_t n) {
 }  // namespace
 
 const EnumTable<HealthCondition>& HealthConditionNames() {
-  static const EnumTable<HealthCondition> table{{HealthCondition::kCollision, "collision"},
-                                                {HealthCondition::kCrash, "crash"},
-                                                {HealthCondition::kNearMiss, "near_miss"},
-                                                {HealthCondition::kFailed, "failed"},
-                                                {HealthCondition::kLost, "lost"}};
+  using enum HealthCondition;
+  static const EnumTable<HealthCondition> table{{kCollision, "collision"},
+                                                {kCrash, "crash"},
+                                                {kNearMiss, "near_miss"},
+                                                {kFailed, "failed"},
+                                                {kLost, "lost"}};
   return table;
 }
 
