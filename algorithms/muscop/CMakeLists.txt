@@ -10,6 +10,8 @@ swarmsim_add_module(muscop
   DESCRIPTOR_DEPS swarmsim::muscop swarmsim::terrain_following swarmsim::world
                   swarmsim::engine_section
   AGENT src/muscop_messages.cc src/muscop_agent.cc src/terrain_flight.cc src/host.cc)
+swarmsim_add_test(muscop_params_test SOURCES test/muscop_params_test.cc
+                  DEPS swarmsim::muscop_descriptor)
 swarmsim_add_test(muscop_agent_test SOURCES test/muscop_agent_test.cc
                   DEPS swarmsim::muscop_agent swarmsim::test_bed)
 # A QGC waypoint and a GeoJSON building at one latitude and longitude share their x, y.
