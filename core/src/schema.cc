@@ -22,6 +22,11 @@ std::string Child(const std::string& parent, const std::string& key) {
   return parent.empty() ? key : parent + "." + key;
 }
 
+// The key of item `i` of list `key`: "key[i]".
+std::string Item(const std::string& key, std::size_t i) {
+  return key + "[" + std::to_string(i) + "]";
+}
+
 std::string FormatNumber(double value) {
   std::ostringstream out;
   out << value;
@@ -64,12 +69,19 @@ class Checker {
     errors_.push_back(Location(where_.file, at) + ": " + key + ": " + problem);
   }
 
+  // True if `value` is a list; else reports "expected <what>, got a <shape>".
+  bool IsList(const YAML::Node& value, const std::string& key, const std::string& what) {
+    if (value.IsSequence()) return true;
+    Error(value, key, "expected " + what + ", got a " + ShapeName(value));
+    return false;
+  }
+
   YAML::Node Scalar(const Field& field, const YAML::Node& value, const std::string& key) {
     if (!value.IsScalar()) {
       Error(value, key, "expected " + KindName(field.kind) + ", got a " + ShapeName(value));
       return {};
     }
-    const std::string text = value.Scalar();
+    const std::string& text = value.Scalar();
     switch (field.kind) {
       case Kind::kBool: {
         bool b;
@@ -334,16 +346,12 @@ YAML::Node Schema::Resolve(const YAML::Node& node, const Where& where,
         break;
       }
       case Kind::kList: {
+        if (!check.IsList(value, key, "a list")) break;
         YAML::Node list(YAML::NodeType::Sequence);
-        if (!value.IsSequence()) {
-          check.Error(value, key, "expected a list, got a " + ShapeName(value));
-          break;
-        }
         for (std::size_t i = 0; i < value.size(); ++i) {
-          Where item{where.file, key + "[" + std::to_string(i) + "]"};
           std::shared_ptr<const Schema> schema =
               field.select ? field.select(value[i]) : field.element;
-          if (schema) list.push_back(schema->Resolve(value[i], item, errors));
+          if (schema) list.push_back(schema->Resolve(value[i], {where.file, Item(key, i)}, errors));
         }
         out[field.key] = list;
         break;
@@ -352,13 +360,10 @@ YAML::Node Schema::Resolve(const YAML::Node& node, const Where& where,
         out[field.key] = check.Vec3(value, key);
         break;
       case Kind::kPoints: {
+        if (!check.IsList(value, key, "a list of [x, y, z] points")) break;
         YAML::Node list(YAML::NodeType::Sequence);
-        if (!value.IsSequence()) {
-          check.Error(value, key, "expected a list of [x, y, z] points, got a " + ShapeName(value));
-          break;
-        }
         for (std::size_t i = 0; i < value.size(); ++i)
-          list.push_back(check.Vec3(value[i], key + "[" + std::to_string(i) + "]"));
+          list.push_back(check.Vec3(value[i], Item(key, i)));
         out[field.key] = list;
         break;
       }

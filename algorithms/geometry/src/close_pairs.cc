@@ -22,12 +22,53 @@ struct SegmentBox {
   int path;      // owning path index
 };
 
-void CheckArguments(std::span<const Vec3> vertices, int vertices_per_path) {
+// The number of paths of `vertices_per_path` vertices that `vertices` holds; aborts if
+// they do not form whole paths of at least 2 vertices.
+int PathCount(std::span<const Vec3> vertices, int vertices_per_path) {
   if (vertices_per_path < 2 || vertices.size() % static_cast<std::size_t>(vertices_per_path) != 0) {
     std::fprintf(stderr, "ClosePathPairs: %zu vertices do not form paths of %d vertices\n",
                  vertices.size(), vertices_per_path);
     std::abort();
   }
+  return static_cast<int>(vertices.size()) / vertices_per_path;
+}
+
+// The box of every segment of every path, path after path.
+std::vector<SegmentBox> SegmentBoxes(std::span<const Vec3> vertices, int vertices_per_path) {
+  const int v = vertices_per_path;
+  const int n = PathCount(vertices, v);
+  std::vector<SegmentBox> boxes;
+  boxes.reserve(static_cast<std::size_t>(n) * (v - 1));
+  for (int k = 0; k < n; ++k) {
+    for (int i = 0; i + 1 < v; ++i) {
+      const Vec3& a = vertices[k * v + i];
+      const Vec3& b = vertices[k * v + i + 1];
+      boxes.push_back({{std::min(a.x(), b.x()), std::min(a.y(), b.y()), std::min(a.z(), b.z())},
+                       {std::max(a.x(), b.x()), std::max(a.y(), b.y()), std::max(a.z(), b.z())},
+                       a,
+                       b,
+                       k});
+    }
+  }
+  return boxes;
+}
+
+// The sweep axis: the horizontal axis (0 or 1) with the smaller mean extent (boxes
+// inflated by the threshold) relative to the spread of the boxes.
+int SweepAxis(const std::vector<SegmentBox>& boxes, double threshold_m) {
+  double score[2];
+  for (int ax = 0; ax < 2; ++ax) {
+    double lo = std::numeric_limits<double>::infinity();
+    double hi = -lo;
+    double extent = 0.0;
+    for (const SegmentBox& bx : boxes) {
+      lo = std::min(lo, bx.lo[ax]);
+      hi = std::max(hi, bx.hi[ax]);
+      extent += bx.hi[ax] - bx.lo[ax] + threshold_m;
+    }
+    score[ax] = extent / std::max(hi - lo, 1e-9);
+  }
+  return score[1] < score[0] ? 1 : 0;
 }
 
 // Sorts by (a, b) and keeps one entry per pair with the smallest distance.
@@ -59,9 +100,8 @@ double PolylineDistance(const Vec3* p, const Vec3* q, int count) {
 
 std::vector<PathPair> ClosePathPairsNaive(std::span<const Vec3> vertices, int vertices_per_path,
                                           double threshold_m) {
-  CheckArguments(vertices, vertices_per_path);
   const int v = vertices_per_path;
-  const int n = static_cast<int>(vertices.size()) / v;
+  const int n = PathCount(vertices, v);
   std::vector<PathPair> out;
   for (int a = 0; a < n; ++a) {
     for (int b = a + 1; b < n; ++b) {
@@ -79,41 +119,9 @@ std::vector<PathPair> ClosePathPairsNaive(std::span<const Vec3> vertices, int ve
 // pairs whose boxes are ≥ threshold apart, so the result equals the naive one.
 std::vector<PathPair> ClosePathPairs(std::span<const Vec3> vertices, int vertices_per_path,
                                      double threshold_m) {
-  CheckArguments(vertices, vertices_per_path);
-  const int v = vertices_per_path;
-  const int n = static_cast<int>(vertices.size()) / v;
-  std::vector<SegmentBox> boxes;
-  boxes.reserve(static_cast<std::size_t>(n) * (v - 1));
-  for (int k = 0; k < n; ++k) {
-    for (int i = 0; i + 1 < v; ++i) {
-      const Vec3 a = vertices[k * v + i];
-      const Vec3 b = vertices[k * v + i + 1];
-      boxes.push_back({{std::min(a.x(), b.x()), std::min(a.y(), b.y()), std::min(a.z(), b.z())},
-                       {std::max(a.x(), b.x()), std::max(a.y(), b.y()), std::max(a.z(), b.z())},
-                       a,
-                       b,
-                       k});
-    }
-  }
+  const std::vector<SegmentBox> boxes = SegmentBoxes(vertices, vertices_per_path);
   if (boxes.empty()) return {};
-
-  // Sweep axis: the horizontal axis with the smaller mean extent / spread.
-  int axis = 0;
-  {
-    double score[2];
-    for (int ax = 0; ax < 2; ++ax) {
-      double lo = std::numeric_limits<double>::infinity();
-      double hi = -lo;
-      double extent = 0.0;
-      for (const SegmentBox& bx : boxes) {
-        lo = std::min(lo, bx.lo[ax]);
-        hi = std::max(hi, bx.hi[ax]);
-        extent += bx.hi[ax] - bx.lo[ax] + threshold_m;
-      }
-      score[ax] = extent / std::max(hi - lo, 1e-9);
-    }
-    axis = score[1] < score[0] ? 1 : 0;
-  }
+  const int axis = SweepAxis(boxes, threshold_m);
   const int ax1 = 1 - axis;
   std::vector<int> order(boxes.size());
   std::iota(order.begin(), order.end(), 0);

@@ -85,6 +85,7 @@ class Table {
   /// A copy has its own schema (adding to one never changes the other).
   Table(const Table& other) : schema_(std::make_shared<Schema>(*other.schema_)), ops_(other.ops_) {}
   Table& operator=(const Table& other) {
+    if (this == &other) return *this;
     schema_ = std::make_shared<Schema>(*other.schema_);
     ops_ = other.ops_;
     return *this;
@@ -93,7 +94,7 @@ class Table {
   /// A double member in [min, max].
   template <class Member = double T::*>
   Table& Number(std::string key, Member member, double min, double max, std::string doc) {
-    Field f = MakeField(key, Kind::kDouble, std::move(doc));
+    Field f = MakeField(std::move(key), Kind::kDouble, std::move(doc));
     f.min = min;
     f.max = max;
     return Add(
@@ -107,7 +108,7 @@ class Table {
   Table& Integer(std::string key, Member member, double min, double max, std::string doc) {
     using I = MemberType<Member>;
     static_assert(std::is_integral_v<I>, "Integer() needs an integer member");
-    Field f = MakeField(key, Kind::kInt, std::move(doc));
+    Field f = MakeField(std::move(key), Kind::kInt, std::move(doc));
     f.min = min;
     f.max = max;
     return Add(
@@ -120,7 +121,7 @@ class Table {
   template <class Member = bool T::*>
   Table& Flag(std::string key, Member member, std::string doc) {
     return Add(
-        MakeField(key, Kind::kBool, std::move(doc)), member,
+        MakeField(std::move(key), Kind::kBool, std::move(doc)), member,
         [](const YAML::Node& n) { return n.as<bool>(); }, [](bool v) { return YAML::Node(v); },
         [](bool) { return true; });
   }
@@ -128,28 +129,20 @@ class Table {
   /// A free-text member.
   template <class Member = std::string T::*>
   Table& Text(std::string key, Member member, std::string doc) {
-    return Add(
-        MakeField(key, Kind::kString, std::move(doc)), member,
-        [](const YAML::Node& n) { return n.as<std::string>(); },
-        [](const std::string& v) { return YAML::Node(v); },
-        [](const std::string&) { return true; });
+    return AddString(MakeField(std::move(key), Kind::kString, std::move(doc)), member);
   }
 
   /// A file path member: "" or an existing file, relative to the input's folder, bound
   /// as an absolute path.
   template <class Member = std::string T::*>
   Table& File(std::string key, Member member, std::string doc) {
-    return Add(
-        MakeField(key, Kind::kPath, std::move(doc)), member,
-        [](const YAML::Node& n) { return n.as<std::string>(); },
-        [](const std::string& v) { return YAML::Node(v); },
-        [](const std::string&) { return true; });
+    return AddString(MakeField(std::move(key), Kind::kPath, std::move(doc)), member);
   }
 
   /// An enumeration member, written by its name in `names`.
   template <class E, class Member>
   Table& Choice(std::string key, Member member, const EnumTable<E>& names, std::string doc) {
-    Field f = MakeField(key, Kind::kEnum, std::move(doc));
+    Field f = MakeField(std::move(key), Kind::kEnum, std::move(doc));
     f.choices = names.Names();
     const EnumTable<E>* table = &names;  // enum tables are static: they outlive every Table
     return Add(
@@ -161,14 +154,14 @@ class Table {
   /// A Vec3 member, written [x, y, z].
   template <class Member = Vec3 T::*>
   Table& Point(std::string key, Member member, std::string doc) {
-    return Add(MakeField(key, Kind::kVec3, std::move(doc)), member, DecodePoint, EncodePoint,
-               [](const Vec3& v) { return v.allFinite(); });
+    return Add(MakeField(std::move(key), Kind::kVec3, std::move(doc)), member, DecodePoint,
+               EncodePoint, [](const Vec3& v) { return v.allFinite(); });
   }
 
   /// A list-of-points member, written [[x, y, z], ...].
   template <class Member = std::vector<Vec3> T::*>
   Table& Points(std::string key, Member member, std::string doc) {
-    Field f = MakeField(key, Kind::kPoints, std::move(doc));
+    Field f = MakeField(std::move(key), Kind::kPoints, std::move(doc));
     return Add(
         std::move(f), member,
         [](const YAML::Node& n) {
@@ -203,7 +196,7 @@ class Table {
                 std::string doc) {
     using I = MemberType<Member>;
     static_assert(std::is_integral_v<I>, "Scaled() needs an integer member");
-    Field f = MakeField(key, Kind::kDouble, std::move(doc));
+    Field f = MakeField(std::move(key), Kind::kDouble, std::move(doc));
     f.min = min;
     f.max = max;
     const auto in_key_unit = [per_key_unit](I v) { return static_cast<double>(v) / per_key_unit; };
@@ -223,7 +216,7 @@ class Table {
   template <class Member = YAML::Node T::*>
   Table& Free(std::string key, Member member, std::string doc) {
     return Add(
-        MakeField(key, Kind::kAny, std::move(doc)), member,
+        MakeField(std::move(key), Kind::kAny, std::move(doc)), member,
         [](const YAML::Node& n) { return YAML::Clone(n); },
         [](const YAML::Node& v) {
           return v.IsDefined() && !v.IsNull() ? YAML::Clone(v) : YAML::Node(YAML::NodeType::Map);
@@ -395,6 +388,16 @@ class Table {
              out[key] = encode(access(const_cast<T&>(value)));
            }});
     return *this;
+  }
+
+  // A std::string member (free text or a path: the field's kind says which), bound as
+  // it is written.
+  template <class Member>
+  Table& AddString(Field field, Member member) {
+    return Add(
+        std::move(field), member, [](const YAML::Node& n) { return n.as<std::string>(); },
+        [](const std::string& v) { return YAML::Node(v); },
+        [](const std::string&) { return true; });
   }
 
   std::shared_ptr<Schema> schema_;
