@@ -36,6 +36,7 @@ namespace formation = swarmsim::formation;
 namespace takeoff = swarmsim::takeoff;
 using formation::Shape;
 using swarmsim::Vec3;
+using takeoff::Detector;
 
 constexpr Shape kShapes[] = {Shape::kCircle, Shape::kLinear, Shape::kMatrix};
 
@@ -60,7 +61,7 @@ double Time(F&& f) {
   return (t - t0) / runs;
 }
 
-std::vector<int> Sizes(int argc, char** argv, std::vector<int> fallback) {
+std::vector<int> Sizes(int argc, char** argv, const std::vector<int>& fallback) {
   std::vector<int> out;
   for (int i = 2; i < argc; ++i) out.push_back(std::atoi(argv[i]));
   return out.empty() ? fallback : out;
@@ -174,60 +175,72 @@ void Irregular() {
   }
 }
 
+// The thesis's rule and cost for `p`: neither the conservative bound nor the box prefilter.
+takeoff::DetectorParams ThesisRule(takeoff::DetectorParams p) {
+  p.conservative = false;
+  p.box_prefilter = false;
+  return p;
+}
+
+// Calls f(shape, seed, paths, exact) for the KMA paths of the §5.2 setup of 200 UAVs, every
+// shape and seed 1..seeds, with their exact (ED-CST) conflicts.
+template <typename F>
+void ForThesisPaths(int seeds, F&& f) {
+  for (Shape shape : kShapes) {
+    for (int seed = 1; seed <= seeds; ++seed) {
+      const auto paths = KmaPaths(Thesis(shape, 200, seed));
+      f(shape, seed, paths, takeoff::DetectConflicts(paths, {}));
+    }
+  }
+}
+
+// The conflicts a detector found and its CPU time.
+struct Detection {
+  std::vector<takeoff::UavPair> pairs;
+  double ms = 0.0;  // as Time()
+};
+
+// DetectConflicts(paths, params), timed.
+Detection Detect(const std::vector<takeoff::FlightPath>& paths,
+                 const takeoff::DetectorParams& params) {
+  Detection d;
+  d.ms = Time([&] { d.pairs = takeoff::DetectConflicts(paths, params); });
+  return d;
+}
+
 // Figs. 5.8, 5.9: CSTH (thesis rule and cost) against the granularity, 200 UAVs.
 void Granularity(int seeds) {
   std::printf(
       "formation,seed,granularity_m,exact_conflicts,csth_ms,csth_missed,"
       "conservative_ms,conservative_missed,conservative_extra\n");
-  for (Shape shape : kShapes) {
-    for (int seed = 1; seed <= seeds; ++seed) {
-      const auto paths = KmaPaths(Thesis(shape, 200, seed));
-      const auto exact = takeoff::DetectConflicts(paths, {});
-      for (int g = 1; g <= 10; ++g) {
-        std::vector<takeoff::UavPair> lit, con;
-        const double tl = Time([&] {
-          lit = takeoff::DetectConflicts(paths, {.detector = takeoff::Detector::kCsth,
-                                                 .granularity_m = double(g),
-                                                 .conservative = false,
-                                                 .box_prefilter = false});
-        });
-        const double tc = Time([&] {
-          con = takeoff::DetectConflicts(
-              paths, {.detector = takeoff::Detector::kCsth, .granularity_m = double(g)});
-        });
-        std::printf("%s,%d,%d,%zu,%.3f,%d,%.3f,%d,%zu\n", Name(shape), seed, g, exact.size(), tl,
-                    Missed(exact, lit), tc, Missed(exact, con),
-                    con.size() - (exact.size() - Missed(exact, con)));
-        std::fflush(stdout);
-      }
+  ForThesisPaths(seeds, [](Shape shape, int seed, const auto& paths, const auto& exact) {
+    for (int g = 1; g <= 10; ++g) {
+      const takeoff::DetectorParams csth{.detector = Detector::kCsth, .granularity_m = double(g)};
+      const Detection lit = Detect(paths, ThesisRule(csth));
+      const Detection con = Detect(paths, csth);
+      const int con_missed = Missed(exact, con.pairs);
+      std::printf("%s,%d,%d,%zu,%.3f,%d,%.3f,%d,%zu\n", Name(shape), seed, g, exact.size(), lit.ms,
+                  Missed(exact, lit.pairs), con.ms, con_missed,
+                  con.pairs.size() - (exact.size() - con_missed));
+      std::fflush(stdout);
     }
-  }
+  });
 }
 
 // Fig. 5.10: CSTH+RSR (thesis rule and cost, G = 2 m) against the search range.
 void Range(int seeds) {
   std::printf(
       "formation,seed,search_range_m,exact_conflicts,rsr_ms,rsr_missed,conservative_missed\n");
-  for (Shape shape : kShapes) {
-    for (int seed = 1; seed <= seeds; ++seed) {
-      const auto paths = KmaPaths(Thesis(shape, 200, seed));
-      const auto exact = takeoff::DetectConflicts(paths, {});
-      for (int r = 0; r <= 10; ++r) {
-        std::vector<takeoff::UavPair> lit, con;
-        const double tl = Time([&] {
-          lit = takeoff::DetectConflicts(paths, {.detector = takeoff::Detector::kCsthRsr,
-                                                 .search_range_m = double(r),
-                                                 .conservative = false,
-                                                 .box_prefilter = false});
-        });
-        con = takeoff::DetectConflicts(
-            paths, {.detector = takeoff::Detector::kCsthRsr, .search_range_m = double(r)});
-        std::printf("%s,%d,%d,%zu,%.3f,%d,%d\n", Name(shape), seed, r, exact.size(), tl,
-                    Missed(exact, lit), Missed(exact, con));
-        std::fflush(stdout);
-      }
+  ForThesisPaths(seeds, [](Shape shape, int seed, const auto& paths, const auto& exact) {
+    for (int r = 0; r <= 10; ++r) {
+      const takeoff::DetectorParams rsr{.detector = Detector::kCsthRsr,
+                                        .search_range_m = double(r)};
+      const Detection lit = Detect(paths, ThesisRule(rsr));
+      std::printf("%s,%d,%d,%zu,%.3f,%d,%d\n", Name(shape), seed, r, exact.size(), lit.ms,
+                  Missed(exact, lit.pairs), Missed(exact, takeoff::DetectConflicts(paths, rsr)));
+      std::fflush(stdout);
     }
-  }
+  });
 }
 
 // Figs. 5.11–5.16: the CSTH variants (thesis rule and cost, G = 2 m, range 8 m)
@@ -237,21 +250,16 @@ void Variants(const std::vector<int>& sizes) {
   for (Shape shape : kShapes) {
     for (int n : sizes) {
       const auto paths = KmaPaths(Thesis(shape, n, 1));
-      std::vector<takeoff::UavPair> exact;
-      const double te = Time([&] { exact = takeoff::DetectConflicts(paths, {}); });
-      for (takeoff::Detector d : {takeoff::Detector::kCsth, takeoff::Detector::kCsthRsr,
-                                  takeoff::Detector::kCsthDtd, takeoff::Detector::kCsthRsrDtd}) {
-        std::vector<takeoff::UavPair> found;
-        const double t = Time([&] {
-          found = takeoff::DetectConflicts(
-              paths, {.detector = d, .conservative = false, .box_prefilter = false});
-        });
+      const Detection exact = Detect(paths, {});
+      for (Detector d :
+           {Detector::kCsth, Detector::kCsthRsr, Detector::kCsthDtd, Detector::kCsthRsrDtd}) {
+        const Detection found = Detect(paths, ThesisRule({.detector = d}));
         std::printf("%s,%d,%s,%.3f,%zu,%d\n", Name(shape), n,
-                    takeoff::DetectorNames().Name(d).c_str(), t, found.size(),
-                    Missed(exact, found));
+                    takeoff::DetectorNames().Name(d).c_str(), found.ms, found.pairs.size(),
+                    Missed(exact.pairs, found.pairs));
         std::fflush(stdout);
       }
-      std::printf("%s,%d,ed_cst,%.3f,%zu,0\n", Name(shape), n, te, exact.size());
+      std::printf("%s,%d,ed_cst,%.3f,%zu,0\n", Name(shape), n, exact.ms, exact.pairs.size());
       std::fflush(stdout);
     }
   }

@@ -54,49 +54,59 @@ Instance Make(Shape shape, int n, std::uint64_t seed) {
   return inst;
 }
 
-// Best of `repeats` wall times of f(), ms.
+// What a timed call returned, and how long it took.
+template <typename T>
+struct Timed {
+  T value;    // the result of the last call
+  double ms;  // best wall time of the calls [ms]
+};
+
+// f() called `repeats` times: its result and the best wall time.
 template <typename F>
-double Time(int repeats, F&& f) {
-  double best = 1e300;
+auto Time(int repeats, F&& f) {
+  Timed<decltype(f())> out{{}, 1e300};
   for (int r = 0; r < repeats; ++r) {
     const auto t0 = Clock::now();
-    f();
-    best = std::min(best, Ms(t0, Clock::now()));
+    out.value = f();
+    out.ms = std::min(out.ms, Ms(t0, Clock::now()));
   }
-  return best;
+  return out;
 }
 
-std::vector<int> Sizes(int argc, char** argv, std::vector<int> fallback) {
+std::vector<int> Sizes(int argc, char** argv, const std::vector<int>& fallback) {
   std::vector<int> out;
   for (int i = 2; i < argc; ++i) out.push_back(std::atoi(argv[i]));
   return out.empty() ? fallback : out;
+}
+
+// Calls f(shape, n, instance) for the instance (seed 1) of every benchmarked shape and size.
+template <typename F>
+void ForInstances(const std::vector<int>& sizes, F&& f) {
+  for (Shape shape : {Shape::kMatrix, Shape::kCircle, Shape::kLinear}) {
+    for (int n : sizes) f(shape, n, Make(shape, n, 1));
+  }
 }
 
 void EdCst(const std::vector<int>& sizes) {
   std::printf(
       "| formation | n | path pairs | conflicts | ED-CST swept [ms] | ED-CST all pairs [ms] "
       "| same pairs |\n|---|---|---|---|---|---|---|\n");
-  for (Shape shape : {Shape::kMatrix, Shape::kCircle, Shape::kLinear}) {
-    for (int n : sizes) {
-      const Instance inst = Make(shape, n, 1);
-      std::vector<swarmsim::Vec3> v;
-      for (const auto& p : inst.paths) v.insert(v.end(), p.vertex.begin(), p.vertex.end());
-      std::vector<swarmsim::geometry::PathPair> swept, naive;
-      const double t_swept =
-          Time(5, [&] { swept = swarmsim::geometry::ClosePathPairs(v, 4, 8.0); });
-      const double t_naive = Time(
-          n > 2000 ? 1 : 3, [&] { naive = swarmsim::geometry::ClosePathPairsNaive(v, 4, 8.0); });
-      bool same = swept.size() == naive.size();
-      for (std::size_t i = 0; same && i < swept.size(); ++i) {
-        same = swept[i].a == naive[i].a && swept[i].b == naive[i].b;
-      }
-      std::printf("| %s | %d | %lld | %zu | %.2f | %.1f | %s |\n",
-                  swarmsim::formation::ShapeNames().Name(shape).c_str(), n,
-                  static_cast<long long>(n) * (n - 1) / 2, swept.size(), t_swept, t_naive,
-                  same ? "yes" : "NO");
-      std::fflush(stdout);
+  ForInstances(sizes, [](Shape shape, int n, const Instance& inst) {
+    std::vector<swarmsim::Vec3> v;
+    for (const auto& p : inst.paths) v.insert(v.end(), p.vertex.begin(), p.vertex.end());
+    const auto swept = Time(5, [&] { return swarmsim::geometry::ClosePathPairs(v, 4, 8.0); });
+    const auto naive =
+        Time(n > 2000 ? 1 : 3, [&] { return swarmsim::geometry::ClosePathPairsNaive(v, 4, 8.0); });
+    bool same = swept.value.size() == naive.value.size();
+    for (std::size_t i = 0; same && i < swept.value.size(); ++i) {
+      same = swept.value[i].a == naive.value[i].a && swept.value[i].b == naive.value[i].b;
     }
-  }
+    std::printf("| %s | %d | %lld | %zu | %.2f | %.1f | %s |\n",
+                swarmsim::formation::ShapeNames().Name(shape).c_str(), n,
+                static_cast<long long>(n) * (n - 1) / 2, swept.value.size(), swept.ms, naive.ms,
+                same ? "yes" : "NO");
+    std::fflush(stdout);
+  });
 }
 
 void Csth(const std::vector<int>& sizes) {
@@ -105,54 +115,46 @@ void Csth(const std::vector<int>& sizes) {
       "| formation | n | detector | thesis rule, no prefilter [ms] | missed | "
       "conservative + prefilter [ms] | missed | pairs found |\n"
       "|---|---|---|---|---|---|---|---|\n");
-  for (Shape shape : {Shape::kMatrix, Shape::kCircle, Shape::kLinear}) {
-    for (int n : sizes) {
-      const Instance inst = Make(shape, n, 1);
-      std::vector<takeoff::UavPair> exact;
-      const double t_ed = Time(3, [&] { exact = takeoff::DetectConflicts(inst.paths, {}); });
-      const auto missed = [&](const std::vector<takeoff::UavPair>& found) {
-        int m = 0;
-        for (const auto& p : exact) m += std::find(found.begin(), found.end(), p) == found.end();
-        return m;
-      };
-      for (Detector d :
-           {Detector::kCsth, Detector::kCsthRsr, Detector::kCsthDtd, Detector::kCsthRsrDtd}) {
-        takeoff::DetectorParams literal{
-            .detector = d, .conservative = false, .box_prefilter = false};
-        takeoff::DetectorParams fast{.detector = d};
-        std::vector<takeoff::UavPair> a, b;
-        const double ta = Time(1, [&] { a = takeoff::DetectConflicts(inst.paths, literal); });
-        const double tb = Time(3, [&] { b = takeoff::DetectConflicts(inst.paths, fast); });
-        std::printf("| %s | %d | %s | %.1f | %d | %.2f | %d | %zu |\n",
-                    swarmsim::formation::ShapeNames().Name(shape).c_str(), n,
-                    takeoff::DetectorNames().Name(d).c_str(), ta, missed(a), tb, missed(b),
-                    b.size());
-        std::fflush(stdout);
-      }
-      std::printf("| %s | %d | ed_cst | | | %.2f | 0 | %zu |\n",
-                  swarmsim::formation::ShapeNames().Name(shape).c_str(), n, t_ed, exact.size());
+  ForInstances(sizes, [](Shape shape, int n, const Instance& inst) {
+    const auto exact = Time(3, [&] { return takeoff::DetectConflicts(inst.paths, {}); });
+    const auto missed = [&](const std::vector<takeoff::UavPair>& found) {
+      int m = 0;
+      for (const auto& p : exact.value)
+        m += std::find(found.begin(), found.end(), p) == found.end();
+      return m;
+    };
+    for (Detector d :
+         {Detector::kCsth, Detector::kCsthRsr, Detector::kCsthDtd, Detector::kCsthRsrDtd}) {
+      const takeoff::DetectorParams literal{
+          .detector = d, .conservative = false, .box_prefilter = false};
+      const takeoff::DetectorParams fast{.detector = d};
+      const auto a = Time(1, [&] { return takeoff::DetectConflicts(inst.paths, literal); });
+      const auto b = Time(3, [&] { return takeoff::DetectConflicts(inst.paths, fast); });
+      std::printf("| %s | %d | %s | %.1f | %d | %.2f | %d | %zu |\n",
+                  swarmsim::formation::ShapeNames().Name(shape).c_str(), n,
+                  takeoff::DetectorNames().Name(d).c_str(), a.ms, missed(a.value), b.ms,
+                  missed(b.value), b.value.size());
+      std::fflush(stdout);
     }
-  }
+    std::printf("| %s | %d | ed_cst | | | %.2f | 0 | %zu |\n",
+                swarmsim::formation::ShapeNames().Name(shape).c_str(), n, exact.ms,
+                exact.value.size());
+  });
 }
 
 void Batches(const std::vector<int>& sizes) {
   std::printf(
       "| formation | n | assignment (KMA) [ms] | ED-CST [ms] | conflicts | recursive batches "
       "| DSatur batches | batching both [ms] |\n|---|---|---|---|---|---|---|---|\n");
-  for (Shape shape : {Shape::kMatrix, Shape::kCircle, Shape::kLinear}) {
-    for (int n : sizes) {
-      const Instance inst = Make(shape, n, 1);
-      std::vector<takeoff::UavPair> c;
-      const double t_ed = Time(3, [&] { c = takeoff::DetectConflicts(inst.paths, {}); });
-      takeoff::Batching b;
-      const double t_b =
-          Time(3, [&] { b = takeoff::MakeBatches(n, c, takeoff::BatchMethod::kBest); });
-      std::printf("| %s | %d | %.1f | %.2f | %zu | %d | %d | %.2f |\n",
-                  swarmsim::formation::ShapeNames().Name(shape).c_str(), n, inst.assign_ms, t_ed,
-                  c.size(), b.recursive_batches, b.dsatur_batches, t_b);
-      std::fflush(stdout);
-    }
-  }
+  ForInstances(sizes, [](Shape shape, int n, const Instance& inst) {
+    const auto c = Time(3, [&] { return takeoff::DetectConflicts(inst.paths, {}); });
+    const auto b =
+        Time(3, [&] { return takeoff::MakeBatches(n, c.value, takeoff::BatchMethod::kBest); });
+    std::printf("| %s | %d | %.1f | %.2f | %zu | %d | %d | %.2f |\n",
+                swarmsim::formation::ShapeNames().Name(shape).c_str(), n, inst.assign_ms, c.ms,
+                c.value.size(), b.value.recursive_batches, b.value.dsatur_batches, b.ms);
+    std::fflush(stdout);
+  });
 }
 
 }  // namespace
