@@ -22,6 +22,12 @@ from figures import finish  # noqa: E402
 NONE = 65  # "no number of sectors up to 64 separates the UAVs", drawn above the axis limit
 
 
+def read_if_present(csv: Path, name: str) -> pd.DataFrame | None:
+    """csv/name as a table, or None if reconfig_cosim.py has not written it."""
+    path = csv / name
+    return pd.read_csv(path) if path.exists() else None
+
+
 def table7_1(csv: Path) -> None:
     df = pd.read_csv(csv / "reconfig_table7_1.csv")
     print("\nTable 7.1 (ideal motion): mean [min, max] potential collisions, Move_XY minimum distance [m]")
@@ -56,10 +62,9 @@ def fig7_4(csv: Path, out: Path) -> None:
 
 
 def fig7_5(csv: Path, out: Path) -> None:
-    path = csv / "reconfig_cosim_transitions.csv"
-    if not path.exists():
+    df = read_if_present(csv, "reconfig_cosim_transitions.csv")
+    if df is None:
         return
-    df = pd.read_csv(path)
     labels = [f"{a}→{b} ({s})" for a, b, s in zip(df["from"], df["to"], df.sectors)]
     fig, ax = plt.subplots(figsize=(9, 5))
     ax.bar(labels, df.move_z_s + df.move_z_initial_s, label="vertical (states 1 + 3)")
@@ -70,10 +75,9 @@ def fig7_5(csv: Path, out: Path) -> None:
 
 
 def fig7_6(csv: Path, out: Path) -> None:
-    path = csv / "reconfig_overhead.csv"
-    if not path.exists():
+    df = read_if_present(csv, "reconfig_overhead.csv")
+    if df is None:
         return
-    df = pd.read_csv(path)
     estimate = 2 * df.sectors * 5.0 / 2.0  # two ways, D = sectors x 5 m at 2 m/s (eq. 7.2 without eps)
     real = df.move_z_s + df.move_z_initial_s
     eps = (real - estimate).mean() / 2
@@ -85,10 +89,9 @@ def fig7_6(csv: Path, out: Path) -> None:
 
 
 def table7_2(csv: Path) -> None:
-    path = csv / "reconfig_table7_2.csv"
-    if not path.exists():
+    df = read_if_present(csv, "reconfig_table7_2.csv")
+    if df is None:
         return
-    df = pd.read_csv(path)
     print("\nTable 7.2 (co-simulation): time per state [s], pairs < 5 m, crashes")
     print(df.to_string(index=False))
 

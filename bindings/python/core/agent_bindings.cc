@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "bind_helpers.h"
 #include "bindings.h"
 #include "python_calls.h"
 #include "swarmsim/agent/agent_host.h"
@@ -127,12 +128,10 @@ void BindInputs(py::module_& m) {
                        "window (estimates only, never ground truth).")
       .def_readonly("id", &OwnState::id, "UAV id")
       .def_readonly("t_ns", &OwnState::t_ns, "time of this estimate [ns]; -1 = none yet")
-      .def_property_readonly(
-          "position_m", [](const OwnState& s) { return Tuple(s.position_m); },
-          "GNSS position estimate, ENU [m] (x, y, z)")
-      .def_property_readonly(
-          "velocity_mps", [](const OwnState& s) { return Tuple(s.velocity_mps); },
-          "velocity estimate, ENU [m/s]")
+      .def_property_readonly("position_m", MemberAs(&OwnState::position_m, Tuple),
+                             "GNSS position estimate, ENU [m] (x, y, z)")
+      .def_property_readonly("velocity_mps", MemberAs(&OwnState::velocity_mps, Tuple),
+                             "velocity estimate, ENU [m/s]")
       .def_property_readonly(
           "attitude_wxyz",
           [](const OwnState& s) {
@@ -154,20 +153,17 @@ void BindInputs(py::module_& m) {
   py::class_<agent::BusCommand>(m, "BusCommand", "A bus command to the agent's module.")
       .def_readonly("t_ns", &agent::BusCommand::t_ns, "when it was sent [ns]")
       .def_readonly("command", &agent::BusCommand::command, "what to do")
-      .def_property_readonly(
-          "params", [](const agent::BusCommand& c) { return FromJson(c.params); },
-          "its parameters (dict)");
+      .def_property_readonly("params", MemberAs(&agent::BusCommand::params, FromJson),
+                             "its parameters (dict)");
 
   py::class_<agent::HandOver>(m, "HandOver", "The agent's UAV handed to this module.")
       .def_readonly("to_module", &agent::HandOver::to_module, "module that commands it now")
-      .def_property_readonly(
-          "slot_m", [](const agent::HandOver& h) { return Tuple(h.slot_m); },
-          "formation slot, offset from the formation centre, ENU [m]")
+      .def_property_readonly("slot_m", MemberAs(&agent::HandOver::slot_m, Tuple),
+                             "formation slot, offset from the formation centre, ENU [m]")
       .def_readonly("master_candidates", &agent::HandOver::master_candidates,
                     "UAV ids by distance to the formation centre")
-      .def_property_readonly(
-          "detail", [](const agent::HandOver& h) { return FromJson(h.detail); },
-          "phase-specific data (dict)");
+      .def_property_readonly("detail", MemberAs(&agent::HandOver::detail, FromJson),
+                             "phase-specific data (dict)");
 
   py::class_<TickCopy>(m, "Tick", "The window an agent advances through, and its inputs.")
       .def_readonly("t_begin_ns", &TickCopy::t_begin_ns, "window start [ns]")

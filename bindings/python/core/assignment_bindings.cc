@@ -5,6 +5,7 @@
 #include <string>
 
 #include "arrays.h"
+#include "bind_helpers.h"
 #include "bindings.h"
 #include "swarmsim/assignment/assignment.h"
 #include "swarmsim/assignment/lap.h"
@@ -35,7 +36,7 @@ void RequireSameCount(const std::vector<Vec3>& ground, const std::vector<Vec3>& 
 }  // namespace
 
 void BindAssignment(py::module_& m) {
-  m.attr("METHODS") = py::tuple(py::cast(assignment::MethodNames().Names()));
+  m.attr("METHODS") = NamesOf(assignment::MethodNames());
   m.attr("BRUTE_FORCE_MAX_UAVS") = assignment::kBruteForceMaxUavs;
 
   py::class_<assignment::AssignmentReport>(m, "Report",

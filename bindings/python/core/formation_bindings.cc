@@ -4,6 +4,7 @@
 #include <string>
 
 #include "arrays.h"
+#include "bind_helpers.h"
 #include "bindings.h"
 #include "swarmsim/formation/formation.h"
 #include "swarmsim/formation/ground_layout.h"
@@ -13,7 +14,7 @@ namespace swarmsim::python {
 using namespace pybind11::literals;
 
 void BindFormation(py::module_& m) {
-  m.attr("SHAPES") = py::tuple(py::cast(formation::ShapeNames().Names()));
+  m.attr("SHAPES") = NamesOf(formation::ShapeNames());
 
   m.def(
       "make_formation",

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "arrays.h"
+#include "bind_helpers.h"
 #include "bindings.h"
 #include "swarmsim/netsim/config.h"
 #include "swarmsim/netsim/error_model.h"
@@ -21,6 +22,7 @@ namespace {
 
 using netsim::PhyStandard;
 
+// The standard named by the Python argument `standard`.
 PhyStandard ParseStandard(const std::string& name) {
   return netsim::PhyStandardNames().Parse(name, "standard");
 }
@@ -117,7 +119,7 @@ void Validate(const netsim::PropagationParams& p) {
 }  // namespace
 
 void BindNetsim(py::module_& m) {
-  m.attr("STANDARDS") = py::tuple(py::cast(netsim::PhyStandardNames().Names()));
+  m.attr("STANDARDS") = NamesOf(netsim::PhyStandardNames());
 
   m.def(
       "timing",
@@ -242,9 +244,7 @@ void BindNetsim(py::module_& m) {
            "Defaults of netsim (log-distance, n = 3, L0 = 46.6777 dB at 1 m), changed by keyword.")
       .def_property(
           "model",
-          [](const netsim::PropagationParams& p) {
-            return netsim::PathLossModelNames().Name(p.model);
-          },
+          MemberAs(&netsim::PropagationParams::model, NameIn(netsim::PathLossModelNames())),
           [](netsim::PropagationParams& p, const std::string& name) {
             p.model = netsim::PathLossModelNames().Parse(name, "radio.propagation.model");
           },

@@ -64,6 +64,12 @@ class HeldModel : public cosim::Model {
   cosim::Model* native_ = nullptr;  // model_ as a C++ model, if it is one (owned by model_)
 };
 
+// A getter of ParticipantContext: field `member` of its participant options.
+template <class M>
+auto OptionsField(M cosim::ParticipantOptions::*member) {
+  return [member](const cosim::ParticipantContext& c) { return c.options.*member; };
+}
+
 }  // namespace
 
 void BindCosim(py::module_& m) {
@@ -77,7 +83,8 @@ void BindCosim(py::module_& m) {
   }
   m.attr("DATA_CHANNELS") = channels;
 
-  py::class_<cosim::Model>(m, "Model", "A participant's model implemented in C++ (AgentHost).");
+  const py::class_<cosim::Model> model_class(
+      m, "Model", "A participant's model implemented in C++ (AgentHost).");
 
   py::class_<cosim::Window>(m, "Window", "The window a step covers.")
       .def(py::init(
@@ -144,15 +151,12 @@ void BindCosim(py::module_& m) {
 
   py::class_<cosim::ParticipantContext>(
       m, "ParticipantContext", "What a participant program knows when it builds its model.")
-      .def_property_readonly(
-          "name", [](const cosim::ParticipantContext& c) { return c.options.name; },
-          "participant name (the command owner)")
-      .def_property_readonly(
-          "id", [](const cosim::ParticipantContext& c) { return c.options.id; },
-          "participant id (>= 1)")
-      .def_property_readonly(
-          "run_id", [](const cosim::ParticipantContext& c) { return c.options.run_id; },
-          "run id of the bus")
+      .def_property_readonly("name", OptionsField(&cosim::ParticipantOptions::name),
+                             "participant name (the command owner)")
+      .def_property_readonly("id", OptionsField(&cosim::ParticipantOptions::id),
+                             "participant id (>= 1)")
+      .def_property_readonly("run_id", OptionsField(&cosim::ParticipantOptions::run_id),
+                             "run id of the bus")
       .def_property_readonly(
           "scenario_path", [](const cosim::ParticipantContext& c) { return c.scenario.path; },
           "the resolved scenario file (scenario.resolved.yaml)")
@@ -167,6 +171,7 @@ void BindCosim(py::module_& m) {
         std::vector<std::string> argv_text{program};
         argv_text.insert(argv_text.end(), args.begin(), args.end());
         std::vector<char*> argv;
+        argv.reserve(argv_text.size() + 1);
         for (std::string& a : argv_text) argv.push_back(a.data());
         argv.push_back(nullptr);
         py::gil_scoped_release release;

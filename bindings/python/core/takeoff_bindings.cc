@@ -6,6 +6,7 @@
 #include <string>
 
 #include "arrays.h"
+#include "bind_helpers.h"
 #include "bindings.h"
 #include "swarmsim/takeoff/batches.h"
 #include "swarmsim/takeoff/conflicts.h"
@@ -114,9 +115,9 @@ std::string ReleaseName(takeoff::Release release) {
 }  // namespace
 
 void BindTakeoff(py::module_& m) {
-  m.attr("DETECTORS") = py::tuple(py::cast(takeoff::DetectorNames().Names()));
-  m.attr("BATCH_METHODS") = py::tuple(py::cast(takeoff::BatchMethodNames().Names()));
-  m.attr("PROCEDURES") = py::tuple(py::cast(takeoff::ProcedureNames().Names()));
+  m.attr("DETECTORS") = NamesOf(takeoff::DetectorNames());
+  m.attr("BATCH_METHODS") = NamesOf(takeoff::BatchMethodNames());
+  m.attr("PROCEDURES") = NamesOf(takeoff::ProcedureNames());
 
   m.def(
       "make_flight_paths",
@@ -168,8 +169,7 @@ void BindTakeoff(py::module_& m) {
       .def_readonly("batches", &takeoff::Batching::batches,
                     "Lists of UAV ids, in take-off order, ascending in each.")
       .def_property_readonly(
-          "used",
-          [](const takeoff::Batching& b) { return takeoff::BatchMethodNames().Name(b.used); },
+          "used", MemberAs(&takeoff::Batching::used, NameIn(takeoff::BatchMethodNames())),
           "Method whose batches these are: 'recursive' or 'dsatur'.")
       .def_readonly("recursive_batches", &takeoff::Batching::recursive_batches,
                     "Batches recursive grouping needed (−1: not run).")
@@ -208,19 +208,16 @@ void BindTakeoff(py::module_& m) {
   py::class_<takeoff::TakeoffPlan>(m, "Plan", "The take-off plan the agents execute.")
       .def_property_readonly(
           "procedure",
-          [](const takeoff::TakeoffPlan& p) { return takeoff::ProcedureNames().Name(p.procedure); },
+          MemberAs(&takeoff::TakeoffPlan::procedure, NameIn(takeoff::ProcedureNames())),
           "Procedure planned, one of PROCEDURES.")
-      .def_property_readonly(
-          "release", [](const takeoff::TakeoffPlan& p) { return ReleaseName(p.release); },
-          "When step k+1 may start: 'previous_arrived' or 'previous_at_sa1'.")
+      .def_property_readonly("release", MemberAs(&takeoff::TakeoffPlan::release, ReleaseName),
+                             "When step k+1 may start: 'previous_arrived' or 'previous_at_sa1'.")
       .def_readonly("steps", &takeoff::TakeoffPlan::steps,
                     "Lists of UAVs that start together, in order; each UAV once.")
-      .def_property_readonly(
-          "paths", [](const takeoff::TakeoffPlan& p) { return FromPaths(p.paths); },
-          "(n, 4, 3) paths, row = UAV [m].")
-      .def_property_readonly(
-          "conflicts", [](const takeoff::TakeoffPlan& p) { return FromPairs(p.conflicts); },
-          "(k, 2) conflicting pairs (semi-simultaneous; else empty).")
+      .def_property_readonly("paths", MemberAs(&takeoff::TakeoffPlan::paths, FromPaths),
+                             "(n, 4, 3) paths, row = UAV [m].")
+      .def_property_readonly("conflicts", MemberAs(&takeoff::TakeoffPlan::conflicts, FromPairs),
+                             "(k, 2) conflicting pairs (semi-simultaneous; else empty).")
       .def_readonly("batching", &takeoff::TakeoffPlan::batching,
                     "Grouping details (semi-simultaneous).");
 

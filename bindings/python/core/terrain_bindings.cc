@@ -6,6 +6,7 @@
 #include <string>
 
 #include "arrays.h"
+#include "bind_helpers.h"
 #include "bindings.h"
 #include "swarmsim/world/dem.h"
 #include "swarmsim/world/synthetic_dem.h"
@@ -68,6 +69,14 @@ py::object MapXy(const py::handle& x_m, const py::handle& y_m, F f) {
   return out;
 }
 
+// A Dem method of (x_m, y_m): f(grid, x, y) over the broadcast arrays, as MapXy<T>.
+template <typename T>
+auto OverXy(T (*f)(const DemGrid&, double, double)) {
+  return [f](const DemGrid& g, const py::object& x_m, const py::object& y_m) {
+    return MapXy<T>(x_m, y_m, [&](double x, double y) { return f(g, x, y); });
+  };
+}
+
 }  // namespace
 
 void BindTerrain(py::module_& m) {
@@ -104,23 +113,11 @@ void BindTerrain(py::module_& m) {
           },
           "(nrows, ncols) float64 copy of the heights [m], row 0 the northernmost.")
       .def_property_readonly("min_height_m", &world::MinHeightM, "Lowest sample [m].")
-      .def(
-          "height_at",
-          [](const DemGrid& g, const py::object& x_m, const py::object& y_m) {
-            return MapXy<double>(x_m, y_m,
-                                 [&g](double x, double y) { return world::HeightAt(g, x, y); });
-          },
-          "x_m"_a, "y_m"_a,
-          "Ground height [m] at (x_m, y_m) [m], numbers or arrays (broadcast): bilinear between "
-          "the four surrounding samples; outside the grid the lowest sample (as the engine).")
-      .def(
-          "contains",
-          [](const DemGrid& g, const py::object& x_m, const py::object& y_m) {
-            return MapXy<bool>(x_m, y_m,
-                               [&g](double x, double y) { return world::Contains(g, x, y); });
-          },
-          "x_m"_a, "y_m"_a,
-          "True where (x_m, y_m) [m] lies on the sampled extent (edges included).")
+      .def("height_at", OverXy<double>(world::HeightAt), "x_m"_a, "y_m"_a,
+           "Ground height [m] at (x_m, y_m) [m], numbers or arrays (broadcast): bilinear between "
+           "the four surrounding samples; outside the grid the lowest sample (as the engine).")
+      .def("contains", OverXy<bool>(world::Contains), "x_m"_a, "y_m"_a,
+           "True where (x_m, y_m) [m] lies on the sampled extent (edges included).")
       .def("__repr__", [](const DemGrid& g) {
         return "Dem(nrows=" + std::to_string(g.nrows) + ", ncols=" + std::to_string(g.ncols) +
                ", xll_m=" + std::string(py::repr(py::float_(g.xll_m))) +
@@ -128,7 +125,7 @@ void BindTerrain(py::module_& m) {
                ", cell_size_m=" + std::string(py::repr(py::float_(g.cell_size_m))) + ")";
       });
 
-  m.attr("SYNTHETIC_TERRAINS") = py::make_tuple("rural-hills", "mountain");
+  m.attr("SYNTHETIC_TERRAINS") = NamesOf(world::SyntheticTerrainNames());
 
   m.def(
       "synthetic_dem",

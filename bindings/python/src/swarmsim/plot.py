@@ -53,6 +53,15 @@ def _title(r: Result, what: str) -> str:
         return what
 
 
+def _finish(fig, ax, r: Result, what: str, path: PathLike, **labels) -> Path:
+    """The end of every plot of run `r`: `labels` on `ax` (as Axes.set: xlabel, ylabel, ...),
+    a light grid, the title `what` (with the run's name and seed), and `fig` saved to `path`."""
+    ax.set(**labels)
+    ax.grid(alpha=0.3)
+    ax.set_title(_title(r, what), fontsize=9)
+    return save_figure(fig, path)
+
+
 def trajectories_xy(run, path: PathLike) -> Path:
     """Top-down view of every UAV's true track (x east, y north)."""
     r = _result(run)
@@ -62,28 +71,19 @@ def trajectories_xy(run, path: PathLike) -> Path:
         line, = ax.plot(g["x_m"], g["y_m"], lw=1, label=f"UAV {uav}")
         ax.plot(g["x_m"].iloc[0], g["y_m"].iloc[0], "o", color=line.get_color(), ms=4)
         ax.plot(g["x_m"].iloc[-1], g["y_m"].iloc[-1], "x", color=line.get_color(), ms=5)
-    ax.set_xlabel("x east [m]")
-    ax.set_ylabel("y north [m]")
     ax.set_aspect("equal", adjustable="datalim")
-    ax.grid(alpha=0.3)
     if tr["uav"].nunique() <= 12:
         ax.legend(fontsize=7, loc="best")
-    ax.set_title(_title(r, "trajectories"), fontsize=9)
-    return save_figure(fig, path)
+    return _finish(fig, ax, r, "trajectories", path, xlabel="x east [m]", ylabel="y north [m]")
 
 
 def altitude(run, path: PathLike) -> Path:
     """True altitude z over time per UAV."""
     r = _result(run)
-    tr = r.trajectories
     fig, ax = plt.subplots(figsize=(7, 3.5))
-    for uav, g in tr.groupby("uav"):
+    for uav, g in r.trajectories.groupby("uav"):
         ax.plot(g["t_s"], g["z_m"], lw=1, label=f"UAV {uav}")
-    ax.set_xlabel("time [s]")
-    ax.set_ylabel("altitude z [m]")
-    ax.grid(alpha=0.3)
-    ax.set_title(_title(r, "altitude"), fontsize=9)
-    return save_figure(fig, path)
+    return _finish(fig, ax, r, "altitude", path, xlabel="time [s]", ylabel="altitude z [m]")
 
 
 def link_distances(r: Result) -> pd.DataFrame:
@@ -111,12 +111,8 @@ def delivery(run, path: PathLike) -> Path:
     fig, ax = plt.subplots(figsize=(6, 4))
     if not radio.empty:
         ax.scatter(radio["distance_m"], radio["delivery_ratio"], s=12, alpha=0.7)
-    ax.set_xlabel("mean link distance [m]")
-    ax.set_ylabel("delivery ratio")
-    ax.set_ylim(-0.05, 1.05)
-    ax.grid(alpha=0.3)
-    ax.set_title(_title(r, "delivery ratio per link"), fontsize=9)
-    return save_figure(fig, path)
+    return _finish(fig, ax, r, "delivery ratio per link", path, xlabel="mean link distance [m]",
+                   ylabel="delivery ratio", ylim=(-0.05, 1.05))
 
 
 def delay(run, path: PathLike) -> Path:
@@ -127,11 +123,8 @@ def delay(run, path: PathLike) -> Path:
     if not radio.empty:
         values = radio["mean_delay_ms"].dropna().to_numpy()
         ax.hist(values, bins=min(30, max(5, len(values) // 3)), color="tab:blue", alpha=0.8)
-    ax.set_xlabel("mean delay per link [ms]")
-    ax.set_ylabel("links")
-    ax.grid(alpha=0.3)
-    ax.set_title(_title(r, "delay distribution"), fontsize=9)
-    return save_figure(fig, path)
+    return _finish(fig, ax, r, "delay distribution", path, xlabel="mean delay per link [ms]",
+                   ylabel="links")
 
 
 def timeline(run, path: PathLike, kinds: Optional[List[str]] = None) -> Path:
@@ -145,13 +138,9 @@ def timeline(run, path: PathLike, kinds: Optional[List[str]] = None) -> Path:
     markers = "o^sDv<>phX*"
     for i, (kind, g) in enumerate(ev.groupby("kind") if not ev.empty else []):
         ax.scatter(g["t_s"], g["uav"], marker=markers[i % len(markers)], s=18, label=kind)
-    ax.set_xlabel("time [s]")
-    ax.set_ylabel("UAV")
-    ax.grid(alpha=0.3)
     if not ev.empty:
         ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.0, 0.5))
-    ax.set_title(_title(r, "event timeline"), fontsize=9)
-    return save_figure(fig, path)
+    return _finish(fig, ax, r, "event timeline", path, xlabel="time [s]", ylabel="UAV")
 
 
 def plot_run(run, out_dir: Optional[PathLike] = None, fmt: str = "png") -> List[Path]:
