@@ -1,6 +1,7 @@
 // Supervision: starting participant processes, seeing how they end, stopping them.
 #include "swarmsim/cli/launcher.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -79,13 +80,12 @@ TEST_F(LauncherTest, KillStopsOneChild) {
 
 TEST_F(LauncherTest, AProgramThatIsNotThereIsRefused) {
   Launcher launcher;
-  try {
-    launcher.Spawn({"engine", "/nonexistent/swarmsim-engine", {}, (dir_ / "e.log").string()});
-    FAIL() << "no error";
-  } catch (const std::runtime_error& e) {
-    EXPECT_STREQ(e.what(),
-                 "cannot start engine: /nonexistent/swarmsim-engine is not an executable");
-  }
+  EXPECT_THAT(
+      [&] {
+        launcher.Spawn({"engine", "/nonexistent/swarmsim-engine", {}, (dir_ / "e.log").string()});
+      },
+      testing::ThrowsMessage<std::runtime_error>(testing::StrEq(
+          "cannot start engine: /nonexistent/swarmsim-engine is not an executable")));
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "swarmsim/core/enum_table.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 namespace swarmsim {
@@ -22,12 +23,9 @@ TEST(EnumTable, NamesAndValuesBothWays) {
 }
 
 TEST(EnumTable, ParseNamesTheKeyAndEveryAllowedValue) {
-  try {
-    ColorNames().Parse("pink", "uavs.color");
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "uavs.color: 'pink' is not one of: red, green, blue");
-  }
+  EXPECT_THAT([] { ColorNames().Parse("pink", "uavs.color"); },
+              testing::ThrowsMessage<std::invalid_argument>(
+                  testing::StrEq("uavs.color: 'pink' is not one of: red, green, blue")));
 }
 
 TEST(EnumTable, DuplicatesAreAProgrammingError) {

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <utility>
+#include <vector>
+
 namespace swarmsim::params {
 namespace {
 
@@ -33,21 +37,17 @@ TEST(Schema, FillsEveryDefault) {
 }
 
 TEST(Schema, ReportsFileLineKeyProblem) {
-  EXPECT_EQ(ErrorsOf("model: fm\n"),
-            std::vector<std::string>{"x.yaml:1: radio.model: 'fm' is not one of: ideal, range"});
-  EXPECT_EQ(
-      ErrorsOf("queue_packets: 0\n"),
-      std::vector<std::string>{"x.yaml:1: radio.queue_packets: 0 is out of range [1, 1e+06]"});
-  EXPECT_EQ(
-      ErrorsOf("\ncapture: maybe\n"),
-      std::vector<std::string>{"x.yaml:2: radio.capture: expected true or false, got 'maybe'"});
-  EXPECT_EQ(
-      ErrorsOf("range: {range_m: .nan}\n"),
-      std::vector<std::string>{"x.yaml:1: radio.range.range_m: expected a number, got '.nan'"});
-  EXPECT_EQ(
-      ErrorsOf("colour: red\n"),
-      std::vector<std::string>{
-          "x.yaml:1: radio.colour: unknown key (allowed: model, queue_packets, capture, range)"});
+  const std::pair<std::string, std::string> cases[] = {
+      {"model: fm\n", "x.yaml:1: radio.model: 'fm' is not one of: ideal, range"},
+      {"queue_packets: 0\n", "x.yaml:1: radio.queue_packets: 0 is out of range [1, 1e+06]"},
+      {"\ncapture: maybe\n", "x.yaml:2: radio.capture: expected true or false, got 'maybe'"},
+      {"range: {range_m: .nan}\n", "x.yaml:1: radio.range.range_m: expected a number, got '.nan'"},
+      {"colour: red\n",
+       "x.yaml:1: radio.colour: unknown key (allowed: model, queue_packets, capture, range)"},
+  };
+  for (const auto& [yaml, error] : cases) {
+    EXPECT_EQ(ErrorsOf(yaml), std::vector<std::string>{error}) << yaml;
+  }
 }
 
 TEST(Schema, UnitsComeFromTheKeys) {

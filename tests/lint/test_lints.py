@@ -27,59 +27,74 @@ def write(root, relative, text):
     path.write_text(text)
 
 
-class CheckDocsTest(unittest.TestCase):
-    def make_tree(self, markdown):
+class LintTest(unittest.TestCase):
+    """A lint (`script`) run on temporary source trees."""
+    script = ""
+
+    def tree(self, files, git=False):
+        """A temporary tree (removed after the test) holding `files` ({relative path: text});
+        a git repository if `git`."""
         tmp = tempfile.TemporaryDirectory()
         self.addCleanup(tmp.cleanup)
         root = pathlib.Path(tmp.name)
-        subprocess.run(["git", "init", "-q", str(root)], check=True)
-        write(root, "docs/page.md", markdown)
-        write(root, "core/src/a.cc", "// Adds two numbers.\nint Add(int a, int b) { return a + b; }\n")
+        if git:
+            subprocess.run(["git", "init", "-q", str(root)], check=True)
+        for relative, text in files.items():
+            write(root, relative, text)
         return root
 
+    def assert_passes(self, root):
+        self.assertEqual(run_lint(self.script, root), (0, ""))
+
+    def assert_finds(self, root, finding):
+        code, out = run_lint(self.script, root)
+        self.assertEqual(code, 1)
+        self.assertIn(finding, out)
+
+
+class CheckDocsTest(LintTest):
+    script = "check_docs.py"
+
+    def make_tree(self, markdown):
+        return self.tree({
+            "docs/page.md": markdown,
+            "core/src/a.cc": "// Adds two numbers.\nint Add(int a, int b) { return a + b; }\n",
+        }, git=True)
+
     def test_clean_tree_passes(self):
-        code, out = run_lint("check_docs.py", self.make_tree("# Page\n\nThe channel model.\n"))
-        self.assertEqual((code, out), (0, ""))
+        self.assert_passes(self.make_tree("# Page\n\nThe channel model.\n"))
 
     def test_issue_number_fails(self):
-        code, out = run_lint("check_docs.py", self.make_tree("# Page\n\nDone in " + "issue 12.\n"))
-        self.assertEqual(code, 1)
-        self.assertIn("docs/page.md:3:", out)
+        self.assert_finds(self.make_tree("# Page\n\nDone in " + "issue 12.\n"), "docs/page.md:3:")
 
     def test_history_in_a_code_comment_fails(self):
         root = self.make_tree("# Page\n")
         write(root, "core/src/b.cc", "// This " + "was replaced by a table.\nint b;\n")
-        code, out = run_lint("check_docs.py", root)
-        self.assertEqual(code, 1)
-        self.assertIn("core/src/b.cc:1:", out)
+        self.assert_finds(root, "core/src/b.cc:1:")
 
 
-class CheckLayersTest(unittest.TestCase):
+class CheckLayersTest(LintTest):
+    script = "check_layers.py"
+
     def make_tree(self, core_source):
-        tmp = tempfile.TemporaryDirectory()
-        self.addCleanup(tmp.cleanup)
-        root = pathlib.Path(tmp.name)
-        write(root, "core/include/swarmsim/core/vec.h", "struct Vec {};\n")
-        write(root, "world/include/swarmsim/world/dem.h", '#include "swarmsim/core/vec.h"\n')
-        write(root, "core/src/vec.cc", core_source)
-        write(root, "algorithms/demo/src/descriptor.cc", 'void Describe(D& d) { d.name = "demo"; }\n')
-        return root
+        return self.tree({
+            "core/include/swarmsim/core/vec.h": "struct Vec {};\n",
+            "world/include/swarmsim/world/dem.h": '#include "swarmsim/core/vec.h"\n',
+            "core/src/vec.cc": core_source,
+            "algorithms/demo/src/descriptor.cc": 'void Describe(D& d) { d.name = "demo"; }\n',
+        })
 
     def test_downward_include_passes(self):
-        code, out = run_lint("check_layers.py", self.make_tree('#include "swarmsim/core/vec.h"\n'))
-        self.assertEqual((code, out), (0, ""))
+        self.assert_passes(self.make_tree('#include "swarmsim/core/vec.h"\n'))
 
     def test_upward_include_fails(self):
-        code, out = run_lint("check_layers.py", self.make_tree('#include "swarmsim/world/dem.h"\n'))
-        self.assertEqual(code, 1)
-        self.assertIn("core/src/vec.cc:1: includes swarmsim/world/dem.h of world, above core", out)
+        self.assert_finds(self.make_tree('#include "swarmsim/world/dem.h"\n'),
+                          "core/src/vec.cc:1: includes swarmsim/world/dem.h of world, above core")
 
     def test_interface_naming_a_module_fails(self):
         root = self.make_tree('#include "swarmsim/core/vec.h"\n')
         write(root, "interface/src/registry.cc", 'const char* kDefault = "demo";\n')
-        code, out = run_lint("check_layers.py", root)
-        self.assertEqual(code, 1)
-        self.assertIn("interface/ names module 'demo'", out)
+        self.assert_finds(root, "interface/ names module 'demo'")
 
 
 if __name__ == "__main__":

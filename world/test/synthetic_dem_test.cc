@@ -1,5 +1,6 @@
 #include "swarmsim/world/synthetic_dem.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -25,7 +26,8 @@ double TotalRiseAndFallM(SyntheticTerrain t, double x0, double x1) {
 }
 
 TEST(SyntheticDem, RuralHillsIsTheThesisScenarioAShape) {
-  double top = -1e9, x_top = 0, west = SyntheticHeightM(SyntheticTerrain::kRuralHills, kDefaultTerrainSeed, 50, 0);
+  double top = -1e9, x_top = 0,
+         west = SyntheticHeightM(SyntheticTerrain::kRuralHills, kDefaultTerrainSeed, 50, 0);
   for (double x = 50; x <= 3288; x += 2) {
     const double h = SyntheticHeightM(SyntheticTerrain::kRuralHills, kDefaultTerrainSeed, x, 0);
     if (h > top) top = h, x_top = x;
@@ -96,12 +98,9 @@ TEST(SyntheticDem, GeneratedFilesHaveTheirRecordedChecksums) {
 }
 
 TEST(SyntheticDem, BadNamesAndWindowsAreRejectedWithTheAllowedValues) {
-  try {
-    SyntheticTerrainNames().Parse("hills", "terrain");
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "terrain: 'hills' is not one of: rural-hills, mountain");
-  }
+  EXPECT_THAT([] { SyntheticTerrainNames().Parse("hills", "terrain"); },
+              testing::ThrowsMessage<std::invalid_argument>(
+                  testing::StrEq("terrain: 'hills' is not one of: rural-hills, mountain")));
   SyntheticDemSpec s;
   s.x_max_m = s.x_min_m;
   EXPECT_THROW(GenerateSyntheticDem(s), std::invalid_argument);

@@ -1,8 +1,10 @@
 #include "swarmsim/assignment/assignment.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <stdexcept>
+#include <vector>
 
 #include "swarmsim/core/random.h"
 #include "swarmsim/formation/formation.h"
@@ -15,6 +17,15 @@ namespace {
 using formation::Shape;
 
 AssignmentParams With(Method m) { return {.method = m}; }
+
+// Random ground positions 10 m apart (seed 1) and the air formation `shape` at 30 m, `n` each.
+struct Instance {
+  std::vector<Vec3> ground, air;
+};
+Instance RandomGroundTo(Shape shape, int n) {
+  return {formation::MakeRandomGround(n, 10, Vec3::Zero(), 1),
+          formation::MakeFormation({.shape = shape, .count = n, .altitude_m = 30})};
+}
 
 // Worked by hand from Algorithm 4.2 (all positions in the plane z = 0 and on
 // the x axis, so every distance is a difference of x):
@@ -77,32 +88,22 @@ TEST(Assignment, KuhnMunkresNeverWorseThanHeuristicOnFormations) {
 }
 
 TEST(Assignment, BruteForceRefusesElevenUavs) {
-  const auto ground = formation::MakeRandomGround(11, 10, Vec3::Zero(), 1);
-  const auto air =
-      formation::MakeFormation({.shape = Shape::kMatrix, .count = 11, .altitude_m = 30});
-  try {
-    Assign(ground, air, With(Method::kBruteForce));
-    FAIL() << "brute force accepted 11 UAVs";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(),
-                 "assignment: brute_force accepts at most 10 UAVs (it tries all n! permutations), "
-                 "got 11; use kuhn_munkres for an exact assignment of more UAVs");
-  }
+  const Instance eleven = RandomGroundTo(Shape::kMatrix, 11);
+  EXPECT_THAT([&] { Assign(eleven.ground, eleven.air, With(Method::kBruteForce)); },
+              testing::ThrowsMessage<std::invalid_argument>(testing::StrEq(
+                  "assignment: brute_force accepts at most 10 UAVs (it tries all n! permutations), "
+                  "got 11; use kuhn_munkres for an exact assignment of more UAVs")));
 }
 
 TEST(Assignment, BruteForceTakesTen) {
-  const auto ground = formation::MakeRandomGround(10, 10, Vec3::Zero(), 1);
-  const auto air =
-      formation::MakeFormation({.shape = Shape::kCircle, .count = 10, .altitude_m = 30});
+  const auto [ground, air] = RandomGroundTo(Shape::kCircle, 10);
   const auto b = Assign(ground, air, With(Method::kBruteForce));
   const auto k = Assign(ground, air, With(Method::kKuhnMunkres));
   EXPECT_NEAR(b.report.total_distance_m, k.report.total_distance_m, 1e-9);
 }
 
 TEST(Assignment, RandomIsSeededPermutation) {
-  const auto ground = formation::MakeRandomGround(50, 10, Vec3::Zero(), 1);
-  const auto air =
-      formation::MakeFormation({.shape = Shape::kMatrix, .count = 50, .altitude_m = 30});
+  const auto [ground, air] = RandomGroundTo(Shape::kMatrix, 50);
   AssignmentParams p{.method = Method::kRandom, .seed = 5};
   const auto a = Assign(ground, air, p);
   const auto b = Assign(ground, air, p);
@@ -127,13 +128,9 @@ TEST(Assignment, ReportsPotentialCollisions) {
 
 TEST(Assignment, RejectsMismatchedCounts) {
   const std::vector<Vec3> ground(3, Vec3::Zero()), air(2, Vec3::Zero());
-  try {
-    Assign(ground, air, {});
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(),
-                 "assignment: 3 ground positions but 2 air slots; the counts must be equal");
-  }
+  EXPECT_THAT([&] { Assign(ground, air, {}); },
+              testing::ThrowsMessage<std::invalid_argument>(testing::StrEq(
+                  "assignment: 3 ground positions but 2 air slots; the counts must be equal")));
   EXPECT_THROW(Evaluate(std::vector<Vec3>(2, Vec3::Zero()), std::vector<Vec3>(2, Vec3::Zero()),
                         std::vector<int>{0, 0}, 5),
                std::invalid_argument);

@@ -63,6 +63,16 @@ class FirstError {
 
 }  // namespace
 
+std::string RtkScenario(int seed, int duration_s, std::string_view uavs, std::string_view engine,
+                        std::string_view modules) {
+  const std::string engine_keys = engine.empty() ? "" : std::string(engine) + ", ";
+  return "seed: " + std::to_string(seed) + "\nduration_s: " + std::to_string(duration_s) +
+         "\nuavs: " + std::string(uavs) + "\nengine: {" + engine_keys +
+         "sensors: {gnss_sigma_horizontal_m: 0.05, gnss_sigma_vertical_m: 0.1, baro_sigma_m: "
+         "0.05}}\nradio: {model: ardusim_80211a}\nmodules:\n" +
+         std::string(modules);
+}
+
 std::vector<const LoggedEvent*> TestBedRun::Events(std::string_view kind) const {
   std::vector<const LoggedEvent*> out;
   for (const LoggedEvent& e : events) {

@@ -4,6 +4,7 @@
 // metrics: the agents', completed by the module's summary.
 #include "swarmsim/agent/agent_host.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <string>
@@ -28,6 +29,17 @@ class RecordingTransport : public cosim::Transport {
   void SetHandler(Handler) override {}
   void Subscribe(const std::string&) override {}
   int Poll(std::chrono::microseconds) override { return 0; }
+
+  // Message `i` decoded as LCM type `Lcm`; a message that does not decode fails the test.
+  template <class Lcm>
+  Lcm Decoded(std::size_t i) const {
+    const std::vector<std::uint8_t>& bytes = sent.at(i).second;
+    Lcm message;
+    EXPECT_GE(message.decode(bytes.data(), 0, static_cast<int>(bytes.size())), 0)
+        << "message " << i;
+    return message;
+  }
+
   std::vector<std::pair<std::string, std::vector<std::uint8_t>>> sent;
 };
 
@@ -91,10 +103,7 @@ TEST(AgentHost, BusCommandsToTheModuleReachEveryAgentInTheSameTickOthersAreLogge
   }
   ASSERT_EQ(transport.sent.size(), 1u);
   EXPECT_EQ(transport.sent[0].first, "SWARMSIM/run/EVENTS");
-  sim_event_batch_t events;
-  ASSERT_GE(events.decode(transport.sent[0].second.data(), 0,
-                          static_cast<int>(transport.sent[0].second.size())),
-            0);
+  const auto events = transport.Decoded<sim_event_batch_t>(0);
   ASSERT_EQ(events.events.size(), 2u);
   EXPECT_EQ(events.events[0].kind, "command_received");
   EXPECT_EQ(events.events[0].uav, -1);
@@ -133,18 +142,12 @@ TEST(AgentHost, SentCommandsArePublishedInsideTheWindowAndLogged) {
   ASSERT_EQ(transport.sent.size(), 2u);
   EXPECT_EQ(transport.sent[0].first, "SWARMSIM/run/SWARM_COMMAND");
   EXPECT_EQ(transport.sent[1].first, "SWARMSIM/run/EVENTS");
-  swarm_command_t c;
-  ASSERT_GE(c.decode(transport.sent[0].second.data(), 0,
-                     static_cast<int>(transport.sent[0].second.size())),
-            0);
+  const auto c = transport.Decoded<swarm_command_t>(0);
   EXPECT_EQ(c.header.t_ns, 1'000'000'000);  // clamped into the window
   EXPECT_EQ(c.module, "reconfig");
   EXPECT_EQ(c.command, "reconfigure");
   EXPECT_EQ(c.params, R"({"speed":2})");
-  sim_event_batch_t events;
-  ASSERT_GE(events.decode(transport.sent[1].second.data(), 0,
-                          static_cast<int>(transport.sent[1].second.size())),
-            0);
+  const auto events = transport.Decoded<sim_event_batch_t>(1);
   ASSERT_EQ(events.events.size(), 1u);
   EXPECT_EQ(events.events[0].kind, "command_sent");
   EXPECT_EQ(events.events[0].uav, -1);
@@ -163,12 +166,12 @@ TEST(AgentHost, ARefusedCommandFailsTheStepWithTheReason) {
   RecordingTransport transport;
   cosim::Outbox out(transport, "run", 6);
   out.BeginStep(0);
-  try {
-    host.Step({0, 0, 10'000'000, false}, cosim::Inputs(), out);
-    FAIL() << "no error";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "module_command: module 'timed' cannot take 'reconfigure'");
-  }
+  EXPECT_THAT(
+      [&] {
+        host.Step({0, 0, 10'000'000, false}, cosim::Inputs(), out);
+      },
+      testing::ThrowsMessage<std::invalid_argument>(
+          testing::StrEq("module_command: module 'timed' cannot take 'reconfigure'")));
   EXPECT_TRUE(transport.sent.empty());
 }
 

@@ -3,6 +3,7 @@
 // and metrics come back, and two runs of one scenario are byte-for-byte the same.
 #include "swarmsim/agent/test_bed.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "swarmsim/agent/commands.h"
@@ -64,6 +65,7 @@ const scenario::ModuleDescriptor& ClimbDescriptor() {
 std::unique_ptr<AgentHost> MakeClimbHost(const cosim::ParticipantContext& context) {
   const ClimbParams p = ClimbTable().Bind(context.module_params());
   std::vector<std::unique_ptr<Agent>> agents;
+  agents.reserve(static_cast<std::size_t>(context.scenario.uav_count()));
   for (int i = 0; i < context.scenario.uav_count(); ++i)
     agents.push_back(std::make_unique<ClimbAgent>(p.altitude_m));
   return std::make_unique<AgentHost>(context.options.name, std::move(agents));
@@ -112,13 +114,12 @@ TEST(TestBed, RunsAreByteForByteTheSame) {
 
 TEST(TestBed, InvalidScenarioIsReportedByLine) {
   TestBed bed({{&ClimbDescriptor(), MakeClimbHost}});
-  try {
-    bed.Resolve("duration_s: 5\nmodules:\n  - module: climb\n    params: {altitude_m: 500}\n");
-    ADD_FAILURE() << "not rejected";
-  } catch (const scenario::ScenarioError& e) {
-    EXPECT_STREQ(e.what(),
-                 "test_bed.yaml:4: modules[0].params.altitude_m: 500 is out of range [1, 100]");
-  }
+  EXPECT_THAT(
+      [&] {
+        bed.Resolve("duration_s: 5\nmodules:\n  - module: climb\n    params: {altitude_m: 500}\n");
+      },
+      testing::ThrowsMessage<scenario::ScenarioError>(testing::StrEq(
+          "test_bed.yaml:4: modules[0].params.altitude_m: 500 is out of range [1, 100]")));
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <string_view>
 
 #include "swarmsim/agent/test_bed.h"
 #include "swarmsim/landing/descriptor.h"
@@ -13,29 +14,36 @@
 namespace swarmsim::landing {
 namespace {
 
-// Two UAVs 3.6 m from two pads 20 m apart (UAV i on pad i), the GNSS error and wind of
-// scenarios/landing/ (0.68 m per axis, 3 m/s with gusts), GPS landing from 12 m.
-constexpr const char* kTwoPadsGps = R"(
-seed: 3
-duration_s: 120
-cosim: {end_when_done: true}
-uavs:
-  count: 2
-  positions_m: [[-3, -2, 0], [17, -2, 0]]
-engine:
-  sensors: {gnss_sigma_horizontal_m: 0.68, baro_sigma_m: 0.1}
-  wind: {speed_mps: 3.0, from_deg: 40}
-world:
-  pads: [{x_m: 0, y_m: 0, layout: three_marker}, {x_m: 20, y_m: 0, layout: three_marker}]
-radio: {model: ideal}
-modules:
-  - module: landing
-    params: {strategy: gps, altitude_m: 12}
-)";
+const agent::TestBed& Bed() {
+  static const agent::TestBed bed({{&Descriptor(), MakeHost}});
+  return bed;
+}
 
+// A landing scenario that ends once every UAV is down: `seed`, `duration_s` [s], the uavs
+// section `uavs` and the pads `pads` (flow style), the GNSS error and wind of
+// scenarios/landing/ (0.68 m per axis, 3 m/s with gusts) and the engine keys `engine`
+// (flow-style pairs; may be empty), the ideal radio, and the landing module with `params`
+// (flow-style pairs).
+std::string LandingScenario(int seed, int duration_s, std::string_view uavs,
+                            std::string_view engine, std::string_view pads,
+                            std::string_view params) {
+  const std::string engine_keys = engine.empty() ? "" : std::string(engine) + ", ";
+  return "seed: " + std::to_string(seed) + "\nduration_s: " + std::to_string(duration_s) +
+         "\ncosim: {end_when_done: true}\nuavs: " + std::string(uavs) + "\nengine: {" +
+         engine_keys +
+         "sensors: {gnss_sigma_horizontal_m: 0.68, baro_sigma_m: 0.1}, wind: {speed_mps: 3.0, "
+         "from_deg: 40}}\nworld: {pads: " +
+         std::string(pads) +
+         "}\nradio: {model: ideal}\nmodules:\n  - module: landing\n    params: {" +
+         std::string(params) + "}\n";
+}
+
+// Two UAVs 3.6 m from two pads 20 m apart (UAV i on pad i), GPS landing from 12 m.
 TEST(LandingModule, GpsLandsEveryUavNearItsOwnPadWithoutTheCamera) {
-  const agent::TestBed bed({{&Descriptor(), MakeHost}});
-  const agent::TestBedRun run = bed.Run(kTwoPadsGps);
+  const agent::TestBedRun run = Bed().Run(LandingScenario(
+      /*seed=*/3, /*duration_s=*/120, "{count: 2, positions_m: [[-3, -2, 0], [17, -2, 0]]}", "",
+      "[{x_m: 0, y_m: 0, layout: three_marker}, {x_m: 20, y_m: 0, layout: three_marker}]",
+      "strategy: gps, altitude_m: 12"));
   EXPECT_TRUE(run.result.ended_early);  // both disarmed before 120 s
   const nlohmann::json& m = run.Metrics("landing");
   EXPECT_EQ(m["uavs_landed"], 2);
@@ -53,30 +61,16 @@ TEST(LandingModule, GpsLandsEveryUavNearItsOwnPadWithoutTheCamera) {
   EXPECT_EQ(run.Events("landing_complete").size(), 2u);
 }
 
+// Algorithm 8.2 lands on the pad within the thesis's 0.11 m (the thesis §8.2, Table 8.3),
+// without abort, and the camera renders only the frames the agent processed. The scenario is
 // tests/scenarios/landing_short.yaml: one UAV 3.6 m from a three-marker pad, approach at
 // 12 m, camera at 5 Hz.
-constexpr const char* kAdaptive = R"(
-seed: 1
-duration_s: 200
-cosim: {end_when_done: true}
-uavs: {count: 1, layout: grid, center_m: [-3, -2, 0]}
-engine:
-  sensors: {gnss_sigma_horizontal_m: 0.68, baro_sigma_m: 0.1}
-  wind: {speed_mps: 3.0, from_deg: 40}
-  camera: {enabled: true, rate_hz: 5}
-world:
-  pads: [{x_m: 0, y_m: 0, heading_deg: 17, layout: three_marker}]
-radio: {model: ideal}
-modules:
-  - module: landing
-    params: {strategy: adaptive, altitude_m: 12}
-)";
-
-// Algorithm 8.2 lands on the pad within the thesis's 0.11 m (the thesis §8.2, Table 8.3),
-// without abort, and the camera renders only the frames the agent processed.
 TEST(LandingModule, AdaptiveLandsOnThePadWithinElevenCentimetres) {
-  const agent::TestBed bed({{&Descriptor(), MakeHost}});
-  const agent::TestBedRun run = bed.Run(kAdaptive);
+  const agent::TestBedRun run = Bed().Run(LandingScenario(
+      /*seed=*/1, /*duration_s=*/200, "{count: 1, layout: grid, center_m: [-3, -2, 0]}",
+      "camera: {enabled: true, rate_hz: 5}",
+      "[{x_m: 0, y_m: 0, heading_deg: 17, layout: three_marker}]",
+      "strategy: adaptive, altitude_m: 12"));
   const nlohmann::json& agent = run.Metrics("landing")["agents"][0];
   const nlohmann::json& engine = run.Metrics("engine");
   ASSERT_TRUE(agent["landed"].get<bool>());
@@ -86,15 +80,14 @@ TEST(LandingModule, AdaptiveLandsOnThePadWithinElevenCentimetres) {
   EXPECT_GT(agent["frames"].get<int>(), 100);
   EXPECT_EQ(engine["camera_frames"].get<std::int64_t>(), agent["frames"].get<std::int64_t>());
   std::printf("adaptive seed 1: error %.3f m, landing time %.1f s, frames %d\n",
-              engine["landing"]["error_m"][0].get<double>(),
-              agent["landing_time_s"].get<double>(), agent["frames"].get<int>());
+              engine["landing"]["error_m"][0].get<double>(), agent["landing_time_s"].get<double>(),
+              agent["frames"].get<int>());
 }
 
 // The validation error of `yaml` (the test bed's file is test_bed.yaml).
 std::string RefusalOf(const std::string& yaml) {
-  const agent::TestBed bed({{&Descriptor(), MakeHost}});
   try {
-    bed.Resolve(yaml);
+    Bed().Resolve(yaml);
   } catch (const scenario::ScenarioError& e) {
     return e.what();
   }

@@ -22,14 +22,8 @@ constexpr TimeNs kTimeToLiveNs = 5 * kNsPerS;  // params.time_to_live_s (thesis:
 
 // Ground start: UAV 1 is the master (closest to the centre, lower id), UAV 2 its backup.
 std::string Scenario(const std::string& faults) {
-  return R"(
-seed: 7
-duration_s: 300
-uavs: {count: 4, layout: line, spacing_m: 50}
-engine:
-  sensors: {gnss_sigma_horizontal_m: 0.05, gnss_sigma_vertical_m: 0.1, baro_sigma_m: 0.05}
-radio: {model: ardusim_80211a}
-modules:
+  return agent::RtkScenario(/*seed=*/7, /*duration_s=*/300,
+                            "{count: 4, layout: line, spacing_m: 50}", "", R"(
   - module: muscop
     params:
       start: ground
@@ -39,7 +33,7 @@ modules:
         - {east_m: 0, north_m: 300, up_m: 30}
         - {east_m: 150, north_m: 600, up_m: 30}
         - {east_m: 0, north_m: 900, up_m: 30}
-)" + faults;
+)") + faults;
 }
 
 const agent::TestBed& Bed() {

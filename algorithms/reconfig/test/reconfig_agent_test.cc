@@ -18,21 +18,15 @@ namespace swarmsim::reconfig {
 namespace {
 
 std::string Scenario(const std::string& approach) {
-  return R"(
-seed: 11
-duration_s: 400
-uavs: {count: 9, layout: grid, spacing_m: 10}
-engine:
-  near_miss_m: 5
-  descent_mps: 2.0
-  sensors: {gnss_sigma_horizontal_m: 0.05, gnss_sigma_vertical_m: 0.1, baro_sigma_m: 0.05}
-radio: {model: ardusim_80211a}
-modules:
+  return agent::RtkScenario(/*seed=*/11, /*duration_s=*/400,
+                            "{count: 9, layout: grid, spacing_m: 10}",
+                            "near_miss_m: 5, descent_mps: 2.0",
+                            R"(
   - module: takeoff
     params: {air_shape: linear, air_spacing_m: 10, altitude_m: 30, next_module: reconfig}
   - module: reconfig
     params: {shape: mesh, spacing_m: 10, approach: )" +
-         approach + ", sectors: 3, sector_offset_m: 5}\n";
+                                approach + ", sectors: 3, sector_offset_m: 5}\n");
 }
 
 const agent::TestBed& Bed() {

@@ -16,21 +16,14 @@
 namespace swarmsim::takeoff {
 namespace {
 
-// 9 UAVs on a 10 m grid into a 20 m matrix at 30 m; RTK-sized GNSS errors so that
-// "within 1 m of the slot" tests the protocol, not the GNSS.
+// 9 UAVs on a 10 m grid into a 20 m matrix at 30 m.
 std::string Scenario(const std::string& procedure) {
-  return R"(
-seed: 11
-duration_s: 400
-uavs: {count: 9, layout: grid, spacing_m: 10}
-engine:
-  near_miss_m: 8
-  sensors: {gnss_sigma_horizontal_m: 0.05, gnss_sigma_vertical_m: 0.1, baro_sigma_m: 0.05}
-radio: {model: ardusim_80211a}
-modules:
+  return agent::RtkScenario(/*seed=*/11, /*duration_s=*/400,
+                            "{count: 9, layout: grid, spacing_m: 10}", "near_miss_m: 8",
+                            R"(
   - module: takeoff
     params: {air_shape: matrix, air_spacing_m: 20, altitude_m: 30, procedure: )" +
-         procedure + "}\n";
+                                procedure + "}\n");
 }
 
 struct Steps {

@@ -66,20 +66,17 @@ def station_scenario(tmp_path, to):
                          "params": {"script": str(script), "args": {"to": to}}}]}
 
 
-def test_a_command_the_scenario_cannot_take_fails_the_run_with_the_reason(tmp_path):
+@pytest.mark.parametrize("to, reason", [
+    ("nobody", "swarmsim.module: error: module_command: no module named 'nobody' in the scenario, "
+               "modules: station"),
+    ("station", "module_command: module 'station' cannot take 'reconfigure': module: python takes no "
+                "'reconfigure'; modules that do: muscop, reconfig"),
+], ids=["no_such_module", "module_that_takes_no_command"])
+def test_a_command_the_scenario_cannot_take_fails_the_run_with_the_reason(tmp_path, to, reason):
     with pytest.raises(swarmsim.RunError) as err:
-        swarmsim.run(station_scenario(tmp_path, "nobody"), out=tmp_path / "run")
+        swarmsim.run(station_scenario(tmp_path, to), out=tmp_path / "run")
     log = (err.value.result.dir / "logs" / "station.log").read_text()
-    assert ("swarmsim.module: error: module_command: no module named 'nobody' in the scenario, "
-            "modules: station") in log
-
-
-def test_a_command_to_a_module_that_takes_none_is_refused(tmp_path):
-    with pytest.raises(swarmsim.RunError) as err:
-        swarmsim.run(station_scenario(tmp_path, "station"), out=tmp_path / "run")
-    log = (err.value.result.dir / "logs" / "station.log").read_text()
-    assert ("module_command: module 'station' cannot take 'reconfigure': module: python takes no "
-            "'reconfigure'; modules that do: muscop, reconfig") in log
+    assert reason in log
 
 
 def test_a_raw_model_builds_the_message_itself():

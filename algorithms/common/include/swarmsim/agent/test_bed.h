@@ -12,6 +12,9 @@
 //   agent::TestBed bed({{&takeoff::Descriptor(), takeoff::MakeHost}});
 //   agent::TestBedRun run = bed.Run(yaml_text);
 //   EXPECT_EQ(run.Events("takeoff_in_slot").size(), 10u);
+//
+// RtkScenario writes the scenario of a protocol test: the sensors and radio every
+// such test flies with, around the UAVs and modules the test names.
 #pragma once
 
 #include <cstdint>
@@ -58,6 +61,16 @@ struct TestBedRun {
   /// The metrics of participant `name` (e.g. "engine", "muscop"); aborts if there are none.
   const nlohmann::json& Metrics(const std::string& name) const;
 };
+
+/// The scenario text of a test of a protocol's positions: `seed`, `duration_s` [s], the
+/// uavs section `uavs` (flow style, e.g. "{count: 9, layout: grid, spacing_m: 10}"), an
+/// engine with the keys `engine` (flow-style pairs without braces, e.g. "near_miss_m: 8";
+/// may be empty) and RTK-sized GNSS and barometer errors (sigma 0.05 m horizontal,
+/// 0.1 m vertical, barometer 0.05 m, so that "within 1 m of the slot" tests the protocol,
+/// not the GNSS), the ArduSim 802.11a radio, and then `modules`: the items of the modules
+/// list, block style (more top-level keys may follow them).
+std::string RtkScenario(int seed, int duration_s, std::string_view uavs, std::string_view engine,
+                        std::string_view modules);
 
 /// Runs scenarios of the given modules in one process.
 class TestBed {
