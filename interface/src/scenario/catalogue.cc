@@ -118,7 +118,7 @@ std::string CommandRefusal(const Catalogue& catalogue, const YAML::Node& scenari
   return reason.empty() ? "" : cannot + reason;
 }
 
-Catalogue& Catalogue::AddKeys(std::shared_ptr<const params::Schema> schema) {
+Catalogue& Catalogue::AddKeys(const std::shared_ptr<const params::Schema>& schema) {
   for (const params::Field& f : schema->fields()) root_.Add(f);
   Rebuild();
   return *this;

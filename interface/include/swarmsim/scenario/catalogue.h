@@ -74,7 +74,7 @@ class Catalogue {
   Catalogue& operator=(const Catalogue&) = delete;
 
   /// Top-level keys (the fields of `schema`, in order, at the root of the file).
-  Catalogue& AddKeys(std::shared_ptr<const params::Schema> schema);
+  Catalogue& AddKeys(const std::shared_ptr<const params::Schema>& schema);
   /// A top-level map `key:`, always present in the resolved scenario.
   Catalogue& AddSection(std::string key, std::shared_ptr<const params::Schema> schema,
                         std::string doc);
