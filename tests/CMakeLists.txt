@@ -43,3 +43,16 @@ add_test(NAME lint_docs COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/
 add_test(NAME lint_layers COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/lint/check_layers.py
                                   ${CMAKE_SOURCE_DIR})
 add_test(NAME lint_selftest COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/lint/test_lints.py)
+
+# The tutorials' shell commands, run as written (docs/tutorials/*.md,
+# tests/tutorials/run_tutorial.py), and the runner's own test.
+file(GLOB tutorials CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/docs/tutorials/*.md)
+foreach(tutorial ${tutorials})
+  get_filename_component(name ${tutorial} NAME_WE)
+  add_test(NAME tutorial_${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/netns-exec.sh ${Python3_EXECUTABLE}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/tutorials/run_tutorial.py ${CMAKE_BINARY_DIR}/bin
+                   ${tutorial})
+endforeach()
+add_test(NAME tutorial_runner_selftest
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tutorials/test_run_tutorial.py)
