@@ -2,8 +2,9 @@
 #   make run    install dependencies, build, run scenarios/quickstart.yaml
 #   make test   install dependencies, build, run every test (CTest, then pytest of
 #               bindings/python in .venv, inside a private network namespace)
-#   make baselines  re-record the stored protocol-timing baselines (tests/baselines/*.json)
-#               from fresh runs, on purpose, after a change that moves them
+#   make baselines  re-record the stored protocol-timing baselines (tests/baselines/*.json,
+#               `swarmsim check --record`) from fresh runs, on purpose, after a change
+#               that moves them
 # WERROR=ON|OFF  configure with SWARMSIM_WERROR (compiler warnings are errors; CI sets ON);
 #               unset: keep what the build folder has
 PRESET ?= release
@@ -27,7 +28,10 @@ test: build
 	@SWARMSIM_BIN=$(CURDIR)/$(BUILD_DIR)/bin/swarmsim tests/netns-exec.sh .venv/bin/python -m pytest -q -p no:cacheprovider bindings/python/tests
 
 baselines: build
-	@SWARMSIM_RECORD_BASELINES=1 ctest --preset $(PRESET) -R 'Stored/Baselines\.'
+	@for f in tests/baselines/*.json; do \
+	  tests/netns-exec.sh $(BUILD_DIR)/bin/swarmsim check --baseline $$f --record \
+	    --out $(BUILD_DIR)/test-runs/baselines || exit 1; \
+	done
 
 bench: build
 	@bench/run-all.sh

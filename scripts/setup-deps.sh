@@ -13,7 +13,7 @@ packages=(
   libode-dev libeigen3-dev libgeographiclib-dev libopencv-dev libapriltag-dev
   liblcm-dev liblcm-bin libglib2.0-dev
   libsundials-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
-  libgtest-dev libgmock-dev iproute2 util-linux
+  libboost-dev libgtest-dev libgmock-dev iproute2 util-linux libxml2-utils
   libosmium2-dev libexpat1-dev zlib1g-dev libbz2-dev
   clang-format clang-tidy
   python3 python3-venv python3-dev pybind11-dev

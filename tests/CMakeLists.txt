@@ -4,7 +4,7 @@ swarmsim_add_test(integration_test
   SOURCES integration/run_helpers.cc integration/run_test.cc integration/failure_test.cc
           integration/takeoff_test.cc integration/muscop_test.cc
           integration/muscop_run.cc integration/muscop_split_test.cc integration/muscop_scale_test.cc
-          integration/baseline_test.cc integration/terrain_test.cc
+          integration/check_test.cc integration/terrain_test.cc
           integration/reconfig_test.cc integration/health_test.cc
   DEPS nlohmann_json::nlohmann_json swarmsim::world)
 target_compile_definitions(integration_test PRIVATE SWARMSIM_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
@@ -43,6 +43,16 @@ add_test(NAME lint_docs COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/
 add_test(NAME lint_layers COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/lint/check_layers.py
                                   ${CMAKE_SOURCE_DIR})
 add_test(NAME lint_selftest COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/lint/test_lints.py)
+
+# Protocol-timing baselines (tests/baselines/*.json, docs/check.md): `swarmsim check` on
+# every scenario each file holds; `make baselines` records them again.
+file(GLOB baseline_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/baselines/*.json)
+foreach(file ${baseline_files})
+  get_filename_component(name ${file} NAME_WE)
+  add_test(NAME Baselines.${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/netns-exec.sh $<TARGET_FILE:swarmsim> check
+                   --baseline ${file} --out ${CMAKE_BINARY_DIR}/test-runs/baseline_${name})
+endforeach()
 
 # The tutorials' shell commands, run as written (docs/tutorials/*.md,
 # tests/tutorials/run_tutorial.py), and the runner's own test.

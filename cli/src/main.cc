@@ -80,7 +80,33 @@ int main(int argc, char** argv) {
       "section and module as JSON");
   schema_cmd->add_flag("--json", schema_json, "JSON: the schema and every module's descriptor");
 
-  CLI11_PARSE(app, argc, argv);
+  swarmsim::cli::CheckOptions check;
+  CLI::App* check_cmd = app.add_subcommand(
+      "check",
+      "run scenarios and compare every metric with a baseline file, or record it (docs/check.md)");
+  check_cmd
+      ->add_option("scenario", check.scenarios,
+                   "scenario YAML files (default: every scenario of the baseline file)")
+      ->check(CLI::ExistingFile);
+  check_cmd->add_option("--baseline", check.baseline_path, "baseline file (JSON)")->required();
+  CLI::Option* record_opt =
+      check_cmd->add_flag("--record", check.record,
+                          "write or update the baseline file from the runs, keeping tolerances");
+  check_cmd->add_option("--seeds", check.seeds, "runs per scenario (default: as recorded, else 1)")
+      ->check(CLI::PositiveNumber);
+  check_cmd->add_option("--seed-base", check.seed_base,
+                        "first seed (default: as recorded, else the scenario's seed)");
+  check_cmd->add_option("--junit", check.junit_path, "write a JUnit XML report")
+      ->excludes(record_opt);
+  check_cmd->add_option("--out", check.out_dir, "folder of the runs (default: runs/check)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // Help and version exit 0; a usage error of `check` exits 2 (docs/check.md).
+    const int code = app.exit(e);
+    return code != 0 && check_cmd->parsed() ? 2 : code;
+  }
   if (*schema_cmd) {
     if (schema_json) {
       std::cout << swarmsim::cli::ScenarioCatalogue().Json().dump(1) << "\n";
@@ -99,5 +125,6 @@ int main(int argc, char** argv) {
     if (!fail_on.empty()) run.fail_on = swarmsim::cli::ParseFailOn(fail_on);
     return swarmsim::cli::RunScenario(run);
   }
+  if (*check_cmd) return swarmsim::cli::CheckScenarios(check);
   return swarmsim::cli::ValidateScenario(validate_path, print_resolved);
 }

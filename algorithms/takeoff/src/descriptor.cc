@@ -23,7 +23,7 @@ const scenario::ModuleDescriptor& Descriptor() {
                    "summed ground-to-slot distance of the assignment [m]"},
                   {"plan.potential_collisions", MetricKind::kCount,
                    "crossing ground-to-slot segments of the assignment"},
-                  {"plan.planning_cpu_s", MetricKind::kValue, "the master's CPU time to plan [s]"},
+                  {"plan.planning_cpu_s", MetricKind::kHost, "the master's CPU time to plan [s]"},
                   {"plan.takeoff_time_s", MetricKind::kTime,
                    "from the first release to every UAV in its slot [s]"},
                   {"agents[].master", MetricKind::kValue, "true for the master"},

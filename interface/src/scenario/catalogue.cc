@@ -257,7 +257,7 @@ std::string Catalogue::Markdown() const {
 }
 
 nlohmann::json Catalogue::Json() const {
-  static const char* kKinds[] = {"count", "time", "rate", "value"};
+  static const char* kKinds[] = {"count", "time", "rate", "value", "host"};
   nlohmann::json modules = nlohmann::json::array();
   for (const ModuleDescriptor& m : modules_) {
     nlohmann::json commands = nlohmann::json::array();

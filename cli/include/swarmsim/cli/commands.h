@@ -2,7 +2,10 @@
 // one of them). Each returns the process exit code.
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "swarmsim/cli/run_plan.h"
 
@@ -14,6 +17,25 @@ namespace swarmsim::cli {
 /// scenario, 3 done but a condition of `options.fail_on` held (run_health.h), 130
 /// interrupted (SIGINT or SIGTERM).
 int RunScenario(const RunOptions& options);
+
+/// Options of `swarmsim check` (its command line).
+struct CheckOptions {
+  std::vector<std::string> scenarios;  ///< scenario files (empty: every one of the baseline file)
+  std::string baseline_path;           ///< the baseline file (docs/check.md)
+  bool record = false;                 ///< write the baseline file instead of checking
+  std::optional<int> seeds;            ///< runs per scenario (default: as recorded, else 1)
+  /// First seed of each scenario's runs (default: as recorded, else the scenario's seed).
+  std::optional<std::uint64_t> seed_base;
+  std::string junit_path;              ///< JUnit XML report to write ("" none)
+  std::string out_dir = "runs/check";  ///< the runs' folders: <out_dir>/<scenario stem>/seed-<n>
+};
+
+/// `swarmsim check`: runs each scenario with each seed as `swarmsim run` does and
+/// compares every metric of its run.json with the baseline file (docs/check.md),
+/// printing one line per drifted metric; or, with `record`, writes the file. Returns 0
+/// nothing drifted (or recorded), 1 a metric drifted or a run failed, 2 a usage or input
+/// error (`file:line: key: problem` for a bad baseline file), 130 interrupted.
+int CheckScenarios(const CheckOptions& options);
 
 /// `swarmsim sweep ...` and `swarmsim plot ...`: replaces this process with
 /// `<python> -m swarmsim <argv[1:]>` (interpreter: $SWARMSIM_PYTHON, else the

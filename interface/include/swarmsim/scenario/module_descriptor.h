@@ -26,6 +26,7 @@ enum class MetricKind {
   kTime,   ///< a time or duration [s] (compared within a step)
   kRate,   ///< a ratio or rate (compared relatively)
   kValue,  ///< any other measured value (compared relatively)
+  kHost,   ///< measured on the host, e.g. CPU time [s]: differs between runs, not compared
 };
 
 /// One metric a module reports in its `metrics` (run.json), by its JSON key.
