@@ -118,7 +118,7 @@ std::string CommandRefusal(const Catalogue& catalogue, const YAML::Node& scenari
   return reason.empty() ? "" : cannot + reason;
 }
 
-Catalogue& Catalogue::AddKeys(std::shared_ptr<const params::Schema> schema) {
+Catalogue& Catalogue::AddKeys(const std::shared_ptr<const params::Schema>& schema) {
   for (const params::Field& f : schema->fields()) root_.Add(f);
   Rebuild();
   return *this;
@@ -257,7 +257,7 @@ std::string Catalogue::Markdown() const {
 }
 
 nlohmann::json Catalogue::Json() const {
-  static const char* kKinds[] = {"count", "time", "rate", "value"};
+  static const char* kKinds[] = {"count", "time", "rate", "value", "host"};
   nlohmann::json modules = nlohmann::json::array();
   for (const ModuleDescriptor& m : modules_) {
     nlohmann::json commands = nlohmann::json::array();
