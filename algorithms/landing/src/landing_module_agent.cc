@@ -31,8 +31,7 @@ LandingModuleAgent::LandingModuleAgent(std::shared_ptr<const LandingSetup> setup
       detector_high_(Detector(setup_->params.quad_decimate), setup_->pads),
       detector_low_(Detector(setup_->params.low_quad_decimate), setup_->pads) {
   if (landing_.handover_below_m < 0.0) {
-    landing_.handover_below_m =
-        AutoHandoverBelowM(pad_, landing_.z1_m, setup_->tan_half_short_fov);
+    landing_.handover_below_m = AutoHandoverBelowM(pad_, landing_.z1_m, setup_->tan_half_short_fov);
   }
 }
 
@@ -73,8 +72,9 @@ void LandingModuleAgent::Step(const agent::Tick& tick, agent::Actions& act) {
                            std::hypot(own.position_m.x() - pad_.position_m.x(),
                                       own.position_m.y() - pad_.position_m.y()) < 1.5;
       if (!arrived) return;
-      act.Event(t, "landing_start",
-                {{"strategy", StrategyNames().Name(setup_->params.strategy)}, {"pad", pad_.pad_id}});
+      act.Event(
+          t, "landing_start",
+          {{"strategy", StrategyNames().Name(setup_->params.strategy)}, {"pad", pad_.pad_id}});
       if (setup_->params.strategy == Strategy::kGpsOnly) {
         act.Command(t, agent::SimpleCommand(uav_command_t::LAND));
         land_ns_ = t;
@@ -94,8 +94,9 @@ void LandingModuleAgent::Step(const agent::Tick& tick, agent::Actions& act) {
     case Stage::kFinal:
       if (own.mode == uav_state_t::MODE_DISARMED) {
         disarmed_ns_ = own.t_ns;
-        act.Event(t, "landing_complete",
-                  {{"strategy", StrategyNames().Name(setup_->params.strategy)}, {"pad", pad_.pad_id}});
+        act.Event(
+            t, "landing_complete",
+            {{"strategy", StrategyNames().Name(setup_->params.strategy)}, {"pad", pad_.pad_id}});
         stage_ = Stage::kDone;
       }
       return;
@@ -109,13 +110,12 @@ void LandingModuleAgent::OnFrame(const agent::Tick& tick, const camera_frame_t& 
   const agent::OwnState& own = tick.own;
   const Quat attitude(frame.attitude_wxyz[0], frame.attitude_wxyz[1], frame.attitude_wxyz[2],
                       frame.attitude_wxyz[3]);  // at exposure
-  fiducial::Intrinsics intr;
-  intr.width_px = frame.width;
-  intr.height_px = frame.height;
-  intr.fx = frame.fx;
-  intr.fy = frame.fy;
-  intr.cx = frame.cx;
-  intr.cy = frame.cy;
+  const fiducial::Intrinsics intr{.width_px = frame.width,
+                                  .height_px = frame.height,
+                                  .fx = frame.fx,
+                                  .fy = frame.fy,
+                                  .cx = frame.cx,
+                                  .cy = frame.cy};
   // Height above the pad: vision's last, else the estimate's.
   const double height_m =
       logic_->VisionHeightM().value_or(own.position_m.z() - pad_.position_m.z());
