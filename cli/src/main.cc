@@ -23,12 +23,14 @@ int main(int argc, char** argv) {
 
   swarmsim::cli::RunOptions run;
   std::uint64_t seed = 0;
-  std::string transport, cpu_affinity, fail_on;
+  std::string transport, cpu_affinity, fail_on, progress;
   CLI::App* run_cmd = app.add_subcommand("run", "run a scenario and write its outputs");
   run_cmd->add_option("scenario", run.scenario_path, "scenario YAML file")
       ->required()
       ->check(CLI::ExistingFile);
-  run_cmd->add_option("--out", run.out_dir, "output folder (default: runs/<scenario file stem>, e.g. runs/quickstart for quickstart.yaml)");
+  run_cmd->add_option("--out", run.out_dir,
+                      "output folder (default: runs/<scenario file stem>, e.g. runs/quickstart for "
+                      "quickstart.yaml)");
   CLI::Option* seed_opt = run_cmd->add_option("--seed", seed, "override the scenario's seed");
   run_cmd
       ->add_option("--realtime", run.realtime_factor,
@@ -39,6 +41,11 @@ int main(int argc, char** argv) {
                    "testing: drop this fraction of bus messages in every process")
       ->check(CLI::Range(0.0, 0.9));
   run_cmd->add_flag("--quiet,-q", run.quiet, "no progress line and no summary");
+  run_cmd
+      ->add_option("--progress", progress,
+                   "auto (default: tty on a terminal, else plain), tty (one line redrawn), plain "
+                   "(a line every 10 % of the sim time or 30 s, for logs) or none")
+      ->check(CLI::IsMember(swarmsim::cli::ProgressModeNames().Names()));
   run_cmd
       ->add_option("--transport", transport,
                    "override cosim.transport: auto, shm (shared memory) or lcm")
@@ -123,6 +130,7 @@ int main(int argc, char** argv) {
       run.cpu_affinity = swarmsim::scenario::CpuAffinityNames().Find(cpu_affinity);
     }
     if (!fail_on.empty()) run.fail_on = swarmsim::cli::ParseFailOn(fail_on);
+    if (!progress.empty()) run.progress = *swarmsim::cli::ProgressModeNames().Find(progress);
     return swarmsim::cli::RunScenario(run);
   }
   if (*check_cmd) return swarmsim::cli::CheckScenarios(check);

@@ -49,7 +49,8 @@ int Execute(const RunPlan& plan, RunReport& report, const std::vector<HealthCond
     std::unique_ptr<cosim::Transport> transport = MakeCoordinatorTransport(plan);
     for (const ParticipantPlan& p : plan.participants) launcher.Spawn(p.process);
     outputs = std::make_unique<RunOutputs>(plan.files, plan.outputs, plan.cosim.step_ns);
-    LoopHooks hooks{[] { return g_signal.load(); }, plan.progress && ::isatty(STDERR_FILENO)};
+    LoopHooks hooks{[] { return g_signal.load(); },
+                    ResolveProgressMode(plan.progress_mode, ::isatty(STDERR_FILENO) != 0)};
     DriveRun(plan, *transport, launcher, *outputs, report, hooks);
   } catch (const cosim::RunFailure& failure) {
     return Fail(report, plan.files, launcher, g_signal != 0 ? "interrupted" : "failed",

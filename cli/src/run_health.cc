@@ -65,7 +65,7 @@ std::string RunHealth::Text() const {
   return text;
 }
 
-std::optional<RunHealth> HealthOf(const std::string& engine_metrics, bool ended_early) {
+std::optional<RunHealth> HealthOf(const std::string& engine_metrics) {
   const nlohmann::json m = nlohmann::json::parse(engine_metrics, nullptr, false);
   if (!m.is_object() || !m.contains("uav_collisions")) return std::nullopt;
   const auto count = [&](const char* key) { return m.value(key, std::int64_t{0}); };
@@ -74,8 +74,8 @@ std::optional<RunHealth> HealthOf(const std::string& engine_metrics, bool ended_
   h.crashes = count("crashes");
   h.near_misses = count("near_misses");
   h.failed_uavs = count("failed_uavs");
-  // In the air at the end: lost if it was landing, or if every module had let go of it.
-  h.lost_uavs = ended_early ? count("airborne_uavs") : count("landing_uavs");
+  // In the air at the end while landing (a UAV hovering where its module left it is not).
+  h.lost_uavs = count("landing_uavs");
   return h;
 }
 

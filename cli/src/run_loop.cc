@@ -84,7 +84,7 @@ void DriveRun(const RunPlan& plan, cosim::Transport& transport, Launcher& launch
               RunOutputs& outputs, RunReport& report, const LoopHooks& hooks) {
   cosim::Coordinator coordinator(plan.coordinator, transport);
   CpuPinning pinning(plan);
-  Progress progress(plan.coordinator.end_ns, hooks.draw_progress);
+  Progress progress(plan.coordinator.end_ns, hooks.progress);
   coordinator.on_step = [&](const cosim::Window& window, const cosim::Inputs& inputs) {
     outputs.OnStep(window, inputs);
     report.steps = window.step + 1;

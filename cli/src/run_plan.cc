@@ -186,6 +186,7 @@ RunPlan PlanRun(const scenario::Scenario& validated, const RunOptions& options,
   plan.bus_loss = options.bus_loss;
   plan.pin_cpus = plan.cosim.cpu_affinity == scenario::CpuAffinity::kAuto;
   plan.progress = !options.quiet;
+  plan.progress_mode = options.quiet ? ProgressMode::kNone : options.progress;
   plan.files = FilesOf(OutputDir(options), plan.outputs.lcm_log);
   plan.participants = ParticipantsOf(plan.scenario, environment, plan.files);
   plan.bus = BusOf(plan.cosim.transport, options.transport.has_value(), plan.run_id, environment);

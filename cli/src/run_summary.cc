@@ -109,7 +109,7 @@ nlohmann::ordered_json RunJson(const RunReport& r) {
 std::optional<RunHealth> Health(const RunReport& r) {
   const auto engine = r.participant_metrics.find("engine");
   if (engine == r.participant_metrics.end()) return std::nullopt;
-  return HealthOf(engine->second, r.ended_early);
+  return HealthOf(engine->second);
 }
 
 void WriteRunJson(const std::string& path, const RunReport& report) {

@@ -14,19 +14,19 @@ constexpr const char* kEngineMetrics =
     R"({"collisions":5,"uav_collisions":2,"crashes":2,"near_misses":3,"failed_uavs":2,)"
     R"("airborne_uavs":2,"landing_uavs":1})";
 
-TEST(RunHealth, CountsComeFromTheEngineAndTheWayTheRunEnded) {
-  const std::optional<RunHealth> h = HealthOf(kEngineMetrics, false);
+TEST(RunHealth, CountsComeFromTheEngine) {
+  const std::optional<RunHealth> h = HealthOf(kEngineMetrics);
   ASSERT_TRUE(h.has_value());
   EXPECT_EQ(h->Json().dump(),
             R"({"uav_collisions":2,"crashes":2,"near_misses":3,"failed_uavs":2,"lost_uavs":1})");
   EXPECT_EQ(h->Text(), "2 UAV collisions, 2 crashes, 3 near misses, 2 failed, 1 lost");
-  // Every module done: no module flies the UAVs still in the air any more.
-  EXPECT_EQ(HealthOf(kEngineMetrics, true)->lost_uavs, 2);
-  EXPECT_EQ(HealthOf(R"({"uav_collisions":1,"crashes":1,"near_misses":1,"failed_uavs":0})", true)
+  // Hovering in hold where a module left it (a take-off's result) is not lost.
+  EXPECT_EQ(HealthOf(R"({"uav_collisions":0,"airborne_uavs":5,"landing_uavs":0})")->lost_uavs, 0);
+  EXPECT_EQ(HealthOf(R"({"uav_collisions":1,"crashes":1,"near_misses":1,"failed_uavs":0})")
                 ->Text(),
             "1 UAV collision, 1 crash, 1 near miss, 0 failed, 0 lost");
-  EXPECT_FALSE(HealthOf(R"({"events":3})", false).has_value());
-  EXPECT_FALSE(HealthOf("not json", false).has_value());
+  EXPECT_FALSE(HealthOf(R"({"events":3})").has_value());
+  EXPECT_FALSE(HealthOf("not json").has_value());
 }
 
 TEST(RunHealth, FailOnTakesACommaListOfConditions) {
@@ -47,7 +47,7 @@ TEST(RunHealth, FailOnTakesACommaListOfConditions) {
 }
 
 TEST(RunHealth, FailOnReportsEachConditionThatHeld) {
-  const RunHealth h = *HealthOf(kEngineMetrics, false);
+  const RunHealth h = *HealthOf(kEngineMetrics);
   EXPECT_EQ(FailOnReport(h, ParseFailOn("near_miss,collision,lost")),
             "swarmsim: --fail-on near_miss: 3 near misses\n"
             "swarmsim: --fail-on collision: 2 UAV collisions\n"

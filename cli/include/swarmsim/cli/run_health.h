@@ -45,9 +45,10 @@ struct RunHealth {
 };
 
 /// The health of a run from the engine's metrics (metrics.engine of run.json, as JSON
-/// text) and whether every module reported done (`ended_early`); nullopt if the metrics
-/// are missing or not the engine's.
-std::optional<RunHealth> HealthOf(const std::string& engine_metrics, bool ended_early);
+/// text); nullopt if the metrics are missing or not the engine's. A UAV left in the air
+/// in hold when every module is done (a take-off's result) is not lost; one that was
+/// landing and is not on the ground is.
+std::optional<RunHealth> HealthOf(const std::string& engine_metrics);
 
 /// The conditions of a `--fail-on` list ("collision,crash"), in the order given, each
 /// once. Throws std::invalid_argument "'x' is not one of: collision, crash, near_miss,

@@ -21,8 +21,8 @@ struct LoopHooks {
   /// A signal number that asks the run to stop (e.g. SIGINT), 0 for none; asked
   /// between bus polls. Null: never.
   std::function<int()> pending_signal;
-  /// Draw the progress line on stderr.
-  bool draw_progress = false;
+  /// How to show progress on stderr (resolved: not kAuto).
+  ProgressMode progress = ProgressMode::kNone;
 };
 
 /// The bus of `plan` for its coordinator: shared memory (after removing the segments

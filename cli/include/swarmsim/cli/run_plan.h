@@ -17,6 +17,7 @@
 
 #include "swarmsim/cli/launcher.h"
 #include "swarmsim/cli/outputs_section.h"
+#include "swarmsim/cli/progress.h"
 #include "swarmsim/cli/run_health.h"
 #include "swarmsim/cosim/coordinator.h"
 #include "swarmsim/scenario/module_descriptor.h"
@@ -33,6 +34,7 @@ struct RunOptions {
   double realtime_factor = 0;         ///< > 0: pace sim time to wall time x factor
   double bus_loss = 0;                ///< testing: fraction of bus messages every process drops
   bool quiet = false;                 ///< no progress line, no summary
+  ProgressMode progress = ProgressMode::kAuto;        ///< how progress is shown (--progress)
   std::optional<scenario::TransportKind> transport;   ///< overrides cosim.transport
   std::optional<scenario::CpuAffinity> cpu_affinity;  ///< overrides cosim.cpu_affinity
   std::vector<HealthCondition> fail_on;  ///< a completed run where one held exits with 3
@@ -97,6 +99,7 @@ struct RunPlan {
   double bus_loss = 0;    ///< fraction of messages every process drops (0: none)
   bool pin_cpus = false;  ///< cosim.cpu_affinity auto: pin processes by measured work
   bool progress = false;  ///< draw the progress line and print the summary (not --quiet)
+  ProgressMode progress_mode = ProgressMode::kNone;  ///< how (kNone with --quiet)
 
   /// Participant name by id, the coordinator (0) as "swarmsim".
   std::map<std::int32_t, std::string> NamesById() const;
