@@ -46,6 +46,7 @@ swarmsim_add_library(scenario
   SOURCES
     src/scenario/scenario.cc
     src/scenario/catalogue.cc
+    src/scenario/overrides.cc
     src/scenario/run_params.cc
   DEPS swarmsim::core)
 

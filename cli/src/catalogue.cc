@@ -9,6 +9,7 @@
 #include "swarmsim/landing/descriptor.h"
 #include "swarmsim/muscop/descriptor.h"
 #include "swarmsim/reconfig/descriptor.h"
+#include "swarmsim/scenario/overrides.h"
 #include "swarmsim/takeoff/descriptor.h"
 
 namespace swarmsim::cli {
@@ -28,8 +29,10 @@ const scenario::Catalogue& ScenarioCatalogue() {
   return *catalogue;
 }
 
-scenario::Scenario LoadScenario(const std::string& path) {
-  scenario::Scenario s = ScenarioCatalogue().Load(path);
+scenario::Scenario LoadScenario(const std::string& path, const std::vector<std::string>& sets) {
+  std::vector<scenario::Override> overrides;
+  for (const std::string& text : sets) overrides.push_back(scenario::ParseOverride(text));
+  scenario::Scenario s = ScenarioCatalogue().Load(path, overrides);
   for (const std::string& warning : s.warnings) std::cerr << warning << "\n";
   return s;
 }

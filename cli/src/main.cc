@@ -41,6 +41,10 @@ int main(int argc, char** argv) {
                    "testing: drop this fraction of bus messages in every process")
       ->check(CLI::Range(0.0, 0.9));
   run_cmd->add_flag("--quiet,-q", run.quiet, "no progress line and no summary");
+  const char* set_help =
+      "set a scenario value before validation, e.g. --set uavs.count=30 or --set "
+      "modules.0.params.period_ms=100 (YAML value; repeatable)";
+  run_cmd->add_option("--set", run.sets, set_help)->allow_extra_args(false);
   run_cmd
       ->add_option("--progress", progress,
                    "auto (default: tty on a terminal, else plain), tty (one line redrawn), plain "
@@ -77,6 +81,8 @@ int main(int argc, char** argv) {
   validate_cmd->add_option("scenario", validate_path, "scenario YAML file")
       ->required()
       ->check(CLI::ExistingFile);
+  std::vector<std::string> validate_sets;
+  validate_cmd->add_option("--set", validate_sets, set_help)->allow_extra_args(false);
   validate_cmd->add_flag("--resolved", print_resolved,
                          "print the scenario with every default filled in");
 
@@ -134,5 +140,5 @@ int main(int argc, char** argv) {
     return swarmsim::cli::RunScenario(run);
   }
   if (*check_cmd) return swarmsim::cli::CheckScenarios(check);
-  return swarmsim::cli::ValidateScenario(validate_path, print_resolved);
+  return swarmsim::cli::ValidateScenario(validate_path, print_resolved, validate_sets);
 }

@@ -74,7 +74,7 @@ int Execute(const RunPlan& plan, RunReport& report, const std::vector<HealthCond
 int RunScenario(const RunOptions& options) {
   scenario::Scenario s;
   try {
-    s = LoadScenario(options.scenario_path);
+    s = LoadScenario(options.scenario_path, options.sets);
   } catch (const scenario::ScenarioError& e) {
     std::cerr << e.what() << "\n";
     return 2;

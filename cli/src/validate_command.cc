@@ -5,9 +5,10 @@
 
 namespace swarmsim::cli {
 
-int ValidateScenario(const std::string& scenario_path, bool print_resolved) {
+int ValidateScenario(const std::string& scenario_path, bool print_resolved,
+                     const std::vector<std::string>& sets) {
   try {
-    const scenario::Scenario s = LoadScenario(scenario_path);
+    const scenario::Scenario s = LoadScenario(scenario_path, sets);
     if (print_resolved) {
       std::cout << scenario::ToYaml(s);
     } else {

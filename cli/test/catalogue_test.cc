@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "swarmsim/cli/python_module.h"
+#include "swarmsim/scenario/overrides.h"
 
 namespace swarmsim::scenario {
 namespace {
@@ -200,6 +201,43 @@ TEST(Scenario, ValidateRefusesWorldFilesTheRunWouldRefuse) {
   const std::string dem = TempFile("catalogue_test_bad.asc", "ncols 2\nnrows x\n");
   EXPECT_EQ(ErrorOf("world: {dem: " + dem + "}\n").rfind("bad.yaml:1: world.dem: " + dem + ":2: ", 0), 0u)
       << ErrorOf("world: {dem: " + dem + "}\n");
+}
+
+// `path` loaded with the --set texts `sets`; the error text, or "(no error)".
+std::string SetErrorOf(const std::string& path, const std::vector<std::string>& sets) {
+  std::vector<Override> overrides;
+  try {
+    for (const std::string& text : sets) overrides.push_back(ParseOverride(text));
+    cli::ScenarioCatalogue().Load(path, overrides);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(Scenario, SetValuesAreAppliedBeforeValidationAndErrorsNameTheirSet) {
+  const std::string quickstart = "scenarios/quickstart.yaml";  // tests run in the source tree
+  std::vector<Override> overrides;
+  for (const char* text : {"uavs.count=7", "modules.0.params.period_ms=100", "uavs.center_m=[5, 0, 0]",
+                           "outputs.lcm_log=true"})
+    overrides.push_back(ParseOverride(text));
+  const Scenario s = cli::ScenarioCatalogue().Load(quickstart, overrides);
+  EXPECT_EQ(s.uav_count(), 7);
+  EXPECT_EQ(s.resolved["modules"][0]["params"]["period_ms"].as<double>(), 100);
+  EXPECT_EQ(s.resolved["uavs"]["center_m"][0].as<double>(), 5);
+  EXPECT_TRUE(s.resolved["outputs"]["lcm_log"].as<bool>());
+
+  EXPECT_EQ(SetErrorOf(quickstart, {"uavs.count=abc"}),
+            "--set uavs.count=abc: uavs.count: expected an integer, got 'abc'");
+  EXPECT_EQ(SetErrorOf(quickstart, {"modules.0.params.period_ms=-5"}),
+            "--set modules.0.params.period_ms=-5: modules[0].params.period_ms: -5 is out of range "
+            "[1, 60000]");
+  EXPECT_EQ(SetErrorOf(quickstart, {"uavs.colour=red"}).rfind("--set uavs.colour=red: uavs.colour: unknown key", 0),
+            0u);
+  EXPECT_EQ(SetErrorOf(quickstart, {"modules.3.params.period_ms=1"}),
+            "--set modules.3.params.period_ms=1: no item 3 in the list of 1");
+  EXPECT_EQ(SetErrorOf(quickstart, {"uavs.count"}), "--set uavs.count: expected key.path=value");
+  EXPECT_EQ(SetErrorOf(quickstart, {"uavs..count=3"}), "--set uavs..count=3: empty key segment in 'uavs..count'");
 }
 
 TEST(Scenario, ExcludedEventKindsAreWords) {

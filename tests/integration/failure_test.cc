@@ -125,6 +125,16 @@ TEST(Docs, ScenarioReferenceIsCurrent) {
          "docs/scenario.md`";
 }
 
+TEST(BadInput, ASetValueIsCheckedLikeTheFileAndNamedInItsError) {
+  const std::string quickstart = std::string(SWARMSIM_SOURCE_DIR) + "/scenarios/quickstart.yaml";
+  CommandResult bad = Swarmsim("run --set uavs.count=abc " + quickstart + " --quiet");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.output, "--set uavs.count=abc: uavs.count: expected an integer, got 'abc'\n");
+  CommandResult ok = Swarmsim("validate " + quickstart + " --set uavs.count=3 --set duration_s=20");
+  EXPECT_EQ(ok.exit_code, 0) << ok.output;
+  EXPECT_EQ(ok.output, quickstart + ": valid (3 UAVs, 20 s, 1 module(s))\n");
+}
+
 TEST(Docs, RunHelpGivesTheDefaultOutputFolderItUses) {
   // The default is runs/<file stem> (cli/src/run_plan.cc OutputDir), as docs/outputs.md says.
   CommandResult r = Swarmsim("run --help");

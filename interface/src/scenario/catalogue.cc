@@ -228,6 +228,16 @@ Scenario Catalogue::Load(const std::string& path) const {
   return Resolve(params::LoadYamlFile(path), path);
 }
 
+Scenario Catalogue::Load(const std::string& path, const std::vector<Override>& overrides) const {
+  const YAML::Node written = params::LoadYamlFile(path);
+  if (overrides.empty()) return Resolve(written, path);
+  try {
+    return Resolve(ApplyOverrides(written, overrides), path);
+  } catch (const ScenarioError& e) {
+    throw ScenarioError(NameOverrides(e.errors(), path, overrides));
+  }
+}
+
 Scenario Catalogue::LoadFromString(const std::string& text, const std::string& path) const {
   return Resolve(params::ParseYaml(text, path), path);
 }

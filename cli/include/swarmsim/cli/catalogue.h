@@ -13,8 +13,9 @@ namespace swarmsim::cli {
 /// The catalogue (built on first use; thread-safe thereafter).
 const scenario::Catalogue& ScenarioCatalogue();
 
-/// Loads and validates the scenario file `path` against ScenarioCatalogue() and prints
-/// its warnings on stderr, one line each. Throws scenario::ScenarioError when invalid.
-scenario::Scenario LoadScenario(const std::string& path);
+/// Loads and validates the scenario file `path` with the `--set key.path=value` texts
+/// `sets` applied (scenario/overrides.h) against ScenarioCatalogue() and prints its
+/// warnings on stderr, one line each. Throws scenario::ScenarioError when invalid.
+scenario::Scenario LoadScenario(const std::string& path, const std::vector<std::string>& sets = {});
 
 }  // namespace swarmsim::cli

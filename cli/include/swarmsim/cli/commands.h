@@ -44,6 +44,7 @@ int DelegateToPython(int argc, char** argv);
 
 /// `swarmsim validate`: 0 if valid (prints a summary, or the resolved YAML if
 /// `print_resolved`), 2 with the errors on stderr otherwise.
-int ValidateScenario(const std::string& scenario_path, bool print_resolved);
+int ValidateScenario(const std::string& scenario_path, bool print_resolved,
+                     const std::vector<std::string>& sets = {});
 
 }  // namespace swarmsim::cli

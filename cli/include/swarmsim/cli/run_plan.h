@@ -34,6 +34,7 @@ struct RunOptions {
   double realtime_factor = 0;         ///< > 0: pace sim time to wall time x factor
   double bus_loss = 0;                ///< testing: fraction of bus messages every process drops
   bool quiet = false;                 ///< no progress line, no summary
+  std::vector<std::string> sets;      ///< --set key.path=value, applied before validation
   ProgressMode progress = ProgressMode::kAuto;        ///< how progress is shown (--progress)
   std::optional<scenario::TransportKind> transport;   ///< overrides cosim.transport
   std::optional<scenario::CpuAffinity> cpu_affinity;  ///< overrides cosim.cpu_affinity

@@ -15,6 +15,7 @@
 
 #include "swarmsim/core/schema.h"
 #include "swarmsim/scenario/module_descriptor.h"
+#include "swarmsim/scenario/overrides.h"
 #include "swarmsim/scenario/scenario.h"
 
 namespace swarmsim::scenario {
@@ -91,6 +92,9 @@ class Catalogue {
   /// Reads and validates the file `path`. Throws ScenarioError (`file:line: key:
   /// problem` lines) for invalid scenarios and unreadable files.
   Scenario Load(const std::string& path) const;
+  /// The same with command-line `overrides` set before validation; errors about a set
+  /// key name its --set (NameOverrides).
+  Scenario Load(const std::string& path, const std::vector<Override>& overrides) const;
   /// Validates YAML text as if it were the file `path`.
   Scenario LoadFromString(const std::string& text, const std::string& path) const;
 
