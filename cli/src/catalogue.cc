@@ -31,6 +31,7 @@ const scenario::Catalogue& ScenarioCatalogue() {
 
 scenario::Scenario LoadScenario(const std::string& path, const std::vector<std::string>& sets) {
   std::vector<scenario::Override> overrides;
+  overrides.reserve(sets.size());
   for (const std::string& text : sets) overrides.push_back(scenario::ParseOverride(text));
   scenario::Scenario s = ScenarioCatalogue().Load(path, overrides);
   for (const std::string& warning : s.warnings) std::cerr << warning << "\n";
