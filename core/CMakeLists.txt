@@ -7,6 +7,6 @@ swarmsim_add_library(core
   DEPS Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
 target_link_libraries(swarmsim_core PRIVATE PkgConfig::GEOGRAPHICLIB)
 
-foreach(t random geodesy grid_index enum_table check schema params)
+foreach(t random geodesy grid_index enum_table check schema params text)
   swarmsim_add_test(core_${t}_test SOURCES test/${t}_test.cc DEPS swarmsim::core)
 endforeach()

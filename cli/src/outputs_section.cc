@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <utility>
+
+#include "swarmsim/core/text.h"
 
 namespace swarmsim::cli {
 
@@ -21,13 +24,8 @@ const params::Table<OutputsParams>& OutputsTable() {
 
 std::set<std::string> EventKinds(const std::string& list) {
   std::set<std::string> kinds;
-  std::size_t begin = 0;
-  while (begin <= list.size()) {
-    const std::size_t end = std::min(list.find(',', begin), list.size());
-    const std::size_t first = list.find_first_not_of(' ', begin);
-    if (first < end)
-      kinds.insert(list.substr(first, list.find_last_not_of(' ', end - 1) + 1 - first));
-    begin = end + 1;
+  for (const std::string& piece : SplitAt(list, ',')) {
+    if (std::string kind = TrimSpaces(piece); !kind.empty()) kinds.insert(std::move(kind));
   }
   return kinds;
 }

@@ -4,6 +4,8 @@
 #include <array>
 #include <stdexcept>
 
+#include "swarmsim/core/text.h"
+
 namespace swarmsim::cli {
 
 namespace {
@@ -81,10 +83,7 @@ std::optional<RunHealth> HealthOf(const std::string& engine_metrics) {
 
 std::vector<HealthCondition> ParseFailOn(const std::string& list) {
   std::vector<HealthCondition> conditions;
-  std::size_t begin = 0;
-  while (true) {
-    const std::size_t end = std::min(list.find(',', begin), list.size());
-    const std::string name = list.substr(begin, end - begin);
+  for (const std::string& name : SplitAt(list, ',')) {
     const std::optional<HealthCondition> c = HealthConditionNames().Find(name);
     if (!c) {
       throw std::invalid_argument("'" + name +
@@ -92,9 +91,8 @@ std::vector<HealthCondition> ParseFailOn(const std::string& list) {
     }
     if (std::find(conditions.begin(), conditions.end(), *c) == conditions.end())
       conditions.push_back(*c);
-    if (end == list.size()) return conditions;
-    begin = end + 1;
   }
+  return conditions;
 }
 
 std::string FailOnReport(const RunHealth& health, const std::vector<HealthCondition>& fail_on) {

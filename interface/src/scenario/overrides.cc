@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 
+#include "swarmsim/core/text.h"
 #include "swarmsim/scenario/scenario.h"
 
 namespace swarmsim::scenario {
@@ -25,15 +26,11 @@ Override ParseOverride(const std::string& text) {
   if (eq == std::string::npos) Refuse(text, "expected key.path=value");
   Override o;
   o.text = text;
-  std::size_t begin = 0;
   const std::string key = text.substr(0, eq);
-  while (begin <= key.size()) {
-    const std::size_t end = std::min(key.find('.', begin), key.size());
-    const std::string segment = key.substr(begin, end - begin);
+  for (const std::string& segment : SplitAt(key, '.')) {
     if (segment.empty()) Refuse(text, "empty key segment in '" + key + "'");
-    o.path.push_back(segment);
     o.key += IsIndex(segment) ? "[" + segment + "]" : (o.key.empty() ? "" : ".") + segment;
-    begin = end + 1;
+    o.path.push_back(segment);
   }
   try {
     o.value = YAML::Load(text.substr(eq + 1));

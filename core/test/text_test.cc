@@ -1,0 +1,23 @@
+// Splitting and trimming the comma lists and dotted keys of the command line.
+#include "swarmsim/core/text.h"
+
+#include <gtest/gtest.h>
+
+namespace swarmsim {
+namespace {
+
+TEST(Text, SplitAtKeepsEveryPieceInOrder) {
+  EXPECT_EQ(SplitAt("a,,b", ','), (std::vector<std::string>{"a", "", "b"}));
+  EXPECT_EQ(SplitAt("", ','), (std::vector<std::string>{""}));
+  EXPECT_EQ(SplitAt("modules.0.params", '.'), (std::vector<std::string>{"modules", "0", "params"}));
+  EXPECT_EQ(SplitAt("x,", ','), (std::vector<std::string>{"x", ""}));
+}
+
+TEST(Text, TrimSpacesRemovesOnlyTheOuterSpaces) {
+  EXPECT_EQ(TrimSpaces("  near miss "), "near miss");
+  EXPECT_EQ(TrimSpaces("   "), "");
+  EXPECT_EQ(TrimSpaces("x"), "x");
+}
+
+}  // namespace
+}  // namespace swarmsim
