@@ -1,10 +1,9 @@
 // Exact assignment benchmark: reads instances written by
-// bench/assignment_vs_scipy.py, times the cost matrix and the
-// exact solve (default LapInit::kAutomatic: Jonker–Volgenant initialisation
-// up to 600 UAVs, auction prices above; then shortest augmenting paths) and,
-// for comparison, the classic Jonker–Volgenant initialisation, prints one
-// JSON line per instance. Times are process CPU time (the machine is shared),
-// best of REPEATS.
+// bench/assignment_vs_scipy.py, times the cost matrix and the exact solve
+// with each of the comma-separated starting prices INITS (automatic, auction,
+// jonker_volgenant, zero: LapInitNames()), prints one JSON line per instance
+// with one solve time and total per init. Times are process CPU time (the
+// machine is shared), best of REPEATS.
 //
 // Instance file: int32 n, then n ground points and n air points, each three
 // little-endian float64 (x, y, z) in metres.
@@ -13,9 +12,11 @@
 #include <cstdio>
 #include <ctime>
 #include <fstream>
+#include <string>
 #include <vector>
 
 #include "swarmsim/assignment/lap.h"
+#include "swarmsim/core/text.h"
 
 namespace {
 
@@ -48,37 +49,52 @@ bool Read(const char* path, std::vector<Vec3>& ground, std::vector<Vec3>& air) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 3) {
-    std::fprintf(stderr, "usage: bench-assignment REPEATS INSTANCE.bin...\n");
+  if (argc < 4) {
+    std::fprintf(stderr, "usage: bench-assignment REPEATS INIT[,INIT...] INSTANCE.bin...\n");
     return 2;
   }
   const int repeats = std::max(1, std::atoi(argv[1]));
-  for (int a = 2; a < argc; ++a) {
+  std::vector<swarmsim::assignment::LapInit> inits;
+  try {
+    for (const std::string& name : swarmsim::SplitAt(argv[2], ',')) {
+      inits.push_back(swarmsim::assignment::LapInitNames().Parse(name, "bench-assignment: init"));
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  }
+  for (int a = 3; a < argc; ++a) {
     std::vector<Vec3> ground, air;
     if (!Read(argv[a], ground, air)) {
       std::fprintf(stderr, "bench-assignment: %s: cannot read instance\n", argv[a]);
       return 1;
     }
     const int n = static_cast<int>(ground.size());
-    double best_build = 1e300, best_solve = 1e300, best_jv = 1e300, total = 0.0, total_jv = 0.0;
+    double best_build = 1e300;
+    std::vector<double> best_solve(inits.size(), 1e300), total(inits.size(), 0.0);
     for (int r = 0; r < repeats; ++r) {
       const double t0 = CpuMs();
       const std::vector<double> cost = swarmsim::assignment::DistanceMatrix(ground, air);
-      const double t1 = CpuMs();
-      std::vector<int> col;
-      total = swarmsim::assignment::SolveLap(n, cost, col);
-      const double t2 = CpuMs();
-      total_jv = swarmsim::assignment::SolveLap(n, cost, col,
-                                                swarmsim::assignment::LapInit::kJonkerVolgenant);
-      const double t3 = CpuMs();
-      best_build = std::min(best_build, t1 - t0);
-      best_solve = std::min(best_solve, t2 - t1);
-      best_jv = std::min(best_jv, t3 - t2);
+      best_build = std::min(best_build, CpuMs() - t0);
+      for (std::size_t k = 0; k < inits.size(); ++k) {
+        std::vector<int> col;
+        const double t1 = CpuMs();
+        total[k] = swarmsim::assignment::SolveLap(n, cost, col, inits[k]);
+        best_solve[k] = std::min(best_solve[k], CpuMs() - t1);
+      }
+    }
+    std::string solve_ms, total_m;
+    for (std::size_t k = 0; k < inits.size(); ++k) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%s%.3f", k ? ", " : "", best_solve[k]);
+      solve_ms += buf;
+      std::snprintf(buf, sizeof buf, "%s%.10f", k ? ", " : "", total[k]);
+      total_m += buf;
     }
     std::printf(
-        "{\"file\": \"%s\", \"n\": %d, \"build_ms\": %.3f, \"solve_ms\": %.3f, "
-        "\"solve_jv_init_ms\": %.3f, \"total_m\": %.10f, \"total_jv_init_m\": %.10f}\n",
-        argv[a], n, best_build, best_solve, best_jv, total, total_jv);
+        "{\"file\": \"%s\", \"n\": %d, \"build_ms\": %.3f, \"solve_ms\": [%s], "
+        "\"total_m\": [%s]}\n",
+        argv[a], n, best_build, solve_ms.c_str(), total_m.c_str());
   }
   return 0;
 }

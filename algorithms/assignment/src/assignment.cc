@@ -1,28 +1,26 @@
 #include "swarmsim/assignment/assignment.h"
 
-#include <cmath>
 #include <stdexcept>
 #include <string>
 
 #include "methods.h"
 #include "swarmsim/assignment/lap.h"
 #include "swarmsim/geometry/close_pairs.h"
+#include "swarmsim/geometry/planning_input.h"
 
 namespace swarmsim::assignment {
 namespace {
 
-void Validate(std::span<const Vec3> ground, std::span<const Vec3> air) {
+void Validate(std::span<const Vec3> ground, std::span<const Vec3> air,
+              double collision_distance_m) {
   if (ground.size() != air.size()) {
     throw std::invalid_argument("assignment: " + std::to_string(ground.size()) +
                                 " ground positions but " + std::to_string(air.size()) +
                                 " air slots; the counts must be equal");
   }
-  for (std::size_t i = 0; i < ground.size(); ++i) {
-    if (!ground[i].allFinite() || !air[i].allFinite()) {
-      throw std::invalid_argument("assignment: position " + std::to_string(i) +
-                                  " has a coordinate that is not finite");
-    }
-  }
+  geometry::CheckPositions(ground, "ground");
+  geometry::CheckPositions(air, "air");
+  geometry::CheckLength(collision_distance_m, "collision_distance_m", "distance", false);
 }
 
 }  // namespace
@@ -30,7 +28,7 @@ void Validate(std::span<const Vec3> ground, std::span<const Vec3> air) {
 AssignmentReport Evaluate(std::span<const Vec3> ground, std::span<const Vec3> air,
                           std::span<const int> slot_of_uav, double collision_distance_m,
                           bool count_collisions) {
-  Validate(ground, air);
+  Validate(ground, air, collision_distance_m);
   const std::size_t n = ground.size();
   if (slot_of_uav.size() != n) {
     throw std::invalid_argument("assignment: slot_of_uav has " +
@@ -62,7 +60,7 @@ AssignmentReport Evaluate(std::span<const Vec3> ground, std::span<const Vec3> ai
 
 AssignmentResult Assign(std::span<const Vec3> ground, std::span<const Vec3> air,
                         const AssignmentParams& params) {
-  Validate(ground, air);
+  Validate(ground, air, params.collision_distance_m);
   const int n = static_cast<int>(ground.size());
   AssignmentResult result;
   switch (params.method) {

@@ -3,17 +3,23 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
+#include <cstring>
 #include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "swarmsim/geometry/planning_input.h"
 
 namespace swarmsim::assignment {
 
 std::vector<double> DistanceMatrix(std::span<const Vec3> ground, std::span<const Vec3> air) {
   const std::size_t n = ground.size();
   if (air.size() != n) {
-    std::fprintf(stderr, "DistanceMatrix: %zu ground vs %zu air positions\n", n, air.size());
-    std::abort();
+    throw std::invalid_argument("DistanceMatrix: " + std::to_string(n) + " ground vs " +
+                                std::to_string(air.size()) + " air positions, need as many");
   }
+  geometry::CheckPositions(ground, "ground");
+  geometry::CheckPositions(air, "air");
   // Slots as structure of arrays so that each row is one vectorisable loop.
   std::vector<double> ax(n), ay(n), az(n);
   for (std::size_t j = 0; j < n; ++j) {
@@ -152,23 +158,111 @@ void InitJonkerVolgenant(int n, const double* c, State& st) {
   }
 }
 
+// The best and second-best value of −row[j] − price[j] over j < n, and the
+// first j holding the best: one bid of the auction, its hot loop. W lanes
+// each keep their own best two, merged at the end; the result is the same for
+// every W (the first index of the maximum, the second-largest value).
+struct Bid {
+  double best;
+  double second;
+  int jbest;
+};
+
+// GCC vector types of W doubles and W 64-bit lane masks / indices.
+template <int W>
+struct Lanes;
+template <>
+struct Lanes<2> {
+  typedef double Vd __attribute__((vector_size(16)));
+  typedef long long Vi __attribute__((vector_size(16)));
+};
+template <>
+struct Lanes<4> {
+  typedef double Vd __attribute__((vector_size(32)));
+  typedef long long Vi __attribute__((vector_size(32)));
+};
+
+template <int W>
+[[gnu::always_inline]] inline Bid BestTwo(int n, const double* row, const double* price) {
+  using Vd = typename Lanes<W>::Vd;
+  using Vi = typename Lanes<W>::Vi;
+  Bid out{-kInf, -kInf, 0};
+  int j = 0;
+  if (n >= 2 * W) {
+    Vd best, second;
+    Vi index, current, step;
+    for (int l = 0; l < W; ++l) {
+      best[l] = second[l] = -kInf;
+      index[l] = 0;
+      current[l] = l;
+      step[l] = W;
+    }
+    for (; j + W <= n; j += W) {
+      Vd r, p;
+      std::memcpy(&r, row + j, sizeof r);
+      std::memcpy(&p, price + j, sizeof p);
+      const Vd value = -r - p;
+      const Vi above_best = value > best;
+      const Vi above_second = value > second;
+      second = above_best ? best : (above_second ? value : second);
+      best = above_best ? value : best;
+      index = above_best ? current : index;
+      current += step;
+    }
+    int lane = 0;
+    for (int l = 1; l < W; ++l) {
+      if (best[l] > best[lane] || (best[l] == best[lane] && index[l] < index[lane])) lane = l;
+    }
+    out = {best[lane], second[lane], static_cast<int>(index[lane])};
+    for (int l = 0; l < W; ++l) {
+      if (l != lane) out.second = std::max(out.second, best[l]);
+    }
+  }
+  for (; j < n; ++j) {
+    const double value = -row[j] - price[j];
+    if (value > out.second) {
+      if (value > out.best) {
+        out.second = out.best;
+        out.best = value;
+        out.jbest = j;
+      } else {
+        out.second = value;
+      }
+    }
+  }
+  return out;
+}
+
+// BestTwo with four lanes where the processor has AVX2, else two (SSE2, every
+// x86-64); both give the same bid.
+[[gnu::target("avx2")]] Bid BestTwoAvx2(int n, const double* row, const double* price) {
+  return BestTwo<4>(n, row, price);
+}
+Bid BestTwoSse2(int n, const double* row, const double* price) { return BestTwo<2>(n, row, price); }
+Bid BestBid(int n, const double* row, const double* price) {
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  return avx2 ? BestTwoAvx2(n, row, price) : BestTwoSse2(n, row, price);
+}
+
 // ε-scaling forward auction (Bertsekas) for the prices only: rows bid for
 // their best column (benefit −c), raising its price by (best − second best)
-// + ε; ε starts at max cost / 4 and shrinks tenfold per phase down to
-// 1e-7 · max cost. Its prices are then nearly optimal, so that the exact
+// + ε; ε starts at max |cost| / 4 and shrinks tenfold per phase down to
+// 1e-7 · max |cost|. Its prices are then nearly optimal, so that the exact
 // shortest augmenting paths that follow, started from an empty assignment
 // with v = −price, stay short. A phase that needs more than 100·n bids ends
 // early; exactness never depends on the auction.
 void InitAuction(int n, const double* c, State& st) {
-  double cmax = 0.0;
-  for (std::size_t k = 0; k < static_cast<std::size_t>(n) * n; ++k) cmax = std::max(cmax, c[k]);
-  const double eps_final = 1e-7 * cmax;
-  double eps = 0.25 * cmax;
+  double scale = 0.0;
+  for (std::size_t k = 0; k < static_cast<std::size_t>(n) * n; ++k) {
+    scale = std::max(scale, std::fabs(c[k]));
+  }
+  const double eps_final = 1e-7 * scale;
+  double eps = 0.25 * scale;
   std::vector<double> price(n, 0.0);
   std::vector<int> owner(n, -1);
   std::vector<int> queue;
   queue.reserve(n);
-  while (cmax > 0.0) {
+  while (scale > 0.0) {
     std::fill(owner.begin(), owner.end(), -1);
     queue.clear();
     for (int i = n - 1; i >= 0; --i) queue.push_back(i);
@@ -176,25 +270,11 @@ void InitAuction(int n, const double* c, State& st) {
     while (!queue.empty() && bids < 100LL * n) {
       const int i = queue.back();
       queue.pop_back();
-      const double* row = c + static_cast<std::size_t>(i) * n;
-      double best = -kInf, second = -kInf;
-      int jbest = 0;
-      for (int j = 0; j < n; ++j) {
-        const double value = -row[j] - price[j];
-        if (value > second) {
-          if (value > best) {
-            second = best;
-            best = value;
-            jbest = j;
-          } else {
-            second = value;
-          }
-        }
-      }
-      if (n == 1) second = best;
-      price[jbest] += best - second + eps;
-      const int previous = owner[jbest];
-      owner[jbest] = i;
+      Bid bid = BestBid(n, c + static_cast<std::size_t>(i) * n, price.data());
+      if (n == 1) bid.second = bid.best;
+      price[bid.jbest] += bid.best - bid.second + eps;
+      const int previous = owner[bid.jbest];
+      owner[bid.jbest] = i;
       if (previous >= 0) queue.push_back(previous);
       ++bids;
     }
@@ -218,29 +298,6 @@ void InitZero(int n, const double* c, State& st) {
   for (int i = 0; i < n; ++i) st.free_rows[i] = i;
   std::stable_sort(st.free_rows.begin(), st.free_rows.end(),
                    [&](int a, int b) { return key[a] < key[b]; });
-}
-
-// True if in every sampled row the middle 90 % of the costs lie within the
-// row's median of each other: the costs barely depend on the
-// column (a few outliers such as a slot at the centre aside), so zero prices
-// are already close to optimal.
-bool FlatRows(int n, const double* c) {
-  if (n < 20) return false;
-  const int step = std::max(1, n / 16);
-  std::vector<double> row_copy(n);
-  const int k5 = n / 20, k50 = n / 2, k95 = n - 1 - n / 20;
-  for (int i = 0; i < n; i += step) {
-    const double* row = c + static_cast<std::size_t>(i) * n;
-    row_copy.assign(row, row + n);
-    std::nth_element(row_copy.begin(), row_copy.begin() + k50, row_copy.end());
-    const double median = row_copy[k50];
-    std::nth_element(row_copy.begin(), row_copy.begin() + k5, row_copy.end());
-    const double q5 = row_copy[k5];
-    std::nth_element(row_copy.begin(), row_copy.begin() + k95, row_copy.end());
-    const double q95 = row_copy[k95];
-    if (!(q95 - q5 < median)) return false;
-  }
-  return true;
 }
 
 // Shortest augmenting path (Dijkstra on reduced costs) for each free row.
@@ -308,8 +365,8 @@ void Augment(int n, const double* c, State& st) {
         kbest = closest ? k : kbest;
       }
       if (kbest < 0) {
-        std::fprintf(stderr, "SolveLap: no augmenting path (non-finite costs?)\n");
-        std::abort();
+        // Unreachable with the costs CheckCosts accepts (every distance stays finite).
+        throw std::logic_error("SolveLap: no augmenting path");
       }
     }
     // Update the prices of the scanned columns.
@@ -330,23 +387,33 @@ void Augment(int n, const double* c, State& st) {
   }
 }
 
+// Throws std::invalid_argument unless cost holds n² finite entries within ±kLapMaxCost.
+void CheckCosts(int n, std::span<const double> cost) {
+  if (n < 0 || cost.size() != static_cast<std::size_t>(n) * static_cast<std::size_t>(n)) {
+    throw std::invalid_argument("cost: " + std::to_string(cost.size()) +
+                                " entries for n = " + std::to_string(n) + ", need n²");
+  }
+  for (std::size_t k = 0; k < cost.size(); ++k) {
+    if (!std::isfinite(cost[k])) throw std::invalid_argument("cost: every entry must be finite");
+    if (std::fabs(cost[k]) > kLapMaxCost) {
+      char buf[128];
+      std::snprintf(buf, sizeof buf, "cost: entry [%zu, %zu] = %g is beyond ±%g", k / n, k % n,
+                    cost[k], kLapMaxCost);
+      throw std::invalid_argument(buf);
+    }
+  }
+}
+
 }  // namespace
 
 double SolveLap(int n, std::span<const double> cost, std::vector<int>& col_of_row, LapInit init) {
+  CheckCosts(n, cost);
   col_of_row.assign(n, -1);
   if (n == 0) return 0.0;
-  if (cost.size() != static_cast<std::size_t>(n) * n) {
-    std::fprintf(stderr, "SolveLap: cost has %zu entries, need %d²\n", cost.size(), n);
-    std::abort();
-  }
   const double* c = cost.data();
   State st{col_of_row, std::vector<int>(n, -1), std::vector<double>(n, 0.0), {}};
   st.free_rows.reserve(n);
-  if (init == LapInit::kAutomatic) {
-    init = FlatRows(n, c)           ? LapInit::kZero
-           : n > kLapAuctionMinSize ? LapInit::kAuction
-                                    : LapInit::kJonkerVolgenant;
-  }
+  if (init == LapInit::kAutomatic) init = LapInit::kAuction;
   if (init == LapInit::kJonkerVolgenant) {
     InitJonkerVolgenant(n, c, st);
   } else if (init == LapInit::kZero) {
@@ -358,13 +425,18 @@ double SolveLap(int n, std::span<const double> cost, std::vector<int>& col_of_ro
   const std::vector<int>& x = st.x;
   double total = 0.0;
   for (int i = 0; i < n; ++i) {
-    if (x[i] < 0) {
-      std::fprintf(stderr, "SolveLap: row %d left unassigned (internal error)\n", i);
-      std::abort();
-    }
+    if (x[i] < 0) throw std::logic_error("SolveLap: row " + std::to_string(i) + " left unassigned");
     total += c[static_cast<std::size_t>(i) * n + x[i]];
   }
   return total;
+}
+
+const EnumTable<LapInit>& LapInitNames() {
+  static const EnumTable<LapInit> names{{LapInit::kAutomatic, "automatic"},
+                                        {LapInit::kAuction, "auction"},
+                                        {LapInit::kJonkerVolgenant, "jonker_volgenant"},
+                                        {LapInit::kZero, "zero"}};
+  return names;
 }
 
 }  // namespace swarmsim::assignment

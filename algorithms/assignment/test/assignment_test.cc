@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 #include <vector>
 
@@ -136,6 +137,38 @@ TEST(Assignment, RejectsMismatchedCounts) {
                std::invalid_argument);
   EXPECT_EQ(MethodNames().Find("kuhn_munkres"), Method::kKuhnMunkres);
   EXPECT_EQ(MethodNames().Find("hungarian"), std::nullopt);
+}
+
+// Non-finite and huge coordinates, and collision distances that are not a
+// positive distance, are exceptions naming the parameter (a collision
+// distance of −1 or NaN used to report 0 collisions on crossing paths).
+TEST(Assignment, RejectsPositionsAndCollisionDistancesOutOfRange) {
+  const std::vector<Vec3> ground{{0, 0, 0}, {10, 0, 0}}, air{{0, 0, 30}, {10, 0, 30}};
+  EXPECT_EQ(Evaluate(ground, air, std::vector<int>{1, 0}, 1.0).potential_collisions, 1);
+  for (double bad : {-1.0, 0.0, std::nan("")}) {
+    EXPECT_THAT([&] { Evaluate(ground, air, std::vector<int>{1, 0}, bad); },
+                testing::ThrowsMessage<std::invalid_argument>(
+                    testing::HasSubstr("collision_distance_m: ")));
+    AssignmentParams p{.collision_distance_m = bad};
+    EXPECT_THROW(Assign(ground, air, p), std::invalid_argument);
+  }
+  EXPECT_THAT([&] { Evaluate(ground, air, std::vector<int>{1, 0}, -1.0); },
+              testing::ThrowsMessage<std::invalid_argument>(testing::StrEq(
+                  "collision_distance_m: -1.000000 is not allowed, need a finite distance > 0 m")));
+  for (double huge : {1e155, 1e300, -1e300}) {
+    for (Method m : {Method::kBruteForce, Method::kHeuristic, Method::kKuhnMunkres, Method::kRandom}) {
+      std::vector<Vec3> far = air;
+      far[1].y() = huge;
+      EXPECT_THAT([&] { Assign(ground, far, With(m)); },
+                  testing::ThrowsMessage<std::invalid_argument>(
+                      testing::StartsWith("air: position 1 has a coordinate beyond ±1e+09 m")));
+    }
+  }
+  std::vector<Vec3> nan_ground = ground;
+  nan_ground[0].z() = std::nan("");
+  EXPECT_THAT([&] { Assign(nan_ground, air, {}); },
+              testing::ThrowsMessage<std::invalid_argument>(
+                  testing::StrEq("ground: position 0 has a coordinate that is not finite")));
 }
 
 }  // namespace

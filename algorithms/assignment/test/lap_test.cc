@@ -1,5 +1,6 @@
 #include "swarmsim/assignment/lap.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -123,6 +124,37 @@ TEST(Lap, MatchesReferenceOnGeometricInstances) {
     const std::vector<double> c = DistanceMatrix(g, a);
     ExpectEveryInitMatchesReference(n, c);
   }
+}
+
+// Costs that are not finite, or so large that prices and path lengths would
+// overflow, are an exception naming the entry, for every start (they used to
+// abort the process: "SolveLap: no augmenting path").
+TEST(Lap, RejectsCostsThatAreNotFiniteOrWouldOverflow) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (LapInit init :
+       {LapInit::kAutomatic, LapInit::kAuction, LapInit::kJonkerVolgenant, LapInit::kZero}) {
+    std::vector<int> x;
+    for (double bad : {nan, inf, -inf}) {
+      EXPECT_THAT([&] { SolveLap(2, std::vector<double>{0, bad, 1, 0}, x, init); },
+                  testing::ThrowsMessage<std::invalid_argument>(
+                      testing::StrEq("cost: every entry must be finite")));
+    }
+    EXPECT_THAT([&] { SolveLap(2, std::vector<double>{0, 1, -1e300, 0}, x, init); },
+                testing::ThrowsMessage<std::invalid_argument>(
+                    testing::StrEq("cost: entry [1, 0] = -1e+300 is beyond ±1e+250")));
+    EXPECT_THAT([&] { SolveLap(2, std::vector<double>{0, 1, 2}, x, init); },
+                testing::ThrowsMessage<std::invalid_argument>(
+                    testing::StrEq("cost: 3 entries for n = 2, need n²")));
+    // The largest costs accepted still solve exactly.
+    EXPECT_EQ(SolveLap(2, std::vector<double>{kLapMaxCost, -kLapMaxCost, -kLapMaxCost, 0}, x, init),
+              -2 * kLapMaxCost);
+  }
+  // 1e155 m apart: the squared distance overflows; the positions are rejected first.
+  const std::vector<Vec3> g{{0, 0, 0}, {1e155, 0, 0}};
+  EXPECT_THAT([&] { DistanceMatrix(g, g); },
+              testing::ThrowsMessage<std::invalid_argument>(testing::StrEq(
+                  "ground: position 1 has a coordinate beyond ±1e+09 m (1e+155)")));
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "offsets.h"
+#include "swarmsim/geometry/planning_input.h"
 
 namespace swarmsim::formation {
 
@@ -14,10 +15,7 @@ std::vector<Vec3> FormationOffsets(Shape shape, int count, double min_distance_m
     throw std::invalid_argument("formation: count: " + std::to_string(count) +
                                 " is not allowed, need at least 1 UAV");
   }
-  if (!(min_distance_m > 0.0) || !std::isfinite(min_distance_m)) {
-    throw std::invalid_argument("formation: min_distance_m: " + std::to_string(min_distance_m) +
-                                " is not allowed, need a finite distance > 0 m");
-  }
+  geometry::CheckLength(min_distance_m, "formation: min_distance_m", "distance", false);
   switch (shape) {
     case Shape::kLinear:
       return detail::LinearOffsets(count, min_distance_m);
@@ -34,6 +32,11 @@ std::vector<Vec3> FormationOffsets(Shape shape, int count, double min_distance_m
 }
 
 std::vector<Vec3> MakeFormation(const FormationParams& p) {
+  geometry::CheckPosition(p.centre, "formation: centre");
+  geometry::CheckPosition(Vec3(0.0, 0.0, p.altitude_m), "formation: altitude_m");
+  if (!std::isfinite(p.heading_rad)) {
+    throw std::invalid_argument("formation: heading_rad: must be finite");
+  }
   std::vector<Vec3> out = FormationOffsets(p.shape, p.count, p.min_distance_m, p.seed);
   const double c = std::cos(p.heading_rad);
   const double s = std::sin(p.heading_rad);

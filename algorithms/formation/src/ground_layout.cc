@@ -5,12 +5,14 @@
 #include <string>
 
 #include "swarmsim/core/random.h"
+#include "swarmsim/geometry/planning_input.h"
 #include "swarmsim/geometry/planning_streams.h"
 
 namespace swarmsim::formation {
 
 Vec3 Centroid(const std::vector<Vec3>& positions) {
   if (positions.empty()) throw std::invalid_argument("formation: centroid of no positions");
+  geometry::CheckPositions(positions, "formation: positions");
   Vec3 sum = Vec3::Zero();
   for (const Vec3& p : positions) sum += p;
   return (1.0 / static_cast<double>(positions.size())) * sum;
@@ -32,6 +34,7 @@ std::vector<Vec3> MakeTwoClusters(const TwoClusterParams& p) {
     throw std::invalid_argument(
         "formation: two clusters: large_count and small_count must be >= 1");
   }
+  geometry::CheckLength(p.separation_m, "formation: two clusters: separation_m", "distance", false);
   const Vec3 dir{std::cos(p.heading_rad), std::sin(p.heading_rad), 0.0};
   FormationParams cluster{.shape = p.cluster_shape,
                           .count = p.large_count,
@@ -72,6 +75,7 @@ std::vector<Vec3> MakeRandomGround(int count, double min_distance_m, const Vec3&
 std::vector<Vec3> MakeShiftedAir(const std::vector<Vec3>& ground, FormationParams air,
                                  const Vec3& shift) {
   const Vec3 c = Centroid(ground);
+  geometry::CheckPosition(shift, "formation: shift");
   air.centre = Vec3(c.x() + shift.x(), c.y() + shift.y(), 0.0);
   return MakeFormation(air);
 }

@@ -1,15 +1,27 @@
 #include "swarmsim/takeoff/conflicts.h"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
 #include "csth.h"
 #include "swarmsim/geometry/close_pairs.h"
+#include "swarmsim/geometry/planning_input.h"
 
 namespace swarmsim::takeoff {
 
 std::vector<Vec3> SamplePath(const FlightPath& path, double granularity_m, bool with_vertices) {
+  geometry::CheckLength(granularity_m, "takeoff: granularity_m", "step", false);
+  const double length_m = PathLength(path);
+  if (length_m / granularity_m > kMaxSamplesPerPath) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  "takeoff: granularity_m: %g m samples a %g m path at more than %g points; need "
+                  "a step >= path length / %g",
+                  granularity_m, length_m, kMaxSamplesPerPath, kMaxSamplesPerPath);
+    throw std::invalid_argument(buf);
+  }
   std::vector<Vec3> out;
   if (with_vertices) {
     for (int k = 0; k < 3; ++k) {
@@ -24,8 +36,7 @@ std::vector<Vec3> SamplePath(const FlightPath& path, double granularity_m, bool 
     out.push_back(path.vertex[3]);
     return out;
   }
-  const double len = PathLength(path);
-  for (long long k = 1; static_cast<double>(k) * granularity_m < len; ++k) {
+  for (long long k = 1; static_cast<double>(k) * granularity_m < length_m; ++k) {
     out.push_back(PointAt(path, static_cast<double>(k) * granularity_m));
   }
   return out;
@@ -36,19 +47,13 @@ double PathDistance(const FlightPath& a, const FlightPath& b) {
 }
 
 std::vector<UavPair> DetectConflicts(std::span<const FlightPath> paths, const DetectorParams& p) {
-  if (!(p.safety_m > 0.0) || !std::isfinite(p.safety_m)) {
-    throw std::invalid_argument("takeoff: safety_m: " + std::to_string(p.safety_m) +
-                                " is not allowed, need a finite distance > 0 m");
-  }
+  geometry::CheckLength(p.safety_m, "takeoff: safety_m", "distance", false);
   if (p.detector != Detector::kEdCst) {
-    if (!(p.granularity_m > 0.0) || !std::isfinite(p.granularity_m)) {
-      throw std::invalid_argument("takeoff: granularity_m: " + std::to_string(p.granularity_m) +
-                                  " is not allowed, need a finite step > 0 m");
-    }
-    if (!(p.search_range_m >= 0.0) || !std::isfinite(p.search_range_m)) {
-      throw std::invalid_argument("takeoff: search_range_m: " + std::to_string(p.search_range_m) +
-                                  " is not allowed, need a finite range >= 0 m");
-    }
+    geometry::CheckLength(p.granularity_m, "takeoff: granularity_m", "step", false);
+    geometry::CheckLength(p.search_range_m, "takeoff: search_range_m", "range", true);
+  }
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    geometry::CheckPositions(paths[i].vertex, "takeoff: paths: path " + std::to_string(i));
   }
   switch (p.detector) {
     case Detector::kCsth:

@@ -5,17 +5,15 @@
 #include <stdexcept>
 #include <string>
 
+#include "swarmsim/geometry/planning_input.h"
+
 namespace swarmsim::takeoff {
 
 FlightPath MakeFlightPath(const Vec3& ground, const Vec3& slot, const PathParams& p) {
-  if (!(p.sa1_height_m >= 0.0) || !std::isfinite(p.sa1_height_m)) {
-    throw std::invalid_argument("takeoff: sa1_height_m: " + std::to_string(p.sa1_height_m) +
-                                " is not allowed, need a finite height >= 0 m");
-  }
-  if (!(p.sa2_below_slot_m >= 0.0) || !std::isfinite(p.sa2_below_slot_m)) {
-    throw std::invalid_argument("takeoff: sa2_below_slot_m: " + std::to_string(p.sa2_below_slot_m) +
-                                " is not allowed, need a finite distance >= 0 m");
-  }
+  geometry::CheckLength(p.sa1_height_m, "takeoff: sa1_height_m", "height", true);
+  geometry::CheckLength(p.sa2_below_slot_m, "takeoff: sa2_below_slot_m", "distance", true);
+  geometry::CheckPosition(ground, "takeoff: ground");
+  geometry::CheckPosition(slot, "takeoff: slot");
   const double sa1 = ground.z() + p.sa1_height_m;
   const double sa2 = slot.z() - p.sa2_below_slot_m;
   if (sa2 < sa1) {
@@ -36,6 +34,8 @@ std::vector<FlightPath> MakeFlightPaths(std::span<const Vec3> ground, std::span<
                                 std::to_string(slot_of_uav.size()) +
                                 " assignments; the counts must be equal");
   }
+  geometry::CheckPositions(ground, "ground");
+  geometry::CheckPositions(air, "air");
   std::vector<FlightPath> paths;
   paths.reserve(ground.size());
   for (std::size_t i = 0; i < ground.size(); ++i) {

@@ -5,11 +5,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "swarmsim/geometry/planning_input.h"
+
 namespace swarmsim::takeoff {
 namespace {
 
 std::vector<double> DistancesToCentre(std::span<const Vec3> ground) {
   if (ground.empty()) throw std::invalid_argument("takeoff: no ground positions");
+  geometry::CheckPositions(ground, "ground");
   Vec3 sum = Vec3::Zero();
   for (const Vec3& g : ground) sum += g;
   const Vec3 centre = (1.0 / static_cast<double>(ground.size())) * sum;

@@ -1,7 +1,6 @@
 // swarmsim.core.assignment: Assign, Evaluate, DistanceMatrix, SolveLap.
 #include <pybind11/stl.h>
 
-#include <cmath>
 #include <string>
 
 #include "arrays.h"
@@ -15,16 +14,6 @@ namespace swarmsim::python {
 using namespace pybind11::literals;
 
 namespace {
-
-assignment::LapInit ParseLapInit(const std::string& name) {
-  using assignment::LapInit;
-  if (name == "automatic") return LapInit::kAutomatic;
-  if (name == "auction") return LapInit::kAuction;
-  if (name == "jonker_volgenant") return LapInit::kJonkerVolgenant;
-  if (name == "zero") return LapInit::kZero;
-  throw py::value_error("init: '" + name +
-                        "' is not one of automatic, auction, jonker_volgenant, zero");
-}
 
 void RequireSameCount(const std::vector<Vec3>& ground, const std::vector<Vec3>& air) {
   if (ground.size() != air.size()) {
@@ -129,10 +118,7 @@ void BindAssignment(py::module_& m) {
       [](const py::object& cost, const std::string& init) {
         int n = 0;
         const std::vector<double> c = ToSquareMatrix(cost, "cost", n);
-        for (double v : c) {
-          if (!std::isfinite(v)) throw py::value_error("cost: every entry must be finite");
-        }
-        const assignment::LapInit how = ParseLapInit(init);
+        const assignment::LapInit how = assignment::LapInitNames().Parse(init, "init");
         std::vector<int> col_of_row;
         double total = 0.0;
         {
@@ -142,9 +128,10 @@ void BindAssignment(py::module_& m) {
         return py::make_tuple(FromInts(col_of_row), total);
       },
       "cost"_a, "init"_a = "automatic",
-      "Exact minimum-cost perfect matching of a dense (n, n) matrix of finite costs. Returns "
-      "(col_of_row, total): an (n,) int64 array and the total cost summed in row order. init: "
-      "'automatic', 'auction', 'jonker_volgenant' or 'zero' (starting prices; same optimum).");
+      "Exact minimum-cost perfect matching of a dense (n, n) matrix of finite costs, each within "
+      "±1e250. Returns (col_of_row, total): an (n,) int64 array and the total cost summed in row "
+      "order. init: 'automatic', 'auction', 'jonker_volgenant' or 'zero' (starting prices; same "
+      "optimum; where several matchings are optimal, which one depends on init).");
 }
 
 }  // namespace swarmsim::python

@@ -150,7 +150,7 @@ POINTS = "an (n, 3) array of real numbers (x, y, z in m)"
     (lambda: assignment.solve_lap(np.ones((2, 3))), "cost: expected an (n, n) array of real numbers, got shape (2, 3)"),
     (lambda: assignment.solve_lap([[1.0, np.inf], [0.0, 1.0]]), "cost: every entry must be finite"),
     (lambda: assignment.solve_lap([[1, 2], [3, 4]], init="greedy"),
-     "init: 'greedy' is not one of automatic, auction, jonker_volgenant, zero"),
+     "init: 'greedy' is not one of: automatic, auction, jonker_volgenant, zero"),
     (lambda: formation.make_formation("square", 4, 10.0),
      "formation: shape: 'square' is not one of: linear, circle, matrix, mesh, random"),
     (lambda: formation.make_formation("matrix", 4, 10.0, centre=[0, 0]),

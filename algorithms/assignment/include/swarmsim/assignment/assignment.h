@@ -32,7 +32,8 @@ struct AssignmentParams {
   std::uint64_t seed = 0;                // kRandom: the permutation's stream is (seed, kPlanning,
                                          // PlanningPurpose::kAssignment)
   double collision_distance_m = 5.0;     // straight paths closer than this are a
-                                         // potential collision (thesis: 5 m, GPS error)
+                                         // potential collision (thesis: 5 m, GPS error);
+                                         // finite, > 0 and at most geometry::kMaxCoordinateM
   bool count_collisions = true;          // false skips the collision count (it is
                                          // O(n²) worst case; reported as −1)
 };
@@ -52,14 +53,18 @@ struct AssignmentResult {
 
 // Assigns ground[i] (UAV i) to air[slot_of_uav[i]] with the chosen method.
 // Cost is the 3-D Euclidean distance. Throws std::invalid_argument if the
-// counts differ, a coordinate is not finite, or brute force gets more than
-// kBruteForceMaxUavs UAVs. Empty input gives an empty result.
+// counts differ, a coordinate is not finite or beyond ±geometry::kMaxCoordinateM
+// ("ground: position 3 has a coordinate that is not finite"), collision_distance_m
+// is out of range, or brute force gets more than kBruteForceMaxUavs UAVs. Empty
+// input gives an empty result. kKuhnMunkres: where several assignments are
+// optimal, the one SolveLap returns (deterministic for a given input).
 AssignmentResult Assign(std::span<const Vec3> ground, std::span<const Vec3> air,
                         const AssignmentParams& params);
 
 // Total distance and potential collisions of a given assignment
-// (slot_of_uav must be a permutation of 0..n−1; checked, throws
-// std::invalid_argument otherwise).
+// (slot_of_uav must be a permutation of 0..n−1; positions and
+// collision_distance_m are checked as in Assign; throws std::invalid_argument
+// otherwise).
 AssignmentReport Evaluate(std::span<const Vec3> ground, std::span<const Vec3> air,
                           std::span<const int> slot_of_uav, double collision_distance_m,
                           bool count_collisions = true);

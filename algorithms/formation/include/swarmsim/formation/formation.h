@@ -39,7 +39,9 @@ struct FormationParams {
 
 // Positions of the formation: `count` points, index 0 the centre UAV (except
 // for kRandom, whose index 0 is the cell nearest the centre). Throws
-// std::invalid_argument if count < 1 or min_distance_m ≤ 0 or not finite.
+// std::invalid_argument if count < 1, min_distance_m fails
+// geometry::CheckLength, centre or altitude_m is not finite or beyond
+// ±geometry::kMaxCoordinateM, or heading_rad is not finite.
 std::vector<Vec3> MakeFormation(const FormationParams& params);
 
 // Local offsets of a formation before rotation and translation (x along the

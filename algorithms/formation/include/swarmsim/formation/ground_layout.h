@@ -41,12 +41,14 @@ std::vector<Vec3> MakeRandomGround(int count, double min_distance_m, const Vec3&
 // The thesis's first irregular air formation (Fig. 4.10): `air` laid out
 // around the ground layout's centre shifted by `shift` (x, y; z ignored), with
 // its own (usually smaller) spacing. The centre is the mean of `ground`.
-// Throws std::invalid_argument if ground is empty.
+// Throws std::invalid_argument if ground is empty, a position or the shift is
+// not finite or beyond ±geometry::kMaxCoordinateM.
 std::vector<Vec3> MakeShiftedAir(const std::vector<Vec3>& ground, FormationParams air,
                                  const Vec3& shift);
 
 // Mean of the positions (the formation centre of Algorithm 4.2), m. Summed in
-// index order. Throws std::invalid_argument if empty.
+// index order. Throws std::invalid_argument if empty or a position fails
+// geometry::CheckPositions.
 Vec3 Centroid(const std::vector<Vec3>& positions);
 
 }  // namespace swarmsim::formation

@@ -47,17 +47,24 @@ struct UavPair {
 // All conflicting pairs, sorted by (a, b). CSTH variants report a pair when
 // two sampled points are within the threshold (see `conservative`); ED-CST
 // when the exact minimum distance is < safety_m. Throws
-// std::invalid_argument on bad parameters.
+// std::invalid_argument on bad parameters or a vertex that fails
+// geometry::CheckPositions.
 std::vector<UavPair> DetectConflicts(std::span<const FlightPath> paths,
                                      const DetectorParams& params);
 
 // Exact minimum distance between two 3-segment paths (ED-CST for one pair), m.
 double PathDistance(const FlightPath& a, const FlightPath& b);
 
+// Most points SamplePath takes along one path (a step finer than length / 1e6
+// is rejected rather than filling the memory).
+inline constexpr double kMaxSamplesPerPath = 1e6;
+
 // CSTH's sampled points of one path. Literal: arc lengths G, 2G, … < length
 // (Algorithm 5.1 lines 6–7: displace while more than G from the slot).
 // With vertices: each segment's start, then every G along it, then the slot,
-// so every point of the path is within G/2 of a sample.
+// so every point of the path is within G/2 of a sample. Throws
+// std::invalid_argument unless granularity_m is a finite step > 0 m of at least
+// PathLength / kMaxSamplesPerPath.
 std::vector<Vec3> SamplePath(const FlightPath& path, double granularity_m,
                              bool with_vertices = false);
 

@@ -28,13 +28,14 @@ struct FlightPath {
 };
 
 // The 3-segment path from `ground` to `slot`. Throws std::invalid_argument
-// if a height is negative or not finite, or if SA1 would be above SA2
+// if a height is negative, not finite or beyond geometry::kMaxCoordinateM, a
+// position fails geometry::CheckPositions, or if SA1 would be above SA2
 // (slot.z − sa2_below_slot_m < ground.z + sa1_height_m).
 FlightPath MakeFlightPath(const Vec3& ground, const Vec3& slot, const PathParams& params);
 
 // Paths of all UAVs: UAV i flies ground[i] → air[slot_of_uav[i]]. Same
-// validation; throws std::invalid_argument if sizes differ or a slot index is
-// out of range.
+// validation (positions keyed "ground", "air"); throws std::invalid_argument if sizes differ or a
+// slot index is out of range.
 std::vector<FlightPath> MakeFlightPaths(std::span<const Vec3> ground, std::span<const Vec3> air,
                                         std::span<const int> slot_of_uav, const PathParams& params);
 

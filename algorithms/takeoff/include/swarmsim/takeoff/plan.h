@@ -49,14 +49,15 @@ struct TakeoffPlan {
 
 // Plans the take-off of UAV i from ground[i] to air[slot_of_uav[i]].
 // Sequential procedures order UAVs by descending path length (ties: lower
-// id), master last. Throws std::invalid_argument on bad input (sizes, slot
-// indices, path heights, detector parameters, master id).
+// id), master last. Throws std::invalid_argument on bad input (sizes,
+// positions, slot indices, path heights, detector parameters, master id).
 TakeoffPlan PlanTakeoff(std::span<const Vec3> ground, std::span<const Vec3> air,
                         std::span<const int> slot_of_uav, const TakeoffParams& params);
 
 // The master: the UAV closest (3-D distance) to the
 // mean of the ground positions, ties to the lower id (thesis §5.1, §6.2).
-// Throws std::invalid_argument if ground is empty.
+// Throws std::invalid_argument if ground is empty or a position fails
+// geometry::CheckPositions.
 int MasterUav(std::span<const Vec3> ground);
 
 // UAVs ordered by distance to the mean of the ground positions, nearest
