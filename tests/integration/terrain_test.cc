@@ -2,7 +2,7 @@
 // heightfield of the DEM, crash detection), netsim and the MUSCOP agents: the full
 // 3238 m mission of the thesis's scenario A over the synthetic rural DEM written by
 // `swarmsim-dem`, at the thesis's 10 m/s. Judged on the engine's truth: the true height
-// above the ground of every UAV, every 200 ms.
+// above the ground and the speed of every UAV, every 10 ms step.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -109,7 +109,7 @@ TEST(Terrain, EveryUavHoldsItsHeightAboveTheGroundWithin5mAtLeast99PercentOfTheT
   const auto legs = Legs(tf, dem);
   ASSERT_EQ(legs.size(), 2u);
   for (const auto& [uav, leg] : legs) {
-    ASSERT_GT(leg.agl_error_m.size(), 1500u) << "uav " << uav;  // >= 300 s at 5 Hz
+    ASSERT_GT(leg.agl_error_m.size(), 30000u) << "uav " << uav;  // >= 300 s at 100 Hz
     int within = 0;
     double lowest = 1e9;
     for (double e : leg.agl_error_m) {
@@ -159,6 +159,34 @@ TEST(Terrain, WithoutTerrainFollowingTheSameMissionRunsIntoTheHill) {
   }
   EXPECT_EQ(terrain_hits.size(), 2u);
   EXPECT_EQ(low.metrics["muscop"]["uavs_landed"], 0);
+}
+
+// The agents' `stopped_s` is the time their UAV was truly slower than 1 m/s while it
+// followed the velocity set-points: the engine's trajectory (every 10 ms step) agrees
+// to 0.1 s.
+TEST(Terrain, StoppedTimeIsTheTimeTheUavIsTrulySlowerThan1MetrePerSecond) {
+  const TerrainRun& tf = RunOf("terrain_rural_tf");
+  std::map<int, double> truth_s;
+  std::istringstream rows(ReadFile(tf.out + "/trajectories.csv"));
+  std::string line;
+  std::getline(rows, line);  // t_s,uav,x_m,y_m,z_m,vx_mps,vy_mps,...,mode (18),...
+  std::map<int, double> last_t;
+  while (std::getline(rows, line)) {
+    std::vector<double> f;
+    std::istringstream cells(line);
+    for (std::string c; std::getline(cells, c, ',');) f.push_back(std::stod(c));
+    const int uav = static_cast<int>(f[1]);
+    const double dt = last_t.count(uav) ? f[0] - last_t[uav] : 0.0;
+    last_t[uav] = f[0];
+    if (f[18] == 5 && std::hypot(f[5], f[6]) < 1.0) truth_s[uav] += dt;  // MODE_VELOCITY
+  }
+  ASSERT_EQ(tf.metrics["muscop"]["agents"].size(), 2u);
+  for (const auto& a : tf.metrics["muscop"]["agents"]) {
+    const int uav = a["uav"].get<int>();
+    const double stopped_s = a["terrain"]["stopped_s"].get<double>();
+    EXPECT_NEAR(stopped_s, truth_s[uav], 0.1) << "uav " << uav;
+    EXPECT_GT(a["terrain"]["switch_held_s"].get<double>(), stopped_s) << "uav " << uav;
+  }
 }
 
 TEST(Terrain, TheSameScenarioFliesBitForBitTheSameAgain) {

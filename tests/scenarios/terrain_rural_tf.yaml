@@ -14,7 +14,7 @@ engine:
   descent_mps: 5
   sensors: {gnss_sigma_horizontal_m: 0.05, gnss_sigma_vertical_m: 0.1, baro_sigma_m: 0.05}
 radio: {model: ideal}
-outputs: {trajectory_rate_hz: 5}
+outputs: {trajectory_rate_hz: 100}  # every step: the stop time to 0.1 s
 modules:
   - module: muscop
     params:

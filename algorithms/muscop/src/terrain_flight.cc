@@ -5,6 +5,7 @@
 
 #include "swarmsim/agent/commands.h"
 #include "swarmsim/core/check.h"
+#include "swarmsim/uav_state_t.hpp"
 
 namespace swarmsim::muscop {
 
@@ -26,11 +27,17 @@ void TerrainFlight::FlyTo(const Vec3& target_m) {
 
 void TerrainFlight::Step(const agent::Tick& tick, agent::Actions& act) {
   if (!active_) return;
+  // Stop time on every tick, not only on updates: the UAV's own speed while it follows
+  // the velocity set-points.
+  if (tick.own.mode == uav_state_t::MODE_VELOCITY &&
+      NormXy(tick.own.velocity_mps) < kStoppedBelowMps) {
+    stopped_ns_ += tick.t_end_ns - tick.t_begin_ns;
+  }
   if (next_update_ns_ < tick.t_begin_ns) next_update_ns_ = tick.t_begin_ns;
   if (next_update_ns_ >= tick.t_end_ns) return;
   const Vec3& p = tick.own.position_m;
-  const terrain::FollowStep step = terrain::FollowUpdate(
-      params_, *dem_, p, target_m_.head<2>(), target_m_.z(), state_);
+  const terrain::FollowStep step =
+      terrain::FollowUpdate(params_, *dem_, p, target_m_.head<2>(), target_m_.z(), state_);
   act.Command(next_update_ns_, agent::VelocityCommand(step.velocity_mps));
   next_update_ns_ += period_ns_;
   // Figures, one sample per update (the thesis measures every 200 ms).
@@ -40,7 +47,7 @@ void TerrainFlight::Step(const agent::Tick& tick, agent::Actions& act) {
   error_sq_sum_m2_ += error_m * error_m;
   max_abs_error_m_ = std::max(max_abs_error_m_, std::fabs(error_m));
   within_5m_ += std::fabs(error_m) < 5.0;
-  stopped_updates_ += step.horizontal_stopped;
+  switch_updates_ += step.horizontal_stopped;
   if (has_last_z_) vertical_distance_m_ += std::fabs(p.z() - last_z_m_);
   last_z_m_ = p.z();
   has_last_z_ = true;
@@ -48,7 +55,7 @@ void TerrainFlight::Step(const agent::Tick& tick, agent::Actions& act) {
 
 bool TerrainFlight::Reached(const agent::OwnState& own, double tolerance_m) const {
   const double d = NormXy(own.position_m - target_m_);
-  return d < tolerance_m && NormXy(own.velocity_mps) < 1.0;
+  return d < tolerance_m && NormXy(own.velocity_mps) < kStoppedBelowMps;
 }
 
 nlohmann::json TerrainFlight::Metrics() const {
@@ -62,7 +69,8 @@ nlohmann::json TerrainFlight::Metrics() const {
           {"error_max_abs_m", max_abs_error_m_},
           {"within_5m", samples_ > 0 ? static_cast<double>(within_5m_) / n : 0.0},
           {"vertical_distance_m", vertical_distance_m_},
-          {"stopped_s", static_cast<double>(stopped_updates_) * params_.period_s},
+          {"stopped_s", NsToSeconds(stopped_ns_)},
+          {"switch_held_s", static_cast<double>(switch_updates_) * params_.period_s},
           {"look_ahead_m", params_.look_ahead_m}};
 }
 

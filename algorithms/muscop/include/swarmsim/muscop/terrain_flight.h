@@ -17,6 +17,10 @@
 
 namespace swarmsim::muscop {
 
+/// Horizontal speed below which the figures count the UAV as stopped [m/s] (the
+/// speed Reached also calls nearly still).
+inline constexpr double kStoppedBelowMps = 1.0;
+
 /// One UAV's terrain-following flight control.
 class TerrainFlight {
  public:
@@ -39,7 +43,10 @@ class TerrainFlight {
   bool Reached(const agent::OwnState& own, double tolerance_m) const;
   /// Figures of the flight: error samples (own position: wanted minus actual height
   /// above the ground, by the estimate), their mean, sigma and share within 5 m,
-  /// vertical distance flown, time held by the |v_z| switch.
+  /// vertical distance flown, `stopped_s` (time in velocity mode with a horizontal speed
+  /// below kStoppedBelowMps, on the estimate, summed over the ticks) and `switch_held_s`
+  /// (updates × T_s in which the |v_z| switch commanded zero horizontal speed; the UAV
+  /// brakes while held but need not stop).
   nlohmann::json Metrics() const;
 
  private:
@@ -51,7 +58,8 @@ class TerrainFlight {
   TimeNs next_update_ns_ = -1;
   TimeNs period_ns_;
   // Figures.
-  std::int64_t samples_ = 0, within_5m_ = 0, stopped_updates_ = 0;
+  std::int64_t samples_ = 0, within_5m_ = 0, switch_updates_ = 0;
+  TimeNs stopped_ns_ = 0;
   double error_sum_m_ = 0, error_sq_sum_m2_ = 0, max_abs_error_m_ = 0;
   double vertical_distance_m_ = 0, last_z_m_ = 0;
   bool has_last_z_ = false;
