@@ -32,11 +32,9 @@ std::vector<Vec3> FormationOffsets(Shape shape, int count, double min_distance_m
 }
 
 std::vector<Vec3> MakeFormation(const FormationParams& p) {
+  geometry::CheckAngle(p.heading_rad, "formation: heading_rad");
   geometry::CheckPosition(p.centre, "formation: centre");
   geometry::CheckPosition(Vec3(0.0, 0.0, p.altitude_m), "formation: altitude_m");
-  if (!std::isfinite(p.heading_rad)) {
-    throw std::invalid_argument("formation: heading_rad: must be finite");
-  }
   std::vector<Vec3> out = FormationOffsets(p.shape, p.count, p.min_distance_m, p.seed);
   const double c = std::cos(p.heading_rad);
   const double s = std::sin(p.heading_rad);

@@ -34,6 +34,7 @@ std::vector<Vec3> MakeTwoClusters(const TwoClusterParams& p) {
     throw std::invalid_argument(
         "formation: two clusters: large_count and small_count must be >= 1");
   }
+  geometry::CheckAngle(p.heading_rad, "formation: heading_rad");
   geometry::CheckLength(p.separation_m, "formation: two clusters: separation_m", "distance", false);
   const Vec3 dir{std::cos(p.heading_rad), std::sin(p.heading_rad), 0.0};
   FormationParams cluster{.shape = p.cluster_shape,
@@ -74,8 +75,9 @@ std::vector<Vec3> MakeRandomGround(int count, double min_distance_m, const Vec3&
 
 std::vector<Vec3> MakeShiftedAir(const std::vector<Vec3>& ground, FormationParams air,
                                  const Vec3& shift) {
-  const Vec3 c = Centroid(ground);
+  geometry::CheckPositions(ground, "formation: ground");
   geometry::CheckPosition(shift, "formation: shift");
+  const Vec3 c = Centroid(ground);
   air.centre = Vec3(c.x() + shift.x(), c.y() + shift.y(), 0.0);
   return MakeFormation(air);
 }

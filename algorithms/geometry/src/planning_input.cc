@@ -42,7 +42,11 @@ void CheckPositions(std::span<const Vec3> points, std::string_view key) {
 
 void CheckPosition(const Vec3& point, std::string_view key) {
   const std::string problem = PositionProblem(point);
-  if (!problem.empty()) throw std::invalid_argument(std::string(key) + ": " + problem);
+  if (!problem.empty()) throw std::invalid_argument(std::string(key) + " " + problem);
+}
+
+void CheckAngle(double angle_rad, std::string_view key) {
+  if (!std::isfinite(angle_rad)) throw std::invalid_argument(std::string(key) + ": must be finite");
 }
 
 void CheckLength(double length_m, std::string_view key, std::string_view what, bool allow_zero) {

@@ -47,11 +47,10 @@ double PathDistance(const FlightPath& a, const FlightPath& b) {
 }
 
 std::vector<UavPair> DetectConflicts(std::span<const FlightPath> paths, const DetectorParams& p) {
+  // The CSTH parameters are checked for ED-CST too: a bad value is a bad input even where unused.
   geometry::CheckLength(p.safety_m, "takeoff: safety_m", "distance", false);
-  if (p.detector != Detector::kEdCst) {
-    geometry::CheckLength(p.granularity_m, "takeoff: granularity_m", "step", false);
-    geometry::CheckLength(p.search_range_m, "takeoff: search_range_m", "range", true);
-  }
+  geometry::CheckLength(p.granularity_m, "takeoff: granularity_m", "step", false);
+  geometry::CheckLength(p.search_range_m, "takeoff: search_range_m", "range", true);
   for (std::size_t i = 0; i < paths.size(); ++i) {
     geometry::CheckPositions(paths[i].vertex, "takeoff: paths: path " + std::to_string(i));
   }

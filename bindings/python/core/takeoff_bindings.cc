@@ -2,12 +2,12 @@
 // batches (recursive grouping, DSatur) and the take-off plan.
 #include <pybind11/stl.h>
 
-#include <cmath>
 #include <string>
 
 #include "arrays.h"
 #include "bind_helpers.h"
 #include "bindings.h"
+#include "swarmsim/geometry/planning_input.h"
 #include "swarmsim/takeoff/batches.h"
 #include "swarmsim/takeoff/conflicts.h"
 #include "swarmsim/takeoff/flight_path.h"
@@ -37,16 +37,13 @@ std::vector<FlightPath> ToPaths(const py::handle& obj, std::string_view name) {
   for (py::ssize_t i = 0; i < r.shape(0); ++i) {
     for (int k = 0; k < 4; ++k) {
       paths[i].vertex[k] = Vec3(r(i, k, 0), r(i, k, 1), r(i, k, 2));
-      if (!std::isfinite(r(i, k, 0)) || !std::isfinite(r(i, k, 1)) || !std::isfinite(r(i, k, 2))) {
-        throw py::value_error(key + ": path " + std::to_string(i) + " vertex " + std::to_string(k) +
-                              " is not finite");
-      }
       if (k > 0 && r(i, k, 2) < r(i, k - 1, 2)) {
         throw py::value_error(key + ": path " + std::to_string(i) + " descends from vertex " +
                               std::to_string(k - 1) + " to " + std::to_string(k) +
                               " (a take-off path only climbs)");
       }
     }
+    geometry::CheckPositions(paths[i].vertex, key + ": path " + std::to_string(i));
   }
   return paths;
 }
@@ -264,9 +261,6 @@ void BindTakeoff(py::module_& m) {
   m.def(
       "sample_path",
       [](const py::object& path, double granularity_m, bool with_vertices) {
-        if (!(granularity_m > 0.0) || !std::isfinite(granularity_m)) {
-          throw py::value_error("granularity_m: must be a finite step > 0 m");
-        }
         return FromPoints(takeoff::SamplePath(ToPath(path, "path"), granularity_m, with_vertices));
       },
       "path"_a, "granularity_m"_a = 2.0, "with_vertices"_a = false,

@@ -24,8 +24,11 @@ inline constexpr double kMaxCoordinateM = 1e9;
 /// finite" or "<key>: position <i> has a coordinate beyond ±1e9 m (<value>)".
 void CheckPositions(std::span<const Vec3> points, std::string_view key);
 
-/// One point, as CheckPositions (message without the position index).
+/// One point, as CheckPositions: "<key> has a coordinate that is not finite".
 void CheckPosition(const Vec3& point, std::string_view key);
+
+/// Throws unless angle_rad is finite: "<key>: must be finite" (any finite angle is allowed).
+void CheckAngle(double angle_rad, std::string_view key);
 
 /// Throws unless length_m is finite, > 0 (>= 0 if allow_zero) and at most
 /// kMaxCoordinateM. `what` names the quantity in the message ("distance",
