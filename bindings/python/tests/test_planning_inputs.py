@@ -149,10 +149,12 @@ def test_every_position_identical():
 
 
 def test_lap_costs_that_would_overflow_are_value_errors():
-    # 1e155 coordinates: the squared distances overflow; they used to abort in the solver.
-    ground = [[0.0, 0.0, 0.0], [1e155, 0.0, 0.0]]
+    # 1e155 coordinates: the squared distances overflow to infinite costs, on which the
+    # solver used to abort the interpreter ("SolveLap: no augmenting path").
+    ground = [[0.0, 0.0, 0.0], [1e155, 0.0, 0.0], [0.0, 1e155, 0.0]]
+    air = [[0.0, 0.0, 30.0], [1e155, 1e155, 0.0], [-1e155, 0.0, 0.0]]
     with pytest.raises(ValueError, match=r"^ground: position 1 has a coordinate beyond ±1e\+09 m \(1e\+155\)$"):
-        assignment.assign(ground, ground)
+        assignment.assign(ground, air)
     with pytest.raises(ValueError, match=r"^cost: entry \[1, 0\] = 1e\+300 is beyond ±1e\+250$"):
         assignment.solve_lap([[0.0, 1.0], [1e300, 0.0]])
     for init in ["automatic", "auction", "jonker_volgenant", "zero"]:
