@@ -300,6 +300,29 @@ void InitZero(int n, const double* c, State& st) {
                    [&](int a, int b) { return key[a] < key[b]; });
 }
 
+// True if in every sampled row the middle 90 % of the costs lie within the
+// row's median of each other: the costs barely depend on the
+// column (a few outliers such as a slot at the centre aside), so zero prices
+// are already close to optimal.
+bool FlatRows(int n, const double* c) {
+  if (n < 20) return false;
+  const int step = std::max(1, n / 16);
+  std::vector<double> row_copy(n);
+  const int k5 = n / 20, k50 = n / 2, k95 = n - 1 - n / 20;
+  for (int i = 0; i < n; i += step) {
+    const double* row = c + static_cast<std::size_t>(i) * n;
+    row_copy.assign(row, row + n);
+    std::nth_element(row_copy.begin(), row_copy.begin() + k50, row_copy.end());
+    const double median = row_copy[k50];
+    std::nth_element(row_copy.begin(), row_copy.begin() + k5, row_copy.end());
+    const double q5 = row_copy[k5];
+    std::nth_element(row_copy.begin(), row_copy.begin() + k95, row_copy.end());
+    const double q95 = row_copy[k95];
+    if (!(q95 - q5 < median)) return false;
+  }
+  return true;
+}
+
 // Shortest augmenting path (Dijkstra on reduced costs) for each free row.
 void Augment(int n, const double* c, State& st) {
   std::vector<int>& x = st.x;
@@ -413,7 +436,11 @@ double SolveLap(int n, std::span<const double> cost, std::vector<int>& col_of_ro
   const double* c = cost.data();
   State st{col_of_row, std::vector<int>(n, -1), std::vector<double>(n, 0.0), {}};
   st.free_rows.reserve(n);
-  if (init == LapInit::kAutomatic) init = LapInit::kAuction;
+  if (init == LapInit::kAutomatic) {
+    init = n > kLapAuctionMinSize ? LapInit::kAuction
+           : FlatRows(n, c)       ? LapInit::kZero
+                                  : LapInit::kJonkerVolgenant;
+  }
   if (init == LapInit::kJonkerVolgenant) {
     InitJonkerVolgenant(n, c, st);
   } else if (init == LapInit::kZero) {

@@ -19,12 +19,21 @@ std::vector<double> DistanceMatrix(std::span<const Vec3> ground, std::span<const
 // paths; all give the same, exact optimum cost (docs/performance.md compares
 // their speed over the instance families of bench/assignment_vs_scipy.py).
 enum class LapInit {
-  kAutomatic,        // the default: kAuction, the fastest or near it on every family measured
+  kAutomatic,        // the default: kAuction above kLapAuctionMinSize (the fastest or near
+                     // it on every family measured); up to it kZero for flat rows (the
+                     // middle 90 % of every sampled row within its median: e.g. a circle
+                     // far around the ground), else kJonkerVolgenant
   kAuction,          // ε-scaling auction prices
   kJonkerVolgenant,  // column reduction, reduction transfer, augmenting row reduction
   kZero,             // zero prices, rows in ascending order of their cheapest cost
                      // (scipy's start)
 };
+
+// Largest n for which kAutomatic keeps the zero / Jonker–Volgenant start: every
+// instance family solves in well under 1 ms there (docs/performance.md), and the
+// assignment chosen among equal optima stays the one the scenarios' recorded
+// outputs (up to 100 UAVs) hold.
+inline constexpr int kLapAuctionMinSize = 100;
 
 // The names of LapInit: "automatic", "auction", "jonker_volgenant", "zero".
 const EnumTable<LapInit>& LapInitNames();
