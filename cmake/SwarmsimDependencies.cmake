@@ -9,6 +9,7 @@ find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Math (swarmsim check's s
 pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
+find_package(GDAL 3.2 REQUIRED)  # rasters for world.dem (GeoTIFF, ...), world/src/gdal_raster.cc
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 pkg_check_modules(APRILTAG REQUIRED IMPORTED_TARGET apriltag)
 find_package(SUNDIALS REQUIRED COMPONENTS cvode nvecserial)

@@ -14,7 +14,7 @@ packages=(
   liblcm-dev liblcm-bin libglib2.0-dev
   libsundials-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libboost-dev libgtest-dev libgmock-dev iproute2 util-linux libxml2-utils
-  libosmium2-dev libexpat1-dev zlib1g-dev libbz2-dev
+  libosmium2-dev libexpat1-dev zlib1g-dev libbz2-dev libgdal-dev gdal-bin
   clang-format clang-tidy
   python3 python3-venv python3-dev pybind11-dev
 )

@@ -1,13 +1,17 @@
 # world: what the engine, the radio channel and the cameras each see of the same
-# world — terrain (DEMs: ESRI ASCII, seeded synthetic landscapes), buildings (one
+# world — terrain (DEMs: ESRI ASCII, GDAL rasters, seeded synthetic landscapes), buildings (one
 # type, GeoJSON and OpenStreetMap import) and the scenario's world section.
 swarmsim_add_library(world
-  SOURCES src/dem.cc src/esri_ascii.cc src/synthetic_dem.cc src/geojson.cc src/world_params.cc
-          src/world.cc
+  SOURCES src/dem.cc src/dem_checks.cc src/dem_file.cc src/esri_ascii.cc src/gdal_raster.cc
+          src/synthetic_dem.cc src/geojson.cc src/world_params.cc src/world.cc
   DEPS swarmsim::core)
+target_link_libraries(swarmsim_world PRIVATE GDAL::GDAL)
 foreach(t dem synthetic_dem geojson)
   swarmsim_add_test(world_${t}_test SOURCES test/${t}_test.cc DEPS swarmsim::world)
 endforeach()
+if(TARGET world_dem_test)
+  target_link_libraries(world_dem_test PRIVATE GDAL::GDAL)  # the test makes its GeoTIFFs
+endif()
 
 # swarmsim-dem: writes a synthetic DEM (docs/terrain.md).
 swarmsim_add_executable(swarmsim-dem SOURCES tools/swarmsim_dem.cc DEPS swarmsim::world CLI11::CLI11)

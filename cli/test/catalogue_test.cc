@@ -201,6 +201,15 @@ TEST(Scenario, ValidateRefusesWorldFilesTheRunWouldRefuse) {
   const std::string dem = TempFile("catalogue_test_bad.asc", "ncols 2\nnrows x\n");
   EXPECT_EQ(ErrorOf("world: {dem: " + dem + "}\n").rfind("bad.yaml:1: world.dem: " + dem + ":2: ", 0), 0u)
       << ErrorOf("world: {dem: " + dem + "}\n");
+  // Grids the engine's heightfield cannot take (+inf heights once were the result).
+  const std::string nodata = TempFile("catalogue_test_nodata.asc",
+                                      "ncols 2\nnrows 2\nxllcenter 0\nyllcenter 0\ncellsize 1\n"
+                                      "NODATA_value -9999\n-9999 -9999\n-9999 -9999\n");
+  EXPECT_EQ(ErrorOf("world: {dem: " + nodata + "}\n"),
+            "bad.yaml:1: world.dem: " + nodata + ":8: heights: every sample is NODATA");
+  EXPECT_EQ(ErrorOf("world: {dem: /proc/self/environ}\n"),
+            "bad.yaml:1: world.dem: /proc/self/environ:0: not a DEM: neither an ESRI ASCII grid (it "
+            "opens with a header key: ncols, nrows, xllcorner, ...) nor a raster GDAL reads");
 }
 
 // `path` loaded with the --set texts `sets`; the error text, or "(no error)".

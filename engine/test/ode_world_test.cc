@@ -186,7 +186,7 @@ TEST(Dem, TerrainSamplesTheLoadedGrid) {
   const std::string path = ::testing::TempDir() + "/dem_test.asc";
   {
     std::ofstream f(path);
-    f << "ncols 3\nnrows 2\nxllcorner 10\nyllcorner 20\ncellsize 5\nNODATA_value -9999\n1 2 3\n4 "
+    f << "ncols 3\nnrows 2\nxllcenter 10\nyllcenter 20\ncellsize 5\nNODATA_value -9999\n1 2 3\n4 "
          "-9999 6\n";
   }
   const DemGrid g = world::LoadEsriAsciiGrid(path);

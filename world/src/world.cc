@@ -6,7 +6,7 @@ namespace swarmsim::world {
 
 World LoadWorld(const WorldParams& params, const OriginParams& origin) {
   World w;
-  if (!params.dem.empty()) w.dem = LoadEsriAsciiGrid(params.dem);
+  if (!params.dem.empty()) w.dem = LoadDem(params.dem, origin.point());
   if (!params.buildings.empty()) {
     GeoJsonOptions options;
     if (params.buildings_wgs84) options.frame = geodesy::LocalFrame(origin.point());

@@ -37,8 +37,10 @@ const params::Table<WorldParams>& WorldTable() {
   using W = WorldParams;
   static const auto table =
       params::Table<W>()
-          .File("dem", &W::dem,
-                "terrain: ESRI ASCII grid in local ENU metres (\"\" = flat ground at z 0)")
+          .File(
+              "dem", &W::dem,
+              "terrain: ESRI ASCII grid in local ENU metres, or a raster GDAL reads (GeoTIFF, ...) "
+              "placed by its CRS around `origin` (docs/terrain.md; \"\" = flat ground at z 0)")
           .File("buildings", &W::buildings,
                 "building footprints with heights, GeoJSON (engine collisions and netsim "
                 "obstruction)")

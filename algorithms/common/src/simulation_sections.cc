@@ -17,7 +17,7 @@ void CheckWorldFiles(scenario::CheckContext& c) {
   const world::WorldParams params = world::WorldTable().Bind(c.resolved()["world"]);
   if (!params.dem.empty()) {
     try {
-      world::LoadEsriAsciiGrid(params.dem);
+      world::LoadDem(params.dem, world::OriginTable().Bind(c.resolved()["origin"]).point());
     } catch (const std::exception& e) {
       c.Error("world.dem", e.what());
     }

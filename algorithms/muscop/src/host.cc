@@ -99,12 +99,12 @@ std::unique_ptr<agent::AgentHost> MakeHost(const cosim::ParticipantContext& cont
   const YAML::Node& resolved = context.scenario.resolved;
   MuscopParams params = agent::BindModuleParams(MuscopTable(), context);
   if (params.landing_spacing_m < 0) params.landing_spacing_m = SafeLandingSpacingM(resolved);
-  params.mission = MakeMission(
-      params, geodesy::LocalFrame(world::OriginTable().Bind(resolved["origin"]).point()));
+  const geodesy::GeoPoint origin = world::OriginTable().Bind(resolved["origin"]).point();
+  params.mission = MakeMission(params, geodesy::LocalFrame(origin));
   if (params.terrain_following.enabled) {
     // The same file as the engine's terrain (the scenario check demands one).
     params.dem = std::make_shared<const world::DemGrid>(
-        world::LoadEsriAsciiGrid(resolved["world"]["dem"].as<std::string>()));
+        world::LoadDem(resolved["world"]["dem"].as<std::string>(), origin));
   }
   return agent::ModuleHostPerUav<MuscopAgent>(context, Descriptor(), params, Summarise);
 }

@@ -1,4 +1,4 @@
-// swarmsim.core.terrain: the DEM grid, its ESRI ASCII reader and writer, bilinear
+// swarmsim.core.terrain: the DEM grid, its readers (ESRI ASCII, GDAL rasters) and writer, bilinear
 // height sampling and the seeded synthetic landscapes (dem/).
 #include <pybind11/stl.h>
 
@@ -10,6 +10,7 @@
 #include "bindings.h"
 #include "swarmsim/world/dem.h"
 #include "swarmsim/world/synthetic_dem.h"
+#include "swarmsim/world/world_params.h"
 
 namespace swarmsim::python {
 
@@ -89,9 +90,19 @@ void BindTerrain(py::module_& m) {
            "A grid from an (nrows, ncols) array (at least 2 x 2), its south-west sample at "
            "(xll_m, yll_m) [m] and the sample spacing [m].")
       .def_static(
-          "load", [](const std::string& path) { return world::LoadEsriAsciiGrid(path); }, "path"_a,
-          "Reads an ESRI ASCII grid (.asc); NODATA cells become the lowest valid height. "
-          "RuntimeError 'path:line: what' for a bad file.")
+          "load",
+          [](const std::string& path, double lat_deg, double lon_deg, double alt_m) {
+            return world::LoadDem(path, {lat_deg, lon_deg, alt_m});
+          },
+          "path"_a, "origin_lat_deg"_a = world::OriginParams{}.lat_deg,
+          "origin_lon_deg"_a = world::OriginParams{}.lon_deg,
+          "origin_alt_m"_a = world::OriginParams{}.alt_m,
+          "Reads a terrain file as the scenario's world.dem: an ESRI ASCII grid (local ENU m) "
+          "or any raster GDAL reads (GeoTIFF, ...), placed by its CRS around the WGS84 origin "
+          "(default: the scenario's default origin); NODATA cells become the lowest valid "
+          "height (docs/terrain.md). ValueError 'path:line: key: problem' for a file that is "
+          "not a valid DEM, RuntimeError 'path:0: cannot open DEM' for one that cannot be "
+          "read.")
       .def(
           "save",
           [](const DemGrid& g, const std::string& path, int decimals) {

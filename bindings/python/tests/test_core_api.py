@@ -2,6 +2,8 @@
 in (lists, int arrays, non-contiguous views), and a ValueError naming the parameter
 for every wrong shape or dtype."""
 import re
+import shutil
+import subprocess
 
 import numpy as np
 import pytest
@@ -115,8 +117,39 @@ def test_dem_grid_sampling_and_files(tmp_path):
     again = terrain.Dem.load(str(tmp_path / "g.asc"))
     assert again.heights_m.tolist() == heights.tolist()
     assert (again.xll_m, again.yll_m, again.cell_size_m) == (-10.0, 0.0, 10.0)
-    with pytest.raises(RuntimeError, match=r"missing\.asc:0: cannot open ESRI ASCII grid$"):
+    with pytest.raises(RuntimeError, match=r"missing\.asc:0: cannot open DEM$"):
         terrain.Dem.load(str(tmp_path / "missing.asc"))
+
+
+def test_dem_load_refuses_bad_files_with_file_and_line(tmp_path):
+    binary = tmp_path / "binary.bin"
+    binary.write_bytes(bytes([0x00, 0xFF, 0xFE, 0x80, 0x1B]) + b"[2J" + bytes(range(256)))
+    with pytest.raises(ValueError, match=re.escape(
+            f"{binary}:0: not a DEM: neither an ESRI ASCII grid (it opens with a header key: "
+            "ncols, nrows, xllcorner, ...) nor a raster GDAL reads")):
+        terrain.Dem.load(str(binary))
+    bad_key = tmp_path / "bad_key.asc"
+    bad_key.write_bytes(b"ncols 2\nnr\xff\xfeows 2\n")
+    with pytest.raises(ValueError, match=re.escape(f"{bad_key}:2: unknown header key 'nr??ows'")):
+        terrain.Dem.load(str(bad_key))
+    fraction = tmp_path / "fraction.asc"
+    fraction.write_text("ncols 4.9\nnrows 2\nxllcenter 0\nyllcenter 0\ncellsize 1\n1 2\n")
+    with pytest.raises(ValueError, match=re.escape(
+            f"{fraction}:1: ncols: 4.9 is not a whole number >= 2")):
+        terrain.Dem.load(str(fraction))
+
+
+@pytest.mark.skipif(shutil.which("gdal_translate") is None,
+                    reason="gdal_translate (gdal-bin, scripts/setup-deps.sh) is not installed")
+def test_dem_load_reads_a_geotiff_as_its_esri_grid(tmp_path):
+    asc = tmp_path / "g.asc"
+    asc.write_text("ncols 3\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 50\n5 6 7\n1 2 3\n")
+    tif = tmp_path / "g.tif"
+    subprocess.run(["gdal_translate", "-q", str(asc), str(tif)], check=True)
+    grid, copy = terrain.Dem.load(str(asc)), terrain.Dem.load(str(tif))
+    assert (copy.xll_m, copy.yll_m, copy.cell_size_m) == (25.0, 25.0, 50.0)  # cell centres
+    assert (grid.xll_m, grid.yll_m) == (25.0, 25.0)
+    assert copy.heights_m.tolist() == grid.heights_m.tolist() == [[5, 6, 7], [1, 2, 3]]
 
 
 def test_synthetic_dems_are_seeded_windows():

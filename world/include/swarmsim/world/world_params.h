@@ -34,7 +34,7 @@ struct PadParams {
 
 /// The static world of a scenario (`world:`).
 struct WorldParams {
-  std::string dem;               ///< terrain file, ESRI ASCII in local ENU metres; "" = flat z 0
+  std::string dem;               ///< terrain file (ESRI ASCII or GDAL raster, dem.h); "" = flat z 0
   std::string buildings;         ///< building footprints, GeoJSON; "" = none
   bool buildings_wgs84 = false;  ///< building coordinates are [lon, lat] around the origin
   double level_height_m = 3.0;   ///< height of one `building:levels` level [m]
