@@ -74,7 +74,7 @@ Raster ReadBand(const std::string& path, GDALDataset& ds) {
   return r;
 }
 
-// A raster without a CRS: a north-up grid of square cells, already in local ENU m.
+// A raster without a geodetic CRS: a north-up grid of square cells, already in local ENU m.
 DemGrid LocalGrid(const std::string& path, Raster r) {
   const double* gt = r.gt;
   if (!(gt[2] == 0 && gt[4] == 0 && gt[1] > 0 && gt[5] == -gt[1]))
@@ -212,8 +212,9 @@ DemGrid LoadGdalRaster(const std::string& path, const geodesy::GeoPoint& origin)
          "xllcorner, ...) nor a raster GDAL reads");
   Raster r = ReadBand(path, *ds);
   const OGRSpatialReference* crs = ds->GetSpatialRef();
-  DemGrid g = crs == nullptr || crs->IsEmpty() ? LocalGrid(path, std::move(r))
-                                               : Resampled(path, r, *crs, origin);
+  // No CRS, or a local (engineering) one as gdal_translate gives an ESRI grid: local ENU.
+  const bool local = crs == nullptr || crs->IsEmpty() || crs->IsLocal();
+  DemGrid g = local ? LocalGrid(path, std::move(r)) : Resampled(path, r, *crs, origin);
   dem_checks::CheckPlacement(path, 0, "raster", g);
   dem_checks::FillNodata(path, 0, g);
   return g;

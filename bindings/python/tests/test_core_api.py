@@ -142,14 +142,16 @@ def test_dem_load_refuses_bad_files_with_file_and_line(tmp_path):
 @pytest.mark.skipif(shutil.which("gdal_translate") is None,
                     reason="gdal_translate (gdal-bin, scripts/setup-deps.sh) is not installed")
 def test_dem_load_reads_a_geotiff_as_its_esri_grid(tmp_path):
-    asc = tmp_path / "g.asc"
-    asc.write_text("ncols 3\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 50\n5 6 7\n1 2 3\n")
-    tif = tmp_path / "g.tif"
-    subprocess.run(["gdal_translate", "-q", str(asc), str(tif)], check=True)
-    grid, copy = terrain.Dem.load(str(asc)), terrain.Dem.load(str(tif))
-    assert (copy.xll_m, copy.yll_m, copy.cell_size_m) == (25.0, 25.0, 50.0)  # cell centres
-    assert (grid.xll_m, grid.yll_m) == (25.0, 25.0)
-    assert copy.heights_m.tolist() == grid.heights_m.tolist() == [[5, 6, 7], [1, 2, 3]]
+    for corner in ("xllcorner 0\nyllcorner 0", "xllcenter 25\nyllcenter 25"):
+        asc = tmp_path / "g.asc"
+        asc.write_text(f"ncols 3\nnrows 2\n{corner}\ncellsize 50\n5 6 7\n1 2 3\n")
+        tif = tmp_path / "g.tif"
+        tif.unlink(missing_ok=True)
+        subprocess.run(["gdal_translate", "-q", str(asc), str(tif)], check=True)
+        grid, copy = terrain.Dem.load(str(asc)), terrain.Dem.load(str(tif))
+        assert (copy.xll_m, copy.yll_m, copy.cell_size_m) == (25.0, 25.0, 50.0)  # cell centres
+        assert (grid.xll_m, grid.yll_m) == (25.0, 25.0)
+        assert copy.heights_m.tolist() == grid.heights_m.tolist() == [[5, 6, 7], [1, 2, 3]]
 
 
 def test_synthetic_dems_are_seeded_windows():
