@@ -15,7 +15,7 @@ trap 'rm -rf "$out"' EXIT
 for bus in lossless lossy; do
   extra=()
   [[ $bus == lossy ]] && extra=(--bus-loss 0.05)
-  python3 bench/soak/sample_rss.py "$out/$bus.rss" \
+  python3 bench/sample_rss.py "$out/$bus.rss" \
     tests/netns-exec.sh "$swarmsim" run bench/soak/soak_muscop.yaml --quiet \
     --set "duration_s=$duration" --out "$out/$bus" "${extra[@]}"
 done

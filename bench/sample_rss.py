@@ -1,5 +1,6 @@
-"""Runs a command; every second writes "<wall s> <program> <resident MB>" for each
-swarmsim process under it to the file named first. Exits with the command's status."""
+"""Runs a command and writes "<wall s> <program> <resident MB> <peak MB>" (VmRSS, VmHWM)
+for each swarmsim process under it, four times a second, to the file named first. Exits
+with the command's status. Usage: python3 bench/sample_rss.py FILE COMMAND..."""
 import os
 import subprocess
 import sys
@@ -23,12 +24,14 @@ def descendants(pid):
 def sample(pid):
     try:
         program = open(f"/proc/{pid}/cmdline").read().split("\0")[0].rsplit("/", 1)[-1]
+        kb = {}
         for line in open(f"/proc/{pid}/status"):
-            if line.startswith("VmRSS:"):
-                return program, int(line.split()[1]) / 1024
-    except OSError:
-        pass
-    return None, 0
+            key, _, value = line.partition(":")
+            if key in ("VmRSS", "VmHWM"):
+                kb[key] = int(value.split()[0])
+        return program, kb["VmRSS"] / 1024, kb["VmHWM"] / 1024
+    except (OSError, KeyError):
+        return None, 0, 0
 
 
 out = open(sys.argv[1], "w")
@@ -36,9 +39,9 @@ child = subprocess.Popen(sys.argv[2:])
 t0 = time.time()
 while child.poll() is None:
     for pid in descendants(child.pid):
-        program, mb = sample(pid)
+        program, mb, peak_mb = sample(pid)
         if program and program.startswith("swarmsim"):
-            out.write(f"{time.time() - t0:.1f} {program} {mb:.1f}\n")
+            out.write(f"{time.time() - t0:.1f} {program} {mb:.1f} {peak_mb:.1f}\n")
     out.flush()
-    time.sleep(1)
+    time.sleep(0.25)
 sys.exit(child.returncode)
