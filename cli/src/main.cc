@@ -40,6 +40,11 @@ int main(int argc, char** argv) {
       ->add_option("--bus-loss", run.bus_loss,
                    "testing: drop this fraction of bus messages in every process")
       ->check(CLI::Range(0.0, 0.9));
+  run_cmd
+      ->add_option("--bus-ring-bytes", run.bus_ring_bytes,
+                   "testing: size of the shared-memory bus's ring (default 64 MiB; messages "
+                   "over a quarter of it go through side segments)")
+      ->check(CLI::Range(std::size_t{1} << 16, std::size_t{1} << 34));
   run_cmd->add_flag("--quiet,-q", run.quiet, "no progress line and no summary");
   const char* set_help =
       "set a scenario value before validation, e.g. --set uavs.count=30 or --set "

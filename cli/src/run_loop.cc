@@ -70,8 +70,9 @@ std::unique_ptr<cosim::Transport> MakeCoordinatorTransport(const RunPlan& plan) 
                                                       cosim::LcmTransport::Role::kCoordinator);
   } else {
     cosim::ShmTransport::RemoveAbandoned();  // left by runs whose coordinator was killed
-    transport = std::make_unique<cosim::ShmTransport>(plan.bus.address,
-                                                      cosim::ShmTransport::Role::kCoordinator);
+    transport = std::make_unique<cosim::ShmTransport>(
+        plan.bus.address, cosim::ShmTransport::Role::kCoordinator,
+        plan.bus_ring_bytes > 0 ? plan.bus_ring_bytes : cosim::ShmTransport::kDefaultRingBytes);
   }
   if (plan.bus_loss > 0) {
     transport = std::make_unique<cosim::LossyTransport>(std::move(transport), plan.bus_loss,

@@ -184,6 +184,7 @@ RunPlan PlanRun(const scenario::Scenario& validated, const RunOptions& options,
   plan.outputs = OutputsTable().Bind(resolved["outputs"]);
   plan.run_id = environment.run_id;
   plan.bus_loss = options.bus_loss;
+  plan.bus_ring_bytes = options.bus_ring_bytes;
   plan.pin_cpus = plan.cosim.cpu_affinity == scenario::CpuAffinity::kAuto;
   plan.progress = !options.quiet;
   plan.progress_mode = options.quiet ? ProgressMode::kNone : options.progress;

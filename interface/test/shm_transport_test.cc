@@ -1,5 +1,5 @@
 // The shared-memory bus: delivery, subscriptions, the ring's wrap-around and
-// overrun, errors, and delivery between real processes.
+// overrun, messages larger than the ring, errors, and delivery between real processes.
 #include "swarmsim/cosim/shm_transport.h"
 
 #include <gtest/gtest.h>
@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
@@ -138,14 +139,50 @@ TEST(ShmTransport, ErrorsNameTheSegment) {
     EXPECT_EQ(std::string(e.what()),
               "cannot create the shared-memory bus /dev/shm/" + name + ": File exists");
   }
-  try {
-    coordinator.Publish("BIG", Bytes(20000, 0));
-    FAIL() << "published more than a quarter of the ring";
-  } catch (const std::runtime_error& e) {
-    EXPECT_EQ(
-        std::string(e.what()),
-        "message of 20000 bytes on BIG does not fit the shared-memory bus (ring 65536 bytes)");
+}
+
+bool SegmentExists(const std::string& name) { return std::filesystem::exists("/dev/shm/" + name); }
+
+// Three rings' worth in one message: it goes through a side segment, arrives whole
+// and in order with the small ones around it, and is removed once every reader
+// (the writer's own slot included) has read past it.
+TEST(ShmTransport, AMessageThreeTimesTheRingArrivesWhole) {
+  LocalPair pair("big");
+  auto& [name, coordinator, participant, got] = pair;
+  participant.Subscribe("B.*");
+  coordinator.Publish("BEFORE", Bytes(100, 1));
+  coordinator.Publish("BIG", Bytes(3 << 16, 2));
+  coordinator.Publish("BAFTER", Bytes(100, 3));
+  EXPECT_TRUE(SegmentExists(name + ".0"));
+  EXPECT_EQ(participant.Poll(0us), 3);
+  ASSERT_EQ(got.size(), 3u);
+  EXPECT_EQ(got[0].data, Bytes(100, 1));
+  EXPECT_EQ(got[1].channel, "BIG");
+  EXPECT_EQ(got[1].data, Bytes(3 << 16, 2));
+  EXPECT_EQ(got[2].data, Bytes(100, 3));
+  EXPECT_EQ(participant.overrun_count(), 0u);
+  coordinator.Poll(0us);
+  coordinator.Publish("BNEXT", Bytes(10, 4));
+  EXPECT_FALSE(SegmentExists(name + ".0"));
+  // Spilled messages past the ring's wrap-around, read every few messages.
+  for (int k = 0; k < 20; ++k) {
+    coordinator.Publish("B" + std::to_string(k), Bytes(20000 + k, static_cast<std::uint8_t>(k)));
+    if (k % 3 == 2) participant.Poll(0us);
   }
+  participant.Poll(0us);
+  ASSERT_EQ(got.size(), 24u);
+  for (int k = 0; k < 20; ++k) EXPECT_EQ(got[4 + k].data, Bytes(20000 + k, static_cast<std::uint8_t>(k)));
+  EXPECT_EQ(participant.overrun_count(), 0u);
+}
+
+TEST(ShmTransport, TheCoordinatorRemovesUnreadSideSegments) {
+  const std::string name = UniqueName("unread");
+  {
+    ShmTransport coordinator(name, ShmTransport::Role::kCoordinator, 1 << 16);
+    ShmTransport participant(name, ShmTransport::Role::kParticipant);
+    participant.Publish("BIG", Bytes(1 << 16, 0));  // then exits, before anyone read it
+  }
+  EXPECT_FALSE(SegmentExists(name + ".0"));
 }
 
 TEST(ShmTransport, TheCoordinatorRemovesTheSegment) {
@@ -163,13 +200,16 @@ TEST(ShmTransport, AbandonedSegmentsAreRemoved) {
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
-    new ShmTransport(dead, ShmTransport::Role::kCoordinator, 1 << 16);  // never destroyed
+    auto* bus = new ShmTransport(dead, ShmTransport::Role::kCoordinator, 1 << 16);  // never destroyed
+    bus->Publish("BIG", Bytes(1 << 16, 0));  // and a side segment
     ::_exit(0);
   }
   ASSERT_EQ(::waitpid(child, nullptr, 0), child);
   ASSERT_NO_THROW(ShmTransport(dead, ShmTransport::Role::kParticipant));  // still there
-  EXPECT_GE(ShmTransport::RemoveAbandoned(), 1);
+  ASSERT_TRUE(SegmentExists(dead + ".0"));
+  EXPECT_GE(ShmTransport::RemoveAbandoned(), 2);
   EXPECT_THROW(ShmTransport(dead, ShmTransport::Role::kParticipant), std::runtime_error);
+  EXPECT_FALSE(SegmentExists(dead + ".0"));
   EXPECT_NO_THROW(ShmTransport(live, ShmTransport::Role::kParticipant));
 }
 

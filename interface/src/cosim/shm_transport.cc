@@ -15,6 +15,7 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <regex>
 #include <stdexcept>
 #include <unordered_map>
@@ -26,7 +27,7 @@ namespace swarmsim::cosim {
 
 namespace {
 
-constexpr std::uint64_t kMagic = 0x53574D53484D3032ULL;  // "SWMSHM02"
+constexpr std::uint64_t kMagic = 0x53574D53484D3033ULL;  // "SWMSHM03"
 constexpr int kMaxPatterns = 32;
 constexpr std::size_t kPatternBytes = 192;
 constexpr std::size_t kAlign = 16;
@@ -46,6 +47,7 @@ struct ReaderSlot {
   std::atomic<std::uint32_t> wake_after;  // wake the sleeper at `wake` - sleep_base >= this
   std::atomic<std::int32_t> cpu;          // the CPU the owner last ran on
   std::atomic<std::uint32_t> generation;  // bumped when the patterns change; odd while writing
+  std::atomic<std::uint64_t> cursor;      // the owner has read every record before this offset
   std::uint32_t pattern_count;
   char patterns[kMaxPatterns][kPatternBytes];
 };
@@ -64,6 +66,7 @@ struct Header {
   pthread_mutex_t write_lock;            // process-shared, robust
   std::atomic<std::uint64_t> reserved;   // end of the record being written (absolute offset)
   std::atomic<std::uint64_t> committed;  // end of the last complete record (absolute offset)
+  std::atomic<std::uint64_t> spills;     // side segments created so far (names them)
   ReaderSlot slots[ShmTransport::kMaxReaders];
 };
 
@@ -72,9 +75,25 @@ struct RecordHeader {
   std::uint32_t total;        // bytes including this header and padding
   std::uint32_t channel_len;  // 0 for a padding record
   std::uint32_t data_len;
-  std::uint32_t padding;  // 1 for a padding record (skips to the ring's end)
+  std::uint32_t kind;  // RecordKind
 };
 static_assert(sizeof(RecordHeader) == kAlign);
+
+// RecordHeader::kind. A message larger than a quarter of the ring is spilled: its
+// bytes go to a side segment of its own (SpillName), and its record in the ring
+// carries a SpillRef instead of the data.
+enum RecordKind : std::uint32_t { kMessage = 0, kPadding = 1, kSpilled = 2 };
+
+// The data of a kSpilled record.
+struct SpillRef {
+  std::uint64_t serial;  // names the side segment (SpillName)
+  std::uint64_t bytes;   // the message's size
+};
+
+// The side segment of spill `serial` of bus `name`: "<name>.<serial>".
+std::string SpillName(const std::string& name, std::uint64_t serial) {
+  return name + "." + std::to_string(serial);
+}
 
 // Inode of this process's PID namespace (0 if /proc does not say).
 std::uint64_t PidNamespace() {
@@ -135,6 +154,28 @@ int LockWriter(pthread_mutex_t* lock) {
   return pthread_mutex_lock(lock);
 }
 
+// A read-only mapping of a whole file, unmapped when it goes.
+struct ReadMapping {
+  void* base = MAP_FAILED;
+  std::size_t bytes = 0;
+  ReadMapping(int fd, std::size_t n)
+      : base(::mmap(nullptr, n, PROT_READ, MAP_SHARED | MAP_POPULATE, fd, 0)), bytes(n) {}
+  ReadMapping(const ReadMapping&) = delete;
+  ReadMapping& operator=(const ReadMapping&) = delete;
+  ~ReadMapping() {
+    if (base != MAP_FAILED) ::munmap(base, bytes);
+  }
+};
+
+// Unlinks every side segment of bus `name` that is left in /dev/shm.
+void RemoveSpills(const std::string& name) {
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator("/dev/shm", error)) {
+    const std::string file = entry.path().filename().string();
+    if (file.starts_with(name + ".")) ::shm_unlink(SegmentPath(file).c_str());
+  }
+}
+
 }  // namespace
 
 struct ShmTransport::Impl {
@@ -150,6 +191,12 @@ struct ShmTransport::Impl {
   std::vector<std::regex> subscriptions;
   std::unordered_map<std::string, bool> wanted;  // channel -> matches a subscription
   std::vector<std::uint8_t> scratch;
+  // The side segments this process wrote that some reader may not have read yet.
+  struct Spill {
+    std::uint64_t serial;  // SpillName
+    std::uint64_t end;     // end of its record in the ring (absolute offset)
+  };
+  std::vector<Spill> spills;
 
   // Publisher side: which slots want which channel, valid for the slot's generation.
   struct SlotMatch {
@@ -172,8 +219,96 @@ struct ShmTransport::Impl {
   bool SlotWants(int k, const std::string& channel, std::vector<SlotMatch>& cache);
   // Wakes the sleeping readers subscribed to `channel` (a control channel, WakesReaders).
   void WakeSubscribers(const std::string& channel);
+  // Dispatches every record committed since `cursor`; returns how many were dispatched.
   int Drain();
+  // Appends one record under the write lock; returns the offset of its end.
+  std::uint64_t Append(std::string_view channel, RecordKind kind,
+                       std::span<const std::uint8_t> data);
+  // Writes `data` to a new side segment; returns its reference for the ring.
+  SpillRef WriteSpill(std::span<const std::uint8_t> data);
+  // Hands the message of side segment `ref` to the handler; false if it is gone.
+  bool DispatchSpill(const SpillRef& ref, std::string_view channel);
+  // Removes the side segments of `spills` that every reader has read past.
+  void RemoveReadSpills();
 };
+
+std::uint64_t ShmTransport::Impl::Append(std::string_view channel, RecordKind kind,
+                                         std::span<const std::uint8_t> data) {
+  Header& h = *header;
+  const std::size_t need = AlignUp(sizeof(RecordHeader) + channel.size() + data.size());
+  if (LockWriter(&h.write_lock) == EOWNERDEAD) {
+    // A writer died holding the lock; its record was never committed.
+    pthread_mutex_consistent(&h.write_lock);
+  }
+  std::uint64_t pos = h.committed.load(std::memory_order_relaxed);
+  const std::uint64_t to_end = h.ring_bytes - pos % h.ring_bytes;
+  const bool wrap = to_end < need;
+  h.reserved.store(pos + (wrap ? to_end : 0) + need, std::memory_order_seq_cst);
+  if (wrap) {
+    const RecordHeader pad{static_cast<std::uint32_t>(to_end), 0, 0, kPadding};
+    std::memcpy(ring + pos % h.ring_bytes, &pad, sizeof pad);
+    pos += to_end;
+  }
+  std::uint8_t* at = ring + pos % h.ring_bytes;
+  const RecordHeader rh{static_cast<std::uint32_t>(need),
+                        static_cast<std::uint32_t>(channel.size()),
+                        static_cast<std::uint32_t>(data.size()), kind};
+  std::memcpy(at, &rh, sizeof rh);
+  std::memcpy(at + sizeof rh, channel.data(), channel.size());
+  if (!data.empty()) std::memcpy(at + sizeof rh + channel.size(), data.data(), data.size());
+  h.committed.store(pos + need, std::memory_order_seq_cst);
+  pthread_mutex_unlock(&h.write_lock);
+  return pos + need;
+}
+
+SpillRef ShmTransport::Impl::WriteSpill(std::span<const std::uint8_t> data) {
+  const SpillRef ref{header->spills.fetch_add(1, std::memory_order_relaxed), data.size()};
+  const std::string path = SegmentPath(SpillName(name, ref.serial));
+  const int fd = ::shm_open(path.c_str(), O_RDWR | O_CREAT | O_EXCL, 0600);
+  if (fd < 0) throw SystemError("cannot create a side segment of the", name);
+  for (std::size_t done = 0; done < data.size();) {
+    const ssize_t n =
+        ::pwrite(fd, data.data() + done, data.size() - done, static_cast<off_t>(done));
+    if (n <= 0) {
+      const std::runtime_error error = SystemError(
+          "cannot write " + std::to_string(data.size()) + " bytes to a side segment of the", name);
+      ::close(fd);
+      ::shm_unlink(path.c_str());
+      throw error;
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  ::close(fd);
+  return ref;
+}
+
+bool ShmTransport::Impl::DispatchSpill(const SpillRef& ref, std::string_view channel) {
+  const int fd = ::shm_open(SegmentPath(SpillName(name, ref.serial)).c_str(), O_RDONLY, 0);
+  if (fd < 0) return false;
+  struct stat st {};
+  const bool whole = ::fstat(fd, &st) == 0 && static_cast<std::uint64_t>(st.st_size) == ref.bytes;
+  const ReadMapping mapping(fd, whole ? ref.bytes : 0);
+  ::close(fd);
+  if (!whole || mapping.base == MAP_FAILED) return false;
+  handler(channel, std::span<const std::uint8_t>(static_cast<const std::uint8_t*>(mapping.base),
+                                                 mapping.bytes));
+  return true;
+}
+
+void ShmTransport::Impl::RemoveReadSpills() {
+  if (spills.empty()) return;
+  std::uint64_t read_by_all = std::numeric_limits<std::uint64_t>::max();
+  for (const ReaderSlot& s : header->slots) {
+    if (s.in_use.load(std::memory_order_acquire) != 0) {
+      read_by_all = std::min(read_by_all, s.cursor.load(std::memory_order_acquire));
+    }
+  }
+  std::erase_if(spills, [&](const Spill& spill) {
+    if (spill.end > read_by_all) return false;
+    ::shm_unlink(SegmentPath(SpillName(name, spill.serial)).c_str());
+    return true;
+  });
+}
 
 bool ShmTransport::Impl::SlotWants(int k, const std::string& channel,
                                    std::vector<SlotMatch>& cache) {
@@ -272,7 +407,10 @@ int ShmTransport::Impl::Drain() {
   };
   while (true) {
     const std::uint64_t end = header->committed.load(std::memory_order_acquire);
-    if (cursor == end) return dispatched;
+    if (cursor == end) {
+      slot().cursor.store(cursor, std::memory_order_release);  // for RemoveReadSpills
+      return dispatched;
+    }
     if (end - cursor > ring_bytes) {
       overrun();
       continue;
@@ -286,7 +424,7 @@ int ShmTransport::Impl::Drain() {
       overrun();
       continue;
     }
-    if (rh.padding != 0) {
+    if (rh.kind == kPadding) {
       cursor += rh.total;
       continue;
     }
@@ -297,7 +435,21 @@ int ShmTransport::Impl::Drain() {
     }
     auto [it, fresh] = wanted.try_emplace(channel, false);
     if (fresh) it->second = MatchesAny(subscriptions, channel);
-    if (it->second && handler) {
+    if (it->second && handler && rh.kind == kSpilled) {
+      SpillRef ref{};
+      std::memcpy(&ref, at + sizeof rh + rh.channel_len,
+                  std::min<std::size_t>(sizeof ref, rh.data_len));
+      if (rh.data_len != sizeof ref || !intact()) {
+        overrun();
+        continue;
+      }
+      cursor += rh.total;
+      if (DispatchSpill(ref, channel)) {
+        ++dispatched;
+      } else {
+        ++overruns;  // removed already: lost, as if the ring had overtaken this reader
+      }
+    } else if (it->second && handler) {
       scratch.assign(at + sizeof rh + rh.channel_len,
                      at + sizeof rh + rh.channel_len + rh.data_len);
       if (!intact()) {
@@ -383,46 +535,37 @@ ShmTransport::ShmTransport(const std::string& name, Role role, std::size_t ring_
   s.cpu.store(::sched_getcpu());
   s.generation.fetch_add(1);
   m.cursor = m.header->committed.load(std::memory_order_acquire);
+  s.cursor.store(m.cursor, std::memory_order_release);
 }
 
 ShmTransport::~ShmTransport() {
   Impl& m = *impl_;
   m.slot().in_use.store(0, std::memory_order_release);
+  m.RemoveReadSpills();  // the coordinator removes those still unread at the end
   ::munmap(m.header, m.mapped_bytes);
-  if (m.owner) ::shm_unlink(SegmentPath(m.name).c_str());
+  if (m.owner) {
+    ::shm_unlink(SegmentPath(m.name).c_str());
+    RemoveSpills(m.name);
+  }
 }
 
 void ShmTransport::Publish(std::string_view channel, std::span<const std::uint8_t> data) {
   Impl& m = *impl_;
-  Header& h = *m.header;
-  const std::size_t need = AlignUp(sizeof(RecordHeader) + channel.size() + data.size());
-  if (need > h.ring_bytes / 4) {
-    throw std::runtime_error("message of " + std::to_string(data.size()) + " bytes on " +
-                             std::string(channel) + " does not fit the shared-memory bus (ring " +
-                             std::to_string(h.ring_bytes) + " bytes)");
+  m.RemoveReadSpills();
+  const std::size_t limit = m.header->ring_bytes / 4;
+  if (AlignUp(sizeof(RecordHeader) + channel.size() + sizeof(SpillRef)) > limit) {
+    throw std::runtime_error("channel name " + std::string(channel) +
+                             " does not fit the shared-memory bus (ring " +
+                             std::to_string(m.header->ring_bytes) + " bytes)");
   }
-  if (LockWriter(&h.write_lock) == EOWNERDEAD) {
-    // A writer died holding the lock; its record was never committed.
-    pthread_mutex_consistent(&h.write_lock);
+  if (AlignUp(sizeof(RecordHeader) + channel.size() + data.size()) <= limit) {
+    m.Append(channel, kMessage, data);
+  } else {
+    const SpillRef ref = m.WriteSpill(data);
+    const std::uint64_t end = m.Append(
+        channel, kSpilled, std::span(reinterpret_cast<const std::uint8_t*>(&ref), sizeof ref));
+    m.spills.push_back({ref.serial, end});
   }
-  std::uint64_t pos = h.committed.load(std::memory_order_relaxed);
-  const std::uint64_t to_end = h.ring_bytes - pos % h.ring_bytes;
-  const bool wrap = to_end < need;
-  h.reserved.store(pos + (wrap ? to_end : 0) + need, std::memory_order_seq_cst);
-  if (wrap) {
-    const RecordHeader pad{static_cast<std::uint32_t>(to_end), 0, 0, 1};
-    std::memcpy(m.ring + pos % h.ring_bytes, &pad, sizeof pad);
-    pos += to_end;
-  }
-  std::uint8_t* at = m.ring + pos % h.ring_bytes;
-  const RecordHeader rh{static_cast<std::uint32_t>(need),
-                        static_cast<std::uint32_t>(channel.size()),
-                        static_cast<std::uint32_t>(data.size()), 0};
-  std::memcpy(at, &rh, sizeof rh);
-  std::memcpy(at + sizeof rh, channel.data(), channel.size());
-  if (!data.empty()) std::memcpy(at + sizeof rh + channel.size(), data.data(), data.size());
-  h.committed.store(pos + need, std::memory_order_seq_cst);
-  pthread_mutex_unlock(&h.write_lock);
   if (WakesReaders(channel)) m.WakeSubscribers(std::string(channel));
 }
 
@@ -452,6 +595,7 @@ int ShmTransport::PollFor(std::chrono::microseconds timeout, int control_message
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   s.wake_after.store(static_cast<std::uint32_t>(std::max(control_messages, 1)),
                      std::memory_order_seq_cst);
+  m.RemoveReadSpills();
   while (true) {
     if (const int n = m.Drain(); n > 0) return n;
     if (const int n = m.SpinForMessage(deadline); n > 0) return n;
@@ -481,7 +625,7 @@ int ShmTransport::RemoveAbandoned() {
   std::error_code error;
   for (const auto& entry : std::filesystem::directory_iterator("/dev/shm", error)) {
     const std::string name = entry.path().filename().string();
-    if (!name.starts_with("swarmsim-")) continue;
+    if (!name.starts_with("swarmsim-") || name.find('.') != std::string::npos) continue;
     const int fd = ::shm_open(SegmentPath(name).c_str(), O_RDONLY, 0);
     if (fd < 0) continue;
     struct stat st {};
@@ -500,6 +644,16 @@ int ShmTransport::RemoveAbandoned() {
     ::close(fd);
     // A segment still being set up (no magic yet) or made in another PID namespace: left alone.
     if (creator > 0 && ::kill(creator, 0) != 0 && errno == ESRCH &&
+        ::shm_unlink(SegmentPath(name).c_str()) == 0) {
+      ++removed;
+    }
+  }
+  // Side segments ("<bus>.<serial>") whose bus is gone.
+  for (const auto& entry : std::filesystem::directory_iterator("/dev/shm", error)) {
+    const std::string name = entry.path().filename().string();
+    const std::size_t dot = name.find('.');
+    if (!name.starts_with("swarmsim-") || dot == std::string::npos) continue;
+    if (!std::filesystem::exists("/dev/shm/" + name.substr(0, dot), error) &&
         ::shm_unlink(SegmentPath(name).c_str()) == 0) {
       ++removed;
     }

@@ -14,9 +14,12 @@ namespace swarmsim::cosim {
 
 /// Shared-memory transport of one run. The coordinator creates the segment
 /// (`/dev/shm/<name>`), participants open it; it holds a byte ring of messages
-/// and one slot per reader (its subscriptions and its wake word). A reader that
-/// falls a whole ring behind loses the overwritten messages, which the lockstep
-/// protocol re-requests like lost datagrams.
+/// and one slot per reader (its subscriptions, its wake word, how far it has read).
+/// A message larger than a quarter of the ring goes to a side segment of its own
+/// (`/dev/shm/<name>.<serial>`), referenced from the ring, which its writer removes
+/// once every reader has read past it. A reader that falls a whole ring behind
+/// loses the overwritten messages, which the lockstep protocol re-requests like
+/// lost datagrams.
 class ShmTransport final : public Transport {
  public:
   /// Who creates the segment.
@@ -33,11 +36,13 @@ class ShmTransport final : public Transport {
   /// Participant: opens the existing segment. Throws std::runtime_error naming
   /// the segment and the system error.
   ShmTransport(const std::string& name, Role role, std::size_t ring_bytes = kDefaultRingBytes);
-  /// Frees this process's reader slot; the coordinator also removes the name.
+  /// Frees this process's reader slot and removes its side segments that every reader
+  /// has read; the coordinator also removes the name and every side segment left.
   ~ShmTransport() override;
 
-  /// Copies the message into the ring; wakes the sleeping readers subscribed to `channel`.
-  /// Throws std::runtime_error if the message is larger than a quarter of the ring.
+  /// Copies the message into the ring (or, if larger than a quarter of the ring, into a
+  /// side segment); wakes the sleeping readers subscribed to `channel`. Throws
+  /// std::runtime_error if /dev/shm has no room for it.
   void Publish(std::string_view channel, std::span<const std::uint8_t> data) override;
   void SetHandler(Handler handler) override;
   /// `channel` is an LCM-style regular expression matched against whole channel names.
@@ -48,10 +53,12 @@ class ShmTransport final : public Transport {
   int PollFor(std::chrono::microseconds timeout, int control_messages) override;
 
   /// Removes the segments in /dev/shm ("swarmsim-*") whose creating process has
-  /// died without removing them (a coordinator killed by SIGKILL). Returns how many.
+  /// died without removing them (a coordinator killed by SIGKILL), and the side
+  /// segments ("swarmsim-*.<serial>") of buses that are gone. Returns how many.
   static int RemoveAbandoned();
 
-  /// Messages this reader lost because the ring overtook it (for tests and logs).
+  /// Messages this reader lost because the ring overtook it or their side segment was
+  /// gone (for tests and logs).
   std::uint64_t overrun_count() const;
 
  private:
