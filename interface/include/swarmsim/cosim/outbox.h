@@ -51,8 +51,11 @@ class Outbox {
   /// step is no longer kept.
   bool Resend(std::int64_t step, const std::string& channel, const std::vector<std::int32_t>& seqs);
 
-  /// Steps kept for resending.
-  static constexpr int kHistorySteps = 32;
+  /// Steps kept for resending. Requests only ever name the publisher's current or
+  /// previous step: STEP k+1 needs every READY k, and a READY k needs every message of
+  /// step k-1; two more are margin. Each kept step holds that step's messages whole
+  /// (netsim's RADIO_RX grows with the swarm squared under an all-hearing radio).
+  static constexpr int kHistorySteps = 4;
 
  private:
   std::int32_t NextSeq(std::string_view channel);
