@@ -2,6 +2,7 @@
 swarmsim_add_library(muscop SOURCES src/mission.cc src/liveness.cc DEPS swarmsim::core)
 swarmsim_add_test(muscop_mission_test SOURCES test/mission_test.cc DEPS swarmsim::muscop)
 swarmsim_add_test(muscop_liveness_test SOURCES test/liveness_test.cc DEPS swarmsim::muscop)
+swarmsim_add_test(muscop_position_book_test SOURCES test/position_book_test.cc DEPS swarmsim::muscop)
 
 # The `module: muscop` descriptor and its parameter table, for the scenario catalogue; the
 # distributed agents, their messages, the terrain flight and their host (MakeHost); the program.

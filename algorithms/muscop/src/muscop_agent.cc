@@ -66,6 +66,8 @@ MuscopAgent::MuscopAgent(const MuscopParams& params)
     : params_(params),
       fingerprint_(MissionFingerprint(params.mission)),
       positions_m_(static_cast<std::size_t>(std::max(params.uav_count, 1))),
+      data_acked_(static_cast<std::size_t>(std::max(params.uav_count, 1))),
+      rtf_acked_(static_cast<std::size_t>(std::max(params.uav_count, 1))),
       reached_(static_cast<std::size_t>(std::max(params.uav_count, 1)), kNoReport),
       wait_s_(params.mission.waypoints_m.size(), -1.0) {
   if (params.terrain_following.enabled) terrain_.emplace(params.terrain_following, params.dem);
@@ -172,12 +174,6 @@ void MuscopAgent::Beacon(const agent::Tick& tick, agent::Actions& act) {
   }
 }
 
-void MuscopAgent::Locate(std::int32_t uav, const Vec3& position_m) {
-  auto& slot = positions_m_[static_cast<std::size_t>(uav)];
-  if (!slot) ++positions_heard_;
-  slot = position_m;
-}
-
 void MuscopAgent::Report(std::int32_t uav, int waypoint) {
   int& r = reached_[static_cast<std::size_t>(uav)];
   r = r == kNoReport ? waypoint : std::max(r, waypoint);  // -1: nothing reached yet
@@ -187,7 +183,7 @@ void MuscopAgent::Handle(const agent::Received& rx, const Message& m) {
   if (m.sender < 0 || static_cast<std::size_t>(m.sender) >= positions_m_.size())
     return;  // not of this swarm
   received_.Add(m.type);
-  Locate(m.sender, m.position_m.cast<double>());
+  positions_m_.Set(m.sender, m.position_m.cast<double>());
   if (live_) live_->Heard(m.sender, rx.t_rx_ns);
   switch (m.type) {
     case MessageType::kHello:
@@ -220,7 +216,7 @@ void MuscopAgent::Handle(const agent::Received& rx, const Message& m) {
 void MuscopAgent::Begin(const agent::Tick& tick, agent::Actions& act) {
   if (params_.start == Start::kGround) {
     stage_ = Stage::kDiscovery;
-    Locate(id_, position_m_);
+    positions_m_.Set(id_, position_m_);
     act.Event(tick.t_begin_ns, "muscop_start", {{"start", "ground"}});
     return;
   }
@@ -238,36 +234,36 @@ void MuscopAgent::Begin(const agent::Tick& tick, agent::Actions& act) {
 }
 
 void MuscopAgent::Discover(const agent::Tick& tick, agent::Actions& act) {
-  const bool everyone = positions_heard_ >= params_.uav_count;
+  const int heard = positions_m_.known_count();
+  const bool everyone = heard >= params_.uav_count;
   if (!everyone && tick.t_begin_ns - t_start_ns_ < params_.discovery_timeout_ns) return;
   // Slots: offsets from the centroid of the announced ground positions; candidates by
   // horizontal distance to it rounded to whole metres (so that GNSS noise cannot reorder
   // symmetric UAVs), ties by id. Every UAV computes the same from the same values.
-  double cx = 0, cy = 0;
-  for (const auto& p : positions_m_) {
-    if (!p) continue;
-    cx += p->x();
-    cy += p->y();
+  std::vector<std::pair<std::int32_t, Vec3>> ground_by_id;  // the known positions, by id
+  for (std::int32_t uav = 0; uav < static_cast<std::int32_t>(positions_m_.size()); ++uav) {
+    if (const std::optional<Vec3> p = positions_m_.Get(uav)) ground_by_id.emplace_back(uav, *p);
   }
-  cx /= static_cast<double>(positions_heard_);
-  cy /= static_cast<double>(positions_heard_);
+  double cx = 0, cy = 0;
+  for (const auto& [uav, p] : ground_by_id) {
+    cx += p.x();
+    cy += p.y();
+  }
+  cx /= static_cast<double>(heard);
+  cy /= static_cast<double>(heard);
   std::vector<std::pair<double, std::int32_t>> by_distance;
-  for (std::size_t uav = 0; uav < positions_m_.size(); ++uav) {
-    if (const auto& p = positions_m_[uav]) {
-      by_distance.emplace_back(std::round(std::hypot(p->x() - cx, p->y() - cy)),
-                               static_cast<std::int32_t>(uav));
-    }
+  for (const auto& [uav, p] : ground_by_id) {
+    by_distance.emplace_back(std::round(std::hypot(p.x() - cx, p.y() - cy)), uav);
   }
   std::sort(by_distance.begin(), by_distance.end());
   candidates_.clear();
   for (const auto& [d, uav] : by_distance) candidates_.push_back(uav);
-  const auto& own = *positions_m_[static_cast<std::size_t>(id_)];
+  const Vec3 own = *positions_m_.Get(id_);
   std::vector<Vec3> ground;
-  for (const auto& p : positions_m_)
-    if (p) ground.push_back(*p);
+  for (const auto& [uav, p] : ground_by_id) ground.push_back(p);
   formation_spacing_m_ = NearestPairDistanceM(std::move(ground));
   TakeSlot(tick.t_begin_ns, Vec3(own.x() - cx, own.y() - cy, 0.0), "muscop_discovered",
-           {{"heard", positions_heard_}}, act);
+           {{"heard", heard}}, act);
   data_acked_.insert(id_);
   rtf_acked_.insert(id_);
   stage_ = Stage::kSetup;
@@ -386,12 +382,12 @@ void MuscopAgent::Leave(const agent::Tick& tick, agent::Actions& act) {
   // The end of the mission: land (the thesis: slaves near their current master).
   land_ns_ = t;
   landing_target_m_ = position_m_;
-  const std::optional<Vec3>* master_at =
+  const std::optional<Vec3> master_at =
       master_ >= 0 && static_cast<std::size_t>(master_) < positions_m_.size()
-          ? &positions_m_[static_cast<std::size_t>(master_)]
-          : nullptr;
-  if (!IsMaster() && params_.land_at == LandAt::kNearMaster && master_at && *master_at) {
-    const Vec3& mp = **master_at;
+          ? positions_m_.Get(master_)
+          : std::nullopt;
+  if (!IsMaster() && params_.land_at == LandAt::kNearMaster && master_at) {
+    const Vec3& mp = *master_at;
     const double scale = LandingScale(params_, formation_spacing_m_);
     for (int i = 0; i < 2; ++i) landing_target_m_[i] = mp[i] + scale * (position_m_[i] - mp[i]);
     if (terrain_) landing_target_m_.z() = waypoints_m_.back().z();  // above the ground

@@ -27,7 +27,6 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -38,7 +37,9 @@
 #include "swarmsim/muscop/mission.h"
 #include "swarmsim/muscop/muscop_messages.h"
 #include "swarmsim/muscop/muscop_params.h"
+#include "swarmsim/muscop/position_book.h"
 #include "swarmsim/muscop/terrain_flight.h"
+#include "swarmsim/muscop/uav_set.h"
 
 namespace swarmsim::muscop {
 
@@ -97,7 +98,6 @@ class MuscopAgent : public agent::Agent {
   // waypoints follow the slot. Logs `event` with `detail` plus the master and the slot.
   void TakeSlot(TimeNs t_ns, const Vec3& slot_m, const char* event, nlohmann::json detail,
                 agent::Actions& act);
-  void Locate(std::int32_t uav, const Vec3& position_m);  // into positions_m_
   void Report(std::int32_t uav, int waypoint);  // raises reached_[uav] to waypoint (from 0)
   std::optional<Message> Current() const;
   void Send(TimeNs t_ns, const Message& m, agent::Actions& act);
@@ -117,19 +117,18 @@ class MuscopAgent : public agent::Agent {
   Vec3 position_m_ = Vec3::Zero();  // latest own estimate
 
   // Formation and roles.
-  std::optional<agent::HandOver> pending_;        // hand-over received, not yet owned
-  Vec3 slot_m_ = Vec3::Zero();                    // offset from the formation centre
-  double formation_spacing_m_ = 0.0;              // smallest slot distance (0 = unknown)
-  std::vector<std::int32_t> candidates_;          // master candidates (setup order)
-  std::vector<Vec3> waypoints_m_;                 // own mission
-  std::optional<Liveness> live_;                  // from the start of the flight
-  std::int32_t master_ = -1;                      // current master, as this UAV sees it
-  std::vector<std::optional<Vec3>> positions_m_;  // last reported, by UAV id
-  int positions_heard_ = 0;                       // UAVs in positions_m_
+  std::optional<agent::HandOver> pending_;  // hand-over received, not yet owned
+  Vec3 slot_m_ = Vec3::Zero();              // offset from the formation centre
+  double formation_spacing_m_ = 0.0;        // smallest slot distance (0 = unknown)
+  std::vector<std::int32_t> candidates_;    // master candidates (setup order)
+  std::vector<Vec3> waypoints_m_;           // own mission
+  std::optional<Liveness> live_;            // from the start of the flight
+  std::int32_t master_ = -1;                // current master, as this UAV sees it
+  PositionBook positions_m_;                // last reported, by UAV id
 
   // Setup.
   bool data_heard_ = false, rtf_heard_ = false;
-  std::set<std::int32_t> data_acked_, rtf_acked_;
+  UavSet data_acked_, rtf_acked_;  // UAVs that acknowledged Data, ReadyToFly (by id)
 
   // Flight.
   int current_ = 0;             // waypoint flown to / held
