@@ -44,6 +44,7 @@ void Counters::CountDelivered(int receiver, const Frame& f, TimeNs prop_ns, RxCo
 
 std::vector<LinkStats> Counters::Links() const {
   std::vector<LinkStats> links;
+  links.reserve(links_.size());  // one link per pair that heard each other: count squared
   for (const auto& [key, k] : links_) {
     if (k.delivered + k.lost_range + k.lost_sinr + k.lost_rx_busy_tx + k.lost_radio_off == 0)
       continue;
