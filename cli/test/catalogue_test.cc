@@ -102,7 +102,7 @@ TEST(Scenario, BadEnumListsChoices) {
 TEST(Scenario, EveryErrorIsReportedOnItsOwnLine) {
   EXPECT_EQ(ErrorOf("seed: -1\nuavs: {count: 0}\n"),
             "bad.yaml:1: seed: -1 is out of range [0, 9.2e+18]\n"
-            "bad.yaml:2: uavs.count: 0 is out of range [1, 100000]");
+            "bad.yaml:2: uavs.count: 0 is out of range [1, 3000]");
 }
 
 TEST(Scenario, ModulesAreCheckedAgainstTheirOwnParameters) {

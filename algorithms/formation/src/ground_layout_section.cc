@@ -37,12 +37,19 @@ const EnumTable<GroundLayout>& GroundLayoutNames() {
   return table;
 }
 
+// The largest swarm: the largest that has been run, a 3000-UAV MUSCOP swarm under the
+// all-hearing radio (docs/performance.md, "Memory against the swarm's size"). Every UAV's agent
+// keeps a view of every other and netsim counts every pair that heard each other, so memory
+// grows with the count squared: 10 000 such UAVs passed 9 GB in netsim before their first step.
+constexpr int kMaxUavs = 3000;
+
 const params::Table<GroundLayoutParams>& UavsTable() {
   using G = GroundLayoutParams;
   using C = ClusterParams;
   static const auto table =
       params::Table<G>()
-          .Integer("count", &G::count, 1, 100000, "number of UAVs")
+          .Integer("count", &G::count, 1, kMaxUavs,
+                   "number of UAVs (at most what has been run: docs/performance.md)")
           .Choice("layout", &G::layout, GroundLayoutNames(),
                   "ground layout before take-off: grid (ceil(sqrt(count)) columns east-west, "
                   "ids row by row from the south-west corner, eastwards then northwards, "
@@ -57,7 +64,7 @@ const params::Table<GroundLayoutParams>& UavsTable() {
                   "small cluster; counter-clockwise from east")
           .Section("clusters", &G::clusters,
                    params::Table<C>()
-                       .Integer("small_count", &C::small_count, 1, 100000,
+                       .Integer("small_count", &C::small_count, 1, kMaxUavs,
                                 "UAVs in the small cluster (the last ids; the large one holds the "
                                 "rest, >= 1)")
                        .Choice("shape", &C::shape, ShapeNames(),
