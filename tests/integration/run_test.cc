@@ -2,6 +2,8 @@
 // their independence from bus loss and from other runs on the same host.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -105,6 +107,40 @@ TEST(Run, LossOnTheBusLeavesOutputsBitIdentical) {
     EXPECT_EQ(ReadFile(clean + "/" + file), ReadFile(lossy_shm + "/" + file)) << file << " differs (shm)";
     EXPECT_EQ(ReadFile(clean + "/" + file), ReadFile(lossy_lcm + "/" + file)) << file << " differs (lcm)";
   }
+}
+
+// The largest message in LCM log `path` [bytes].
+std::size_t LargestLoggedMessage(const std::string& path) {
+  const std::string log = ReadFile(path);
+  const auto word = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (int i = 0; i < 4; ++i) v = v << 8 | static_cast<std::uint8_t>(log[at + i]);
+    return v;
+  };
+  std::size_t largest = 0;
+  for (std::size_t at = 0; at + 28 <= log.size();) {  // sync, number, time, lengths
+    const std::uint32_t channel_bytes = word(at + 20), data_bytes = word(at + 24);
+    largest = std::max<std::size_t>(largest, data_bytes);
+    at += 28 + channel_bytes + data_bytes;
+  }
+  return largest;
+}
+
+// On a 64 KiB ring every message over 16 KiB goes through a side segment, with
+// 5 % of the messages lost on the way: the outputs are those of the default bus.
+TEST(Run, MessagesLargerThanTheRingLeaveOutputsBitIdentical) {
+  const std::string scenario = TestScenario("heartbeat_100_ideal.yaml");
+  const std::string plain = FreshDir("big_plain"), small = FreshDir("big_small_ring");
+  CommandResult a = Swarmsim("run " + scenario + " --quiet --out " + plain);
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  CommandResult b = Swarmsim("run " + scenario + " --quiet --bus-ring-bytes 65536 --bus-loss 0.05 --out " + small);
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  EXPECT_GT(LargestLoggedMessage(plain + "/lcm.log"), 65536u / 4);
+  for (const char* file : kOutputs) {
+    EXPECT_EQ(ReadFile(plain + "/" + file), ReadFile(small + "/" + file)) << file << " differs";
+  }
+  const std::string run_id = nlohmann::json::parse(ReadFile(small + "/run.json"))["run_id"];
+  EXPECT_FALSE(std::filesystem::exists("/dev/shm/swarmsim-" + run_id + ".0"));  // removed
 }
 
 TEST(Run, SharedMemoryAndLcmGiveIdenticalOutputs) {
