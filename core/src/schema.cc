@@ -1,9 +1,12 @@
 #include "swarmsim/core/schema.h"
 
+#include <yaml-cpp/depthguard.h>
+
 #include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "swarmsim/core/check.h"
@@ -378,19 +381,71 @@ YAML::Node Schema::Resolve(const YAML::Node& node, const Where& where,
   return out;
 }
 
-YAML::Node ParseYaml(const std::string& text, const std::string& path) {
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw ValidationError(
-        {path + ":" + std::to_string(e.mark.line + 1) + ": (syntax): " + e.msg});
+namespace {
+
+// yaml-cpp's limit on nesting (YAML::DeepRecursion, depthguard.h).
+constexpr int kMaxYamlDepth = 2000;
+// The largest scenario file read [bytes]: a file that cannot be a scenario.
+constexpr std::uintmax_t kMaxYamlBytes = 64ull << 20;
+
+// Adds `path:line: key: duplicate key (first at line N)` for every key a map of `node`
+// (at `key`) has twice; yaml-cpp keeps both, and a lookup would find only the first.
+void FindDuplicateKeys(const YAML::Node& node, const std::string& path, const std::string& key,
+                       std::vector<std::string>& errors) {
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i)
+      FindDuplicateKeys(node[i], path, Item(key, i), errors);
+  } else if (node.IsMap()) {
+    std::map<std::string, int> first_line;
+    for (const auto& pair : node) {
+      const std::string name = pair.first.IsScalar() ? pair.first.Scalar() : "";
+      const int line = pair.first.Mark().line + 1;
+      if (pair.first.IsScalar() && !first_line.emplace(name, line).second) {
+        errors.push_back(path + ":" + std::to_string(line) + ": " + Child(key, name) +
+                         ": duplicate key (first at line " + std::to_string(first_line[name]) +
+                         ")");
+      }
+      FindDuplicateKeys(pair.second, path, Child(key, name), errors);
+    }
   }
+}
+
+}  // namespace
+
+YAML::Node ParseYaml(const std::string& text, const std::string& path) {
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(text);
+  } catch (const YAML::DeepRecursion& e) {
+    throw ValidationError({path + ":" + std::to_string(e.mark.line + 1) +
+                           ": (syntax): nesting deeper than " + std::to_string(kMaxYamlDepth) +
+                           " levels"});
+  } catch (const YAML::Exception& e) {
+    throw ValidationError({path + ":" + std::to_string(e.mark.line + 1) + ": (syntax): " + e.msg});
+  }
+  if (documents.empty()) return YAML::Node();
+  if (documents.size() > 1) {
+    const YAML::Mark mark = documents[1].Mark();
+    const std::string line = mark.is_null() ? "?" : std::to_string(mark.line + 1);
+    throw ValidationError(
+        {path + ":" + line + ": (syntax): a second YAML document (a scenario file holds one)"});
+  }
+  std::vector<std::string> errors;
+  FindDuplicateKeys(documents[0], path, "", errors);
+  if (!errors.empty()) throw ValidationError(std::move(errors));
+  return documents[0];
 }
 
 YAML::Node LoadYamlFile(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw ValidationError({path + ": cannot open the file (not a regular file)"});
+  }
+  if (const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+      !ec && bytes > kMaxYamlBytes) {
+    throw ValidationError({path + ": cannot read the file: " + std::to_string(bytes) +
+                           " bytes, more than the " + std::to_string(kMaxYamlBytes >> 20) +
+                           " MiB a scenario may have"});
   }
   std::ifstream in(path);
   if (!in) throw ValidationError({path + ": cannot open the file"});

@@ -1,7 +1,12 @@
 #include "swarmsim/core/schema.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -73,6 +78,61 @@ TEST(Schema, SyntaxErrorsAndUnreadableFilesHaveOneLine) {
   }
   EXPECT_THROW(LoadYamlFile("/nonexistent/x.yaml"), ValidationError);
   EXPECT_THROW(LoadYamlFile("/tmp"), ValidationError);  // a folder is not a file
+}
+
+// The one error of ParseYaml(text, "x.yaml") (none: "").
+std::string ParseError(const std::string& text) {
+  try {
+    ParseYaml(text, "x.yaml");
+    return "";
+  } catch (const ValidationError& e) {
+    std::string all;
+    for (const std::string& line : e.errors()) all += (all.empty() ? "" : "\n") + line;
+    return all;
+  }
+}
+
+TEST(Schema, DuplicateKeysAreErrors) {
+  EXPECT_EQ(ParseError("name: a\nseed: 1\nseed: 2\n"),
+            "x.yaml:3: seed: duplicate key (first at line 2)");
+  EXPECT_EQ(ParseError("modules:\n  - module: a\n    params: {k: 1, k: 2}\n"),
+            "x.yaml:3: modules[0].params.k: duplicate key (first at line 3)");
+  EXPECT_EQ(ParseError("a: {b: 1}\nc: {b: 1}\n"), "");  // the same key in two maps
+}
+
+TEST(Schema, ASecondDocumentIsAnError) {
+  EXPECT_EQ(ParseError("name: a\n---\nname: b\n"),
+            "x.yaml:3: (syntax): a second YAML document (a scenario file holds one)");
+  EXPECT_EQ(ParseError(""), "");  // an empty file is one empty document
+}
+
+TEST(Schema, DeepNestingNamesTheLimit) {
+  const std::string deep = "name: x\nextra: " + std::string(3000, '[') + std::string(3000, ']');
+  EXPECT_EQ(ParseError(deep), "x.yaml:2: (syntax): nesting deeper than 2000 levels");
+}
+
+TEST(Schema, OnlyRegularFilesOfAtMost64MiBAreRead) {
+  const std::string fifo = ::testing::TempDir() + "/schema_test_fifo.yaml";
+  std::remove(fifo.c_str());
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  try {
+    LoadYamlFile(fifo);  // would block forever if it opened the pipe
+    FAIL();
+  } catch (const ValidationError& e) {
+    EXPECT_EQ(e.errors()[0], fifo + ": cannot open the file (not a regular file)");
+  }
+  std::remove(fifo.c_str());
+  const std::string big = ::testing::TempDir() + "/schema_test_big.yaml";
+  std::ofstream(big).close();
+  ASSERT_EQ(::truncate(big.c_str(), (64 << 20) + 1), 0);  // sparse: costs no disk
+  try {
+    LoadYamlFile(big);
+    FAIL();
+  } catch (const ValidationError& e) {
+    EXPECT_EQ(e.errors()[0],
+              big + ": cannot read the file: 67108865 bytes, more than the 64 MiB a scenario may have");
+  }
+  std::remove(big.c_str());
 }
 
 TEST(Schema, JsonCarriesEveryDeclaration) {
