@@ -180,5 +180,26 @@ TEST(Coordinator, SilentParticipantFailsTheRunByName) {
   live.join();
 }
 
+TEST(Coordinator, ParticipantsThatNeverJoinAreNamed) {
+  MemoryBus bus;
+  auto coordinator_bus = bus.Connect();
+  CoordinatorOptions options;
+  options.run_id = "t";
+  options.participants = {{1, "engine"}, {2, "python"}, {3, "lead"}};
+  options.end_ns = 1'000'000'000;
+  options.startup_timeout = std::chrono::milliseconds(100);
+  Coordinator coordinator(options, *coordinator_bus);
+  try {
+    coordinator.Run();
+    ADD_FAILURE() << "the run did not fail";
+  } catch (const RunFailure& failure) {
+    EXPECT_EQ(failure.participant, "engine");
+    EXPECT_STREQ(failure.what(),
+                 "engine did not join the bus within 0.1 s (cosim.startup_timeout_s; it sent no "
+                 "HELLO: still starting, or hung before its model was made; nor did python, lead)");
+  }
+  coordinator.Stop([] { return true; }, std::chrono::milliseconds(10));
+}
+
 }  // namespace
 }  // namespace swarmsim::cosim

@@ -80,8 +80,17 @@ void Coordinator::WaitForHellos() {
                                 [this](const ParticipantInfo& p) { return !pids_.count(p.id); });
     if (missing == options_.participants.end()) return;
     if (Clock::now() - start > options_.startup_timeout) {
-      throw RunFailure(missing->name, missing->name + " did not join the bus within " +
-                                          Seconds(options_.startup_timeout));
+      // Name every latecomer: the first is the one whose log the user is shown.
+      std::string others;
+      for (auto p = std::next(missing); p != options_.participants.end(); ++p) {
+        if (!pids_.count(p->id)) others += (others.empty() ? "" : ", ") + p->name;
+      }
+      throw RunFailure(missing->name,
+                       missing->name + " did not join the bus within " +
+                           Seconds(options_.startup_timeout) +
+                           " (cosim.startup_timeout_s; it sent no HELLO: still starting, or hung "
+                           "before its model was made" +
+                           (others.empty() ? "" : "; nor did " + others) + ")");
     }
     PollOnce(std::chrono::milliseconds(10));
   }
