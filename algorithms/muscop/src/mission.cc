@@ -1,6 +1,7 @@
 #include "swarmsim/muscop/mission.h"
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
@@ -11,6 +12,18 @@ Vec3 WaypointEnu(const geodesy::LocalFrame& frame, double lat_deg, double lon_de
   const Vec2 xy = frame.ToEnuXy(lat_deg, lon_deg);
   return Vec3(xy.x(), xy.y(), alt_rel_m);
 }
+
+namespace {
+
+// "what v unit is out of range [lo, hi]" if `v` is outside [lo, hi] (or NaN), else "".
+std::string OutOfRange(const char* what, double v, const char* unit, double lo, double hi) {
+  if (v >= lo && v <= hi) return "";
+  char text[160];
+  std::snprintf(text, sizeof text, "%s %g%s is out of range [%g, %g]", what, v, unit, lo, hi);
+  return text;
+}
+
+}  // namespace
 
 Mission ParseQgcWpl(const std::string& text, const geodesy::LocalFrame& frame,
                     const std::string& source) {
@@ -42,6 +55,12 @@ Mission ParseQgcWpl(const std::string& text, const geodesy::LocalFrame& frame,
     const double lat = v[8], lon = v[9], alt = v[10];
     if (index == 0) continue;  // home position
     if (ended) fail("item after LAND/RTL");
+    for (const std::string& problem :
+         {OutOfRange("latitude", lat, " deg", -kMaxLatitudeDeg, kMaxLatitudeDeg),
+          OutOfRange("longitude", lon, " deg", -kMaxLongitudeDeg, kMaxLongitudeDeg),
+          OutOfRange("altitude", alt, " m", kMinAltitudeM, kMaxAltitudeM)}) {
+      if (!problem.empty()) fail(problem);
+    }
     switch (command) {
       case 16:  // NAV_WAYPOINT
         mission.waypoints_m.push_back(WaypointEnu(frame, lat, lon, alt));

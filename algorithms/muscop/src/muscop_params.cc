@@ -32,10 +32,13 @@ const params::Table<WaypointParams>& WaypointTable() {
       params::Table<W>()
           .Number("east_m", &W::east_m, -1e7, 1e7, "waypoint_frame enu: east of the origin [m]")
           .Number("north_m", &W::north_m, -1e7, 1e7, "waypoint_frame enu: north of the origin [m]")
-          .Number("up_m", &W::up_m, -1e4, 1e5, "waypoint_frame enu: above the origin [m]")
-          .Number("lat_deg", &W::lat_deg, -90.0, 90.0, "waypoint_frame wgs84: latitude [deg]")
-          .Number("lon_deg", &W::lon_deg, -180.0, 180.0, "waypoint_frame wgs84: longitude [deg]")
-          .Number("alt_m", &W::alt_m, -1e4, 1e5,
+          .Number("up_m", &W::up_m, kMinAltitudeM, kMaxAltitudeM,
+                  "waypoint_frame enu: above the origin [m]")
+          .Number("lat_deg", &W::lat_deg, -kMaxLatitudeDeg, kMaxLatitudeDeg,
+                  "waypoint_frame wgs84: latitude [deg]")
+          .Number("lon_deg", &W::lon_deg, -kMaxLongitudeDeg, kMaxLongitudeDeg,
+                  "waypoint_frame wgs84: longitude [deg]")
+          .Number("alt_m", &W::alt_m, kMinAltitudeM, kMaxAltitudeM,
                   "waypoint_frame wgs84: altitude above the origin [m]");
   return table;
 }

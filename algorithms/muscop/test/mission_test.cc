@@ -47,6 +47,30 @@ TEST(Mission, RejectsUnsupportedCommandsWithTheLine) {
   EXPECT_THROW(ParseQgcWpl("QGC WPL 120\n", kValencia), std::invalid_argument);
 }
 
+// The error of parsing a file whose item 1 is a waypoint at (lat, lon, alt).
+std::string ErrorOfWaypoint(const std::string& lat, const std::string& lon, const std::string& alt) {
+  const std::string text =
+      "QGC WPL 110\n1\t0\t3\t16\t0\t0\t0\t0\t" + lat + "\t" + lon + "\t" + alt + "\t1\n";
+  try {
+    ParseQgcWpl(text, kValencia, "m.waypoints");
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(Mission, QgcPositionsHaveTheBoundsOfScenarioWaypoints) {
+  EXPECT_EQ(ErrorOfWaypoint("39.48", "-0.34", "1e300"),
+            "m.waypoints:2: altitude 1e+300 m is out of range [-10000, 100000]");
+  EXPECT_EQ(ErrorOfWaypoint("39.48", "-0.34", "-1e6"),
+            "m.waypoints:2: altitude -1e+06 m is out of range [-10000, 100000]");
+  EXPECT_EQ(ErrorOfWaypoint("91", "-0.34", "30"),
+            "m.waypoints:2: latitude 91 deg is out of range [-90, 90]");
+  EXPECT_EQ(ErrorOfWaypoint("39.48", "-180.5", "30"),
+            "m.waypoints:2: longitude -180.5 deg is out of range [-180, 180]");
+  EXPECT_EQ(ErrorOfWaypoint("39.48", "-0.34", "100000"), "(no error)");
+}
+
 TEST(Mission, OwnWaypointsAddTheFormationOffset) {
   Mission m;
   m.waypoints_m = {{0, 0, 30}, {100, 0, 30}};

@@ -16,6 +16,11 @@ struct Mission {
   std::vector<Vec3> waypoints_m;  ///< formation-centre waypoints, ENU [m]; z above the origin
 };
 
+/// Bounds of a waypoint, in the scenario (`waypoints[]`) and in a mission file alike:
+/// altitude above the origin [m], latitude and longitude [deg].
+constexpr double kMinAltitudeM = -1e4, kMaxAltitudeM = 1e5;
+constexpr double kMaxLatitudeDeg = 90.0, kMaxLongitudeDeg = 180.0;
+
 /// A WGS84 waypoint in the scenario's ENU frame (swarmsim/core/geodesy.h: x, y on the
 /// ellipsoid, up = `alt_rel_m` above the origin).
 Vec3 WaypointEnu(const geodesy::LocalFrame& frame, double lat_deg, double lon_deg,
@@ -25,8 +30,10 @@ Vec3 WaypointEnu(const geodesy::LocalFrame& frame, double lat_deg, double lon_de
 /// waypoints (a take-off item with lat = lon = 0 is placed at the previous waypoint or, first,
 /// skipped); LAND (21) adds its point (or repeats the last) and ends the mission; RTL (20)
 /// ends it. Item 0 (the home position) is skipped. Altitudes are relative (frame 3).
-/// Throws std::invalid_argument "line N: what is wrong" on a malformed file or an
-/// unsupported command, "SOURCE:N: what is wrong" when `source` (the file's name) is given.
+/// Throws std::invalid_argument "line N: what is wrong" on a malformed file, an
+/// unsupported command or a position out of the bounds above ("line N: altitude 1e+300 m
+/// is out of range [-10000, 100000]"), "SOURCE:N: what is wrong" when `source` (the
+/// file's name) is given.
 Mission ParseQgcWpl(const std::string& text, const geodesy::LocalFrame& frame,
                     const std::string& source = "");
 
