@@ -7,7 +7,7 @@
 swarmsim_add_library(cli
   SOURCES src/catalogue.cc src/outputs_section.cc src/python_module.cc
           src/run_plan.cc src/host.cc src/launcher.cc src/run_loop.cc src/run_outputs.cc
-          src/run_summary.cc src/run_health.cc src/progress.cc
+          src/run_summary.cc src/run_lock.cc src/run_health.cc src/progress.cc
           src/tolerance.cc src/run_metrics.cc src/baseline_file.cc src/sample_statistics.cc
           src/metric_comparison.cc src/junit_report.cc
           src/run_command.cc src/validate_command.cc src/python_command.cc src/check_command.cc
@@ -17,7 +17,7 @@ swarmsim_add_library(cli
        swarmsim::cosim Boost::headers)
 swarmsim_add_program(swarmsim SOURCES src/main.cc DEPS swarmsim::cli CLI11::CLI11)
 
-foreach(t catalogue run_plan launcher run_outputs run_summary run_health progress
+foreach(t catalogue run_plan launcher run_outputs run_summary run_lock run_health progress
           tolerance run_metrics baseline_file sample_statistics metric_comparison junit_report)
   swarmsim_add_test(cli_${t}_test SOURCES test/${t}_test.cc DEPS swarmsim::cli)
 endforeach()

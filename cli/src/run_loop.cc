@@ -17,6 +17,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// How often run.json is rewritten while the run goes (wall time), with the sim time
+// reached; the outputs are flushed first, so that they hold at least as much.
+constexpr std::chrono::seconds kReportPeriod{1};
+
 // cosim.cpu_affinity: auto. The first call (first step) records where the work
 // counters stand; 0.25 s later, and every 2 s after, the processes are placed by
 // the work each participant did per step since the last look: its model time
@@ -85,11 +89,17 @@ void DriveRun(const RunPlan& plan, cosim::Transport& transport, Launcher& launch
   cosim::Coordinator coordinator(plan.coordinator, transport);
   CpuPinning pinning(plan);
   Progress progress(plan.coordinator.end_ns, hooks.progress);
+  auto next_report = Clock::now() + kReportPeriod;
   coordinator.on_step = [&](const cosim::Window& window, const cosim::Inputs& inputs) {
     outputs.OnStep(window, inputs);
     report.steps = window.step + 1;
     report.sim_time_ns = window.t_end_ns;
     progress.Update(window.t_end_ns);
+    if (const auto now = Clock::now(); now >= next_report) {
+      next_report = now + kReportPeriod;
+      outputs.Flush();
+      WriteRunJson(plan.files.run_json, report);
+    }
     if (plan.pin_cpus) pinning.Update(coordinator, window.step + 1);
   };
   coordinator.on_poll = [&] {

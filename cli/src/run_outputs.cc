@@ -1,6 +1,10 @@
 #include "swarmsim/cli/run_outputs.h"
 
+#include <stdio_ext.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <lcm/lcm-cpp.hpp>
 #include <nlohmann/json.hpp>
 
@@ -26,12 +30,16 @@ constexpr const char* kLogChannelPrefix = "SWARMSIM/";
 RunOutputs::RunOutputs(const OutputFiles& files, const OutputsParams& outputs, TimeNs step_ns)
     : events_(files.events),
       trajectories_(files.trajectories),
+      log_path_(files.lcm_log),
       step_ns_(step_ns),
       sample_period_ns_(
           outputs.trajectory_rate_hz > 0 ? SecondsToNs(1.0 / outputs.trajectory_rate_hz) : 0),
       excluded_kinds_(EventKinds(outputs.exclude_events)) {
-  trajectories_ << kTrajectoryHeader;
-  if (!files.lcm_log.empty()) log_ = std::make_unique<lcm::LogFile>(files.lcm_log, "w");
+  trajectories_.Append(kTrajectoryHeader);
+  if (!files.lcm_log.empty()) {
+    log_ = std::make_unique<lcm::LogFile>(files.lcm_log, "w");
+    if (!log_->good()) throw OutputError(files.lcm_log, errno);
+  }
 }
 
 RunOutputs::~RunOutputs() = default;
@@ -80,7 +88,7 @@ void RunOutputs::TakeState(const cosim::Message& message) {
                   NsToSeconds(state.header.t_ns), u.id, p[0], p[1], p[2], v[0], v[1], v[2], q[0],
                   q[1], q[2], q[3], ep[0], ep[1], ep[2], ev[0], ev[1], ev[2], u.mode, u.battery_soc,
                   u.energy_used_wh);
-    trajectories_ << row;
+    trajectories_.Append(row);
   }
 }
 
@@ -92,7 +100,10 @@ void RunOutputs::FlushEventsBefore(std::int64_t t_ns) {
   std::sort(pending_.begin(), pending_.end(), order);
   auto end = std::find_if(pending_.begin(), pending_.end(),
                           [&](const PendingEvent& e) { return e.t_ns >= t_ns; });
-  for (auto it = pending_.begin(); it != end; ++it) events_ << it->line << '\n';
+  for (auto it = pending_.begin(); it != end; ++it) {
+    it->line += '\n';
+    events_.Append(it->line);
+  }
   events_written_ += end - pending_.begin();
   pending_.erase(pending_.begin(), end);
 }
@@ -113,23 +124,39 @@ void RunOutputs::OnStep(const cosim::Window& window, const cosim::Inputs& inputs
         event.channel = std::string(kLogChannelPrefix) + channel;
         event.datalen = static_cast<int32_t>(m.bytes.size());
         event.data = const_cast<std::uint8_t*>(m.bytes.data());
-        log_->writeEvent(&event);
+        if (log_->writeEvent(&event) != 0) FailLog(errno);
       }
     }
   }
   // Participants may stamp events up to one window in the past (netsim runs a window behind).
   FlushEventsBefore(window.t_begin_ns - step_ns_);
-  if (window.step % 100 == 0) {
-    events_.flush();
-    trajectories_.flush();
+  if (window.step % 100 == 0) Flush();
+}
+
+void RunOutputs::Flush() {
+  events_.Flush();
+  trajectories_.Flush();
+  if (log_) {
+    if (std::fflush(log_->getFilePtr()) != 0) FailLog(errno);
+    log_whole_bytes_ = ::ftello(log_->getFilePtr());
   }
+}
+
+void RunOutputs::FailLog(int error) {
+  // Drop what stdio still holds and cut the file back to its last whole event.
+  std::FILE* file = log_->getFilePtr();
+  ::__fpurge(file);
+  if (::ftruncate(::fileno(file), log_whole_bytes_) == 0)
+    ::fseeko(file, log_whole_bytes_, SEEK_SET);
+  throw OutputError(log_path_, error);
 }
 
 void RunOutputs::Finish() {
   FlushEventsBefore(kNeverNs);
-  events_.flush();
-  trajectories_.flush();
-  log_.reset();
+  Flush();
+  events_.Close();
+  trajectories_.Close();
+  log_.reset();  // flushed above: closing has nothing left to write
 }
 
 }  // namespace swarmsim::cli

@@ -3,10 +3,10 @@
 #include <lcm/lcm.h>
 
 #include <cstdio>
-#include <fstream>
 
 #include "swarmsim/camera_control_t.hpp"
 #include "swarmsim/camera_frame_t.hpp"
+#include "swarmsim/core/output_file.h"
 #include "swarmsim/cosim_step_t.hpp"
 #include "swarmsim/fault_t.hpp"
 #include "swarmsim/interface/version.h"
@@ -113,12 +113,7 @@ std::optional<RunHealth> Health(const RunReport& r) {
 }
 
 void WriteRunJson(const std::string& path, const RunReport& report) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << RunJson(report).dump(2) << '\n';
-  }
-  std::rename(tmp.c_str(), path.c_str());
+  WriteFileAtomically(path, RunJson(report).dump(2) + '\n');
 }
 
 std::string CompletionSummary(const RunReport& r, const OutputFiles& files) {

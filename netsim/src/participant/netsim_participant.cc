@@ -2,9 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <sstream>
 #include <tuple>
 
+#include "swarmsim/core/output_file.h"
 #include "swarmsim/fault_t.hpp"
 #include "swarmsim/interface/channels.h"
 #include "swarmsim/radio_rx_batch_t.hpp"
@@ -86,8 +87,9 @@ void NetsimParticipant::Step(const cosim::Window& window, const cosim::Inputs& i
   }
   if (latest) positions_ = std::move(latest);
   if (window.final && !radio_csv_.empty()) {
-    std::ofstream csv(radio_csv_);
+    std::ostringstream csv;
     WriteStatisticsCsv(csv, network_->GetStatistics());
+    WriteFileAtomically(radio_csv_, csv.str());  // throws OutputError: the run fails
   }
 }
 

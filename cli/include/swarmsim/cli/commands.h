@@ -14,8 +14,9 @@ namespace swarmsim::cli {
 /// `swarmsim run`: validates the scenario, plans the run (run_plan.h), writes the
 /// resolved scenario and run.json, starts the participants, drives the lockstep
 /// (run_loop.h) and writes the outputs. Returns 0 done, 1 the run failed, 2 invalid
-/// scenario, 3 done but a condition of `options.fail_on` held (run_health.h), 130
-/// interrupted (SIGINT or SIGTERM).
+/// scenario, 3 done but a condition of `options.fail_on` held (run_health.h), 4 an
+/// output could not be written (e.g. a full disk), 130 interrupted (SIGINT or SIGTERM).
+/// Refuses (1) an output folder that another run holds (run_lock.h).
 int RunScenario(const RunOptions& options);
 
 /// Options of `swarmsim check` (its command line).

@@ -31,11 +31,12 @@ struct LoopHooks {
 std::unique_ptr<cosim::Transport> MakeCoordinatorTransport(const RunPlan& plan);
 
 /// Runs `plan` to its end over `transport` (whose participants `launcher` runs),
-/// filling `report` (steps, sim time, wall time, busy time, CPUs, events, metrics).
+/// filling `report` (steps, sim time, wall time, busy time, CPUs, events, metrics)
+/// and rewriting run.json with it (status "running") every second of wall time.
 /// When it returns or throws, the participants have stopped and `outputs` is
 /// finished. Throws cosim::RunFailure naming the failed participant ("" for a
 /// signal: "interrupted by Interrupt"; a participant that exits: "<name> exited with
-/// code 3").
+/// code 3"), OutputError (core/output_file.h) when an output cannot be written.
 void DriveRun(const RunPlan& plan, cosim::Transport& transport, Launcher& launcher,
               RunOutputs& outputs, RunReport& report, const LoopHooks& hooks);
 

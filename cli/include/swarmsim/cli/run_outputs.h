@@ -2,11 +2,12 @@
 // the bus: events.jsonl (sim_event_batch_t on EVENTS, in (t_ns, sender, step, seq)
 // order), trajectories.csv (swarm_state_t on SWARM_STATE at
 // outputs.trajectory_rate_hz) and, on request, lcm.log (every data message). Rows
-// are flushed every 100 steps, so a failed run leaves them readable.
+// are flushed every 100 steps, so a failed run leaves them readable. Every write is
+// checked: a file that cannot be written throws OutputError (core/output_file.h), and
+// each file still ends with a whole line (lcm.log: a whole event).
 #pragma once
 
 #include <cstdint>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <set>
@@ -15,6 +16,7 @@
 
 #include "swarmsim/cli/outputs_section.h"
 #include "swarmsim/cli/run_plan.h"
+#include "swarmsim/core/output_file.h"
 #include "swarmsim/core/time.h"
 #include "swarmsim/cosim/participant.h"
 
@@ -29,7 +31,8 @@ class RunOutputs {
  public:
   /// Creates (truncates) events.jsonl, trajectories.csv and, when `files.lcm_log` is
   /// set, lcm.log. `step_ns` is the exchange step of the run [ns]. Events of the kinds
-  /// in `outputs.exclude_events` are not written (lcm.log still holds them).
+  /// in `outputs.exclude_events` are not written (lcm.log still holds them). Throws
+  /// OutputError if a file cannot be created.
   RunOutputs(const OutputFiles& files, const OutputsParams& outputs, TimeNs step_ns);
   ~RunOutputs();
   RunOutputs(const RunOutputs&) = delete;
@@ -37,9 +40,13 @@ class RunOutputs {
 
   /// Consumes the observed messages of one completed step: events wait until no
   /// earlier one can come (a participant may stamp events up to one window back),
-  /// swarm states become trajectory rows at the sample rate, METRICS are kept.
+  /// swarm states become trajectory rows at the sample rate, METRICS are kept. Throws
+  /// OutputError.
   void OnStep(const cosim::Window& window, const cosim::Inputs& inputs);
-  /// Writes what is still buffered and flushes every file.
+  /// Writes the rows and events taken so far (whole lines) to the files; throws
+  /// OutputError.
+  void Flush();
+  /// Writes what is still buffered and closes every file; throws OutputError.
   void Finish();
 
   /// Events written so far.
@@ -56,10 +63,13 @@ class RunOutputs {
   void TakeEvents(const cosim::Message& message);
   void TakeState(const cosim::Message& message);
   void FlushEventsBefore(std::int64_t t_ns);
+  [[noreturn]] void FailLog(int error);
 
-  std::ofstream events_;
-  std::ofstream trajectories_;
+  AppendFile events_;
+  AppendFile trajectories_;
+  std::string log_path_;  // lcm.log ("" if none)
   std::unique_ptr<lcm::LogFile> log_;
+  std::int64_t log_whole_bytes_ = 0;  // lcm.log bytes up to the last flushed event
   TimeNs step_ns_;
   TimeNs sample_period_ns_;  // 0 = no trajectories
   std::set<std::string> excluded_kinds_;

@@ -56,7 +56,8 @@ std::optional<RunHealth> Health(const RunReport& report);
 /// `report` as run.json's object (docs/outputs.md), keys in their documented order.
 nlohmann::ordered_json RunJson(const RunReport& report);
 
-/// Writes RunJson(report) to `path` (atomically: written aside, then renamed).
+/// Writes RunJson(report) to `path` (atomically: written aside, then renamed); throws
+/// OutputError (core/output_file.h) if it cannot, the previous run.json left as it was.
 void WriteRunJson(const std::string& path, const RunReport& report);
 
 /// What a completed run prints: "swarmsim: 10 UAVs, 76.9 s simulated in 0.67 s (114.8x
