@@ -1,4 +1,7 @@
 """swarmsim.run() and swarmsim.load()."""
+import fcntl
+import json
+
 import pandas as pd
 import pytest
 
@@ -60,3 +63,31 @@ def test_load_refuses_a_folder_that_is_not_a_run(tmp_path):
 
 def test_flatten():
     assert swarmsim.flatten({"a": {"b": [1, {"c": 2}]}, "d": 3}) == {"a.b.0": 1, "a.b.1.c": 2, "d": 3}
+
+
+def test_a_running_run_whose_process_died_loads_as_crashed(tmp_path):
+    (tmp_path / "run.json").write_text(json.dumps({"status": "running", "sim_time_s": 12.5}))
+    (tmp_path / ".lock").write_text("4242\n")
+    assert swarmsim.load(tmp_path).status == "crashed"  # nobody holds the lock
+    with open(tmp_path / ".lock") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)  # as `swarmsim run` holds it while it runs
+        assert swarmsim.load(tmp_path).status == "running"
+    assert swarmsim.load(tmp_path).status == "crashed"
+    (tmp_path / ".lock").unlink()
+    assert swarmsim.load(tmp_path).status == "crashed"  # a run that never took a lock
+    (tmp_path / "run.json").write_text(json.dumps({"status": "completed"}))
+    assert swarmsim.load(tmp_path).status == "completed"
+
+
+def test_a_python_module_that_misses_the_join_deadline_has_said_how_far_it_got(tmp_path):
+    (tmp_path / "slow.py").write_text("import time\ntime.sleep(30)\n")
+    (tmp_path / "slow.yaml").write_text(
+        "name: slow_start\nduration_s: 1\nuavs: {count: 1}\nradio: {model: ideal}\n"
+        "cosim: {startup_timeout_s: 2}\n"  # python starts in well under 2 s
+        "modules:\n  - module: python\n    name: slow\n    params: {script: slow.py}\n")
+    with pytest.raises(swarmsim.RunError) as e:
+        swarmsim.run(tmp_path / "slow.yaml", out=tmp_path / "out", timeout_s=60)
+    assert "slow did not join the bus within 2.0 s (cosim.startup_timeout_s" in str(e.value)
+    log = (tmp_path / "out" / "logs" / "slow.log").read_text()
+    assert log.startswith("swarmsim.module: slow: loading ")
+    assert e.value.result.status == "failed"

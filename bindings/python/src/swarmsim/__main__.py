@@ -12,6 +12,10 @@ import sys
 
 import yaml
 
+# What `swarmsim plot` says of a run that has not ended well, by its status.
+_STATUS_SAYS = {"running": "is still running",
+                "crashed": "crashed: its process died before it finished run.json"}
+
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="swarmsim", description="swarmsim sweeps and plots (Python)")
@@ -71,7 +75,12 @@ def main(argv=None) -> int:
         from swarmsim.runs import load
         kinds = [k.strip() for k in a.kinds.split(",") if k.strip()] if a.kinds else None
         try:
-            paths = plot_run(load(a.run_dir), a.out, a.format, kinds)
+            result = load(a.run_dir)
+            if result.status in _STATUS_SAYS:
+                sim_time_s = result.run_json.get("sim_time_s", 0.0)
+                print(f"swarmsim plot: {a.run_dir}: the run {_STATUS_SAYS[result.status]} "
+                      f"(at {sim_time_s:.1f} s of sim time); plotting what it wrote", file=sys.stderr)
+            paths = plot_run(result, a.out, a.format, kinds)
         except ValueError as e:
             print(f"swarmsim plot: {e}", file=sys.stderr)
             return 2

@@ -30,11 +30,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Dict
 
-import yaml
-
 from swarmsim.agent import AgentHost
 from swarmsim.core.cosim import participant_main
 from swarmsim.core.random import RandomStream, StreamComponent
+from swarmsim.runs import load_yaml
 
 PROGRAM = "swarmsim.module"
 
@@ -131,8 +130,12 @@ def main(argv=None) -> int:
     script, flags = args[0], args[1:]
 
     def make_model(participant):
+        # Said before the slow part, so that a module that misses the join deadline
+        # has a log that says how far it got.
+        print(f"{PROGRAM}: {participant.name}: loading {participant.scenario_path} and {script}",
+              file=sys.stderr, flush=True)
         text = Path(participant.scenario_path).read_text()
-        context = Context(participant.name, participant.id, participant.run_id, yaml.safe_load(text),
+        context = Context(participant.name, participant.id, participant.run_id, load_yaml(text),
                           participant.out_dir, participant.module_index)
         return build_model(load_script(script), context, text)
 

@@ -10,6 +10,7 @@ this package was installed from, else `swarmsim` on PATH.
 """
 from __future__ import annotations
 
+import fcntl
 import json
 import os
 import shutil
@@ -83,6 +84,37 @@ def flatten(value: Dict[str, Any]) -> Dict[str, Any]:
     return out
 
 
+def load_yaml(text: Any) -> Any:
+    """`text` (a string or an open file) parsed as yaml.safe_load does, with libyaml's C
+    loader when PyYAML has it: a resolved scenario of megabytes loads several times faster."""
+    return yaml.load(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
+
+
+def _held(lock: Path) -> bool:
+    """Whether a live process holds the run's lock `lock` (OUT/.lock, flock(2))."""
+    try:
+        fd = os.open(lock, os.O_RDONLY | os.O_CLOEXEC)
+    except OSError:
+        return False
+    try:
+        fcntl.flock(fd, fcntl.LOCK_SH | fcntl.LOCK_NB)
+        return False
+    except BlockingIOError:
+        return True
+    finally:
+        os.close(fd)  # also releases the shared lock, if it was taken
+
+
+def run_status(run_dir: PathLike, run_json: Optional[Dict[str, Any]]) -> str:
+    """The status of the run in `run_dir` whose run.json is `run_json`: run.json's `status`,
+    except `crashed` for a run.json still `running` whose process died (its lock is free),
+    and `missing` without a run.json."""
+    status = (run_json or {}).get("status", "missing")
+    if status == "running" and not _held(Path(run_dir) / ".lock"):
+        return "crashed"
+    return status
+
+
 class Result:
     """A run's outputs, read lazily from its folder."""
 
@@ -101,9 +133,11 @@ class Result:
 
     @property
     def status(self) -> str:
-        """`running`, `completed`, `failed`, `interrupted`, or `missing` (no run.json)."""
+        """`running`, `completed`, `failed`, `interrupted`, `crashed` (run.json says
+        `running` but the run's process is gone: killed, or the machine stopped), or
+        `missing` (no run.json)."""
         try:
-            return self.run_json.get("status", "missing")
+            return run_status(self.dir, self.run_json)
         except (OSError, ValueError):
             return "missing"
 
@@ -117,7 +151,7 @@ class Result:
         """scenario.resolved.yaml, every default filled in."""
         if "scenario" not in self._cache:
             with open(self.dir / "scenario.resolved.yaml") as f:
-                self._cache["scenario"] = yaml.safe_load(f)
+                self._cache["scenario"] = load_yaml(f)
         return self._cache["scenario"]
 
     @property

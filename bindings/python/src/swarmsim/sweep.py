@@ -50,7 +50,7 @@ import yaml
 if TYPE_CHECKING:
     import pandas as pd  # imported where used: sweep workers start without it
 
-from swarmsim.runs import find_cli, flatten
+from swarmsim.runs import find_cli, flatten, run_status
 from swarmsim.scenario_paths import absolute_paths
 
 PathLike = Union[str, os.PathLike]
@@ -208,7 +208,7 @@ def _row(task: Dict[str, Any], run_json: Optional[Dict[str, Any]], returncode: O
          reused: bool) -> Dict[str, Any]:
     row: Dict[str, Any] = {"run": task["run"], "index": task["index"], "seed": task["seed"]}
     row.update(task["params"])
-    status = (run_json or {}).get("status", "missing")
+    status = run_status(task["dir"], run_json)
     row.update({"status": status, "returncode": returncode, "reused": reused, "error": error,
                 "wall_time_s": (run_json or {}).get("wall_time_s"), "sim_time_s": (run_json or {}).get("sim_time_s"),
                 "dir": task["dir"]})
