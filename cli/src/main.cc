@@ -22,7 +22,6 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   swarmsim::cli::RunOptions run;
-  std::uint64_t seed = 0;
   std::string transport, cpu_affinity, fail_on, progress;
   CLI::App* run_cmd = app.add_subcommand("run", "run a scenario and write its outputs");
   run_cmd->add_option("scenario", run.scenario_path, "scenario YAML file")
@@ -31,7 +30,12 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--out", run.out_dir,
                       "output folder (default: runs/<scenario file stem>, e.g. runs/quickstart for "
                       "quickstart.yaml)");
-  CLI::Option* seed_opt = run_cmd->add_option("--seed", seed, "override the scenario's seed");
+  // Signed, so that a negative seed is refused rather than wrapped.
+  const CLI::Range seed_range(std::int64_t{0},
+                              static_cast<std::int64_t>(swarmsim::scenario::kMaxSeed));
+  std::int64_t seed = 0;
+  CLI::Option* seed_opt =
+      run_cmd->add_option("--seed", seed, "override the scenario's seed")->check(seed_range);
   run_cmd
       ->add_option("--realtime", run.realtime_factor,
                    "hold sim time to wall time x FACTOR (default: as fast as possible)")
@@ -107,8 +111,12 @@ int main(int argc, char** argv) {
                           "write or update the baseline file from the runs, keeping tolerances");
   check_cmd->add_option("--seeds", check.seeds, "runs per scenario (default: as recorded, else 1)")
       ->check(CLI::PositiveNumber);
-  check_cmd->add_option("--seed-base", check.seed_base,
-                        "first seed (default: as recorded, else the scenario's seed)");
+  std::int64_t seed_base = 0;
+  CLI::Option* seed_base_opt =
+      check_cmd
+          ->add_option("--seed-base", seed_base,
+                       "first seed (default: as recorded, else the scenario's seed)")
+          ->check(seed_range);
   check_cmd->add_option("--junit", check.junit_path, "write a JUnit XML report")
       ->excludes(record_opt);
   check_cmd->add_option("--out", check.out_dir, "folder of the runs (default: runs/check)");
@@ -129,7 +137,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (*run_cmd) {
-    if (*seed_opt) run.seed = seed;
+    if (*seed_opt) run.seed = static_cast<std::uint64_t>(seed);
     if (!transport.empty())
       run.transport = swarmsim::scenario::TransportKindNames().Find(transport);
     if (!cpu_affinity.empty()) {
@@ -139,6 +147,9 @@ int main(int argc, char** argv) {
     if (!progress.empty()) run.progress = *swarmsim::cli::ProgressModeNames().Find(progress);
     return swarmsim::cli::RunScenario(run);
   }
-  if (*check_cmd) return swarmsim::cli::CheckScenarios(check);
+  if (*check_cmd) {
+    if (*seed_base_opt) check.seed_base = static_cast<std::uint64_t>(seed_base);
+    return swarmsim::cli::CheckScenarios(check);
+  }
   return swarmsim::cli::ValidateScenario(validate_path, print_resolved, validate_sets);
 }

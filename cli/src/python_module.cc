@@ -47,13 +47,37 @@ std::string ScriptPath(const std::string& script, const std::string& scenario_pa
 
 // A script given as a file must exist (a dotted module name is looked up when the run
 // starts, by the interpreter).
+// Whether `name` is a dotted Python module name ("pkg.agents").
+bool IsModuleName(const std::string& name) {
+  bool start = true;  // at the start of a part
+  for (const char c : name) {
+    const bool letter = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+    const bool digit = c >= '0' && c <= '9';
+    if (c == '.' && !start) {
+      start = true;
+    } else if (letter || (digit && !start)) {
+      start = false;
+    } else {
+      return false;
+    }
+  }
+  return !start;
+}
+
 void Check(scenario::CheckContext& c, int i) {
   const std::string script = c.resolved()["modules"][i]["params"]["script"].as<std::string>();
-  if (!IsScriptFile(script)) return;
+  const std::string key = "modules[" + std::to_string(i) + "].params.script";
+  if (!IsScriptFile(script)) {
+    if (!IsModuleName(script)) {
+      c.Error(key, "'" + script +
+                       "' is neither a .py file nor a dotted Python module name (e.g. "
+                       "my_agents or pkg.agents)");
+    }
+    return;
+  }
   std::error_code ec;
   if (!fs::is_regular_file(ScriptPath(script, c.path()), ec)) {
-    c.Error("modules[" + std::to_string(i) + "].params.script",
-            "no such file '" + script + "' (relative paths start at the input file's folder)");
+    c.Error(key, "no such file '" + script + "' (relative paths start at the input file's folder)");
   }
 }
 

@@ -266,6 +266,15 @@ TEST(Scenario, APythonScriptFileMustExistADottedModuleNeedNot) {
             "(no error)");
 }
 
+TEST(Scenario, AnEmptyPythonScriptIsRefused) {
+  const std::string neither =
+      " is neither a .py file nor a dotted Python module name (e.g. my_agents or pkg.agents)";
+  EXPECT_EQ(ErrorOf("modules:\n  - module: python\n    params: {script: \"\"}\n"),
+            "bad.yaml:3: modules[0].params.script: ''" + neither);
+  EXPECT_EQ(ErrorOf("modules:\n  - module: python\n    params: {script: pkg..agents}\n"),
+            "bad.yaml:3: modules[0].params.script: 'pkg..agents'" + neither);
+}
+
 TEST(Scenario, APythonScriptNextToABareScenarioFileNameIsFound) {
   // `swarmsim run circle.yaml` in the scenario's own folder: the path has no folder part.
   const YAML::Node entry = YAML::Load("{module: python, params: {script: circle.py}}");

@@ -86,6 +86,17 @@ TEST(Catalogue, ModulesAreCheckedAgainstTheirDescriptors) {
             "bad.yaml:3: modules[1].name: 'echo' is already taken; give each module a unique name");
 }
 
+TEST(Catalogue, ModuleNamesArePlainFileNames) {
+  const std::string allowed = "use letters, digits, '_', '-' and '.', not starting with '.'";
+  EXPECT_EQ(ErrorOf("modules:\n  - module: echo\n    name: ../../escaped_log\n"),
+            "bad.yaml:3: modules[0].name: '../../escaped_log' is not a valid name: " + allowed);
+  EXPECT_EQ(ErrorOf("modules:\n  - module: echo\n    name: .hidden\n"),
+            "bad.yaml:3: modules[0].name: '.hidden' is not a valid name: " + allowed);
+  EXPECT_EQ(ErrorOf("modules:\n  - module: echo\n    name: 'a b'\n"),
+            "bad.yaml:3: modules[0].name: 'a b' is not a valid name: " + allowed);
+  EXPECT_EQ(ErrorOf("modules:\n  - module: echo\n    name: lead-2.v_1\n"), "(no error)");
+}
+
 TEST(Catalogue, ChecksReportOnTheLineOfTheKeyOrItsParent) {
   EXPECT_EQ(ErrorOf("uavs: {count: 2}\nfaults:\n  - {uav: 2, kind: gnss_loss, at_s: 5}\n"),
             "bad.yaml:3: faults[0].uav: no UAV 2 (uavs.count is 2)");

@@ -38,6 +38,19 @@ YAML::Node WrittenAt(const YAML::Node& root, const std::string& key, bool* found
   return at;
 }
 
+// Why `name` cannot be a file name in the output folder ("" if it can): letters,
+// digits, '_', '-' and '.', not starting with '.' (no "..", no hidden files, no path).
+std::string FileNameProblem(const std::string& name) {
+  const char* allowed = "use letters, digits, '_', '-' and '.', not starting with '.'";
+  if (name.empty() || name.front() == '.') return allowed;
+  for (const char c : name) {
+    const bool plain = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                       c == '_' || c == '-' || c == '.';
+    if (!plain) return allowed;
+  }
+  return "";
+}
+
 }  // namespace
 
 void CheckContext::Error(const std::string& key, const std::string& problem) {
@@ -166,7 +179,9 @@ std::shared_ptr<const params::Schema> Catalogue::ModuleEntry(const std::string& 
   for (const ModuleDescriptor& m : modules_) names.push_back(m.name);
   auto s = std::make_shared<params::Schema>();
   s->Enum("module", std::nullopt, names, "algorithm module")
-      .String("name", name, "participant name in logs and run.json (default: the module)");
+      .String("name", name,
+              "participant name in logs and run.json, and its log file logs/NAME.log: letters, "
+              "digits, `_`, `-` and `.`, not starting with `.` (default: the module)");
   const ModuleDescriptor* m = Module(name);
   if (m != nullptr) {
     s->Map("params", m->params, "module parameters");
@@ -200,12 +215,16 @@ Scenario Catalogue::Resolve(const YAML::Node& root, const std::string& path) con
   Scenario s{path, full_.Resolve(root, {path, ""}, errors), {}};
   if (!errors.empty()) throw ScenarioError(std::move(errors));
   CheckContext context(*this, path, root, s.resolved, errors, s.warnings);
-  // Module names are unique and never those of the engine or the channel.
+  // Module names become file names (logs/<name>.log): plain names, unique, and never
+  // those of the engine or the channel.
   std::set<std::string> names;
   const YAML::Node modules = s.resolved["modules"];
   for (std::size_t i = 0; i < modules.size(); ++i) {
     const std::string name = modules[i]["name"].as<std::string>();
-    if (name == "engine" || name == "netsim" || !names.insert(name).second) {
+    if (const std::string problem = FileNameProblem(name); !problem.empty()) {
+      context.Error("modules[" + std::to_string(i) + "].name",
+                    "'" + name + "' is not a valid name: " + problem);
+    } else if (name == "engine" || name == "netsim" || !names.insert(name).second) {
       context.Error("modules[" + std::to_string(i) + "].name",
                     "'" + name + "' is already taken; give each module a unique name");
     }

@@ -34,7 +34,8 @@ const params::Table<RunParams>& RunTable() {
   static const auto table =
       params::Table<R>()
           .Text("name", &R::name, "scenario name, for humans")
-          .Integer("seed", &R::seed, 0, 9.2e18, "seed of every random stream of the run")
+          .Integer("seed", &R::seed, 0, static_cast<double>(kMaxSeed),
+                   "seed of every random stream of the run")
           .Number("duration_s", &R::duration_s, 0.001, 1e7, "simulated time to run");
   return table;
 }

@@ -10,6 +10,9 @@
 
 namespace swarmsim::scenario {
 
+/// The largest seed a run takes (`seed:`, `--seed`, `--seed-base`); seeds are 0 to this.
+constexpr std::uint64_t kMaxSeed = 9'200'000'000'000'000'000;
+
 /// The run: top-level keys of a scenario.
 struct RunParams {
   std::string name;          ///< scenario name, for humans
