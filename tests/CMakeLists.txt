@@ -6,7 +6,7 @@ swarmsim_add_test(integration_test
           integration/muscop_run.cc integration/muscop_split_test.cc integration/muscop_scale_test.cc
           integration/check_test.cc integration/terrain_test.cc
           integration/reconfig_test.cc integration/health_test.cc
-          integration/progress_test.cc
+          integration/progress_test.cc integration/outputs_test.cc
   DEPS nlohmann_json::nlohmann_json swarmsim::world)
 target_compile_definitions(integration_test PRIVATE SWARMSIM_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
                                                    SWARMSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
