@@ -56,6 +56,7 @@ swarmsim_add_library(participant_main
 
 swarmsim_add_test(cosim_test
   SOURCES test/inbox_test.cc test/participant_test.cc test/shm_transport_test.cc test/cpu_placement_test.cc
+          test/lcm_transport_test.cc
   DEPS swarmsim::cosim)
 swarmsim_add_test(scenario_catalogue_test
   SOURCES test/catalogue_test.cc

@@ -37,23 +37,33 @@ struct LcmTransport::Impl {
   Impl(const std::string& url, const std::string& up_url, bool coordinator)
       : down(url), up(up_url), listens_up(coordinator) {}
 
-  void OnMessage(const lcm::ReceiveBuffer* buffer, const std::string& channel) {
-    if (!handler) return;
+  // LCM's callback. A plain function with a context pointer rather than a member
+  // function: GCC's -fsanitize=vptr miscompiles the pointer-to-member call inside
+  // LCM's member-function subscription (the handler object arrives as null), which made
+  // every process of the sanitizer build crash on its first message.
+  static void OnMessage(const lcm::ReceiveBuffer* buffer, const std::string& channel, Impl* self) {
+    if (!self->handler) return;
     const auto* bytes = static_cast<const std::uint8_t*>(buffer->data);
-    handler(channel, std::span<const std::uint8_t>(bytes, buffer->data_size));
+    self->handler(channel, std::span<const std::uint8_t>(bytes, buffer->data_size));
+  }
+
+  // Subscribes `bus` to `channel`, delivering to OnMessage.
+  void Listen(lcm::LCM& bus, const std::string& channel) {
+    bus.subscribeFunction(channel, &Impl::OnMessage, this);
   }
 };
 
 LcmTransport::LcmTransport(const std::string& url, Role role)
     : impl_(std::make_unique<Impl>(url, UpstreamUrl(url), role == Role::kCoordinator)) {
-  if (!impl_->down.good() || !impl_->up.good()) throw std::runtime_error("cannot open the LCM bus at " + url);
+  if (!impl_->down.good() || !impl_->up.good())
+    throw std::runtime_error("cannot open the LCM bus at " + url);
 }
 
 void LcmTransport::Subscribe(const std::string& channel) {
   if (IsUpstream(channel)) {
-    if (impl_->listens_up) impl_->up.subscribe(channel, &Impl::OnMessage, impl_.get());
+    if (impl_->listens_up) impl_->Listen(impl_->up, channel);
   } else {
-    impl_->down.subscribe(channel, &Impl::OnMessage, impl_.get());
+    impl_->Listen(impl_->down, channel);
   }
 }
 
