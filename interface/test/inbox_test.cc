@@ -1,5 +1,6 @@
 #include "swarmsim/cosim/inbox.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 namespace swarmsim::cosim {
@@ -50,6 +51,36 @@ TEST(Inbox, ReportsWhatTheManifestAnnouncedAndDidNotArrive) {
   ASSERT_EQ(missing.size(), 1u);
   EXPECT_EQ(missing[0].sender, 1);
   EXPECT_EQ(missing[0].seqs, (std::vector<std::int32_t>{1, 3}));
+}
+
+}  // namespace
+}  // namespace swarmsim::cosim
+
+namespace swarmsim::cosim {
+namespace {
+
+// A string field whose length field says 0 (LCM counts the terminating NUL, so a real
+// string says >= 1): LCM's generated decoder throws std::length_error on it.
+std::vector<std::uint8_t> CountWithChannelLength(std::int32_t length) {
+  cosim_count_t count{};
+  count.channel = "STATE";
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(count.getEncodedSize()));
+  count.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+  const std::size_t at = 8 + 4;  // after the fingerprint and sender
+  for (int i = 0; i < 4; ++i) bytes[at + i] = static_cast<std::uint8_t>(length >> (24 - 8 * i));
+  return bytes;
+}
+
+TEST(DecodeAs, RejectsAStringOfLengthZeroOrNegative) {
+  cosim_count_t count;
+  EXPECT_TRUE(DecodeAs(std::span<const std::uint8_t>(CountWithChannelLength(6)), &count));
+  EXPECT_EQ(count.channel, "STATE");
+  EXPECT_FALSE(DecodeAs(std::span<const std::uint8_t>(CountWithChannelLength(0)), &count));
+  EXPECT_FALSE(DecodeAs(std::span<const std::uint8_t>(CountWithChannelLength(-7)), &count));
+  const Message m{"COUNT", {}, CountWithChannelLength(0)};
+  EXPECT_THAT([&] { m.Decode<cosim_count_t>(); },
+              testing::ThrowsMessage<std::runtime_error>(
+                  testing::StrEq("message on COUNT is not a cosim_count_t")));
 }
 
 }  // namespace

@@ -27,12 +27,6 @@ inline void RequestResend(Transport& transport, const std::string& prefix, std::
   }
 }
 
-/// Decodes LCM type T from raw bytes; false if they are not a T.
-template <class T>
-bool DecodeAs(std::span<const std::uint8_t> data, T* value) {
-  return value->decode(data.data(), 0, static_cast<int>(data.size())) >= 0;
-}
-
 /// Encodes LCM value `value` to bytes.
 template <class T>
 std::vector<std::uint8_t> Encode(const T& value) {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -9,6 +10,18 @@
 #include "swarmsim/cosim_header_t.hpp"
 
 namespace swarmsim::cosim {
+
+/// Decodes LCM type T from `data` into `value`; false if the bytes are not a well-formed T
+/// (LCM's generated decoders throw std::length_error on a string whose length field is 0
+/// or negative: a malformed T too).
+template <class T>
+bool DecodeAs(std::span<const std::uint8_t> data, T* value) {
+  try {
+    return value->decode(data.data(), 0, static_cast<int>(data.size())) >= 0;
+  } catch (const std::length_error&) {
+    return false;
+  }
+}
 
 /// One data message as it travels between participants.
 struct Message {
@@ -20,7 +33,7 @@ struct Message {
   template <class T>
   T Decode() const {
     T value;
-    if (value.decode(bytes.data(), 0, static_cast<int>(bytes.size())) < 0) {
+    if (!DecodeAs(std::span<const std::uint8_t>(bytes), &value)) {
       throw std::runtime_error("message on " + channel + " is not a " + T::getTypeName());
     }
     return value;
@@ -30,7 +43,7 @@ struct Message {
   /// allocating once its vectors have grown to size).
   template <class T>
   void DecodeInto(T* value) const {
-    if (value->decode(bytes.data(), 0, static_cast<int>(bytes.size())) < 0) {
+    if (!DecodeAs(std::span<const std::uint8_t>(bytes), value)) {
       throw std::runtime_error("message on " + channel + " is not a " + T::getTypeName());
     }
   }
