@@ -37,6 +37,10 @@ Mission ParseQgcWpl(const std::string& text, const geodesy::LocalFrame& frame,
     for (double& x : v) {
       if (!(cells >> x)) fail("expected 12 tab-separated numbers");
     }
+    // The item number and the command are integers (read as numbers like the rest).
+    if (!(std::fabs(v[0]) < 1e9) || !(std::fabs(v[3]) < 1e9)) {
+      fail("item number or command out of range (at most 9 digits)");
+    }
     const int index = static_cast<int>(v[0]);
     const int command = static_cast<int>(v[3]);
     const double lat = v[8], lon = v[9], alt = v[10];

@@ -1,5 +1,6 @@
 #include "swarmsim/muscop/mission.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <stdexcept>
@@ -45,6 +46,13 @@ TEST(Mission, RejectsUnsupportedCommandsWithTheLine) {
         "line 2: unsupported command 178 (allowed: 16 NAV_WAYPOINT, 20 RTL, 21 LAND, 22 TAKEOFF)");
   }
   EXPECT_THROW(ParseQgcWpl("QGC WPL 120\n", kValencia), std::invalid_argument);
+}
+
+TEST(Mission, RejectsAnItemNumberBeyondAnInteger) {
+  const std::string text = "QGC WPL 110\n22222222222220\t0\t3\t16\t0\t0\t0\t0\t39.48\t-0.34\t30\t1\n";
+  EXPECT_THAT([&] { ParseQgcWpl(text, kValencia, "m.waypoints"); },
+              testing::ThrowsMessage<std::invalid_argument>(testing::StrEq(
+                  "m.waypoints:2: item number or command out of range (at most 9 digits)")));
 }
 
 TEST(Mission, OwnWaypointsAddTheFormationOffset) {
