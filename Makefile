@@ -2,6 +2,11 @@
 #   make run    install dependencies, build, run scenarios/quickstart.yaml
 #   make test   install dependencies, build, run every test (CTest, then pytest of
 #               bindings/python in .venv, inside a private network namespace)
+#   make test-sanitize  the same with the `debug` preset (AddressSanitizer and
+#               UndefinedBehaviorSanitizer, build-debug/)
+#   make fuzz   build the libFuzzer targets (preset `fuzz`, clang, build-fuzz/) and run
+#               each for FUZZ_SECONDS (default 600) on its seed corpus; FUZZ_TARGETS
+#               (names of tests/fuzz/*_fuzz.cc, space-separated) picks some
 #   make baselines  re-record the stored protocol-timing baselines (tests/baselines/*.json,
 #               `swarmsim check --record`) from fresh runs, on purpose, after a change
 #               that moves them
@@ -9,9 +14,11 @@
 #               unset: keep what the build folder has
 PRESET ?= release
 OUT ?= runs/quickstart
+FUZZ_SECONDS ?= 600
+FUZZ_TARGETS ?=
 BUILD_DIR = $(if $(filter debug,$(PRESET)),build-debug,build)
 
-.PHONY: setup build run test baselines bench clean
+.PHONY: setup build run test test-sanitize fuzz baselines bench clean
 
 setup:
 	@scripts/setup-deps.sh
@@ -27,6 +34,14 @@ test: build
 	@ctest --preset $(PRESET)
 	@SWARMSIM_BIN=$(CURDIR)/$(BUILD_DIR)/bin/swarmsim tests/netns-exec.sh .venv/bin/python -m pytest -q -p no:cacheprovider bindings/python/tests
 
+test-sanitize:
+	@$(MAKE) --no-print-directory test PRESET=debug
+
+fuzz: setup
+	@cmake --preset fuzz >/dev/null
+	@cmake --build --preset fuzz
+	@FUZZ_SECONDS=$(FUZZ_SECONDS) tests/fuzz/run.sh build-fuzz $(FUZZ_TARGETS)
+
 baselines: build
 	@for f in tests/baselines/*.json; do \
 	  tests/netns-exec.sh $(BUILD_DIR)/bin/swarmsim check --baseline $$f --record \
@@ -37,4 +52,4 @@ bench: build
 	@bench/run-all.sh
 
 clean:
-	rm -rf build build-debug
+	rm -rf build build-debug build-fuzz

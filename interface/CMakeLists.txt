@@ -5,10 +5,14 @@
 file(GLOB SWARMSIM_LCM_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lcmtypes/*.lcm)
 set(GEN_DIR ${CMAKE_BINARY_DIR}/generated)
 set(GEN_CPP_HEADERS)
+set(type_names)
 foreach(lcm_file ${SWARMSIM_LCM_FILES})
   get_filename_component(type_name ${lcm_file} NAME_WE)
   list(APPEND GEN_CPP_HEADERS ${GEN_DIR}/cpp/swarmsim/${type_name}.hpp)
+  list(APPEND type_names ${type_name})
 endforeach()
+# Every message type's name (swarmsim::<name>), for the LCM decoders' fuzz target.
+set(SWARMSIM_LCM_TYPE_NAMES ${type_names} PARENT_SCOPE)
 
 # lcm-gen writes one header per type.
 add_custom_command(

@@ -16,6 +16,7 @@ packages=(
   libboost-dev libgtest-dev libgmock-dev iproute2 util-linux libxml2-utils
   libosmium2-dev libexpat1-dev zlib1g-dev libbz2-dev
   clang-format clang-tidy
+  clang-14 libclang-rt-14-dev libomp-14-dev
   python3 python3-venv python3-dev pybind11-dev
 )
 

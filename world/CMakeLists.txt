@@ -18,12 +18,20 @@ find_package(ZLIB)
 find_package(BZip2)
 find_package(EXPAT)
 if(OSMIUM_INCLUDE_DIR AND ZLIB_FOUND AND BZIP2_FOUND AND EXPAT_FOUND)
+  # The conversion (tools/osm_buildings.h), for the program and its fuzz target.
+  add_library(swarmsim_osm_import STATIC tools/osm_buildings.cc)
+  add_library(swarmsim::osm_import ALIAS swarmsim_osm_import)
+  target_include_directories(swarmsim_osm_import PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+  target_include_directories(swarmsim_osm_import SYSTEM PUBLIC ${OSMIUM_INCLUDE_DIR})
+  target_link_libraries(swarmsim_osm_import PUBLIC nlohmann_json::nlohmann_json ZLIB::ZLIB BZip2::BZip2
+                                                   EXPAT::EXPAT Threads::Threads)
+  swarmsim_target_options(swarmsim_osm_import)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC 12 false positive inside libosmium's builder (inlined, so SYSTEM does not hide it).
+    target_compile_options(swarmsim_osm_import PRIVATE -Wno-stringop-overread)
+  endif()
   swarmsim_add_executable(swarmsim-osm-to-geojson
-    SOURCES tools/osm_to_geojson.cc
-    DEPS nlohmann_json::nlohmann_json CLI11::CLI11 ZLIB::ZLIB BZip2::BZip2 EXPAT::EXPAT Threads::Threads)
-  target_include_directories(swarmsim-osm-to-geojson SYSTEM PRIVATE ${OSMIUM_INCLUDE_DIR})
-  # GCC 12 false positive inside libosmium's builder (inlined, so SYSTEM does not hide it).
-  target_compile_options(swarmsim-osm-to-geojson PRIVATE -Wno-stringop-overread)
+    SOURCES tools/osm_to_geojson.cc DEPS swarmsim::osm_import CLI11::CLI11)
   swarmsim_add_test(world_osm_to_geojson_test SOURCES test/osm_to_geojson_test.cc DEPS swarmsim::world)
   if(TARGET world_osm_to_geojson_test)
     target_compile_definitions(world_osm_to_geojson_test PRIVATE
