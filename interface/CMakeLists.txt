@@ -5,10 +5,14 @@
 file(GLOB SWARMSIM_LCM_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lcmtypes/*.lcm)
 set(GEN_DIR ${CMAKE_BINARY_DIR}/generated)
 set(GEN_CPP_HEADERS)
+set(type_names)
 foreach(lcm_file ${SWARMSIM_LCM_FILES})
   get_filename_component(type_name ${lcm_file} NAME_WE)
   list(APPEND GEN_CPP_HEADERS ${GEN_DIR}/cpp/swarmsim/${type_name}.hpp)
+  list(APPEND type_names ${type_name})
 endforeach()
+# Every message type's name (swarmsim::<name>), for the LCM decoders' fuzz target.
+set(SWARMSIM_LCM_TYPE_NAMES ${type_names} PARENT_SCOPE)
 
 # lcm-gen writes one header per type.
 add_custom_command(
@@ -56,7 +60,7 @@ swarmsim_add_library(participant_main
 
 swarmsim_add_test(cosim_test
   SOURCES test/inbox_test.cc test/participant_test.cc test/shm_transport_test.cc test/cpu_placement_test.cc
-          test/memory_transport_test.cc test/outbox_test.cc
+          test/memory_transport_test.cc test/outbox_test.cc test/lcm_transport_test.cc
   DEPS swarmsim::cosim)
 swarmsim_add_test(scenario_catalogue_test
   SOURCES test/catalogue_test.cc

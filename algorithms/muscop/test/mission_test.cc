@@ -1,5 +1,6 @@
 #include "swarmsim/muscop/mission.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <stdexcept>
@@ -69,6 +70,13 @@ TEST(Mission, QgcPositionsHaveTheBoundsOfScenarioWaypoints) {
   EXPECT_EQ(ErrorOfWaypoint("39.48", "-180.5", "30"),
             "m.waypoints:2: longitude -180.5 deg is out of range [-180, 180]");
   EXPECT_EQ(ErrorOfWaypoint("39.48", "-0.34", "100000"), "(no error)");
+}
+
+TEST(Mission, RejectsAnItemNumberBeyondAnInteger) {
+  const std::string text = "QGC WPL 110\n22222222222220\t0\t3\t16\t0\t0\t0\t0\t39.48\t-0.34\t30\t1\n";
+  EXPECT_THAT([&] { ParseQgcWpl(text, kValencia, "m.waypoints"); },
+              testing::ThrowsMessage<std::invalid_argument>(testing::StrEq(
+                  "m.waypoints:2: item number or command out of range (at most 9 digits)")));
 }
 
 TEST(Mission, OwnWaypointsAddTheFormationOffset) {
