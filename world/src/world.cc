@@ -11,7 +11,8 @@ World LoadWorld(const WorldParams& params, const OriginParams& origin) {
     GeoJsonOptions options;
     if (params.buildings_wgs84) options.frame = geodesy::LocalFrame(origin.point());
     options.level_height_m = params.level_height_m;
-    w.buildings = LoadGeoJsonBuildings(params.buildings, options);
+    options.default_height_m = params.default_building_height_m;
+    w.buildings = LoadGeoJsonBuildings(params.buildings, options, &w.heights);
   }
   w.pads = params.pads;
   return w;

@@ -46,6 +46,9 @@ const params::Table<WorldParams>& WorldTable() {
                 "building coordinates are [lon, lat] degrees around `origin`")
           .Number("level_height_m", &W::level_height_m, 0.5, 20,
                   "height of one `building:levels` level")
+          .Number("default_building_height_m", &W::default_building_height_m, -1, 1000,
+                  "height of a building that has neither `height` nor `building:levels` (most "
+                  "OpenStreetMap buildings); -1: such a building is an error")
           .Sequence("pads", &W::pads, PadTable(),
                     "landing pads (pad k = the k-th entry), seen by engine.camera");
   return table;

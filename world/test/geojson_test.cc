@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 namespace swarmsim::world {
 namespace {
 
@@ -59,7 +61,64 @@ TEST(GeoJson, MissingHeightIsAnErrorWithItsLocation) {
   }
   GeoJsonOptions o;
   o.default_height_m = 8;
-  EXPECT_DOUBLE_EQ(ParseGeoJsonBuildings(text, "x", o)[0].height_m, 8.0);
+  BuildingHeightCounts counts;
+  EXPECT_DOUBLE_EQ(ParseGeoJsonBuildings(text, "x", o, &counts)[0].height_m, 8.0);
+  EXPECT_EQ(counts.from_default, 1);
+  EXPECT_EQ(counts.total(), 1);
+}
+
+std::string ErrorOf(const std::string& text, const GeoJsonOptions& options = {}) {
+  try {
+    ParseGeoJsonBuildings(text, "city.geojson", options);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+const std::string kHead = R"({"type": "FeatureCollection", "features": [)";
+
+TEST(GeoJson, EveryErrorNamesTheFileTheFeatureAndTheKey) {
+  EXPECT_EQ(ErrorOf(kHead + R"({"properties": {"height": 3}, "geometry": {"type": 5}}]})"),
+            "city.geojson: features[0]: geometry.type: missing or not a string");
+  EXPECT_EQ(ErrorOf(kHead + R"(7]})"), "city.geojson: features[0]: expected an object, got number");
+  EXPECT_EQ(ErrorOf(R"({"type": 5, "features": []})"),
+            "city.geojson: expected a FeatureCollection with a features array");
+  EXPECT_EQ(ErrorOf(kHead + R"({"properties": {"height": 3}, "geometry": {"type": "Polygon",
+    "coordinates": [[[0, 0], [1, 0], ["a", 1]]]}}]})"),
+            "city.geojson: features[0]: a coordinate is not [x, y]");
+  GeoJsonOptions wgs84;
+  wgs84.frame = geodesy::LocalFrame({39.5, -0.4, 0.0});
+  EXPECT_EQ(ErrorOf(kHead + R"({"properties": {"height": 3}, "geometry": {"type": "Polygon",
+    "coordinates": [[[0, 0], [1, 0], [1, 91]]]}}]})",
+                    wgs84),
+            "city.geojson: features[0]: a coordinate is not [lon, lat] in degrees");
+}
+
+TEST(GeoJson, JsonErrorsGiveLineAndColumn) {
+  EXPECT_EQ(ErrorOf(kHead + "\n  {\"type\": x}]}"),
+            "city.geojson:2:12: not valid JSON: syntax error while parsing value - invalid "
+            "literal; last read: '\"type\": x'");
+  EXPECT_EQ(ErrorOf(kHead + "\n {\"properties\": {\"height\": 1e999}}]}"),
+            "city.geojson:2:28: not valid JSON: number overflow parsing '1e999'");
+}
+
+TEST(GeoJson, OnlyRegularFilesOfBoundedSizeAreRead) {
+  try {
+    LoadGeoJsonBuildings("/dev/zero");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "/dev/zero: cannot open (not a regular file)");
+  }
+}
+
+TEST(GeoJson, InFootprintOfAConcavePolygon) {
+  Building l;  // an L: the square [0, 10]^2 without its north-east quarter
+  l.footprint_m = {{0, 0}, {10, 0}, {10, 5}, {5, 5}, {5, 10}, {0, 10}};
+  EXPECT_TRUE(InFootprint(l, {2, 8}));
+  EXPECT_TRUE(InFootprint(l, {8, 2}));
+  EXPECT_FALSE(InFootprint(l, {8, 8}));
+  EXPECT_FALSE(InFootprint(l, {-1, 2}));
 }
 
 }  // namespace

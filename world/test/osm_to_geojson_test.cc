@@ -3,7 +3,10 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <string>
+#include <sys/wait.h>
 
 #include "swarmsim/world/geojson.h"
 
@@ -32,6 +35,75 @@ TEST(OsmToGeoJson, BuildingsWithHeightsAndLevels) {
   EXPECT_NEAR(lo.y(), 0.0, 0.01);
   EXPECT_NEAR(hi.x(), 2 * 8.6013, 0.01);
   EXPECT_NEAR(hi.y(), 2 * 11.1025, 0.01);
+}
+
+struct Converted {
+  int exit_code = -1;
+  std::string out, err;  // stdout, stderr
+};
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+Converted Convert(const std::string& args) {
+  const std::string dir = ::testing::TempDir();
+  const std::string cmd = std::string(SWARMSIM_OSM_TOOL) + " " + args + " > " + dir +
+                          "osm.out 2> " + dir + "osm.err";
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, Slurp(dir + "osm.out"),
+          Slurp(dir + "osm.err")};
+}
+
+TEST(OsmToGeoJson, BuildingsWithoutHeightAndWhatWasLeftOut) {
+  const std::string out = ::testing::TempDir() + "noheight.geojson";
+  const Converted c = Convert("world/test/data/town_noheight.osm " + out);
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  EXPECT_EQ(c.out,
+            "2 buildings written to " + out +
+                "\n1 of them have neither height nor building:levels: give --default-height or "
+                "world.default_building_height_m\n");
+  const std::string tool = "swarmsim-osm-to-geojson: ";
+  EXPECT_EQ(c.err, tool + "warning: node 12: lat '1e999' lon '-0.3990' is not a "
+                          "latitude/longitude; the node is dropped\n" +
+                       tool + "left out 1 ways using a node whose coordinates are not a "
+                              "latitude/longitude\n" +
+                       tool + "left out 1 ways with nodes missing from the extract (cut by its "
+                              "edge)\n" +
+                       tool + "left out 1 ways that are not closed\n" + tool +
+                       "left out 1 ways with fewer than 3 distinct nodes\n" + tool +
+                       "left out 1 multipolygon relations that cannot be assembled (members "
+                       "missing or rings not closed)\n");
+  GeoJsonOptions o;
+  o.frame = geodesy::LocalFrame({39.5, -0.4, 0.0});
+  EXPECT_THROW(LoadGeoJsonBuildings(out, o), std::invalid_argument);
+  o.default_height_m = 8;
+  BuildingHeightCounts counts;
+  const auto b = LoadGeoJsonBuildings(out, o, &counts);
+  ASSERT_EQ(b.size(), 2u);
+  EXPECT_EQ(counts.from_default, 1);
+  EXPECT_EQ(counts.from_levels, 1);
+  // The converter can write the heights itself.
+  const Converted h =
+      Convert("world/test/data/town_noheight.osm " + out + " --default-height 7 --levels-height 2.5");
+  ASSERT_EQ(h.exit_code, 0) << h.err;
+  EXPECT_NE(h.out.find("1 of them have neither height nor building:levels: written 7 m tall "
+                       "(--default-height)"),
+            std::string::npos)
+      << h.out;
+  const auto given = LoadGeoJsonBuildings(out, GeoJsonOptions{.frame = o.frame}, &counts);
+  EXPECT_EQ(counts.given, 2);
+  EXPECT_DOUBLE_EQ(given[0].height_m + given[1].height_m, 7.0 + 2 * 2.5);
+}
+
+TEST(OsmToGeoJson, AFailedWriteIsAnError) {
+  const Converted c = Convert("world/test/data/town.osm /dev/full");
+  EXPECT_EQ(c.exit_code, 1);
+  EXPECT_EQ(c.out, "");
+  EXPECT_EQ(c.err, "swarmsim-osm-to-geojson: /dev/full: cannot write: No space left on device\n");
 }
 
 }  // namespace

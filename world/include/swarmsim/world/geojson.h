@@ -9,8 +9,12 @@
 //
 // Coordinates: local ENU metres [x, y], or, with a `frame`, [lon, lat] degrees
 // placed by the scenario's one WGS84 conversion (swarmsim/core/geodesy.h).
+//
+// Errors name the file and the place: "FILE:LINE:COLUMN: not valid JSON: ..." for
+// syntax, "FILE: features[i]: KEY: problem" for content.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,6 +24,9 @@
 
 namespace swarmsim::world {
 
+/// The largest GeoJSON file LoadGeoJsonBuildings reads [bytes] (256 MiB).
+inline constexpr std::uintmax_t kMaxGeoJsonBytes = std::uintmax_t{256} << 20;
+
 /// How to read a GeoJSON file.
 struct GeoJsonOptions {
   std::optional<geodesy::LocalFrame> frame;  ///< set: coordinates are [lon, lat] degrees
@@ -27,13 +34,27 @@ struct GeoJsonOptions {
   double default_height_m = -1;              ///< height when none is given; < 0: an error
 };
 
-/// Parses GeoJSON text; `where` names the source in error messages. Throws
-/// std::invalid_argument("<where>: features[i]: <what>").
-std::vector<Building> ParseGeoJsonBuildings(const std::string& text, const std::string& where,
-                                            const GeoJsonOptions& options = {});
+/// Where the heights of the loaded buildings came from (one count per footprint).
+struct BuildingHeightCounts {
+  int given = 0;         ///< property `height`
+  int from_levels = 0;   ///< `building:levels` times level_height_m
+  int from_default = 0;  ///< neither: default_height_m
 
-/// Reads and parses a file; throws std::runtime_error when it cannot be read.
+  /// Every footprint.
+  int total() const { return given + from_levels + from_default; }
+};
+
+/// Parses GeoJSON text; `where` names the source in error messages. Throws
+/// std::invalid_argument (messages above). `counts`, when not null, receives where
+/// the heights came from.
+std::vector<Building> ParseGeoJsonBuildings(const std::string& text, const std::string& where,
+                                            const GeoJsonOptions& options = {},
+                                            BuildingHeightCounts* counts = nullptr);
+
+/// Reads and parses a file; throws std::runtime_error "PATH: problem" when it is not a
+/// regular file, cannot be read or is larger than kMaxGeoJsonBytes.
 std::vector<Building> LoadGeoJsonBuildings(const std::string& path,
-                                           const GeoJsonOptions& options = {});
+                                           const GeoJsonOptions& options = {},
+                                           BuildingHeightCounts* counts = nullptr);
 
 }  // namespace swarmsim::world

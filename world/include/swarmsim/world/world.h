@@ -7,6 +7,7 @@
 
 #include "swarmsim/world/building.h"
 #include "swarmsim/world/dem.h"
+#include "swarmsim/world/geojson.h"
 #include "swarmsim/world/world_params.h"
 
 namespace swarmsim::world {
@@ -16,6 +17,7 @@ struct World {
   DemGrid dem;                      ///< terrain; ncols == 0 means flat ground at z 0
   std::vector<Building> buildings;  ///< footprints in local ENU, on z = 0
   std::vector<PadParams> pads;      ///< landing pads, pad k = entry k
+  BuildingHeightCounts heights;     ///< where the buildings' heights came from
 };
 
 /// Reads the files `params` names; WGS84 buildings are placed around `origin`.

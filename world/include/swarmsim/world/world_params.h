@@ -38,7 +38,10 @@ struct WorldParams {
   std::string buildings;         ///< building footprints, GeoJSON; "" = none
   bool buildings_wgs84 = false;  ///< building coordinates are [lon, lat] around the origin
   double level_height_m = 3.0;   ///< height of one `building:levels` level [m]
-  std::vector<PadParams> pads;   ///< landing pads, pad k = entry k
+  double default_building_height_m = -1;  ///< height of a building without height or
+                                          ///< building:levels [m]; < 0: such a building is
+                                          ///< an error
+  std::vector<PadParams> pads;            ///< landing pads, pad k = entry k
 };
 
 /// The declaration of `world:`.
