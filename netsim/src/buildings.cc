@@ -122,11 +122,8 @@ void Buildings::TraceOne(std::size_t i, const Vec3& a, const Vec3& b, double len
   constexpr double kEdgeM = 1e-6;
   const auto strictly_inside = [&](double t) {
     const double x = a.x() + t * dx, y = a.y() + t * dy;
-    bool in = false;
     for (std::size_t k = 0, j = nv - 1; k < nv; j = k++) {
       const Vec2 p = bld.footprint_m[k], q = bld.footprint_m[j];
-      if ((p.y() > y) != (q.y() > y) && x < (q.x() - p.x()) * (y - p.y()) / (q.y() - p.y()) + p.x())
-        in = !in;
       // Distance from (x, y) to the edge p-q.
       const double ex = q.x() - p.x(), ey = q.y() - p.y();
       const double len2 = ex * ex + ey * ey;
@@ -135,7 +132,7 @@ void Buildings::TraceOne(std::size_t i, const Vec3& a, const Vec3& b, double len
       const double cx = p.x() + f * ex - x, cy = p.y() + f * ey - y;
       if (cx * cx + cy * cy <= kEdgeM * kEdgeM) return false;
     }
-    return in;
+    return world::InFootprint(bld, Vec2(x, y));
   };
   const double h = bld.roof_m();
   const auto below = [&](double t) { return a.z() + t * dz < h; };

@@ -4,20 +4,25 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <queue>
 #include <sstream>
 #include <stdexcept>
 
 #include "swarmsim/core/random.h"
+#include "swarmsim/core/schema.h"
 #include "swarmsim/netsim/config_yaml.h"
 #include "swarmsim/netsim/streams.h"
-#include "swarmsim/world/geojson.h"
+#include "swarmsim/world/world.h"
 
 namespace swarmsim::netsim {
 
 StandaloneResult RunStandalone(const StandaloneScenario& sc) {
   if (sc.window_ns <= 0) throw std::invalid_argument("window_ms: must be > 0");
+  if (sc.node_count < 0 || sc.node_count > kMaxStandaloneNodes)
+    throw std::invalid_argument("node_count: must be in [0, " +
+                                std::to_string(kMaxStandaloneNodes) + "]");
   Network net(sc.config, sc.node_count, sc.seed,
               Buildings(sc.buildings, sc.config.buildings.grid_cell_m));
   // Next send time per (flow, node), in a min-heap ordered by (time, flow, node).
@@ -33,8 +38,10 @@ StandaloneResult RunStandalone(const StandaloneScenario& sc) {
   std::vector<TimeNs> period(sc.traffic.size());
   for (std::size_t f = 0; f < sc.traffic.size(); ++f) {
     const TrafficFlow& flow = sc.traffic[f];
-    if (!(flow.rate_hz > 0))
-      throw std::invalid_argument("traffic[" + std::to_string(f) + "].rate_hz: must be > 0");
+    if (!(flow.rate_hz > 0 && flow.rate_hz <= kMaxStandaloneRateHz))
+      throw std::invalid_argument(
+          "traffic[" + std::to_string(f) +
+          "].rate_hz: must be > 0 and <= " + params::ShortestText(kMaxStandaloneRateHz));
     period[f] = SecondsToNs(1.0 / flow.rate_hz);
     std::vector<int> nodes = flow.nodes;
     if (nodes.empty())
@@ -96,7 +103,77 @@ StandaloneResult RunStandalone(const StandaloneScenario& sc) {
   return result;
 }
 
+namespace {
+
+// "FILE:LINE: key: problem" for `node`.
+std::invalid_argument ErrorAt(const std::string& file, const YAML::Node& node,
+                              const std::string& key, const std::string& problem) {
+  return std::invalid_argument(params::Location(file, node) + ": " + key + ": " + problem);
+}
+
+// The number `v` (key `key`), finite and within [lo, hi].
+double NumberIn(const std::string& file, const YAML::Node& v, const std::string& key, double lo,
+                double hi) {
+  double x = NAN;
+  if (!v.IsScalar() || !YAML::convert<double>::decode(v, x) || !std::isfinite(x)) {
+    throw ErrorAt(file, v, key, "expected a number");
+  }
+  if (x < lo || x > hi) {
+    throw ErrorAt(file, v, key,
+                  params::ShortestText(x) + " is out of range [" + params::ShortestText(lo) + ", " +
+                      params::ShortestText(hi) + "]");
+  }
+  return x;
+}
+
+// The whole number `v` (key `key`) within [lo, hi].
+std::int64_t WholeIn(const std::string& file, const YAML::Node& v, const std::string& key,
+                     double lo, double hi) {
+  const double x = NumberIn(file, v, key, lo, hi);
+  if (x != std::floor(x)) throw ErrorAt(file, v, key, v.Scalar() + " is not a whole number");
+  return static_cast<std::int64_t>(x);
+}
+
+// Throws unless `path` is a regular file.
+void RequireRegularFile(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw std::runtime_error(path + ": cannot open (not a regular file)");
+  }
+}
+
+TrafficFlow ParseFlow(const std::string& file, const YAML::Node& f, const std::string& key) {
+  if (!f.IsMap()) throw ErrorAt(file, f, key, "expected a map of nodes, bytes, rate_hz, start_s");
+  TrafficFlow flow;
+  for (const auto& fk : f) {
+    const std::string k = fk.first.as<std::string>();
+    const YAML::Node& v = fk.second;
+    if (k == "nodes") {
+      if (v.IsScalar() && v.Scalar() == "all") continue;
+      if (!v.IsSequence())
+        throw ErrorAt(file, v, key + ".nodes", "expected all or a list of nodes");
+      for (std::size_t n = 0; n < v.size(); ++n) {
+        flow.nodes.push_back(static_cast<int>(WholeIn(
+            file, v[n], key + ".nodes[" + std::to_string(n) + "]", 0, kMaxStandaloneNodes - 1)));
+      }
+    } else if (k == "bytes") {
+      flow.bytes = static_cast<int>(WholeIn(file, v, key + ".bytes", 0, 65507));
+    } else if (k == "rate_hz") {
+      flow.rate_hz = NumberIn(file, v, key + ".rate_hz", 1e-6, kMaxStandaloneRateHz);
+    } else if (k == "start_s") {
+      flow.start_ns = SecondsToNs(NumberIn(file, v, key + ".start_s", 0, kMaxStandaloneDurationS));
+    } else {
+      throw ErrorAt(file, fk.first, key + "." + k,
+                    "unknown key, allowed: nodes, bytes, rate_hz, start_s");
+    }
+  }
+  return flow;
+}
+
+}  // namespace
+
 std::vector<PositionSample> LoadPositionsCsv(const std::string& path, int* node_count) {
+  RequireRegularFile(path);
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open");
   std::vector<PositionSample> out;
@@ -105,25 +182,30 @@ std::vector<PositionSample> LoadPositionsCsv(const std::string& path, int* node_
   while (std::getline(in, line)) {
     ++line_no;
     if (line.empty() || line[0] == '#') continue;
+    const std::string at = path + ":" + std::to_string(line_no) + ": ";
     std::replace(line.begin(), line.end(), ',', ' ');
     std::istringstream ss(line);
     std::vector<double> v;
     double x;
     while (ss >> x) v.push_back(x);
-    PositionSample p;
-    if (v.size() == 4) {
-      p.node = static_cast<int>(v[0]);
-      p.position_enu_m = Vec3{v[1], v[2], v[3]};
-    } else if (v.size() == 5) {
-      p.t_ns = SecondsToNs(v[0]);
-      p.node = static_cast<int>(v[1]);
-      p.position_enu_m = Vec3{v[2], v[3], v[4]};
-    } else {
-      throw std::invalid_argument(path + ":" + std::to_string(line_no) +
-                                  ": expected node,x_m,y_m,z_m or t_s,node,x_m,y_m,z_m");
+    if (!(ss >> std::ws).eof() || (v.size() != 4 && v.size() != 5)) {
+      throw std::invalid_argument(at + "expected node,x_m,y_m,z_m or t_s,node,x_m,y_m,z_m");
     }
-    if (p.node < 0)
-      throw std::invalid_argument(path + ":" + std::to_string(line_no) + ": node must be >= 0");
+    const std::size_t k = v.size() - 4;  // index of the node
+    if (k == 1 && !(v[0] >= 0 && v[0] <= kMaxStandaloneDurationS)) {
+      throw std::invalid_argument(at + "t_s: " + params::ShortestText(v[0]) +
+                                  " is out of range [0, " +
+                                  params::ShortestText(kMaxStandaloneDurationS) + "]");
+    }
+    if (v[k] != std::floor(v[k]) || v[k] < 0 || v[k] >= kMaxStandaloneNodes) {
+      throw std::invalid_argument(at + "node: " + params::ShortestText(v[k]) +
+                                  " is not a node index, allowed: whole numbers 0 to " +
+                                  std::to_string(kMaxStandaloneNodes - 1));
+    }
+    PositionSample p;
+    if (k == 1) p.t_ns = SecondsToNs(v[0]);
+    p.node = static_cast<int>(v[k]);
+    p.position_enu_m = Vec3{v[k + 1], v[k + 2], v[k + 3]};
     max_node = std::max(max_node, p.node);
     out.push_back(p);
   }
@@ -138,56 +220,82 @@ StandaloneScenario LoadStandaloneScenario(const std::string& traffic_yaml_path,
                                           const std::string& positions_csv_path) {
   StandaloneScenario sc;
   sc.positions = LoadPositionsCsv(positions_csv_path, &sc.node_count);
+  const std::string& file = traffic_yaml_path;
   YAML::Node doc;
   try {
-    doc = YAML::LoadFile(traffic_yaml_path);
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(traffic_yaml_path + ": " + e.what());
+    doc = params::LoadYamlFile(file);
+  } catch (const params::ValidationError& e) {
+    throw std::invalid_argument(e.what());
   }
-  const auto at = [&](const YAML::Node& n, const std::string& key) {
-    return traffic_yaml_path + ":" + std::to_string(n.Mark().line + 1) + ": " + key;
-  };
+  if (!doc.IsMap()) {
+    throw std::invalid_argument(params::Location(file, doc) +
+                                ": (document): expected a map of seed, duration_s, window_ms, "
+                                "radio, buildings, buildings_wgs84, origin, traffic");
+  }
+  world::WorldParams world;
+  world::OriginParams origin;
+  YAML::Node traffic_node, buildings_node;
   for (const auto& kv : doc) {
     const std::string key = kv.first.as<std::string>();
     const YAML::Node& v = kv.second;
-    try {
-      if (key == "seed")
-        sc.seed = v.as<std::uint64_t>();
-      else if (key == "duration_s")
-        sc.duration_ns = SecondsToNs(v.as<double>());
-      else if (key == "window_ms")
-        sc.window_ns = MillisToNs(v.as<double>());
-      else if (key == "radio")
-        sc.config = ParseChannelConfig(v, traffic_yaml_path);
-      else if (key == "buildings")
-        sc.buildings = world::LoadGeoJsonBuildings(v.as<std::string>());
-      else if (key == "traffic") {
-        for (const auto& f : v) {
-          TrafficFlow flow;
-          for (const auto& fk : f) {
-            const std::string k = fk.first.as<std::string>();
-            if (k == "nodes") {
-              if (fk.second.IsScalar() && fk.second.as<std::string>() == "all") continue;
-              flow.nodes = fk.second.as<std::vector<int>>();
-            } else if (k == "bytes")
-              flow.bytes = fk.second.as<int>();
-            else if (k == "rate_hz")
-              flow.rate_hz = fk.second.as<double>();
-            else if (k == "start_s")
-              flow.start_ns = SecondsToNs(fk.second.as<double>());
-            else
-              throw std::invalid_argument(at(fk.first, "traffic." + k) +
-                                          ": unknown key, allowed: nodes, bytes, rate_hz, start_s");
-          }
-          sc.traffic.push_back(flow);
-        }
-      } else {
-        throw std::invalid_argument(
-            at(kv.first, key) +
-            ": unknown key, allowed: seed, duration_s, window_ms, radio, buildings, traffic");
+    if (key == "seed") {
+      sc.seed = static_cast<std::uint64_t>(WholeIn(file, v, key, 0, 9007199254740992.0));
+    } else if (key == "duration_s") {
+      sc.duration_ns = SecondsToNs(NumberIn(file, v, key, 1e-3, kMaxStandaloneDurationS));
+    } else if (key == "window_ms") {
+      sc.window_ns = MillisToNs(NumberIn(file, v, key, 1e-3, 1e6));
+    } else if (key == "radio") {
+      sc.config = ParseChannelConfig(v, file);
+    } else if (key == "buildings") {
+      if (!v.IsScalar()) throw ErrorAt(file, v, key, "expected a GeoJSON file name");
+      world.buildings = v.Scalar();
+      buildings_node = v;
+    } else if (key == "buildings_wgs84") {
+      if (!v.IsScalar() || !YAML::convert<bool>::decode(v, world.buildings_wgs84)) {
+        throw ErrorAt(file, v, key, "expected true or false");
       }
-    } catch (const YAML::Exception&) {
-      throw std::invalid_argument(at(v, key) + ": wrong type");
+    } else if (key == "origin") {
+      try {
+        origin = world::OriginTable().Parse(v, {file, "origin"});
+      } catch (const params::ValidationError& e) {
+        throw std::invalid_argument(e.what());
+      }
+    } else if (key == "default_building_height_m") {
+      world.default_building_height_m = NumberIn(file, v, key, 0, 1000);
+    } else if (key == "traffic") {
+      if (!v.IsSequence()) throw ErrorAt(file, v, key, "expected a list of flows");
+      traffic_node = v;
+    } else {
+      throw ErrorAt(file, kv.first, key,
+                    "unknown key, allowed: seed, duration_s, window_ms, radio, buildings, "
+                    "buildings_wgs84, origin, default_building_height_m, traffic");
+    }
+  }
+  double frames = 0;
+  for (std::size_t f = 0; f < traffic_node.size(); ++f) {
+    const std::string key = "traffic[" + std::to_string(f) + "]";
+    sc.traffic.push_back(ParseFlow(file, traffic_node[f], key));
+    const TrafficFlow& flow = sc.traffic.back();
+    for (const int n : flow.nodes) {
+      if (n >= sc.node_count) {
+        throw ErrorAt(file, traffic_node[f]["nodes"], key + ".nodes",
+                      std::to_string(n) + " is not a node of " + positions_csv_path);
+      }
+    }
+    const double senders = flow.nodes.empty() ? sc.node_count : flow.nodes.size();
+    frames += senders * std::ceil(flow.rate_hz * NsToSeconds(sc.duration_ns));
+    if (frames > kMaxStandaloneFrames) {
+      throw ErrorAt(file, traffic_node[f], key,
+                    "the traffic sends up to " + std::to_string(static_cast<long long>(frames)) +
+                        " frames in duration_s, more than the " +
+                        std::to_string(static_cast<long long>(kMaxStandaloneFrames)) + " allowed");
+    }
+  }
+  if (!world.buildings.empty()) {
+    try {
+      sc.buildings = world::LoadWorld(world, origin).buildings;
+    } catch (const std::exception& e) {
+      throw ErrorAt(file, buildings_node, "buildings", e.what());
     }
   }
   return sc;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <fstream>
 #include <sstream>
 
 #include "swarmsim/netsim/config_yaml.h"
@@ -47,6 +48,96 @@ TEST(Standalone, BadRateIsReportedWithFileAndKey) {
     EXPECT_NE(msg.find("bad_traffic.yaml"), std::string::npos) << msg;
     EXPECT_NE(msg.find("rate_bps: 7000000 is not an OFDM rate"), std::string::npos) << msg;
   }
+}
+
+// Writes `text` to a file of the test's temporary folder; returns its path.
+std::string Write(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+// The error of loading traffic `yaml` with positions `csv`, "" when none.
+std::string LoadError(const std::string& yaml, const std::string& csv = "0,0,0,10\n1,40,0,10\n") {
+  try {
+    LoadStandaloneScenario(Write("t.yaml", yaml), Write("p.csv", csv));
+  } catch (const std::exception& e) {
+    const std::string msg = e.what();
+    const std::string dir = ::testing::TempDir();
+    std::string out;
+    for (std::size_t k = 0; k < msg.size();) {  // without the temporary folder
+      if (msg.compare(k, dir.size(), dir) == 0) {
+        k += dir.size();
+      } else {
+        out += msg[k++];
+      }
+    }
+    return out;
+  }
+  return "";
+}
+
+TEST(Standalone, BadTrafficIsAnErrorAtItsLine) {
+  EXPECT_EQ(LoadError("traffic:\n  - {rate_hz: 3e9}\n"),
+            "t.yaml:2: traffic[0].rate_hz: 3e+09 is out of range [1e-06, 10000]");
+  EXPECT_EQ(LoadError("traffic:\n  - rate_hz: .inf\n"),
+            "t.yaml:2: traffic[0].rate_hz: expected a number");
+  EXPECT_EQ(LoadError("duration_s: .nan\n"), "t.yaml:1: duration_s: expected a number");
+  EXPECT_EQ(LoadError("seed: 1\nduration_s: 1e300\n"),
+            "t.yaml:2: duration_s: 1e+300 is out of range [0.001, 86400]");
+  EXPECT_EQ(LoadError("traffic: 5\n"), "t.yaml:1: traffic: expected a list of flows");
+  EXPECT_EQ(LoadError("\x01\x7f garbage\n"),
+            "t.yaml:1: (document): expected a map of seed, duration_s, window_ms, radio, "
+            "buildings, buildings_wgs84, origin, traffic");
+  EXPECT_EQ(LoadError("traffic:\n  - nodes: [0, 1.7]\n"),
+            "t.yaml:2: traffic[0].nodes[1]: 1.7 is not a whole number");
+  // 2 nodes * 10 kHz * 1 day: more frames than a run may send, refused before it starts.
+  EXPECT_EQ(LoadError("duration_s: 86400\ntraffic:\n  - {nodes: all, rate_hz: 10000}\n"),
+            "t.yaml:3: traffic[0]: the traffic sends up to 1728000000 frames in duration_s, "
+            "more than the 100000000 allowed");
+  EXPECT_EQ(LoadError("traffic:\n  - nodes: [0, 2]\n"),
+            "t.yaml:2: traffic[0].nodes: 2 is not a node of p.csv");
+  EXPECT_EQ(LoadError("buildings: /dev/zero\n"),
+            "t.yaml:1: buildings: /dev/zero: cannot open (not a regular file)");
+}
+
+TEST(Standalone, BadPositionsAreAnErrorAtTheirLine) {
+  const std::string ok = "traffic: [{rate_hz: 1}]\n";
+  EXPECT_EQ(LoadError(ok, "0,0,0,1\n1.7,0,0,0\n"),
+            "p.csv:2: node: 1.7 is not a node index, allowed: whole numbers 0 to 9999");
+  EXPECT_EQ(LoadError(ok, "100000000,0,0,0\n"),
+            "p.csv:1: node: 1e+08 is not a node index, allowed: whole numbers 0 to 9999");
+  EXPECT_EQ(LoadError(ok, "0,nan,0,0\n"),
+            "p.csv:1: expected node,x_m,y_m,z_m or t_s,node,x_m,y_m,z_m");
+  EXPECT_EQ(LoadError(ok, "0,1,0,0 junk\n"),
+            "p.csv:1: expected node,x_m,y_m,z_m or t_s,node,x_m,y_m,z_m");
+}
+
+TEST(Standalone, ARateBeyondTheClockIsRefusedNotACrash) {
+  StandaloneScenario sc;
+  sc.node_count = 1;
+  sc.positions = {PositionSample{}};
+  sc.traffic.resize(1);
+  sc.traffic[0].rate_hz = 3e9;
+  EXPECT_THROW(RunStandalone(sc), std::invalid_argument);
+}
+
+TEST(Standalone, Wgs84BuildingsAroundTheOriginAsInAScenario) {
+  // The square of geojson_test.cc's Wgs84 case: 0.001 deg east = 86.013 m at 39.5 deg.
+  Write("city.geojson", R"({"type": "FeatureCollection", "features": [
+    {"type": "Feature", "properties": {},
+     "geometry": {"type": "Polygon", "coordinates": [[[-0.4,39.5],[-0.399,39.5],[-0.399,39.501]]]}}]})");
+  const std::string yaml = "buildings: " + ::testing::TempDir() +
+                           "city.geojson\nbuildings_wgs84: true\n"
+                           "origin: {lat_deg: 39.5, lon_deg: -0.4}\n"
+                           "default_building_height_m: 12\ntraffic: [{rate_hz: 1}]\n";
+  const StandaloneScenario sc =
+      LoadStandaloneScenario(Write("t.yaml", yaml), Write("p.csv", "0,0,0,1\n"));
+  ASSERT_EQ(sc.buildings.size(), 1u);
+  EXPECT_NEAR(sc.buildings[0].footprint_m[1].x(), 86.013, 0.002);
+  EXPECT_DOUBLE_EQ(sc.buildings[0].height_m, 12.0);
+  EXPECT_EQ(LoadError("origin: {lat_deg: 91}\n"),
+            "t.yaml:1: origin.lat_deg: 91 is out of range [-90, 90]");
 }
 
 TEST(ConfigYaml, UnknownKeyListsTheAllowedOnes) {

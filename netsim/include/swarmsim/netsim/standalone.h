@@ -4,17 +4,24 @@
 //
 // Traffic description (YAML):
 //   seed: 1                 # scenario seed
-//   duration_s: 10          # simulated time
+//   duration_s: 10          # simulated time, (0, 86400]
 //   window_ms: 10           # SetPositions / AdvanceTo step
 //   radio: {...}            # ChannelConfig, see config_yaml.h
-//   buildings: city.geojson # optional, local ENU metres
+//   buildings: city.geojson # optional, local ENU metres (world/geojson.h)
+//   buildings_wgs84: false  # true: [lon, lat] degrees around `origin`, as in a scenario
+//   origin: {lat_deg: 39.4823, lon_deg: -0.3464, alt_m: 0}  # the scenario's `origin:`
+//   default_building_height_m: 10  # height of buildings without height or levels
 //   traffic:                # one or more flows
 //     - nodes: all          # "all" or a list of node indices
-//       bytes: 100          # payload per packet
-//       rate_hz: 5          # packets per second per node
+//       bytes: 100          # payload per packet, [0, 65507]
+//       rate_hz: 5          # packets per second per node, (0, 10000]
 //       start_s: 0          # first packet at start_s + a random phase in [0, 1/rate)
 // Positions file (CSV, '#' comments): lines "node,x_m,y_m,z_m" (static) or
-// "t_s,node,x_m,y_m,z_m" (a node keeps a position until its next line).
+// "t_s,node,x_m,y_m,z_m" (a node keeps a position until its next line); nodes are
+// whole numbers below kMaxStandaloneNodes.
+// Limits, checked before anything is allocated: kMaxStandaloneNodes radios, flows that
+// send at most kMaxStandaloneFrames frames in duration_s. Every error is
+// "FILE:LINE: key: problem".
 #pragma once
 
 #include <cstdint>
@@ -26,6 +33,15 @@
 #include "swarmsim/netsim/network.h"
 
 namespace swarmsim::netsim {
+
+// Most radios a standalone run holds.
+inline constexpr int kMaxStandaloneNodes = 10000;
+// Highest rate of one flow [Hz].
+inline constexpr double kMaxStandaloneRateHz = 1e4;
+// Longest simulated time [s] (one day).
+inline constexpr double kMaxStandaloneDurationS = 86400;
+// Most frames the flows of a traffic description may send in duration_s.
+inline constexpr double kMaxStandaloneFrames = 1e8;
 
 // One periodic broadcast flow.
 struct TrafficFlow {
