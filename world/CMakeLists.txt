@@ -2,11 +2,11 @@
 # world — terrain (DEMs: ESRI ASCII, seeded synthetic landscapes), buildings (one
 # type, GeoJSON and OpenStreetMap import) and the scenario's world section.
 swarmsim_add_library(world
-  SOURCES src/building.cc src/dem.cc src/esri_ascii.cc src/synthetic_dem.cc src/geojson.cc
+  SOURCES src/footprint.cc src/dem.cc src/esri_ascii.cc src/synthetic_dem.cc src/geojson.cc
           src/world_params.cc
           src/world.cc
   DEPS swarmsim::core)
-foreach(t dem synthetic_dem geojson)
+foreach(t dem synthetic_dem geojson footprint)
   swarmsim_add_test(world_${t}_test SOURCES test/${t}_test.cc DEPS swarmsim::world)
 endforeach()
 

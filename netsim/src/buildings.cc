@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "swarmsim/world/footprint.h"
+
 namespace swarmsim::netsim {
 
 Buildings::Buildings(std::vector<Building> buildings, double cell_m)

@@ -20,8 +20,4 @@ struct Building {
   double roof_m() const { return base_m + height_m; }
 };
 
-/// True if (x, y) [m] lies inside the footprint of `building` (even-odd rule; a point
-/// on an edge may count either way).
-bool InFootprint(const Building& building, const Vec2& point_m);
-
 }  // namespace swarmsim::world

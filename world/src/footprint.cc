@@ -1,4 +1,4 @@
-#include "swarmsim/world/building.h"
+#include "swarmsim/world/footprint.h"
 
 namespace swarmsim::world {
 
