@@ -6,12 +6,15 @@ swarmsim_add_test(integration_test
           integration/muscop_run.cc integration/muscop_split_test.cc integration/muscop_scale_test.cc
           integration/check_test.cc integration/terrain_test.cc
           integration/reconfig_test.cc integration/health_test.cc
-          integration/progress_test.cc
+          integration/progress_test.cc integration/osm_buildings_test.cc
   DEPS nlohmann_json::nlohmann_json swarmsim::world)
 target_compile_definitions(integration_test PRIVATE SWARMSIM_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
                                                    SWARMSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(integration_test swarmsim swarmsim-engine swarmsim-netsim swarmsim-heartbeat swarmsim-takeoff
                  swarmsim-muscop swarmsim-dem swarmsim-reconfig)
+if(TARGET swarmsim-osm-to-geojson)  # osm_buildings_test.cc skips without it
+  add_dependencies(integration_test swarmsim-osm-to-geojson)
+endif()
 
 # Vision landing through engine (camera) + landing module processes.
 swarmsim_add_test(landing_cosim_test

@@ -17,6 +17,7 @@
 #include "swarmsim/sim_event_batch_t.hpp"
 #include "swarmsim/swarm_state_t.hpp"
 #include "swarmsim/uav_command_batch_t.hpp"
+#include "swarmsim/world/world.h"
 
 namespace swarmsim::cli {
 
@@ -57,6 +58,16 @@ RunReport StartReport(const RunPlan& plan, const std::string& scenario_path) {
   r.seed = plan.run.seed;
   r.uav_count = plan.scenario.uav_count();
   r.step_ns = plan.cosim.step_ns;
+  world::WorldParams world = world::WorldTable().Bind(plan.scenario.resolved["world"]);
+  if (!world.buildings.empty()) {
+    world.dem.clear();
+    const world::BuildingHeightCounts heights =
+        world::LoadWorld(world, world::OriginTable().Bind(plan.scenario.resolved["origin"]))
+            .heights;
+    r.buildings = heights.total();
+    r.default_height_buildings = heights.from_default;
+    r.default_building_height_m = world.default_building_height_m;
+  }
   for (const ParticipantPlan& p : plan.participants) {
     r.participants.push_back({p.id, p.process.name, p.process.program, 0});
   }
@@ -101,6 +112,11 @@ nlohmann::ordered_json RunJson(const RunReport& r) {
   for (const auto& [name, text] : r.participant_metrics) {
     metrics[name] = nlohmann::ordered_json::parse(text, nullptr, false);
   }
+  if (r.default_height_buildings > 0) {
+    j["world"] = {{"buildings", r.buildings},
+                  {"default_height_buildings", r.default_height_buildings},
+                  {"default_building_height_m", r.default_building_height_m}};
+  }
   j["metrics"] = metrics;
   if (const std::optional<RunHealth> health = Health(r)) j["health"] = health->Json();
   return j;
@@ -129,7 +145,14 @@ std::string CompletionSummary(const RunReport& r, const OutputFiles& files) {
                 "swarmsim: %d UAVs, %.1f s simulated in %.2f s (%.1fx real time)%s\n", r.uav_count,
                 sim_time_s, r.wall_time_s, rtf, r.ended_early ? ", every module done" : "");
   const std::optional<RunHealth> health = Health(r);
-  return line + (health ? "swarmsim: health: " + health->Text() + "\n" : "") +
+  const std::string world = r.default_height_buildings == 0
+                                ? ""
+                                : "swarmsim: world: " + std::to_string(r.default_height_buildings) +
+                                      " of " + std::to_string(r.buildings) +
+                                      " buildings without height or building:levels stood " +
+                                      params::ShortestText(r.default_building_height_m) +
+                                      " m tall (world.default_building_height_m)\n";
+  return line + (health ? "swarmsim: health: " + health->Text() + "\n" : "") + world +
          ("swarmsim: outputs in " + files.dir +
           "/ (run.json, events.jsonl, trajectories.csv, radio.csv" +
           (files.lcm_log.empty() ? "" : ", lcm.log") + ")\n");

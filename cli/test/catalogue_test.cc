@@ -175,7 +175,8 @@ TEST(Scenario, FaultsNeedAnExistingUavAndOneTrigger) {
 TEST(Scenario, DataFilesMustExistAndBecomeAbsolute) {
   EXPECT_EQ(ErrorOf("world: {dem: nowhere.asc}\n"),
             "bad.yaml:1: world.dem: no such file 'nowhere.asc' (relative paths start at the input file's folder)");
-  Scenario s = LoadFromString("world: {buildings: ../../scenarios/comms_stress/canyon_buildings.geojson}\n",
+  Scenario s = LoadFromString("uavs: {count: 1, center_m: [5000, 5000, 0]}\n"
+                              "world: {buildings: ../../scenarios/comms_stress/canyon_buildings.geojson}\n",
                               "cli/test/x.yaml");
   const std::string path = s.resolved["world"]["buildings"].as<std::string>();
   EXPECT_EQ(path.front(), '/');
@@ -201,6 +202,21 @@ TEST(Scenario, ValidateRefusesWorldFilesTheRunWouldRefuse) {
   const std::string dem = TempFile("catalogue_test_bad.asc", "ncols 2\nnrows x\n");
   EXPECT_EQ(ErrorOf("world: {dem: " + dem + "}\n").rfind("bad.yaml:1: world.dem: " + dem + ":2: ", 0), 0u)
       << ErrorOf("world: {dem: " + dem + "}\n");
+}
+
+TEST(Scenario, ValidateRefusesAUavStartingInsideABuilding) {
+  // A 10 m square east of the origin; a line of 3 UAVs 10 m apart stands at x = -10, 0, 10.
+  const std::string house = TempFile(
+      "catalogue_test_house.geojson",
+      R"({"type": "FeatureCollection", "features": [{"type": "Feature", "properties": {"height": 6},
+          "geometry": {"type": "Polygon", "coordinates": [[[5,-5],[15,-5],[15,5],[5,5],[5,-5]]]}}]})");
+  EXPECT_EQ(ErrorOf("uavs: {count: 3, layout: line, spacing_m: 10}\nworld:\n  buildings: " + house +
+                    "\n"),
+            "bad.yaml:1: uavs.positions_m: UAV 2 starts inside building 0 of " + house);
+  // The engine stands every UAV on the terrain, whatever z the layout gives.
+  EXPECT_EQ(ErrorOf("uavs: {count: 3, layout: line, spacing_m: 10, center_m: [0, 0, 20]}\n"
+                    "world:\n  buildings: " + house + "\n"),
+            "bad.yaml:1: uavs.positions_m: UAV 2 starts inside building 0 of " + house);
 }
 
 // `path` loaded with the --set texts `sets`; the error text, or "(no error)".

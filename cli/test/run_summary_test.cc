@@ -119,6 +119,22 @@ TEST(RunSummary, ACompletedRunSaysHowHealthyItsUavsWere) {
   EXPECT_EQ(j["health"], j.back());  // the last key, after "metrics"
 }
 
+TEST(RunSummary, BuildingsOfTheDefaultHeightAreReported) {
+  RunReport r = Completed();
+  EXPECT_FALSE(RunJson(r).contains("world"));
+  r.buildings = 2171;
+  r.default_height_buildings = 2161;
+  r.default_building_height_m = 9.5;
+  EXPECT_EQ(CompletionSummary(r, Files()),
+            "swarmsim: 10 UAVs, 76.9 s simulated in 0.64 s (120.2x real time), every module done\n"
+            "swarmsim: world: 2161 of 2171 buildings without height or building:levels stood "
+            "9.5 m tall (world.default_building_height_m)\n"
+            "swarmsim: outputs in runs/quickstart/ (run.json, events.jsonl, trajectories.csv, "
+            "radio.csv)\n");
+  EXPECT_EQ(RunJson(r)["world"].dump(),
+            R"({"buildings":2171,"default_height_buildings":2161,"default_building_height_m":9.5})");
+}
+
 TEST(RunSummary, AFailedRunShowsTheCulpritsLastLines) {
   RunReport r = Completed();
   r.status = "failed";

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <stdexcept>
 
 #include "swarmsim/netsim/standalone.h"
 
@@ -49,6 +50,8 @@ int StandaloneCommand(int argc, char** argv) {
     } else if (!csv.empty()) {
       std::ofstream out(csv);
       swarmsim::netsim::WriteStatisticsCsv(out, r.statistics);
+      out.close();
+      if (!out) throw std::runtime_error(csv + ": cannot write");
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "swarmsim-netsim standalone: %s\n", e.what());

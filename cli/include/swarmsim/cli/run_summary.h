@@ -44,6 +44,9 @@ struct RunReport {
   std::vector<std::pair<std::string, int>> cpus;  ///< process name -> pinned CPU (empty: none)
   std::map<std::string, std::string> participant_metrics;  ///< METRICS JSON by participant name
   std::int64_t events = 0;                                 ///< lines in events.jsonl
+  int buildings = 0;                     ///< building footprints of world.buildings
+  int default_height_buildings = 0;      ///< of them, standing world.default_building_height_m
+  double default_building_height_m = 0;  ///< that height [m]
 };
 
 /// The report of `plan` before it starts (status "running"); `scenario_path` as given.
@@ -62,7 +65,8 @@ void WriteRunJson(const std::string& path, const RunReport& report);
 /// What a completed run prints: "swarmsim: 10 UAVs, 76.9 s simulated in 0.67 s (114.8x
 /// real time), every module done\nswarmsim: health: 0 UAV collisions, 0 crashes, 0 near
 /// misses, 0 failed, 0 lost\nswarmsim: outputs in DIR/ (run.json, ...)\n" (the health line
-/// when the engine reported its metrics).
+/// when the engine reported its metrics; before the outputs, a world line when buildings
+/// stand the default height).
 std::string CompletionSummary(const RunReport& report, const OutputFiles& files);
 
 /// What a failed or interrupted run prints on stderr: the status and reason, the last
