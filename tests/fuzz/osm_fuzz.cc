@@ -10,7 +10,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const char* text = reinterpret_cast<const char*>(data);
   try {
     const osmium::io::File file(text, size, size > 0 && text[0] == '<' ? "osm" : "pbf");
-    (void)swarmsim::world::OsmBuildingsGeoJson(file);
+    (void)swarmsim::world::ImportOsmBuildings(file, {});
   } catch (const std::exception&) {
   }
   return 0;

@@ -3,26 +3,77 @@
 // that netsim and the engine load (WGS84 [lon, lat], one Polygon per outer
 // ring). Closed ways and multipolygon relations tagged building=* become
 // features; `height` and `building:levels` are copied as given, so the
-// loader applies the documented rules (GeoJsonOptions).
-// The conversion itself is osm_buildings.cc.
+// loader applies the documented rules (GeoJsonOptions), unless --levels-height
+// or --default-height turn them into a `height` here. Uses libosmium's
+// two-pass multipolygon assembly (osm_buildings.cc).
+//
+// What is left out is counted per reason on stderr: building ways with nodes
+// outside the extract, not closed, with fewer than 3 distinct nodes or whose ring
+// cannot be assembled; relations that cannot be assembled; nodes whose coordinates
+// are not a latitude/longitude (XML input; they are dropped with a warning, and so
+// is every building that uses them).
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <cstdio>
-#include <fstream>
+#include <cstring>
+#include <stdexcept>
+#include <string>
 
 #include "osm_buildings.h"
+
+namespace {
+
+// Writes `text` to `path`, checking every write and the close; throws
+// std::runtime_error "PATH: cannot write: REASON".
+void WriteFile(const std::string& path, const std::string& text) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (f == nullptr) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
+  const bool written =
+      std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0;
+  const int error = errno;
+  if (std::fclose(f) != 0 || !written) {
+    throw std::runtime_error(path + ": cannot write: " + std::strerror(written ? errno : error));
+  }
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Convert OpenStreetMap buildings to GeoJSON (WGS84)"};
   std::string input, output;
+  swarmsim::world::OsmImportOptions options;
   app.add_option("input", input, "OSM extract (.osm, .osm.bz2, .pbf)")->required();
   app.add_option("output", output, "GeoJSON file to write")->required();
+  app.add_option("--levels-height", options.levels_height_m,
+                 "write height = building:levels * M for buildings without a height [m]")
+      ->check(CLI::Range(0.5, 20.0));
+  app.add_option("--default-height", options.default_height_m,
+                 "write height = M for buildings with neither height nor building:levels [m]")
+      ->check(CLI::Range(0.0, 1000.0));
   CLI11_PARSE(app, argc, argv);
   try {
-    const nlohmann::json features = swarmsim::world::OsmBuildingsGeoJson(osmium::io::File{input});
-    std::ofstream out(output);
-    if (!out) throw std::runtime_error(output + ": cannot write");
-    out << features.dump(1) << '\n';
-    std::printf("%zu buildings written to %s\n", features["features"].size(), output.c_str());
+    const swarmsim::world::OsmImport result =
+        swarmsim::world::ImportOsmBuildings(osmium::io::File{input}, options);
+    WriteFile(output, result.geojson.dump(1) + "\n");
+    for (const auto& [reason, count] : result.dropped) {
+      std::fprintf(stderr, "swarmsim-osm-to-geojson: left out %d %s\n", count,
+                   swarmsim::world::DropText(reason));
+    }
+    std::printf("%zu buildings written to %s\n", result.geojson["features"].size(), output.c_str());
+    if (result.without_height > 0) {
+      if (options.default_height_m >= 0) {
+        std::printf(
+            "%d of them have neither height nor building:levels: written %g m tall "
+            "(--default-height)\n",
+            result.without_height, options.default_height_m);
+      } else {
+        std::printf(
+            "%d of them have neither height nor building:levels: give --default-height "
+            "or world.default_building_height_m\n",
+            result.without_height);
+      }
+    }
+    if (std::fflush(stdout) != 0) throw std::runtime_error("stdout: cannot write");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "swarmsim-osm-to-geojson: %s\n", e.what());
     return 1;
