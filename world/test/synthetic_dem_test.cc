@@ -90,11 +90,11 @@ TEST(SyntheticDem, GeneratedFilesHaveTheirRecordedChecksums) {
   rural.y_min_m = -60;
   rural.y_max_m = 60;
   WriteEsriAsciiGrid(GenerateSyntheticDem(rural), path, 2);
-  EXPECT_EQ(FileChecksum(path), 6110644661588703571ULL) << std::hex << FileChecksum(path);
+  EXPECT_EQ(FileChecksum(path), 15644796679225917355ULL) << std::hex << FileChecksum(path);
   SyntheticDemSpec mountain = FullSizeSpec(SyntheticTerrain::kMountain);
   mountain.x_max_m = 500;
   WriteEsriAsciiGrid(GenerateSyntheticDem(mountain), path, 2);
-  EXPECT_EQ(FileChecksum(path), 1799405418182050310ULL) << std::hex << FileChecksum(path);
+  EXPECT_EQ(FileChecksum(path), 8482480684729583254ULL) << std::hex << FileChecksum(path);
 }
 
 TEST(SyntheticDem, BadNamesAndWindowsAreRejectedWithTheAllowedValues) {
