@@ -81,7 +81,8 @@ std::vector<ParticipantPlan> ParticipantsOf(const scenario::Scenario& s,
 }
 
 // SWARMSIM_LCM_PORT pins the port (runs then share a multicast group; the run id keeps
-// them apart); otherwise a free one.
+// them apart); otherwise a free one. The coordinator's own bus is on the next port, so
+// the highest port allowed is 65534.
 int LcmPort(const PlanEnvironment& environment) {
   std::optional<std::string> pinned;
   if (environment.env) pinned = environment.env("SWARMSIM_LCM_PORT");
@@ -89,9 +90,10 @@ int LcmPort(const PlanEnvironment& environment) {
     int port = 0;
     const char* end = pinned->data() + pinned->size();
     const auto [ptr, error] = std::from_chars(pinned->data(), end, port);
-    if (error != std::errc() || ptr != end || port < 1 || port > 65535) {
-      throw std::runtime_error("SWARMSIM_LCM_PORT: '" + *pinned +
-                               "' is not a UDP port (1 to 65535)");
+    if (error != std::errc() || ptr != end || port < 1 || port > 65534) {
+      throw std::runtime_error(
+          "SWARMSIM_LCM_PORT: '" + *pinned +
+          "' is not a UDP port of the bus (1 to 65534: the next port is used too)");
     }
     return port;
   }

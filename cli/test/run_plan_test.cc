@@ -184,10 +184,16 @@ TEST(RunPlan, TheLcmPortIsPinnedByTheEnvironmentOrFree) {
   EXPECT_EQ(host.port_requests, 0);
   host.variables["SWARMSIM_LCM_PORT"] = "76x";
   EXPECT_EQ(PlanError(Load("{}"), options, host),
-            "SWARMSIM_LCM_PORT: '76x' is not a UDP port (1 to 65535)");
+            "SWARMSIM_LCM_PORT: '76x' is not a UDP port of the bus (1 to 65534: the next port is used too)");
   host.variables["SWARMSIM_LCM_PORT"] = "70000";
   EXPECT_EQ(PlanError(Load("{}"), options, host),
-            "SWARMSIM_LCM_PORT: '70000' is not a UDP port (1 to 65535)");
+            "SWARMSIM_LCM_PORT: '70000' is not a UDP port of the bus (1 to 65534: the next port is used too)");
+  host.variables["SWARMSIM_LCM_PORT"] = "65535";
+  EXPECT_EQ(PlanError(Load("{}"), options, host),
+            "SWARMSIM_LCM_PORT: '65535' is not a UDP port of the bus (1 to 65534: the next port is used too)");
+  host.variables["SWARMSIM_LCM_PORT"] = "65534";
+  EXPECT_EQ(PlanRun(Load("{}"), options, host.Environment()).bus.address,
+            "udpm://239.255.76.67:65534?ttl=0");
   host.variables.erase("SWARMSIM_LCM_PORT");
   EXPECT_EQ(PlanRun(Load("{}"), options, host.Environment()).bus.address,
             "udpm://239.255.76.67:41234?ttl=0");
