@@ -15,6 +15,7 @@
 #include "swarmsim/cli/commands.h"
 #include "swarmsim/cli/junit_report.h"
 #include "swarmsim/cli/metric_comparison.h"
+#include "swarmsim/core/output_file.h"
 
 namespace swarmsim::cli {
 
@@ -190,10 +191,25 @@ std::string Hostname() {
   return ::gethostname(name, sizeof name - 1) == 0 && name[0] != '\0' ? name : "localhost";
 }
 
+// Writes `text` to `path`, every write checked: a regular file (or a new one) is
+// replaced atomically, so a baseline that cannot be written stays as it was; anything
+// else (/dev/stdout, a pipe) is written in place. "swarmsim check: cannot write PATH:
+// REASON" as an InputError when it cannot.
 void WriteFile(const std::string& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  if (!out) throw InputError("swarmsim check: cannot write " + path);
+  try {
+    std::error_code error;
+    const auto type = std::filesystem::status(path, error).type();
+    if (type == std::filesystem::file_type::regular ||
+        type == std::filesystem::file_type::not_found) {
+      WriteFileAtomically(path, text);
+    } else {
+      AppendFile file(path);
+      file.Append(text);
+      file.Close();
+    }
+  } catch (const OutputError& e) {
+    throw InputError(std::string("swarmsim check: ") + e.what());
+  }
 }
 
 // Records the runs `m` of `t` into `file`, naming the metrics it no longer has.

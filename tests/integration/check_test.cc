@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -132,6 +133,13 @@ TEST_F(CheckCommand, TheJunitReportIsValidAgainstTheJunitSchema) {
   const CommandResult lint = Shell("xmllint --noout --schema " + std::string(SWARMSIM_SOURCE_DIR) +
                                    "/tests/junit/JUnit.xsd " + xml);
   EXPECT_EQ(lint.exit_code, 0) << lint.output;
+  // A report that cannot be written fails the check, and a device stays a device.
+  const CommandResult full = Check("--junit /dev/full");
+  EXPECT_EQ(full.exit_code, 2);
+  EXPECT_NE(full.output.find("swarmsim check: cannot write /dev/full: No space left on device"),
+            std::string::npos)
+      << full.output;
+  EXPECT_TRUE(std::filesystem::is_character_file("/dev/full"));
 }
 
 TEST_F(CheckCommand, ABadBaselineFileNamesFileLineAndKey) {
