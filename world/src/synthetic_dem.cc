@@ -4,9 +4,12 @@
 #include "swarmsim/world/synthetic_dem.h"
 
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
+#include <string>
 
 #include "swarmsim/core/random.h"
+#include "swarmsim/core/schema.h"
 
 namespace swarmsim::world {
 
@@ -18,10 +21,9 @@ enum class LatticePurpose : std::uint32_t { kOctave0 = 1 };
 
 // Lattice value in [-1, 1] of octave `octave` at integer (i, j).
 double Lattice(std::uint64_t seed, int octave, std::int64_t i, std::int64_t j) {
-  const std::uint64_t h =
-      RandomStream::Key(seed, StreamComponent::kWorld,
-                        static_cast<std::uint32_t>(LatticePurpose::kOctave0) + octave,
-                        static_cast<std::uint64_t>(i), static_cast<std::uint64_t>(j));
+  const std::uint64_t h = RandomStream::Key(
+      seed, StreamComponent::kWorld, static_cast<std::uint32_t>(LatticePurpose::kOctave0) + octave,
+      static_cast<std::uint64_t>(i), static_cast<std::uint64_t>(j));
   return static_cast<double>(h >> 11) * (2.0 / 9007199254740992.0) - 1.0;
 }
 
@@ -94,17 +96,31 @@ double SyntheticHeightM(SyntheticTerrain terrain, std::uint64_t seed, double x, 
 
 DemGrid GenerateSyntheticDem(const SyntheticDemSpec& spec) {
   if (!(spec.cell_size_m > 0.0)) throw std::invalid_argument("cell_size_m: must be > 0");
+  if (!(spec.cell_size_m >= kMinDemCellSizeM && spec.cell_size_m <= kMaxDemCellSizeM)) {
+    throw std::invalid_argument("cell_size_m: " + params::ShortestText(spec.cell_size_m) +
+                                " is outside the DEM spacings [0.01, 10000] m");
+  }
+  for (const double v : {spec.x_min_m, spec.x_max_m, spec.y_min_m, spec.y_max_m}) {
+    if (!(std::abs(v) <= kMaxDemExtentM))
+      throw std::invalid_argument("window: every bound must be finite and within 1e7 m");
+  }
+  // Counted in double first: the window and spacing above bound them, an int may not.
+  const double cols = std::floor((spec.x_max_m - spec.x_min_m) / spec.cell_size_m + 1e-9) + 1;
+  const double rows = std::floor((spec.y_max_m - spec.y_min_m) / spec.cell_size_m + 1e-9) + 1;
+  if (cols < 2 || rows < 2)
+    throw std::invalid_argument(
+        "window: needs at least 2 x 2 samples (x_max > x_min, y_max > y_min)");
+  if (cols * rows > static_cast<double>(kMaxDemSamples)) {
+    throw std::invalid_argument(
+        "window: " + std::to_string(static_cast<std::int64_t>(cols * rows)) +
+        " samples, more than the maximum " + std::to_string(kMaxDemSamples) + " of a DEM");
+  }
   DemGrid g;
   g.cell_size_m = spec.cell_size_m;
   g.xll_m = spec.x_min_m;
   g.yll_m = spec.y_min_m;
-  g.ncols =
-      static_cast<int>(std::floor((spec.x_max_m - spec.x_min_m) / spec.cell_size_m + 1e-9)) + 1;
-  g.nrows =
-      static_cast<int>(std::floor((spec.y_max_m - spec.y_min_m) / spec.cell_size_m + 1e-9)) + 1;
-  if (g.ncols < 2 || g.nrows < 2)
-    throw std::invalid_argument(
-        "window: needs at least 2 x 2 samples (x_max > x_min, y_max > y_min)");
+  g.ncols = static_cast<int>(cols);
+  g.nrows = static_cast<int>(rows);
   g.heights_m.reserve(static_cast<std::size_t>(g.ncols) * g.nrows);
   for (int r = 0; r < g.nrows; ++r) {
     const double y = spec.y_min_m + (g.nrows - 1 - r) * spec.cell_size_m;  // row 0 = north

@@ -104,6 +104,23 @@ TEST(SyntheticDem, BadNamesAndWindowsAreRejectedWithTheAllowedValues) {
   SyntheticDemSpec s;
   s.x_max_m = s.x_min_m;
   EXPECT_THROW(GenerateSyntheticDem(s), std::invalid_argument);
+  // Windows and spacings that would not fit in memory or an int are refused up front.
+  SyntheticDemSpec fine;
+  fine.cell_size_m = 1e-300;
+  EXPECT_THAT([&] { GenerateSyntheticDem(fine); },
+              testing::ThrowsMessage<std::invalid_argument>(testing::StrEq(
+                  "cell_size_m: 1e-300 is outside the DEM spacings [0.01, 10000] m")));
+  SyntheticDemSpec wide;
+  wide.x_max_m = 1e300;
+  EXPECT_THAT([&] { GenerateSyntheticDem(wide); },
+              testing::ThrowsMessage<std::invalid_argument>(
+                  testing::StrEq("window: every bound must be finite and within 1e7 m")));
+  SyntheticDemSpec many;
+  many.x_min_m = -5e6;
+  many.x_max_m = 5e6;
+  many.cell_size_m = 1;
+  EXPECT_THAT([&] { GenerateSyntheticDem(many); },
+              testing::ThrowsMessage<std::invalid_argument>(testing::StartsWith("window: ")));
 }
 
 }  // namespace

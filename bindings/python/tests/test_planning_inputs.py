@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from swarmsim.core import assignment, formation, takeoff
+from swarmsim.core import assignment, formation, takeoff, terrain
 
 NONFINITE = [math.nan, math.inf, -math.inf]
 HUGE = [1e155, 1e300, -1e300]
@@ -178,3 +178,12 @@ def test_collision_distance_must_be_a_positive_distance():
 def test_sample_path_step_finer_than_a_millionth_is_rejected():
     with pytest.raises(ValueError, match=r"^takeoff: granularity_m: 1e-05 m samples a .* path at more than 1e\+06 points"):
         takeoff.sample_path(PATHS[0], 1e-5)
+
+
+def test_synthetic_dem_windows_that_would_not_fit_are_value_errors():
+    with pytest.raises(ValueError, match=r"cell_size_m: 1e-300 is outside the DEM spacings"):
+        terrain.synthetic_dem(cell_size_m=1e-300)
+    with pytest.raises(ValueError, match=r"window: every bound must be finite"):
+        terrain.synthetic_dem(x_max_m=float("inf"))
+    with pytest.raises(ValueError, match=r"more than the maximum 33554432 of a DEM"):
+        terrain.synthetic_dem(x_min_m=-5e6, x_max_m=5e6, cell_size_m=1.0)
