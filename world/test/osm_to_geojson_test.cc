@@ -49,13 +49,16 @@ std::string Slurp(const std::string& path) {
   return ss.str();
 }
 
+// Runs the tool with `args`; its stdout and stderr go to files named after the running
+// test, since ctest runs the tests of this file side by side in one temporary folder.
 Converted Convert(const std::string& args) {
-  const std::string dir = ::testing::TempDir();
-  const std::string cmd = std::string(SWARMSIM_OSM_TOOL) + " " + args + " > " + dir +
-                          "osm.out 2> " + dir + "osm.err";
+  const std::string base = ::testing::TempDir() + "osm_" +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const std::string cmd = std::string(SWARMSIM_OSM_TOOL) + " " + args + " > " + base +
+                          ".out 2> " + base + ".err";
   const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, Slurp(dir + "osm.out"),
-          Slurp(dir + "osm.err")};
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, Slurp(base + ".out"),
+          Slurp(base + ".err")};
 }
 
 TEST(OsmToGeoJson, BuildingsWithoutHeightAndWhatWasLeftOut) {

@@ -252,6 +252,7 @@ void MuscopAgent::Discover(const agent::Tick& tick, agent::Actions& act) {
   cx /= static_cast<double>(heard);
   cy /= static_cast<double>(heard);
   std::vector<std::pair<double, std::int32_t>> by_distance;
+  by_distance.reserve(ground_by_id.size());
   for (const auto& [uav, p] : ground_by_id) {
     by_distance.emplace_back(std::round(std::hypot(p.x() - cx, p.y() - cy)), uav);
   }
@@ -260,6 +261,7 @@ void MuscopAgent::Discover(const agent::Tick& tick, agent::Actions& act) {
   for (const auto& [d, uav] : by_distance) candidates_.push_back(uav);
   const Vec3 own = *positions_m_.Get(id_);
   std::vector<Vec3> ground;
+  ground.reserve(ground_by_id.size());
   for (const auto& [uav, p] : ground_by_id) ground.push_back(p);
   formation_spacing_m_ = NearestPairDistanceM(std::move(ground));
   TakeSlot(tick.t_begin_ns, Vec3(own.x() - cx, own.y() - cy, 0.0), "muscop_discovered",
