@@ -179,8 +179,11 @@ def test_ctrl_c_stops_a_sweep_with_a_full_table_and_status_130(tmp_path):
             "seeds": {"from": 1, "count": 8}, "out": str(tmp_path / "int"), "workers": 2}
     sweep_file = tmp_path / "int.yaml"
     sweep_file.write_text(yaml.safe_dump(spec))
+    # SIGINT as a terminal gives it, also when this test runs in the background of a
+    # script (which starts it ignored, and Python then keeps it ignored).
     proc = subprocess.Popen([sys.executable, "-m", "swarmsim", "sweep", str(sweep_file), "--no-progress"],
-                            start_new_session=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                            start_new_session=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     deadline = time.monotonic() + 60
     while not list((tmp_path / "int" / "runs").glob("*/run.json")) and time.monotonic() < deadline:
         time.sleep(0.05)
