@@ -27,6 +27,11 @@ std::string HolderPid(int fd) {
   return pid.empty() ? "?" : pid;
 }
 
+// What refuses a folder whose lock process `pid` holds.
+FolderInUse InUse(const std::string& dir, const std::string& pid) {
+  return FolderInUse(dir + " is in use by a running run (pid " + pid + ")");
+}
+
 }  // namespace
 
 RunLock::RunLock(const std::string& dir) : path_(dir + "/.lock") {
@@ -41,7 +46,7 @@ RunLock::RunLock(const std::string& dir) : path_(dir + "/.lock") {
       ::close(fd_);
       fd_ = -1;
       if (error != EWOULDBLOCK) throw OutputError(path, error);
-      throw FolderInUse(dir + " is in use by a running run (pid " + pid + ")");
+      throw InUse(dir, pid);
     }
     std::this_thread::sleep_for(kRetry);
   }

@@ -163,7 +163,7 @@ TrafficFlow ParseFlow(const std::string& file, const YAML::Node& f, const std::s
     } else if (k == "start_s") {
       flow.start_ns = SecondsToNs(NumberIn(file, v, key + ".start_s", 0, kMaxStandaloneDurationS));
     } else {
-      throw ErrorAt(file, fk.first, key + "." + k,
+      throw ErrorAt(file, fk.first, std::string(key).append(".").append(k),
                     "unknown key, allowed: nodes, bytes, rate_hz, start_s");
     }
   }

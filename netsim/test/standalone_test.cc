@@ -52,7 +52,7 @@ TEST(Standalone, BadRateIsReportedWithFileAndKey) {
 
 // Writes `text` to a file of the test's temporary folder; returns its path.
 std::string Write(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
+  std::string path = ::testing::TempDir() + name;
   std::ofstream(path) << text;
   return path;
 }

@@ -222,8 +222,9 @@ Scenario Catalogue::Resolve(const YAML::Node& root, const std::string& path) con
   for (std::size_t i = 0; i < modules.size(); ++i) {
     const std::string name = modules[i]["name"].as<std::string>();
     if (const std::string problem = FileNameProblem(name); !problem.empty()) {
-      context.Error("modules[" + std::to_string(i) + "].name",
-                    "'" + name + "' is not a valid name: " + problem);
+      context.Error(
+          "modules[" + std::to_string(i) + "].name",
+          std::string("'").append(name).append("' is not a valid name: ").append(problem));
     } else if (name == "engine" || name == "netsim" || !names.insert(name).second) {
       context.Error("modules[" + std::to_string(i) + "].name",
                     "'" + name + "' is already taken; give each module a unique name");
