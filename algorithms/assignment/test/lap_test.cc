@@ -120,7 +120,10 @@ TEST(Lap, MatchesReferenceOnGeometricInstances) {
     const int n = 300;
     std::vector<Vec3> g(n), a(n);
     for (auto& p : g) p = {rng.Uniform(0, 200), rng.Uniform(0, 200), 0};
-    for (int i = 0; i < n; ++i) a[i] = {20.0 * (i % 17), 20.0 * static_cast<double>(i / 17), 30};
+    for (int i = 0; i < n; ++i) {
+      const int row = i / 17, column = i % 17;
+      a[i] = {20.0 * column, 20.0 * row, 30};
+    }
     const std::vector<double> c = DistanceMatrix(g, a);
     ExpectEveryInitMatchesReference(n, c);
   }
