@@ -20,7 +20,9 @@ swarmsim_add_library(netsim
     src/propagation_loss.cc
     src/standalone.cc
     src/statistics.cc
-  DEPS swarmsim::netsim_section swarmsim::world nlohmann_json::nlohmann_json yaml-cpp)
+    src/worker_pool.cc
+  DEPS swarmsim::netsim_section swarmsim::world nlohmann_json::nlohmann_json yaml-cpp
+       Threads::Threads)
 
 # The declaration of `radio:` (ChannelTable) and the names of netsim's enumerations,
 # without the simulator: the scenario catalogue links it.

@@ -1,7 +1,8 @@
 // bench-netsim: events per second and real-time factor of dcf_80211 against
 // the number of broadcasting nodes (every node 100 B at 5 Hz, nodes on a
-// square 20 m grid at 30 m altitude), with and without culling, with and
-// without buildings. Results go into docs/performance.md.
+// square 20 m grid at 30 m altitude by default), with and without culling, with
+// and without buildings, on `--threads` channel threads. Results go into
+// docs/performance.md.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
@@ -37,11 +38,23 @@ int main(int argc, char** argv) {
   double duration_s = 0;  // 0: 20 s up to 100 nodes, 10 s for 300, 4 s for 1000
   bool moving = false;
   std::string model = "dcf_80211";
+  double spacing_m = 20.0;
+  int bytes = 100;
+  int threads = 1;
+  std::string culling_runs = "both", building_runs = "both";
   app.add_option("--nodes", counts, "broadcasting node counts");
   app.add_option("--duration", duration_s, "simulated seconds per run (0 = by size)");
   app.add_flag("--moving", moving,
                "move every node every 10 ms window (defeats neighbour caching)");
   app.add_option("--model", model, "channel model");
+  app.add_option("--spacing", spacing_m, "grid spacing [m]")->check(CLI::Range(0.1, 1e4));
+  app.add_option("--bytes", bytes, "payload per packet [B]")->check(CLI::Range(0, 4000));
+  app.add_option("--threads", threads, "radio.threads (0 = one per hardware thread)")
+      ->check(CLI::Range(0, 256));
+  app.add_option("--culling", culling_runs, "runs with culling: on, off or both")
+      ->check(CLI::IsMember({"on", "off", "both"}));
+  app.add_option("--buildings", building_runs, "runs with buildings: yes, no or both")
+      ->check(CLI::IsMember({"yes", "no", "both"}));
   CLI11_PARSE(app, argc, argv);
 
   std::printf(
@@ -50,10 +63,13 @@ int main(int argc, char** argv) {
   std::printf("|---:|:---:|:---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (int n : counts) {
     for (bool buildings : {false, true}) {
+      if (building_runs != "both" && buildings != (building_runs == "yes")) continue;
       for (bool culling : {true, false}) {
+        if (culling_runs != "both" && culling != (culling_runs == "on")) continue;
         StandaloneScenario sc;
         sc.config.model = ChannelModelNames().Parse(model, "--model");
         sc.config.culling.enabled = culling;
+        sc.config.threads = threads;
         sc.node_count = n;
         sc.seed = 1;
         const double d = duration_s > 0 ? duration_s : n <= 100 ? 20.0 : n <= 300 ? 10.0 : 4.0;
@@ -63,12 +79,13 @@ int main(int argc, char** argv) {
         for (TimeNs w = 0; w < windows; ++w) {
           for (int i = 0; i < n; ++i) {
             const double drift = moving ? 0.05 * static_cast<double>(w) : 0.0;  // 5 m/s east
-            sc.positions.push_back(PositionSample{
-                w * sc.window_ns, i, Vec3{20.0 * (i % side) + drift, 20.0 * (i / side), 30.0}});
+            sc.positions.push_back(
+                PositionSample{w * sc.window_ns, i,
+                               Vec3{spacing_m * (i % side) + drift, spacing_m * (i / side), 30.0}});
           }
         }
-        sc.traffic.push_back(TrafficFlow{{}, 100, 5.0, 0});
-        if (buildings) sc.buildings = City(20.0 * side);
+        sc.traffic.push_back(TrafficFlow{{}, bytes, 5.0, 0});
+        if (buildings) sc.buildings = City(spacing_m * side);
         // Wall time and this process's CPU time: the machine is shared, so
         // CPU time is the steadier measure of the work done.
         timespec c0{}, c1{};

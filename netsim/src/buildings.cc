@@ -40,7 +40,6 @@ Buildings::Buildings(std::vector<Building> buildings, double cell_m)
       for (std::uint32_t i : grid_.Items(cx, cy)) h = std::max(h, buildings_[i].roof_m());
     }
   }
-  stamp_.assign(buildings_.size(), 0);
 }
 
 void Buildings::TraceOne(std::size_t i, const Vec3& a, const Vec3& b, double length_m,
@@ -162,20 +161,25 @@ void Buildings::TraceOne(std::size_t i, const Vec3& a, const Vec3& b, double len
 }
 
 Obstruction Buildings::Trace(const Vec3& a, const Vec3& b) const {
-  return TraceUntil(a, b, nullptr, INFINITY);
+  return TraceUntil(a, b, nullptr, INFINITY, visits_);
 }
 
 Obstruction Buildings::TraceUntil(const Vec3& a, const Vec3& b, const BuildingParams* params,
-                                  double stop_db) const {
+                                  double stop_db, Visits& visits) const {
   Obstruction out;
   bool stopped = false;
   if (buildings_.empty() || std::min(a.z(), b.z()) >= max_height_m_) return out;
   const double length_m = (a - b).norm();
-  ++query_;
-  if (query_ == 0) {
-    std::fill(stamp_.begin(), stamp_.end(), 0);
-    query_ = 1;
+  std::vector<std::uint32_t>& stamp = visits.stamp;
+  if (stamp.size() != buildings_.size()) {
+    stamp.assign(buildings_.size(), 0);
+    visits.search = 0;
   }
+  if (++visits.search == 0) {
+    std::fill(stamp.begin(), stamp.end(), 0);
+    visits.search = 1;
+  }
+  const std::uint32_t search = visits.search;
   // Visit exactly the grid cells the 2-D segment passes (Amanatides & Woo);
   // a building the segment crosses overlaps one of them.
   const double dz = b.z() - a.z();
@@ -186,8 +190,8 @@ Obstruction Buildings::TraceUntil(const Vec3& a, const Vec3& b, const BuildingPa
     // Skip a cell whose tallest building is below the ray over the cell.
     if (std::min(a.z() + t0 * dz, a.z() + t1 * dz) >= cell_max_height_[c]) return;
     for (const std::uint32_t i : grid_.Items(x, y)) {
-      if (stamp_[i] == query_) continue;
-      stamp_[i] = query_;
+      if (stamp[i] == search) continue;
+      stamp[i] = search;
       TraceOne(i, a, b, length_m, out);
       if (params != nullptr &&
           params->wall_loss_db * out.walls + params->inside_loss_db_per_m * out.inside_m >
@@ -240,9 +244,10 @@ Obstruction Buildings::TraceUntil(const Vec3& a, const Vec3& b, const BuildingPa
   return out;
 }
 
-double Buildings::LossDb(const Vec3& a, const Vec3& b, const BuildingParams& params,
-                         double stop_db) const {
-  const Obstruction o = TraceUntil(a, b, std::isfinite(stop_db) ? &params : nullptr, stop_db);
+double Buildings::LossDb(const Vec3& a, const Vec3& b, const BuildingParams& params, double stop_db,
+                         Visits* visits) const {
+  const Obstruction o = TraceUntil(a, b, std::isfinite(stop_db) ? &params : nullptr, stop_db,
+                                   visits != nullptr ? *visits : visits_);
   return params.wall_loss_db * o.walls + params.inside_loss_db_per_m * o.inside_m;
 }
 

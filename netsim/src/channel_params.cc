@@ -178,6 +178,9 @@ const params::Table<ChannelConfig>& ChannelTable() {
           .Section("buildings", &C::buildings, BuildingsTable(),
                    "model dcf_80211: obstruction by world.buildings")
           .Section("culling", &C::culling, CullingTable(), "receiver culling")
+          .Integer("threads", &C::threads, 0, 256,
+                   "model dcf_80211: threads that evaluate a frame's receivers (0 = one per "
+                   "hardware thread); results are the same whatever the count")
           .Sequence("jammers", &C::jammers, JammerTable(), "model dcf_80211: noise sources");
   return table;
 }

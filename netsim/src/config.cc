@@ -47,6 +47,7 @@ void Validate(const ChannelConfig& c) {
   Require(c.culling.grid_cell_m > 0, "radio.culling.grid_cell_m", "must be > 0");
   Require(c.culling.shadowing_sigmas >= 0 && c.culling.fading_margin_db >= 0,
           "radio.culling.shadowing_sigmas", "margins must be >= 0");
+  Require(c.threads >= 0 && c.threads <= 256, "radio.threads", "must be in [0, 256]");
   for (std::size_t i = 0; i < c.jammers.size(); ++i) {
     const JammerConfig& j = c.jammers[i];
     const std::string key = "radio.jammers[" + std::to_string(i) + "]";

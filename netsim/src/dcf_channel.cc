@@ -8,8 +8,20 @@
 
 namespace swarmsim::netsim {
 
+namespace {
+
+// Fewer receivers than this are evaluated on the calling thread alone: waking
+// the pool would cost more than it saves. Changes no result.
+constexpr std::size_t kMinParallelReceivers = 64;
+
+}  // namespace
+
 DcfChannel::DcfChannel(const ChannelConfig& config, Kernel& kernel, Buildings buildings)
-    : config_(config), kernel_(kernel), buildings_(std::move(buildings)) {
+    : config_(config),
+      kernel_(kernel),
+      buildings_(std::move(buildings)),
+      pool_(ResolvedThreads(config.threads)),
+      visits_(static_cast<std::size_t>(pool_.Size())) {
   const DcfParams& d = config_.dcf;
   const PropagationParams& p = config_.propagation;
   const PhyTiming timing = TimingOf(d.standard);
@@ -120,7 +132,8 @@ double DcfChannel::CullRangeOf(int sender) const {
                                      : jammer_cull_range_m_[sender - kernel_.node_count];
 }
 
-double DcfChannel::MeanDbm(int sender, int receiver, double distance_m, double cutoff_dbm) const {
+double DcfChannel::MeanDbm(int sender, int receiver, double distance_m, double cutoff_dbm,
+                           Buildings::Visits* visits) const {
   LinkSample link;
   link.tx = sender;
   link.rx = receiver;
@@ -128,6 +141,7 @@ double DcfChannel::MeanDbm(int sender, int receiver, double distance_m, double c
   link.rx_position_m = &PositionOf(receiver);
   link.distance_m = distance_m;
   link.cutoff_dbm = cutoff_dbm;
+  link.visits = visits;
   return loss_->RxPowerDbm(TxPowerDbm(sender) + config_.dcf.rx_gain_dbi, link, random_loss_);
 }
 
@@ -146,47 +160,65 @@ std::vector<DcfChannel::Neighbour>& DcfChannel::NeighboursOf(int sender) {
   // receiver gets its exact mean power.
   const double cutoff_dbm = config_.culling.enabled ? floor_dbm_ - margin_db_ : -INFINITY;
   const Vec3& s = PositionOf(sender);
-  const auto add = [&](int r) {
-    if (r == sender) return;
-    const double dist = (s - kernel_.positions[r]).norm();
-    const double mean = MeanDbm(sender, r, dist, cutoff_dbm);
-    const TimeNs prop = SecondsToNs(dist / kSpeedOfLightMps);
-    list.push_back(Neighbour{r, mean, prop, dist, DbmToMw(mean), nullptr});
-  };
+  candidates_.clear();
   if (config_.culling.enabled) {
-    candidates_.clear();
     // The radios within the culling range, in increasing index.
     const double range_m = std::min(CullRangeOf(sender), 1e7);
     grid_.ForEachInCells(Box2::Around(s.head<2>(), range_m), [&](std::uint32_t r) {
-      if ((kernel_.positions[r] - s).squaredNorm() <= range_m * range_m)
+      if (static_cast<int>(r) != sender &&
+          (kernel_.positions[r] - s).squaredNorm() <= range_m * range_m)
         candidates_.push_back(static_cast<int>(r));
     });
     std::sort(candidates_.begin(), candidates_.end());
-    for (int r : candidates_) add(r);
-    // Receivers that cannot reach the floor even with the margin.
-    std::erase_if(list, [&](const Neighbour& nb) { return nb.mean_dbm + margin_db_ < floor_dbm_; });
   } else {
-    for (int r = 0; r < kernel_.node_count; ++r) add(r);
+    for (int r = 0; r < kernel_.node_count; ++r) {
+      if (r != sender) candidates_.push_back(r);
+    }
   }
+  list.resize(candidates_.size());
+  pool_.Run(candidates_.size(), kMinParallelReceivers,
+            [&](int slice, std::size_t begin, std::size_t end) {
+              for (std::size_t i = begin; i < end; ++i) {
+                const int r = candidates_[i];
+                const double dist = (s - kernel_.positions[r]).norm();
+                const double mean = MeanDbm(sender, r, dist, cutoff_dbm, &visits_[slice]);
+                const TimeNs prop = SecondsToNs(dist / kSpeedOfLightMps);
+                list[i] = Neighbour{r, mean, prop, dist, DbmToMw(mean), nullptr};
+              }
+            });
+  // Receivers that cannot reach the floor even with the margin.
+  if (config_.culling.enabled)
+    std::erase_if(list, [&](const Neighbour& nb) { return nb.mean_dbm + margin_db_ < floor_dbm_; });
   return list;
+}
+
+void DcfChannel::DrawRxDbm(TimeNs t, const Frame& f, int sender,
+                           const std::vector<Neighbour>& list) {
+  rx_dbm_.resize(list.size());
+  pool_.Run(list.size(), kMinParallelReceivers, [&](int, std::size_t begin, std::size_t end) {
+    LinkSample link;
+    link.tx = sender;
+    link.tx_position_m = &PositionOf(sender);
+    link.t_ns = t;
+    link.frame_uid = f.uid;
+    for (std::size_t i = begin; i < end; ++i) {
+      const Neighbour& nb = list[i];
+      link.rx = nb.node;
+      link.rx_position_m = &kernel_.positions[nb.node];
+      link.distance_m = nb.distance_m;
+      rx_dbm_[i] = random_loss_->RxPowerDbm(nb.mean_dbm, link);
+    }
+  });
 }
 
 void DcfChannel::Radiate(TimeNs t, std::uint32_t slot) {
   Frame& f = kernel_.frames[slot];
   const int s = f.sender;
-  for (Neighbour& nb : NeighboursOf(s)) {
-    double dbm = nb.mean_dbm;
-    if (random_loss_ != nullptr) {
-      LinkSample link;
-      link.tx = s;
-      link.rx = nb.node;
-      link.tx_position_m = &PositionOf(s);
-      link.rx_position_m = &kernel_.positions[nb.node];
-      link.distance_m = nb.distance_m;
-      link.t_ns = t;
-      link.frame_uid = f.uid;
-      dbm = random_loss_->RxPowerDbm(dbm, link);
-    }
+  std::vector<Neighbour>& list = NeighboursOf(s);
+  if (random_loss_ != nullptr) DrawRxDbm(t, f, s, list);
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    Neighbour& nb = list[i];
+    const double dbm = random_loss_ != nullptr ? rx_dbm_[i] : nb.mean_dbm;
     if (dbm < floor_dbm_) continue;
     const double mw = random_loss_ != nullptr ? DbmToMw(dbm) : nb.mean_mw;
     const TimeNs start = t + nb.prop_ns;

@@ -15,6 +15,13 @@
 // below the floor are dropped (their building search may stop early). Without
 // random models the margin is 0 and culling changes nothing; with them it changes
 // a result only if a draw exceeds the margin.
+//
+// Bulk evaluation: a neighbour list's mean powers and a frame's random draws
+// are computed for all its receivers at once, on `radio.threads` threads
+// (worker_pool.h: a fixed cut into contiguous slices, each receiver's value
+// written to its own place), then applied to the PHYs and the event queue in
+// receiver order on the calling thread. Every value is computed by the same
+// code whatever the thread, so results do not depend on the thread count.
 #pragma once
 
 #include <memory>
@@ -25,6 +32,7 @@
 #include "ofdm_phy.h"
 #include "propagation_loss.h"
 #include "swarmsim/core/grid_index.h"
+#include "worker_pool.h"
 
 namespace swarmsim::netsim {
 
@@ -67,8 +75,12 @@ class DcfChannel final : public Channel, public Medium {
   double TxPowerDbm(int sender) const;
   double CullRangeOf(int sender) const;
   // Position-only received power [dBm]; exact when >= cutoff_dbm, otherwise some
-  // value below it.
-  double MeanDbm(int sender, int receiver, double distance_m, double cutoff_dbm) const;
+  // value below it. `visits`: the building search's storage on this thread (or null).
+  double MeanDbm(int sender, int receiver, double distance_m, double cutoff_dbm,
+                 Buildings::Visits* visits = nullptr) const;
+  // Received power of frame `f` from `sender` at every neighbour of `list`
+  // after the random models, into rx_dbm_ (same order) [dBm].
+  void DrawRxDbm(TimeNs t, const Frame& f, int sender, const std::vector<Neighbour>& list);
   std::vector<Neighbour>& NeighboursOf(int sender);
   void JammerOn(TimeNs t, int jammer);
   void IndexPositions();
@@ -84,13 +96,16 @@ class DcfChannel final : public Channel, public Medium {
   std::vector<OfdmPhy> phys_;    // per radio; never resized (the MACs point into it)
   std::vector<DcfMac> macs_;     // per radio; never resized (the PHYs point into it)
   std::vector<Vec3> jammer_positions_m_;
-  std::vector<Neighbours> neighbours_;  // per sender: radios, then jammers
-  GridIndex grid_;                      // the radios by position
-  std::vector<Box2> points_;            // IndexPositions working storage
-  std::vector<int> candidates_;         // NeighboursOf working storage
-  double sync_dbm_ = 0;                 // max(sensitivity, preamble detection)
-  double floor_dbm_ = 0;                // interference floor
-  double margin_db_ = 0;                // culling margin of the random models
+  std::vector<Neighbours> neighbours_;     // per sender: radios, then jammers
+  GridIndex grid_;                         // the radios by position
+  std::vector<Box2> points_;               // IndexPositions working storage
+  std::vector<int> candidates_;            // NeighboursOf working storage
+  std::vector<double> rx_dbm_;             // DrawRxDbm output, by neighbour
+  WorkerPool pool_;                        // radio.threads threads
+  std::vector<Buildings::Visits> visits_;  // per pool slice
+  double sync_dbm_ = 0;                    // max(sensitivity, preamble detection)
+  double floor_dbm_ = 0;                   // interference floor
+  double margin_db_ = 0;                   // culling margin of the random models
   double node_cull_range_m_ = 0;
   std::vector<double> jammer_cull_range_m_;
 };

@@ -58,6 +58,29 @@ double CodedPe(double p, CodeRate rate) {
   return std::min(bound.factor * sum, 1.0);
 }
 
+// Below this BER the union bound is < 1e-24 for every code rate, so 1 - pe
+// rounds to exactly 1.0 and (1 - pe)^bits is exactly 1.0.
+constexpr double kPerfectBer = 2.5e-11;
+
+// A SINR from which UncodedBer(modulation, sinr) < kPerfectBer: the crossing
+// found by bisection on UncodedBer itself, raised by 1 %. There the BER is some
+// 20 % lower than at the crossing and falls further with the SINR, far more
+// than the few ulp erfc may be off, so the shortcut it allows changes no result.
+double PerfectSinr(Modulation modulation) {
+  double lo = 0.0, hi = 1e4;  // UncodedBer(hi) is far below kPerfectBer for every modulation
+  for (int i = 0; i < 100; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (UncodedBer(modulation, mid) < kPerfectBer ? hi : lo) = mid;
+  }
+  return 1.01 * hi;
+}
+
+double PerfectSinrOf(Modulation modulation) {
+  static const double table[] = {PerfectSinr(Modulation::kBpsk), PerfectSinr(Modulation::kQpsk),
+                                 PerfectSinr(Modulation::kQam16), PerfectSinr(Modulation::kQam64)};
+  return table[static_cast<int>(modulation)];
+}
+
 }  // namespace
 
 double UncodedBer(Modulation modulation, double sinr) {
@@ -76,11 +99,11 @@ double UncodedBer(Modulation modulation, double sinr) {
 
 double ChunkSuccessRate(const OfdmMode& mode, double sinr, double bits) {
   if (bits <= 0.0) return 1.0;
+  // Shortcuts that change no result (kPerfectBer): a SINR known to give a BER
+  // below it without evaluating erfc, then the BER itself.
+  if (sinr >= PerfectSinrOf(mode.modulation)) return 1.0;
   const double ber = UncodedBer(mode.modulation, std::max(sinr, 0.0));
-  // Below this BER the union bound is < 1e-24 for every code rate, so
-  // 1 - pe rounds to exactly 1.0 and the full computation would return 1.0
-  // too: a shortcut that changes no result.
-  if (ber < 2.5e-11) return 1.0;
+  if (ber < kPerfectBer) return 1.0;
   const double pe = CodedPe(ber, mode.code_rate);
   return std::pow(1.0 - pe, bits);
 }

@@ -30,7 +30,7 @@ double PathLoss::DoRxPowerDbm(double in_dbm, const LinkSample& link) const {
 double BuildingLoss::DoRxPowerDbm(double in_dbm, const LinkSample& link) const {
   if (in_dbm < link.cutoff_dbm) return in_dbm;
   return in_dbm - buildings_.LossDb(*link.tx_position_m, *link.rx_position_m, params_,
-                                    in_dbm - link.cutoff_dbm);
+                                    in_dbm - link.cutoff_dbm, link.visits);
 }
 
 double ShadowingLoss::DoRxPowerDbm(double in_dbm, const LinkSample& link) const {

@@ -32,6 +32,9 @@ struct LinkSample {
   // A power below this may be returned as any value below it (a model may stop
   // early once it knows) [dBm]; -inf for exact results.
   double cutoff_dbm = -INFINITY;
+  // The building search's working storage on this thread; null: the set's own
+  // (one thread only).
+  Buildings::Visits* visits = nullptr;
 };
 
 // One model of the chain.

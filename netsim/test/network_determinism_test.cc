@@ -99,6 +99,23 @@ TEST(Determinism, SameSeedTwiceIsBitIdentical) {
   EXPECT_NE(Differences(a, other), 0u);  // the seed matters
 }
 
+// 79 receivers per sender: above the size from which the channel splits a
+// frame's receivers over its threads.
+TEST(Threads, OneTwoAndThreeThreadsAreBitIdentical) {
+  ChannelConfig c = Fading();
+  const Outcome one = Scenario(c, 5, 300);
+  c.threads = 2;
+  const Outcome two = Scenario(c, 5, 300);
+  c.threads = 3;
+  const Outcome three = Scenario(c, 5, 300);
+  std::printf("  deliveries %zu\n", one.deliveries.size());
+  EXPECT_GT(one.deliveries.size(), 20000u);
+  EXPECT_EQ(Differences(one, two), 0u);
+  EXPECT_EQ(Differences(one, three), 0u);
+  EXPECT_EQ(one.csv, two.csv);
+  EXPECT_EQ(one.csv, three.csv);
+}
+
 TEST(Culling, OnAndOffAreBitIdenticalWithoutFading) {
   ChannelConfig on = testing::DcfConfig(), off = on;
   off.culling.enabled = false;

@@ -39,13 +39,21 @@ class Buildings {
   // negative height.
   explicit Buildings(std::vector<Building> buildings, double cell_m = 50.0);
 
+  // Working storage of a search (the buildings it has visited). Searches that
+  // run at the same time on several threads need one each.
+  struct Visits {
+    std::vector<std::uint32_t> stamp;  // per building: the last search that visited it
+    std::uint32_t search = 0;          // the current search
+  };
+
   // What the ray from a to b crosses.
   Obstruction Trace(const Vec3& a, const Vec3& b) const;
   // Attenuation of the ray from a to b in dB with `params`. With a finite
   // `stop_db` the search may stop as soon as the loss exceeds it and return
-  // that partial loss (> stop_db); below stop_db the result is exact.
+  // that partial loss (> stop_db); below stop_db the result is exact. `visits`:
+  // the caller's working storage, or null for the set's own (one thread at a time).
   double LossDb(const Vec3& a, const Vec3& b, const BuildingParams& params,
-                double stop_db = INFINITY) const;
+                double stop_db = INFINITY, Visits* visits = nullptr) const;
 
   // The buildings, in input order.
   const std::vector<Building>& All() const { return buildings_; }
@@ -53,18 +61,17 @@ class Buildings {
   bool Empty() const { return buildings_.empty(); }
 
  private:
-  Obstruction TraceUntil(const Vec3& a, const Vec3& b, const BuildingParams* params,
-                         double stop_db) const;
+  Obstruction TraceUntil(const Vec3& a, const Vec3& b, const BuildingParams* params, double stop_db,
+                         Visits& visits) const;
   void TraceOne(std::size_t i, const Vec3& a, const Vec3& b, double length_m,
                 Obstruction& out) const;
 
   std::vector<Building> buildings_;
-  std::vector<Box2> boxes_;                   // footprint bounding boxes, by building
-  double max_height_m_ = 0;                   // tallest roof
-  GridIndex grid_;                            // buildings by the cells their boxes overlap
-  std::vector<double> cell_max_height_;       // tallest roof overlapping each cell (row-major)
-  mutable std::vector<std::uint32_t> stamp_;  // per building: last query id
-  mutable std::uint32_t query_ = 0;
+  std::vector<Box2> boxes_;              // footprint bounding boxes, by building
+  double max_height_m_ = 0;              // tallest roof
+  GridIndex grid_;                       // buildings by the cells their boxes overlap
+  std::vector<double> cell_max_height_;  // tallest roof overlapping each cell (row-major)
+  mutable Visits visits_;                // of the searches without their own
 };
 
 }  // namespace swarmsim::netsim

@@ -140,6 +140,7 @@ struct ChannelConfig {
   BuildingParams buildings;                      // model "dcf_80211", when buildings are given
   std::vector<JammerConfig> jammers;             // model "dcf_80211"
   CullingParams culling;                         // every model with a range
+  int threads = 1;  // dcf_80211: threads that evaluate a frame's receivers (0 = one per core)
 };
 
 // Throws std::invalid_argument("<key>: <what is wrong>, <what is allowed>")
