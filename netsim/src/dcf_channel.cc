@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include "swarmsim/core/check.h"
 #include "swarmsim/netsim/propagation.h"
@@ -149,9 +150,9 @@ double DcfChannel::MeanRxPowerDbm(int sender, int receiver) const {
   return MeanDbm(sender, receiver, (PositionOf(sender) - PositionOf(receiver)).norm(), -INFINITY);
 }
 
-std::vector<DcfChannel::Neighbour>& DcfChannel::NeighboursOf(int sender) {
+DcfChannel::Neighbours& DcfChannel::NeighboursOf(int sender) {
   Neighbours& cache = neighbours_[sender];
-  if (cache.epoch == kernel_.position_epoch) return cache.list;
+  if (cache.epoch == kernel_.position_epoch) return cache;
   cache.epoch = kernel_.position_epoch;
   std::vector<Neighbour>& list = cache.list;
   list.clear();
@@ -189,7 +190,12 @@ std::vector<DcfChannel::Neighbour>& DcfChannel::NeighboursOf(int sender) {
   // Receivers that cannot reach the floor even with the margin.
   if (config_.culling.enabled)
     std::erase_if(list, [&](const Neighbour& nb) { return nb.mean_dbm + margin_db_ < floor_dbm_; });
-  return list;
+  cache.by_arrival.resize(list.size());
+  std::iota(cache.by_arrival.begin(), cache.by_arrival.end(), 0u);
+  std::stable_sort(
+      cache.by_arrival.begin(), cache.by_arrival.end(),
+      [&](std::uint32_t a, std::uint32_t b) { return list[a].prop_ns < list[b].prop_ns; });
+  return cache;
 }
 
 void DcfChannel::DrawRxDbm(TimeNs t, const Frame& f, int sender,
@@ -214,26 +220,70 @@ void DcfChannel::DrawRxDbm(TimeNs t, const Frame& f, int sender,
 void DcfChannel::Radiate(TimeNs t, std::uint32_t slot) {
   Frame& f = kernel_.frames[slot];
   const int s = f.sender;
-  std::vector<Neighbour>& list = NeighboursOf(s);
+  Neighbours& neighbours = NeighboursOf(s);
+  std::vector<Neighbour>& list = neighbours.list;
   if (random_loss_ != nullptr) DrawRxDbm(t, f, s, list);
+  // In receiver order: the signals >= the floor, the counters, and which
+  // receivers (>= the sync threshold) get a kRxStart and a kRxEnd event.
+  constexpr std::uint32_t kNoEvents = 0xffffffffu;
+  rx_mw_.resize(list.size());
+  sync_rank_.resize(list.size());
+  std::uint32_t synced = 0;
   for (std::size_t i = 0; i < list.size(); ++i) {
     Neighbour& nb = list[i];
+    sync_rank_[i] = kNoEvents;
     const double dbm = random_loss_ != nullptr ? rx_dbm_[i] : nb.mean_dbm;
     if (dbm < floor_dbm_) continue;
     const double mw = random_loss_ != nullptr ? DbmToMw(dbm) : nb.mean_mw;
+    rx_mw_[i] = mw;
     const TimeNs start = t + nb.prop_ns;
     phys_[nb.node].AddSignal(t, Signal{f.uid, start, start + f.duration_ns, mw});
     if (dbm >= sync_dbm_) {
       kernel_.frames.AddRef(slot, 2);
-      if (nb.link == nullptr && !f.jammer) nb.link = &kernel_.counters.Link(s, nb.node);
-      RxCounters* link = f.jammer ? nullptr : nb.link;
-      kernel_.queue.Schedule(start, Event{EventKind::kRxStart, nb.node, slot, mw, link});
-      kernel_.queue.Schedule(start + f.duration_ns,
-                             Event{EventKind::kRxEnd, nb.node, slot, mw, link});
+      if (nb.link == nullptr && !f.jammer) {
+        nb.link = &kernel_.counters.Link(s, nb.node);
+      } else if (nb.link != nullptr) {
+        __builtin_prefetch(nb.link, 1);  // the reception's end counts on it
+      }
+      sync_rank_[i] = synced++;
     } else if (!f.jammer) {
       ++kernel_.counters.Node(nb.node).rx.lost_range;  // heard as interference only
     }
   }
+  if (synced == 0) return;
+  // The k-th such receiver's events have uids first + 2k and first + 2k + 1, as
+  // if scheduled one by one in receiver order. By arrival (ties in receiver
+  // order, hence in uid order) the starts are sorted, and so are the ends
+  // (start + duration); merged, they are the batch.
+  const std::uint64_t first = kernel_.queue.TakeUids(2 * static_cast<std::uint64_t>(synced));
+  starts_.clear();
+  for (const std::uint32_t i : neighbours.by_arrival) {
+    if (sync_rank_[i] == kNoEvents) continue;
+    const Neighbour& nb = list[i];
+    starts_.push_back(QueuedEvent{
+        t + nb.prop_ns, first + 2 * static_cast<std::uint64_t>(sync_rank_[i]),
+        Event{EventKind::kRxStart, nb.node, slot, rx_mw_[i], f.jammer ? nullptr : nb.link}});
+  }
+  const auto end_of = [&](const QueuedEvent& start) {
+    QueuedEvent end = start;
+    end.t_ns += f.duration_ns;
+    end.uid += 1;
+    end.payload.kind = EventKind::kRxEnd;
+    return end;
+  };
+  arrivals_.clear();
+  std::size_t a = 0, b = 0;
+  while (b < starts_.size()) {
+    const QueuedEvent end = end_of(starts_[b]);
+    if (a < starts_.size() &&
+        (starts_[a].t_ns < end.t_ns || (starts_[a].t_ns == end.t_ns && starts_[a].uid < end.uid))) {
+      arrivals_.push_back(starts_[a++]);
+    } else {
+      arrivals_.push_back(end);
+      ++b;
+    }
+  }
+  kernel_.queue.ScheduleSorted(arrivals_);
 }
 
 void DcfChannel::JammerOn(TimeNs t, int jammer) {

@@ -21,7 +21,9 @@
 // (worker_pool.h: a fixed cut into contiguous slices, each receiver's value
 // written to its own place), then applied to the PHYs and the event queue in
 // receiver order on the calling thread. Every value is computed by the same
-// code whatever the thread, so results do not depend on the thread count.
+// code whatever the thread, so results do not depend on the thread count. A
+// frame's receiver events go to the event queue as one batch, sorted by arrival
+// through the neighbour list's arrival order (EventQueue::ScheduleSorted).
 #pragma once
 
 #include <memory>
@@ -69,7 +71,10 @@ class DcfChannel final : public Channel, public Medium {
   struct Neighbours {
     std::uint64_t epoch = 0;
     std::vector<Neighbour> list;
+    std::vector<std::uint32_t> by_arrival;  // indices of `list` by (prop_ns, index)
   };
+  // An event as the queue holds it.
+  using QueuedEvent = EventQueue<Event>::Event;
 
   const Vec3& PositionOf(int node) const;
   double TxPowerDbm(int sender) const;
@@ -81,7 +86,7 @@ class DcfChannel final : public Channel, public Medium {
   // Received power of frame `f` from `sender` at every neighbour of `list`
   // after the random models, into rx_dbm_ (same order) [dBm].
   void DrawRxDbm(TimeNs t, const Frame& f, int sender, const std::vector<Neighbour>& list);
-  std::vector<Neighbour>& NeighboursOf(int sender);
+  Neighbours& NeighboursOf(int sender);
   void JammerOn(TimeNs t, int jammer);
   void IndexPositions();
 
@@ -101,6 +106,10 @@ class DcfChannel final : public Channel, public Medium {
   std::vector<Box2> points_;               // IndexPositions working storage
   std::vector<int> candidates_;            // NeighboursOf working storage
   std::vector<double> rx_dbm_;             // DrawRxDbm output, by neighbour
+  std::vector<double> rx_mw_;              // Radiate: received power, by neighbour [mW]
+  std::vector<std::uint32_t> sync_rank_;   // Radiate: k for the k-th receiver >= sync, by neighbour
+  std::vector<QueuedEvent> starts_;        // Radiate: the kRxStart events by arrival
+  std::vector<QueuedEvent> arrivals_;      // Radiate: every kRxStart/kRxEnd event by arrival
   WorkerPool pool_;                        // radio.threads threads
   std::vector<Buildings::Visits> visits_;  // per pool slice
   double sync_dbm_ = 0;                    // max(sensitivity, preamble detection)

@@ -89,13 +89,16 @@ void Network::Impl::Run(TimeNs t_end_ns, std::vector<Delivery>& out) {
   }
   kernel.out = nullptr;
   kernel.queue.SetNow(t_end_ns);
-  std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(),
-            [](const Delivery& a, const Delivery& b) {
-              if (a.t_rx_ns != b.t_rx_ns) return a.t_rx_ns < b.t_rx_ns;
-              if (a.receiver != b.receiver) return a.receiver < b.receiver;
-              if (a.sender != b.sender) return a.sender < b.sender;
-              return a.seq < b.seq;
-            });
+  // Deliveries come in event order, mostly sorted already; the keys are unique
+  // (a frame reaches a receiver once), so the sorted order is the only one.
+  const auto before = [](const Delivery& a, const Delivery& b) {
+    if (a.t_rx_ns != b.t_rx_ns) return a.t_rx_ns < b.t_rx_ns;
+    if (a.receiver != b.receiver) return a.receiver < b.receiver;
+    if (a.sender != b.sender) return a.sender < b.sender;
+    return a.seq < b.seq;
+  };
+  const auto begin = out.begin() + static_cast<std::ptrdiff_t>(first);
+  if (!std::is_sorted(begin, out.end(), before)) std::sort(begin, out.end(), before);
 }
 
 // ---- Network (public) ----

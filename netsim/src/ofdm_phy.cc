@@ -153,9 +153,13 @@ void OfdmPhy::RxEnd(TimeNs t, std::uint32_t slot) {
       const OfdmMode& mode = b <= data_start ? config_.basic_mode : config_.mode;
       psr *= ChunkSuccessRate(mode, sinr, secs * static_cast<double>(mode.rate_bps));
     }
-    RandomStream draw(kernel_.seed, StreamComponent::kNetsim, NetsimPurpose::kPacketError,
-                      static_cast<std::uint64_t>(node_), f.uid);
-    if (draw.Uniform() < psr) {
+    // A draw in [0, 1) is below a success rate of 1 whatever it is: not drawn.
+    const auto draw = [&] {
+      return RandomStream(kernel_.seed, StreamComponent::kNetsim, NetsimPurpose::kPacketError,
+                          static_cast<std::uint64_t>(node_), f.uid)
+          .Uniform();
+    };
+    if (psr == 1.0 || draw() < psr) {
       listener_->NotifyRxEndOk(t, Reception{slot, s0 - f.tx_start_ns, MwToDbm(synced_power_mw_),
                                             10.0 * std::log10(min_sinr), synced_link_});
     } else {
