@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 #include "swarmsim/core/check.h"
 #include "swarmsim/netsim/propagation.h"
@@ -190,8 +189,13 @@ DcfChannel::Neighbours& DcfChannel::NeighboursOf(int sender) {
   // Receivers that cannot reach the floor even with the margin.
   if (config_.culling.enabled)
     std::erase_if(list, [&](const Neighbour& nb) { return nb.mean_dbm + margin_db_ < floor_dbm_; });
-  cache.by_arrival.resize(list.size());
-  std::iota(cache.by_arrival.begin(), cache.by_arrival.end(), 0u);
+  // The receivers that may reach the sync threshold (those a frame may give
+  // events), by arrival.
+  cache.by_arrival.clear();
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    if (list[i].mean_dbm + margin_db_ >= sync_dbm_)
+      cache.by_arrival.push_back(static_cast<std::uint32_t>(i));
+  }
   std::stable_sort(
       cache.by_arrival.begin(), cache.by_arrival.end(),
       [&](std::uint32_t a, std::uint32_t b) { return list[a].prop_ns < list[b].prop_ns; });
@@ -256,13 +260,23 @@ void DcfChannel::Radiate(TimeNs t, std::uint32_t slot) {
   // order, hence in uid order) the starts are sorted, and so are the ends
   // (start + duration); merged, they are the batch.
   const std::uint64_t first = kernel_.queue.TakeUids(2 * static_cast<std::uint64_t>(synced));
+  const auto start_of = [&](std::uint32_t i) {
+    const Neighbour& nb = list[i];
+    return QueuedEvent{
+        t + nb.prop_ns, first + 2 * static_cast<std::uint64_t>(sync_rank_[i]),
+        Event{EventKind::kRxStart, nb.node, slot, rx_mw_[i], f.jammer ? nullptr : nb.link}};
+  };
   starts_.clear();
   for (const std::uint32_t i : neighbours.by_arrival) {
-    if (sync_rank_[i] == kNoEvents) continue;
-    const Neighbour& nb = list[i];
-    starts_.push_back(QueuedEvent{
-        t + nb.prop_ns, first + 2 * static_cast<std::uint64_t>(sync_rank_[i]),
-        Event{EventKind::kRxStart, nb.node, slot, rx_mw_[i], f.jammer ? nullptr : nb.link}});
+    if (sync_rank_[i] != kNoEvents) starts_.push_back(start_of(i));
+  }
+  if (starts_.size() != synced) {  // a draw above the margin: sort this frame's own
+    starts_.clear();
+    for (std::uint32_t i = 0; i < list.size(); ++i) {
+      if (sync_rank_[i] != kNoEvents) starts_.push_back(start_of(i));
+    }
+    std::stable_sort(starts_.begin(), starts_.end(),
+                     [](const QueuedEvent& x, const QueuedEvent& y) { return x.t_ns < y.t_ns; });
   }
   const auto end_of = [&](const QueuedEvent& start) {
     QueuedEvent end = start;

@@ -71,7 +71,9 @@ class DcfChannel final : public Channel, public Medium {
   struct Neighbours {
     std::uint64_t epoch = 0;
     std::vector<Neighbour> list;
-    std::vector<std::uint32_t> by_arrival;  // indices of `list` by (prop_ns, index)
+    // Indices of `list` whose mean power + margin reaches the sync threshold,
+    // by (prop_ns, index).
+    std::vector<std::uint32_t> by_arrival;
   };
   // An event as the queue holds it.
   using QueuedEvent = EventQueue<Event>::Event;

@@ -78,6 +78,7 @@ TEST(ScenarioRadio, ResolvedDefaultsAreTheLibraryDefaults) {
   EXPECT_EQ(c.culling.grid_cell_m, d.culling.grid_cell_m);
   EXPECT_EQ(c.culling.shadowing_sigmas, d.culling.shadowing_sigmas);
   EXPECT_EQ(c.culling.fading_margin_db, d.culling.fading_margin_db);
+  EXPECT_EQ(c.threads, d.threads);
   EXPECT_TRUE(c.jammers.empty());
 }
 
