@@ -143,6 +143,24 @@ TEST(Run, MessagesLargerThanTheRingLeaveOutputsBitIdentical) {
   EXPECT_FALSE(std::filesystem::exists("/dev/shm/swarmsim-" + run_id + ".0"));  // removed
 }
 
+// 100 UAVs over dcf_80211 with shadowing and fading: every sender's receivers
+// and every frame's draws are split over the channel's threads.
+TEST(Run, NetsimThreadsLeaveOutputsBitIdentical) {
+  const std::string scenario = TestScenario("heartbeat_100_ideal.yaml");
+  const std::string radio =
+      " --set duration_s=6 --set radio.model=dcf_80211 --set radio.propagation.shadowing_sigma_db=4"
+      " --set radio.propagation.nakagami=true --set radio.threads=";
+  const std::string one = FreshDir("threads_1"), two = FreshDir("threads_2");
+  CommandResult a = Swarmsim("run " + scenario + " --quiet --out " + one + radio + "1");
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  CommandResult b = Swarmsim("run " + scenario + " --quiet --out " + two + radio + "2");
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  EXPECT_GT(ReadFile(one + "/radio.csv").size(), 100000u);  // 100 x 99 links heard
+  for (const char* file : kOutputs) {
+    EXPECT_EQ(ReadFile(one + "/" + file), ReadFile(two + "/" + file)) << file << " differs";
+  }
+}
+
 TEST(Run, SharedMemoryAndLcmGiveIdenticalOutputs) {
   std::string shm = RunSmall("on_shm", "--transport shm");
   std::string lcm = RunSmall("on_lcm", "--transport lcm");
