@@ -20,6 +20,7 @@
 #include <random>
 #include <string>
 
+#include "swarmsim/cosim/chunked_transport.h"
 #include "swarmsim/cosim/coordinator.h"
 #include "swarmsim/cosim/cpu_placement.h"
 #include "swarmsim/cosim/lcm_transport.h"
@@ -84,7 +85,7 @@ int main(int argc, char** argv) {
         own =
             std::make_unique<cosim::ShmTransport>(segment, cosim::ShmTransport::Role::kParticipant);
       } else {
-        own = std::make_unique<cosim::LcmTransport>(url);
+        own = cosim::WithChunking(std::make_unique<cosim::LcmTransport>(url), 0);
       }
       PayloadModel model(payload);
       cosim::Participant participant({"p" + std::to_string(i), i, run_id}, *own);
@@ -94,7 +95,8 @@ int main(int argc, char** argv) {
     children.push_back(pid);
   }
   if (!shm)
-    transport = std::make_unique<cosim::LcmTransport>(url, cosim::LcmTransport::Role::kCoordinator);
+    transport = cosim::WithChunking(
+        std::make_unique<cosim::LcmTransport>(url, cosim::LcmTransport::Role::kCoordinator), 0);
   cosim::CoordinatorOptions options;
   options.run_id = run_id;
   for (int i = 1; i <= participants; ++i)

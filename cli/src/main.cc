@@ -49,6 +49,11 @@ int main(int argc, char** argv) {
                    "testing: size of the shared-memory bus's ring (default 64 MiB; messages "
                    "over a quarter of it go through side segments)")
       ->check(CLI::Range(std::size_t{1} << 16, std::size_t{1} << 34));
+  run_cmd
+      ->add_option("--bus-chunk-bytes", run.bus_chunk_bytes,
+                   "testing: over LCM, messages larger than this travel in paced pieces, "
+                   "reassembled and repaired by each receiver (default 256 KiB)")
+      ->check(CLI::Range(std::size_t{1024}, std::size_t{1} << 30));
   run_cmd->add_flag("--quiet,-q", run.quiet, "no progress line and no summary");
   const char* set_help =
       "set a scenario value before validation, e.g. --set uavs.count=30 or --set "

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "swarmsim/cli/progress.h"
+#include "swarmsim/cosim/chunked_transport.h"
 #include "swarmsim/cosim/coordinator.h"
 #include "swarmsim/cosim/cpu_placement.h"
 #include "swarmsim/cosim/lcm_transport.h"
@@ -82,6 +83,8 @@ std::unique_ptr<cosim::Transport> MakeCoordinatorTransport(const RunPlan& plan) 
     transport = std::make_unique<cosim::LossyTransport>(std::move(transport), plan.bus_loss,
                                                         plan.run.seed, 0);
   }
+  if (plan.bus.kind == Bus::kLcm)
+    transport = cosim::WithChunking(std::move(transport), plan.bus_chunk_bytes);
   return transport;
 }
 

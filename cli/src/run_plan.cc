@@ -138,6 +138,10 @@ void AddParticipantFlags(const RunPlan& plan, ParticipantPlan& p) {
     args.push_back("--bus-loss");
     args.push_back(std::to_string(plan.bus_loss));
   }
+  if (!shm && plan.bus_chunk_bytes > 0) {
+    args.push_back("--bus-chunk-bytes");
+    args.push_back(std::to_string(plan.bus_chunk_bytes));
+  }
 }
 
 std::chrono::milliseconds Millis(double seconds) {
@@ -187,6 +191,7 @@ RunPlan PlanRun(const scenario::Scenario& validated, const RunOptions& options,
   plan.run_id = environment.run_id;
   plan.bus_loss = options.bus_loss;
   plan.bus_ring_bytes = options.bus_ring_bytes;
+  plan.bus_chunk_bytes = options.bus_chunk_bytes;
   plan.pin_cpus = plan.cosim.cpu_affinity == scenario::CpuAffinity::kAuto;
   plan.progress = !options.quiet;
   plan.progress_mode = options.quiet ? ProgressMode::kNone : options.progress;

@@ -143,6 +143,22 @@ TEST(Run, MessagesLargerThanTheRingLeaveOutputsBitIdentical) {
   EXPECT_FALSE(std::filesystem::exists("/dev/shm/swarmsim-" + run_id + ".0"));  // removed
 }
 
+// Over LCM with every message over 4 KiB sent in pieces, 5 % of all messages
+// (pieces and requests too) lost on the way: the outputs are those of the shared-memory bus.
+TEST(Run, MessagesLargerThanTheLcmChunkLeaveOutputsBitIdentical) {
+  const std::string scenario = TestScenario("heartbeat_100_ideal.yaml");
+  const std::string shm = FreshDir("chunk_shm"), lcm = FreshDir("chunk_lcm");
+  CommandResult a = Swarmsim("run " + scenario + " --quiet --transport shm --out " + shm);
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  CommandResult b = Swarmsim("run " + scenario +
+                             " --quiet --transport lcm --bus-chunk-bytes 4096 --bus-loss 0.05 --out " + lcm);
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  EXPECT_GT(LargestLoggedMessage(shm + "/lcm.log"), 4u * 4096);
+  for (const char* file : kOutputs) {
+    EXPECT_EQ(ReadFile(shm + "/" + file), ReadFile(lcm + "/" + file)) << file << " differs";
+  }
+}
+
 TEST(Run, SharedMemoryAndLcmGiveIdenticalOutputs) {
   std::string shm = RunSmall("on_shm", "--transport shm");
   std::string lcm = RunSmall("on_lcm", "--transport lcm");

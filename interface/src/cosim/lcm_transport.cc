@@ -2,6 +2,8 @@
 
 #include <poll.h>
 
+#include <algorithm>
+#include <fstream>
 #include <lcm/lcm-cpp.hpp>
 #include <regex>
 #include <stdexcept>
@@ -20,6 +22,20 @@ std::string UpstreamUrl(const std::string& url) {
     throw std::runtime_error("LCM URL " + url + " is not of the form udpm://GROUP:PORT[?options]");
   }
   return m[1].str() + std::to_string(std::stoi(m[2].str()) + 1) + m[3].str();
+}
+
+// `url` with a kernel receive buffer of kReceiveBufferBytes, or net.core.rmem_max if
+// that is less (LCM warns on every start when the kernel gives less than it asked for),
+// unless the URL names one.
+std::string WithReceiveBuffer(const std::string& url) {
+  if (url.find("recv_buf_size=") != std::string::npos) return url;
+  long bytes = LcmTransport::kReceiveBufferBytes;
+  long rmem_max = 0;
+  if (std::ifstream("/proc/sys/net/core/rmem_max") >> rmem_max && rmem_max > 0) {
+    bytes = std::min(bytes, rmem_max);
+  }
+  return url + (url.find('?') == std::string::npos ? "?" : "&") +
+         "recv_buf_size=" + std::to_string(bytes);
 }
 
 bool IsUpstream(std::string_view channel) {
@@ -47,14 +63,18 @@ struct LcmTransport::Impl {
     self->handler(channel, std::span<const std::uint8_t>(bytes, buffer->data_size));
   }
 
-  // Subscribes `bus` to `channel`, delivering to OnMessage.
+  // Subscribes `bus` to `channel`, delivering to OnMessage. Without LCM's default cap of
+  // 30 queued messages per subscription: a process reads everything it subscribes to,
+  // and a burst of pieces of a large message (chunked_transport.h) that arrives while it
+  // computes would otherwise be dropped in part.
   void Listen(lcm::LCM& bus, const std::string& channel) {
-    bus.subscribeFunction(channel, &Impl::OnMessage, this);
+    bus.subscribeFunction(channel, &Impl::OnMessage, this)->setQueueCapacity(0);
   }
 };
 
 LcmTransport::LcmTransport(const std::string& url, Role role)
-    : impl_(std::make_unique<Impl>(url, UpstreamUrl(url), role == Role::kCoordinator)) {
+    : impl_(std::make_unique<Impl>(WithReceiveBuffer(url), UpstreamUrl(WithReceiveBuffer(url)),
+                                   role == Role::kCoordinator)) {
   if (!impl_->down.good() || !impl_->up.good())
     throw std::runtime_error("cannot open the LCM bus at " + url);
 }

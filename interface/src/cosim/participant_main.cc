@@ -6,6 +6,7 @@
 #include <csignal>
 #include <iostream>
 
+#include "swarmsim/cosim/chunked_transport.h"
 #include "swarmsim/cosim/lcm_transport.h"
 #include "swarmsim/cosim/lossy_transport.h"
 #include "swarmsim/cosim/shm_transport.h"
@@ -20,6 +21,7 @@ int ParticipantMain(int argc, char** argv, const std::string& program,
   std::string url, shm_bus, run_id, name, scenario_path, out_dir;
   int id = 0, module_index = -1;
   double bus_loss = 0, timeout_s = 10;
+  std::size_t chunk_bytes = 0;
   CLI::Option_group* bus = app.add_option_group("bus", "the run's bus: exactly one of");
   bus->add_option("--lcm-url", url, "LCM URL of the run's bus");
   bus->add_option("--shm-bus", shm_bus, "name of the run's shared-memory bus (in /dev/shm)");
@@ -32,6 +34,9 @@ int ParticipantMain(int argc, char** argv, const std::string& program,
   app.add_option("--module-index", module_index, "index of this module in `modules:`");
   app.add_option("--bus-loss", bus_loss, "drop this fraction of received bus messages (testing)")
       ->check(CLI::Range(0.0, 0.9));
+  app.add_option("--bus-chunk-bytes", chunk_bytes,
+                 "testing: LCM messages over this size travel in pieces [bytes] (default 256 KiB)")
+      ->check(CLI::Range(std::size_t{1024}, std::size_t{1} << 30));
   app.add_option("--coordinator-timeout", timeout_s, "give up after this much silence [s]");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -50,6 +55,7 @@ int ParticipantMain(int argc, char** argv, const std::string& program,
       transport = std::make_unique<LossyTransport>(std::move(transport), bus_loss,
                                                    context.scenario.seed(), id);
     }
+    if (shm_bus.empty()) transport = WithChunking(std::move(transport), chunk_bytes);
     Participant participant(context.options, *transport);
     participant.Run(*model);
     std::cerr << program << ": STOP after " << participant.steps_done() << " steps" << std::endl;

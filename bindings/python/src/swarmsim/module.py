@@ -4,7 +4,7 @@
 the same flags as the C++ module programs (docs/cosim.md):
 
     (--shm-bus NAME | --lcm-url URL) --run-id ID --id N --name NAME --scenario FILE --out DIR
-    [--module-index I] [--bus-loss P] [--coordinator-timeout S]
+    [--module-index I] [--bus-loss P] [--bus-chunk-bytes N] [--coordinator-timeout S]
 
 The participant is the C++ one (`swarmsim.core.cosim.participant_main`): the
 same lockstep, transports and error reporting as every C++ participant.
@@ -125,7 +125,7 @@ def main(argv=None) -> int:
     if not args or args[0].startswith("-"):
         print(f"usage: python -m {PROGRAM} SCRIPT (--shm-bus NAME | --lcm-url URL) --run-id ID "
               f"--id N --name NAME --scenario FILE --out DIR [--module-index I] [--bus-loss P] "
-              f"[--coordinator-timeout S]", file=sys.stderr)
+              f"[--bus-chunk-bytes N] [--coordinator-timeout S]", file=sys.stderr)
         return 2
     script, flags = args[0], args[1:]
 

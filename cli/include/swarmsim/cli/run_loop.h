@@ -27,7 +27,7 @@ struct LoopHooks {
 
 /// The bus of `plan` for its coordinator: shared memory (after removing the segments
 /// of runs whose coordinator died) or LCM, behind --bus-loss's LossyTransport when
-/// `plan.bus_loss` > 0.
+/// `plan.bus_loss` > 0; LCM is wrapped in a ChunkedTransport (`plan.bus_chunk_bytes`).
 std::unique_ptr<cosim::Transport> MakeCoordinatorTransport(const RunPlan& plan);
 
 /// Runs `plan` to its end over `transport` (whose participants `launcher` runs),

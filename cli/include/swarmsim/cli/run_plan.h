@@ -34,6 +34,7 @@ struct RunOptions {
   double realtime_factor = 0;         ///< > 0: pace sim time to wall time x factor
   double bus_loss = 0;                ///< testing: fraction of bus messages every process drops
   std::size_t bus_ring_bytes = 0;     ///< testing: shared-memory ring size [bytes] (0: default)
+  std::size_t bus_chunk_bytes = 0;    ///< testing: LCM chunking threshold [bytes] (0: default)
   bool quiet = false;                 ///< no progress line, no summary
   std::vector<std::string> sets;      ///< --set key.path=value, applied before validation
   ProgressMode progress = ProgressMode::kAuto;        ///< how progress is shown (--progress)
@@ -98,10 +99,11 @@ struct RunPlan {
   /// The coordinator's settings (the participants, step, end, timeouts, end_when_done,
   /// pacing, observed channels: every one with outputs.lcm_log).
   cosim::CoordinatorOptions coordinator;
-  double bus_loss = 0;             ///< fraction of messages every process drops (0: none)
-  std::size_t bus_ring_bytes = 0;  ///< shared-memory ring size [bytes] (0: ShmTransport's default)
-  bool pin_cpus = false;           ///< cosim.cpu_affinity auto: pin processes by measured work
-  bool progress = false;           ///< draw the progress line and print the summary (not --quiet)
+  double bus_loss = 0;              ///< fraction of messages every process drops (0: none)
+  std::size_t bus_ring_bytes = 0;   ///< shared-memory ring size [bytes] (0: ShmTransport's default)
+  std::size_t bus_chunk_bytes = 0;  ///< LCM chunking threshold [bytes] (0: ChunkingOptions')
+  bool pin_cpus = false;            ///< cosim.cpu_affinity auto: pin processes by measured work
+  bool progress = false;            ///< draw the progress line and print the summary (not --quiet)
   ProgressMode progress_mode = ProgressMode::kNone;  ///< how (kNone with --quiet)
 
   /// Participant name by id, the coordinator (0) as "swarmsim".

@@ -3,7 +3,7 @@
 //
 //   swarmsim-<x> (--shm-bus NAME | --lcm-url URL) --run-id ID --id N --name NAME --scenario FILE
 //   --out DIR
-//                [--module-index I] [--bus-loss P]
+//                [--module-index I] [--bus-loss P] [--bus-chunk-bytes N]
 //
 // The coordinator (`swarmsim run`) passes these; users do not start participants by hand.
 #pragma once
