@@ -57,8 +57,6 @@ ChunkedTransport::ChunkedTransport(std::unique_ptr<Transport> inner, ChunkingOpt
 
 ChunkedTransport::~ChunkedTransport() = default;
 
-void ChunkedTransport::SetHandler(Handler handler) { handler_ = std::move(handler); }
-
 void ChunkedTransport::Subscribe(const std::string& channel) {
   inner_->Subscribe(channel);
   // A pattern such as "SWARMSIM/<run>/.*" already takes the pieces.

@@ -62,15 +62,16 @@ class ChunkedTransport final : public Transport {
   ChunkedTransport(std::unique_ptr<Transport> inner, ChunkingOptions options = {});
   ~ChunkedTransport() override;
 
-  /// Small messages: inner's Publish. Large ones: their pieces (blocks while pacing).
-  void Publish(std::string_view channel, std::span<const std::uint8_t> data) override;
-  void SetHandler(Handler handler) override;
-  /// Subscribes `channel` and its pieces.
-  void Subscribe(const std::string& channel) override;
   /// Dispatches as inner's Poll, and asks for lost pieces while a message is incomplete.
   /// Returns the number of whole messages handed on.
   int Poll(std::chrono::microseconds timeout) override;
+  /// As Poll() while a message is incomplete; else inner's PollFor().
   int PollFor(std::chrono::microseconds timeout, int control_messages) override;
+  /// Small messages: inner's Publish. Large ones: their pieces (blocks while pacing).
+  void Publish(std::string_view channel, std::span<const std::uint8_t> data) override;
+  /// Subscribes `channel` and its pieces.
+  void Subscribe(const std::string& channel) override;
+  void SetHandler(Handler handler) override { handler_ = std::move(handler); }
 
   /// Pieces sent again on request so far.
   std::int64_t pieces_resent() const { return pieces_resent_; }
