@@ -74,14 +74,14 @@ TEST(ChunkedTransport, ALargeMessageTravelsInPiecesAndArrivesWhole) {
   Received got, seen;
   got.Attach(receiver);
   seen.Attach(*wire);
-  const Bytes big = Pattern(5 * Fast().chunk_bytes + 17, 2);
+  const Bytes big = Pattern(Fast().threshold_bytes + 17, 2);  // 16 pieces and 17 bytes
   sender.Publish("SWARMSIM/r/RADIO_RX", big);
   EXPECT_EQ(receiver.Poll(0us), 1);
   ASSERT_EQ(got.messages.size(), 1u);
   EXPECT_EQ(got.messages[0].first, "SWARMSIM/r/RADIO_RX");
   EXPECT_TRUE(got.messages[0].second == big);
   wire->Poll(0us);
-  ASSERT_EQ(seen.messages.size(), 6u);
+  ASSERT_EQ(seen.messages.size(), Fast().threshold_bytes / Fast().chunk_bytes + 1);
   for (const auto& [channel, bytes] : seen.messages) {
     EXPECT_EQ(channel, "SWARMSIM/r/RADIO_RX/CHUNK");
     EXPECT_LE(bytes.size(), Fast().chunk_bytes + 100);
