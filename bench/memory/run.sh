@@ -3,7 +3,7 @@
 # bench/memory/muscop_ideal.yaml with uavs.count = each COUNT (default 300 1000 3000), one
 # line per count and process, with the run's status and wall time.
 # Usage: bench/memory/run.sh [COUNT...]   (after make build; SWARMSIM=path picks another
-# swarmsim executable, DURATION_S another sim time, default 5)
+# swarmsim executable, DURATION_S another sim time, default 5, TRANSPORT=lcm the LCM bus)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 swarmsim=${SWARMSIM:-build/bin/swarmsim}
@@ -16,7 +16,8 @@ for n in "${counts[@]}"; do
   start=$(date +%s.%N)
   python3 bench/sample_rss.py "$out/$n.rss" tests/netns-exec.sh "$swarmsim" run \
     bench/memory/muscop_ideal.yaml --quiet --set "uavs.count=$n" \
-    --set "duration_s=${DURATION_S:-5}" --out "$out/$n" >/dev/null 2>&1 || true
+    --set "duration_s=${DURATION_S:-5}" ${TRANSPORT:+--transport "$TRANSPORT"} --out "$out/$n" \
+    >/dev/null 2>&1 || true
   python3 - "$out/$n" "$n" "$start" <<'PY'
 import json, sys, time
 from pathlib import Path

@@ -186,9 +186,10 @@ void ChunkedTransport::OnPiece(std::string_view channel, std::span<const std::ui
   partial.last_heard = now;
   partial.ask_every = options_.repair_after;
   if (--partial.missing > 0) return;
+  const std::string name = partial.channel;
   std::vector<std::uint8_t> whole = std::move(partial.bytes);
-  const std::string name = std::move(partial.channel);
-  Forget(it);
+  partial_bytes_ -= whole.size();
+  partials_.erase(it);
   done_.push_back(key);
   if (done_.size() > kDoneKept) done_.pop_front();
   if (handler_) {

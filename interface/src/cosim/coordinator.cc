@@ -146,7 +146,9 @@ void Coordinator::WaitForData(std::int64_t step, const Manifest& manifest) {
                                 " messages of step " + std::to_string(step));
     }
     RequestResend(transport_, prefix_, 0, step, missing);
-    PollOnce(wait);
+    WaitBeforeAskingAgain(
+        wait, [this](std::chrono::microseconds left) { PollOnce(left); },
+        [&] { return inbox_.MissingFor(step, manifest).empty(); });
     wait = std::min(2 * wait, std::chrono::microseconds(100'000));
   }
 }

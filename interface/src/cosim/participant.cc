@@ -21,8 +21,9 @@ Participant::Participant(ParticipantOptions options, Transport& transport)
       prefix_(channels::Prefix(options_.run_id)),
       inbox_(options_.id),
       outbox_(transport, options_.run_id, options_.id) {
-  transport_.SetHandler(
-      [this](std::string_view channel, std::span<const std::uint8_t> data) { OnMessage(channel, data); });
+  transport_.SetHandler([this](std::string_view channel, std::span<const std::uint8_t> data) {
+    OnMessage(channel, data);
+  });
 }
 
 void Participant::OnMessage(std::string_view channel, std::span<const std::uint8_t> data) {
@@ -100,11 +101,13 @@ void Participant::GatherInputs(const cosim_step_t& step) {
     if (Clock::now() - since > options_.coordinator_timeout) {
       throw ParticipantError(options_.name + ": messages of participant " +
                              std::to_string(missing.front().sender) + " on " +
-                             missing.front().channel + " in step " +
-                             std::to_string(step.step - 1) + " never arrived");
+                             missing.front().channel + " in step " + std::to_string(step.step - 1) +
+                             " never arrived");
     }
     RequestResend(transport_, prefix_, options_.id, step.step - 1, missing);
-    transport_.Poll(wait);
+    WaitBeforeAskingAgain(
+        wait, [this](std::chrono::microseconds left) { transport_.Poll(left); },
+        [&] { return inbox_.MissingFor(step.step - 1, step.counts).empty(); });
     wait = std::min(2 * wait, std::chrono::microseconds(100'000));
   }
 }
@@ -125,7 +128,8 @@ void Participant::Advance(Model& model, const cosim_step_t& step) {
   ready.sender = options_.id;
   ready.step = step.step;
   ready.done = model.Done();
-  ready.busy_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - busy_start).count();
+  ready.busy_ns =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - busy_start).count();
   for (const auto& [channel, count] : outbox_.counts()) {
     ready.channels.push_back(channel);
     ready.counts.push_back(count);

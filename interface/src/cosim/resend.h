@@ -1,6 +1,8 @@
 // Asking publishers for data messages that a manifest announced and that did not arrive.
 #pragma once
 
+#include <algorithm>
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -25,6 +27,19 @@ inline void RequestResend(Transport& transport, const std::string& prefix, std::
     request.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
     transport.Publish(prefix + "RESEND", bytes);
   }
+}
+
+/// Waits `wait` between two requests: calls `poll(time left)` until `wait` has passed or
+/// `done()`. One poll alone would return at the first message, and a requester hears its
+/// own RESEND: it would ask again at once, flooding the publisher with requests.
+template <class Poll, class Done>
+void WaitBeforeAskingAgain(std::chrono::microseconds wait, Poll poll, Done done) {
+  const auto until = std::chrono::steady_clock::now() + wait;
+  do {
+    const auto left = std::chrono::duration_cast<std::chrono::microseconds>(
+        until - std::chrono::steady_clock::now());
+    poll(std::max(left, std::chrono::microseconds(0)));
+  } while (std::chrono::steady_clock::now() < until && !done());
 }
 
 /// Encodes LCM value `value` to bytes.
