@@ -11,6 +11,7 @@
 #include "swarmsim/cosim/lossy_transport.h"
 #include "swarmsim/cosim/memory_transport.h"
 #include "swarmsim/cosim_hello_t.hpp"
+#include "swarmsim/cosim_step_t.hpp"
 #include "swarmsim/metrics_t.hpp"
 
 namespace swarmsim::cosim {
@@ -129,6 +130,43 @@ TEST(Participant, RunEndsEarlyOnceEveryFinisherIsDone) {
   // beyond the end, so p1 (5 per step, done after 120 steps) cannot end it alone.
   EXPECT_FALSE(o.result.ended_early);
   EXPECT_EQ(o.result.steps, 100);
+}
+
+// A participant hears its own RESEND: it still waits its retry interval (2 ms,
+// doubling up to 100 ms) between two requests instead of asking again at each echo.
+TEST(Participant, AMissingMessageIsAskedForOncePerRetryInterval) {
+  MemoryBus bus;
+  auto coordinator_bus = bus.Connect();
+  auto participant_bus = bus.Connect();
+  EchoModel model(1, 1);
+  std::thread participant([&] {
+    Participant p({"p1", 1, "t", std::chrono::milliseconds(400)}, *participant_bus);
+    try {
+      p.Run(model);
+    } catch (const ParticipantError&) {  // "... never arrived", after 400 ms
+    }
+  });
+  int resends = 0;
+  coordinator_bus->SetHandler([&](std::string_view channel, std::span<const std::uint8_t>) {
+    if (channel == "SWARMSIM/t/RESEND") ++resends;
+  });
+  for (std::int64_t k = 0; k < 2; ++k) {
+    cosim_step_t step;
+    step.step = k;
+    step.t_begin_ns = k * kStepNs;
+    step.t_end_ns = (k + 1) * kStepNs;
+    step.command = cosim_step_t::RUN;
+    if (k == 1) step.counts = {cosim_count_t{9, "DATA", 1}};  // a message that never comes
+    step.n_counts = static_cast<std::int32_t>(step.counts.size());
+    std::vector<std::uint8_t> bytes(static_cast<std::size_t>(step.getEncodedSize()));
+    step.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+    coordinator_bus->Publish("SWARMSIM/t/STEP", bytes);
+  }
+  const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(300);
+  while (std::chrono::steady_clock::now() < until) coordinator_bus->Poll(std::chrono::milliseconds(10));
+  EXPECT_GE(resends, 3);
+  EXPECT_LE(resends, 12);  // 2 + 4 + ... + 64 ms, then every 100 ms
+  participant.join();
 }
 
 TEST(Coordinator, SilentParticipantFailsTheRunByName) {
