@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <map>
 
 #include "swarmsim/cli/catalogue.h"
@@ -165,6 +167,27 @@ TEST(RunPlan, LcmCarriesAPythonModuleWhenAsked) {
   EXPECT_EQ(plan.bus.Uri(), "udpm://239.255.76.67:41234?ttl=0");
   EXPECT_EQ(plan.participants[3].process.args[3], "--lcm-url");
   EXPECT_EQ(host.port_requests, 1);
+}
+
+TEST(RunPlan, TheLcmChunkSizeReachesEveryParticipant) {
+  FakeHost host;
+  host.variables["SWARMSIM_PYTHON"] = "/usr/bin/python3";
+  RunOptions options = Options();
+  options.transport = scenario::TransportKind::kLcm;
+  options.bus_chunk_bytes = 4096;
+  const RunPlan lcm = PlanRun(Load(kHeartbeatAndPython), options, host.Environment());
+  EXPECT_EQ(lcm.bus_chunk_bytes, 4096u);
+  for (const ParticipantPlan& p : lcm.participants) {
+    const std::vector<std::string>& args = p.process.args;
+    auto flag = std::find(args.begin(), args.end(), "--bus-chunk-bytes");
+    ASSERT_NE(flag, args.end()) << p.process.name;
+    EXPECT_EQ(*std::next(flag), "4096") << p.process.name;
+  }
+  options.transport = scenario::TransportKind::kShm;  // the shared-memory bus has no chunks
+  const RunPlan shm = PlanRun(Load(kHeartbeatAndPython), options, host.Environment());
+  for (const ParticipantPlan& p : shm.participants) {
+    EXPECT_EQ(std::count(p.process.args.begin(), p.process.args.end(), "--bus-chunk-bytes"), 0);
+  }
 }
 
 TEST(RunPlan, APythonModuleNeedsAnInterpreter) {
