@@ -145,7 +145,8 @@ void ChunkedTransport::OnPiece(std::string_view channel, std::span<const std::ui
   cosim_chunk_t piece;
   if (!DecodeAs(data, &piece)) return;
   if (piece.n_chunks < 1 || piece.index < 0 || piece.index >= piece.n_chunks || piece.offset < 0 ||
-      piece.total_bytes < 1 || piece.offset + piece.n_bytes > piece.total_bytes ||
+      piece.n_bytes < 0 || piece.total_bytes < 1 ||
+      piece.offset + piece.n_bytes > piece.total_bytes ||
       static_cast<std::size_t>(piece.total_bytes) > options_.partial_bytes) {
     return;
   }
