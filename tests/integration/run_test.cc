@@ -143,6 +143,21 @@ TEST(Run, MessagesLargerThanTheRingLeaveOutputsBitIdentical) {
   EXPECT_FALSE(std::filesystem::exists("/dev/shm/swarmsim-" + run_id + ".0"));  // removed
 }
 
+TEST(Run, SharedMemoryAndLcmGiveIdenticalOutputs) {
+  std::string shm = RunSmall("on_shm", "--transport shm");
+  std::string lcm = RunSmall("on_lcm", "--transport lcm");
+  for (const char* file : kOutputs) {
+    EXPECT_EQ(ReadFile(shm + "/" + file), ReadFile(lcm + "/" + file)) << file << " differs";
+  }
+  nlohmann::json run_shm = nlohmann::json::parse(ReadFile(shm + "/run.json"));
+  nlohmann::json run_lcm = nlohmann::json::parse(ReadFile(lcm + "/run.json"));
+  EXPECT_EQ(run_shm["bus"], "shm://swarmsim-" + run_shm["run_id"].get<std::string>());
+  EXPECT_TRUE(run_lcm["bus"].get<std::string>().starts_with("udpm://239.255.76.67:")) << run_lcm["bus"];
+  EXPECT_TRUE(run_lcm["bus"].get<std::string>().ends_with("?ttl=0")) << run_lcm["bus"];
+  // The coordinator removed the segment.
+  EXPECT_FALSE(std::ifstream("/dev/shm/swarmsim-" + run_shm["run_id"].get<std::string>()).good());
+}
+
 // Over LCM with every message over 4 KiB sent in pieces, 5 % of all messages
 // (pieces and requests too) lost on the way: the outputs are those of the shared-memory bus.
 TEST(Run, MessagesLargerThanTheLcmChunkLeaveOutputsBitIdentical) {
@@ -157,21 +172,6 @@ TEST(Run, MessagesLargerThanTheLcmChunkLeaveOutputsBitIdentical) {
   for (const char* file : kOutputs) {
     EXPECT_EQ(ReadFile(shm + "/" + file), ReadFile(lcm + "/" + file)) << file << " differs";
   }
-}
-
-TEST(Run, SharedMemoryAndLcmGiveIdenticalOutputs) {
-  std::string shm = RunSmall("on_shm", "--transport shm");
-  std::string lcm = RunSmall("on_lcm", "--transport lcm");
-  for (const char* file : kOutputs) {
-    EXPECT_EQ(ReadFile(shm + "/" + file), ReadFile(lcm + "/" + file)) << file << " differs";
-  }
-  nlohmann::json run_shm = nlohmann::json::parse(ReadFile(shm + "/run.json"));
-  nlohmann::json run_lcm = nlohmann::json::parse(ReadFile(lcm + "/run.json"));
-  EXPECT_EQ(run_shm["bus"], "shm://swarmsim-" + run_shm["run_id"].get<std::string>());
-  EXPECT_TRUE(run_lcm["bus"].get<std::string>().starts_with("udpm://239.255.76.67:")) << run_lcm["bus"];
-  EXPECT_TRUE(run_lcm["bus"].get<std::string>().ends_with("?ttl=0")) << run_lcm["bus"];
-  // The coordinator removed the segment.
-  EXPECT_FALSE(std::ifstream("/dev/shm/swarmsim-" + run_shm["run_id"].get<std::string>()).good());
 }
 
 TEST(Run, TwoRunsOnOneBusNeverHearEachOther) {
