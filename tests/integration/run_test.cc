@@ -176,6 +176,22 @@ TEST(Run, SharedMemoryAndLcmGiveIdenticalOutputs) {
   EXPECT_FALSE(std::ifstream("/dev/shm/swarmsim-" + run_shm["run_id"].get<std::string>()).good());
 }
 
+// Over LCM with every message over 4 KiB sent in pieces, 5 % of all messages
+// (pieces and requests too) lost on the way: the outputs are those of the shared-memory bus.
+TEST(Run, MessagesLargerThanTheLcmChunkLeaveOutputsBitIdentical) {
+  const std::string scenario = TestScenario("heartbeat_100_ideal.yaml");
+  const std::string shm = FreshDir("chunk_shm"), lcm = FreshDir("chunk_lcm");
+  CommandResult a = Swarmsim("run " + scenario + " --quiet --transport shm --out " + shm);
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  CommandResult b = Swarmsim("run " + scenario +
+                             " --quiet --transport lcm --bus-chunk-bytes 4096 --bus-loss 0.05 --out " + lcm);
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  EXPECT_GT(LargestLoggedMessage(shm + "/lcm.log"), 4u * 4096);
+  for (const char* file : kOutputs) {
+    EXPECT_EQ(ReadFile(shm + "/" + file), ReadFile(lcm + "/" + file)) << file << " differs";
+  }
+}
+
 TEST(Run, TwoRunsOnOneBusNeverHearEachOther) {
   // Both runs share one namespace and one multicast port; only the run id in the
   // channel names separates them. Each must equal a run made alone.
