@@ -35,7 +35,7 @@ if(OSMIUM_INCLUDE_DIR AND ZLIB_FOUND AND BZIP2_FOUND AND EXPAT_FOUND)
     target_compile_options(swarmsim_osm_import PRIVATE -Wno-stringop-overread)
   endif()
   swarmsim_add_executable(swarmsim-osm-to-geojson
-    SOURCES tools/osm_to_geojson.cc DEPS swarmsim::osm_import CLI11::CLI11)
+    SOURCES tools/osm_to_geojson.cc DEPS swarmsim::osm_import swarmsim::core CLI11::CLI11)
   swarmsim_add_test(world_osm_to_geojson_test SOURCES test/osm_to_geojson_test.cc DEPS swarmsim::world)
   if(TARGET world_osm_to_geojson_test)
     target_compile_definitions(world_osm_to_geojson_test PRIVATE

@@ -191,22 +191,11 @@ std::string Hostname() {
   return ::gethostname(name, sizeof name - 1) == 0 && name[0] != '\0' ? name : "localhost";
 }
 
-// Writes `text` to `path`, every write checked: a regular file (or a new one) is
-// replaced atomically, so a baseline that cannot be written stays as it was; anything
-// else (/dev/stdout, a pipe) is written in place. "swarmsim check: cannot write PATH:
-// REASON" as an InputError when it cannot.
+// Writes `text` to `path` (WriteOutputFile: a baseline that cannot be written stays as
+// it was); "swarmsim check: cannot write PATH: REASON" as an InputError when it cannot.
 void WriteFile(const std::string& path, const std::string& text) {
   try {
-    std::error_code error;
-    const auto type = std::filesystem::status(path, error).type();
-    if (type == std::filesystem::file_type::regular ||
-        type == std::filesystem::file_type::not_found) {
-      WriteFileAtomically(path, text);
-    } else {
-      AppendFile file(path);
-      file.Append(text);
-      file.Close();
-    }
+    WriteOutputFile(path, text);
   } catch (const OutputError& e) {
     throw InputError(std::string("swarmsim check: ") + e.what());
   }

@@ -6,6 +6,8 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <system_error>
 
 namespace swarmsim {
 
@@ -76,6 +78,19 @@ void WriteFileAtomically(const std::string& path, std::string_view text) {
     std::remove(tmp.c_str());
     throw OutputError(path, error);
   }
+}
+
+void WriteOutputFile(const std::string& path, std::string_view text) {
+  std::error_code error;
+  const auto type = std::filesystem::status(path, error).type();
+  if (type == std::filesystem::file_type::regular ||
+      type == std::filesystem::file_type::not_found) {
+    WriteFileAtomically(path, text);
+    return;
+  }
+  AppendFile file(path);
+  file.Append(text);
+  file.Close();
 }
 
 }  // namespace swarmsim

@@ -3,21 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 
+#include "swarmsim/core/schema.h"
+
 namespace swarmsim::world::dem_checks {
-
-namespace {
-
-std::string Number(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
-
-}  // namespace
 
 void Fail(const std::string& path, int line, const std::string& what) {
   throw std::invalid_argument(path + ":" + std::to_string(line) + ": " + what);
@@ -49,22 +39,25 @@ void CheckSampleCount(const std::string& path, int line, const std::string& key,
 void CheckPlacement(const std::string& path, int line, const std::string& key, const DemGrid& g) {
   if (!(g.cell_size_m >= kMinDemCellSizeM && g.cell_size_m <= kMaxDemCellSizeM))
     Fail(path, line,
-         key + ": sample spacing " + Number(g.cell_size_m) + " m, allowed " +
-             Number(kMinDemCellSizeM) + " to " + Number(kMaxDemCellSizeM) + " m");
+         key + ": sample spacing " + params::ShortestText(g.cell_size_m) + " m, allowed " +
+             params::ShortestText(kMinDemCellSizeM) + " to " +
+             params::ShortestText(kMaxDemCellSizeM) + " m");
   const double x_end = g.xll_m + (g.ncols - 1) * g.cell_size_m;
   const double y_end = g.yll_m + (g.nrows - 1) * g.cell_size_m;
   auto inside = [](double v) { return std::abs(v) <= kMaxDemExtentM; };
   if (!(inside(g.xll_m) && inside(g.yll_m) && inside(x_end) && inside(y_end)))
     Fail(path, line,
-         key + ": samples from (" + Number(g.xll_m) + ", " + Number(g.yll_m) + ") to (" +
-             Number(x_end) + ", " + Number(y_end) + ") m, allowed within " +
-             Number(kMaxDemExtentM) + " m of the origin");
+         key + ": samples from (" + params::ShortestText(g.xll_m) + ", " +
+             params::ShortestText(g.yll_m) + ") to (" + params::ShortestText(x_end) + ", " +
+             params::ShortestText(y_end) + ") m, allowed within " +
+             params::ShortestText(kMaxDemExtentM) + " m of the origin");
 }
 
 std::string HeightProblem(double h_m) {
   if (std::isfinite(h_m) && std::abs(h_m) <= kMaxDemAbsHeightM) return "";
-  return "height " + Number(h_m) + " m, allowed -" + Number(kMaxDemAbsHeightM) + " to " +
-         Number(kMaxDemAbsHeightM) + " m";
+  return "height " + params::ShortestText(h_m) + " m, allowed -" +
+         params::ShortestText(kMaxDemAbsHeightM) + " to " +
+         params::ShortestText(kMaxDemAbsHeightM) + " m";
 }
 
 void FillNodata(const std::string& path, int line, DemGrid& g) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "dem_checks.h"
+#include "swarmsim/core/output_file.h"
 #include "swarmsim/world/dem.h"
 
 namespace swarmsim::world {
@@ -20,6 +21,17 @@ namespace swarmsim::world {
 namespace {
 
 using dem_checks::Excerpt;
+
+// Appends `format` filled in with `args` (std::snprintf rules) to `text`, however long.
+template <typename... Args>
+void AppendFormatted(std::string& text, const char* format, Args... args) {
+  const int n = std::snprintf(nullptr, 0, format, args...);
+  if (n <= 0) return;
+  const std::size_t at = text.size();
+  text.resize(at + static_cast<std::size_t>(n) + 1);
+  std::snprintf(text.data() + at, static_cast<std::size_t>(n) + 1, format, args...);
+  text.resize(at + static_cast<std::size_t>(n));
+}
 
 constexpr const char* kAllowedKeys =
     "ncols, nrows, xllcorner, xllcenter, yllcorner, yllcenter, cellsize, NODATA_value";
@@ -172,19 +184,18 @@ DemGrid LoadEsriAsciiGrid(const std::string& path) {
 }
 
 void WriteEsriAsciiGrid(const DemGrid& g, const std::string& path, int decimals) {
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (f == nullptr) throw std::runtime_error(path + ":0: cannot write ESRI ASCII grid");
-  std::fprintf(f, "ncols %d\nnrows %d\nxllcenter %.6f\nyllcenter %.6f\ncellsize %.6f\n", g.ncols,
-               g.nrows, g.xll_m, g.yll_m, g.cell_size_m);
-  std::fprintf(f, "NODATA_value -9999\n");
+  std::string text =
+      "ncols " + std::to_string(g.ncols) + "\nnrows " + std::to_string(g.nrows) + "\n";
+  AppendFormatted(text, "xllcenter %.6f\nyllcenter %.6f\ncellsize %.6f\n", g.xll_m, g.yll_m,
+                  g.cell_size_m);
+  text += "NODATA_value -9999\n";
   for (int r = 0; r < g.nrows; ++r) {
     for (int c = 0; c < g.ncols; ++c)
-      std::fprintf(f, c == 0 ? "%.*f" : " %.*f", decimals,
-                   g.heights_m[static_cast<std::size_t>(r) * g.ncols + c]);
-    std::fputc('\n', f);
+      AppendFormatted(text, c == 0 ? "%.*f" : " %.*f", decimals,
+                      g.heights_m[static_cast<std::size_t>(r) * g.ncols + c]);
+    text += '\n';
   }
-  const bool ok = std::ferror(f) == 0;
-  if (std::fclose(f) != 0 || !ok) throw std::runtime_error(path + ":0: write failed");
+  WriteOutputFile(path, text);
 }
 
 }  // namespace swarmsim::world

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "dem_checks.h"
+#include "swarmsim/core/schema.h"
 
 namespace swarmsim::world {
 
@@ -87,6 +88,7 @@ DemGrid LocalGrid(const std::string& path, Raster r) {
   g.cell_size_m = gt[1];
   g.xll_m = gt[0] + 0.5 * gt[1];  // pixel centres, as ESRI ASCII's
   g.yll_m = gt[3] + (r.height - 0.5) * gt[5];
+  dem_checks::CheckPlacement(path, 0, "raster", g);
   g.heights_m = std::move(r.heights_m);
   return g;
 }
@@ -153,8 +155,9 @@ DemGrid Resampled(const std::string& path, const Raster& r, const OGRSpatialRefe
   if (!(spacing >= kMinDemCellSizeM && spacing <= kMaxDemCellSizeM && std::isfinite(x1 - x0) &&
         std::isfinite(y1 - y0)))
     Fail(path, 0,
-         "raster: sample spacing " + std::to_string(spacing) + " m in ENU, allowed " +
-             std::to_string(kMinDemCellSizeM) + " to " + std::to_string(kMaxDemCellSizeM) + " m");
+         "raster: sample spacing " + params::ShortestText(spacing) + " m in ENU, allowed " +
+             params::ShortestText(kMinDemCellSizeM) + " to " +
+             params::ShortestText(kMaxDemCellSizeM) + " m");
   // Enough samples to cover every raster sample (the last ones may reach past it).
   const double ncols = std::max(std::ceil((x1 - x0) / spacing - 1e-9), 1.0) + 1;
   const double nrows = std::max(std::ceil((y1 - y0) / spacing - 1e-9), 1.0) + 1;
@@ -215,7 +218,6 @@ DemGrid LoadGdalRaster(const std::string& path, const geodesy::GeoPoint& origin)
   // No CRS, or a local (engineering) one as gdal_translate gives an ESRI grid: local ENU.
   const bool local = crs == nullptr || crs->IsEmpty() || crs->IsLocal();
   DemGrid g = local ? LocalGrid(path, std::move(r)) : Resampled(path, r, *crs, origin);
-  dem_checks::CheckPlacement(path, 0, "raster", g);
   dem_checks::FillNodata(path, 0, g);
   return g;
 }

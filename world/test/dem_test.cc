@@ -141,14 +141,14 @@ TEST(Dem, RefusesGridsThatBreakTheLimits) {
       {"all_nodata.asc", head + "NODATA_value -9999\n-9999 -9999\n-9999 -9999\n",
        ":8: heights: every sample is NODATA"},
       {"huge_height.asc", head + "1 1e300\n1 1\n",
-       ":6: row 1, column 2: height 1e+300 m, allowed -100000 to 100000 m"},
+       ":6: row 1, column 2: height 1e+300 m, allowed -1e+05 to 1e+05 m"},
       {"overflow_height.asc", head + "1 2\n3 -1e999\n",
-       ":7: row 2, column 2: height -inf m, allowed -100000 to 100000 m"},
-      {"nan_height.asc", head + "1 2\n3 nan\n", ":7: row 2, column 2: height nan m, allowed -100000 to 100000 m"},
+       ":7: row 2, column 2: height -inf m, allowed -1e+05 to 1e+05 m"},
+      {"nan_height.asc", head + "1 2\n3 nan\n", ":7: row 2, column 2: height nan m, allowed -1e+05 to 1e+05 m"},
       {"huge_cell.asc", "ncols 2\nnrows 2\nxllcenter 0\nyllcenter 0\ncellsize 1e308\n1 2\n3 4\n",
        ":5: cellsize: sample spacing 1e+308 m, allowed 0.01 to 10000 m"},
       {"far_grid.asc", "ncols 2\nnrows 2\nxllcenter 9999999\nyllcenter 0\ncellsize 5\n1 2\n3 4\n",
-       ":5: cellsize: samples from (9999999, 0) to (10000004, 5) m, allowed within 10000000 m "
+       ":5: cellsize: samples from (9999999, 0) to (10000004, 5) m, allowed within 1e+07 m "
        "of the origin"},
       {"wide.asc", "ncols 1e8\nnrows 2\nxllcenter 0\nyllcenter 0\ncellsize 1\n1 2\n",
        ":1: ncols: 1e8 samples, more than the maximum 33554432"},

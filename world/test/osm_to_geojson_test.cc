@@ -106,7 +106,7 @@ TEST(OsmToGeoJson, AFailedWriteIsAnError) {
   const Converted c = Convert("world/test/data/town.osm /dev/full");
   EXPECT_EQ(c.exit_code, 1);
   EXPECT_EQ(c.out, "");
-  EXPECT_EQ(c.err, "swarmsim-osm-to-geojson: /dev/full: cannot write: No space left on device\n");
+  EXPECT_EQ(c.err, "swarmsim-osm-to-geojson: cannot write /dev/full: No space left on device\n");
 }
 
 }  // namespace

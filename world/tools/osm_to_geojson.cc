@@ -13,30 +13,12 @@
 // are not a latitude/longitude (XML input; they are dropped with a warning, and so
 // is every building that uses them).
 #include <CLI/CLI.hpp>
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <stdexcept>
 #include <string>
 
 #include "osm_buildings.h"
-
-namespace {
-
-// Writes `text` to `path`, checking every write and the close; throws
-// std::runtime_error "PATH: cannot write: REASON".
-void WriteFile(const std::string& path, const std::string& text) {
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (f == nullptr) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
-  const bool written =
-      std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0;
-  const int error = errno;
-  if (std::fclose(f) != 0 || !written) {
-    throw std::runtime_error(path + ": cannot write: " + std::strerror(written ? errno : error));
-  }
-}
-
-}  // namespace
+#include "swarmsim/core/output_file.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"Convert OpenStreetMap buildings to GeoJSON (WGS84)"};
@@ -54,7 +36,7 @@ int main(int argc, char** argv) {
   try {
     const swarmsim::world::OsmImport result =
         swarmsim::world::ImportOsmBuildings(osmium::io::File{input}, options);
-    WriteFile(output, result.geojson.dump(1) + "\n");
+    swarmsim::WriteOutputFile(output, result.geojson.dump(1) + "\n");
     for (const auto& [reason, count] : result.dropped) {
       std::fprintf(stderr, "swarmsim-osm-to-geojson: left out %d %s\n", count,
                    swarmsim::world::DropText(reason));

@@ -3,10 +3,11 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
+#include <sstream>
 #include <stdexcept>
 
+#include "swarmsim/core/output_file.h"
 #include "swarmsim/netsim/standalone.h"
 
 namespace swarmsim::netsim {
@@ -48,10 +49,9 @@ int StandaloneCommand(int argc, char** argv) {
     if (csv == "-") {
       swarmsim::netsim::WriteStatisticsCsv(std::cout, r.statistics);
     } else if (!csv.empty()) {
-      std::ofstream out(csv);
-      swarmsim::netsim::WriteStatisticsCsv(out, r.statistics);
-      out.close();
-      if (!out) throw std::runtime_error(csv + ": cannot write");
+      std::ostringstream text;
+      swarmsim::netsim::WriteStatisticsCsv(text, r.statistics);
+      WriteOutputFile(csv, text.str());
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "swarmsim-netsim standalone: %s\n", e.what());

@@ -53,4 +53,9 @@ class AppendFile {
 /// file removed) if it cannot.
 void WriteFileAtomically(const std::string& path, std::string_view text);
 
+/// Writes `text` to the file a user named on a command line: a regular file (or a new
+/// one) is replaced atomically (WriteFileAtomically), anything else (/dev/stdout, a
+/// pipe, a device) is written in place, every write checked. Throws OutputError.
+void WriteOutputFile(const std::string& path, std::string_view text);
+
 }  // namespace swarmsim

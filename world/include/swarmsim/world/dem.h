@@ -57,7 +57,7 @@ DemGrid LoadEsriAsciiGrid(const std::string& path);
 
 // Writes `grid` as an ESRI ASCII grid (xllcenter/yllcenter header: the south-west
 // sample's position; heights with `decimals` digits after the point, row 0 first).
-// Throws std::runtime_error "path:0: what" when the file cannot be written.
+// Throws OutputError (swarmsim/core/output_file.h) when the file cannot be written.
 void WriteEsriAsciiGrid(const DemGrid& grid, const std::string& path, int decimals = 2);
 
 // True if (x, y) [m] lies on the grid's sampled extent (edges included).
