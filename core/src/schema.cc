@@ -1,13 +1,17 @@
 #include "swarmsim/core/schema.h"
 
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <string_view>
 
 #include "swarmsim/core/check.h"
 
@@ -42,17 +46,28 @@ std::string Range(const Field& field) {
 
 std::string KindName(Kind kind) {
   switch (kind) {
-    case Kind::kBool: return "true or false";
-    case Kind::kInt: return "an integer";
-    case Kind::kDouble: return "a number";
-    case Kind::kString: return "a string";
-    case Kind::kEnum: return "one of a fixed set of names";
-    case Kind::kVec3: return "a list of 3 numbers";
-    case Kind::kPoints: return "a list of [x, y, z] points";
-    case Kind::kMap: return "a map";
-    case Kind::kList: return "a list";
-    case Kind::kAny: return "a value";
-    case Kind::kPath: return "a file path";
+    case Kind::kBool:
+      return "true or false";
+    case Kind::kInt:
+      return "an integer";
+    case Kind::kDouble:
+      return "a number";
+    case Kind::kString:
+      return "a string";
+    case Kind::kEnum:
+      return "one of a fixed set of names";
+    case Kind::kVec3:
+      return "a list of 3 numbers";
+    case Kind::kPoints:
+      return "a list of [x, y, z] points";
+    case Kind::kMap:
+      return "a map";
+    case Kind::kList:
+      return "a list";
+    case Kind::kAny:
+      return "a value";
+    case Kind::kPath:
+      return "a file path";
   }
   return "a value";
 }
@@ -191,13 +206,13 @@ std::string ShortestText(double value) {
 
 std::string UnitOfKey(const std::string& key) {
   static const std::pair<const char*, const char*> kSuffixes[] = {
-      {"_m", "m"},        {"_m2", "m^2"},     {"_km", "km"},     {"_s", "s"},
-      {"_ms", "ms"},      {"_us", "us"},      {"_ns", "ns"},     {"_hz", "Hz"},
-      {"_mps", "m/s"},    {"_mps2", "m/s^2"}, {"_deg", "deg"},   {"_rad", "rad"},
-      {"_db", "dB"},      {"_dbm", "dBm"},    {"_dbi", "dBi"},   {"_mbps", "Mb/s"},
-      {"_bytes", "B"},    {"_px", "px"},      {"_ah", "Ah"},     {"_v", "V"},
-      {"_wh", "Wh"},      {"_kg", "kg"},      {"_per_m", "1/m"}, {"_per_m2", "1/m^2"},
-      {"_grey", "grey"},  {"_packets", "packets"}};
+      {"_m", "m"},       {"_m2", "m^2"},         {"_km", "km"},     {"_s", "s"},
+      {"_ms", "ms"},     {"_us", "us"},          {"_ns", "ns"},     {"_hz", "Hz"},
+      {"_mps", "m/s"},   {"_mps2", "m/s^2"},     {"_deg", "deg"},   {"_rad", "rad"},
+      {"_db", "dB"},     {"_dbm", "dBm"},        {"_dbi", "dBi"},   {"_mbps", "Mb/s"},
+      {"_bytes", "B"},   {"_px", "px"},          {"_ah", "Ah"},     {"_v", "V"},
+      {"_wh", "Wh"},     {"_kg", "kg"},          {"_per_m", "1/m"}, {"_per_m2", "1/m^2"},
+      {"_grey", "grey"}, {"_packets", "packets"}};
   std::size_t best = 0;
   std::string unit;
   for (const auto& [suffix, name] : kSuffixes) {
@@ -212,9 +227,10 @@ std::string UnitOfKey(const std::string& key) {
 
 Field MakeField(std::string key, Kind kind, std::string doc) {
   Field f;
-  f.unit = kind == Kind::kInt || kind == Kind::kDouble || kind == Kind::kVec3 || kind == Kind::kPoints
-               ? UnitOfKey(key)
-               : "";
+  f.unit =
+      kind == Kind::kInt || kind == Kind::kDouble || kind == Kind::kVec3 || kind == Kind::kPoints
+          ? UnitOfKey(key)
+          : "";
   f.key = std::move(key);
   f.kind = kind;
   f.doc = std::move(doc);
@@ -410,12 +426,55 @@ void FindDuplicateKeys(const YAML::Node& node, const std::string& path, const st
   }
 }
 
+// Records where each document of a YAML text starts, and nothing else.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> marks;  // one per document, in order
+
+  void OnDocumentStart(const YAML::Mark& mark) override { marks.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+// The text's one document; ValidationError for a second one. yaml-cpp's LoadAll never
+// returns on a ',' outside brackets where a document starts: each call finds another
+// empty document at the same place (and memory grows without end). So a "second
+// document" that does not open with `---` (or a directive) is refused as what it is.
+YAML::Node OneDocument(const std::string& text, const std::string& path) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts starts;
+  while (starts.marks.size() < 2 && parser.HandleNextDocument(starts)) {
+  }
+  if (starts.marks.size() < 2) return starts.marks.empty() ? YAML::Node() : YAML::Load(text);
+  const YAML::Mark& second = starts.marks[1];
+  const std::string line = second.is_null() ? "?" : std::to_string(second.line + 1);
+  const auto at = static_cast<std::size_t>(std::max(second.pos, 0));
+  const std::string_view rest = at < text.size() ? std::string_view(text).substr(at) : "";
+  if (rest.starts_with("---") || rest.starts_with("%")) {
+    throw ValidationError(
+        {path + ":" + line + ": (syntax): a second YAML document (a scenario file holds one)"});
+  }
+  const std::string what = rest.empty() ? "the end" : "'" + std::string(rest.substr(0, 1)) + "'";
+  throw ValidationError({path + ":" + line + ": (syntax): " + what +
+                         " where a value starts (a list or map entry outside [ ] or { })"});
+}
+
 }  // namespace
 
 YAML::Node ParseYaml(const std::string& text, const std::string& path) {
-  std::vector<YAML::Node> documents;
+  YAML::Node document;
   try {
-    documents = YAML::LoadAll(text);
+    document = OneDocument(text, path);
   } catch (const YAML::DeepRecursion& e) {
     throw ValidationError({path + ":" + std::to_string(e.mark.line + 1) +
                            ": (syntax): nesting deeper than " + std::to_string(kMaxYamlDepth) +
@@ -423,17 +482,10 @@ YAML::Node ParseYaml(const std::string& text, const std::string& path) {
   } catch (const YAML::Exception& e) {
     throw ValidationError({path + ":" + std::to_string(e.mark.line + 1) + ": (syntax): " + e.msg});
   }
-  if (documents.empty()) return YAML::Node();
-  if (documents.size() > 1) {
-    const YAML::Mark mark = documents[1].Mark();
-    const std::string line = mark.is_null() ? "?" : std::to_string(mark.line + 1);
-    throw ValidationError(
-        {path + ":" + line + ": (syntax): a second YAML document (a scenario file holds one)"});
-  }
   std::vector<std::string> errors;
-  FindDuplicateKeys(documents[0], path, "", errors);
+  FindDuplicateKeys(document, path, "", errors);
   if (!errors.empty()) throw ValidationError(std::move(errors));
-  return documents[0];
+  return document;
 }
 
 YAML::Node LoadYamlFile(const std::string& path) {

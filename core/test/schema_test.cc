@@ -102,8 +102,20 @@ TEST(Schema, DuplicateKeysAreErrors) {
 
 TEST(Schema, ASecondDocumentIsAnError) {
   EXPECT_EQ(ParseError("name: a\n---\nname: b\n"),
-            "x.yaml:3: (syntax): a second YAML document (a scenario file holds one)");
+            "x.yaml:2: (syntax): a second YAML document (a scenario file holds one)");
   EXPECT_EQ(ParseError(""), "");  // an empty file is one empty document
+}
+
+TEST(Schema, AStrayCommaWhereADocumentStartsIsAnErrorNotAHang) {
+  // yaml-cpp's LoadAll loops for ever on these (found by fuzz-scenario).
+  EXPECT_EQ(ParseError(","),
+            "x.yaml:1: (syntax): ',' where a value starts (a list or map entry outside [ ] or { })");
+  EXPECT_EQ(ParseError(",# a comment\nname: a\n"),
+            "x.yaml:1: (syntax): ',' where a value starts (a list or map entry outside [ ] or { })");
+  EXPECT_EQ(ParseError("name: a\n...\n,\n"),
+            "x.yaml:3: (syntax): ',' where a value starts (a list or map entry outside [ ] or { })");
+  EXPECT_EQ(ParseError("!tag,x"),
+            "x.yaml:1: (syntax): ',' where a value starts (a list or map entry outside [ ] or { })");
 }
 
 TEST(Schema, DeepNestingNamesTheLimit) {

@@ -1,0 +1,1 @@
+!N4YAML15Pars,rExceptio g~# 

@@ -1,0 +1,1 @@
+,# Scenario C: two slaves failing at waypoint 1, 0 m before the waypoi2nt.
