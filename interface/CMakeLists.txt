@@ -40,6 +40,8 @@ swarmsim_add_library(cosim
     src/cosim/shm_transport.cc
     src/cosim/cpu_placement.cc
     src/cosim/lossy_transport.cc
+    src/cosim/retry_timer.cc
+    src/cosim/resend.cc
     src/cosim/inbox.cc
     src/cosim/outbox.cc
     src/cosim/participant.cc
@@ -61,6 +63,7 @@ swarmsim_add_library(participant_main
 swarmsim_add_test(cosim_test
   SOURCES test/inbox_test.cc test/participant_test.cc test/shm_transport_test.cc test/cpu_placement_test.cc
           test/memory_transport_test.cc test/outbox_test.cc test/lcm_transport_test.cc
+          test/retry_timer_test.cc
   DEPS swarmsim::cosim)
 swarmsim_add_test(scenario_catalogue_test
   SOURCES test/catalogue_test.cc

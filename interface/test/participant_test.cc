@@ -57,25 +57,34 @@ struct Outcome {
   std::vector<int> received;
   RunResult result;
   int observed = 0;
+  std::int64_t requests = 0;  // RESENDs the participants and the coordinator published
+  std::int64_t dropped = 0;   // messages the lossy bus dropped, all processes
 };
 
 Outcome RunSwarm(double drop_fraction, bool end_when_done) {
   MemoryBus bus;
   const int kParticipants = 3;
   std::vector<std::unique_ptr<Transport>> transports;
+  std::vector<LossyTransport*> lossy;
   std::vector<std::unique_ptr<EchoModel>> models;
   for (int i = 0; i <= kParticipants; ++i) {
     std::unique_ptr<Transport> t = bus.Connect();
-    if (drop_fraction > 0) t = std::make_unique<LossyTransport>(std::move(t), drop_fraction, 77, i);
+    if (drop_fraction > 0) {
+      auto l = std::make_unique<LossyTransport>(std::move(t), drop_fraction, 77, i);
+      lossy.push_back(l.get());
+      t = std::move(l);
+    }
     transports.push_back(std::move(t));
   }
   std::vector<std::thread> threads;
+  std::atomic<std::int64_t> requests{0};
   for (int i = 1; i <= kParticipants; ++i) {
     models.push_back(std::make_unique<EchoModel>(i, i));
     threads.emplace_back([&, i] {
       ParticipantOptions options{"p" + std::to_string(i), i, "test"};
       Participant participant(options, *transports[i]);
       participant.Run(*models[i - 1]);
+      requests += participant.resend_requests();
     });
   }
   CoordinatorOptions options;
@@ -99,6 +108,8 @@ Outcome RunSwarm(double drop_fraction, bool end_when_done) {
   });
   coordinator.Stop([&] { return stopped.load(); }, std::chrono::seconds(10));
   joiner.join();
+  outcome.requests = requests + coordinator.resend_requests();
+  for (const LossyTransport* l : lossy) outcome.dropped += l->dropped();
   for (auto& m : models) {
     outcome.digests.push_back(m->digest_);
     outcome.received.push_back(m->received_);
@@ -121,6 +132,14 @@ TEST(Participant, LossOnTheBusChangesNothing) {
   EXPECT_EQ(clean.digests, lossy.digests);
   EXPECT_EQ(clean.received, lossy.received);
   EXPECT_EQ(clean.observed, lossy.observed);
+}
+
+// A requester asks once for what it lacks and then waits for the answer (or its retry
+// timer); it does not ask again each time its own request comes back to it over the bus.
+TEST(Participant, EachLostMessageIsAskedForAboutOnce) {
+  Outcome lossy = RunSwarm(0.2, false);
+  ASSERT_GT(lossy.dropped, 100);
+  EXPECT_LE(lossy.requests, lossy.dropped);
 }
 
 TEST(Participant, RunEndsEarlyOnceEveryFinisherIsDone) {

@@ -278,19 +278,34 @@ pid_t SendLater(const std::string& name, const std::function<void(ShmTransport&)
   return child;
 }
 
-// Data alone does not wake a sleeper (it waits for the lockstep's next control
-// message), but the next poll delivers it.
+// Data alone does not wake a sleeper waiting for control messages (PollFor: the
+// lockstep's next STEP or READY), but the next poll delivers it.
 TEST(ShmTransport, DataAloneDoesNotWakeASleeper) {
   Listener listener("nowake", "R/DATA");
   auto& [name, parent, got] = listener;
   const pid_t child = SendLater(name, [](ShmTransport& t) { t.Publish("R/DATA", Bytes(10, 1)); });
   ASSERT_GE(child, 0);
   const auto start = std::chrono::steady_clock::now();
-  EXPECT_EQ(parent.Poll(400ms), 1);
+  EXPECT_EQ(parent.PollFor(400ms, 1), 1);
   const auto waited = std::chrono::steady_clock::now() - start;
   ASSERT_EQ(got.size(), 1u);
   EXPECT_EQ(got[0].data, Bytes(10, 1));
   EXPECT_GE(waited, 400ms);  // slept its whole timeout: nothing woke it
+  ::waitpid(child, nullptr, 0);
+}
+
+// Poll waits for any message: a resent data message wakes the process that asked for it.
+TEST(ShmTransport, DataWakesASleeperInPoll) {
+  Listener listener("datawake", "R/DATA");
+  auto& [name, parent, got] = listener;
+  const pid_t child = SendLater(name, [](ShmTransport& t) { t.Publish("R/DATA", Bytes(10, 2)); });
+  ASSERT_GE(child, 0);
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(parent.Poll(5s), 1);
+  const auto waited = std::chrono::steady_clock::now() - start;
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].data, Bytes(10, 2));
+  EXPECT_LT(waited, 4s);  // woken by the message, not by the timeout
   ::waitpid(child, nullptr, 0);
 }
 

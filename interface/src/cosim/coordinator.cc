@@ -24,7 +24,9 @@ Coordinator::Coordinator(CoordinatorOptions options, Transport& transport)
     : options_(std::move(options)),
       transport_(transport),
       prefix_(channels::Prefix(options_.run_id)),
-      inbox_(0) {
+      inbox_(0),
+      step_retry_(options_.retry_interval, kLongestStepRetry),
+      resend_retry_(options_.retry_interval, kLongestResendRetry) {
   if (options_.observe_all) inbox_.WatchAll();
   for (const std::string& channel : options_.observe) inbox_.Watch(channel);
   transport_.Subscribe(prefix_ + std::string(channels::kHello));
@@ -69,7 +71,11 @@ void Coordinator::OnMessage(std::string_view channel, std::span<const std::uint8
 }
 
 void Coordinator::PollOnce(std::chrono::microseconds timeout, int control_messages) {
-  transport_.PollFor(timeout, control_messages);
+  if (control_messages == 0) {
+    transport_.Poll(timeout);
+  } else {
+    transport_.PollFor(timeout, control_messages);
+  }
   if (on_poll) on_poll();
 }
 
@@ -109,13 +115,14 @@ void Coordinator::PublishStep(const Window& window, std::int8_t command, const M
 
 void Coordinator::WaitForReadies(const Window& window, std::int8_t command,
                                  const Manifest& manifest) {
-  auto sent = Clock::now();
-  auto retry = options_.retry_interval;
-  auto next_retry = sent + retry;
+  const auto sent = Clock::now();
+  step_retry_.Start(sent);
   while (readies_.size() < options_.participants.size()) {
     // Asleep until every missing READY can be in (on the shared-memory bus: one
-    // wake-up per step instead of one per participant).
-    PollOnce(std::chrono::microseconds(500),
+    // wake-up per step instead of one per participant) or the retry is due.
+    const auto left =
+        std::chrono::ceil<std::chrono::microseconds>(step_retry_.deadline() - Clock::now());
+    PollOnce(std::clamp(left, std::chrono::microseconds(0), std::chrono::microseconds(500)),
              static_cast<int>(options_.participants.size() - readies_.size()));
     auto now = Clock::now();
     if (now - sent > options_.participant_timeout) {
@@ -126,29 +133,22 @@ void Coordinator::WaitForReadies(const Window& window, std::int8_t command,
         }
       }
     }
-    if (now >= next_retry) {
-      PublishStep(window, command, manifest);
-      retry = std::min(2 * retry, std::chrono::microseconds(500'000));
-      next_retry = now + retry;
-    }
+    if (step_retry_.Due(now)) PublishStep(window, command, manifest);
   }
+  step_retry_.Answered(Clock::now());
 }
 
 void Coordinator::WaitForData(std::int64_t step, const Manifest& manifest) {
-  auto since = Clock::now();
-  auto wait = options_.retry_interval;
-  while (true) {
-    std::vector<Missing> missing = inbox_.MissingFor(step, manifest);
-    if (missing.empty()) return;
-    if (Clock::now() - since > options_.participant_timeout) {
-      const std::string& who = NameOf(missing.front().sender);
-      throw RunFailure(who, who + " did not resend its " + missing.front().channel +
-                                " messages of step " + std::to_string(step));
-    }
-    RequestResend(transport_, prefix_, 0, step, missing);
-    PollOnce(wait);
-    wait = std::min(2 * wait, std::chrono::microseconds(100'000));
-  }
+  ResendWait wait;
+  wait.missing = [&] { return inbox_.MissingFor(step, manifest); };
+  wait.poll = [this](std::chrono::microseconds timeout) { PollOnce(timeout, 0); };
+  wait.give_up = [&](const Missing& missing) {
+    const std::string& who = NameOf(missing.sender);
+    throw RunFailure(who, who + " did not resend its " + missing.channel + " messages of step " +
+                              std::to_string(step));
+  };
+  wait.patience = options_.participant_timeout;
+  resend_requests_ += RecoverMissing(transport_, prefix_, 0, step, resend_retry_, wait);
 }
 
 void Coordinator::Pace(std::int64_t t_ns, Clock::time_point wall_start) {

@@ -20,9 +20,11 @@ Participant::Participant(ParticipantOptions options, Transport& transport)
       transport_(transport),
       prefix_(channels::Prefix(options_.run_id)),
       inbox_(options_.id),
-      outbox_(transport, options_.run_id, options_.id) {
-  transport_.SetHandler(
-      [this](std::string_view channel, std::span<const std::uint8_t> data) { OnMessage(channel, data); });
+      outbox_(transport, options_.run_id, options_.id),
+      resend_retry_(options_.retry_interval, kLongestResendRetry) {
+  transport_.SetHandler([this](std::string_view channel, std::span<const std::uint8_t> data) {
+    OnMessage(channel, data);
+  });
 }
 
 void Participant::OnMessage(std::string_view channel, std::span<const std::uint8_t> data) {
@@ -64,7 +66,9 @@ void Participant::Run(Model& model) {
       PublishHello();
       next_hello = Clock::now() + std::chrono::milliseconds(200);
     }
-    transport_.Poll(std::chrono::milliseconds(50));
+    // Asleep until a control message (STEP, RESEND) comes: data of the step the others
+    // are in is read when STEP asks for it.
+    transport_.PollFor(std::chrono::milliseconds(50), 1);
     while (!steps_.empty() && !stop_) {
       cosim_step_t step = std::move(steps_.front());
       steps_.erase(steps_.begin());
@@ -91,22 +95,18 @@ void Participant::Run(Model& model) {
 
 void Participant::GatherInputs(const cosim_step_t& step) {
   if (step.step == 0) return;
-  auto since = Clock::now();
-  auto wait = options_.retry_interval;
   transport_.Poll(std::chrono::microseconds(0));
-  while (true) {
-    std::vector<Missing> missing = inbox_.MissingFor(step.step - 1, step.counts);
-    if (missing.empty()) return;
-    if (Clock::now() - since > options_.coordinator_timeout) {
-      throw ParticipantError(options_.name + ": messages of participant " +
-                             std::to_string(missing.front().sender) + " on " +
-                             missing.front().channel + " in step " +
-                             std::to_string(step.step - 1) + " never arrived");
-    }
-    RequestResend(transport_, prefix_, options_.id, step.step - 1, missing);
-    transport_.Poll(wait);
-    wait = std::min(2 * wait, std::chrono::microseconds(100'000));
-  }
+  ResendWait wait;
+  wait.missing = [&] { return inbox_.MissingFor(step.step - 1, step.counts); };
+  wait.poll = [this](std::chrono::microseconds timeout) { transport_.Poll(timeout); };
+  wait.give_up = [&](const Missing& missing) {
+    throw ParticipantError(options_.name + ": messages of participant " +
+                           std::to_string(missing.sender) + " on " + missing.channel + " in step " +
+                           std::to_string(step.step - 1) + " never arrived");
+  };
+  wait.patience = options_.coordinator_timeout;
+  resend_requests_ +=
+      RecoverMissing(transport_, prefix_, options_.id, step.step - 1, resend_retry_, wait);
 }
 
 void Participant::Advance(Model& model, const cosim_step_t& step) {
@@ -125,7 +125,8 @@ void Participant::Advance(Model& model, const cosim_step_t& step) {
   ready.sender = options_.id;
   ready.step = step.step;
   ready.done = model.Done();
-  ready.busy_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - busy_start).count();
+  ready.busy_ns =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - busy_start).count();
   for (const auto& [channel, count] : outbox_.counts()) {
     ready.channels.push_back(channel);
     ready.counts.push_back(count);

@@ -44,7 +44,8 @@ struct ReaderSlot {
   std::atomic<std::uint32_t> wake;        // futex word, bumped by publishers
   std::atomic<std::uint32_t> sleeping;    // kAwake, kAsleep (waits on `wake`) or kWoken
   std::atomic<std::uint32_t> sleep_base;  // `wake` when the owner went to sleep
-  std::atomic<std::uint32_t> wake_after;  // wake the sleeper at `wake` - sleep_base >= this
+  std::atomic<std::uint32_t> wake_after;  // wake the sleeper at `wake` - sleep_base >= this;
+                                          // 0: at any message, data included (Poll)
   std::atomic<std::int32_t> cpu;          // the CPU the owner last ran on
   std::atomic<std::uint32_t> generation;  // bumped when the patterns change; odd while writing
   std::atomic<std::uint64_t> cursor;      // the owner has read every record before this offset
@@ -123,13 +124,14 @@ bool MatchesAny(const std::vector<std::regex>& patterns, std::string_view channe
   });
 }
 
-// Only the lockstep's control messages wake a sleeping reader. Data of step k
-// (and METRICS) is committed to the ring before its publisher's READY k, hence
-// before STEP k+1, so the reader finds it when STEP wakes it; waking it for
-// each data message would cost a context switch each (measured: 4 x 10 KB
-// per step went from 210 to 140-150 us per step without those wakes). A resent
-// message is found at the requester's next poll (its retry interval).
-bool WakesReaders(std::string_view channel) {
+// The lockstep's control messages wake a sleeping reader. Data of step k (and
+// METRICS) is committed to the ring before its publisher's READY k, hence
+// before STEP k+1, so a reader waiting in PollFor finds it when STEP wakes it;
+// waking it for each data message would cost a context switch each (measured:
+// 4 x 10 KB per step went from 210 to 140-150 us per step without those wakes).
+// Data wakes only a reader asleep in Poll: one that asked for a resend and
+// waits for exactly that message.
+bool IsControl(std::string_view channel) {
   for (const std::string_view control :
        {channels::kStep, channels::kReady, channels::kHello, channels::kResend}) {
     if (channel.size() > control.size() && channel.ends_with(control) &&
@@ -217,8 +219,13 @@ struct ShmTransport::Impl {
   bool CpuWantedByOthers(int cpu) const;
 
   bool SlotWants(int k, const std::string& channel, std::vector<SlotMatch>& cache);
-  // Wakes the sleeping readers subscribed to `channel` (a control channel, WakesReaders).
-  void WakeSubscribers(const std::string& channel);
+  // Wakes the sleeping readers subscribed to `channel` that wait for it: for a control
+  // channel (IsControl) those whose count it completes, for a data channel those in Poll.
+  void WakeSubscribers(std::string_view channel);
+  // True if another process sleeps in Poll (waits for data).
+  bool AnyDataWaiter() const;
+  // Poll (`wake_after` 0: any message wakes) and PollFor (that many control messages).
+  int Wait(std::chrono::microseconds timeout, std::uint32_t wake_after);
   // Dispatches every record committed since `cursor`; returns how many were dispatched.
   int Drain();
   // Appends one record under the write lock; returns the offset of its end.
@@ -332,12 +339,30 @@ bool ShmTransport::Impl::SlotWants(int k, const std::string& channel,
   return wants;
 }
 
-void ShmTransport::Impl::WakeSubscribers(const std::string& channel) {
-  std::vector<SlotMatch>& cache = slot_matches.try_emplace(channel, kMaxReaders).first->second;
+bool ShmTransport::Impl::AnyDataWaiter() const {
+  for (int k = 0; k < kMaxReaders; ++k) {
+    const ReaderSlot& s = header->slots[k];
+    if (k != slot_index && s.in_use.load(std::memory_order_acquire) != 0 &&
+        s.sleeping.load(std::memory_order_seq_cst) == kAsleep &&
+        s.wake_after.load(std::memory_order_seq_cst) == 0) {
+      return true;
+    }
+  }
+  return false;
+}
+
+void ShmTransport::Impl::WakeSubscribers(std::string_view channel) {
+  const bool control = IsControl(channel);
+  // Almost always nobody waits for data: skip the subscription lookup then.
+  if (!control && !AnyDataWaiter()) return;
+  const std::string full_name(channel);
+  std::vector<SlotMatch>& cache = slot_matches.try_emplace(full_name, kMaxReaders).first->second;
   for (int k = 0; k < kMaxReaders; ++k) {
     ReaderSlot& s = header->slots[k];
     if (k == slot_index || s.in_use.load(std::memory_order_acquire) == 0) continue;
-    if (!SlotWants(k, channel, cache)) continue;
+    if (!SlotWants(k, full_name, cache)) continue;
+    // Data counts only for a sleeper in Poll: it would end a PollFor's count early.
+    if (!control && s.wake_after.load(std::memory_order_seq_cst) != 0) continue;
     const std::uint32_t woken = s.wake.fetch_add(1, std::memory_order_seq_cst) + 1;
     std::uint32_t asleep = kAsleep;
     if (s.sleeping.load(std::memory_order_seq_cst) == kAsleep &&
@@ -566,7 +591,7 @@ void ShmTransport::Publish(std::string_view channel, std::span<const std::uint8_
         channel, kSpilled, std::span(reinterpret_cast<const std::uint8_t*>(&ref), sizeof ref));
     m.spills.push_back({ref.serial, end});
   }
-  if (WakesReaders(channel)) m.WakeSubscribers(std::string(channel));
+  m.WakeSubscribers(channel);
 }
 
 void ShmTransport::SetHandler(Handler handler) { impl_->handler = std::move(handler); }
@@ -587,14 +612,17 @@ void ShmTransport::Subscribe(const std::string& channel) {
   s.generation.fetch_add(1, std::memory_order_acq_rel);
 }
 
-int ShmTransport::Poll(std::chrono::microseconds timeout) { return PollFor(timeout, 1); }
+int ShmTransport::Poll(std::chrono::microseconds timeout) { return impl_->Wait(timeout, 0); }
 
 int ShmTransport::PollFor(std::chrono::microseconds timeout, int control_messages) {
-  Impl& m = *impl_;
+  return impl_->Wait(timeout, static_cast<std::uint32_t>(std::max(control_messages, 1)));
+}
+
+int ShmTransport::Impl::Wait(std::chrono::microseconds timeout, std::uint32_t wake_after) {
+  Impl& m = *this;
   ReaderSlot& s = m.slot();
   const auto deadline = std::chrono::steady_clock::now() + timeout;
-  s.wake_after.store(static_cast<std::uint32_t>(std::max(control_messages, 1)),
-                     std::memory_order_seq_cst);
+  s.wake_after.store(wake_after, std::memory_order_seq_cst);
   m.RemoveReadSpills();
   while (true) {
     if (const int n = m.Drain(); n > 0) return n;

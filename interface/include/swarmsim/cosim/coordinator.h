@@ -15,6 +15,7 @@
 
 #include "swarmsim/cosim/inbox.h"
 #include "swarmsim/cosim/participant.h"
+#include "swarmsim/cosim/retry_timer.h"
 #include "swarmsim/cosim/transport.h"
 #include "swarmsim/cosim_ready_t.hpp"
 
@@ -36,7 +37,7 @@ struct CoordinatorOptions {
   bool end_when_done = true;                            ///< end early once every finisher is done
   std::chrono::milliseconds participant_timeout{3000};  ///< silence that fails the run
   std::chrono::milliseconds startup_timeout{30000};     ///< time to wait for every HELLO
-  std::chrono::microseconds retry_interval{2000};       ///< first re-publication delay (doubles)
+  std::chrono::microseconds retry_interval{2000};       ///< longest first retry delay (RetryTimer)
   double realtime_factor = 0;                           ///< >0: hold sim time to wall time x factor
   std::vector<std::string> observe;                     ///< data channels handed to on_step
   bool observe_all = false;                             ///< hand every data channel to on_step
@@ -80,6 +81,15 @@ class Coordinator {
 
   /// Model wall time of each participant so far, by id [ns] (READY's busy_ns summed).
   const std::map<std::int32_t, std::int64_t>& busy_ns() const { return busy_ns_; }
+  /// STEPs re-published because READYs were overdue, so far.
+  std::int64_t step_retries() const { return step_retry_.retries(); }
+  /// RESEND requests published so far (one per sender and channel asked).
+  std::int64_t resend_requests() const { return resend_requests_; }
+
+  /// Longest wait between two re-publications of a STEP.
+  static constexpr std::chrono::microseconds kLongestStepRetry{500'000};
+  /// Longest wait between two requests for the same missing messages.
+  static constexpr std::chrono::microseconds kLongestResendRetry{100'000};
 
  private:
   void OnMessage(std::string_view channel, std::span<const std::uint8_t> data);
@@ -90,7 +100,8 @@ class Coordinator {
   void Pace(std::int64_t t_ns, std::chrono::steady_clock::time_point wall_start);
   const std::string& NameOf(std::int32_t id) const;
   // One poll of the bus (sleeping until `control_messages` control messages may
-  // have come, see Transport::PollFor), then on_poll.
+  // have come, see Transport::PollFor; 0: until any message, data included, comes),
+  // then on_poll.
   void PollOnce(std::chrono::microseconds timeout, int control_messages = 1);
 
   CoordinatorOptions options_;
@@ -101,6 +112,9 @@ class Coordinator {
   std::map<std::int32_t, std::int64_t> busy_ns_;  // model wall time so far, by participant id
   std::int64_t current_step_ = -1;
   std::map<std::int32_t, cosim_ready_t> readies_;
+  RetryTimer step_retry_;    // re-publishes STEP while READYs are overdue
+  RetryTimer resend_retry_;  // asks again for observed data that stays missing
+  std::int64_t resend_requests_ = 0;
 };
 
 }  // namespace swarmsim::cosim

@@ -18,6 +18,7 @@
 
 #include "swarmsim/cosim/inbox.h"
 #include "swarmsim/cosim/outbox.h"
+#include "swarmsim/cosim/retry_timer.h"
 #include "swarmsim/cosim/transport.h"
 #include "swarmsim/cosim_step_t.hpp"
 
@@ -52,7 +53,8 @@ struct ParticipantOptions {
   std::string run_id;   ///< run id carried by every channel name
   /// Silence of the coordinator after which the participant gives up.
   std::chrono::milliseconds coordinator_timeout{10000};
-  /// First delay before a resend request is repeated (it doubles up to 100 ms).
+  /// Longest first delay before a resend request is repeated (RetryTimer; the delays
+  /// double up to Participant::kLongestResendRetry).
   std::chrono::microseconds retry_interval{2000};
 };
 
@@ -73,6 +75,11 @@ class Participant {
 
   /// Steps answered with READY so far.
   std::int64_t steps_done() const { return completed_ + 1; }
+  /// RESEND requests published so far (one per sender and channel asked).
+  std::int64_t resend_requests() const { return resend_requests_; }
+
+  /// Longest wait between two requests for the same missing messages.
+  static constexpr std::chrono::microseconds kLongestResendRetry{100'000};
 
  private:
   void OnMessage(std::string_view channel, std::span<const std::uint8_t> data);
@@ -91,6 +98,8 @@ class Participant {
   std::vector<std::uint8_t> last_ready_;  // encoded READY of `completed_`, for re-publishing
   std::vector<cosim_step_t> steps_;       // STEPs received and not yet handled
   std::chrono::steady_clock::time_point last_heard_;
+  RetryTimer resend_retry_;  // asks again for inputs that stay missing
+  std::int64_t resend_requests_ = 0;
 };
 
 }  // namespace swarmsim::cosim

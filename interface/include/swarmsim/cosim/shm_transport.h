@@ -1,6 +1,7 @@
 // The same-host bus: one shared-memory ring that every process of a run maps.
 // A publish is a copy into the ring and, for each process that subscribed to
-// the channel and sleeps, one futex wake; nothing else wakes a process. It is
+// the channel and sleeps waiting for it (a control message in PollFor, any
+// message in Poll), one futex wake; nothing else wakes a process. It is
 // the default when every participant is a C++ process on this host; LCM
 // (lcm_transport.h) stays for Python participants and multi-host runs.
 #pragma once
@@ -41,12 +42,15 @@ class ShmTransport final : public Transport {
   ~ShmTransport() override;
 
   /// Copies the message into the ring (or, if larger than a quarter of the ring, into a
-  /// side segment); wakes the sleeping readers subscribed to `channel`. Throws
+  /// side segment); wakes the sleeping readers subscribed to `channel` that wait for it
+  /// (a data message wakes only those in Poll). Throws
   /// std::runtime_error if /dev/shm has no room for it.
   void Publish(std::string_view channel, std::span<const std::uint8_t> data) override;
   void SetHandler(Handler handler) override;
   /// `channel` is an LCM-style regular expression matched against whole channel names.
   void Subscribe(const std::string& channel) override;
+  /// Sleeps until a message on a subscribed channel, data included, is published or
+  /// `timeout` passes (a requester waiting for resent data).
   int Poll(std::chrono::microseconds timeout) override;
   /// Sleeps until `control_messages` control messages for this reader have been
   /// published since it went to sleep (not at the first), or `timeout` passes.
