@@ -278,35 +278,37 @@ pid_t SendLater(const std::string& name, const std::function<void(ShmTransport&)
   return child;
 }
 
+// Polls bus `what` with `poll` while a child publishes one data message 50 ms in;
+// returns how long the poll took.
+std::chrono::steady_clock::duration TimeDataPoll(const char* what,
+                                                 const std::function<int(ShmTransport&)>& poll) {
+  Listener listener(what, "R/DATA");
+  const pid_t child =
+      SendLater(listener.name, [](ShmTransport& t) { t.Publish("R/DATA", Bytes(10, 1)); });
+  EXPECT_GE(child, 0);
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(poll(listener.bus), 1);
+  const auto waited = std::chrono::steady_clock::now() - start;
+  EXPECT_EQ(listener.got.size(), 1u);
+  if (!listener.got.empty()) {
+    EXPECT_EQ(listener.got[0].data, Bytes(10, 1));
+  }
+  ::waitpid(child, nullptr, 0);
+  return waited;
+}
+
 // Data alone does not wake a sleeper waiting for control messages (PollFor: the
 // lockstep's next STEP or READY), but the next poll delivers it.
 TEST(ShmTransport, DataAloneDoesNotWakeASleeper) {
-  Listener listener("nowake", "R/DATA");
-  auto& [name, parent, got] = listener;
-  const pid_t child = SendLater(name, [](ShmTransport& t) { t.Publish("R/DATA", Bytes(10, 1)); });
-  ASSERT_GE(child, 0);
-  const auto start = std::chrono::steady_clock::now();
-  EXPECT_EQ(parent.PollFor(400ms, 1), 1);
-  const auto waited = std::chrono::steady_clock::now() - start;
-  ASSERT_EQ(got.size(), 1u);
-  EXPECT_EQ(got[0].data, Bytes(10, 1));
-  EXPECT_GE(waited, 400ms);  // slept its whole timeout: nothing woke it
-  ::waitpid(child, nullptr, 0);
+  // Slept its whole timeout: nothing woke it.
+  EXPECT_GE(TimeDataPoll("nowake", [](ShmTransport& bus) { return bus.PollFor(400ms, 1); }),
+            400ms);
 }
 
 // Poll waits for any message: a resent data message wakes the process that asked for it.
 TEST(ShmTransport, DataWakesASleeperInPoll) {
-  Listener listener("datawake", "R/DATA");
-  auto& [name, parent, got] = listener;
-  const pid_t child = SendLater(name, [](ShmTransport& t) { t.Publish("R/DATA", Bytes(10, 2)); });
-  ASSERT_GE(child, 0);
-  const auto start = std::chrono::steady_clock::now();
-  EXPECT_EQ(parent.Poll(5s), 1);
-  const auto waited = std::chrono::steady_clock::now() - start;
-  ASSERT_EQ(got.size(), 1u);
-  EXPECT_EQ(got[0].data, Bytes(10, 2));
-  EXPECT_LT(waited, 4s);  // woken by the message, not by the timeout
-  ::waitpid(child, nullptr, 0);
+  // Woken by the message, not by the timeout.
+  EXPECT_LT(TimeDataPoll("datawake", [](ShmTransport& bus) { return bus.Poll(5s); }), 4s);
 }
 
 // PollFor(n) sleeps through the first n - 1 control messages and wakes at the
