@@ -34,6 +34,22 @@ TEST(RetryTimer, FirstRetryComesAfterTwiceTheRecentAnswerTime) {
   EXPECT_EQ(timer.deadline() - (t + first), 2 * first);  // the wait doubles
 }
 
+// An answer that came only after a retry (its time is mostly the wait for a lost
+// message) barely moves the estimate: a 5 % loss does not slow the next retries.
+TEST(RetryTimer, RetriedAnswersDoNotInflateTheEstimate) {
+  RetryTimer timer(2000us, 500ms);
+  Clock::time_point t = AnswerEach(timer, Clock::time_point{}, 100, 150us);
+  for (int i = 0; i < 3; ++i) {
+    timer.Start(t);
+    t = timer.deadline();
+    ASSERT_TRUE(timer.Due(t));
+    t += 150us;
+    timer.Answered(t);
+  }
+  timer.Start(t);
+  EXPECT_LE(timer.deadline() - t, 330us);  // 3 % more per retried answer, not 2.6x
+}
+
 TEST(RetryTimer, FirstWaitStaysWithinItsBounds) {
   RetryTimer slow(2000us, 500ms);
   Clock::time_point t = AnswerEach(slow, Clock::time_point{}, 100, 50ms);

@@ -7,6 +7,8 @@ namespace swarmsim::cosim {
 namespace {
 // Weight of the newest answer time in the moving average (1 / kNewestWeight).
 constexpr int kNewestWeight = 8;
+// An answer that needed a retry raises the estimate by 1 / kRetriedGrowth.
+constexpr int kRetriedGrowth = 32;
 }  // namespace
 
 RetryTimer::RetryTimer(std::chrono::microseconds longest_first, std::chrono::microseconds longest)
@@ -34,7 +36,14 @@ bool RetryTimer::Due(Clock::time_point now) {
 }
 
 void RetryTimer::Answered(Clock::time_point now) {
-  answer_time_ += (now - started_ - answer_time_) / kNewestWeight;
+  if (deadline_ == started_ + FirstWait()) {
+    answer_time_ += (now - started_ - answer_time_) / kNewestWeight;
+  } else {
+    // Asked again: the time includes the wait for a lost message, not an answer time
+    // (so the losses would inflate the estimate); only nudge it up, in case every
+    // answer now comes after the first wait.
+    answer_time_ += answer_time_ / kRetriedGrowth;
+  }
 }
 
 }  // namespace swarmsim::cosim
