@@ -2,10 +2,11 @@
 # legs at 10 m/s) over the thesis's lossy radio, with two motor failures and a UAV whose
 # radio goes off for two minutes. bench/soak/run.sh runs it on a lossless bus and with 5 %
 # bus loss, samples every process's memory, and checks that the outputs are identical.
+# MUSCOP reports done at 924 s; cosim.end_when_done: false runs on to the full hour.
 name: soak_muscop
 seed: 11
 duration_s: 3600
-cosim: {timeout_s: 60}
+cosim: {timeout_s: 60, end_when_done: false}
 uavs: {count: 20, layout: line, spacing_m: 30}
 radio: {model: ardusim_80211a}
 outputs: {trajectory_rate_hz: 1}

@@ -1,8 +1,8 @@
 // When to ask again for an answer that may have been lost: the READYs of a
 // STEP, the messages of a RESEND. A lost request or answer is only noticed by
-// its answer not coming, so the first wait is a few times the recent answer
-// time (a lost message then costs about one more answer time, not a fixed
-// timeout), never longer than a configured bound, and doubles while nothing
+// its answer not coming, so the first wait is twice the recent answer time (a
+// lost message then costs about one more answer time, not a fixed timeout),
+// never longer than a configured bound, and the waits double while nothing
 // comes.
 #pragma once
 
@@ -26,7 +26,8 @@ class RetryTimer {
   bool Due(Clock::time_point now);
   /// When the current wait ends.
   Clock::time_point deadline() const { return deadline_; }
-  /// The answer was complete at `now`: its time since Start() joins the estimate.
+  /// The answer was complete at `now`: its time since Start() joins the estimate if it
+  /// came without a retry (else the estimate only grows a little).
   void Answered(Clock::time_point now);
   /// Requests repeated because their wait ran out (Due() returned true), in total.
   std::int64_t retries() const { return retries_; }
