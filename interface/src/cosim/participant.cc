@@ -20,7 +20,8 @@ Participant::Participant(ParticipantOptions options, Transport& transport)
       transport_(transport),
       prefix_(channels::Prefix(options_.run_id)),
       inbox_(options_.id),
-      outbox_(transport, options_.run_id, options_.id) {
+      outbox_(transport, options_.run_id, options_.id),
+      resend_retry_(options_.retry_interval, kLongestResendRetry) {
   transport_.SetHandler([this](std::string_view channel, std::span<const std::uint8_t> data) {
     OnMessage(channel, data);
   });
@@ -65,7 +66,9 @@ void Participant::Run(Model& model) {
       PublishHello();
       next_hello = Clock::now() + std::chrono::milliseconds(200);
     }
-    transport_.Poll(std::chrono::milliseconds(50));
+    // Asleep until a control message (STEP, RESEND) comes: data of the step the others
+    // are in is read when STEP asks for it.
+    transport_.PollFor(std::chrono::milliseconds(50), 1);
     while (!steps_.empty() && !stop_) {
       cosim_step_t step = std::move(steps_.front());
       steps_.erase(steps_.begin());
@@ -92,24 +95,18 @@ void Participant::Run(Model& model) {
 
 void Participant::GatherInputs(const cosim_step_t& step) {
   if (step.step == 0) return;
-  auto since = Clock::now();
-  auto wait = options_.retry_interval;
   transport_.Poll(std::chrono::microseconds(0));
-  while (true) {
-    std::vector<Missing> missing = inbox_.MissingFor(step.step - 1, step.counts);
-    if (missing.empty()) return;
-    if (Clock::now() - since > options_.coordinator_timeout) {
-      throw ParticipantError(options_.name + ": messages of participant " +
-                             std::to_string(missing.front().sender) + " on " +
-                             missing.front().channel + " in step " + std::to_string(step.step - 1) +
-                             " never arrived");
-    }
-    RequestResend(transport_, prefix_, options_.id, step.step - 1, missing);
-    WaitBeforeAskingAgain(
-        wait, [this](std::chrono::microseconds left) { transport_.Poll(left); },
-        [&] { return inbox_.MissingFor(step.step - 1, step.counts).empty(); });
-    wait = std::min(2 * wait, std::chrono::microseconds(100'000));
-  }
+  ResendWait wait;
+  wait.missing = [&] { return inbox_.MissingFor(step.step - 1, step.counts); };
+  wait.poll = [this](std::chrono::microseconds timeout) { transport_.Poll(timeout); };
+  wait.give_up = [&](const Missing& missing) {
+    throw ParticipantError(options_.name + ": messages of participant " +
+                           std::to_string(missing.sender) + " on " + missing.channel + " in step " +
+                           std::to_string(step.step - 1) + " never arrived");
+  };
+  wait.patience = options_.coordinator_timeout;
+  resend_requests_ +=
+      RecoverMissing(transport_, prefix_, options_.id, step.step - 1, resend_retry_, wait);
 }
 
 void Participant::Advance(Model& model, const cosim_step_t& step) {
