@@ -277,7 +277,7 @@ TEST(Scenario, ValidateRefusesAMuscopMissionTheRunWouldRefuse) {
                                        "QGC WPL 110\n1\t0\t3\t178\t0\t0\t0\t0\t39.48\t-0.34\t0\t1\n");
   EXPECT_EQ(ErrorOf("modules:\n  - module: muscop\n    params:\n      mission_file: " + mission + "\n"),
             "bad.yaml:4: modules[0].params.mission_file: " + mission +
-                ":2: unsupported command 178 (allowed: 16 NAV_WAYPOINT, 20 RTL, 21 LAND, 22 TAKEOFF)");
+                ":2: command: 178 is not supported, allowed: 16 NAV_WAYPOINT, 20 RTL, 21 LAND, 22 TAKEOFF");
   EXPECT_EQ(ErrorOf("modules:\n  - module: muscop\n"),
             "bad.yaml:2: modules[0].params.waypoints: the mission is empty: give `waypoints` or "
             "`mission_file`");

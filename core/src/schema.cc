@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "swarmsim/core/check.h"
+#include "swarmsim/core/text.h"
 
 namespace swarmsim::params {
 
@@ -42,17 +43,28 @@ std::string Range(const Field& field) {
 
 std::string KindName(Kind kind) {
   switch (kind) {
-    case Kind::kBool: return "true or false";
-    case Kind::kInt: return "an integer";
-    case Kind::kDouble: return "a number";
-    case Kind::kString: return "a string";
-    case Kind::kEnum: return "one of a fixed set of names";
-    case Kind::kVec3: return "a list of 3 numbers";
-    case Kind::kPoints: return "a list of [x, y, z] points";
-    case Kind::kMap: return "a map";
-    case Kind::kList: return "a list";
-    case Kind::kAny: return "a value";
-    case Kind::kPath: return "a file path";
+    case Kind::kBool:
+      return "true or false";
+    case Kind::kInt:
+      return "an integer";
+    case Kind::kDouble:
+      return "a number";
+    case Kind::kString:
+      return "a string";
+    case Kind::kEnum:
+      return "one of a fixed set of names";
+    case Kind::kVec3:
+      return "a list of 3 numbers";
+    case Kind::kPoints:
+      return "a list of [x, y, z] points";
+    case Kind::kMap:
+      return "a map";
+    case Kind::kList:
+      return "a list";
+    case Kind::kAny:
+      return "a value";
+    case Kind::kPath:
+      return "a file path";
   }
   return "a value";
 }
@@ -191,13 +203,13 @@ std::string ShortestText(double value) {
 
 std::string UnitOfKey(const std::string& key) {
   static const std::pair<const char*, const char*> kSuffixes[] = {
-      {"_m", "m"},        {"_m2", "m^2"},     {"_km", "km"},     {"_s", "s"},
-      {"_ms", "ms"},      {"_us", "us"},      {"_ns", "ns"},     {"_hz", "Hz"},
-      {"_mps", "m/s"},    {"_mps2", "m/s^2"}, {"_deg", "deg"},   {"_rad", "rad"},
-      {"_db", "dB"},      {"_dbm", "dBm"},    {"_dbi", "dBi"},   {"_mbps", "Mb/s"},
-      {"_bytes", "B"},    {"_px", "px"},      {"_ah", "Ah"},     {"_v", "V"},
-      {"_wh", "Wh"},      {"_kg", "kg"},      {"_per_m", "1/m"}, {"_per_m2", "1/m^2"},
-      {"_grey", "grey"},  {"_packets", "packets"}};
+      {"_m", "m"},       {"_m2", "m^2"},         {"_km", "km"},     {"_s", "s"},
+      {"_ms", "ms"},     {"_us", "us"},          {"_ns", "ns"},     {"_hz", "Hz"},
+      {"_mps", "m/s"},   {"_mps2", "m/s^2"},     {"_deg", "deg"},   {"_rad", "rad"},
+      {"_db", "dB"},     {"_dbm", "dBm"},        {"_dbi", "dBi"},   {"_mbps", "Mb/s"},
+      {"_bytes", "B"},   {"_px", "px"},          {"_ah", "Ah"},     {"_v", "V"},
+      {"_wh", "Wh"},     {"_kg", "kg"},          {"_per_m", "1/m"}, {"_per_m2", "1/m^2"},
+      {"_grey", "grey"}, {"_packets", "packets"}};
   std::size_t best = 0;
   std::string unit;
   for (const auto& [suffix, name] : kSuffixes) {
@@ -212,9 +224,10 @@ std::string UnitOfKey(const std::string& key) {
 
 Field MakeField(std::string key, Kind kind, std::string doc) {
   Field f;
-  f.unit = kind == Kind::kInt || kind == Kind::kDouble || kind == Kind::kVec3 || kind == Kind::kPoints
-               ? UnitOfKey(key)
-               : "";
+  f.unit =
+      kind == Kind::kInt || kind == Kind::kDouble || kind == Kind::kVec3 || kind == Kind::kPoints
+          ? UnitOfKey(key)
+          : "";
   f.key = std::move(key);
   f.kind = kind;
   f.doc = std::move(doc);
@@ -327,7 +340,12 @@ YAML::Node Schema::Resolve(const YAML::Node& node, const Where& where,
       if (Find(key) == nullptr) {
         std::string allowed;
         for (const Field& f : fields_) allowed += (allowed.empty() ? "" : ", ") + f.key;
-        check.Error(entry.first, Child(where.key, key), "unknown key (allowed: " + allowed + ")");
+        if (IsPlainKey(key)) {
+          check.Error(entry.first, Child(where.key, key), "unknown key (allowed: " + allowed + ")");
+        } else {  // a key that cannot stand in the message's KEY place is quoted
+          check.Error(entry.first, where.key.empty() ? "(top level)" : where.key,
+                      "unknown key '" + Excerpt(key) + "' (allowed: " + allowed + ")");
+        }
       }
     }
   }

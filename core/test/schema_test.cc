@@ -49,6 +49,12 @@ TEST(Schema, ReportsFileLineKeyProblem) {
       {"range: {range_m: .nan}\n", "x.yaml:1: radio.range.range_m: expected a number, got '.nan'"},
       {"colour: red\n",
        "x.yaml:1: radio.colour: unknown key (allowed: model, queue_packets, capture, range)"},
+      // A key with a ':' or a byte that is not printable ASCII is quoted after its parent.
+      {"\"colour:x red\": 1\n",
+       "x.yaml:1: radio: unknown key 'colour:x red' (allowed: model, queue_packets, capture, "
+       "range)"},
+      {"\"cou\\nt\xff\": 1\n",
+       "x.yaml:1: radio: unknown key 'cou?t?' (allowed: model, queue_packets, capture, range)"},
   };
   for (const auto& [yaml, error] : cases) {
     EXPECT_EQ(ErrorsOf(yaml), std::vector<std::string>{error}) << yaml;

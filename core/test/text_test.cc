@@ -19,5 +19,20 @@ TEST(Text, TrimSpacesRemovesOnlyTheOuterSpaces) {
   EXPECT_EQ(TrimSpaces("x"), "x");
 }
 
+TEST(Text, ExcerptShowsPrintableAsciiAndCuts) {
+  EXPECT_EQ(Excerpt("nr\xff\x01ows"), "nr??ows");
+  EXPECT_EQ(Excerpt(std::string(30, 'a')), std::string(24, 'a') + "...");
+}
+
+TEST(Text, PlainKeysHaveNoColonAndOnlyPrintableAscii) {
+  EXPECT_TRUE(IsPlainKey("spacing_m"));
+  EXPECT_TRUE(IsPlainKey("two words"));
+  EXPECT_FALSE(IsPlainKey(""));
+  EXPECT_FALSE(IsPlainKey("colour:x"));
+  EXPECT_FALSE(IsPlainKey("cou\nt"));
+  EXPECT_FALSE(IsPlainKey("ra\xc3te"));
+  EXPECT_FALSE(IsPlainKey(std::string(65, 'k')));
+}
+
 }  // namespace
 }  // namespace swarmsim

@@ -12,6 +12,7 @@
 
 #include "swarmsim/core/random.h"
 #include "swarmsim/core/schema.h"
+#include "swarmsim/core/text.h"
 #include "swarmsim/netsim/config_yaml.h"
 #include "swarmsim/netsim/streams.h"
 #include "swarmsim/world/world.h"
@@ -57,7 +58,7 @@ StandaloneResult RunStandalone(const StandaloneScenario& sc) {
       sends.push(Next{flow.start_ns + phase, f, n});
     }
   }
-  std::vector<Vec3> pos(static_cast<std::size_t>(sc.node_count));
+  std::vector<Vec3> pos(static_cast<std::size_t>(sc.node_count), Vec3::Zero());
   std::size_t next_pos = 0;
   StandaloneResult result;
   std::uint64_t hash = 1469598103934665603ULL;
@@ -111,6 +112,20 @@ std::invalid_argument ErrorAt(const std::string& file, const YAML::Node& node,
   return std::invalid_argument(params::Location(file, node) + ": " + key + ": " + problem);
 }
 
+// "FILE:LINE: PARENT.KEY: unknown key, allowed: ALLOWED" for the key `at` (text `key`) of
+// the map at `parent` ("" for the document), the key quoted after PARENT when it cannot
+// stand in the KEY place (IsPlainKey).
+std::invalid_argument UnknownKey(const std::string& file, const YAML::Node& at,
+                                 const std::string& parent, const std::string& key,
+                                 const std::string& allowed) {
+  if (IsPlainKey(key)) {
+    return ErrorAt(file, at, parent.empty() ? key : parent + "." + key,
+                   "unknown key, allowed: " + allowed);
+  }
+  return ErrorAt(file, at, parent.empty() ? "(document)" : parent,
+                 "unknown key '" + Excerpt(key) + "', allowed: " + allowed);
+}
+
 // The number `v` (key `key`), finite and within [lo, hi].
 double NumberIn(const std::string& file, const YAML::Node& v, const std::string& key, double lo,
                 double hi) {
@@ -146,7 +161,7 @@ TrafficFlow ParseFlow(const std::string& file, const YAML::Node& f, const std::s
   if (!f.IsMap()) throw ErrorAt(file, f, key, "expected a map of nodes, bytes, rate_hz, start_s");
   TrafficFlow flow;
   for (const auto& fk : f) {
-    const std::string k = fk.first.as<std::string>();
+    const std::string k = fk.first.Scalar();  // "" for a key that is not a scalar
     const YAML::Node& v = fk.second;
     if (k == "nodes") {
       if (v.IsScalar() && v.Scalar() == "all") continue;
@@ -163,8 +178,7 @@ TrafficFlow ParseFlow(const std::string& file, const YAML::Node& f, const std::s
     } else if (k == "start_s") {
       flow.start_ns = SecondsToNs(NumberIn(file, v, key + ".start_s", 0, kMaxStandaloneDurationS));
     } else {
-      throw ErrorAt(file, fk.first, std::string(key).append(".").append(k),
-                    "unknown key, allowed: nodes, bytes, rate_hz, start_s");
+      throw UnknownKey(file, fk.first, key, k, "nodes, bytes, rate_hz, start_s");
     }
   }
   return flow;
@@ -177,6 +191,8 @@ std::vector<PositionSample> LoadPositionsCsv(const std::string& path, int* node_
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open");
   std::vector<PositionSample> out;
+  std::vector<int> first_line;  // per node: the line of its earliest sample, 0 if none yet
+  std::vector<TimeNs> first_t_ns;
   std::string line;
   int line_no = 0, max_node = -1;
   while (std::getline(in, line)) {
@@ -189,7 +205,7 @@ std::vector<PositionSample> LoadPositionsCsv(const std::string& path, int* node_
     double x;
     while (ss >> x) v.push_back(x);
     if (!(ss >> std::ws).eof() || (v.size() != 4 && v.size() != 5)) {
-      throw std::invalid_argument(at + "expected node,x_m,y_m,z_m or t_s,node,x_m,y_m,z_m");
+      throw std::invalid_argument(at + "(row): expected node,x_m,y_m,z_m or t_s,node,x_m,y_m,z_m");
     }
     const std::size_t k = v.size() - 4;  // index of the node
     if (k == 1 && !(v[0] >= 0 && v[0] <= kMaxStandaloneDurationS)) {
@@ -207,7 +223,28 @@ std::vector<PositionSample> LoadPositionsCsv(const std::string& path, int* node_
     p.node = static_cast<int>(v[k]);
     p.position_enu_m = Vec3{v[k + 1], v[k + 2], v[k + 3]};
     max_node = std::max(max_node, p.node);
+    if (p.node >= static_cast<int>(first_line.size())) {
+      first_line.resize(p.node + 1, 0);
+      first_t_ns.resize(p.node + 1, 0);
+    }
+    if (first_line[p.node] == 0 || p.t_ns < first_t_ns[p.node]) {
+      first_line[p.node] = line_no;
+      first_t_ns[p.node] = p.t_ns;
+    }
     out.push_back(p);
+  }
+  for (int n = 0; n <= max_node; ++n) {
+    if (first_line[n] == 0) {
+      throw std::invalid_argument(path + ": node: " + std::to_string(n) +
+                                  " has no position; every node from 0 to " +
+                                  std::to_string(max_node) + " needs one at t_s 0");
+    }
+    if (first_t_ns[n] != 0) {
+      throw std::invalid_argument(path + ":" + std::to_string(first_line[n]) + ": t_s: node " +
+                                  std::to_string(n) + " has no position before " +
+                                  params::ShortestText(NsToSeconds(first_t_ns[n])) +
+                                  " s; every node needs one at t_s 0");
+    }
   }
   std::stable_sort(out.begin(), out.end(), [](const PositionSample& a, const PositionSample& b) {
     return a.t_ns < b.t_ns;
@@ -228,7 +265,8 @@ StandaloneScenario LoadStandaloneScenario(const std::string& traffic_yaml_path,
     throw std::invalid_argument(e.what());
   }
   if (!doc.IsMap()) {
-    throw std::invalid_argument(params::Location(file, doc) +
+    // An empty file's document has no line.
+    throw std::invalid_argument((doc.Mark().is_null() ? file : params::Location(file, doc)) +
                                 ": (document): expected a map of seed, duration_s, window_ms, "
                                 "radio, buildings, buildings_wgs84, origin, traffic");
   }
@@ -236,7 +274,7 @@ StandaloneScenario LoadStandaloneScenario(const std::string& traffic_yaml_path,
   world::OriginParams origin;
   YAML::Node traffic_node, buildings_node;
   for (const auto& kv : doc) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = kv.first.Scalar();  // "" for a key that is not a scalar
     const YAML::Node& v = kv.second;
     if (key == "seed") {
       sc.seed = static_cast<std::uint64_t>(WholeIn(file, v, key, 0, 9007199254740992.0));
@@ -266,9 +304,9 @@ StandaloneScenario LoadStandaloneScenario(const std::string& traffic_yaml_path,
       if (!v.IsSequence()) throw ErrorAt(file, v, key, "expected a list of flows");
       traffic_node = v;
     } else {
-      throw ErrorAt(file, kv.first, key,
-                    "unknown key, allowed: seed, duration_s, window_ms, radio, buildings, "
-                    "buildings_wgs84, origin, default_building_height_m, traffic");
+      throw UnknownKey(file, kv.first, "", key,
+                       "seed, duration_s, window_ms, radio, buildings, buildings_wgs84, origin, "
+                       "default_building_height_m, traffic");
     }
   }
   double frames = 0;

@@ -86,9 +86,21 @@ TEST(Standalone, BadTrafficIsAnErrorAtItsLine) {
   EXPECT_EQ(LoadError("seed: 1\nduration_s: 1e300\n"),
             "t.yaml:2: duration_s: 1e+300 is out of range [0.001, 86400]");
   EXPECT_EQ(LoadError("traffic: 5\n"), "t.yaml:1: traffic: expected a list of flows");
+  EXPECT_EQ(LoadError(""),
+            "t.yaml: (document): expected a map of seed, duration_s, window_ms, radio, "
+            "buildings, buildings_wgs84, origin, traffic");
   EXPECT_EQ(LoadError("\x01\x7f garbage\n"),
             "t.yaml:1: (document): expected a map of seed, duration_s, window_ms, radio, "
             "buildings, buildings_wgs84, origin, traffic");
+  // A key that is not plain text (a ':', a list) is quoted after its parent.
+  EXPECT_EQ(LoadError("\"a:b\": 1\n"),
+            "t.yaml:1: (document): unknown key 'a:b', allowed: seed, duration_s, window_ms, radio, "
+            "buildings, buildings_wgs84, origin, default_building_height_m, traffic");
+  EXPECT_EQ(LoadError("? [1]\n: 2\n"),
+            "t.yaml:1: (document): unknown key '', allowed: seed, duration_s, window_ms, radio, "
+            "buildings, buildings_wgs84, origin, default_building_height_m, traffic");
+  EXPECT_EQ(LoadError("traffic:\n  - {\"x:y\": 1}\n"),
+            "t.yaml:2: traffic[0]: unknown key 'x:y', allowed: nodes, bytes, rate_hz, start_s");
   EXPECT_EQ(LoadError("traffic:\n  - nodes: [0, 1.7]\n"),
             "t.yaml:2: traffic[0].nodes[1]: 1.7 is not a whole number");
   // 2 nodes * 10 kHz * 1 day: more frames than a run may send, refused before it starts.
@@ -108,9 +120,14 @@ TEST(Standalone, BadPositionsAreAnErrorAtTheirLine) {
   EXPECT_EQ(LoadError(ok, "100000000,0,0,0\n"),
             "p.csv:1: node: 1e+08 is not a node index, allowed: whole numbers 0 to 9999");
   EXPECT_EQ(LoadError(ok, "0,nan,0,0\n"),
-            "p.csv:1: expected node,x_m,y_m,z_m or t_s,node,x_m,y_m,z_m");
+            "p.csv:1: (row): expected node,x_m,y_m,z_m or t_s,node,x_m,y_m,z_m");
   EXPECT_EQ(LoadError(ok, "0,1,0,0 junk\n"),
-            "p.csv:1: expected node,x_m,y_m,z_m or t_s,node,x_m,y_m,z_m");
+            "p.csv:1: (row): expected node,x_m,y_m,z_m or t_s,node,x_m,y_m,z_m");
+  // Every node up to the largest needs a position from t = 0 (the run reads them there).
+  EXPECT_EQ(LoadError(ok, "0,0,0,1\n2,0,0,1\n"),
+            "p.csv: node: 1 has no position; every node from 0 to 2 needs one at t_s 0");
+  EXPECT_EQ(LoadError(ok, "0,0,0,0,1\n3,1,0,0,1\n2.5,1,5,0,1\n"),
+            "p.csv:3: t_s: node 1 has no position before 2.5 s; every node needs one at t_s 0");
 }
 
 TEST(Standalone, ARateBeyondTheClockIsRefusedNotACrash) {

@@ -14,7 +14,7 @@ front door a user would use:
   osm        swarmsim-osm-to-geojson MUTANT.osm OUT.geojson
 
 Each result is one of: crash (signal, exit >= 128, sanitizer report, "terminate called",
-Python traceback), hang (timeout), accepted (exit 0), clear (rejected with a line
+Python traceback), hang (more than --timeout CPU seconds, or ten times that wall-clock), accepted (exit 0), clear (rejected with a line
 `FILE:LINE: KEY: PROBLEM` or `FILE: KEY: PROBLEM` naming the mutant), unclear (rejected
 otherwise). Every crash, hang and unclear input is kept under --out/<format>/ with the
 program's output next to it; the table is printed and written to --out/table.md.
@@ -31,7 +31,8 @@ import json
 import os
 import random
 import re
-import shutil
+import resource
+import signal
 import subprocess
 import sys
 import threading
@@ -40,7 +41,7 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[2]
 
-FORMATS = ["scenario", "traffic", "positions", "geojson", "esri_ascii", "qgc_wpl", "osm"]
+FORMATS = ["osm", "positions", "traffic", "qgc_wpl", "esri_ascii", "geojson", "scenario"]
 CLASSES = ["crash", "hang", "accepted", "clear", "unclear"]
 
 SPECIAL_NUMBERS = [
@@ -464,7 +465,8 @@ SANITIZER_RE = re.compile(r"AddressSanitizer|UndefinedBehaviorSanitizer|runtime 
 def clear_line(text, name):
     """The first line of `text` that names the file `name` clearly, or None: either
     `NAME[:LINE[:COLUMN]]: KEY: PROBLEM`, or another file's `FILE:LINE: KEY: PROBLEM`
-    whose problem names `name` (a reference into the mutant that does not hold)."""
+    whose problem names `name` without citing a place in it (a reference into the mutant
+    that does not hold)."""
     own = re.compile(r"(?:^|[\s/'\"(])" + re.escape(name) +
                      r"(?::\d+(?::\d+)?)?: ([^:\s][^:]*?): (\S.*)$")
     other = re.compile(r"\S+:\d+: ([^:\s][^:]*?): (\S.*)$")
@@ -472,7 +474,8 @@ def clear_line(text, name):
         if own.search(line):
             return line
         m = other.search(line)
-        if m and re.search(r"(?:^|[\s/'\"(])" + re.escape(name) + r"\b", m.group(2)):
+        mention = r"(?:^|[\s/'\"(])" + re.escape(name)
+        if m and re.search(mention + r"\b", m.group(2)) and not re.search(mention + ":", line):
             return line
     return None
 
@@ -492,10 +495,17 @@ def run_one(fmt, ws, seed, data, timeout):
     rel = placement(fmt, seed)
     mutant = ws.place(rel, data)
     cmd = command(fmt, ws, seed, mutant)
+    # The limit is CPU time (the machine may be shared and loaded): SIGXCPU past it,
+    # with a wall-clock backstop of ten times as long.
+    def limit_cpu():
+        resource.setrlimit(resource.RLIMIT_CPU, (int(timeout), int(timeout) + 1))
+
     try:
-        p = subprocess.run(["nice", "-n", "10"] + cmd, capture_output=True, timeout=timeout,
-                           cwd=ws.root)
+        p = subprocess.run(["nice", "-n", "10"] + cmd, capture_output=True, timeout=10 * timeout,
+                           cwd=ws.root, preexec_fn=limit_cpu)
         rc, out, err = p.returncode, p.stdout, p.stderr
+        if rc in (-signal.SIGXCPU, 128 + signal.SIGXCPU):
+            rc = None
     except subprocess.TimeoutExpired as e:
         rc, out, err = None, e.stdout or b"", e.stderr or b""
     finally:
@@ -512,7 +522,8 @@ def main():
     ap.add_argument("--seed", type=int, default=1, help="random seed of the mutator")
     ap.add_argument("--count", type=int, default=2000, help="mutants per format")
     ap.add_argument("--jobs", type=int, default=2, help="programs run at once")
-    ap.add_argument("--timeout", type=float, default=20, help="seconds before a run is a hang")
+    ap.add_argument("--timeout", type=float, default=20,
+                    help="CPU seconds before a run is a hang (wall clock: ten times as long)")
     ap.add_argument("--formats", default=",".join(FORMATS), help="comma-separated subset")
     args = ap.parse_args()
 
@@ -552,6 +563,9 @@ def main():
         with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
             for i, seed, data, (cls, rc, so, se, cmd) in pool.map(task, jobs):
                 counts[cls] += 1
+                if (i + 1) % 250 == 0 and i + 1 < args.count:
+                    print(f"{fmt}: {i + 1} done: " + ", ".join(f"{c} {counts[c]}" for c in CLASSES),
+                          flush=True)
                 if cls in ("crash", "hang", "unclear"):
                     kept.mkdir(parents=True, exist_ok=True)
                     name = f"{cls}-{i:05d}"

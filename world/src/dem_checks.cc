@@ -23,17 +23,6 @@ void Fail(const std::string& path, int line, const std::string& what) {
   throw std::invalid_argument(path + ":" + std::to_string(line) + ": " + what);
 }
 
-std::string Excerpt(std::string_view text) {
-  constexpr std::size_t kMax = 24;
-  std::string out;
-  for (std::size_t i = 0; i < std::min(text.size(), kMax); ++i) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    out += c >= 0x20 && c < 0x7f ? static_cast<char>(c) : '?';
-  }
-  if (text.size() > kMax) out += "...";
-  return out;
-}
-
 void CheckSampleCount(const std::string& path, int line, const std::string& key, std::int64_t ncols,
                       std::int64_t nrows) {
   if (ncols < 2 || nrows < 2)

@@ -3,7 +3,6 @@
 
 #include <cstdint>
 #include <string>
-#include <string_view>
 
 #include "swarmsim/world/dem.h"
 
@@ -11,10 +10,6 @@ namespace swarmsim::world::dem_checks {
 
 // Throws std::invalid_argument "path:line: what".
 [[noreturn]] void Fail(const std::string& path, int line, const std::string& what);
-
-// At most 24 characters of `text` from a file, anything but printable ASCII as '?',
-// "..." when cut: what an error message may quote of a file.
-std::string Excerpt(std::string_view text);
 
 // Refuses (Fail at `line`, naming `key`) a grid of ncols x nrows samples that breaks
 // the size limit: each at least 2, the product at most kMaxDemSamples.

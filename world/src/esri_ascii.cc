@@ -13,13 +13,12 @@
 #include <vector>
 
 #include "dem_checks.h"
+#include "swarmsim/core/text.h"
 #include "swarmsim/world/dem.h"
 
 namespace swarmsim::world {
 
 namespace {
-
-using dem_checks::Excerpt;
 
 constexpr const char* kAllowedKeys =
     "ncols, nrows, xllcorner, xllcenter, yllcorner, yllcenter, cellsize, NODATA_value";
@@ -98,7 +97,7 @@ DemGrid LoadEsriAsciiGrid(const std::string& path) {
     for (char& c : key) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     const std::optional<Header::Key> k = KeyOf(key, h);
     if (!k)
-      fail(line_no, "unknown header key '" + Excerpt(tokens[0]) + "', allowed " + kAllowedKeys);
+      fail(line_no, "(header): unknown key '" + Excerpt(tokens[0]) + "', allowed: " + kAllowedKeys);
     const std::string name(tokens[0]);
     if (h.line[*k] != 0)
       fail(line_no, name + ": given twice (line " + std::to_string(h.line[*k]) + " and here)");

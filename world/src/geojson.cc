@@ -164,7 +164,7 @@ std::vector<Building> ParseGeoJsonBuildings(const std::string& text, const std::
   const auto features = doc.is_object() ? doc.find("features") : doc.end();
   if (!doc.is_object() || type == doc.end() || *type != "FeatureCollection" ||
       features == doc.end() || !features->is_array()) {
-    throw std::invalid_argument(where + ": expected a FeatureCollection with a features array");
+    throw std::invalid_argument(where + ": (document): expected a FeatureCollection with a features array");
   }
   std::vector<Building> out;
   BuildingHeightCounts local;

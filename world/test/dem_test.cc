@@ -97,7 +97,7 @@ TEST(Dem, ReportsBadInputWithFileAndLine) {
       Write("bad_key.asc", "ncols 3\nrows 2\nxllcorner 10\nyllcorner 20\ncellsize 5\n");
   EXPECT_EQ(error_of(bad_key),
             bad_key +
-                ":2: unknown header key 'rows', allowed ncols, nrows, xllcorner, xllcenter, "
+                ":2: (header): unknown key 'rows', allowed: ncols, nrows, xllcorner, xllcenter, "
                 "yllcorner, yllcenter, cellsize, NODATA_value");
   EXPECT_EQ(error_of("/nonexistent/dem.asc"), "/nonexistent/dem.asc:0: cannot open DEM");
 }
@@ -162,7 +162,7 @@ TEST(Dem, RefusesGridsThatBreakTheLimits) {
       {"twice.asc", "ncols 2\nnrows 2\nncols 3\n", ":3: ncols: given twice (line 1 and here)"},
       {"long.asc", head + "1 2\n3 4 5\n", ":7: heights: expected 4 samples, found more"},
       {"binary_key.asc", std::string("ncols 2\nnr\xff\x01ows 2\n"),
-       ":2: unknown header key 'nr??ows', allowed ncols, nrows, xllcorner, xllcenter, yllcorner, "
+       ":2: (header): unknown key 'nr??ows', allowed: ncols, nrows, xllcorner, xllcenter, yllcorner, "
        "yllcenter, cellsize, NODATA_value"},
       {"binary.bin", std::string("\x00\x01\xfe\xff\x80 garbage \x1b[2J", 18),
        ":0: not a DEM: neither an ESRI ASCII grid (it opens with a header key: ncols, nrows, "

@@ -83,7 +83,7 @@ TEST(GeoJson, EveryErrorNamesTheFileTheFeatureAndTheKey) {
             "city.geojson: features[0]: geometry.type: missing or not a string");
   EXPECT_EQ(ErrorOf(kHead + R"(7]})"), "city.geojson: features[0]: expected an object, got number");
   EXPECT_EQ(ErrorOf(R"({"type": 5, "features": []})"),
-            "city.geojson: expected a FeatureCollection with a features array");
+            "city.geojson: (document): expected a FeatureCollection with a features array");
   EXPECT_EQ(ErrorOf(kHead + R"({"properties": {"height": 3}, "geometry": {"type": "Polygon",
     "coordinates": [[[0, 0], [1, 0], ["a", 1]]]}}]})"),
             "city.geojson: features[0]: a coordinate is not [x, y]");

@@ -102,6 +102,24 @@ TEST(OsmToGeoJson, BuildingsWithoutHeightAndWhatWasLeftOut) {
   EXPECT_DOUBLE_EQ(given[0].height_m + given[1].height_m, 7.0 + 2 * 2.5);
 }
 
+// Malformed XML is refused as FILE:LINE: (xml): problem, or FILE: (xml): problem where
+// libosmium knows no line.
+TEST(OsmToGeoJson, MalformedXmlNamesTheFileAndTheLine) {
+  const std::string dir = ::testing::TempDir();
+  const std::string bad = dir + "bad_syntax.osm", nested = dir + "bad_nested.osm";
+  std::ofstream(bad) << "<osm version=\"0.6\">\n<node id=\"1\" <\n</osm>\n";
+  std::ofstream(nested) << "<osm version=\"0.6\">\n<way id=\"1\"><nd ref=\"1\"><tag/></nd></way>\n"
+                           "</osm>\n";
+  const Converted syntax = Convert(bad + " " + dir + "bad.geojson");
+  EXPECT_EQ(syntax.exit_code, 1);
+  EXPECT_EQ(syntax.err, "swarmsim-osm-to-geojson: " + bad +
+                            ":2: (xml): not well-formed (invalid token) (column 15)\n");
+  const Converted element = Convert(nested + " " + dir + "bad.geojson");
+  EXPECT_EQ(element.exit_code, 1);
+  EXPECT_EQ(element.err,
+            "swarmsim-osm-to-geojson: " + nested + ": (xml): No element inside <nd> allowed\n");
+}
+
 TEST(OsmToGeoJson, AFailedWriteIsAnError) {
   const Converted c = Convert("world/test/data/town.osm /dev/full");
   EXPECT_EQ(c.exit_code, 1);

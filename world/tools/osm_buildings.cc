@@ -16,6 +16,7 @@
 #include <osmium/tags/tags_filter.hpp>
 #include <osmium/visitor.hpp>
 #include <set>
+#include <stdexcept>
 #include <string>
 
 namespace swarmsim::world {
@@ -185,7 +186,9 @@ const char* DropText(OsmDrop d) {
   return "";
 }
 
-OsmImport ImportOsmBuildings(const osmium::io::File& file, const OsmImportOptions& options) {
+namespace {
+
+OsmImport Import(const osmium::io::File& file, const OsmImportOptions& options) {
   osmium::TagsFilter filter{false};
   filter.add_rule(true, osmium::TagMatcher{"building"});
   osmium::area::Assembler::config_type config;
@@ -204,6 +207,25 @@ OsmImport ImportOsmBuildings(const osmium::io::File& file, const OsmImportOption
   return OsmImport{
       nlohmann::json{{"type", "FeatureCollection"}, {"features", collector.Features()}},
       collector.WithoutHeight(), collector.Dropped()};
+}
+
+}  // namespace
+
+OsmImport ImportOsmBuildings(const osmium::io::File& file, const OsmImportOptions& options) {
+  const std::string name = file.filename().empty() ? "(buffer)" : file.filename();
+  try {
+    return Import(file, options);
+  } catch (const osmium::xml_error& e) {
+    if (e.line == 0) throw std::runtime_error(name + ": (xml): " + e.error_string);
+    throw std::runtime_error(name + ":" + std::to_string(e.line) + ": (xml): " + e.error_string +
+                             " (column " + std::to_string(e.column) + ")");
+  } catch (const osmium::format_version_error& e) {
+    throw std::runtime_error(name + ": (osm version): " + e.what());
+  } catch (const osmium::pbf_error& e) {
+    throw std::runtime_error(name + ": (pbf): " + e.what());
+  } catch (const std::exception& e) {
+    throw std::runtime_error(name + ": (input): " + e.what());
+  }
 }
 
 }  // namespace swarmsim::world

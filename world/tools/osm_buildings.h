@@ -37,7 +37,9 @@ struct OsmImport {
 };
 
 /// The buildings in `file` (a file name, or a buffer: osmium::io::File(data, size,
-/// "osm")). Throws std::exception (libosmium's errors) when it cannot be read or parsed.
+/// "osm")). Throws std::runtime_error "FILE:LINE: (xml): problem (column C)" on malformed
+/// XML, "FILE: (xml): problem" where libosmium gives no line, "FILE: (osm version|pbf|input):
+/// problem" for the rest of libosmium's errors ("(buffer)" for FILE when reading a buffer).
 OsmImport ImportOsmBuildings(const osmium::io::File& file, const OsmImportOptions& options);
 
 }  // namespace swarmsim::world

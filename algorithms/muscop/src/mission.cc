@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace swarmsim::muscop {
 
@@ -15,11 +16,11 @@ Vec3 WaypointEnu(const geodesy::LocalFrame& frame, double lat_deg, double lon_de
 
 namespace {
 
-// "what v unit is out of range [lo, hi]" if `v` is outside [lo, hi] (or NaN), else "".
-std::string OutOfRange(const char* what, double v, const char* unit, double lo, double hi) {
+// "v unit is out of range [lo, hi]" if `v` is outside [lo, hi] (or NaN), else "".
+std::string OutOfRange(double v, const char* unit, double lo, double hi) {
   if (v >= lo && v <= hi) return "";
   char text[160];
-  std::snprintf(text, sizeof text, "%s %g%s is out of range [%g, %g]", what, v, unit, lo, hi);
+  std::snprintf(text, sizeof text, "%g%s is out of range [%g, %g]", v, unit, lo, hi);
   return text;
 }
 
@@ -30,10 +31,11 @@ Mission ParseQgcWpl(const std::string& text, const geodesy::LocalFrame& frame,
   std::istringstream lines(text);
   std::string line;
   int n = 0;
-  auto fail = [&](const std::string& what) {
+  // Throws "SOURCE:LINE: KEY: WHAT" ("line LINE: KEY: WHAT" without a source).
+  auto fail = [&](const std::string& key, const std::string& what) {
     const std::string where =
         source.empty() ? "line " + std::to_string(n) : source + ":" + std::to_string(n);
-    throw std::invalid_argument(where + ": " + what);
+    throw std::invalid_argument(where + ": " + key + ": " + what);
   };
   Mission mission;
   bool ended = false;
@@ -41,29 +43,30 @@ Mission ParseQgcWpl(const std::string& text, const geodesy::LocalFrame& frame,
     ++n;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (n == 1) {
-      if (line.rfind("QGC WPL 110", 0) != 0) fail("expected the header 'QGC WPL 110'");
+      if (line.rfind("QGC WPL 110", 0) != 0) fail("(header)", "expected 'QGC WPL 110'");
       continue;
     }
     if (line.find_first_not_of(" \t") == std::string::npos) continue;
     std::istringstream cells(line);
     double v[12];
     for (double& x : v) {
-      if (!(cells >> x)) fail("expected 12 tab-separated numbers");
+      if (!(cells >> x)) fail("(item)", "expected 12 tab-separated numbers");
     }
     // The item number and the command are integers (read as numbers like the rest).
     if (!(std::fabs(v[0]) < 1e9) || !(std::fabs(v[3]) < 1e9)) {
-      fail("item number or command out of range (at most 9 digits)");
+      fail("(item)", "item number or command out of range (at most 9 digits)");
     }
     const int index = static_cast<int>(v[0]);
     const int command = static_cast<int>(v[3]);
     const double lat = v[8], lon = v[9], alt = v[10];
     if (index == 0) continue;  // home position
-    if (ended) fail("item after LAND/RTL");
-    for (const std::string& problem :
-         {OutOfRange("latitude", lat, " deg", -kMaxLatitudeDeg, kMaxLatitudeDeg),
-          OutOfRange("longitude", lon, " deg", -kMaxLongitudeDeg, kMaxLongitudeDeg),
-          OutOfRange("altitude", alt, " m", kMinAltitudeM, kMaxAltitudeM)}) {
-      if (!problem.empty()) fail(problem);
+    if (ended) fail("(item)", "item after LAND/RTL");
+    const std::pair<const char*, std::string> checks[] = {
+        {"latitude", OutOfRange(lat, " deg", -kMaxLatitudeDeg, kMaxLatitudeDeg)},
+        {"longitude", OutOfRange(lon, " deg", -kMaxLongitudeDeg, kMaxLongitudeDeg)},
+        {"altitude", OutOfRange(alt, " m", kMinAltitudeM, kMaxAltitudeM)}};
+    for (const auto& [key, problem] : checks) {
+      if (!problem.empty()) fail(key, problem);
     }
     switch (command) {
       case 16:  // NAV_WAYPOINT
@@ -91,14 +94,18 @@ Mission ParseQgcWpl(const std::string& text, const geodesy::LocalFrame& frame,
         ended = true;
         break;
       default:
-        fail("unsupported command " + std::to_string(command) +
-             " (allowed: 16 NAV_WAYPOINT, 20 RTL, 21 LAND, 22 TAKEOFF)");
+        fail("command", std::to_string(command) +
+                            " is not supported, allowed: 16 NAV_WAYPOINT, 20 RTL, 21 LAND, "
+                            "22 TAKEOFF");
     }
   }
-  if (n == 0) fail("empty file");
+  if (n == 0) {
+    n = 1;
+    fail("(header)", "the file is empty, expected 'QGC WPL 110'");
+  }
   if (mission.waypoints_m.empty())
     throw std::invalid_argument((source.empty() ? "" : source + ": ") +
-                                "no waypoint in the mission");
+                                "(mission): no waypoint in the mission");
   return mission;
 }
 

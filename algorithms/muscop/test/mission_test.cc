@@ -43,7 +43,7 @@ TEST(Mission, RejectsUnsupportedCommandsWithTheLine) {
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(
         e.what(),
-        "line 2: unsupported command 178 (allowed: 16 NAV_WAYPOINT, 20 RTL, 21 LAND, 22 TAKEOFF)");
+        "line 2: command: 178 is not supported, allowed: 16 NAV_WAYPOINT, 20 RTL, 21 LAND, 22 TAKEOFF");
   }
   EXPECT_THROW(ParseQgcWpl("QGC WPL 120\n", kValencia), std::invalid_argument);
 }
@@ -62,13 +62,13 @@ std::string ErrorOfWaypoint(const std::string& lat, const std::string& lon, cons
 
 TEST(Mission, QgcPositionsHaveTheBoundsOfScenarioWaypoints) {
   EXPECT_EQ(ErrorOfWaypoint("39.48", "-0.34", "1e300"),
-            "m.waypoints:2: altitude 1e+300 m is out of range [-10000, 100000]");
+            "m.waypoints:2: altitude: 1e+300 m is out of range [-10000, 100000]");
   EXPECT_EQ(ErrorOfWaypoint("39.48", "-0.34", "-1e6"),
-            "m.waypoints:2: altitude -1e+06 m is out of range [-10000, 100000]");
+            "m.waypoints:2: altitude: -1e+06 m is out of range [-10000, 100000]");
   EXPECT_EQ(ErrorOfWaypoint("91", "-0.34", "30"),
-            "m.waypoints:2: latitude 91 deg is out of range [-90, 90]");
+            "m.waypoints:2: latitude: 91 deg is out of range [-90, 90]");
   EXPECT_EQ(ErrorOfWaypoint("39.48", "-180.5", "30"),
-            "m.waypoints:2: longitude -180.5 deg is out of range [-180, 180]");
+            "m.waypoints:2: longitude: -180.5 deg is out of range [-180, 180]");
   EXPECT_EQ(ErrorOfWaypoint("39.48", "-0.34", "100000"), "(no error)");
 }
 
@@ -76,7 +76,27 @@ TEST(Mission, RejectsAnItemNumberBeyondAnInteger) {
   const std::string text = "QGC WPL 110\n22222222222220\t0\t3\t16\t0\t0\t0\t0\t39.48\t-0.34\t30\t1\n";
   EXPECT_THAT([&] { ParseQgcWpl(text, kValencia, "m.waypoints"); },
               testing::ThrowsMessage<std::invalid_argument>(testing::StrEq(
-                  "m.waypoints:2: item number or command out of range (at most 9 digits)")));
+                  "m.waypoints:2: (item): item number or command out of range (at most 9 digits)")));
+}
+
+// Every rejection reads FILE:LINE: KEY: PROBLEM, the key a column or the part of the file.
+TEST(Mission, RejectionsNameTheLineAndTheKey) {
+  const auto error = [](const std::string& text) {
+    try {
+      ParseQgcWpl(text, kValencia, "m.waypoints");
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_EQ(error(""), "m.waypoints:1: (header): the file is empty, expected 'QGC WPL 110'");
+  EXPECT_EQ(error("QGC WPL 120\n"), "m.waypoints:1: (header): expected 'QGC WPL 110'");
+  EXPECT_EQ(error("QGC WPL 110\n1\t0\t3\t16\n"),
+            "m.waypoints:2: (item): expected 12 tab-separated numbers");
+  EXPECT_EQ(error("QGC WPL 110\n1\t0\t3\t20\t0\t0\t0\t0\t0\t0\t0\t1\n"
+                  "2\t0\t3\t16\t0\t0\t0\t0\t39.48\t-0.34\t30\t1\n"),
+            "m.waypoints:3: (item): item after LAND/RTL");
+  EXPECT_EQ(error("QGC WPL 110\n"), "m.waypoints: (mission): no waypoint in the mission");
 }
 
 TEST(Mission, OwnWaypointsAddTheFormationOffset) {

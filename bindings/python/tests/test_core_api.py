@@ -130,7 +130,7 @@ def test_dem_load_refuses_bad_files_with_file_and_line(tmp_path):
         terrain.Dem.load(str(binary))
     bad_key = tmp_path / "bad_key.asc"
     bad_key.write_bytes(b"ncols 2\nnr\xff\xfeows 2\n")
-    with pytest.raises(ValueError, match=re.escape(f"{bad_key}:2: unknown header key 'nr??ows'")):
+    with pytest.raises(ValueError, match=re.escape(f"{bad_key}:2: (header): unknown key 'nr??ows'")):
         terrain.Dem.load(str(bad_key))
     fraction = tmp_path / "fraction.asc"
     fraction.write_text("ncols 4.9\nnrows 2\nxllcenter 0\nyllcenter 0\ncellsize 1\n1 2\n")

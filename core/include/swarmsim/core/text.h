@@ -1,6 +1,8 @@
-// Small text helpers shared by the command line and the scenario loader.
+// Small text helpers shared by the command line, the scenario loader and the file readers.
 #pragma once
 
+#include <algorithm>
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -25,6 +27,29 @@ inline std::string TrimSpaces(std::string_view text) {
   const std::size_t first = text.find_first_not_of(' ');
   if (first == std::string_view::npos) return "";
   return std::string(text.substr(first, text.find_last_not_of(' ') + 1 - first));
+}
+
+/// At most 24 characters of `text` from a file, anything but printable ASCII as '?',
+/// "..." when cut: what an error message may quote of a file.
+inline std::string Excerpt(std::string_view text) {
+  constexpr std::size_t kMax = 24;
+  std::string out;
+  for (std::size_t i = 0; i < std::min(text.size(), kMax); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    out += c >= 0x20 && c < 0x7f ? static_cast<char>(c) : '?';
+  }
+  if (text.size() > kMax) out += "...";
+  return out;
+}
+
+/// True if `key`, a key read from a file, may stand as it is as the KEY of a
+/// "FILE:LINE: KEY: problem" message: 1 to 64 printable ASCII characters, no ':'.
+/// Other keys are quoted in the problem instead, as an Excerpt.
+inline bool IsPlainKey(std::string_view key) {
+  constexpr std::size_t kMax = 64;
+  return !key.empty() && key.size() <= kMax && std::all_of(key.begin(), key.end(), [](char c) {
+    return c >= 0x20 && c < 0x7f && c != ':';
+  });
 }
 
 }  // namespace swarmsim

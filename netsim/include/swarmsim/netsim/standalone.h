@@ -18,7 +18,8 @@
 //       start_s: 0          # first packet at start_s + a random phase in [0, 1/rate)
 // Positions file (CSV, '#' comments): lines "node,x_m,y_m,z_m" (static) or
 // "t_s,node,x_m,y_m,z_m" (a node keeps a position until its next line); nodes are
-// whole numbers below kMaxStandaloneNodes.
+// whole numbers below kMaxStandaloneNodes, and every node from 0 to the largest has a
+// position at t_s 0.
 // Limits, checked before anything is allocated: kMaxStandaloneNodes radios, flows that
 // send at most kMaxStandaloneFrames frames in duration_s. Every error is
 // "FILE:LINE: key: problem".
