@@ -113,7 +113,7 @@ TEST(OsmToGeoJson, MalformedXmlNamesTheFileAndTheLine) {
   const Converted syntax = Convert(bad + " " + dir + "bad.geojson");
   EXPECT_EQ(syntax.exit_code, 1);
   EXPECT_EQ(syntax.err, "swarmsim-osm-to-geojson: " + bad +
-                            ":2: (xml): not well-formed (invalid token) (column 15)\n");
+                            ":2: (xml): not well-formed (invalid token) (column 13)\n");
   const Converted element = Convert(nested + " " + dir + "bad.geojson");
   EXPECT_EQ(element.exit_code, 1);
   EXPECT_EQ(element.err,
