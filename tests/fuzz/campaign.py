@@ -31,7 +31,6 @@ import json
 import os
 import random
 import re
-import resource
 import signal
 import subprocess
 import sys
@@ -312,7 +311,8 @@ def qgc_edit(rng, data):
 
 
 def osm_edit(rng, data):
-    attrs = list(re.finditer(rb'(\w+(?::\w+)?)="([^"]*)"', data))
+    # Bounded repetitions: a scan stays linear in a mutant without the closing quote.
+    attrs = list(re.finditer(rb'\b(\w{1,40}(?::\w{1,40})?)="([^"\n]{0,200})"', data))
     choice = rng.randrange(6)
     if choice < 2 and attrs:  # an attribute value
         m = rng.choice(attrs)
@@ -323,7 +323,7 @@ def osm_edit(rng, data):
         m = rng.choice(attrs)
         return data[:m.start()] + rng.choice([b"", m.group(1) + b'x="1"', b'ref="-1"',
                                               m.group(0) + b" " + m.group(0)]) + data[m.end():]
-    elements = list(re.finditer(rb"<(node|way|nd|tag|member|relation)\b[^>]*/?>", data))
+    elements = list(re.finditer(rb"<(node|way|nd|tag|member|relation)\b[^>\n]{0,500}>", data))
     if choice == 3 and elements:  # an element deleted or duplicated
         m = rng.choice(elements)
         rep = b"" if rng.random() < 0.5 else m.group(0) * rng.choice([2, 1000])
@@ -352,7 +352,7 @@ SPECIFIC = {
     "osm": [osm_edit] * 4,
 }
 
-MAX_BYTES = 8 << 20
+MAX_BYTES = 2 << 20  # a mutant is cut at 2 MiB
 
 
 def mutate(rng, fmt, data):
@@ -422,39 +422,26 @@ def command(fmt, ws, seed_rel, mutant):
     raise ValueError(fmt)
 
 
+# Per format: the git ls-files patterns of its seeds, and where a mutant goes in the
+# workspace (None: in the seed's own place).
+SEEDS = {
+    "scenario": (["scenarios/*.yaml", "tests/scenarios/*.yaml"], None),
+    "traffic": (["netsim/test/data/*.yaml"], "netsim/test/data/traffic.yaml"),
+    "positions": (["netsim/test/data/*.csv"], "netsim/test/data/positions.csv"),
+    "geojson": (["*.geojson"], "scenarios/comms_stress/canyon_buildings.geojson"),
+    "esri_ascii": (["*.asc"], "dem/dem.asc"),
+    "qgc_wpl": (["*.waypoints"], "scenarios/muscop/thesis_mission.waypoints"),
+    "osm": (["*.osm"], "world/test/data/mutant.osm"),
+}
+
+
 def placement(fmt, seed):
     """Where a mutant of `seed` goes in the workspace (relative path)."""
-    if fmt == "geojson":
-        return "scenarios/comms_stress/canyon_buildings.geojson"
-    if fmt == "qgc_wpl":
-        return "scenarios/muscop/thesis_mission.waypoints"
-    if fmt == "esri_ascii":
-        return "dem/dem.asc"
-    if fmt == "positions":
-        return "netsim/test/data/positions.csv"
-    if fmt == "traffic":
-        return "netsim/test/data/traffic.yaml"
-    if fmt == "osm":
-        return "world/test/data/mutant.osm"
-    return str(seed.relative_to(REPO))
+    return SEEDS[fmt][1] or str(seed.relative_to(REPO))
 
 
 def seeds_of(fmt):
-    if fmt == "scenario":
-        return [p for p in git_files("scenarios/*.yaml") + git_files("tests/scenarios/*.yaml")]
-    if fmt == "traffic":
-        return git_files("netsim/test/data/*.yaml")
-    if fmt == "positions":
-        return git_files("netsim/test/data/*.csv")
-    if fmt == "geojson":
-        return git_files("*.geojson")
-    if fmt == "esri_ascii":
-        return git_files("*.asc")
-    if fmt == "qgc_wpl":
-        return git_files("*.waypoints")
-    if fmt == "osm":
-        return git_files("*.osm")
-    raise ValueError(fmt)
+    return [p for pattern in SEEDS[fmt][0] for p in git_files(pattern)]
 
 
 SANITIZER_RE = re.compile(r"AddressSanitizer|UndefinedBehaviorSanitizer|runtime error:|"
@@ -469,8 +456,9 @@ def clear_line(text, name):
     that does not hold)."""
     own = re.compile(r"(?:^|[\s/'\"(])" + re.escape(name) +
                      r"(?::\d+(?::\d+)?)?: ([^:\s][^:]*?): (\S.*)$")
-    other = re.compile(r"\S+:\d+: ([^:\s][^:]*?): (\S.*)$")
-    for line in text.splitlines():
+    other = re.compile(r"(?:^|\s)[^\s:]+:\d+: ([^:\s][^:]*?): (\S.*)$")
+    for line in text.splitlines()[:1000]:
+        line = line[:4000]  # the patterns stay cheap on a huge output
         if own.search(line):
             return line
         m = other.search(line)
@@ -495,14 +483,12 @@ def run_one(fmt, ws, seed, data, timeout):
     rel = placement(fmt, seed)
     mutant = ws.place(rel, data)
     cmd = command(fmt, ws, seed, mutant)
-    # The limit is CPU time (the machine may be shared and loaded): SIGXCPU past it,
-    # with a wall-clock backstop of ten times as long.
-    def limit_cpu():
-        resource.setrlimit(resource.RLIMIT_CPU, (int(timeout), int(timeout) + 1))
-
+    # The limit is CPU time (the machine may be shared and loaded): SIGXCPU past it
+    # (prlimit), with a wall-clock backstop of ten times as long.
+    cpu = f"--cpu={int(timeout)}:{int(timeout) + 1}"
     try:
-        p = subprocess.run(["nice", "-n", "10"] + cmd, capture_output=True, timeout=10 * timeout,
-                           cwd=ws.root, preexec_fn=limit_cpu)
+        p = subprocess.run(["prlimit", cpu, "nice", "-n", "10"] + cmd, capture_output=True,
+                           timeout=10 * timeout, cwd=ws.root)
         rc, out, err = p.returncode, p.stdout, p.stderr
         if rc in (-signal.SIGXCPU, 128 + signal.SIGXCPU):
             rc = None
