@@ -457,7 +457,8 @@ def clear_line(text, name):
     own = re.compile(r"(?:^|[\s/'\"(])" + re.escape(name) +
                      r"(?::\d+(?::\d+)?)?: ([^:\s][^:]*?): (\S.*)$")
     other = re.compile(r"(?:^|\s)[^\s:]+:\d+: ([^:\s][^:]*?): (\S.*)$")
-    for line in text.splitlines()[:1000]:
+    lines = text.splitlines()
+    for line in lines[:1000] + lines[1000:][-1000:]:  # the first and the last lines
         line = line[:4000]  # the patterns stay cheap on a huge output
         if own.search(line):
             return line
