@@ -14,6 +14,7 @@
 #include <string_view>
 
 #include "swarmsim/core/check.h"
+#include "swarmsim/core/text.h"
 
 namespace swarmsim::params {
 
@@ -343,7 +344,12 @@ YAML::Node Schema::Resolve(const YAML::Node& node, const Where& where,
       if (Find(key) == nullptr) {
         std::string allowed;
         for (const Field& f : fields_) allowed += (allowed.empty() ? "" : ", ") + f.key;
-        check.Error(entry.first, Child(where.key, key), "unknown key (allowed: " + allowed + ")");
+        if (IsPlainKey(key)) {
+          check.Error(entry.first, Child(where.key, key), "unknown key (allowed: " + allowed + ")");
+        } else {  // a key that cannot stand in the message's KEY place is quoted
+          check.Error(entry.first, where.key.empty() ? "(top level)" : where.key,
+                      "unknown key '" + Excerpt(key) + "' (allowed: " + allowed + ")");
+        }
       }
     }
   }
