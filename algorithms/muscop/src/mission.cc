@@ -1,10 +1,11 @@
 #include "swarmsim/muscop/mission.h"
 
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
+
+#include "swarmsim/core/schema.h"
 
 namespace swarmsim::muscop {
 
@@ -19,9 +20,8 @@ namespace {
 // "v unit is out of range [lo, hi]" if `v` is outside [lo, hi] (or NaN), else "".
 std::string OutOfRange(double v, const char* unit, double lo, double hi) {
   if (v >= lo && v <= hi) return "";
-  char text[160];
-  std::snprintf(text, sizeof text, "%g%s is out of range [%g, %g]", v, unit, lo, hi);
-  return text;
+  return params::ShortestText(v) + unit + " is out of range [" + params::ShortestText(lo) + ", " +
+         params::ShortestText(hi) + "]";
 }
 
 }  // namespace

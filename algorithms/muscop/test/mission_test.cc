@@ -62,9 +62,9 @@ std::string ErrorOfWaypoint(const std::string& lat, const std::string& lon, cons
 
 TEST(Mission, QgcPositionsHaveTheBoundsOfScenarioWaypoints) {
   EXPECT_EQ(ErrorOfWaypoint("39.48", "-0.34", "1e300"),
-            "m.waypoints:2: altitude: 1e+300 m is out of range [-10000, 100000]");
+            "m.waypoints:2: altitude: 1e+300 m is out of range [-10000, 1e+05]");
   EXPECT_EQ(ErrorOfWaypoint("39.48", "-0.34", "-1e6"),
-            "m.waypoints:2: altitude: -1e+06 m is out of range [-10000, 100000]");
+            "m.waypoints:2: altitude: -1e+06 m is out of range [-10000, 1e+05]");
   EXPECT_EQ(ErrorOfWaypoint("91", "-0.34", "30"),
             "m.waypoints:2: latitude: 91 deg is out of range [-90, 90]");
   EXPECT_EQ(ErrorOfWaypoint("39.48", "-180.5", "30"),

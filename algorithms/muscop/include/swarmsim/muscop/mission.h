@@ -32,7 +32,7 @@ Vec3 WaypointEnu(const geodesy::LocalFrame& frame, double lat_deg, double lon_de
 /// ends it. Item 0 (the home position) is skipped. Altitudes are relative (frame 3).
 /// Throws std::invalid_argument "line N: KEY: what is wrong" on a malformed file, an
 /// unsupported command or a position out of the bounds above ("line N: altitude: 1e+300 m
-/// is out of range [-10000, 100000]"; KEY is a column, or (header), (item) for the line as a
+/// is out of range [-10000, 1e+05]"; KEY is a column, or (header), (item) for the line as a
 /// whole, (mission) for the whole file), "SOURCE:N: KEY: what is wrong" when `source` (the
 /// file's name) is given.
 Mission ParseQgcWpl(const std::string& text, const geodesy::LocalFrame& frame,
