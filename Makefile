@@ -17,6 +17,14 @@ OUT ?= runs/quickstart
 FUZZ_SECONDS ?= 600
 FUZZ_TARGETS ?=
 BUILD_DIR = $(if $(filter debug,$(PRESET)),build-debug,build)
+# pytest of the `debug` preset: swarmsim.core from build-debug/python (built with ASan and
+# UBSan) ahead of the source package, the ASan runtime preloaded into the plain interpreter
+# (and so into every process it starts), CPython's memory at exit not leak-checked,
+# UBSan findings fatal (docs/development.md, "Sanitizers").
+SANITIZE_PYTHON_ENV = env PYTHONPATH=$(CURDIR)/build-debug/python \
+  LD_PRELOAD=$(shell $(CXX) -print-file-name=libasan.so) \
+  ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+PYTHON_ENV = $(if $(filter debug,$(PRESET)),$(SANITIZE_PYTHON_ENV))
 
 .PHONY: setup build run test test-sanitize fuzz baselines bench clean
 
@@ -32,7 +40,7 @@ run: build
 
 test: build
 	@ctest --preset $(PRESET)
-	@SWARMSIM_BIN=$(CURDIR)/$(BUILD_DIR)/bin/swarmsim tests/netns-exec.sh .venv/bin/python -m pytest -q -p no:cacheprovider bindings/python/tests
+	@SWARMSIM_BIN=$(CURDIR)/$(BUILD_DIR)/bin/swarmsim tests/netns-exec.sh $(PYTHON_ENV) .venv/bin/python -m pytest -q -p no:cacheprovider bindings/python/tests
 
 test-sanitize:
 	@$(MAKE) --no-print-directory test PRESET=debug

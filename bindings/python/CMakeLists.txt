@@ -5,10 +5,10 @@
 # swarmsim.core, and a non-editable `pip install bindings/python` copies it.
 # The interpreter is the source tree's .venv when it exists (scripts/setup-deps.sh
 # makes it before CMake runs), else the first Python 3 found.
-if(SWARMSIM_SANITIZE)
-  message(STATUS "swarmsim.core is not built with the sanitizers (a plain interpreter cannot load it)")
-  return()
-endif()
+# The sanitizer build writes its module into <build>/python/swarmsim instead, a package
+# that takes every other submodule from src/swarmsim (sanitizer_package.py.in), so that
+# it never replaces the release module; an interpreter loads it with the ASan runtime
+# preloaded (`make test-sanitize`, docs/development.md "Sanitizers").
 if(NOT DEFINED Python_EXECUTABLE AND EXISTS ${CMAKE_SOURCE_DIR}/.venv/bin/python)
   set(Python_EXECUTABLE ${CMAKE_SOURCE_DIR}/.venv/bin/python)
 endif()
@@ -30,8 +30,15 @@ pybind11_add_module(swarmsim_python_core MODULE
 target_link_libraries(swarmsim_python_core PRIVATE
   swarmsim::formation swarmsim::assignment swarmsim::takeoff swarmsim::netsim swarmsim::world
   swarmsim::cli swarmsim::agent swarmsim::participant_main)
+if(SWARMSIM_SANITIZE)
+  set(module_dir ${CMAKE_BINARY_DIR}/python/swarmsim)
+  set(SWARMSIM_PACKAGE_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/swarmsim)
+  configure_file(sanitizer_package.py.in ${module_dir}/__init__.py @ONLY)
+else()
+  set(module_dir ${CMAKE_CURRENT_SOURCE_DIR}/src/swarmsim)
+endif()
 set_target_properties(swarmsim_python_core PROPERTIES
   OUTPUT_NAME core
-  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/src/swarmsim)
+  LIBRARY_OUTPUT_DIRECTORY ${module_dir})
 swarmsim_target_options(swarmsim_python_core)
-message(STATUS "swarmsim.core: built for ${Python_EXECUTABLE} into ${CMAKE_CURRENT_SOURCE_DIR}/src/swarmsim")
+message(STATUS "swarmsim.core: built for ${Python_EXECUTABLE} into ${module_dir}")
