@@ -19,11 +19,13 @@ FUZZ_TARGETS ?=
 BUILD_DIR = $(if $(filter debug,$(PRESET)),build-debug,build)
 # pytest of the `debug` preset: swarmsim.core from build-debug/python (built with ASan and
 # UBSan) ahead of the source package, the ASan runtime preloaded into the plain interpreter
-# (and so into every process it starts), CPython's memory at exit not leak-checked,
+# (and so into every process it starts) with libstdc++ (else ASan cannot intercept the C++
+# throws of extension modules loaded later), CPython's memory at exit not leak-checked,
 # UBSan findings fatal, with the suppressions CTest's debug preset uses (CMakePresets.json;
 # docs/development.md, "Sanitizers").
 SANITIZE_PYTHON_ENV = env PYTHONPATH=$(CURDIR)/build-debug/python \
-  LD_PRELOAD=$(shell $(CXX) -print-file-name=libasan.so) ASAN_OPTIONS=detect_leaks=0 \
+  LD_PRELOAD="$(shell $(CXX) -print-file-name=libasan.so) $(shell $(CXX) -print-file-name=libstdc++.so)" \
+  ASAN_OPTIONS=detect_leaks=0 \
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:suppressions=$(CURDIR)/tests/sanitizers/ubsan.supp
 PYTHON_ENV = $(if $(filter debug,$(PRESET)),$(SANITIZE_PYTHON_ENV))
 
