@@ -65,6 +65,12 @@ swarmsim_add_fuzz_target(esri_ascii EXT .asc DEPS swarmsim::world)
 swarmsim_add_fuzz_target(qgc_wpl EXT .waypoints SEEDS scenarios DEPS swarmsim::muscop)
 if(TARGET swarmsim::osm_import)
   swarmsim_add_fuzz_target(osm EXT .osm SEEDS world/test/data DEPS swarmsim::osm_import)
+  if(SWARMSIM_FUZZ)
+    # libosmium's XML coordinate parser overflows a long on an exponent such as lat="1e999"
+    # (a seed has one): UBSan is fatal here, so that header goes uninstrumented for UBSan.
+    target_compile_options(swarmsim_osm_import PRIVATE
+                           -fsanitize-ignorelist=${fuzz_dir}/osmium_ubsan_ignorelist.txt)
+  endif()
 endif()
 swarmsim_add_fuzz_target(lcm_messages DEPS swarmsim::interface)
 # The decoders alone, not the agent libraries around them (which the fuzz build would compile).
