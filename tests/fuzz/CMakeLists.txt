@@ -66,8 +66,9 @@ swarmsim_add_fuzz_target(qgc_wpl EXT .waypoints SEEDS scenarios DEPS swarmsim::m
 if(TARGET swarmsim::osm_import)
   swarmsim_add_fuzz_target(osm EXT .osm SEEDS world/test/data DEPS swarmsim::osm_import)
   if(SWARMSIM_FUZZ)
-    # libosmium's XML coordinate parser overflows a long on an exponent such as lat="1e999"
-    # (a seed has one): UBSan is fatal here, so that header goes uninstrumented for UBSan.
+    # UBSan is fatal in this build, and libosmium's headers have undefined behaviour of their
+    # own (an overflow on lat="1e999", which a seed has; a null pointer with size 0): those
+    # headers are left out of UBSan (the list says which and why).
     target_compile_options(swarmsim_osm_import PRIVATE
                            -fsanitize-ignorelist=${fuzz_dir}/osmium_ubsan_ignorelist.txt)
   endif()
