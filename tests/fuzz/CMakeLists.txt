@@ -69,8 +69,10 @@ if(TARGET swarmsim::osm_import)
     # UBSan is fatal in this build, and libosmium's headers have undefined behaviour of their
     # own (an overflow on lat="1e999", which a seed has; a null pointer with size 0): those
     # headers are left out of UBSan (the list says which and why).
-    target_compile_options(swarmsim_osm_import PRIVATE
-                           -fsanitize-ignorelist=${fuzz_dir}/osmium_ubsan_ignorelist.txt)
+    foreach(target swarmsim_osm_import fuzz-osm)
+      target_compile_options(${target} PRIVATE
+                             -fsanitize-ignorelist=${fuzz_dir}/osmium_ubsan_ignorelist.txt)
+    endforeach()
   endif()
 endif()
 swarmsim_add_fuzz_target(lcm_messages DEPS swarmsim::interface)
