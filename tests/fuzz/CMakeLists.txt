@@ -66,9 +66,8 @@ swarmsim_add_fuzz_target(qgc_wpl EXT .waypoints SEEDS scenarios DEPS swarmsim::m
 if(TARGET swarmsim::osm_import)
   swarmsim_add_fuzz_target(osm EXT .osm SEEDS world/test/data DEPS swarmsim::osm_import)
   if(SWARMSIM_FUZZ)
-    # UBSan is fatal in this build, and libosmium's headers have undefined behaviour of their
-    # own (an overflow on lat="1e999", which a seed has; a null pointer with size 0): those
-    # headers are left out of UBSan (the list says which and why).
+    # UBSan is fatal in this build, and libosmium's coordinate parser overflows a long on
+    # lat="1e999" (a seed has one): that header is left out of UBSan (the list says why).
     foreach(target swarmsim_osm_import fuzz-osm)
       target_compile_options(${target} PRIVATE
                              -fsanitize-ignorelist=${fuzz_dir}/osmium_ubsan_ignorelist.txt)
