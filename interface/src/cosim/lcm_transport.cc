@@ -50,8 +50,9 @@ struct LcmTransport::Impl {
   bool listens_up;
   Handler handler;
 
-  Impl(const std::string& url, const std::string& up_url, bool coordinator)
-      : down(url), up(up_url), listens_up(coordinator) {}
+  // `url`: the downstream bus; the upstream one is on the next port (UpstreamUrl).
+  Impl(const std::string& url, bool coordinator)
+      : down(url), up(UpstreamUrl(url)), listens_up(coordinator) {}
 
   // LCM's callback. A plain function with a context pointer rather than a member
   // function: GCC's -fsanitize=vptr miscompiles the pointer-to-member call inside
@@ -73,8 +74,7 @@ struct LcmTransport::Impl {
 };
 
 LcmTransport::LcmTransport(const std::string& url, Role role)
-    : impl_(std::make_unique<Impl>(WithReceiveBuffer(url), UpstreamUrl(WithReceiveBuffer(url)),
-                                   role == Role::kCoordinator)) {
+    : impl_(std::make_unique<Impl>(WithReceiveBuffer(url), role == Role::kCoordinator)) {
   if (!impl_->down.good() || !impl_->up.good())
     throw std::runtime_error("cannot open the LCM bus at " + url);
 }
